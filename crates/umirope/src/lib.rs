@@ -1,0 +1,79 @@
+//! # umirope
+//!
+//! The stiff, wrapping, elastic fishing-line rope of *Umihara Kawase*,
+//! written the way SNES-class hardware forces you to: 16.16 fixed point, no
+//! floating point, no run-time divide (reciprocal tables instead), no heap.
+//!
+//! A rope is two Verlet end particles, each free or locked, and a
+//! fixed-capacity deque of points between them (scenery corners it wraps,
+//! or pulleys). See [`rope`] for the model and the equations of a frame.
+//!
+//! ```
+//! use umirope::{Config, End, FxRope, Vec2, fx};
+//!
+//! // a hook in the ceiling and a lure hanging 40 px below, swinging
+//! let hook = End::locked(Vec2::new(fx!(100), fx!(0)));
+//! let lure = End::free(Vec2::new(fx!(100), fx!(40))).with_velocity(Vec2::new(fx!(1.5), fx!(0)));
+//! let cfg = Config::rigid().with_gravity(Vec2::new(fx!(0), fx!(0.28125)));
+//! let mut rope = FxRope::<8>::new(hook, lure, fx!(40), cfg)?;
+//! for _ in 0..600 {
+//!     rope.step();
+//! }
+//! assert!(rope.excess() < fx!(0.01));
+//! # Ok::<(), umirope::Error>(())
+//! ```
+//!
+//! # Guarantees, by construction
+//!
+//! - `#![no_std]`, no `alloc`, `#![forbid(unsafe_code)]`.
+//! - No floating point and no run-time `/` or `%`: the crate denies
+//!   `clippy::float_arithmetic`, `clippy::integer_division` and
+//!   `clippy::integer_division_remainder_used`. Tables are built by
+//!   `const fn` at compile time (the only divisions, marked where they are).
+//! - No input panics: arithmetic saturates (see [`fx`]), constructors and
+//!   mutators validate and return [`Error`], leaving the rope unchanged.
+//! - A [`Rope`] is plain `Copy` data with a stable `Hash`.
+//!
+//! # Variants
+//!
+//! The rope is generic over its number system ([`Real`]: [`Fx`] here; f64
+//! and an operation counter in the harness), its [`Metric`] and its
+//! reciprocal method ([`Recip`]); each combination is monomorphised.
+//!
+//! # Feature flags
+//!
+//! None. The crate has no dependencies.
+
+#![no_std]
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+#![deny(
+    clippy::float_arithmetic,
+    clippy::integer_division,
+    clippy::integer_division_remainder_used,
+    clippy::std_instead_of_core,
+    clippy::alloc_instead_of_core
+)]
+
+pub mod error;
+pub mod fx;
+pub mod metric;
+pub mod ops;
+pub mod particle;
+pub mod points;
+pub mod real;
+pub mod recip;
+pub mod rope;
+pub mod rsqrt;
+pub mod vec2;
+
+pub use error::Error;
+pub use fx::Fx;
+pub use metric::{Magnitude, MagnitudeLut, Manhattan, Metric, Octagonal};
+pub use ops::{NoOps, Op, Ops};
+pub use particle::End;
+pub use points::Points;
+pub use real::{FxInv, Real};
+pub use recip::{IntTable, Lut, Recip};
+pub use rope::{Config, FxRope, Reel, Rope, Side, Solve};
+pub use vec2::Vec2;

@@ -1,0 +1,125 @@
+//! `Metric`: how a segment's length is measured, behind one trait.
+//!
+//! | metric | max error | multiplies (16.16) |
+//! |---|---|---|
+//! | [`Magnitude`] | ≤ ½ ulp (correctly rounded) | 2 + a square-root loop |
+//! | [`MagnitudeLut<N, NR>`] | see [`crate::rsqrt`] (256 + 1 NR: 8.6e-6 + 2 ulp) | 2 + 3·NR + 1 |
+//! | [`Manhattan`] | +41.43% (`√2 − 1`, at 45°; exact on axes) | 0 |
+//! | [`Octagonal`] | −3.0%…+0.9% + 2 ulp (`max(M, 7/8·M + 1/2·m)`) | 0 |
+//!
+//! Every metric is a norm (or, for the shift-only one, homogeneous up to
+//! rounding), so moving an end toward its neighbour by `t · d / |d|` shortens
+//! that segment by `t` in the same metric: the solve divides by the
+//! segment's length *in the rope's own metric*.
+
+use core::fmt::Debug;
+use core::hash::Hash;
+
+use crate::ops::{Op, Ops};
+use crate::real::Real;
+use crate::recip::Recip;
+use crate::vec2::Vec2;
+
+/// A length metric: a type parameter of [`Rope`](crate::Rope).
+pub trait Metric: Copy + Default + Eq + Hash + Debug + 'static {
+    /// A short name for reports.
+    const NAME: &'static str;
+    /// ROM cost of its own tables, bytes (0 for table-free metrics).
+    const TABLE_BYTES: usize;
+    /// `|d|` in this metric.
+    fn length<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> N;
+    /// `|d|`, and `1/|d|` when the metric forms it on the way (then the
+    /// rope's reciprocal `R` is not needed). Known at compile time per
+    /// metric, so the `Option` costs nothing.
+    #[inline(always)]
+    fn measure<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> (N, Option<N::Inv>) {
+        (Self::length(d, ops), None)
+    }
+    /// `1/|d|` from a [`Metric::measure`] result: the metric's own, or `R`'s.
+    #[inline(always)]
+    fn inv<N: Real, R: Recip, O: Ops>(len: N, own: Option<N::Inv>, ops: &mut O) -> N::Inv {
+        match own {
+            Some(inv) => inv,
+            None => R::inv(len, ops),
+        }
+    }
+}
+
+/// Euclidean length `√(x² + y²)`, exact: Q32.32 squares and a correctly
+/// rounded integer square root (error ≤ ½ ulp; a square-root loop).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Magnitude;
+
+impl Metric for Magnitude {
+    const NAME: &'static str = "magnitude";
+    const TABLE_BYTES: usize = 0;
+    #[inline(always)]
+    fn length<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> N {
+        N::hypot(d, ops)
+    }
+}
+
+/// Euclidean length by an `N`-entry reciprocal-square-root table and `NR`
+/// Newton–Raphson steps (error per [`crate::rsqrt`]; no loop, no divide).
+/// The same table gives the inverse, so the rope's `R` is not used.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct MagnitudeLut<const N: usize, const NR: u32>;
+
+impl<const T: usize, const NR: u32> Metric for MagnitudeLut<T, NR> {
+    const NAME: &'static str = "magnitude-rsqrt";
+    const TABLE_BYTES: usize = 2 * T;
+    #[inline(always)]
+    fn length<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> N {
+        N::hypot_lut::<T, NR, O>(d, ops).0
+    }
+    #[inline(always)]
+    fn measure<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> (N, Option<N::Inv>) {
+        let (len, inv) = N::hypot_lut::<T, NR, O>(d, ops);
+        (len, Some(inv))
+    }
+}
+
+/// Manhattan length `|x| + |y|`: +41.43% at most (`√2 − 1`, at 45°), exact
+/// on the axes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Manhattan;
+
+impl Metric for Manhattan {
+    const NAME: &'static str = "manhattan";
+    const TABLE_BYTES: usize = 0;
+    #[inline(always)]
+    fn length<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> N {
+        ops.op(Op::Cmp);
+        ops.op(Op::Cmp);
+        ops.op(Op::Add);
+        d.x.abs() + d.y.abs()
+    }
+}
+
+/// Octagonal length `max(M, M − M/8 + m/2)`, `M = max(|x|,|y|)`,
+/// `m = min(|x|,|y|)`: −2.99%…+0.78% of `√(x²+y²)`, plus at most 2 ulp of
+/// shift truncation; shifts and adds only.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Octagonal;
+
+impl Metric for Octagonal {
+    const NAME: &'static str = "octagonal";
+    const TABLE_BYTES: usize = 0;
+    #[inline(always)]
+    fn length<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> N {
+        let ax = d.x.abs();
+        let ay = d.y.abs();
+        let big = ax.max(ay);
+        let small = ax.min(ay);
+        // M − M/8 + m/2, never below M
+        let oct = big - big.shr(3) + small.shr(1);
+        for _ in 0..5 {
+            ops.op(Op::Cmp);
+        }
+        ops.op(Op::Shift(3));
+        ops.op(Op::Shift(1));
+        ops.op(Op::Add);
+        ops.op(Op::Add);
+        big.max(oct)
+    }
+}

@@ -1,0 +1,158 @@
+//! `Points`: the fixed-capacity, `Copy` deque of points between the ends.
+//!
+//! A ring buffer over `[T; CAP]`. It is written here rather than taken from
+//! `heapless::Deque` because the rope must be plain `Copy` data with a
+//! stable hash (rollback netcode snapshots it by copying), and heapless'
+//! `MaybeUninit` storage is neither `Copy` nor hashable by value. Unused
+//! slots hold `T::default()`, so equal deques are equal arrays.
+
+/// A deque of at most `CAP` points, front = end A's side.
+///
+/// ```
+/// use umirope::Points;
+/// let mut d = Points::<u8, 2>::new();
+/// d.push_back(1).unwrap();
+/// d.push_front(0).unwrap();
+/// assert_eq!(d.push_back(9), Err(9)); // full: the value comes back
+/// assert_eq!(d.iter().collect::<Vec<_>>(), [0, 1]);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Points<T, const CAP: usize> {
+    buf: [T; CAP],
+    head: usize,
+    len: usize,
+}
+
+impl<T: Copy + Default, const CAP: usize> Default for Points<T, CAP> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
+    /// The capacity (checked at compile time to be in `[1, 65535]`).
+    pub const CAPACITY: usize = {
+        assert!(CAP > 0 && CAP <= 65535, "capacity must be in [1, 65535]");
+        CAP
+    };
+
+    /// An empty deque.
+    #[must_use]
+    pub fn new() -> Self {
+        let _ = Self::CAPACITY;
+        Self { buf: [T::default(); CAP], head: 0, len: 0 }
+    }
+
+    /// Number of points.
+    #[must_use]
+    #[inline(always)]
+    pub const fn len(&self) -> usize {
+        self.len
+    }
+
+    /// `true` if there are no points.
+    #[must_use]
+    #[inline(always)]
+    pub const fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// `true` if there are `CAP` points.
+    #[must_use]
+    #[inline(always)]
+    pub const fn is_full(&self) -> bool {
+        self.len >= CAP
+    }
+
+    /// `(head + i) mod CAP` for `i < 2·CAP`, without `%`.
+    #[inline(always)]
+    const fn slot(&self, i: usize) -> usize {
+        let j = self.head + i;
+        if j >= CAP { j - CAP } else { j }
+    }
+
+    /// The `i`-th point from the front.
+    #[must_use]
+    #[inline(always)]
+    pub fn get(&self, i: usize) -> Option<T> {
+        if i < self.len { self.buf.get(self.slot(i)).copied() } else { None }
+    }
+
+    /// The front point (end A's neighbour).
+    #[must_use]
+    #[inline(always)]
+    pub fn front(&self) -> Option<T> {
+        self.get(0)
+    }
+
+    /// The back point (end B's neighbour).
+    #[must_use]
+    #[inline(always)]
+    pub fn back(&self) -> Option<T> {
+        if self.len == 0 { None } else { self.get(self.len - 1) }
+    }
+
+    /// Pushes on the front; gives the value back when full.
+    pub fn push_front(&mut self, v: T) -> Result<(), T> {
+        if self.is_full() {
+            return Err(v);
+        }
+        self.head = if self.head == 0 { CAP - 1 } else { self.head - 1 };
+        if let Some(s) = self.buf.get_mut(self.head) {
+            *s = v;
+        }
+        self.len += 1;
+        Ok(())
+    }
+
+    /// Pushes on the back; gives the value back when full.
+    pub fn push_back(&mut self, v: T) -> Result<(), T> {
+        if self.is_full() {
+            return Err(v);
+        }
+        let s = self.slot(self.len);
+        if let Some(slot) = self.buf.get_mut(s) {
+            *slot = v;
+        }
+        self.len += 1;
+        Ok(())
+    }
+
+    /// Pops the front point.
+    pub fn pop_front(&mut self) -> Option<T> {
+        let v = self.front()?;
+        if let Some(s) = self.buf.get_mut(self.head) {
+            *s = T::default();
+        }
+        self.head = self.slot(1);
+        self.len -= 1;
+        if self.len == 0 {
+            self.head = 0;
+        }
+        Some(v)
+    }
+
+    /// Pops the back point.
+    pub fn pop_back(&mut self) -> Option<T> {
+        let v = self.back()?;
+        let s = self.slot(self.len - 1);
+        if let Some(slot) = self.buf.get_mut(s) {
+            *slot = T::default();
+        }
+        self.len -= 1;
+        if self.len == 0 {
+            self.head = 0;
+        }
+        Some(v)
+    }
+
+    /// Front to back.
+    pub fn iter(&self) -> impl DoubleEndedIterator<Item = T> + ExactSizeIterator + '_ {
+        (0..self.len).map(move |i| self.buf.get(self.slot(i)).copied().unwrap_or_default())
+    }
+
+    /// Removes every point.
+    pub fn clear(&mut self) {
+        *self = Self::new();
+    }
+}

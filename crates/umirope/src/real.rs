@@ -1,0 +1,146 @@
+//! `Real`: the small number-system trait the rope algorithm is written in.
+//!
+//! The rope is written once, generic over `N: Real`, and runs as 16.16
+//! ([`Fx`]), as `f64` and under an operation-counting wrapper (both supplied
+//! by std code: the core itself has no floating point). Plain arithmetic
+//! goes through the operator traits; the composite primitives (square root,
+//! reciprocal, reciprocal square root) are methods so that each number
+//! system supplies its own: tables for 16.16, exact `sqrt` and `/` for f64.
+
+use core::fmt::Debug;
+use core::ops::{Add, Mul, Neg, Sub};
+
+use crate::fx::Fx;
+use crate::ops::{Op, Ops};
+use crate::vec2::Vec2;
+use crate::{recip, rsqrt};
+
+/// A number system for the rope.
+///
+/// Operators follow the implementor's overflow rule; for [`Fx`] they
+/// saturate. Composite methods report their internal operations to `ops`
+/// (pass [`NoOps`](crate::NoOps) when not counting).
+pub trait Real:
+    Copy
+    + Debug
+    + Default
+    + PartialEq
+    + PartialOrd
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Neg<Output = Self>
+{
+    /// An inverse `1/x`, in whatever form [`Real::mul_inv`] consumes best
+    /// (for 16.16: a normalised mantissa and a shift, so that `a/x` keeps
+    /// full relative precision even when `1/x` itself would underflow).
+    type Inv: Copy + Debug;
+
+    /// 0.
+    const ZERO: Self;
+    /// 1.
+    const ONE: Self;
+
+    /// The value of a 16.16 number in this system (exact for f64).
+    fn from_fx(x: Fx) -> Self;
+
+    /// `|self|`.
+    fn abs(self) -> Self;
+    /// The smaller of two.
+    fn min(self, other: Self) -> Self;
+    /// The larger of two.
+    fn max(self, other: Self) -> Self;
+    /// `self / 2ᵏ` (an arithmetic shift for 16.16).
+    fn shr(self, k: u32) -> Self;
+
+    /// `√(x² + y²)`, the exact Euclidean length (16.16: correctly rounded).
+    fn hypot<O: Ops>(v: Vec2<Self>, ops: &mut O) -> Self;
+    /// `(√(x² + y²), 1/√(x² + y²))` by an `N`-entry reciprocal-square-root
+    /// table and `NR` Newton–Raphson steps (exact for f64).
+    fn hypot_lut<const N: usize, const NR: u32, O: Ops>(
+        v: Vec2<Self>,
+        ops: &mut O,
+    ) -> (Self, Self::Inv);
+    /// `1/self` by an `N`-entry reciprocal table and `NR` Newton–Raphson
+    /// steps (exact for f64). `self <= 0` gives an inverse that scales
+    /// everything to 0.
+    fn recip_lut<const N: usize, const NR: u32, O: Ops>(self, ops: &mut O) -> Self::Inv;
+    /// `1/self` from the source material's table of `1/n`, indexed by the
+    /// length rounded to a whole px, with `N` entries.
+    fn recip_int<const N: usize, O: Ops>(self, ops: &mut O) -> Self::Inv;
+    /// `self · inv`, i.e. `self / x` for `inv = 1/x`.
+    fn mul_inv<O: Ops>(self, inv: Self::Inv, ops: &mut O) -> Self;
+}
+
+/// The 16.16 form of an inverse: `a / x ≈ (a.bits · y) >> shift`, rounded.
+///
+/// `y` is a mantissa in Q1.31 (`2³¹` means 1.0) and `shift` is in
+/// `[15, 47]`. Plain data, so a rope that holds one stays `Copy`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub struct FxInv {
+    /// The mantissa, Q1.31.
+    pub y: u32,
+    /// The right shift that puts `a.bits · y` back into 16.16.
+    pub shift: u32,
+    /// `true` when `y` has at most 16 significant bits (a table entry used
+    /// as is), so the scaling multiply is a 32×16 one.
+    pub narrow: bool,
+}
+
+impl FxInv {
+    /// The inverse that scales everything to 0 (for `1/0`).
+    pub const ZERO: Self = Self { y: 0, shift: 16, narrow: true };
+}
+
+impl Real for Fx {
+    type Inv = FxInv;
+    const ZERO: Self = Fx::ZERO;
+    const ONE: Self = Fx::ONE;
+
+    #[inline(always)]
+    fn from_fx(x: Fx) -> Self {
+        x
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        Fx::abs(self)
+    }
+    #[inline(always)]
+    fn min(self, other: Self) -> Self {
+        Fx::min(self, other)
+    }
+    #[inline(always)]
+    fn max(self, other: Self) -> Self {
+        Fx::max(self, other)
+    }
+    #[inline(always)]
+    fn shr(self, k: u32) -> Self {
+        Fx::shr(self, k)
+    }
+    #[inline(always)]
+    fn hypot<O: Ops>(v: Vec2<Self>, ops: &mut O) -> Self {
+        rsqrt::hypot_exact(v, ops)
+    }
+    #[inline(always)]
+    fn hypot_lut<const N: usize, const NR: u32, O: Ops>(
+        v: Vec2<Self>,
+        ops: &mut O,
+    ) -> (Self, FxInv) {
+        rsqrt::hypot_lut::<N, NR, O>(v, ops)
+    }
+    #[inline(always)]
+    fn recip_lut<const N: usize, const NR: u32, O: Ops>(self, ops: &mut O) -> FxInv {
+        recip::inv_lut::<N, NR, O>(self, ops)
+    }
+    #[inline(always)]
+    fn recip_int<const N: usize, O: Ops>(self, ops: &mut O) -> FxInv {
+        recip::inv_int::<N, O>(self, ops)
+    }
+    #[inline(always)]
+    fn mul_inv<O: Ops>(self, inv: FxInv, ops: &mut O) -> Self {
+        ops.op(if inv.narrow { Op::MulHalf } else { Op::MulFull });
+        ops.op(Op::Add);
+        ops.op(Op::Shift(inv.shift as u8));
+        recip::mul_inv(self, inv)
+    }
+}

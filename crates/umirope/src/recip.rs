@@ -1,0 +1,247 @@
+//! Reciprocals without a divide: leading-zero normalisation, a compile-time
+//! table, and optional Newton–Raphson steps; plus the source material's
+//! integer-indexed table `1/n` as the baseline.
+//!
+//! Max relative error of the mantissa `1/f`, `f ∈ [1, 2)`, measured over
+//! every 16-bit mantissa and a dense sweep of 31-bit ones by
+//! `cargo test -p umirope --test recip` (the bounds below are the ones the
+//! tests assert):
+//!
+//! | entries (bytes) | 0 NR | 1 NR | 2 NR |
+//! |---|---|---|---|
+//! | 16 (32 B) | 3.04e-2 | 9.3e-4 | 8.8e-7 |
+//! | 64 (128 B) | 7.8e-3 | 6.1e-5 | 5.0e-9 |
+//! | 256 (512 B) | 1.95e-3 | 3.9e-6 | 1.0e-9 |
+//!
+//! # The method
+//!
+//! For `x > 0` (raw 16.16 bits `b`), `lz = clz(b)` and `m = b << lz`, so `m`
+//! is in `[2³¹, 2³²)` and stands for the mantissa `f = m / 2³¹ ∈ [1, 2)`,
+//! with `x = f · 2^(15 − lz)` px. The top `log2(N)` bits of `m` below its
+//! leading one index a table of `y₀ ≈ 1/f` (the value at which the
+//! relative error is the same at both ends of the interval,
+//! `2 / (a + b)`), stored as Q0.16. Each Newton–Raphson step
+//! `y ← y · (2 − f·y)` squares the relative error and costs two multiplies.
+//! The result is the mantissa `y` in Q1.31 and a shift, [`FxInv`]: then
+//! `a / x = (a.bits · y) >> (46 − lz)` in 16.16, rounded, one more multiply.
+
+use crate::fx::Fx;
+use crate::ops::{Op, Ops};
+use crate::real::{FxInv, Real};
+
+/// The table of `y₀ ≈ 1/f` for `f ∈ [1, 2)` in `N` equal intervals, Q0.16:
+/// entry `i` is `round(2¹⁶ · 2 / (a + b))` with `a = 1 + i/N`,
+/// `b = 1 + (i+1)/N`, i.e. `round(2¹⁷·N / (2N + 2i + 1))`.
+#[must_use]
+#[allow(clippy::integer_division, clippy::integer_division_remainder_used)]
+pub const fn recip_table<const N: usize>() -> [u16; N] {
+    // Const evaluation only: this division runs on the build machine.
+    assert!(N.is_power_of_two() && N >= 2 && N <= 4096, "table size must be a power of two in [2, 4096]");
+    let mut t = [0u16; N];
+    let mut i = 0;
+    while i < N {
+        let num = (1u64 << 17) * N as u64;
+        let den = (2 * N + 2 * i + 1) as u64;
+        t[i] = ((num + den / 2) / den) as u16;
+        i += 1;
+    }
+    t
+}
+
+/// The table for `N` entries, built once at compile time.
+struct RecipTable<const N: usize>;
+impl<const N: usize> RecipTable<N> {
+    const T: [u16; N] = recip_table::<N>();
+    const LOG2: u32 = N.trailing_zeros();
+}
+
+/// `y ≈ 2³¹ / f` (Q1.31) for the normalised mantissa `m = f · 2³¹`,
+/// `m ∈ [2³¹, 2³²)`: table lookup and `NR` Newton–Raphson steps.
+///
+/// Max relative error of `y`: see the module table. `m < 2³¹` is treated as
+/// if its top bit were set (the index is masked), so no input panics.
+#[must_use]
+#[inline(always)]
+pub fn recip_mantissa<const N: usize, const NR: u32, O: Ops>(m: u32, ops: &mut O) -> u32 {
+    // idx = the log2(N) bits below the leading one of m
+    let idx = ((m >> (31 - RecipTable::<N>::LOG2)) as usize) & (N - 1);
+    ops.op(Op::Shift((31 - RecipTable::<N>::LOG2) as u8));
+    ops.op(Op::Lookup(2));
+    // y₀ in Q1.31
+    let mut y = (RecipTable::<N>::T[idx] as u32) << 15;
+    let mut step = 0;
+    while step < NR {
+        // p = f·y (Q1.31); y ← y·(2 − p)      (2 multiplies, 1 subtract)
+        let p = ((m as u64) * (y as u64)) >> 31;
+        let t = (1u64 << 32).saturating_sub(p);
+        y = (((y as u64) * t) >> 31) as u32;
+        // the first step multiplies by the 16-bit table entry: 32×16
+        let kind = if step == 0 { Op::MulHalf } else { Op::MulFull };
+        ops.op(kind);
+        ops.op(kind);
+        ops.op(Op::Add);
+        ops.op(Op::Shift(31));
+        ops.op(Op::Shift(31));
+        step += 1;
+    }
+    y
+}
+
+/// `1/x` as an [`FxInv`] by an `N`-entry table and `NR` Newton–Raphson
+/// steps. `x <= 0` gives [`FxInv::ZERO`] (everything scales to 0).
+#[must_use]
+#[inline(always)]
+pub fn inv_lut<const N: usize, const NR: u32, O: Ops>(x: Fx, ops: &mut O) -> FxInv {
+    ops.op(Op::Cmp);
+    if x.to_bits() <= 0 {
+        return FxInv::ZERO;
+    }
+    let b = x.to_bits() as u32;
+    let lz = b.leading_zeros(); // in [1, 31] for b > 0
+    ops.op(Op::Clz);
+    ops.op(Op::Shift(lz as u8));
+    let y = recip_mantissa::<N, NR, O>(b << lz, ops);
+    FxInv { y, shift: 46 - lz, narrow: NR == 0 }
+}
+
+/// The source material's table: entry `n` is `1/n` in Q0.16 (`1/1` held as
+/// `0xFFFF`, entry 0 the same as entry 1), for `N` entries.
+#[must_use]
+#[allow(clippy::integer_division, clippy::integer_division_remainder_used)]
+pub const fn int_table<const N: usize>() -> [u16; N] {
+    // Const evaluation only.
+    assert!(N >= 2 && N <= 65536, "table size must be in [2, 65536]");
+    let mut t = [0u16; N];
+    let mut n = 1;
+    t[0] = 0xFFFF;
+    while n < N {
+        let v = ((1u32 << 16) + (n as u32) / 2) / n as u32;
+        t[n] = if v > 0xFFFF { 0xFFFF } else { v as u16 };
+        n += 1;
+    }
+    t
+}
+
+struct IntTableOf<const N: usize>;
+impl<const N: usize> IntTableOf<N> {
+    const T: [u16; N] = int_table::<N>();
+}
+
+/// `1/x` from the source material's table `1/n`, `n = round(x)` clamped to
+/// `[0, N − 1]`: relative error up to `1/(2n)` (50% for `x ∈ [0.5, 1.5)`),
+/// and unbounded beyond the table. The baseline the others are measured
+/// against. `x <= 0` gives [`FxInv::ZERO`].
+#[must_use]
+#[inline(always)]
+pub fn inv_int<const N: usize, O: Ops>(x: Fx, ops: &mut O) -> FxInv {
+    ops.op(Op::Cmp);
+    if x.to_bits() <= 0 {
+        return FxInv::ZERO;
+    }
+    // n = round(x) = (bits + ½) >> 16, clamped to the table
+    let n = ((x.to_bits() as u32).saturating_add(1 << 15) >> 16) as usize;
+    let n = if n > N - 1 { N - 1 } else { n };
+    ops.op(Op::Add);
+    ops.op(Op::Shift(16));
+    ops.op(Op::Cmp);
+    ops.op(Op::Lookup(2));
+    FxInv { y: (IntTableOf::<N>::T[n] as u32) << 15, shift: 31, narrow: true }
+}
+
+/// `a · inv` in 16.16, rounded to nearest, saturating:
+/// `(a.bits · y + 2^(shift−1)) >> shift`.
+#[must_use]
+#[inline(always)]
+pub fn mul_inv(a: Fx, inv: FxInv) -> Fx {
+    // |a.bits| < 2³¹ and y ≤ 2³² so the product fits in i64
+    let shift = if inv.shift > 62 { 62 } else { inv.shift };
+    let p = (a.to_bits() as i64) * (inv.y as i64);
+    Fx::saturate_bits((p + (1i64 << (shift - 1))) >> shift)
+}
+
+impl Fx {
+    /// `1/self` by a 256-entry table and one Newton–Raphson step (at most
+    /// 1 ulp from the correctly rounded result for `self ∈ [1, 256)`);
+    /// `None` for `self <= 0`. Saturates for `self < 2⁻¹⁵`.
+    ///
+    /// ```
+    /// use umirope::{Fx, fx};
+    /// assert_eq!(fx!(2).recip(), Some(fx!(0.5)));
+    /// assert_eq!(Fx::ZERO.recip(), None);
+    /// ```
+    #[must_use]
+    pub fn recip(self) -> Option<Self> {
+        if self.to_bits() <= 0 {
+            return None;
+        }
+        Some(mul_inv(Fx::ONE, inv_lut::<256, 1, _>(self, &mut crate::NoOps)))
+    }
+
+    /// `self / d` by a 256-entry reciprocal table and one Newton–Raphson
+    /// step (relative error ≤ 3.9e-6 plus ½ ulp), no divide instruction;
+    /// `None` for `d <= 0`.
+    ///
+    /// ```
+    /// use umirope::{Fx, fx};
+    /// assert_eq!(fx!(3).div_lut(fx!(4)), Some(fx!(0.75)));
+    /// ```
+    #[must_use]
+    pub fn div_lut(self, d: Self) -> Option<Self> {
+        if d.to_bits() <= 0 {
+            return None;
+        }
+        Some(self.mul_inv(d.recip_lut::<256, 1, _>(&mut crate::NoOps), &mut crate::NoOps))
+    }
+}
+
+/// How a rope turns a segment length into its inverse: a type parameter of
+/// [`Rope`](crate::Rope), so each variant is monomorphised.
+pub trait Recip: Copy + Default + Eq + core::hash::Hash + core::fmt::Debug + 'static {
+    /// A short name for reports (`"lut256+1nr"`).
+    const NAME: &'static str;
+    /// ROM cost of the table(s), bytes.
+    const TABLE_BYTES: usize;
+    /// `1/x` for `x > 0`.
+    fn inv<N: Real, O: Ops>(x: N, ops: &mut O) -> N::Inv;
+}
+
+/// `N`-entry table + `NR` Newton–Raphson steps ([`inv_lut`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Lut<const N: usize, const NR: u32>;
+
+impl<const N: usize, const NR: u32> Recip for Lut<N, NR> {
+    const NAME: &'static str = lut_name(N, NR);
+    const TABLE_BYTES: usize = 2 * N;
+    #[inline(always)]
+    fn inv<R: Real, O: Ops>(x: R, ops: &mut O) -> R::Inv {
+        x.recip_lut::<N, NR, O>(ops)
+    }
+}
+
+/// The source material's integer-indexed table of `N` entries ([`inv_int`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct IntTable<const N: usize>;
+
+impl<const N: usize> Recip for IntTable<N> {
+    const NAME: &'static str = "int-table";
+    const TABLE_BYTES: usize = 2 * N;
+    #[inline(always)]
+    fn inv<R: Real, O: Ops>(x: R, ops: &mut O) -> R::Inv {
+        x.recip_int::<N, O>(ops)
+    }
+}
+
+const fn lut_name(n: usize, nr: u32) -> &'static str {
+    match (n, nr) {
+        (16, 0) => "lut16+0nr",
+        (16, 1) => "lut16+1nr",
+        (16, 2) => "lut16+2nr",
+        (64, 0) => "lut64+0nr",
+        (64, 1) => "lut64+1nr",
+        (64, 2) => "lut64+2nr",
+        (256, 0) => "lut256+0nr",
+        (256, 1) => "lut256+1nr",
+        (256, 2) => "lut256+2nr",
+        _ => "lut",
+    }
+}

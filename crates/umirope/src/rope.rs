@@ -1,0 +1,645 @@
+//! `Rope`: two Verlet ends, the points between them, and the solve.
+//!
+//! # The model
+//!
+//! A rope is end A → `p₀ → p₁ → … → pₙ₋₁` → end B. The points are fixed
+//! (scenery corners it wraps, or pulleys); only the ends move. Its length is
+//!
+//! ```text
+//! len = |p₀ − A| + Σ|pᵢ₊₁ − pᵢ| + |B − pₙ₋₁|        (or |B − A| with no points)
+//! ```
+//!
+//! in the rope's [`Metric`]. The middle sum never changes between pushes and
+//! pops, so it is cached (`interior`) and a frame costs O(1) in the number
+//! of points.
+//!
+//! # A frame ([`Rope::step`] = [`Rope::advance`] then [`Rope::constrain`])
+//!
+//! Each effect runs only if the rope's [`Config`] turns it on.
+//!
+//! 1. **Reel**: `L ← clamp(L + rate, min, max)` (px, px/frame).
+//! 2. **Spring** (if the solve is [`Solve::Spring`]), from the positions at
+//!    the start of the frame: `excess = len − L`; if `excess > 0`,
+//!    `T = max(0, k·excess + c·(len − len_prev))` (px/frame²), and each free
+//!    end is accelerated toward its neighbour by `T · d/|d|`, the factor
+//!    `T/|d|` clamped to 1. Both ends feel the whole tension. `len_prev` is
+//!    the length the spring saw last frame (part of the rope's state).
+//! 3. **Verlet** for each free end ([`End`]):
+//!    `vel = (pos − prev)·friction; prev = pos; pos += vel + gravity + accel`,
+//!    then `pos` is clamped into the domain `|x|, |y| ≤ POS_LIMIT`.
+//! 4. **Positional solve** (if the solve is [`Solve::Rigid`] or
+//!    [`Solve::Fraction`]): `excess = len − L`; a rope pulls but never
+//!    pushes, so if `excess ≤ 0` nothing happens. Otherwise
+//!    `amount = excess · fraction` (rigid: `fraction = 1`, no multiply), and
+//!    each free end takes `share = amount/2` when both are free, `amount`
+//!    when the other is locked. The end moves toward its neighbour:
+//!    `pos += d · (share / |d|)`, `d = neighbour − pos`, `|d|` in the rope's
+//!    metric — or onto the neighbour if `share ≥ |d|` (an end never passes
+//!    it, and a zero-length segment is never divided by). `prev` is left
+//!    alone: that is the Verlet trick that turns the correction into
+//!    velocity. With no points, both ends use the one segment `A → B`,
+//!    measured once, before either moves.
+//!
+//! The division `share / |d|` is `share · inv` with `inv` from the rope's
+//! reciprocal method `R` (or from the metric itself for [`MagnitudeLut`]).
+//!
+//! [`MagnitudeLut`]: crate::MagnitudeLut
+
+use core::marker::PhantomData;
+
+use crate::error::Error;
+use crate::fx::Fx;
+use crate::metric::{Magnitude, Metric};
+use crate::ops::NoOps;
+use crate::particle::End;
+use crate::points::Points;
+use crate::real::Real;
+use crate::recip::{Lut, Recip};
+use crate::vec2::Vec2;
+
+/// The largest coordinate magnitude, `2¹⁴ − 2⁻¹⁶` px: any difference of two
+/// positions then fits 16.16 exactly.
+pub const POS_LIMIT: Fx = Fx::from_bits((1 << 30) - 1);
+const POS_ALLOWED: &str = "[-16384, 16384) px";
+
+/// The longest set length, 32767 px.
+pub const LENGTH_MAX: Fx = Fx::from_int(32767);
+const LENGTH_ALLOWED: &str = "(0, 32767] px";
+
+/// The largest gravity component, 64 px/frame².
+pub const GRAVITY_LIMIT: Fx = Fx::from_int(64);
+/// The largest reel rate, 256 px/frame.
+pub const REEL_RATE_LIMIT: Fx = Fx::from_int(256);
+
+/// Which end.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Side {
+    /// End A, at the front of the point deque.
+    A,
+    /// End B, at the back of the point deque.
+    B,
+}
+
+/// How the rope's length is enforced.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Solve<N> {
+    /// Remove the whole excess each frame (the source material's rigid rope).
+    Rigid,
+    /// Remove this fraction of the excess each frame, in `(0, 1]`
+    /// (0.2 is the source material's "bouncy").
+    Fraction(N),
+    /// Pull as a spring: tension `k·excess + c·(stretch rate)` as an
+    /// acceleration (px/frame²), `k ∈ (0, 1]`, `c ∈ [0, 1]`.
+    Spring {
+        /// `k`, per frame².
+        stiffness: N,
+        /// `c`, per frame.
+        damping: N,
+    },
+}
+
+/// Reeling: the set length changes by `rate` px/frame (positive pays line
+/// out), clamped to `[min, max]`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Reel<N> {
+    /// px/frame, in `[-256, 256]`.
+    pub rate: N,
+    /// Shortest set length, in `(0, max]`.
+    pub min: N,
+    /// Longest set length, in `[min, 32767]`.
+    pub max: N,
+}
+
+/// The effects a rope runs: each is `None` when off, and then costs
+/// nothing per end.
+///
+/// ```
+/// use umirope::{Config, Solve, Vec2, fx};
+/// let cfg = Config::rigid().with_gravity(Vec2::new(fx!(0), fx!(0.25)));
+/// assert_eq!(cfg.solve, Some(Solve::Rigid));
+/// assert_eq!(cfg.friction, None);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Config<N> {
+    /// Added to each free end's position every frame (px/frame²).
+    pub gravity: Option<Vec2<N>>,
+    /// Velocity multiplier per frame, in `[0, 1]`.
+    pub friction: Option<N>,
+    /// The length constraint.
+    pub solve: Option<Solve<N>>,
+    /// Reeling.
+    pub reel: Option<Reel<N>>,
+}
+
+impl<N> Default for Config<N> {
+    /// Every effect off.
+    fn default() -> Self {
+        Self { gravity: None, friction: None, solve: None, reel: None }
+    }
+}
+
+impl<N> Config<N> {
+    /// Only the rigid constraint.
+    #[must_use]
+    pub fn rigid() -> Self {
+        Self { solve: Some(Solve::Rigid), ..Self::default() }
+    }
+    /// With gravity.
+    #[must_use]
+    pub fn with_gravity(self, g: Vec2<N>) -> Self {
+        Self { gravity: Some(g), ..self }
+    }
+    /// With friction.
+    #[must_use]
+    pub fn with_friction(self, f: N) -> Self {
+        Self { friction: Some(f), ..self }
+    }
+    /// With a solve.
+    #[must_use]
+    pub fn with_solve(self, s: Solve<N>) -> Self {
+        Self { solve: Some(s), ..self }
+    }
+    /// With reeling.
+    #[must_use]
+    pub fn with_reel(self, r: Reel<N>) -> Self {
+        Self { reel: Some(r), ..self }
+    }
+}
+
+/// A rope with up to `CAP` points between its ends, in number system `N`,
+/// measured by metric `M`, dividing by reciprocal method `R`.
+///
+/// Plain `Copy` data: snapshot and restore it by copying; equal ropes hash
+/// equal.
+///
+/// ```
+/// use umirope::{Config, End, FxRope, Vec2, fx};
+/// let hook = End::locked(Vec2::new(fx!(0), fx!(0)));
+/// let lure = End::free(Vec2::new(fx!(30), fx!(40)));
+/// let cfg = Config::rigid().with_gravity(Vec2::new(fx!(0), fx!(0.25)));
+/// let mut rope = FxRope::<4>::new(hook, lure, fx!(50), cfg)?;
+/// for _ in 0..60 {
+///     rope.step();
+/// }
+/// assert_eq!(rope.a().pos, Vec2::new(fx!(0), fx!(0))); // locked
+/// assert!(rope.excess() <= fx!(0.001));
+/// # Ok::<(), umirope::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Rope<N, M = Magnitude, R = Lut<256, 1>, const CAP: usize = 16> {
+    a: End<N>,
+    b: End<N>,
+    points: Points<Vec2<N>, CAP>,
+    /// Σ|pᵢ₊₁ − pᵢ| in metric `M` (cached; kept exact under push/pop).
+    interior: N,
+    /// The set length `L`.
+    length: N,
+    /// The length the spring saw last frame.
+    len_prev: N,
+    config: Config<N>,
+    kind: PhantomData<fn() -> (M, R)>,
+}
+
+/// The everyday rope: 16.16, exact Euclidean length, 256-entry reciprocal
+/// table with one Newton–Raphson step.
+pub type FxRope<const CAP: usize = 16> = Rope<Fx, Magnitude, Lut<256, 1>, CAP>;
+
+fn check<N: Real>(
+    v: N,
+    lo: N,
+    hi: N,
+    field: &'static str,
+    allowed: &'static str,
+) -> Result<(), Error> {
+    // `!(lo <= v && v <= hi)` also rejects NaN for float systems
+    if lo <= v && v <= hi { Ok(()) } else { Err(Error::OutOfRange { field, allowed }) }
+}
+
+fn check_pos<N: Real>(p: Vec2<N>, fx: &'static str, fy: &'static str) -> Result<(), Error> {
+    let lim = N::from_fx(POS_LIMIT);
+    check(p.x, -lim, lim, fx, POS_ALLOWED)?;
+    check(p.y, -lim, lim, fy, POS_ALLOWED)
+}
+
+fn check_end<N: Real>(e: &End<N>, side: Side) -> Result<(), Error> {
+    match side {
+        Side::A => {
+            check_pos(e.pos, "a.pos.x", "a.pos.y")?;
+            check_pos(e.prev, "a.prev.x (pos − velocity)", "a.prev.y (pos − velocity)")
+        }
+        Side::B => {
+            check_pos(e.pos, "b.pos.x", "b.pos.y")?;
+            check_pos(e.prev, "b.prev.x (pos − velocity)", "b.prev.y (pos − velocity)")
+        }
+    }
+}
+
+fn check_length<N: Real>(l: N, field: &'static str) -> Result<(), Error> {
+    check(l, N::from_fx(Fx::EPSILON), N::from_fx(LENGTH_MAX), field, LENGTH_ALLOWED)
+}
+
+/// Validates every field of a [`Config`].
+fn check_config<N: Real>(c: &Config<N>) -> Result<(), Error> {
+    if let Some(g) = c.gravity {
+        let lim = N::from_fx(GRAVITY_LIMIT);
+        check(g.x, -lim, lim, "gravity.x", "[-64, 64] px/frame²")?;
+        check(g.y, -lim, lim, "gravity.y", "[-64, 64] px/frame²")?;
+    }
+    if let Some(f) = c.friction {
+        check(f, N::ZERO, N::ONE, "friction", "[0, 1]")?;
+    }
+    match c.solve {
+        Some(Solve::Fraction(f)) => {
+            check(f, N::from_fx(Fx::EPSILON), N::ONE, "solve.fraction", "(0, 1]")?;
+        }
+        Some(Solve::Spring { stiffness, damping }) => {
+            check(stiffness, N::from_fx(Fx::EPSILON), N::ONE, "solve.stiffness", "(0, 1]")?;
+            check(damping, N::ZERO, N::ONE, "solve.damping", "[0, 1]")?;
+        }
+        Some(Solve::Rigid) | None => {}
+    }
+    if let Some(r) = c.reel {
+        let lim = N::from_fx(REEL_RATE_LIMIT);
+        check(r.rate, -lim, lim, "reel.rate", "[-256, 256] px/frame")?;
+        check_length(r.min, "reel.min")?;
+        check(r.max, r.min, N::from_fx(LENGTH_MAX), "reel.max", "[reel.min, 32767] px")?;
+    }
+    Ok(())
+}
+
+/// The measured state of the end segments, before anything moves.
+struct Seg<N: Real> {
+    /// `neighbour − end`.
+    d: Vec2<N>,
+    len: N,
+    inv: Option<N::Inv>,
+}
+
+impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
+    /// A rope from end A to end B with set length `length` and no points.
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] naming the field: a position (or `pos −
+    /// velocity`) outside `[-16384, 16384)` px, a length outside
+    /// `(0, 32767]` px, or a config value outside its range.
+    pub fn new(a: End<N>, b: End<N>, length: N, config: Config<N>) -> Result<Self, Error> {
+        check_end(&a, Side::A)?;
+        check_end(&b, Side::B)?;
+        check_length(length, "length")?;
+        check_config(&config)?;
+        let mut rope = Self {
+            a,
+            b,
+            points: Points::new(),
+            interior: N::ZERO,
+            length,
+            len_prev: N::ZERO,
+            config,
+            kind: PhantomData,
+        };
+        rope.len_prev = rope.measured_length();
+        Ok(rope)
+    }
+
+    /// End A.
+    #[must_use]
+    #[inline]
+    pub fn a(&self) -> &End<N> {
+        &self.a
+    }
+
+    /// End B.
+    #[must_use]
+    #[inline]
+    pub fn b(&self) -> &End<N> {
+        &self.b
+    }
+
+    /// One end.
+    #[must_use]
+    #[inline]
+    pub fn end(&self, side: Side) -> &End<N> {
+        match side {
+            Side::A => &self.a,
+            Side::B => &self.b,
+        }
+    }
+
+    /// Replaces one end (position, previous position, locked).
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] if a coordinate is outside the domain; the rope
+    /// is unchanged.
+    pub fn set_end(&mut self, side: Side, end: End<N>) -> Result<(), Error> {
+        check_end(&end, side)?;
+        match side {
+            Side::A => self.a = end,
+            Side::B => self.b = end,
+        }
+        Ok(())
+    }
+
+    /// The set length `L` (px).
+    #[must_use]
+    #[inline]
+    pub fn length(&self) -> N {
+        self.length
+    }
+
+    /// Sets `L`.
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] outside `(0, 32767]` px; the rope is unchanged.
+    pub fn set_length(&mut self, length: N) -> Result<(), Error> {
+        check_length(length, "length")?;
+        self.length = length;
+        Ok(())
+    }
+
+    /// The effects in force.
+    #[must_use]
+    #[inline]
+    pub fn config(&self) -> &Config<N> {
+        &self.config
+    }
+
+    /// Replaces the effects.
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] naming the first field out of range; the rope
+    /// is unchanged.
+    pub fn set_config(&mut self, config: Config<N>) -> Result<(), Error> {
+        check_config(&config)?;
+        self.config = config;
+        self.len_prev = self.measured_length();
+        Ok(())
+    }
+
+    /// Sets the reel rate (px/frame, positive pays out), turning reeling on
+    /// with limits `(0, 32767]` if it was off.
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] outside `[-256, 256]`; the rope is unchanged.
+    pub fn set_reel_rate(&mut self, rate: N) -> Result<(), Error> {
+        let reel = match self.config.reel {
+            Some(r) => Reel { rate, ..r },
+            None => Reel { rate, min: N::from_fx(Fx::EPSILON), max: N::from_fx(LENGTH_MAX) },
+        };
+        self.set_config(Config { reel: Some(reel), ..self.config })
+    }
+
+    /// The points between the ends, front (A's side) to back.
+    #[must_use]
+    #[inline]
+    pub fn points(&self) -> &Points<Vec2<N>, CAP> {
+        &self.points
+    }
+
+    /// The cached length between the first and last point.
+    #[must_use]
+    #[inline]
+    pub fn interior_length(&self) -> N {
+        self.interior
+    }
+
+    /// Validates a point to push and returns the interior length with the
+    /// new segment `seg` (if there is a neighbouring point) added.
+    fn grown_interior(&self, p: Vec2<N>, seg: Option<Vec2<N>>) -> Result<N, Error> {
+        check_pos(p, "point.x", "point.y")?;
+        if self.points.is_full() {
+            return Err(Error::Full { capacity: CAP });
+        }
+        let Some(seg) = seg else { return Ok(self.interior) };
+        let interior = self.interior + M::length(seg, &mut NoOps);
+        let max = N::from_fx(LENGTH_MAX);
+        check(interior, N::ZERO, max, "point (interior length)", "total interior length ≤ 32767 px")?;
+        Ok(interior)
+    }
+
+    /// Pushes a point on the front (end A's side).
+    ///
+    /// # Errors
+    /// [`Error::Full`] at capacity; [`Error::OutOfRange`] outside the
+    /// domain, or if the interior length would pass 32767 px. On error the
+    /// rope is unchanged.
+    pub fn push_front(&mut self, p: Vec2<N>) -> Result<(), Error> {
+        let interior = self.grown_interior(p, self.points.front().map(|q| q - p))?;
+        self.points.push_front(p).map_err(|_| Error::Full { capacity: CAP })?;
+        self.interior = interior;
+        Ok(())
+    }
+
+    /// Pushes a point on the back (end B's side).
+    ///
+    /// # Errors
+    /// [`Error::Full`] at capacity; [`Error::OutOfRange`] outside the
+    /// domain, or if the interior length would pass 32767 px. On error the
+    /// rope is unchanged.
+    pub fn push_back(&mut self, p: Vec2<N>) -> Result<(), Error> {
+        let interior = self.grown_interior(p, self.points.back().map(|q| p - q))?;
+        self.points.push_back(p).map_err(|_| Error::Full { capacity: CAP })?;
+        self.interior = interior;
+        Ok(())
+    }
+
+    /// Pops the front point.
+    ///
+    /// # Errors
+    /// [`Error::Empty`] if there are no points; the rope is unchanged.
+    pub fn pop_front(&mut self) -> Result<Vec2<N>, Error> {
+        let p = self.points.pop_front().ok_or(Error::Empty)?;
+        self.interior = match self.points.front() {
+            // subtracting the same value that was added: exact in 16.16
+            Some(q) if self.points.len() > 1 => self.interior - M::length(q - p, &mut NoOps),
+            _ => N::ZERO,
+        };
+        Ok(p)
+    }
+
+    /// Pops the back point.
+    ///
+    /// # Errors
+    /// [`Error::Empty`] if there are no points; the rope is unchanged.
+    pub fn pop_back(&mut self) -> Result<Vec2<N>, Error> {
+        let p = self.points.pop_back().ok_or(Error::Empty)?;
+        self.interior = match self.points.back() {
+            Some(q) if self.points.len() > 1 => self.interior - M::length(p - q, &mut NoOps),
+            _ => N::ZERO,
+        };
+        Ok(p)
+    }
+
+    /// Locks or frees an end (a locked end never moves).
+    pub fn set_locked(&mut self, side: Side, locked: bool) {
+        match side {
+            Side::A => self.a.locked = locked,
+            Side::B => self.b.locked = locked,
+        }
+    }
+
+    /// The rope's length now, in its metric (px).
+    #[must_use]
+    pub fn measured_length(&self) -> N {
+        let mut ops = NoOps;
+        match (self.points.front(), self.points.back()) {
+            (Some(p0), Some(pn)) => {
+                M::length(p0 - self.a.pos, &mut ops) + self.interior + M::length(pn - self.b.pos, &mut ops)
+            }
+            _ => M::length(self.b.pos - self.a.pos, &mut ops),
+        }
+    }
+
+    /// `measured_length − L` (px): positive when the rope is stretched.
+    #[must_use]
+    pub fn excess(&self) -> N {
+        self.measured_length() - self.length
+    }
+
+    /// One frame: [`advance`](Self::advance), then [`constrain`](Self::constrain).
+    #[inline]
+    pub fn step(&mut self) {
+        self.advance();
+        self.constrain();
+    }
+
+    /// Reel, spring and Verlet (steps 1–3 of the module doc). A wrapping
+    /// layer runs between this and [`constrain`](Self::constrain).
+    #[inline]
+    pub fn advance(&mut self) {
+        let c = self.config;
+        if let Some(r) = c.reel {
+            // L ← clamp(L + rate, min, max)
+            self.length = (self.length + r.rate).max(r.min).min(r.max);
+        }
+        let (mut push_a, mut push_b) = (c.gravity, c.gravity);
+        if let Some(Solve::Spring { stiffness, damping }) = c.solve {
+            let (acc_a, acc_b) = self.spring(stiffness, damping);
+            push_a = add_opt(push_a, acc_a);
+            push_b = add_opt(push_b, acc_b);
+        }
+        let lim = N::from_fx(POS_LIMIT);
+        self.a.integrate(c.friction, push_a, lim);
+        self.b.integrate(c.friction, push_b, lim);
+    }
+
+    /// The positional solve (step 4 of the module doc); a spring rope
+    /// does nothing here.
+    #[inline]
+    pub fn constrain(&mut self) {
+        let fraction = match self.config.solve {
+            Some(Solve::Rigid) => None,
+            Some(Solve::Fraction(f)) => Some(f),
+            Some(Solve::Spring { .. }) | None => return,
+        };
+        if self.a.locked && self.b.locked {
+            return;
+        }
+        let mut ops = NoOps;
+        let (sa, sb, total) = self.measure();
+        // excess = len − L; a rope never pushes
+        let excess = total - self.length;
+        if excess <= N::ZERO {
+            return;
+        }
+        let amount = match fraction {
+            Some(f) => excess * f,
+            None => excess,
+        };
+        let both = !self.a.locked && !self.b.locked;
+        let share = if both { amount.shr(1) } else { amount };
+        let inv_a = M::inv::<N, R, _>(sa.len, sa.inv, &mut ops);
+        let inv_b = match &sb {
+            Some(sb) => M::inv::<N, R, _>(sb.len, sb.inv, &mut ops),
+            None => inv_a,
+        };
+        // the neighbour of B is A itself when there are no points
+        let (db, lb) = match &sb {
+            Some(sb) => (sb.d, sb.len),
+            None => (-sa.d, sa.len),
+        };
+        if !self.a.locked {
+            pull(&mut self.a.pos, sa.d, sa.len, inv_a, share);
+        }
+        if !self.b.locked {
+            pull(&mut self.b.pos, db, lb, inv_b, share);
+        }
+    }
+
+    /// End segments before anything moves: A's, B's (`None` when there are
+    /// no points: then A's segment is `A → B`) and the total length.
+    #[inline(always)]
+    fn measure(&self) -> (Seg<N>, Option<Seg<N>>, N) {
+        let mut ops = NoOps;
+        match (self.points.front(), self.points.back()) {
+            (Some(p0), Some(pn)) => {
+                let da = p0 - self.a.pos;
+                let db = pn - self.b.pos;
+                let (la, ia) = M::measure(da, &mut ops);
+                let (lb, ib) = M::measure(db, &mut ops);
+                let total = la + self.interior + lb;
+                (Seg { d: da, len: la, inv: ia }, Some(Seg { d: db, len: lb, inv: ib }), total)
+            }
+            _ => {
+                let d = self.b.pos - self.a.pos;
+                let (len, inv) = M::measure(d, &mut ops);
+                (Seg { d, len, inv }, None, len)
+            }
+        }
+    }
+
+    /// The spring's accelerations on A and B (step 2 of the module doc).
+    #[inline(always)]
+    fn spring(&mut self, k: N, c: N) -> (Option<Vec2<N>>, Option<Vec2<N>>) {
+        let mut ops = NoOps;
+        let (sa, sb, total) = self.measure();
+        let rate = total - self.len_prev;
+        self.len_prev = total;
+        let excess = total - self.length;
+        if excess <= N::ZERO {
+            return (None, None);
+        }
+        // T = max(0, k·excess + c·rate)
+        let t = k * excess + c * rate;
+        if t <= N::ZERO {
+            return (None, None);
+        }
+        let acc = |seg: &Seg<N>, d: Vec2<N>, ops: &mut NoOps| {
+            let inv = M::inv::<N, R, _>(seg.len, seg.inv, ops);
+            // factor T/|d| clamped to 1: never past the neighbour in a frame
+            let f = t.mul_inv(inv, ops).min(N::ONE);
+            d.scale(f)
+        };
+        let acc_a = (!self.a.locked).then(|| acc(&sa, sa.d, &mut ops));
+        let acc_b = if self.b.locked {
+            None
+        } else {
+            Some(match &sb {
+                Some(sb) => acc(sb, sb.d, &mut ops),
+                None => acc(&sa, -sa.d, &mut ops),
+            })
+        };
+        (acc_a, acc_b)
+    }
+}
+
+#[inline(always)]
+fn add_opt<N: Real>(a: Option<Vec2<N>>, b: Option<Vec2<N>>) -> Option<Vec2<N>> {
+    match (a, b) {
+        (Some(a), Some(b)) => Some(a + b),
+        (a, None) => a,
+        (None, b) => b,
+    }
+}
+
+/// Moves `pos` toward its neighbour `pos + d` by `share` (px, in the
+/// rope's metric): `pos += d · (share/|d|)`, or onto the neighbour when
+/// `share ≥ |d|`.
+#[inline(always)]
+fn pull<N: Real>(pos: &mut Vec2<N>, d: Vec2<N>, len: N, inv: N::Inv, share: N) {
+    if share >= len {
+        *pos = *pos + d;
+    } else {
+        let k = share.mul_inv(inv, &mut NoOps);
+        *pos = *pos + d.scale(k);
+    }
+}

@@ -1,0 +1,156 @@
+//! Euclidean length without a square-root loop or a divide: a compile-time
+//! reciprocal-square-root table plus Newton–Raphson, which gives the length
+//! `s · rsqrt(s)` and the inverse `rsqrt(s)` (the normalised direction) at
+//! once; and the exact, correctly rounded integer square root beside it.
+//!
+//! Max relative error of `1/√g`, `g ∈ [1, 4)`, asserted by
+//! `cargo test -p umirope --test rsqrt`:
+//!
+//! | entries (bytes) | 0 NR | 1 NR | 2 NR |
+//! |---|---|---|---|
+//! | 16 (32 B) | 3.6e-2 | 2.0e-3 | 6.0e-6 |
+//! | 64 (128 B) | 9.4e-3 | 1.4e-4 | 3.0e-8 |
+//! | 256 (512 B) | 2.4e-3 | 8.6e-6 | 2.0e-9 |
+//!
+//! # The method
+//!
+//! `s = x² + y²` is formed exactly in Q32.32 (`u64`: a vector longer than
+//! ~181 px overflows 32 bits, so no pre-shift is needed or wanted). With
+//! `e = clz(s)` rounded down to even, `m = s << e ∈ [2⁶², 2⁶⁴)` stands for
+//! `g = m / 2⁶² ∈ [1, 4)` and `√s = √g · 2^(15 − e/2)` px. Half the table
+//! covers `[1, 2)`, half `[2, 4)`, each in equal intervals, with entries
+//! `2 / (√a + √b)` (equal relative error at both ends) in Q0.16. A step
+//! `y ← y · (3 − g·y²) / 2` costs three multiplies. Then
+//! `|v| = g · y · 2^(…)` (one multiply) and `a / |v| = (a.bits · y) >> (46 − e/2)`.
+
+use crate::fx::Fx;
+use crate::ops::{Op, Ops};
+use crate::real::FxInv;
+use crate::vec2::Vec2;
+
+/// The reciprocal-square-root table for `N` entries, Q0.16: entries
+/// `0..N/2` cover `g ∈ [1, 2)` in steps of `2/N`, entries `N/2..N` cover
+/// `[2, 4)` in steps of `4/N`; each is `round(2¹⁶ · 2 / (√a + √b))`.
+#[must_use]
+#[allow(clippy::integer_division, clippy::integer_division_remainder_used)]
+pub const fn rsqrt_table<const N: usize>() -> [u16; N] {
+    // Const evaluation only: these divisions run on the build machine.
+    assert!(N.is_power_of_two() && N >= 4 && N <= 4096, "table size must be a power of two in [4, 4096]");
+    let h = (N / 2) as u128;
+    let mut t = [0u16; N];
+    let mut i = 0;
+    while i < N {
+        // g = num / h: [1,2) is (h + i)/h, [2,4) is 2(h + (i − h))/h = 2i/h
+        let (na, nb) = if (i as u128) < h {
+            (h + i as u128, h + i as u128 + 1)
+        } else {
+            (2 * i as u128, 2 * i as u128 + 2)
+        };
+        // √(n/h) in Q.40
+        let sa = ((na << 80) / h).isqrt();
+        let sb = ((nb << 80) / h).isqrt();
+        let num = 2u128 << (16 + 40);
+        let den = sa + sb;
+        t[i] = ((num + den / 2) / den) as u16;
+        i += 1;
+    }
+    t
+}
+
+struct RsqrtTable<const N: usize>;
+impl<const N: usize> RsqrtTable<N> {
+    const T: [u16; N] = rsqrt_table::<N>();
+    const HALF_LOG2: u32 = N.trailing_zeros() - 1;
+}
+
+/// `y ≈ 2³¹ / √g` (Q1.31) for `m = g · 2⁶²`, `m ∈ [2⁶², 2⁶⁴)`: table
+/// lookup and `NR` Newton–Raphson steps. Max relative error: see the module
+/// table. No input panics (`m < 2⁶²` reads the `[1, 2)` half).
+#[must_use]
+#[inline(always)]
+pub fn rsqrt_mantissa<const N: usize, const NR: u32, O: Ops>(m: u64, ops: &mut O) -> u32 {
+    let hb = RsqrtTable::<N>::HALF_LOG2;
+    // octave: top = 1 for g ∈ [2, 4); the next hb bits index that half
+    let top = (m >> 63) as usize;
+    let idx = (top << hb) | ((((m << (1 - top)) >> (63 - hb)) as usize) & ((1 << hb) - 1));
+    ops.op(Op::Shift(1));
+    ops.op(Op::Shift((63 - hb) as u8));
+    ops.op(Op::Lookup(2));
+    let g = (m >> 32) as u32; // Q2.30
+    let mut y = (RsqrtTable::<N>::T[idx] as u32) << 15; // Q1.31
+    let mut step = 0;
+    while step < NR {
+        // y ← y·(3 − g·y²)/2                      (3 multiplies, 1 subtract)
+        let y2 = ((y as u64) * (y as u64)) >> 31; // Q1.31
+        let gy2 = ((g as u64) * y2) >> 30; // Q1.31
+        let t = (3u64 << 31).saturating_sub(gy2);
+        y = (((y as u64) * t) >> 32) as u32;
+        let kind = if step == 0 { Op::MulNarrow } else { Op::MulFull };
+        ops.op(kind);
+        ops.op(Op::MulFull);
+        ops.op(if step == 0 { Op::MulHalf } else { Op::MulFull });
+        ops.op(Op::Add);
+        ops.op(Op::Shift(31));
+        ops.op(Op::Shift(30));
+        ops.op(Op::Shift(32));
+        step += 1;
+    }
+    y
+}
+
+/// `x² + y²` in Q32.32: exact (`u64` holds any `Vec2<Fx>`).
+#[inline(always)]
+fn sum_sq<O: Ops>(v: Vec2<Fx>, ops: &mut O) -> u64 {
+    ops.op(Op::MulFull);
+    ops.op(Op::MulFull);
+    ops.op(Op::Add);
+    v.length_squared()
+}
+
+/// `(|v|, 1/|v|)` by an `N`-entry reciprocal-square-root table and `NR`
+/// steps; `|v|` saturates at [`Fx::MAX`] (vectors longer than 32768 px).
+/// The zero vector gives `(0, FxInv::ZERO)`.
+#[must_use]
+#[inline(always)]
+pub fn hypot_lut<const N: usize, const NR: u32, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> (Fx, FxInv) {
+    let s = sum_sq(v, ops);
+    ops.op(Op::Cmp);
+    if s == 0 {
+        return (Fx::ZERO, FxInv::ZERO);
+    }
+    let e = s.leading_zeros() & !1; // even, in [0, 62]
+    let m = s << e;
+    ops.op(Op::Clz);
+    ops.op(Op::Shift(e as u8));
+    let y = rsqrt_mantissa::<N, NR, O>(m, ops);
+    let half_e = e >> 1;
+    // |v| = √g · 2^(31 − e/2) raw, √g = g·y: Q2.30 · Q1.31 = Q3.61
+    let g = m >> 32;
+    let sh = 30 + half_e;
+    let len = ((g * y as u64) + (1u64 << (sh - 1))) >> sh;
+    ops.op(if NR == 0 { Op::MulHalf } else { Op::MulFull });
+    ops.op(Op::Add);
+    ops.op(Op::Shift(sh as u8));
+    let len = if len > i32::MAX as u64 { Fx::MAX } else { Fx::from_bits(len as i32) };
+    (len, FxInv { y, shift: 46 - half_e, narrow: NR == 0 })
+}
+
+/// `|v|` exactly: the integer square root of the Q32.32 `x² + y²`,
+/// correctly rounded to 16.16 (error ≤ ½ ulp); saturates at [`Fx::MAX`].
+#[must_use]
+#[inline(always)]
+pub fn hypot_exact<O: Ops>(v: Vec2<Fx>, ops: &mut O) -> Fx {
+    let s = sum_sq(v, ops);
+    ops.op(Op::SqrtLoop);
+    let r = isqrt_round(s);
+    if r > i32::MAX as u64 { Fx::MAX } else { Fx::from_bits(r as i32) }
+}
+
+/// `round(√s)` for any `u64` (ties cannot occur: `√s` is never `k + ½`).
+#[must_use]
+#[inline(always)]
+pub fn isqrt_round(s: u64) -> u64 {
+    let r = s.isqrt();
+    // √s ≥ r + ½  ⇔  s ≥ r² + r + ¼  ⇔  s > r² + r  (integers)
+    if s - r * r > r { r + 1 } else { r }
+}
