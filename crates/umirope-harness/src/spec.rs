@@ -1,0 +1,209 @@
+//! Scene data types: what a scene file says, in px and per-frame units.
+//!
+//! These are plain serde types (f64, as a human writes them). The
+//! [`crate::variant`] module turns a [`RopeSpec`] into a core rope of the
+//! requested variant (quantising to 16.16 and validating), and the
+//! [`crate::reference`] module into an f64 reference rope.
+
+use serde::{Deserialize, Serialize};
+
+/// A whole scene file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scene {
+    /// A human title.
+    #[serde(default)]
+    pub title: String,
+    /// Frames to run (60 per second).
+    #[serde(default = "default_frames")]
+    pub frames: u32,
+    /// The effects this scene calls for; every other effect is off.
+    pub effects: Vec<Effect>,
+    /// Gravity, px/frame² (+y is down). Used only with `Effect::Gravity`.
+    #[serde(default)]
+    pub gravity: [f64; 2],
+    /// Velocity multiplier per frame, `[0, 1]`. Used only with `Effect::Friction`.
+    #[serde(default = "one")]
+    pub friction: f64,
+    /// Timed changes of the reel rate. Used only with `Effect::Reel`.
+    #[serde(default)]
+    pub reel_program: Vec<ReelCue>,
+    /// Picture size and layout.
+    #[serde(default)]
+    pub view: View,
+    /// The ropes.
+    pub ropes: Vec<RopeSpec>,
+}
+
+fn default_frames() -> u32 {
+    600
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+/// An effect a scene can ask for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Effect {
+    /// Gravity on free ends.
+    Gravity,
+    /// Velocity damping.
+    Friction,
+    /// The length constraint (each rope's `solve`).
+    Constraint,
+    /// Reeling (each rope's `reel`, driven by `reel_program`).
+    Reel,
+    /// Wrapping around scenery (the wrap crate).
+    Wrap,
+}
+
+/// At `frame`, set the reel rate of rope `rope` (index; `None`: all).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReelCue {
+    /// The frame at which the rate changes.
+    pub frame: u32,
+    /// Which rope (index into `ropes`), or all.
+    #[serde(default)]
+    pub rope: Option<usize>,
+    /// px/frame, positive pays line out.
+    pub rate: f64,
+}
+
+/// The picture: world rectangle shown and grid layout.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct View {
+    /// Width of the whole picture in px.
+    pub width: u32,
+    /// Height of the whole picture in px.
+    pub height: u32,
+    /// Cells across (ropes are laid out one per cell, row-major); 0 = all
+    /// ropes drawn in one cell.
+    pub columns: u32,
+    /// World coordinates of a cell's top-left corner.
+    pub origin: [f64; 2],
+    /// World size shown by one cell.
+    pub extent: [f64; 2],
+}
+
+impl Default for View {
+    fn default() -> Self {
+        Self { width: 640, height: 480, columns: 0, origin: [0.0, 0.0], extent: [320.0, 240.0] }
+    }
+}
+
+/// One rope.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RopeSpec {
+    /// A label for pictures and tables.
+    #[serde(default)]
+    pub name: String,
+    /// End A (the front of the point deque).
+    pub a: EndSpec,
+    /// End B.
+    pub b: EndSpec,
+    /// Set length L, px.
+    pub length: f64,
+    /// Fixed points between the ends, A's side first (px).
+    #[serde(default)]
+    pub points: Vec<[f64; 2]>,
+    /// How lengths are measured.
+    #[serde(default)]
+    pub metric: MetricKind,
+    /// How the solve divides.
+    #[serde(default)]
+    pub recip: RecipKind,
+    /// How the length is enforced (used with `Effect::Constraint`).
+    #[serde(default)]
+    pub solve: SolveSpec,
+    /// Reel limits (used with `Effect::Reel`).
+    #[serde(default)]
+    pub reel: Option<ReelSpec>,
+}
+
+/// One end.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EndSpec {
+    /// Position, px.
+    pub pos: [f64; 2],
+    /// Initial velocity, px/frame.
+    #[serde(default)]
+    pub vel: [f64; 2],
+    /// A locked end never moves.
+    #[serde(default)]
+    pub locked: bool,
+}
+
+/// The length metric.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum MetricKind {
+    /// Exact Euclidean (integer square root).
+    #[default]
+    Magnitude,
+    /// Euclidean by the reciprocal-square-root table sized by `recip`.
+    MagnitudeLut,
+    /// `|x| + |y|`.
+    Manhattan,
+    /// `max(M, 7/8·M + 1/2·m)`.
+    Octagonal,
+}
+
+/// The reciprocal method.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum RecipKind {
+    /// A table of `entries` (16, 64 or 256) and `nr` (0, 1 or 2)
+    /// Newton–Raphson steps.
+    Lut {
+        /// 16, 64 or 256.
+        entries: u32,
+        /// 0, 1 or 2.
+        nr: u32,
+    },
+    /// The source material's table `1/n` by whole-px length (256 entries).
+    IntTable,
+}
+
+impl Default for RecipKind {
+    fn default() -> Self {
+        Self::Lut { entries: 256, nr: 1 }
+    }
+}
+
+/// The solve.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum SolveSpec {
+    /// Remove the whole excess.
+    Rigid,
+    /// Remove this fraction of the excess, `(0, 1]`.
+    Fraction(f64),
+    /// A spring: `stiffness` `(0, 1]` per frame², `damping` `[0, 1]` per frame.
+    Spring {
+        /// `k`.
+        stiffness: f64,
+        /// `c`.
+        damping: f64,
+    },
+}
+
+impl Default for SolveSpec {
+    fn default() -> Self {
+        Self::Rigid
+    }
+}
+
+/// Reel limits.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReelSpec {
+    /// Initial rate, px/frame.
+    #[serde(default)]
+    pub rate: f64,
+    /// Shortest set length, px.
+    pub min: f64,
+    /// Longest set length, px.
+    pub max: f64,
+}
