@@ -125,20 +125,31 @@ impl RefEnd {
     /// A free end at rest at `pos`.
     #[must_use]
     pub fn free(pos: DVec2) -> Self {
-        Self { pos, prev: pos, locked: false }
+        Self {
+            pos,
+            prev: pos,
+            locked: false,
+        }
     }
 
     /// A locked end at `pos`.
     #[must_use]
     pub fn locked(pos: DVec2) -> Self {
-        Self { pos, prev: pos, locked: true }
+        Self {
+            pos,
+            prev: pos,
+            locked: true,
+        }
     }
 
     /// The same end moving at `v` px/frame.
     #[must_use]
     pub fn with_velocity(self, v: DVec2) -> Self {
         // prev = pos − v
-        Self { prev: self.pos - v, ..self }
+        Self {
+            prev: self.pos - v,
+            ..self
+        }
     }
 
     /// The velocity, px/frame.
@@ -223,25 +234,37 @@ impl RefRope {
     /// With a solve.
     #[must_use]
     pub fn with_solve(self, solve: RefSolve) -> Self {
-        Self { solve: Some(solve), ..self }
+        Self {
+            solve: Some(solve),
+            ..self
+        }
     }
 
     /// With gravity (px/frame²).
     #[must_use]
     pub fn with_gravity(self, gravity: DVec2) -> Self {
-        Self { gravity: Some(gravity), ..self }
+        Self {
+            gravity: Some(gravity),
+            ..self
+        }
     }
 
     /// With friction.
     #[must_use]
     pub fn with_friction(self, friction: f64) -> Self {
-        Self { friction: Some(friction), ..self }
+        Self {
+            friction: Some(friction),
+            ..self
+        }
     }
 
     /// With reeling.
     #[must_use]
     pub fn with_reel(self, reel: RefReel) -> Self {
-        Self { reel: Some(reel), ..self }
+        Self {
+            reel: Some(reel),
+            ..self
+        }
     }
 
     /// The length the spring saw last frame (px).
@@ -263,7 +286,11 @@ impl RefRope {
     pub fn set_reel_rate(&mut self, rate: f64) {
         self.reel = Some(match self.reel {
             Some(r) => RefReel { rate, ..r },
-            None => RefReel { rate, min: LENGTH_MIN, max: LENGTH_MAX },
+            None => RefReel {
+                rate,
+                min: LENGTH_MIN,
+                max: LENGTH_MAX,
+            },
         });
         self.sync_len_prev();
     }
@@ -280,7 +307,11 @@ impl RefRope {
 
     /// Pops the front point, if any.
     pub fn pop_front(&mut self) -> Option<DVec2> {
-        if self.points.is_empty() { None } else { Some(self.points.remove(0)) }
+        if self.points.is_empty() {
+            None
+        } else {
+            Some(self.points.remove(0))
+        }
     }
 
     /// Pops the back point, if any.
@@ -387,7 +418,11 @@ impl RefRope {
         // amount = excess · fraction
         let amount = excess * fraction;
         // share = amount/2 with both ends free, else amount
-        let share = if !self.a.locked && !self.b.locked { amount / 2.0 } else { amount };
+        let share = if !self.a.locked && !self.b.locked {
+            amount / 2.0
+        } else {
+            amount
+        };
         let (na, nb) = self.neighbours();
         let metric = self.metric;
         let pull = |end: &mut RefEnd, neighbour: DVec2| {
@@ -411,6 +446,8 @@ impl RefRope {
 }
 
 #[cfg(test)]
+// exact comparisons are meant: these values are exact in f64
+#[allow(clippy::float_cmp)]
 mod tests {
     use super::*;
 
@@ -428,13 +465,19 @@ mod tests {
         close(a.x, b.x, tol) && close(a.y, b.y, tol)
     }
 
-    const ALL_METRICS: [RefMetric; 3] =
-        [RefMetric::Magnitude, RefMetric::Manhattan, RefMetric::Octagonal];
+    const ALL_METRICS: [RefMetric; 3] = [
+        RefMetric::Magnitude,
+        RefMetric::Manhattan,
+        RefMetric::Octagonal,
+    ];
 
     const ALL_SOLVES: [RefSolve; 3] = [
         RefSolve::Rigid,
         RefSolve::Fraction(0.2),
-        RefSolve::Spring { stiffness: 0.5, damping: 0.1 },
+        RefSolve::Spring {
+            stiffness: 0.5,
+            damping: 0.1,
+        },
     ];
 
     #[test]
@@ -456,16 +499,27 @@ mod tests {
 
     #[test]
     fn measured_length_sums_all_segments() {
-        let mut rope =
-            RefRope::new(RefEnd::locked(v(0.0, 0.0)), RefEnd::free(v(100.0, 300.0)), 1.0, RefMetric::Magnitude);
+        let mut rope = RefRope::new(
+            RefEnd::locked(v(0.0, 0.0)),
+            RefEnd::free(v(100.0, 300.0)),
+            1.0,
+            RefMetric::Magnitude,
+        );
         assert_eq!(rope.measured_length(), 100.0 * 10f64.sqrt());
         rope.push_back(v(100.0, 0.0));
         rope.push_back(v(100.0, 100.0));
         assert_eq!(rope.measured_length(), 400.0);
         rope.push_front(v(0.0, -30.0));
-        assert_eq!(rope.points, vec![v(0.0, -30.0), v(100.0, 0.0), v(100.0, 100.0)]);
+        assert_eq!(
+            rope.points,
+            vec![v(0.0, -30.0), v(100.0, 0.0), v(100.0, 100.0)]
+        );
         // 30 + √(100² + 30²) + 100 + 200
-        assert!(close(rope.measured_length(), 330.0 + 10900f64.sqrt(), 1e-12));
+        assert!(close(
+            rope.measured_length(),
+            330.0 + 10900f64.sqrt(),
+            1e-12
+        ));
         assert_eq!(rope.pop_front(), Some(v(0.0, -30.0)));
         assert_eq!(rope.pop_back(), Some(v(100.0, 100.0)));
         assert_eq!(rope.pop_back(), Some(v(100.0, 0.0)));
@@ -497,8 +551,14 @@ mod tests {
                 for n in 1..=100 {
                     rope.step();
                     let n = f64::from(n);
-                    assert!(vclose(rope.a.pos, ballistic(xa, vel, g, n), 1e-9), "{metric:?} {solve:?}");
-                    assert!(vclose(rope.b.pos, ballistic(xb, vel, g, n), 1e-9), "{metric:?} {solve:?}");
+                    assert!(
+                        vclose(rope.a.pos, ballistic(xa, vel, g, n), 1e-9),
+                        "{metric:?} {solve:?}"
+                    );
+                    assert!(
+                        vclose(rope.b.pos, ballistic(xb, vel, g, n), 1e-9),
+                        "{metric:?} {solve:?}"
+                    );
                     assert!(vclose(rope.b.velocity(), vel + g * (n + 1.0) - g, 1e-9));
                 }
                 // a slack spring still tracks the length it saw
@@ -514,15 +574,23 @@ mod tests {
         // A locked, a point above B; B falls 50 frames (≈ 319 px) inside L = 1000
         let g = v(0.0, G);
         let xb = v(40.0, 0.0);
-        let mut rope =
-            RefRope::new(RefEnd::locked(v(0.0, 0.0)), RefEnd::free(xb), 1000.0, RefMetric::Magnitude)
-                .with_solve(RefSolve::Rigid)
-                .with_gravity(g);
+        let mut rope = RefRope::new(
+            RefEnd::locked(v(0.0, 0.0)),
+            RefEnd::free(xb),
+            1000.0,
+            RefMetric::Magnitude,
+        )
+        .with_solve(RefSolve::Rigid)
+        .with_gravity(g);
         rope.push_back(v(20.0, -20.0));
         for n in 1..=50 {
             rope.step();
             assert!(rope.excess() < 0.0);
-            assert!(vclose(rope.b.pos, ballistic(xb, DVec2::ZERO, g, f64::from(n)), 1e-9));
+            assert!(vclose(
+                rope.b.pos,
+                ballistic(xb, DVec2::ZERO, g, f64::from(n)),
+                1e-9
+            ));
         }
     }
 
@@ -563,9 +631,13 @@ mod tests {
     fn rigid_solve_reaches_set_length() {
         for metric in ALL_METRICS {
             // one end locked: the free one takes the whole excess
-            let mut rope =
-                RefRope::new(RefEnd::locked(v(0.0, 0.0)), RefEnd::free(v(300.0, 400.0)), 100.0, metric)
-                    .with_solve(RefSolve::Rigid);
+            let mut rope = RefRope::new(
+                RefEnd::locked(v(0.0, 0.0)),
+                RefEnd::free(v(300.0, 400.0)),
+                100.0,
+                metric,
+            )
+            .with_solve(RefSolve::Rigid);
             assert!(rope.excess() > 0.0);
             rope.constrain();
             assert!(close(rope.measured_length(), 100.0, 1e-9), "{metric:?}");
@@ -575,8 +647,8 @@ mod tests {
 
             // both free: each takes half, and both move
             let (pa, pb) = (v(-50.0, 10.0), v(250.0, 70.0));
-            let mut rope =
-                RefRope::new(RefEnd::free(pa), RefEnd::free(pb), 100.0, metric).with_solve(RefSolve::Rigid);
+            let mut rope = RefRope::new(RefEnd::free(pa), RefEnd::free(pb), 100.0, metric)
+                .with_solve(RefSolve::Rigid);
             let half = rope.excess() / 2.0;
             rope.constrain();
             assert!(close(rope.measured_length(), 100.0, 1e-9), "{metric:?}");
@@ -584,10 +656,14 @@ mod tests {
             assert!(close(metric.length(rope.b.pos - pb), half, 1e-9));
 
             // taut at rest under gravity: every frame ends at L
-            let mut rope =
-                RefRope::new(RefEnd::locked(v(0.0, 0.0)), RefEnd::free(v(60.0, 0.0)), 100.0, metric)
-                    .with_solve(RefSolve::Rigid)
-                    .with_gravity(v(0.0, G));
+            let mut rope = RefRope::new(
+                RefEnd::locked(v(0.0, 0.0)),
+                RefEnd::free(v(60.0, 0.0)),
+                100.0,
+                metric,
+            )
+            .with_solve(RefSolve::Rigid)
+            .with_gravity(v(0.0, G));
             for _ in 0..1000 {
                 rope.step();
                 assert!(rope.excess() <= 1e-9);
@@ -599,9 +675,13 @@ mod tests {
     #[test]
     fn solve_with_points_and_overshoot() {
         // A → (100,0) → (100,100) → B at (100,300): 400 px
-        let mut rope =
-            RefRope::new(RefEnd::locked(v(0.0, 0.0)), RefEnd::free(v(100.0, 300.0)), 250.0, RefMetric::Magnitude)
-                .with_solve(RefSolve::Rigid);
+        let mut rope = RefRope::new(
+            RefEnd::locked(v(0.0, 0.0)),
+            RefEnd::free(v(100.0, 300.0)),
+            250.0,
+            RefMetric::Magnitude,
+        )
+        .with_solve(RefSolve::Rigid);
         rope.push_back(v(100.0, 0.0));
         rope.push_back(v(100.0, 100.0));
         rope.constrain();
@@ -618,9 +698,13 @@ mod tests {
 
     #[test]
     fn fraction_solve_removes_its_fraction() {
-        let mut rope =
-            RefRope::new(RefEnd::locked(v(0.0, 0.0)), RefEnd::free(v(0.0, 200.0)), 100.0, RefMetric::Octagonal)
-                .with_solve(RefSolve::Fraction(0.2));
+        let mut rope = RefRope::new(
+            RefEnd::locked(v(0.0, 0.0)),
+            RefEnd::free(v(0.0, 200.0)),
+            100.0,
+            RefMetric::Octagonal,
+        )
+        .with_solve(RefSolve::Fraction(0.2));
         // excess 100 → 80 → 64 …
         for i in 1..=5 {
             rope.constrain();
@@ -631,10 +715,18 @@ mod tests {
     #[test]
     fn spring_pull() {
         let (k, c) = (0.1, 0.5);
-        let spring = RefSolve::Spring { stiffness: k, damping: c };
+        let spring = RefSolve::Spring {
+            stiffness: k,
+            damping: c,
+        };
         // both free, 150 px apart, L = 100: T = k·50 = 5 on each end
-        let mut rope = RefRope::new(RefEnd::free(v(0.0, 0.0)), RefEnd::free(v(150.0, 0.0)), 100.0, RefMetric::Magnitude)
-            .with_solve(spring);
+        let mut rope = RefRope::new(
+            RefEnd::free(v(0.0, 0.0)),
+            RefEnd::free(v(150.0, 0.0)),
+            100.0,
+            RefMetric::Magnitude,
+        )
+        .with_solve(spring);
         rope.step();
         assert_eq!(rope.a.pos, v(5.0, 0.0));
         assert_eq!(rope.b.pos, v(145.0, 0.0));
@@ -648,16 +740,33 @@ mod tests {
         assert_eq!(rope.len_prev(), 140.0);
 
         // T/|d| clamps to 1: the pull never passes the neighbour in a frame
-        let mut rope = RefRope::new(RefEnd::locked(v(0.0, 0.0)), RefEnd::free(v(0.0, 300.0)), 1.0, RefMetric::Manhattan)
-            .with_solve(RefSolve::Spring { stiffness: 1.0, damping: 0.0 })
-            .with_reel(RefReel { rate: 0.0, min: 1.0, max: 1.0 });
+        let mut rope = RefRope::new(
+            RefEnd::locked(v(0.0, 0.0)),
+            RefEnd::free(v(0.0, 300.0)),
+            1.0,
+            RefMetric::Manhattan,
+        )
+        .with_solve(RefSolve::Spring {
+            stiffness: 1.0,
+            damping: 0.0,
+        })
+        .with_reel(RefReel {
+            rate: 0.0,
+            min: 1.0,
+            max: 1.0,
+        });
         rope.push_back(v(0.0, 299.0));
         rope.advance();
         assert_eq!(rope.b.pos, v(0.0, 299.0));
 
         // stretch rate uses len_prev from the last frame the spring ran, slack or not
-        let mut rope = RefRope::new(RefEnd::locked(v(0.0, 0.0)), RefEnd::free(v(90.0, 0.0)).with_velocity(v(20.0, 0.0)), 100.0, RefMetric::Magnitude)
-            .with_solve(spring);
+        let mut rope = RefRope::new(
+            RefEnd::locked(v(0.0, 0.0)),
+            RefEnd::free(v(90.0, 0.0)).with_velocity(v(20.0, 0.0)),
+            100.0,
+            RefMetric::Magnitude,
+        )
+        .with_solve(spring);
         rope.advance(); // len 90: slack, len_prev ← 90; B → 110
         assert_eq!(rope.len_prev(), 90.0);
         assert_eq!(rope.b.pos, v(110.0, 0.0));
@@ -680,10 +789,18 @@ mod tests {
 
     #[test]
     fn reel_clamps() {
-        let reel = RefReel { rate: 10.0, min: 50.0, max: 120.0 };
-        let mut rope =
-            RefRope::new(RefEnd::locked(v(0.0, 0.0)), RefEnd::free(v(0.0, 100.0)), 100.0, RefMetric::Magnitude)
-                .with_reel(reel);
+        let reel = RefReel {
+            rate: 10.0,
+            min: 50.0,
+            max: 120.0,
+        };
+        let mut rope = RefRope::new(
+            RefEnd::locked(v(0.0, 0.0)),
+            RefEnd::free(v(0.0, 100.0)),
+            100.0,
+            RefMetric::Magnitude,
+        )
+        .with_reel(reel);
         let mut lengths = Vec::new();
         for _ in 0..4 {
             rope.step();
@@ -691,7 +808,13 @@ mod tests {
         }
         assert_eq!(lengths, [110.0, 120.0, 120.0, 120.0]);
         rope.set_reel_rate(-30.0);
-        assert_eq!(rope.reel, Some(RefReel { rate: -30.0, ..reel }));
+        assert_eq!(
+            rope.reel,
+            Some(RefReel {
+                rate: -30.0,
+                ..reel
+            })
+        );
         lengths.clear();
         for _ in 0..4 {
             rope.step();
@@ -700,10 +823,22 @@ mod tests {
         assert_eq!(lengths, [90.0, 60.0, 50.0, 50.0]);
 
         // off → on with the core's limits, and len_prev resynced
-        let mut rope = RefRope::new(RefEnd::locked(v(0.0, 0.0)), RefEnd::free(v(0.0, 5.0)), 3.0, RefMetric::Magnitude);
+        let mut rope = RefRope::new(
+            RefEnd::locked(v(0.0, 0.0)),
+            RefEnd::free(v(0.0, 5.0)),
+            3.0,
+            RefMetric::Magnitude,
+        );
         rope.b.pos = v(0.0, 7.0);
         rope.set_reel_rate(-2.0);
-        assert_eq!(rope.reel, Some(RefReel { rate: -2.0, min: LENGTH_MIN, max: LENGTH_MAX }));
+        assert_eq!(
+            rope.reel,
+            Some(RefReel {
+                rate: -2.0,
+                min: LENGTH_MIN,
+                max: LENGTH_MAX
+            })
+        );
         assert_eq!(rope.len_prev(), 7.0);
         rope.step();
         assert_eq!(rope.length, 1.0);
@@ -716,40 +851,57 @@ mod tests {
         assert_eq!(rope.length, LENGTH_MAX);
 
         // reeling in a rigid rope pulls the end in, the same frame
-        let mut rope =
-            RefRope::new(RefEnd::locked(v(0.0, 0.0)), RefEnd::free(v(0.0, 100.0)), 100.0, RefMetric::Magnitude)
-                .with_solve(RefSolve::Rigid)
-                .with_reel(RefReel { rate: -1.0, min: 10.0, max: 200.0 });
+        let mut rope = RefRope::new(
+            RefEnd::locked(v(0.0, 0.0)),
+            RefEnd::free(v(0.0, 100.0)),
+            100.0,
+            RefMetric::Magnitude,
+        )
+        .with_solve(RefSolve::Rigid)
+        .with_reel(RefReel {
+            rate: -1.0,
+            min: 10.0,
+            max: 200.0,
+        });
         rope.step();
         assert_eq!(rope.b.pos, v(0.0, 99.0));
     }
 
-    /// The measured period (frames) of a rigid pendulum released at rest
-    /// at angle `theta0` from the vertical below a locked pivot, from the
-    /// zero crossings of `x − x_pivot` over `periods` periods.
-    fn pendulum_period(theta0: f64, len: f64, periods: usize) -> f64 {
+    /// A rigid pendulum (`L = len`, gravity `G` down, no friction) released
+    /// at rest at `theta0` from the vertical below a locked pivot, run for
+    /// `half_swings` half swings: the interpolated times (frames) of the
+    /// zero crossings of `x − x_pivot`, and each half swing's amplitude
+    /// (the largest `|θ|` between two crossings, the first from release).
+    fn pendulum(theta0: f64, len: f64, half_swings: usize) -> (Vec<f64>, Vec<f64>) {
         let pivot = v(0.0, 0.0);
         let bob = pivot + v(theta0.sin(), theta0.cos()) * len;
-        let mut rope = RefRope::new(RefEnd::locked(pivot), RefEnd::free(bob), len, RefMetric::Magnitude)
-            .with_solve(RefSolve::Rigid)
-            .with_gravity(v(0.0, G));
-        let mut crossings = Vec::new();
-        let mut x_old = rope.b.pos.x - pivot.x;
+        let mut rope = RefRope::new(
+            RefEnd::locked(pivot),
+            RefEnd::free(bob),
+            len,
+            RefMetric::Magnitude,
+        )
+        .with_solve(RefSolve::Rigid)
+        .with_gravity(v(0.0, G));
+        let (mut crossings, mut amps) = (Vec::new(), Vec::new());
+        let mut x_old = bob.x - pivot.x;
+        let mut amp = theta0;
         let mut frame = 0u32;
-        while crossings.len() < 2 * periods + 1 {
+        while crossings.len() < half_swings + 1 {
             rope.step();
             frame += 1;
-            let x = rope.b.pos.x - pivot.x;
-            if x_old != 0.0 && (x == 0.0 || (x < 0.0) != (x_old < 0.0)) {
-                // linear interpolation of the crossing time between frames
-                crossings.push(f64::from(frame) - x / (x - x_old));
+            let r = rope.b.pos - pivot;
+            amp = amp.max(r.x.atan2(r.y).abs());
+            if (r.x < 0.0) != (x_old < 0.0) {
+                // linear interpolation between the frames either side
+                crossings.push(f64::from(frame) - r.x / (r.x - x_old));
+                amps.push(amp);
+                amp = 0.0;
             }
-            x_old = x;
+            x_old = r.x;
             assert!(frame < 100_000);
         }
-        let (first, last) = (crossings[0], crossings[2 * periods]);
-        // 2·periods half-periods between the first and last crossing
-        (last - first) / periods as f64
+        (crossings, amps)
     }
 
     /// `T ≈ 2π√(L/g)·(1 + θ₀²/16 + 11θ₀⁴/3072)`.
@@ -760,13 +912,51 @@ mod tests {
 
     #[test]
     fn pendulum_period_matches_formula() {
+        // over 8 periods (16 half periods between the first and last crossing)
         let len = 100.0;
-        for theta0 in [0.05, 0.1, 0.2, 0.3] {
-            let measured = pendulum_period(theta0, len, 8);
+        for theta0 in [0.05, 0.1, 0.2] {
+            let (c, _) = pendulum(theta0, len, 16);
+            let measured = (c[16] - c[0]) / 8.0;
             let formula = period_formula(theta0, len, G);
             let err = measured / formula - 1.0;
-            println!("θ₀ = {theta0}: measured {measured:.4} frames, formula {formula:.4}, error {:+.4}%", err * 100.0);
+            println!(
+                "θ₀ = {theta0}: period {measured:.4} frames, formula {formula:.4}, {:+.4}%",
+                err * 100.0
+            );
             assert!(err.abs() < 0.005, "θ₀ = {theta0}: {measured} vs {formula}");
+        }
+    }
+
+    #[test]
+    fn pendulum_large_amplitude_and_decay() {
+        // The rigid solve projects B back along its new direction, which
+        // shortens each frame's swing by the factor L/(L + g·cos θ): a drag
+        // of γ ≈ g/L per frame, so the amplitude decays as e^(−γt/2).
+        // Each half period, against the formula at that half swing's
+        // amplitude:
+        let len = 100.0;
+        let gamma = G / len;
+        for theta0 in [0.3, 0.6] {
+            let (c, amps) = pendulum(theta0, len, 8);
+            for i in 1..8 {
+                let half = c[i] - c[i - 1];
+                let formula = period_formula(amps[i], len, G) / 2.0;
+                let err = half / formula - 1.0;
+                println!(
+                    "θ₀ = {theta0}, half swing {i}: amplitude {:.4}, {half:.4} frames, formula {formula:.4}, {:+.4}%",
+                    amps[i],
+                    err * 100.0
+                );
+                assert!(
+                    err.abs() < 0.002,
+                    "θ₀ = {theta0}, half swing {i}: {half} vs {formula}"
+                );
+            }
+            // small amplitude once decayed: e^(−γ·T/4) per half swing
+            let ratio = amps[7] / amps[6];
+            let expected = (-gamma * period_formula(0.0, len, G) / 4.0).exp();
+            println!("θ₀ = {theta0}: decay per half swing {ratio:.4}, e^(−γT/4) = {expected:.4}");
+            assert!((ratio / expected - 1.0).abs() < 0.01);
         }
     }
 }

@@ -174,9 +174,10 @@ impl Default for RecipKind {
 }
 
 /// The solve.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub enum SolveSpec {
     /// Remove the whole excess.
+    #[default]
     Rigid,
     /// Remove this fraction of the excess, `(0, 1]`.
     Fraction(f64),
@@ -187,12 +188,6 @@ pub enum SolveSpec {
         /// `c`.
         damping: f64,
     },
-}
-
-impl Default for SolveSpec {
-    fn default() -> Self {
-        Self::Rigid
-    }
 }
 
 /// Reel limits.

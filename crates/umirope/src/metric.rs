@@ -3,9 +3,9 @@
 //! | metric | max error | multiplies (16.16) |
 //! |---|---|---|
 //! | [`Magnitude`] | ≤ ½ ulp (correctly rounded) | 2 + a square-root loop |
-//! | [`MagnitudeLut<N, NR>`] | see [`crate::rsqrt`] (256 + 1 NR: 8.6e-6 + 2 ulp) | 2 + 3·NR + 1 |
+//! | [`MagnitudeLut<N, NR>`] | see [`crate::rsqrt`] (256 + 1 NR: 5.72e-6 + 1 ulp) | 2 + 3·NR + 1 |
 //! | [`Manhattan`] | +41.43% (`√2 − 1`, at 45°; exact on axes) | 0 |
-//! | [`Octagonal`] | −3.0%…+0.9% + 2 ulp (`max(M, 7/8·M + 1/2·m)`) | 0 |
+//! | [`Octagonal`] | −2.984%…+0.779% + 2 ulp (`max(M, 7/8·M + 1/2·m)`) | 0 |
 //!
 //! Every metric is a norm (or, for the shift-only one, homogeneous up to
 //! rounding), so moving an end toward its neighbour by `t · d / |d|` shortens
@@ -97,7 +97,7 @@ impl Metric for Manhattan {
 }
 
 /// Octagonal length `max(M, M − M/8 + m/2)`, `M = max(|x|,|y|)`,
-/// `m = min(|x|,|y|)`: −2.99%…+0.78% of `√(x²+y²)`, plus at most 2 ulp of
+/// `m = min(|x|,|y|)`: −2.984%…+0.779% of `√(x²+y²)`, plus at most 2 ulp of
 /// shift truncation; shifts and adds only.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Octagonal;

@@ -9,9 +9,13 @@
 //!
 //! | entries (bytes) | 0 NR | 1 NR | 2 NR |
 //! |---|---|---|---|
-//! | 16 (32 B) | 3.04e-2 | 9.3e-4 | 8.8e-7 |
-//! | 64 (128 B) | 7.8e-3 | 6.1e-5 | 5.0e-9 |
-//! | 256 (512 B) | 1.95e-3 | 3.9e-6 | 1.0e-9 |
+//! | 16 (32 B) | 3.04e-2 | 9.2e-4 | 8.5e-7 |
+//! | 64 (128 B) | 7.8e-3 | 6.02e-5 | 4.1e-9 |
+//! | 256 (512 B) | 1.96e-3 | 3.82e-6 | 9.4e-10 |
+//!
+//! With 2 NR steps the Q1.31 arithmetic itself (truncation near 2⁻³¹) sets
+//! the floor. `Fx::recip` (256 + 1 NR) is within 1 ulp of the correctly
+//! rounded 16.16 result for every input in `[1, 256)` px.
 //!
 //! # The method
 //!
@@ -178,7 +182,7 @@ impl Fx {
     }
 
     /// `self / d` by a 256-entry reciprocal table and one Newton–Raphson
-    /// step (relative error ≤ 3.9e-6 plus ½ ulp), no divide instruction;
+    /// step (relative error ≤ 3.82e-6 plus ½ ulp), no divide instruction;
     /// `None` for `d <= 0`.
     ///
     /// ```

@@ -8,9 +8,12 @@
 //!
 //! | entries (bytes) | 0 NR | 1 NR | 2 NR |
 //! |---|---|---|---|
-//! | 16 (32 B) | 3.6e-2 | 2.0e-3 | 6.0e-6 |
-//! | 64 (128 B) | 9.4e-3 | 1.4e-4 | 3.0e-8 |
-//! | 256 (512 B) | 2.4e-3 | 8.6e-6 | 2.0e-9 |
+//! | 16 (32 B) | 2.95e-2 | 1.32e-3 | 2.6e-6 |
+//! | 64 (128 B) | 7.71e-3 | 8.91e-5 | 1.24e-8 |
+//! | 256 (512 B) | 1.96e-3 | 5.72e-6 | 1.14e-9 |
+//!
+//! The length `|v|` and the quotient `a / |v|` carry the same relative
+//! error, plus at most 1 ulp of rounding.
 //!
 //! # The method
 //!

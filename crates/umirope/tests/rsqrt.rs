@@ -1,0 +1,182 @@
+//! The reciprocal-square-root tables and the exact square root against
+//! f64 and exact integers, each documented bound checked exactly.
+
+use umirope::rsqrt::{hypot_exact, hypot_lut, isqrt_round, rsqrt_mantissa};
+use umirope::{Fx, NoOps, Vec2};
+
+/// Max relative error of `rsqrt_mantissa::<N, NR>` over `m ∈ [2⁶², 2⁶⁴)`.
+fn max_err<const N: usize, const NR: u32>(step: u64) -> f64 {
+    let mut worst = 0.0f64;
+    let mut m: u64 = 1 << 62;
+    loop {
+        let y = rsqrt_mantissa::<N, NR, _>(m, &mut NoOps);
+        // y ≈ 2³¹/√g, g = m/2⁶²  ⇒  y·√g/2³¹ ≈ 1
+        let g = m as f64 / 2f64.powi(62);
+        let err = ((y as f64) * g.sqrt() / 2f64.powi(31) - 1.0).abs();
+        worst = worst.max(err);
+        match m.checked_add(step) {
+            Some(n) => m = n,
+            None => break,
+        }
+    }
+    worst
+}
+
+fn sweep<const N: usize, const NR: u32>() -> f64 {
+    max_err::<N, NR>(1 << 46).max(max_err::<N, NR>((1 << 42) + 1))
+}
+
+macro_rules! bound_test {
+    ($name:ident, $n:literal, $nr:literal, $bound:expr) => {
+        #[test]
+        fn $name() {
+            let worst = sweep::<$n, $nr>();
+            let bound: f64 = $bound;
+            println!("{} entries + {} NR: max relative error {worst:.3e}", $n, $nr);
+            assert!(worst <= bound, "{worst:e} > documented {bound:e}");
+            assert!(worst >= bound * 0.8, "{worst:e} is well below documented {bound:e}: tighten the doc");
+        }
+    };
+}
+
+bound_test!(rsqrt16_nr0, 16, 0, 2.95e-2);
+bound_test!(rsqrt16_nr1, 16, 1, 1.32e-3);
+bound_test!(rsqrt16_nr2, 16, 2, 2.6e-6);
+bound_test!(rsqrt64_nr0, 64, 0, 7.71e-3);
+bound_test!(rsqrt64_nr1, 64, 1, 8.91e-5);
+bound_test!(rsqrt64_nr2, 64, 2, 1.24e-8);
+bound_test!(rsqrt256_nr0, 256, 0, 1.96e-3);
+bound_test!(rsqrt256_nr1, 256, 1, 5.72e-6);
+bound_test!(rsqrt256_nr2, 256, 2, 1.14e-9);
+
+/// Hand-picked hard components (raw 16.16): 0, ±1 ulp, powers of two, the
+/// 32-bit square overflow edge (181.02 px), the domain edges.
+const HARD: &[i32] = &[
+    0, 1, -1, 2, 3, 0x7FFF, 0x8000, 0x1_0000, -0x1_0000, 0x10_0000, 11_863_283, 11_863_284, -11_863_283,
+    0x3FFF_FFFF, -0x3FFF_FFFF, 0x4000_0000, i32::MAX, i32::MIN, i32::MIN + 1, 0x7FFF_0000,
+];
+
+/// A small deterministic generator (no dependency needed for a sweep).
+struct Lcg(u64);
+impl Lcg {
+    fn next(&mut self) -> i32 {
+        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        // mix magnitudes: shift by a random amount so small vectors are common too
+        let v = (self.0 >> 32) as i32;
+        v >> ((self.0 >> 27) & 31)
+    }
+}
+
+fn cases() -> Vec<Vec2<Fx>> {
+    let mut v = Vec::new();
+    for &x in HARD {
+        for &y in HARD {
+            v.push(Vec2::new(Fx::from_bits(x), Fx::from_bits(y)));
+        }
+    }
+    let mut r = Lcg(0x5EED);
+    for _ in 0..400_000 {
+        v.push(Vec2::new(Fx::from_bits(r.next()), Fx::from_bits(r.next())));
+    }
+    v
+}
+
+/// `isqrt_round` is `round(√s)`: `(2r − 1)² < 4s < (2r + 1)²` exactly.
+#[test]
+fn isqrt_round_is_correctly_rounded() {
+    let mut r = Lcg(7);
+    let mut ss: Vec<u64> = vec![0, 1, 2, 3, 4, 5, u64::MAX, u64::MAX - 1, 1 << 62, (1 << 62) - 1];
+    for k in 0..64 {
+        ss.push(1u64 << k);
+        ss.push((1u64 << k).wrapping_sub(1));
+    }
+    for _ in 0..200_000 {
+        ss.push(((r.next() as u64) << 32) ^ (r.next() as u32 as u64));
+    }
+    for s in ss {
+        let q = isqrt_round(s) as u128;
+        let s4 = 4 * s as u128;
+        assert!(q == 0 || (2 * q - 1) * (2 * q - 1) < s4, "s = {s}: {q} too big");
+        assert!(s4 < (2 * q + 1) * (2 * q + 1), "s = {s}: {q} too small");
+    }
+}
+
+/// `Magnitude` (`hypot_exact`): within ½ ulp of `√(x² + y²)`, saturating.
+#[test]
+fn hypot_exact_within_half_ulp() {
+    for v in cases() {
+        let got = hypot_exact(v, &mut NoOps).to_bits() as f64;
+        let exact = (v.length_squared() as f64).sqrt();
+        if exact >= i32::MAX as f64 {
+            assert_eq!(got, i32::MAX as f64, "{v:?} saturates");
+        } else {
+            // f64's own √ of a 63-bit integer is good to ~2⁻²¹ ulp here
+            assert!((got - exact).abs() <= 0.5 + 1e-6, "{v:?}: {got} vs {exact}");
+        }
+    }
+}
+
+fn hypot_lut_bound<const N: usize, const NR: u32>(rel: f64) {
+    let mut worst = 0.0f64;
+    for v in cases() {
+        let (len, inv) = hypot_lut::<N, NR, _>(v, &mut NoOps);
+        let exact = (v.length_squared() as f64).sqrt();
+        let got = len.to_bits() as f64;
+        if exact >= i32::MAX as f64 {
+            // saturates, or lands within the approximation's error of MAX
+            assert!(got >= ((1.0 - rel) * exact - 1.0).min(i32::MAX as f64), "{v:?} saturates: {got}");
+            continue;
+        }
+        // the mantissa's relative error, plus ½ ulp rounding and ½ ulp of
+        // Q1.31 truncation
+        assert!((got - exact).abs() <= rel * exact + 1.0, "{v:?}: {got} vs {exact}");
+        if exact > 65536.0 {
+            worst = worst.max(((got - exact).abs() - 1.0) / exact);
+        }
+        if exact > 0.0 {
+            // the inverse: |v| · (1/|v|) ≈ 1 (checked as 1 px / |v| px)
+            let q = umirope::recip::mul_inv(Fx::ONE, inv).to_bits() as f64;
+            let want = 65536.0 * 65536.0 / exact;
+            if want > i32::MAX as f64 {
+                assert!(q >= (1.0 - rel) * i32::MAX as f64 - 1.0, "{v:?}: 1/len {q} saturates");
+                continue;
+            }
+            assert!((q - want).abs() <= rel * want + 1.0, "{v:?}: 1/len {q} vs {want}");
+        } else {
+            assert_eq!(inv, umirope::FxInv::ZERO);
+        }
+    }
+    assert!(worst <= rel && worst >= 0.5 * rel, "{N} + {NR}: worst length error {worst:e} vs {rel:e}");
+}
+
+#[test]
+fn hypot_lut256_nr1_length_and_inverse() {
+    hypot_lut_bound::<256, 1>(5.72e-6);
+}
+
+#[test]
+fn hypot_lut64_nr1_length_and_inverse() {
+    hypot_lut_bound::<64, 1>(8.91e-5);
+}
+
+#[test]
+fn hypot_lut16_nr2_length_and_inverse() {
+    hypot_lut_bound::<16, 2>(2.6e-6);
+}
+
+#[test]
+fn hypot_lut256_nr0_length_and_inverse() {
+    hypot_lut_bound::<256, 0>(1.96e-3);
+}
+
+/// Sub-pixel vectors keep their length: no pre-shift loses them.
+#[test]
+fn sub_pixel_vectors_keep_their_length() {
+    for bits in [1, 2, 3, 100, 512, 513] {
+        let v = Vec2::new(Fx::from_bits(bits), Fx::from_bits(bits));
+        let exact = (bits as f64) * 2f64.sqrt();
+        assert!((hypot_exact(v, &mut NoOps).to_bits() as f64 - exact).abs() <= 0.5);
+        let (l, _) = hypot_lut::<256, 1, _>(v, &mut NoOps);
+        assert!((l.to_bits() as f64 - exact).abs() <= 1.0, "{bits}: {l:?}");
+    }
+}
