@@ -137,6 +137,14 @@ impl Real for F64 {
         ops.op(Op::MulFull);
         Self(self.0 * inv)
     }
+    fn scale_frac<O: Ops>(v: Vec2<Self>, num: Self, inv: f64, ops: &mut O) -> Vec2<Self> {
+        ops.op(Op::MulFull);
+        ops.op(Op::Cmp);
+        ops.op(Op::MulFull);
+        ops.op(Op::MulFull);
+        let k = (num.0 * inv).clamp(0.0, 1.0);
+        Vec2::new(Self(v.x.0 * k), Self(v.y.0 * k))
+    }
 }
 
 impl SimReal for F64 {
@@ -320,6 +328,10 @@ impl<N: Real> Real for Counted<N> {
     }
     fn mul_inv<O: Ops>(self, inv: N::Inv, _ops: &mut O) -> Self {
         Self(self.0.mul_inv(inv, &mut Recorder))
+    }
+    fn scale_frac<O: Ops>(v: Vec2<Self>, num: Self, inv: N::Inv, _ops: &mut O) -> Vec2<Self> {
+        let r = N::scale_frac(inner(v), num.0, inv, &mut Recorder);
+        Vec2::new(Self(r.x), Self(r.y))
     }
 }
 

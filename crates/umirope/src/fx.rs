@@ -444,7 +444,7 @@ impl fmt::Display for Fx {
         }
         write!(f, "{int}")?;
         let places = f.precision().unwrap_or(16);
-        if frac == 0 || places == 0 {
+        if places == 0 || (frac == 0 && f.precision().is_none()) {
             return Ok(());
         }
         f.write_str(".")?;

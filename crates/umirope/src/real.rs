@@ -70,6 +70,12 @@ pub trait Real:
     fn recip_int<const N: usize, O: Ops>(self, ops: &mut O) -> Self::Inv;
     /// `self · inv`, i.e. `self / x` for `inv = 1/x`.
     fn mul_inv<O: Ops>(self, inv: Self::Inv, ops: &mut O) -> Self;
+    /// `v · clamp(num / x, 0, 1)` for `inv = 1/x`: the part of `v` that is
+    /// `num` long when `v` is `x` long (three multiplies). 16.16 keeps the
+    /// ratio to 32 fractional bits, so the result carries only the
+    /// inverse's relative error, not a 16.16 rounding of the ratio times
+    /// `|v|`.
+    fn scale_frac<O: Ops>(v: Vec2<Self>, num: Self, inv: Self::Inv, ops: &mut O) -> Vec2<Self>;
 }
 
 /// The 16.16 form of an inverse: `a / x ≈ (a.bits · y) >> shift`, rounded.
@@ -142,5 +148,16 @@ impl Real for Fx {
         ops.op(Op::Add);
         ops.op(Op::Shift(inv.shift as u8));
         recip::mul_inv(self, inv)
+    }
+    #[inline(always)]
+    fn scale_frac<O: Ops>(v: Vec2<Self>, num: Self, inv: FxInv, ops: &mut O) -> Vec2<Self> {
+        ops.op(if inv.narrow { Op::MulHalf } else { Op::MulFull });
+        ops.op(Op::Shift(inv.shift.saturating_sub(16) as u8));
+        ops.op(Op::Cmp);
+        ops.op(Op::MulFull);
+        ops.op(Op::MulFull);
+        ops.op(Op::Shift(32));
+        ops.op(Op::Shift(32));
+        recip::scale_frac(v, num, inv)
     }
 }

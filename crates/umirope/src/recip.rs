@@ -32,6 +32,7 @@
 use crate::fx::Fx;
 use crate::ops::{Op, Ops};
 use crate::real::{FxInv, Real};
+use crate::vec2::Vec2;
 
 /// The table of `y₀ ≈ 1/f` for `f ∈ [1, 2)` in `N` equal intervals, Q0.16:
 /// entry `i` is `round(2¹⁶ · 2 / (a + b))` with `a = 1 + i/N`,
@@ -161,6 +162,28 @@ pub fn mul_inv(a: Fx, inv: FxInv) -> Fx {
     let shift = if inv.shift > 62 { 62 } else { inv.shift };
     let p = (a.to_bits() as i64) * (inv.y as i64);
     Fx::saturate_bits((p + (1i64 << (shift - 1))) >> shift)
+}
+
+/// `v · clamp(num/x, 0, 1)` for `inv = 1/x`, the ratio held in Q0.32:
+/// `k = (num.bits · y) >> (shift − 16)`, then `(v · k + 2³¹) >> 32` per
+/// component, rounded to nearest.
+#[must_use]
+#[inline(always)]
+pub fn scale_frac(v: Vec2<Fx>, num: Fx, inv: FxInv) -> Vec2<Fx> {
+    const ONE_Q32: i64 = 1 << 32;
+    let p = (num.to_bits() as i64) * (inv.y as i64);
+    let k = if inv.shift >= 16 {
+        p >> (inv.shift - 16).min(62)
+    } else if p > 0 {
+        // only for x < 2⁻¹⁵ px, where any positive ratio exceeds 1
+        ONE_Q32
+    } else {
+        0
+    };
+    let k = k.clamp(0, ONE_Q32);
+    // |v.bits| ≤ 2³¹ and k ≤ 2³², so the products fit in i64
+    let scale = |c: Fx| Fx::from_bits((((c.to_bits() as i64) * k + (1 << 31)) >> 32) as i32);
+    Vec2::new(scale(v.x), scale(v.y))
 }
 
 impl Fx {

@@ -605,9 +605,8 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         }
         let acc = |seg: &Seg<N>, d: Vec2<N>, ops: &mut NoOps| {
             let inv = M::inv::<N, R, _>(seg.len, seg.inv, ops);
-            // factor T/|d| clamped to 1: never past the neighbour in a frame
-            let f = t.mul_inv(inv, ops).min(N::ONE);
-            d.scale(f)
+            // accel = d · min(T/|d|, 1): never past the neighbour in a frame
+            N::scale_frac(d, t, inv, ops)
         };
         let acc_a = (!self.a.locked).then(|| acc(&sa, sa.d, &mut ops));
         let acc_b = if self.b.locked {
@@ -639,7 +638,6 @@ fn pull<N: Real>(pos: &mut Vec2<N>, d: Vec2<N>, len: N, inv: N::Inv, share: N) {
     if share >= len {
         *pos = *pos + d;
     } else {
-        let k = share.mul_inv(inv, &mut NoOps);
-        *pos = *pos + d.scale(k);
+        *pos = *pos + N::scale_frac(d, share, inv, &mut NoOps);
     }
 }

@@ -1,0 +1,159 @@
+//! Random sequences of rope API calls, mixed with hand-picked hard values:
+//! nothing panics, positions stay in the domain, and a rejected call leaves
+//! the rope exactly as it was. `PROPTEST_CASES` sets the number of cases.
+
+use proptest::prelude::*;
+use umirope::rope::POS_LIMIT;
+use umirope::{Config, End, Fx, Lut, Manhattan, Reel, Rope, Side, Solve, Vec2};
+
+type R = Rope<Fx, Manhattan, Lut<16, 0>, 4>;
+type E = Rope<Fx, umirope::Magnitude, Lut<256, 1>, 4>;
+
+fn fx() -> impl Strategy<Value = Fx> {
+    prop_oneof![
+        any::<i32>().prop_map(Fx::from_bits),
+        (-20000i32..20000).prop_map(Fx::from_int),
+        prop::sample::select(vec![
+            0, 1, -1, 0x8000, 0x1_0000, 0x3FFF_FFFF, -0x3FFF_FFFF, 0x4000_0000, i32::MAX, i32::MIN, 11_863_283,
+        ])
+        .prop_map(Fx::from_bits),
+    ]
+}
+
+fn small() -> impl Strategy<Value = Fx> {
+    prop_oneof![(0i32..=65536).prop_map(Fx::from_bits), fx()]
+}
+
+fn vec2() -> impl Strategy<Value = Vec2<Fx>> {
+    (fx(), fx()).prop_map(|(x, y)| Vec2::new(x, y))
+}
+
+#[derive(Clone, Debug)]
+enum Call {
+    Step,
+    Advance,
+    Constrain,
+    PushFront(Vec2<Fx>),
+    PushBack(Vec2<Fx>),
+    PopFront,
+    PopBack,
+    SetLength(Fx),
+    SetEnd(bool, Vec2<Fx>, Vec2<Fx>, bool),
+    SetConfig(Option<Vec2<Fx>>, Option<Fx>, u8, Fx, Fx, Option<(Fx, Fx, Fx)>),
+    Reel(Fx),
+    Lock(bool, bool),
+}
+
+fn call() -> impl Strategy<Value = Call> {
+    prop_oneof![
+        4 => Just(Call::Step),
+        1 => Just(Call::Advance),
+        1 => Just(Call::Constrain),
+        1 => vec2().prop_map(Call::PushFront),
+        1 => vec2().prop_map(Call::PushBack),
+        1 => Just(Call::PopFront),
+        1 => Just(Call::PopBack),
+        1 => fx().prop_map(Call::SetLength),
+        1 => (any::<bool>(), vec2(), vec2(), any::<bool>()).prop_map(|(s, p, v, l)| Call::SetEnd(s, p, v, l)),
+        1 => (
+            prop::option::of(vec2()),
+            prop::option::of(small()),
+            0u8..4,
+            small(),
+            small(),
+            prop::option::of((fx(), fx(), fx()))
+        )
+            .prop_map(|(g, f, s, a, b, r)| Call::SetConfig(g, f, s, a, b, r)),
+        1 => fx().prop_map(Call::Reel),
+        1 => (any::<bool>(), any::<bool>()).prop_map(|(s, l)| Call::Lock(s, l)),
+    ]
+}
+
+fn in_domain<Rp: Copy>(a: &End<Fx>, b: &End<Fx>, _r: Rp) -> bool {
+    [a.pos, b.pos].iter().all(|p| p.x.abs() <= POS_LIMIT && p.y.abs() <= POS_LIMIT)
+}
+
+macro_rules! apply {
+    ($r:expr, $c:expr) => {{
+        let r = &mut $r;
+        let before = *r;
+        let res: Result<(), umirope::Error> = match $c.clone() {
+            Call::Step => {
+                r.step();
+                Ok(())
+            }
+            Call::Advance => {
+                r.advance();
+                Ok(())
+            }
+            Call::Constrain => {
+                r.constrain();
+                Ok(())
+            }
+            Call::PushFront(p) => r.push_front(p),
+            Call::PushBack(p) => r.push_back(p),
+            Call::PopFront => r.pop_front().map(|_| ()),
+            Call::PopBack => r.pop_back().map(|_| ()),
+            Call::SetLength(l) => r.set_length(l),
+            Call::SetEnd(s, p, v, l) => {
+                let e = if l { End::locked(p) } else { End::free(p).with_velocity(v) };
+                r.set_end(if s { Side::A } else { Side::B }, e)
+            }
+            Call::SetConfig(g, f, s, a, b, reel) => {
+                let solve = match s {
+                    0 => None,
+                    1 => Some(Solve::Rigid),
+                    2 => Some(Solve::Fraction(a)),
+                    _ => Some(Solve::Spring { stiffness: a, damping: b }),
+                };
+                let reel = reel.map(|(rate, min, max)| Reel { rate, min, max });
+                r.set_config(Config { gravity: g, friction: f, solve, reel })
+            }
+            Call::Reel(x) => r.set_reel_rate(x),
+            Call::Lock(s, l) => {
+                r.set_locked(if s { Side::A } else { Side::B }, l);
+                Ok(())
+            }
+        };
+        if res.is_err() {
+            prop_assert_eq!(*r, before, "a rejected call changed the rope");
+        }
+        prop_assert!(in_domain(r.a(), r.b(), *r));
+    }};
+}
+
+proptest! {
+    #[test]
+    fn random_calls_never_panic_and_rejections_change_nothing(
+        a in vec2(), b in vec2(), len in fx(), calls in prop::collection::vec(call(), 1..120)
+    ) {
+        let cfg = Config::rigid().with_gravity(Vec2::new(Fx::ZERO, Fx::from_bits(16384)));
+        if let (Ok(mut r), Ok(mut e)) = (R::new(End::free(a), End::free(b), len, cfg), E::new(End::free(a), End::free(b), len, cfg)) {
+            for c in &calls {
+                apply!(r, c);
+                apply!(e, c);
+            }
+        }
+    }
+
+    /// Once nothing drives the ends (no gravity, a rigid solve, friction),
+    /// each solve removes the excess up to the inverse's relative error
+    /// (3.82e-6) plus rounding, and the excess decays to a few ulp.
+    #[test]
+    fn excess_decays_when_undriven(
+        ax in -2000i32..2000, ay in -2000i32..2000, bx in -2000i32..2000, by in -2000i32..2000,
+        len in 1i32..3000, lock in any::<bool>()
+    ) {
+        let a = if lock { End::locked(Vec2::from_ints(ax, ay)) } else { End::free(Vec2::from_ints(ax, ay)) };
+        let b = End::free(Vec2::from_ints(bx, by));
+        let mut r = E::new(a, b, Fx::from_int(len), Config::rigid().with_friction(Fx::from_ratio(9, 10))).unwrap();
+        for _ in 0..400 {
+            r.advance();
+            let pre = r.excess().max(Fx::ZERO).to_bits() as f64;
+            r.constrain();
+            let post = r.excess().max(Fx::ZERO).to_bits() as f64;
+            prop_assert!(post <= pre * 3.82e-6 + 4.0, "{} ulp left of {}", post, pre);
+        }
+        prop_assert!(r.excess() <= Fx::from_bits(4), "{:?}", r.excess());
+    }
+}
