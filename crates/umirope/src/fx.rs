@@ -86,11 +86,7 @@ impl Fx {
     /// From a whole number of px, `None` outside `[-32768, 32767]`.
     #[must_use]
     pub const fn checked_from_int(n: i32) -> Option<Self> {
-        if n > 32767 || n < -32768 {
-            None
-        } else {
-            Some(Self(n << FRAC_BITS))
-        }
+        if n > 32767 || n < -32768 { None } else { Some(Self(n << FRAC_BITS)) }
     }
 
     /// `num / den` px, rounded to nearest, for **compile-time** constants
@@ -109,11 +105,7 @@ impl Fx {
         let (num, den) = if den < 0 { (-num, -den) } else { (num, den) };
         let scaled = (num as i128) << FRAC_BITS;
         let half = (den as i128) >> 1;
-        let q = if scaled >= 0 {
-            (scaled + half) / den as i128
-        } else {
-            (scaled - half) / den as i128
-        };
+        let q = if scaled >= 0 { (scaled + half) / den as i128 } else { (scaled - half) / den as i128 };
         Self::saturate_i128(q)
     }
 
@@ -160,11 +152,7 @@ impl Fx {
     const fn from_ratio_i128(num: i128, den: i128) -> Self {
         let scaled = num << FRAC_BITS;
         let half = den >> 1;
-        let q = if scaled >= 0 {
-            (scaled + half) / den
-        } else {
-            (scaled - half) / den
-        };
+        let q = if scaled >= 0 { (scaled + half) / den } else { (scaled - half) / den };
         Self::saturate_i128(q)
     }
 
@@ -287,11 +275,7 @@ impl Fx {
     #[inline(always)]
     pub const fn checked_mul(self, rhs: Self) -> Option<Self> {
         let p = Self::mul_bits(self.0, rhs.0);
-        if p > i32::MAX as i64 || p < i32::MIN as i64 {
-            None
-        } else {
-            Some(Self(p as i32))
-        }
+        if p > i32::MAX as i64 || p < i32::MIN as i64 { None } else { Some(Self(p as i32)) }
     }
 
     /// Absolute value, saturating: `abs(MIN) = MAX`.

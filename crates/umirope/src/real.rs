@@ -57,10 +57,7 @@ pub trait Real:
     fn hypot<O: Ops>(v: Vec2<Self>, ops: &mut O) -> Self;
     /// `(√(x² + y²), 1/√(x² + y²))` by an `N`-entry reciprocal-square-root
     /// table and `NR` Newton–Raphson steps (exact for f64).
-    fn hypot_lut<const N: usize, const NR: u32, O: Ops>(
-        v: Vec2<Self>,
-        ops: &mut O,
-    ) -> (Self, Self::Inv);
+    fn hypot_lut<const N: usize, const NR: u32, O: Ops>(v: Vec2<Self>, ops: &mut O) -> (Self, Self::Inv);
     /// `1/self` by an `N`-entry reciprocal table and `NR` Newton–Raphson
     /// steps (exact for f64). `self <= 0` gives an inverse that scales
     /// everything to 0.
@@ -128,10 +125,7 @@ impl Real for Fx {
         rsqrt::hypot_exact(v, ops)
     }
     #[inline(always)]
-    fn hypot_lut<const N: usize, const NR: u32, O: Ops>(
-        v: Vec2<Self>,
-        ops: &mut O,
-    ) -> (Self, FxInv) {
+    fn hypot_lut<const N: usize, const NR: u32, O: Ops>(v: Vec2<Self>, ops: &mut O) -> (Self, FxInv) {
         rsqrt::hypot_lut::<N, NR, O>(v, ops)
     }
     #[inline(always)]

@@ -204,13 +204,7 @@ pub struct Rope<N, M = Magnitude, R = Lut<256, 1>, const CAP: usize = 16> {
 /// table with one Newton–Raphson step.
 pub type FxRope<const CAP: usize = 16> = Rope<Fx, Magnitude, Lut<256, 1>, CAP>;
 
-fn check<N: Real>(
-    v: N,
-    lo: N,
-    hi: N,
-    field: &'static str,
-    allowed: &'static str,
-) -> Result<(), Error> {
+fn check<N: Real>(v: N, lo: N, hi: N, field: &'static str, allowed: &'static str) -> Result<(), Error> {
     // `!(lo <= v && v <= hi)` also rejects NaN for float systems
     if lo <= v && v <= hi { Ok(()) } else { Err(Error::OutOfRange { field, allowed }) }
 }

@@ -44,11 +44,8 @@ pub const fn rsqrt_table<const N: usize>() -> [u16; N] {
     let mut i = 0;
     while i < N {
         // g = num / h: [1,2) is (h + i)/h, [2,4) is 2(h + (i − h))/h = 2i/h
-        let (na, nb) = if (i as u128) < h {
-            (h + i as u128, h + i as u128 + 1)
-        } else {
-            (2 * i as u128, 2 * i as u128 + 2)
-        };
+        let (na, nb) =
+            if (i as u128) < h { (h + i as u128, h + i as u128 + 1) } else { (2 * i as u128, 2 * i as u128 + 2) };
         // √(n/h) in Q.40
         let sa = ((na << 80) / h).isqrt();
         let sb = ((nb << 80) / h).isqrt();

@@ -4,9 +4,31 @@
 use umirope::{Fx, Vec2, fx};
 
 const HARD: &[i32] = &[
-    0, 1, -1, 2, -2, 0x7FFF, 0x8000, 0x8001, -0x8000, 0xFFFF, 0x1_0000, -0x1_0000, 0x1_8000, 0x10_0000,
-    11_863_283, -11_863_283, 0x3FFF_FFFF, 0x4000_0000, 0x7FFF_0000, i32::MAX, i32::MAX - 1, i32::MIN,
-    i32::MIN + 1, 2_147_418_112, -2_147_418_112,
+    0,
+    1,
+    -1,
+    2,
+    -2,
+    0x7FFF,
+    0x8000,
+    0x8001,
+    -0x8000,
+    0xFFFF,
+    0x1_0000,
+    -0x1_0000,
+    0x1_8000,
+    0x10_0000,
+    11_863_283,
+    -11_863_283,
+    0x3FFF_FFFF,
+    0x4000_0000,
+    0x7FFF_0000,
+    i32::MAX,
+    i32::MAX - 1,
+    i32::MIN,
+    i32::MIN + 1,
+    2_147_418_112,
+    -2_147_418_112,
 ];
 
 fn randoms() -> impl Iterator<Item = i32> {
@@ -102,7 +124,7 @@ fn constructors_and_literals() {
     assert_eq!(Fx::from_ratio(1, 2), Fx::HALF);
     assert_eq!(Fx::from_ratio(-1, -2), Fx::HALF);
     assert_eq!(Fx::from_ratio(1, 0), Fx::ZERO);
-    assert_eq!(Fx::from_ratio(9_8, 3600_0).to_bits(), 178); // 9.8/3600 px/frame² = 178.40 ulp
+    assert_eq!(Fx::from_ratio(98, 36_000).to_bits(), 178); // 9.8/3600 px/frame² = 178.40 ulp
     assert_eq!(Fx::from_ratio(1 << 40, 1), Fx::MAX);
     assert_eq!(Fx::from_decimal_str("32767.99999"), Fx::MAX);
     assert_eq!(Fx::from_decimal_str("99999999"), Fx::MAX);

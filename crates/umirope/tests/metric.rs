@@ -46,8 +46,8 @@ fn manhattan_is_at_most_sqrt2_minus_1_long() {
 fn octagonal_is_within_its_documented_range() {
     let (lo, hi) = error_range::<Octagonal>(2.0);
     println!("octagonal: {lo:e} .. {hi:e}");
-    assert!(lo >= -0.02984 && lo <= -0.02983, "{lo}");
-    assert!(hi <= 0.00779 && hi >= 0.00777, "{hi}");
+    assert!((-0.02984..=-0.02983).contains(&lo), "{lo}");
+    assert!((0.00777..=0.00779).contains(&hi), "{hi}");
 }
 
 #[test]

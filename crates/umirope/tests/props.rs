@@ -14,7 +14,17 @@ fn fx() -> impl Strategy<Value = Fx> {
         any::<i32>().prop_map(Fx::from_bits),
         (-20000i32..20000).prop_map(Fx::from_int),
         prop::sample::select(vec![
-            0, 1, -1, 0x8000, 0x1_0000, 0x3FFF_FFFF, -0x3FFF_FFFF, 0x4000_0000, i32::MAX, i32::MIN, 11_863_283,
+            0,
+            1,
+            -1,
+            0x8000,
+            0x1_0000,
+            0x3FFF_FFFF,
+            -0x3FFF_FFFF,
+            0x4000_0000,
+            i32::MAX,
+            i32::MIN,
+            11_863_283,
         ])
         .prop_map(Fx::from_bits),
     ]

@@ -4,8 +4,8 @@
 
 use umirope::rope::{LENGTH_MAX, POS_LIMIT};
 use umirope::{
-    Config, End, Error, Fx, FxRope, IntTable, Lut, MagnitudeLut, Manhattan, Metric, NoOps, Octagonal, Reel,
-    Rope, Side, Solve, Vec2, fx,
+    Config, End, Error, Fx, FxRope, IntTable, Lut, MagnitudeLut, Manhattan, Metric, NoOps, Octagonal, Reel, Rope, Side,
+    Solve, Vec2, fx,
 };
 
 fn v(x: f64, y: f64) -> Vec2<Fx> {
@@ -109,9 +109,7 @@ fn interior_cache_matches_recomputed_sum() {
             _ => r.pop_back().map(|_| ()),
         };
         let pts_now: Vec<_> = r.points().iter().collect();
-        let sum = pts_now
-            .windows(2)
-            .fold(Fx::ZERO, |s, w| s + umirope::Magnitude::length(w[1] - w[0], &mut NoOps));
+        let sum = pts_now.windows(2).fold(Fx::ZERO, |s, w| s + umirope::Magnitude::length(w[1] - w[0], &mut NoOps));
         assert_eq!(r.interior_length(), sum, "step {step}: {pts_now:?}");
     }
 }
@@ -203,8 +201,13 @@ fn degenerate_geometry() {
     // at the domain edge, with everything saturating, positions stay in it
     let edge = Vec2::new(POS_LIMIT, -POS_LIMIT);
     let big = Config::rigid().with_gravity(Vec2::new(fx!(64), fx!(-64)));
-    let mut r = FxRope::<2>::new(End::free(edge).with_velocity(Vec2::new(fx!(1000), fx!(-1000))), End::free(-edge), LENGTH_MAX, big)
-        .unwrap();
+    let mut r = FxRope::<2>::new(
+        End::free(edge).with_velocity(Vec2::new(fx!(1000), fx!(-1000))),
+        End::free(-edge),
+        LENGTH_MAX,
+        big,
+    )
+    .unwrap();
     for _ in 0..100 {
         r.step();
         for e in [r.a(), r.b()] {
@@ -235,8 +238,9 @@ fn reel_clamps() {
 fn copies_run_identically() {
     use std::hash::{Hash, Hasher};
     let cfg = Config::rigid().with_gravity(g()).with_friction(fx!(0.99));
-    let mut r = Rope::<Fx, Octagonal, IntTable<256>, 4>::new(End::locked(v(0.0, 0.0)), End::free(v(40.0, 0.0)), fx!(30), cfg)
-        .unwrap();
+    let mut r =
+        Rope::<Fx, Octagonal, IntTable<256>, 4>::new(End::locked(v(0.0, 0.0)), End::free(v(40.0, 0.0)), fx!(30), cfg)
+            .unwrap();
     r.push_back(v(10.0, 10.0)).unwrap();
     for _ in 0..50 {
         r.step();

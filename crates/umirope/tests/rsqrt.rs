@@ -52,8 +52,26 @@ bound_test!(rsqrt256_nr2, 256, 2, 1.14e-9);
 /// Hand-picked hard components (raw 16.16): 0, ±1 ulp, powers of two, the
 /// 32-bit square overflow edge (181.02 px), the domain edges.
 const HARD: &[i32] = &[
-    0, 1, -1, 2, 3, 0x7FFF, 0x8000, 0x1_0000, -0x1_0000, 0x10_0000, 11_863_283, 11_863_284, -11_863_283,
-    0x3FFF_FFFF, -0x3FFF_FFFF, 0x4000_0000, i32::MAX, i32::MIN, i32::MIN + 1, 0x7FFF_0000,
+    0,
+    1,
+    -1,
+    2,
+    3,
+    0x7FFF,
+    0x8000,
+    0x1_0000,
+    -0x1_0000,
+    0x10_0000,
+    11_863_283,
+    11_863_284,
+    -11_863_283,
+    0x3FFF_FFFF,
+    -0x3FFF_FFFF,
+    0x4000_0000,
+    i32::MAX,
+    i32::MIN,
+    i32::MIN + 1,
+    0x7FFF_0000,
 ];
 
 /// A small deterministic generator (no dependency needed for a sweep).
