@@ -60,9 +60,9 @@ impl<N: Real> End<N> {
     }
 
     /// One Verlet step (see the module doc); `pos` is then clamped into
-    /// `[-lim, lim]²`. Does nothing to a locked end.
+    /// `[lo, hi]²`. Does nothing to a locked end.
     #[inline(always)]
-    pub(crate) fn integrate(&mut self, friction: Option<N>, push: Option<Vec2<N>>, lim: N) {
+    pub(crate) fn integrate(&mut self, friction: Option<N>, push: Option<Vec2<N>>, lo: N, hi: N) {
         if self.locked {
             return;
         }
@@ -75,6 +75,6 @@ impl<N: Real> End<N> {
         if let Some(p) = push {
             pos = pos + p;
         }
-        self.pos = pos.clamp_abs(lim);
+        self.pos = pos.clamp(lo, hi);
     }
 }

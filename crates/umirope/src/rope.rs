@@ -511,9 +511,9 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             push_a = add_opt(push_a, acc_a);
             push_b = add_opt(push_b, acc_b);
         }
-        let lim = N::from_fx(POS_LIMIT);
-        self.a.integrate(c.friction, push_a, lim);
-        self.b.integrate(c.friction, push_b, lim);
+        let (lo, hi) = (N::from_fx(-POS_LIMIT), N::from_fx(POS_LIMIT));
+        self.a.integrate(c.friction, push_a, lo, hi);
+        self.b.integrate(c.friction, push_b, lo, hi);
     }
 
     /// The positional solve (step 4 of the module doc); a spring rope

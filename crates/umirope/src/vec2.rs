@@ -41,12 +41,11 @@ impl<N: Real> Vec2<N> {
         Self::new(self.x * k, self.y * k)
     }
 
-    /// Component-wise clamp into `[-lim, lim]`.
+    /// Component-wise clamp into `[lo, hi]`.
     #[must_use]
     #[inline(always)]
-    pub fn clamp_abs(self, lim: N) -> Self {
-        let lo = -lim;
-        Self::new(self.x.max(lo).min(lim), self.y.max(lo).min(lim))
+    pub fn clamp(self, lo: N, hi: N) -> Self {
+        Self::new(self.x.max(lo).min(hi), self.y.max(lo).min(hi))
     }
 
     /// Maps both components.
