@@ -320,6 +320,18 @@ impl Fx {
         Self(self.0 >> if k > 31 { 31 } else { k })
     }
 
+    /// Arithmetic shift right by `k` bits, rounded to nearest (ties toward
+    /// +∞): `(bits + 2^(k−1)) >> k`; `k = 0` is the identity.
+    #[must_use]
+    #[inline(always)]
+    pub const fn shr_round(self, k: u32) -> Self {
+        if k == 0 {
+            return self;
+        }
+        let k = if k > 32 { 32 } else { k };
+        Self(((self.0 as i64 + (1i64 << (k - 1))) >> k) as i32)
+    }
+
     /// Shift left by `k` bits (multiplies by 2ᵏ), saturating.
     #[must_use]
     #[inline(always)]

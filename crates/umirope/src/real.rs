@@ -50,8 +50,12 @@ pub trait Real:
     fn min(self, other: Self) -> Self;
     /// The larger of two.
     fn max(self, other: Self) -> Self;
-    /// `self / 2ᵏ` (an arithmetic shift for 16.16).
+    /// `self / 2ᵏ` (an arithmetic shift for 16.16, rounding toward −∞).
     fn shr(self, k: u32) -> Self;
+    /// `self / 2ᵏ` rounded to nearest (16.16: `(bits + 2^(k−1)) >> k`).
+    fn shr_round(self, k: u32) -> Self;
+    /// `self · 2ᵏ` (16.16: a saturating shift left).
+    fn shl(self, k: u32) -> Self;
 
     /// `√(x² + y²)`, the exact Euclidean length (16.16: correctly rounded).
     fn hypot<O: Ops>(v: Vec2<Self>, ops: &mut O) -> Self;
@@ -119,6 +123,14 @@ impl Real for Fx {
     #[inline(always)]
     fn shr(self, k: u32) -> Self {
         Fx::shr(self, k)
+    }
+    #[inline(always)]
+    fn shr_round(self, k: u32) -> Self {
+        Fx::shr_round(self, k)
+    }
+    #[inline(always)]
+    fn shl(self, k: u32) -> Self {
+        Fx::saturating_shl(self, k)
     }
     #[inline(always)]
     fn hypot<O: Ops>(v: Vec2<Self>, ops: &mut O) -> Self {

@@ -27,8 +27,8 @@
 //! 3. **Verlet** for each free end ([`End`]):
 //!    `vel = (pos − prev)·friction; prev = pos; pos += vel + gravity + accel`,
 //!    then `pos` is clamped into the domain `|x|, |y| ≤ POS_LIMIT`.
-//! 4. **Positional solve** (if the solve is [`Solve::Rigid`] or
-//!    [`Solve::Fraction`]): `excess = len − L`; a rope pulls but never
+//! 4. **Positional solve** (if the solve is [`Solve::Rigid`], [`Solve::Arc`]
+//!    or [`Solve::Fraction`]): `excess = len − L`; a rope pulls but never
 //!    pushes, so if `excess ≤ 0` nothing happens. Otherwise
 //!    `amount = excess · fraction` (rigid: `fraction = 1`, no multiply), and
 //!    each free end takes `share = amount/2` when both are free, `amount`
@@ -39,6 +39,16 @@
 //!    alone: that is the Verlet trick that turns the correction into
 //!    velocity. With no points, both ends use the one segment `A → B`,
 //!    measured once, before either moves.
+//!
+//! **Arc** ([`Solve::Arc`]) is the same solve with one change: the end is
+//! pulled along `d_prev = neighbour − prev` (its direction at the start of
+//! the frame), scaled by the same `share / |d|`:
+//! `pos += d_prev · (share / |d|)`. The Verlet prediction is
+//! `2·pos − prev + g`; pulling it back along the old radius keeps the
+//! tangential part of that step whole, where pulling along the new radius
+//! (Rigid) shortens it by `L/(L + δ)` every frame (δ = the frame's stretch),
+//! which is where the rigid rope's swing energy goes. Measured by the tests
+//! in `tests/energy.rs`.
 //!
 //! The division `share / |d|` is `share · inv` with `inv` from the rope's
 //! reciprocal method `R` (or from the metric itself for [`MagnitudeLut`]).
@@ -84,7 +94,14 @@ pub enum Side {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Solve<N> {
     /// Remove the whole excess each frame (the source material's rigid rope).
+    /// It pulls each end along its *current* direction, which bleeds swing
+    /// energy (≈ `g/L` of damping a frame).
     Rigid,
+    /// Rigid, energy-faithful: remove the whole excess, pulling each end
+    /// along its direction at the *start* of the frame (`neighbour − prev`)
+    /// instead of its current one. Same cost as [`Solve::Rigid`]; a
+    /// frictionless swing keeps its energy (see the module doc).
+    Arc,
     /// Remove this fraction of the excess each frame, in `(0, 1]`
     /// (0.2 is the source material's "bouncy").
     Fraction(N),
@@ -129,12 +146,15 @@ pub struct Config<N> {
     pub solve: Option<Solve<N>>,
     /// Reeling.
     pub reel: Option<Reel<N>>,
+    /// Substeps: `2ᵏ` steps a frame for `Some(k)`, `k ∈ [1, 4]` (2 to 16
+    /// steps). See [`Rope::step`] for how the per-frame figures are split.
+    pub substeps: Option<u8>,
 }
 
 impl<N> Default for Config<N> {
     /// Every effect off.
     fn default() -> Self {
-        Self { gravity: None, friction: None, solve: None, reel: None }
+        Self { gravity: None, friction: None, solve: None, reel: None, substeps: None }
     }
 }
 
@@ -163,6 +183,12 @@ impl<N> Config<N> {
     #[must_use]
     pub fn with_reel(self, r: Reel<N>) -> Self {
         Self { reel: Some(r), ..self }
+    }
+    /// With `2ᵏ` substeps a frame (`k ∈ [1, 4]`; checked when the config
+    /// is given to a rope).
+    #[must_use]
+    pub fn with_substeps_log2(self, k: u8) -> Self {
+        Self { substeps: Some(k), ..self }
     }
 }
 
@@ -250,7 +276,12 @@ fn check_config<N: Real>(c: &Config<N>) -> Result<(), Error> {
             check(stiffness, N::from_fx(Fx::EPSILON), N::ONE, "solve.stiffness", "(0, 1]")?;
             check(damping, N::ZERO, N::ONE, "solve.damping", "[0, 1]")?;
         }
-        Some(Solve::Rigid) | None => {}
+        Some(Solve::Rigid | Solve::Arc) | None => {}
+    }
+    if let Some(k) = c.substeps {
+        if !(1..=4).contains(&k) {
+            return Err(Error::OutOfRange { field: "substeps (log2)", allowed: "[1, 4] (2 to 16 steps a frame)" });
+        }
     }
     if let Some(r) = c.reel {
         let lim = N::from_fx(REEL_RATE_LIMIT);
@@ -490,10 +521,46 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     }
 
     /// One frame: [`advance`](Self::advance), then [`constrain`](Self::constrain).
+    ///
+    /// With substeps (`2ᵏ` a frame) the frame runs as `2ᵏ` such steps of
+    /// `1/2ᵏ` frame each: velocity `pos − prev` is rescaled to the substep
+    /// (`>> k`, rounded) and back (`<< k`) around them, and each substep
+    /// uses gravity `>> 2k`, reel rate `>> k`, spring stiffness `>> 2k`,
+    /// damping `>> k` and friction `1 − (1 − f) >> k` (the first-order
+    /// split of `f` per frame). Those shifts round to the 16.16 grid: a
+    /// per-frame figure below `2ᵏ` ulp (or `4ᵏ` for gravity) loses bits.
     #[inline]
     pub fn step(&mut self) {
-        self.advance();
-        self.constrain();
+        let Some(k) = self.config.substeps else {
+            self.advance();
+            self.constrain();
+            return;
+        };
+        let k = u32::from(k);
+        let frame = self.config;
+        self.config = Config {
+            gravity: frame.gravity.map(|g| Vec2::new(g.x.shr_round(2 * k), g.y.shr_round(2 * k))),
+            friction: frame.friction.map(|f| N::ONE - (N::ONE - f).shr_round(k)),
+            solve: match frame.solve {
+                Some(Solve::Spring { stiffness, damping }) => {
+                    Some(Solve::Spring { stiffness: stiffness.shr_round(2 * k), damping: damping.shr_round(k) })
+                }
+                other => other,
+            },
+            reel: frame.reel.map(|r| Reel { rate: r.rate.shr_round(k), ..r }),
+            substeps: None,
+        };
+        for end in [&mut self.a, &mut self.b] {
+            end.prev = end.pos - end.velocity().map(|c| c.shr_round(k));
+        }
+        for _ in 0..(1u32 << k) {
+            self.advance();
+            self.constrain();
+        }
+        for end in [&mut self.a, &mut self.b] {
+            end.prev = end.pos - end.velocity().map(|c| c.shl(k));
+        }
+        self.config = frame;
     }
 
     /// Reel, spring and Verlet (steps 1–3 of the module doc). A wrapping
@@ -520,9 +587,10 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// does nothing here.
     #[inline]
     pub fn constrain(&mut self) {
-        let fraction = match self.config.solve {
-            Some(Solve::Rigid) => None,
-            Some(Solve::Fraction(f)) => Some(f),
+        let (fraction, arc) = match self.config.solve {
+            Some(Solve::Rigid) => (None, false),
+            Some(Solve::Arc) => (None, true),
+            Some(Solve::Fraction(f)) => (Some(f), false),
             Some(Solve::Spring { .. }) | None => return,
         };
         if self.a.locked && self.b.locked {
@@ -551,6 +619,22 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             Some(sb) => (sb.d, sb.len),
             None => (-sa.d, sa.len),
         };
+        if arc {
+            // pull along the start-of-frame directions, measured before
+            // either end moves
+            let (na, nb) = match (self.points.front(), self.points.back()) {
+                (Some(p0), Some(pn)) => (p0, pn),
+                _ => (self.b.prev, self.a.prev),
+            };
+            let (da_prev, db_prev) = (na - self.a.prev, nb - self.b.prev);
+            if !self.a.locked {
+                pull_along(&mut self.a.pos, sa.d, da_prev, sa.len, inv_a, share);
+            }
+            if !self.b.locked {
+                pull_along(&mut self.b.pos, db, db_prev, lb, inv_b, share);
+            }
+            return;
+        }
         if !self.a.locked {
             pull(&mut self.a.pos, sa.d, sa.len, inv_a, share);
         }
@@ -621,6 +705,18 @@ fn add_opt<N: Real>(a: Option<Vec2<N>>, b: Option<Vec2<N>>) -> Option<Vec2<N>> {
         (Some(a), Some(b)) => Some(a + b),
         (a, None) => a,
         (None, b) => b,
+    }
+}
+
+/// The Arc solve's move: `pos += dir · (share/|d|)`, `dir` the
+/// start-of-frame direction, or onto the neighbour `pos + d` when
+/// `share ≥ |d|`.
+#[inline(always)]
+fn pull_along<N: Real>(pos: &mut Vec2<N>, d: Vec2<N>, dir: Vec2<N>, len: N, inv: N::Inv, share: N) {
+    if share >= len {
+        *pos = *pos + d;
+    } else {
+        *pos = *pos + N::scale_frac(dir, share, inv, &mut NoOps);
     }
 }
 
