@@ -306,7 +306,8 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// # Errors
     /// [`Error::OutOfRange`] naming the field: a position (or `pos −
     /// velocity`) outside `[-16384, 16384)` px, a length outside
-    /// `(0, 32767]` px, or a config value outside its range.
+    /// `(0, 32767]` px, a config value outside its range, or ends so far
+    /// apart that the rope would measure more than 32767 px.
     pub fn new(a: End<N>, b: End<N>, length: N, config: Config<N>) -> Result<Self, Error> {
         check_end(&a, Side::A)?;
         check_end(&b, Side::B)?;
@@ -322,6 +323,7 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             config,
             kind: PhantomData,
         };
+        rope.check_measurable()?;
         rope.len_prev = rope.measured_length();
         Ok(rope)
     }
@@ -353,15 +355,16 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// Replaces one end (position, previous position, locked).
     ///
     /// # Errors
-    /// [`Error::OutOfRange`] if a coordinate is outside the domain; the rope
-    /// is unchanged.
+    /// [`Error::OutOfRange`] if a coordinate is outside the domain or the
+    /// rope would measure more than 32767 px; the rope is unchanged.
     pub fn set_end(&mut self, side: Side, end: End<N>) -> Result<(), Error> {
         check_end(&end, side)?;
+        let before = *self;
         match side {
             Side::A => self.a = end,
             Side::B => self.b = end,
         }
-        Ok(())
+        self.check_measurable().inspect_err(|_| *self = before)
     }
 
     /// The set length `L` (px).
@@ -427,6 +430,14 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         self.interior
     }
 
+    /// The rope as placed must measure at most [`LENGTH_MAX`]: a longer one
+    /// would saturate its measured length, and the solve would see the
+    /// wrong excess.
+    fn check_measurable(&self) -> Result<(), Error> {
+        let max = N::from_fx(LENGTH_MAX);
+        check(self.measured_length(), N::ZERO, max, "measured length", "the rope as placed must measure ≤ 32767 px")
+    }
+
     /// Validates a point to push and returns the interior length with the
     /// new segment `seg` (if there is a neighbouring point) added.
     fn grown_interior(&self, p: Vec2<N>, seg: Option<Vec2<N>>) -> Result<N, Error> {
@@ -445,26 +456,28 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     ///
     /// # Errors
     /// [`Error::Full`] at capacity; [`Error::OutOfRange`] outside the
-    /// domain, or if the interior length would pass 32767 px. On error the
-    /// rope is unchanged.
+    /// domain, or if the interior length (or the whole rope) would measure
+    /// more than 32767 px. On error the rope is unchanged.
     pub fn push_front(&mut self, p: Vec2<N>) -> Result<(), Error> {
         let interior = self.grown_interior(p, self.points.front().map(|q| q - p))?;
+        let before = *self;
         self.points.push_front(p).map_err(|_| Error::Full { capacity: CAP })?;
         self.interior = interior;
-        Ok(())
+        self.check_measurable().inspect_err(|_| *self = before)
     }
 
     /// Pushes a point on the back (end B's side).
     ///
     /// # Errors
     /// [`Error::Full`] at capacity; [`Error::OutOfRange`] outside the
-    /// domain, or if the interior length would pass 32767 px. On error the
-    /// rope is unchanged.
+    /// domain, or if the interior length (or the whole rope) would measure
+    /// more than 32767 px. On error the rope is unchanged.
     pub fn push_back(&mut self, p: Vec2<N>) -> Result<(), Error> {
         let interior = self.grown_interior(p, self.points.back().map(|q| p - q))?;
+        let before = *self;
         self.points.push_back(p).map_err(|_| Error::Full { capacity: CAP })?;
         self.interior = interior;
-        Ok(())
+        self.check_measurable().inspect_err(|_| *self = before)
     }
 
     /// Pops the front point.
@@ -716,7 +729,10 @@ fn pull_along<N: Real>(pos: &mut Vec2<N>, d: Vec2<N>, dir: Vec2<N>, len: N, inv:
     if share >= len {
         *pos = *pos + d;
     } else {
-        *pos = *pos + N::scale_frac(dir, share, inv, &mut NoOps);
+        // `dir` is not `d`: the move can leave the convex hull of the end
+        // and its neighbour, so clamp into the domain again
+        let moved = *pos + N::scale_frac(dir, share, inv, &mut NoOps);
+        *pos = moved.clamp(N::from_fx(-POS_LIMIT), N::from_fx(POS_LIMIT));
     }
 }
 
