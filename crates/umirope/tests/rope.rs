@@ -173,12 +173,31 @@ fn bad_values_name_their_field_and_change_nothing() {
     assert_eq!(field(r.set_end(Side::A, End::free(Vec2::new(Fx::ZERO, Fx::MAX))).unwrap_err()), "a.pos.y");
     assert_eq!(r, ok);
     // the interior may not outgrow the longest length
-    let mut r = FxRope::<4>::new(End::free(v(0.0, 0.0)), End::free(v(1.0, 1.0)), fx!(10), Config::rigid()).unwrap();
+    let mut r =
+        FxRope::<4>::new(End::free(v(-16000.0, 10.0)), End::free(v(16000.0, 10.0)), fx!(10), Config::rigid()).unwrap();
     r.push_back(v(-16000.0, 0.0)).unwrap();
     r.push_back(v(16000.0, 0.0)).unwrap();
     let before = r;
     assert_eq!(field(r.push_back(v(16000.0, 1000.0)).unwrap_err()), "point (interior length)");
     assert_eq!(r, before);
+    // nor the whole rope: ends 16000 px from their pulley (the single
+    // segment is fine, the total is not)
+    let mut r =
+        FxRope::<4>::new(End::free(v(-8000.0, 0.0)), End::free(v(8000.0, 0.0)), fx!(10), Config::rigid()).unwrap();
+    r.push_back(v(0.0, 16000.0)).unwrap_err();
+    let before = r;
+    assert_eq!(field(r.push_back(v(0.0, 16000.0)).unwrap_err()), "measured length");
+    assert_eq!(r, before);
+    let mut r =
+        FxRope::<4>::new(End::free(v(-16000.0, -16000.0)), End::free(v(-16000.0, -15000.0)), fx!(10), Config::rigid())
+            .unwrap();
+    let before = r;
+    assert_eq!(field(r.set_end(Side::B, End::free(v(16000.0, 16000.0))).unwrap_err()), "measured length");
+    assert_eq!(r, before);
+    let e =
+        FxRope::<4>::new(End::free(v(-16000.0, -16000.0)), End::free(v(16000.0, 16000.0)), fx!(10), Config::rigid())
+            .unwrap_err();
+    assert_eq!(field(e), "measured length");
 }
 
 /// Degenerate geometry is handled, not divided by.
@@ -203,7 +222,7 @@ fn degenerate_geometry() {
     let big = Config::rigid().with_gravity(Vec2::new(fx!(64), fx!(-64)));
     let mut r = FxRope::<2>::new(
         End::free(edge).with_velocity(Vec2::new(fx!(1000), fx!(-1000))),
-        End::free(-edge),
+        End::free(Vec2::new(POS_LIMIT - fx!(30000), -POS_LIMIT)),
         LENGTH_MAX,
         big,
     )
