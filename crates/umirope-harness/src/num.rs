@@ -31,11 +31,7 @@ pub trait SimReal: Real + 'static {
 #[must_use]
 pub fn fx_from_f64(x: f64) -> Option<Fx> {
     let r = (x * 65536.0).round();
-    if r.is_finite() && r >= i32::MIN as f64 && r <= i32::MAX as f64 {
-        Some(Fx::from_bits(r as i32))
-    } else {
-        None
-    }
+    if r.is_finite() && r >= i32::MIN as f64 && r <= i32::MAX as f64 { Some(Fx::from_bits(r as i32)) } else { None }
 }
 
 /// `x` quantised to 16.16 and back (saturating; NaN stays NaN).
@@ -56,12 +52,15 @@ pub fn fx_to_f64(x: Fx) -> f64 {
 
 impl SimReal for Fx {
     const KIND: &'static str = "16.16";
+    #[inline]
     fn from_f64(x: f64) -> Option<Self> {
         fx_from_f64(x)
     }
+    #[inline]
     fn to_f64(self) -> f64 {
         fx_to_f64(self)
     }
+    #[inline]
     fn bits(self) -> Option<i32> {
         Some(self.to_bits())
     }
@@ -73,24 +72,28 @@ pub struct F64(pub f64);
 
 impl Add for F64 {
     type Output = Self;
+    #[inline]
     fn add(self, o: Self) -> Self {
         Self(self.0 + o.0)
     }
 }
 impl Sub for F64 {
     type Output = Self;
+    #[inline]
     fn sub(self, o: Self) -> Self {
         Self(self.0 - o.0)
     }
 }
 impl Mul for F64 {
     type Output = Self;
+    #[inline]
     fn mul(self, o: Self) -> Self {
         Self(self.0 * o.0)
     }
 }
 impl Neg for F64 {
     type Output = Self;
+    #[inline]
     fn neg(self) -> Self {
         Self(-self.0)
     }
@@ -100,21 +103,35 @@ impl Real for F64 {
     type Inv = f64;
     const ZERO: Self = Self(0.0);
     const ONE: Self = Self(1.0);
+    #[inline]
     fn from_fx(x: Fx) -> Self {
         Self(fx_to_f64(x))
     }
+    #[inline]
     fn abs(self) -> Self {
         Self(self.0.abs())
     }
+    #[inline]
     fn min(self, o: Self) -> Self {
         Self(self.0.min(o.0))
     }
+    #[inline]
     fn max(self, o: Self) -> Self {
         Self(self.0.max(o.0))
     }
+    #[inline]
     fn shr(self, k: u32) -> Self {
         Self(self.0 * 0.5f64.powi(k as i32))
     }
+    #[inline]
+    fn shr_round(self, k: u32) -> Self {
+        self.shr(k)
+    }
+    #[inline]
+    fn shl(self, k: u32) -> Self {
+        Self(self.0 * 2f64.powi(k as i32))
+    }
+    #[inline]
     fn hypot<O: Ops>(v: Vec2<Self>, ops: &mut O) -> Self {
         ops.op(Op::MulFull);
         ops.op(Op::MulFull);
@@ -122,21 +139,26 @@ impl Real for F64 {
         ops.op(Op::SqrtLoop);
         Self((v.x.0 * v.x.0 + v.y.0 * v.y.0).sqrt())
     }
+    #[inline]
     fn hypot_lut<const N: usize, const NR: u32, O: Ops>(v: Vec2<Self>, ops: &mut O) -> (Self, f64) {
         let len = Self::hypot(v, ops);
         (len, len.recip_lut::<N, NR, O>(ops))
     }
+    #[inline]
     fn recip_lut<const N: usize, const NR: u32, O: Ops>(self, ops: &mut O) -> f64 {
         ops.op(Op::Div);
         if self.0 > 0.0 { 1.0 / self.0 } else { 0.0 }
     }
+    #[inline]
     fn recip_int<const N: usize, O: Ops>(self, ops: &mut O) -> f64 {
         self.recip_lut::<N, 0, O>(ops)
     }
+    #[inline]
     fn mul_inv<O: Ops>(self, inv: f64, ops: &mut O) -> Self {
         ops.op(Op::MulFull);
         Self(self.0 * inv)
     }
+    #[inline]
     fn scale_frac<O: Ops>(v: Vec2<Self>, num: Self, inv: f64, ops: &mut O) -> Vec2<Self> {
         ops.op(Op::MulFull);
         ops.op(Op::Cmp);
@@ -149,12 +171,15 @@ impl Real for F64 {
 
 impl SimReal for F64 {
     const KIND: &'static str = "f64";
+    #[inline]
     fn from_f64(x: f64) -> Option<Self> {
         x.is_finite().then_some(Self(x))
     }
+    #[inline]
     fn to_f64(self) -> f64 {
         self.0
     }
+    #[inline]
     fn bits(self) -> Option<i32> {
         None
     }
@@ -177,6 +202,9 @@ pub struct OpCounts {
     pub shift: u64,
     /// Bits shifted in all.
     pub shift_bits: u64,
+    /// SNES cycles of those shifts, each charged by its own distance
+    /// ([`crate::cost::shift_cycles`]).
+    pub shift_cycles: u64,
     /// Compares, min/max, abs.
     pub cmp: u64,
     /// Leading-zero counts.
@@ -194,6 +222,7 @@ impl OpCounts {
         self.mul_full + self.mul_half + self.mul_narrow
     }
 
+    #[inline]
     fn record(&mut self, op: Op) {
         match op {
             Op::MulFull => self.mul_full += 1,
@@ -204,6 +233,7 @@ impl OpCounts {
             Op::Shift(b) => {
                 self.shift += 1;
                 self.shift_bits += u64::from(b);
+                self.shift_cycles += crate::cost::shift_cycles(u64::from(b));
             }
             Op::Cmp => self.cmp += 1,
             Op::Clz => self.clz += 1,
@@ -231,6 +261,7 @@ pub fn count<T>(f: impl FnOnce() -> T) -> (T, OpCounts) {
 pub struct Recorder;
 
 impl Ops for Recorder {
+    #[inline]
     fn op(&mut self, op: Op) {
         COUNTS.with(|c| c.borrow_mut().record(op));
     }
@@ -245,12 +276,14 @@ fn rec(op: Op) {
 pub struct Counted<N>(pub N);
 
 impl<N: fmt::Debug> fmt::Debug for Counted<N> {
+    #[inline]
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         self.0.fmt(f)
     }
 }
 
 impl<N: PartialOrd> PartialOrd for Counted<N> {
+    #[inline]
     fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
         rec(Op::Cmp);
         self.0.partial_cmp(&o.0)
@@ -259,6 +292,7 @@ impl<N: PartialOrd> PartialOrd for Counted<N> {
 
 impl<N: Real> Add for Counted<N> {
     type Output = Self;
+    #[inline]
     fn add(self, o: Self) -> Self {
         rec(Op::Add);
         Self(self.0 + o.0)
@@ -266,6 +300,7 @@ impl<N: Real> Add for Counted<N> {
 }
 impl<N: Real> Sub for Counted<N> {
     type Output = Self;
+    #[inline]
     fn sub(self, o: Self) -> Self {
         rec(Op::Add);
         Self(self.0 - o.0)
@@ -273,6 +308,7 @@ impl<N: Real> Sub for Counted<N> {
 }
 impl<N: Real> Mul for Counted<N> {
     type Output = Self;
+    #[inline]
     fn mul(self, o: Self) -> Self {
         rec(Op::MulFull);
         Self(self.0 * o.0)
@@ -280,6 +316,7 @@ impl<N: Real> Mul for Counted<N> {
 }
 impl<N: Real> Neg for Counted<N> {
     type Output = Self;
+    #[inline]
     fn neg(self) -> Self {
         rec(Op::Add);
         Self(-self.0)
@@ -294,41 +331,63 @@ impl<N: Real> Real for Counted<N> {
     type Inv = N::Inv;
     const ZERO: Self = Self(N::ZERO);
     const ONE: Self = Self(N::ONE);
+    #[inline]
     fn from_fx(x: Fx) -> Self {
         Self(N::from_fx(x))
     }
+    #[inline]
     fn abs(self) -> Self {
         rec(Op::Cmp);
         Self(self.0.abs())
     }
+    #[inline]
     fn min(self, o: Self) -> Self {
         rec(Op::Cmp);
         Self(self.0.min(o.0))
     }
+    #[inline]
     fn max(self, o: Self) -> Self {
         rec(Op::Cmp);
         Self(self.0.max(o.0))
     }
+    #[inline]
     fn shr(self, k: u32) -> Self {
         rec(Op::Shift(k as u8));
         Self(self.0.shr(k))
     }
+    #[inline]
+    fn shr_round(self, k: u32) -> Self {
+        rec(Op::Add);
+        rec(Op::Shift(k as u8));
+        Self(self.0.shr_round(k))
+    }
+    #[inline]
+    fn shl(self, k: u32) -> Self {
+        rec(Op::Shift(k as u8));
+        Self(self.0.shl(k))
+    }
+    #[inline]
     fn hypot<O: Ops>(v: Vec2<Self>, _ops: &mut O) -> Self {
         Self(N::hypot(inner(v), &mut Recorder))
     }
+    #[inline]
     fn hypot_lut<const T: usize, const NR: u32, O: Ops>(v: Vec2<Self>, _ops: &mut O) -> (Self, N::Inv) {
         let (l, i) = N::hypot_lut::<T, NR, _>(inner(v), &mut Recorder);
         (Self(l), i)
     }
+    #[inline]
     fn recip_lut<const T: usize, const NR: u32, O: Ops>(self, _ops: &mut O) -> N::Inv {
         self.0.recip_lut::<T, NR, _>(&mut Recorder)
     }
+    #[inline]
     fn recip_int<const T: usize, O: Ops>(self, _ops: &mut O) -> N::Inv {
         self.0.recip_int::<T, _>(&mut Recorder)
     }
+    #[inline]
     fn mul_inv<O: Ops>(self, inv: N::Inv, _ops: &mut O) -> Self {
         Self(self.0.mul_inv(inv, &mut Recorder))
     }
+    #[inline]
     fn scale_frac<O: Ops>(v: Vec2<Self>, num: Self, inv: N::Inv, _ops: &mut O) -> Vec2<Self> {
         let r = N::scale_frac(inner(v), num.0, inv, &mut Recorder);
         Vec2::new(Self(r.x), Self(r.y))
@@ -337,12 +396,15 @@ impl<N: Real> Real for Counted<N> {
 
 impl<N: SimReal> SimReal for Counted<N> {
     const KIND: &'static str = "counted";
+    #[inline]
     fn from_f64(x: f64) -> Option<Self> {
         N::from_f64(x).map(Self)
     }
+    #[inline]
     fn to_f64(self) -> f64 {
         self.0.to_f64()
     }
+    #[inline]
     fn bits(self) -> Option<i32> {
         self.0.bits()
     }

@@ -86,6 +86,9 @@ impl RefMetric {
 pub enum RefSolve {
     /// Remove the whole excess each frame.
     Rigid,
+    /// Remove the whole excess each frame, pulling each end along its
+    /// start-of-frame direction `neighbour − prev` (energy-faithful).
+    Arc,
     /// Remove this fraction of the excess each frame, in `(0, 1]`.
     Fraction(f64),
     /// A spring: tension `k·excess + c·(stretch rate)` as an acceleration
@@ -125,31 +128,20 @@ impl RefEnd {
     /// A free end at rest at `pos`.
     #[must_use]
     pub fn free(pos: DVec2) -> Self {
-        Self {
-            pos,
-            prev: pos,
-            locked: false,
-        }
+        Self { pos, prev: pos, locked: false }
     }
 
     /// A locked end at `pos`.
     #[must_use]
     pub fn locked(pos: DVec2) -> Self {
-        Self {
-            pos,
-            prev: pos,
-            locked: true,
-        }
+        Self { pos, prev: pos, locked: true }
     }
 
     /// The same end moving at `v` px/frame.
     #[must_use]
     pub fn with_velocity(self, v: DVec2) -> Self {
         // prev = pos − v
-        Self {
-            prev: self.pos - v,
-            ..self
-        }
+        Self { prev: self.pos - v, ..self }
     }
 
     /// The velocity, px/frame.
@@ -205,6 +197,8 @@ pub struct RefRope {
     pub friction: Option<f64>,
     /// Reeling.
     pub reel: Option<RefReel>,
+    /// Steps a frame (1: no substeps).
+    pub substeps: u32,
     /// The length the spring saw last frame.
     len_prev: f64,
 }
@@ -225,6 +219,7 @@ impl RefRope {
             gravity: None,
             friction: None,
             reel: None,
+            substeps: 1,
             len_prev: 0.0,
         };
         rope.len_prev = rope.measured_length();
@@ -234,37 +229,25 @@ impl RefRope {
     /// With a solve.
     #[must_use]
     pub fn with_solve(self, solve: RefSolve) -> Self {
-        Self {
-            solve: Some(solve),
-            ..self
-        }
+        Self { solve: Some(solve), ..self }
     }
 
     /// With gravity (px/frame²).
     #[must_use]
     pub fn with_gravity(self, gravity: DVec2) -> Self {
-        Self {
-            gravity: Some(gravity),
-            ..self
-        }
+        Self { gravity: Some(gravity), ..self }
     }
 
     /// With friction.
     #[must_use]
     pub fn with_friction(self, friction: f64) -> Self {
-        Self {
-            friction: Some(friction),
-            ..self
-        }
+        Self { friction: Some(friction), ..self }
     }
 
     /// With reeling.
     #[must_use]
     pub fn with_reel(self, reel: RefReel) -> Self {
-        Self {
-            reel: Some(reel),
-            ..self
-        }
+        Self { reel: Some(reel), ..self }
     }
 
     /// The length the spring saw last frame (px).
@@ -286,11 +269,7 @@ impl RefRope {
     pub fn set_reel_rate(&mut self, rate: f64) {
         self.reel = Some(match self.reel {
             Some(r) => RefReel { rate, ..r },
-            None => RefReel {
-                rate,
-                min: LENGTH_MIN,
-                max: LENGTH_MAX,
-            },
+            None => RefReel { rate, min: LENGTH_MIN, max: LENGTH_MAX },
         });
         self.sync_len_prev();
     }
@@ -307,11 +286,7 @@ impl RefRope {
 
     /// Pops the front point, if any.
     pub fn pop_front(&mut self) -> Option<DVec2> {
-        if self.points.is_empty() {
-            None
-        } else {
-            Some(self.points.remove(0))
-        }
+        if self.points.is_empty() { None } else { Some(self.points.remove(0)) }
     }
 
     /// Pops the back point, if any.
@@ -339,10 +314,35 @@ impl RefRope {
     }
 
     /// One frame: [`advance`](Self::advance) then
-    /// [`constrain`](Self::constrain).
+    /// [`constrain`](Self::constrain); with `n = substeps > 1`, `n` such
+    /// steps of `1/n` frame: velocity `/n` before and `·n` after, and per
+    /// step gravity `/n²`, reel rate `/n`, spring stiffness `/n²`, damping
+    /// `/n`, friction `1 − (1 − f)/n`.
     pub fn step(&mut self) {
-        self.advance();
-        self.constrain();
+        if self.substeps <= 1 {
+            self.advance();
+            self.constrain();
+            return;
+        }
+        let n = f64::from(self.substeps);
+        let frame = (self.gravity, self.friction, self.solve, self.reel);
+        self.gravity = frame.0.map(|g| g / (n * n));
+        self.friction = frame.1.map(|f| 1.0 - (1.0 - f) / n);
+        if let Some(RefSolve::Spring { stiffness, damping }) = frame.2 {
+            self.solve = Some(RefSolve::Spring { stiffness: stiffness / (n * n), damping: damping / n });
+        }
+        self.reel = frame.3.map(|r| RefReel { rate: r.rate / n, ..r });
+        for end in [&mut self.a, &mut self.b] {
+            end.prev = end.pos - end.velocity() / n;
+        }
+        for _ in 0..self.substeps {
+            self.advance();
+            self.constrain();
+        }
+        for end in [&mut self.a, &mut self.b] {
+            end.prev = end.pos - end.velocity() * n;
+        }
+        (self.gravity, self.friction, self.solve, self.reel) = frame;
     }
 
     /// The neighbours of A and B, measured before anything moves: A's
@@ -402,9 +402,10 @@ impl RefRope {
 
     /// The positional solve (step 4); nothing for a spring or no solve.
     pub fn constrain(&mut self) {
-        let fraction = match self.solve {
-            Some(RefSolve::Rigid) => 1.0,
-            Some(RefSolve::Fraction(f)) => f,
+        let (fraction, arc) = match self.solve {
+            Some(RefSolve::Rigid) => (1.0, false),
+            Some(RefSolve::Arc) => (1.0, true),
+            Some(RefSolve::Fraction(f)) => (f, false),
             Some(RefSolve::Spring { .. }) | None => return,
         };
         if self.a.locked && self.b.locked {
@@ -418,14 +419,15 @@ impl RefRope {
         // amount = excess · fraction
         let amount = excess * fraction;
         // share = amount/2 with both ends free, else amount
-        let share = if !self.a.locked && !self.b.locked {
-            amount / 2.0
-        } else {
-            amount
-        };
+        let share = if !self.a.locked && !self.b.locked { amount / 2.0 } else { amount };
         let (na, nb) = self.neighbours();
+        // the start-of-frame neighbours, for the arc solve's directions
+        let (pa, pb) = match (self.points.first(), self.points.last()) {
+            (Some(&p0), Some(&pn)) => (p0, pn),
+            _ => (self.b.prev, self.a.prev),
+        };
         let metric = self.metric;
-        let pull = |end: &mut RefEnd, neighbour: DVec2| {
+        let pull = |end: &mut RefEnd, neighbour: DVec2, old_neighbour: DVec2| {
             if end.locked {
                 return;
             }
@@ -435,13 +437,16 @@ impl RefRope {
             if share >= dist {
                 // never past the neighbour
                 end.pos = neighbour;
+            } else if arc {
+                // pos += (old_neighbour − prev) · (share / |d|)
+                end.pos += (old_neighbour - end.prev) * (share / dist);
             } else {
                 // pos += d · (share / |d|)
                 end.pos += d * (share / dist);
             }
         };
-        pull(&mut self.a, na);
-        pull(&mut self.b, nb);
+        pull(&mut self.a, na, pa);
+        pull(&mut self.b, nb, pb);
     }
 }
 
@@ -465,20 +470,10 @@ mod tests {
         close(a.x, b.x, tol) && close(a.y, b.y, tol)
     }
 
-    const ALL_METRICS: [RefMetric; 3] = [
-        RefMetric::Magnitude,
-        RefMetric::Manhattan,
-        RefMetric::Octagonal,
-    ];
+    const ALL_METRICS: [RefMetric; 3] = [RefMetric::Magnitude, RefMetric::Manhattan, RefMetric::Octagonal];
 
-    const ALL_SOLVES: [RefSolve; 3] = [
-        RefSolve::Rigid,
-        RefSolve::Fraction(0.2),
-        RefSolve::Spring {
-            stiffness: 0.5,
-            damping: 0.1,
-        },
-    ];
+    const ALL_SOLVES: [RefSolve; 3] =
+        [RefSolve::Rigid, RefSolve::Fraction(0.2), RefSolve::Spring { stiffness: 0.5, damping: 0.1 }];
 
     #[test]
     fn metrics() {
@@ -499,27 +494,16 @@ mod tests {
 
     #[test]
     fn measured_length_sums_all_segments() {
-        let mut rope = RefRope::new(
-            RefEnd::locked(v(0.0, 0.0)),
-            RefEnd::free(v(100.0, 300.0)),
-            1.0,
-            RefMetric::Magnitude,
-        );
+        let mut rope =
+            RefRope::new(RefEnd::locked(v(0.0, 0.0)), RefEnd::free(v(100.0, 300.0)), 1.0, RefMetric::Magnitude);
         assert_eq!(rope.measured_length(), 100.0 * 10f64.sqrt());
         rope.push_back(v(100.0, 0.0));
         rope.push_back(v(100.0, 100.0));
         assert_eq!(rope.measured_length(), 400.0);
         rope.push_front(v(0.0, -30.0));
-        assert_eq!(
-            rope.points,
-            vec![v(0.0, -30.0), v(100.0, 0.0), v(100.0, 100.0)]
-        );
+        assert_eq!(rope.points, vec![v(0.0, -30.0), v(100.0, 0.0), v(100.0, 100.0)]);
         // 30 + √(100² + 30²) + 100 + 200
-        assert!(close(
-            rope.measured_length(),
-            330.0 + 10900f64.sqrt(),
-            1e-12
-        ));
+        assert!(close(rope.measured_length(), 330.0 + 10900f64.sqrt(), 1e-12));
         assert_eq!(rope.pop_front(), Some(v(0.0, -30.0)));
         assert_eq!(rope.pop_back(), Some(v(100.0, 100.0)));
         assert_eq!(rope.pop_back(), Some(v(100.0, 0.0)));
@@ -551,14 +535,8 @@ mod tests {
                 for n in 1..=100 {
                     rope.step();
                     let n = f64::from(n);
-                    assert!(
-                        vclose(rope.a.pos, ballistic(xa, vel, g, n), 1e-9),
-                        "{metric:?} {solve:?}"
-                    );
-                    assert!(
-                        vclose(rope.b.pos, ballistic(xb, vel, g, n), 1e-9),
-                        "{metric:?} {solve:?}"
-                    );
+                    assert!(vclose(rope.a.pos, ballistic(xa, vel, g, n), 1e-9), "{metric:?} {solve:?}");
+                    assert!(vclose(rope.b.pos, ballistic(xb, vel, g, n), 1e-9), "{metric:?} {solve:?}");
                     assert!(vclose(rope.b.velocity(), vel + g * (n + 1.0) - g, 1e-9));
                 }
                 // a slack spring still tracks the length it saw
@@ -574,23 +552,14 @@ mod tests {
         // A locked, a point above B; B falls 50 frames (≈ 319 px) inside L = 1000
         let g = v(0.0, G);
         let xb = v(40.0, 0.0);
-        let mut rope = RefRope::new(
-            RefEnd::locked(v(0.0, 0.0)),
-            RefEnd::free(xb),
-            1000.0,
-            RefMetric::Magnitude,
-        )
-        .with_solve(RefSolve::Rigid)
-        .with_gravity(g);
+        let mut rope = RefRope::new(RefEnd::locked(v(0.0, 0.0)), RefEnd::free(xb), 1000.0, RefMetric::Magnitude)
+            .with_solve(RefSolve::Rigid)
+            .with_gravity(g);
         rope.push_back(v(20.0, -20.0));
         for n in 1..=50 {
             rope.step();
             assert!(rope.excess() < 0.0);
-            assert!(vclose(
-                rope.b.pos,
-                ballistic(xb, DVec2::ZERO, g, f64::from(n)),
-                1e-9
-            ));
+            assert!(vclose(rope.b.pos, ballistic(xb, DVec2::ZERO, g, f64::from(n)), 1e-9));
         }
     }
 
@@ -631,13 +600,8 @@ mod tests {
     fn rigid_solve_reaches_set_length() {
         for metric in ALL_METRICS {
             // one end locked: the free one takes the whole excess
-            let mut rope = RefRope::new(
-                RefEnd::locked(v(0.0, 0.0)),
-                RefEnd::free(v(300.0, 400.0)),
-                100.0,
-                metric,
-            )
-            .with_solve(RefSolve::Rigid);
+            let mut rope = RefRope::new(RefEnd::locked(v(0.0, 0.0)), RefEnd::free(v(300.0, 400.0)), 100.0, metric)
+                .with_solve(RefSolve::Rigid);
             assert!(rope.excess() > 0.0);
             rope.constrain();
             assert!(close(rope.measured_length(), 100.0, 1e-9), "{metric:?}");
@@ -647,8 +611,7 @@ mod tests {
 
             // both free: each takes half, and both move
             let (pa, pb) = (v(-50.0, 10.0), v(250.0, 70.0));
-            let mut rope = RefRope::new(RefEnd::free(pa), RefEnd::free(pb), 100.0, metric)
-                .with_solve(RefSolve::Rigid);
+            let mut rope = RefRope::new(RefEnd::free(pa), RefEnd::free(pb), 100.0, metric).with_solve(RefSolve::Rigid);
             let half = rope.excess() / 2.0;
             rope.constrain();
             assert!(close(rope.measured_length(), 100.0, 1e-9), "{metric:?}");
@@ -656,14 +619,9 @@ mod tests {
             assert!(close(metric.length(rope.b.pos - pb), half, 1e-9));
 
             // taut at rest under gravity: every frame ends at L
-            let mut rope = RefRope::new(
-                RefEnd::locked(v(0.0, 0.0)),
-                RefEnd::free(v(60.0, 0.0)),
-                100.0,
-                metric,
-            )
-            .with_solve(RefSolve::Rigid)
-            .with_gravity(v(0.0, G));
+            let mut rope = RefRope::new(RefEnd::locked(v(0.0, 0.0)), RefEnd::free(v(60.0, 0.0)), 100.0, metric)
+                .with_solve(RefSolve::Rigid)
+                .with_gravity(v(0.0, G));
             for _ in 0..1000 {
                 rope.step();
                 assert!(rope.excess() <= 1e-9);
@@ -675,13 +633,9 @@ mod tests {
     #[test]
     fn solve_with_points_and_overshoot() {
         // A → (100,0) → (100,100) → B at (100,300): 400 px
-        let mut rope = RefRope::new(
-            RefEnd::locked(v(0.0, 0.0)),
-            RefEnd::free(v(100.0, 300.0)),
-            250.0,
-            RefMetric::Magnitude,
-        )
-        .with_solve(RefSolve::Rigid);
+        let mut rope =
+            RefRope::new(RefEnd::locked(v(0.0, 0.0)), RefEnd::free(v(100.0, 300.0)), 250.0, RefMetric::Magnitude)
+                .with_solve(RefSolve::Rigid);
         rope.push_back(v(100.0, 0.0));
         rope.push_back(v(100.0, 100.0));
         rope.constrain();
@@ -698,13 +652,9 @@ mod tests {
 
     #[test]
     fn fraction_solve_removes_its_fraction() {
-        let mut rope = RefRope::new(
-            RefEnd::locked(v(0.0, 0.0)),
-            RefEnd::free(v(0.0, 200.0)),
-            100.0,
-            RefMetric::Octagonal,
-        )
-        .with_solve(RefSolve::Fraction(0.2));
+        let mut rope =
+            RefRope::new(RefEnd::locked(v(0.0, 0.0)), RefEnd::free(v(0.0, 200.0)), 100.0, RefMetric::Octagonal)
+                .with_solve(RefSolve::Fraction(0.2));
         // excess 100 → 80 → 64 …
         for i in 1..=5 {
             rope.constrain();
@@ -715,18 +665,11 @@ mod tests {
     #[test]
     fn spring_pull() {
         let (k, c) = (0.1, 0.5);
-        let spring = RefSolve::Spring {
-            stiffness: k,
-            damping: c,
-        };
+        let spring = RefSolve::Spring { stiffness: k, damping: c };
         // both free, 150 px apart, L = 100: T = k·50 = 5 on each end
-        let mut rope = RefRope::new(
-            RefEnd::free(v(0.0, 0.0)),
-            RefEnd::free(v(150.0, 0.0)),
-            100.0,
-            RefMetric::Magnitude,
-        )
-        .with_solve(spring);
+        let mut rope =
+            RefRope::new(RefEnd::free(v(0.0, 0.0)), RefEnd::free(v(150.0, 0.0)), 100.0, RefMetric::Magnitude)
+                .with_solve(spring);
         rope.step();
         assert_eq!(rope.a.pos, v(5.0, 0.0));
         assert_eq!(rope.b.pos, v(145.0, 0.0));
@@ -740,21 +683,10 @@ mod tests {
         assert_eq!(rope.len_prev(), 140.0);
 
         // T/|d| clamps to 1: the pull never passes the neighbour in a frame
-        let mut rope = RefRope::new(
-            RefEnd::locked(v(0.0, 0.0)),
-            RefEnd::free(v(0.0, 300.0)),
-            1.0,
-            RefMetric::Manhattan,
-        )
-        .with_solve(RefSolve::Spring {
-            stiffness: 1.0,
-            damping: 0.0,
-        })
-        .with_reel(RefReel {
-            rate: 0.0,
-            min: 1.0,
-            max: 1.0,
-        });
+        let mut rope =
+            RefRope::new(RefEnd::locked(v(0.0, 0.0)), RefEnd::free(v(0.0, 300.0)), 1.0, RefMetric::Manhattan)
+                .with_solve(RefSolve::Spring { stiffness: 1.0, damping: 0.0 })
+                .with_reel(RefReel { rate: 0.0, min: 1.0, max: 1.0 });
         rope.push_back(v(0.0, 299.0));
         rope.advance();
         assert_eq!(rope.b.pos, v(0.0, 299.0));
@@ -789,18 +721,10 @@ mod tests {
 
     #[test]
     fn reel_clamps() {
-        let reel = RefReel {
-            rate: 10.0,
-            min: 50.0,
-            max: 120.0,
-        };
-        let mut rope = RefRope::new(
-            RefEnd::locked(v(0.0, 0.0)),
-            RefEnd::free(v(0.0, 100.0)),
-            100.0,
-            RefMetric::Magnitude,
-        )
-        .with_reel(reel);
+        let reel = RefReel { rate: 10.0, min: 50.0, max: 120.0 };
+        let mut rope =
+            RefRope::new(RefEnd::locked(v(0.0, 0.0)), RefEnd::free(v(0.0, 100.0)), 100.0, RefMetric::Magnitude)
+                .with_reel(reel);
         let mut lengths = Vec::new();
         for _ in 0..4 {
             rope.step();
@@ -808,13 +732,7 @@ mod tests {
         }
         assert_eq!(lengths, [110.0, 120.0, 120.0, 120.0]);
         rope.set_reel_rate(-30.0);
-        assert_eq!(
-            rope.reel,
-            Some(RefReel {
-                rate: -30.0,
-                ..reel
-            })
-        );
+        assert_eq!(rope.reel, Some(RefReel { rate: -30.0, ..reel }));
         lengths.clear();
         for _ in 0..4 {
             rope.step();
@@ -823,22 +741,10 @@ mod tests {
         assert_eq!(lengths, [90.0, 60.0, 50.0, 50.0]);
 
         // off → on with the core's limits, and len_prev resynced
-        let mut rope = RefRope::new(
-            RefEnd::locked(v(0.0, 0.0)),
-            RefEnd::free(v(0.0, 5.0)),
-            3.0,
-            RefMetric::Magnitude,
-        );
+        let mut rope = RefRope::new(RefEnd::locked(v(0.0, 0.0)), RefEnd::free(v(0.0, 5.0)), 3.0, RefMetric::Magnitude);
         rope.b.pos = v(0.0, 7.0);
         rope.set_reel_rate(-2.0);
-        assert_eq!(
-            rope.reel,
-            Some(RefReel {
-                rate: -2.0,
-                min: LENGTH_MIN,
-                max: LENGTH_MAX
-            })
-        );
+        assert_eq!(rope.reel, Some(RefReel { rate: -2.0, min: LENGTH_MIN, max: LENGTH_MAX }));
         assert_eq!(rope.len_prev(), 7.0);
         rope.step();
         assert_eq!(rope.length, 1.0);
@@ -851,18 +757,10 @@ mod tests {
         assert_eq!(rope.length, LENGTH_MAX);
 
         // reeling in a rigid rope pulls the end in, the same frame
-        let mut rope = RefRope::new(
-            RefEnd::locked(v(0.0, 0.0)),
-            RefEnd::free(v(0.0, 100.0)),
-            100.0,
-            RefMetric::Magnitude,
-        )
-        .with_solve(RefSolve::Rigid)
-        .with_reel(RefReel {
-            rate: -1.0,
-            min: 10.0,
-            max: 200.0,
-        });
+        let mut rope =
+            RefRope::new(RefEnd::locked(v(0.0, 0.0)), RefEnd::free(v(0.0, 100.0)), 100.0, RefMetric::Magnitude)
+                .with_solve(RefSolve::Rigid)
+                .with_reel(RefReel { rate: -1.0, min: 10.0, max: 200.0 });
         rope.step();
         assert_eq!(rope.b.pos, v(0.0, 99.0));
     }
@@ -875,14 +773,9 @@ mod tests {
     fn pendulum(theta0: f64, len: f64, half_swings: usize) -> (Vec<f64>, Vec<f64>) {
         let pivot = v(0.0, 0.0);
         let bob = pivot + v(theta0.sin(), theta0.cos()) * len;
-        let mut rope = RefRope::new(
-            RefEnd::locked(pivot),
-            RefEnd::free(bob),
-            len,
-            RefMetric::Magnitude,
-        )
-        .with_solve(RefSolve::Rigid)
-        .with_gravity(v(0.0, G));
+        let mut rope = RefRope::new(RefEnd::locked(pivot), RefEnd::free(bob), len, RefMetric::Magnitude)
+            .with_solve(RefSolve::Rigid)
+            .with_gravity(v(0.0, G));
         let (mut crossings, mut amps) = (Vec::new(), Vec::new());
         let mut x_old = bob.x - pivot.x;
         let mut amp = theta0;
@@ -919,10 +812,7 @@ mod tests {
             let measured = (c[16] - c[0]) / 8.0;
             let formula = period_formula(theta0, len, G);
             let err = measured / formula - 1.0;
-            println!(
-                "θ₀ = {theta0}: period {measured:.4} frames, formula {formula:.4}, {:+.4}%",
-                err * 100.0
-            );
+            println!("θ₀ = {theta0}: period {measured:.4} frames, formula {formula:.4}, {:+.4}%", err * 100.0);
             assert!(err.abs() < 0.005, "θ₀ = {theta0}: {measured} vs {formula}");
         }
     }
@@ -947,10 +837,7 @@ mod tests {
                     amps[i],
                     err * 100.0
                 );
-                assert!(
-                    err.abs() < 0.002,
-                    "θ₀ = {theta0}, half swing {i}: {half} vs {formula}"
-                );
+                assert!(err.abs() < 0.002, "θ₀ = {theta0}, half swing {i}: {half} vs {formula}");
             }
             // small amplitude once decayed: e^(−γ·T/4) per half swing
             let ratio = amps[7] / amps[6];

@@ -25,6 +25,9 @@ pub struct Scene {
     /// Velocity multiplier per frame, `[0, 1]`. Used only with `Effect::Friction`.
     #[serde(default = "one")]
     pub friction: f64,
+    /// Steps a frame: 1, 2, 4, 8 or 16. Used only with `Effect::Substeps`.
+    #[serde(default = "one_step")]
+    pub substeps: u32,
     /// Timed changes of the reel rate. Used only with `Effect::Reel`.
     #[serde(default)]
     pub reel_program: Vec<ReelCue>,
@@ -43,6 +46,10 @@ fn one() -> f64 {
     1.0
 }
 
+fn one_step() -> u32 {
+    1
+}
+
 /// An effect a scene can ask for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum Effect {
@@ -56,6 +63,8 @@ pub enum Effect {
     Reel,
     /// Wrapping around scenery (the wrap crate).
     Wrap,
+    /// Several steps a frame (`substeps`).
+    Substeps,
 }
 
 /// At `frame`, set the reel rate of rope `rope` (index; `None`: all).
@@ -176,9 +185,12 @@ impl Default for RecipKind {
 /// The solve.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub enum SolveSpec {
-    /// Remove the whole excess.
+    /// Remove the whole excess (the source material's rigid rope).
     #[default]
     Rigid,
+    /// Remove the whole excess, pulling along the start-of-frame direction:
+    /// rigid and energy-faithful.
+    Arc,
     /// Remove this fraction of the excess, `(0, 1]`.
     Fraction(f64),
     /// A spring: `stiffness` `(0, 1]` per frame², `damping` `[0, 1]` per frame.

@@ -7,8 +7,8 @@
 use std::fmt;
 
 use umirope::{
-    Config, End, Error, IntTable, Lut, Magnitude, MagnitudeLut, Manhattan, Metric, Octagonal,
-    Recip, Reel, Rope, Side, Solve, Vec2,
+    Config, End, Error, IntTable, Lut, Magnitude, MagnitudeLut, Manhattan, Metric, Octagonal, Recip, Reel, Rope, Side,
+    Solve, Vec2,
 };
 
 use crate::num::SimReal;
@@ -91,10 +91,8 @@ impl BuildError {
 }
 
 fn num<N: SimReal>(x: f64, field: impl FnOnce() -> String) -> Result<N, BuildError> {
-    N::from_f64(x).ok_or_else(|| BuildError {
-        field: field(),
-        allowed: format!("[-32768, 32768) and finite (16.16); got {x}"),
-    })
+    N::from_f64(x)
+        .ok_or_else(|| BuildError { field: field(), allowed: format!("[-32768, 32768) and finite (16.16); got {x}") })
 }
 
 fn vec<N: SimReal>(v: [f64; 2], field: &str) -> Result<Vec2<N>, BuildError> {
@@ -127,12 +125,22 @@ pub fn config<N: SimReal>(scene: &Scene, i: usize) -> Result<Config<N>, BuildErr
     if on(Effect::Constraint) {
         c.solve = Some(match spec.solve {
             SolveSpec::Rigid => Solve::Rigid,
+            SolveSpec::Arc => Solve::Arc,
             SolveSpec::Fraction(f) => Solve::Fraction(num(f, || format!("{p}.solve.Fraction"))?),
             SolveSpec::Spring { stiffness, damping } => Solve::Spring {
                 stiffness: num(stiffness, || format!("{p}.solve.stiffness"))?,
                 damping: num(damping, || format!("{p}.solve.damping"))?,
             },
         });
+    }
+    if on(Effect::Substeps) && scene.substeps > 1 {
+        c.substeps = match scene.substeps {
+            2 => Some(1),
+            4 => Some(2),
+            8 => Some(3),
+            16 => Some(4),
+            _ => return Err(BuildError { field: "substeps".into(), allowed: "1, 2, 4, 8 or 16".into() }),
+        };
     }
     if on(Effect::Reel) {
         let r = spec.reel.unwrap_or(crate::spec::ReelSpec { rate: 0.0, min: 1.0, max: 32767.0 });
@@ -145,10 +153,20 @@ pub fn config<N: SimReal>(scene: &Scene, i: usize) -> Result<Config<N>, BuildErr
     Ok(c)
 }
 
-fn build_typed<N: SimReal, M: Metric, R: Recip>(
+fn build_typed<N: SimReal, M: Metric, R: Recip>(scene: &Scene, i: usize) -> Result<Box<dyn SimRope>, BuildError> {
+    Ok(Box::new(build_rope::<N, M, R>(scene, i)?))
+}
+
+/// Rope `i` of `scene` as a concrete core rope of the given types (the
+/// scene's own metric and reciprocal choice are ignored): what the benches
+/// time, with no dynamic dispatch in the way.
+///
+/// # Errors
+/// A [`BuildError`] naming the first field that is out of range.
+pub fn build_rope<N: SimReal, M: Metric, R: Recip>(
     scene: &Scene,
     i: usize,
-) -> Result<Box<dyn SimRope>, BuildError> {
+) -> Result<Rope<N, M, R, CAPACITY>, BuildError> {
     let spec = &scene.ropes[i];
     let p = format!("ropes[{i}]");
     let a = end::<N>(&spec.a, &format!("{p}.a"))?;
@@ -163,7 +181,7 @@ fn build_typed<N: SimReal, M: Metric, R: Recip>(
         let q = vec::<N>(*q, &format!("{p}.points[{k}]"))?;
         rope.push_back(q).map_err(|e| BuildError::core(&format!("{p}.points[{k}]"), e))?;
     }
-    Ok(Box::new(rope))
+    Ok(rope)
 }
 
 macro_rules! lut_rope {

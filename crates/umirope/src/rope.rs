@@ -278,10 +278,10 @@ fn check_config<N: Real>(c: &Config<N>) -> Result<(), Error> {
         }
         Some(Solve::Rigid | Solve::Arc) | None => {}
     }
-    if let Some(k) = c.substeps {
-        if !(1..=4).contains(&k) {
-            return Err(Error::OutOfRange { field: "substeps (log2)", allowed: "[1, 4] (2 to 16 steps a frame)" });
-        }
+    if let Some(k) = c.substeps
+        && !(1..=4).contains(&k)
+    {
+        return Err(Error::OutOfRange { field: "substeps (log2)", allowed: "[1, 4] (2 to 16 steps a frame)" });
     }
     if let Some(r) = c.reel {
         let lim = N::from_fx(REEL_RATE_LIMIT);

@@ -1,0 +1,487 @@
+//! The `umirope` command line, shared by the `umirope` binary and the
+//! workspace's default `cargo run --release`.
+//!
+//! ```text
+//! umirope                         compare assets/scenes/seed_grid.ron, and write
+//!                                 out/seed_grid.png (2×2, labelled) and out/seed_grid.gif
+//! umirope run SCENE [--frames N] [--trace FILE.csv] [--png FILE] [--gif FILE]
+//! umirope compare SCENE [--frames N]
+//! ```
+//!
+//! Errors print `error: …` to stderr and exit with code 2; nothing panics,
+//! and no file is ever left half-written (each is written to a temporary
+//! file in the same folder, then renamed over the target).
+
+use std::ffi::OsString;
+use std::fmt;
+use std::fs;
+use std::io::{self, BufWriter, Write};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand};
+
+use crate::compare::compare;
+use crate::render;
+use crate::scene::{self, MAX_FRAMES, SceneError};
+use crate::sim::Sim;
+use crate::spec::Scene;
+use crate::variant::{BuildError, Snapshot};
+
+/// The exit code of every error.
+pub const EXIT_ERROR: u8 = 2;
+
+/// The most pictures an animated GIF holds; longer runs skip frames.
+pub const GIF_MAX_PICTURES: u32 = 120;
+
+#[derive(Debug, Parser)]
+#[command(
+    name = "umirope",
+    version,
+    about = "Run, compare and draw umirope scenes (16.16 fixed-point ropes).",
+    long_about = "Run, compare and draw umirope scenes (16.16 fixed-point ropes).\n\n\
+                  With no subcommand: compare assets/scenes/seed_grid.ron against the f64 \
+                  reference and write out/seed_grid.png and out/seed_grid.gif."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Run a scene on the 16.16 core: a summary, and optionally a CSV trace
+    /// and pictures.
+    Run(RunArgs),
+    /// Compare the 16.16 core against the f64 reference, per rope.
+    Compare(CompareArgs),
+    /// Open the desktop viewer on a scene (default: the seed's 2×2 grid).
+    #[cfg(feature = "viewer")]
+    View(crate::viewer::ViewArgs),
+}
+
+#[derive(Debug, Args)]
+struct RunArgs {
+    /// The scene file (RON).
+    scene: PathBuf,
+    /// Frames to run, overriding the scene's `frames`.
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_FRAMES)))]
+    frames: Option<u32>,
+    /// Write a CSV trace: one row per rope per state, raw 16.16 bits and px.
+    #[arg(long, value_name = "FILE.csv")]
+    trace: Option<PathBuf>,
+    /// Write a picture of the last state (PNG).
+    #[arg(long, value_name = "FILE")]
+    png: Option<PathBuf>,
+    /// Write the run as an animated GIF.
+    #[arg(long, value_name = "FILE")]
+    gif: Option<PathBuf>,
+}
+
+#[derive(Debug, Args)]
+struct CompareArgs {
+    /// The scene file (RON).
+    scene: PathBuf,
+    /// Frames to run, overriding the scene's `frames`.
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_FRAMES)))]
+    frames: Option<u32>,
+}
+
+/// Why a command failed.
+#[derive(Debug)]
+#[non_exhaustive]
+pub enum CliError {
+    /// The scene could not be loaded.
+    Scene(SceneError),
+    /// A scene value the core rejected while running.
+    Build {
+        /// The scene file.
+        path: PathBuf,
+        /// What was rejected.
+        error: BuildError,
+    },
+    /// A file could not be written.
+    Write {
+        /// The file.
+        path: PathBuf,
+        /// What the system said.
+        error: io::Error,
+    },
+}
+
+impl fmt::Display for CliError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Scene(e) => e.fmt(f),
+            Self::Build { path, error } => write!(f, "{}: {error}", path.display()),
+            Self::Write { path, error } => write!(f, "{}: cannot write: {error}", path.display()),
+        }
+    }
+}
+
+impl std::error::Error for CliError {}
+
+impl From<SceneError> for CliError {
+    fn from(e: SceneError) -> Self {
+        Self::Scene(e)
+    }
+}
+
+/// Runs the CLI on `args` (the first is the program name), printing to
+/// stdout and stderr, and returns the process exit code.
+pub fn main_with_args<I, T>(args: I) -> ExitCode
+where
+    I: IntoIterator<Item = T>,
+    T: Into<OsString> + Clone,
+{
+    let stdout = io::stdout();
+    let stderr = io::stderr();
+    ExitCode::from(run_with_args(args, &mut stdout.lock(), &mut stderr.lock()))
+}
+
+/// [`main_with_args`] with the output streams given: what tests drive.
+/// Returns the exit code (0, or [`EXIT_ERROR`]).
+pub fn run_with_args<I, T>(args: I, out: &mut dyn Write, err: &mut dyn Write) -> u8
+where
+    I: IntoIterator<Item = T>,
+    T: Into<OsString> + Clone,
+{
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) => {
+            // --help and --version are not errors
+            let code = if e.use_stderr() { EXIT_ERROR } else { 0 };
+            let text = e.render().to_string();
+            // a closed pipe is no reason to panic
+            let _ = if e.use_stderr() { err.write_all(text.as_bytes()) } else { out.write_all(text.as_bytes()) };
+            return code;
+        }
+    };
+    let result = match cli.command {
+        None => default_run(out),
+        Some(Command::Run(a)) => run_cmd(&a, out),
+        Some(Command::Compare(a)) => compare_cmd(&a, out),
+        #[cfg(feature = "viewer")]
+        Some(Command::View(a)) => return crate::viewer::main(&a, out, err),
+    };
+    match result {
+        Ok(()) => 0,
+        Err(e) => {
+            let _ = writeln!(err, "error: {e}");
+            EXIT_ERROR
+        }
+    }
+}
+
+/// Printing to a closed stdout (`umirope … | head`) ends the output, not
+/// the program: the files are what matter.
+fn say(out: &mut dyn Write, text: fmt::Arguments<'_>) {
+    let _ = out.write_fmt(text);
+}
+
+fn load(path: &Path) -> Result<Scene, CliError> {
+    Ok(scene::load(path)?)
+}
+
+fn build_err(path: &Path) -> impl Fn(BuildError) -> CliError + '_ {
+    move |error| CliError::Build { path: path.to_path_buf(), error }
+}
+
+/// The default job: compare the seed grid, draw it, say where.
+fn default_run(out: &mut dyn Write) -> Result<(), CliError> {
+    let path = scene::scenes_dir().join("seed_grid.ron");
+    let s = load(&path)?;
+    let c = compare::<umirope::Fx>(&s, s.frames).map_err(build_err(&path))?;
+    say(out, format_args!("{c}\n"));
+    let dir = scene::workspace_root().join("out");
+    fs::create_dir_all(&dir).map_err(|error| CliError::Write { path: dir.clone(), error })?;
+    let png = dir.join("seed_grid.png");
+    let gif = dir.join("seed_grid.gif");
+    simulate(&path, &s, s.frames, None, Some(&png), Some(&gif))?;
+    say(out, format_args!("wrote {}\nwrote {}\n", png.display(), gif.display()));
+    Ok(())
+}
+
+fn run_cmd(a: &RunArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let s = load(&a.scene)?;
+    let frames = a.frames.unwrap_or(s.frames);
+    let last = simulate(&a.scene, &s, frames, a.trace.as_deref(), a.png.as_deref(), a.gif.as_deref())?;
+    let title = if s.title.is_empty() { "scene" } else { &s.title };
+    say(out, format_args!("{title}: {frames} frames on the 16.16 core\n"));
+    for (i, (spec, snap)) in s.ropes.iter().zip(&last).enumerate() {
+        say(
+            out,
+            format_args!(
+                "rope {i} {:?}: A ({:.4}, {:.4})  B ({:.4}, {:.4})  L {:.4}  measured {:.4}  excess {:+.6} px\n",
+                spec.name,
+                snap.a[0],
+                snap.a[1],
+                snap.b[0],
+                snap.b[1],
+                snap.length,
+                snap.measured,
+                snap.measured - snap.length
+            ),
+        );
+    }
+    for (what, p) in [("trace", &a.trace), ("png", &a.png), ("gif", &a.gif)] {
+        if let Some(p) = p {
+            say(out, format_args!("wrote {what} {}\n", p.display()));
+        }
+    }
+    Ok(())
+}
+
+fn compare_cmd(a: &CompareArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let s = load(&a.scene)?;
+    let frames = a.frames.unwrap_or(s.frames);
+    let c = compare::<umirope::Fx>(&s, frames).map_err(build_err(&a.scene))?;
+    say(out, format_args!("{c}"));
+    Ok(())
+}
+
+/// The trace's header.
+pub const TRACE_HEADER: &str = "frame,rope,ax_bits,ay_bits,bx_bits,by_bits,length_bits,measured_bits,\
+                                ax_px,ay_px,bx_px,by_px,length_px,measured_px";
+
+/// One trace row: state `frame`, rope `rope` (raw 16.16 bits, then px;
+/// px are exact decimal renderings of the 16.16 values).
+#[must_use]
+pub fn trace_row(frame: u32, rope: usize, s: &Snapshot) -> String {
+    let bits = |b: Option<i32>| b.map_or_else(String::new, |b| b.to_string());
+    let [ax, ay] = s.a_bits.map_or([None, None], |v| [Some(v[0]), Some(v[1])]);
+    let [bx, by] = s.b_bits.map_or([None, None], |v| [Some(v[0]), Some(v[1])]);
+    format!(
+        "{frame},{rope},{},{},{},{},{},{},{},{},{},{},{},{}",
+        bits(ax),
+        bits(ay),
+        bits(bx),
+        bits(by),
+        bits(s.length_bits),
+        bits(s.measured_bits),
+        s.a[0],
+        s.a[1],
+        s.b[0],
+        s.b[1],
+        s.length,
+        s.measured
+    )
+}
+
+/// Runs `s` for `frames` frames on the 16.16 core, streaming the trace and
+/// collecting the GIF's pictures as it goes; returns the last state. Every
+/// file is written whole or not at all.
+fn simulate(
+    path: &Path,
+    s: &Scene,
+    frames: u32,
+    trace: Option<&Path>,
+    png: Option<&Path>,
+    gif: Option<&Path>,
+) -> Result<Vec<Snapshot>, CliError> {
+    let mut sim = Sim::new::<umirope::Fx>(s).map_err(build_err(path))?;
+    let mut trace = trace.map(AtomicFile::create).transpose()?;
+    // one picture every `every` frames, a multiple of 3 frames (5/100 s at
+    // 60 Hz) so the GIF's delay is exact
+    let every = frames.div_ceil(GIF_MAX_PICTURES).div_ceil(3).max(1) * 3;
+    let mut pictures = Vec::new();
+    let labels: Vec<String> = Vec::new();
+    let mut snaps = sim.snapshots();
+    loop {
+        let f = sim.frame();
+        if let Some(t) = &mut trace {
+            if f == 0 {
+                t.line(TRACE_HEADER)?;
+            }
+            for (i, snap) in snaps.iter().enumerate() {
+                t.line(&trace_row(f, i, snap))?;
+            }
+        }
+        if gif.is_some() && (f % every == 0 || f == frames) {
+            pictures.push(render::draw(s, &snaps, &labels, f));
+        }
+        if f == frames {
+            break;
+        }
+        sim.step().map_err(build_err(path))?;
+        snaps = sim.snapshots();
+    }
+    if let Some(t) = trace {
+        t.commit()?;
+    }
+    if let Some(p) = png {
+        let canvas = render::draw(s, &snaps, &labels, frames);
+        render::write_png(p, &canvas).map_err(|error| CliError::Write { path: p.to_path_buf(), error })?;
+    }
+    if let Some(p) = gif {
+        let delay = u16::try_from(every / 3 * 5).unwrap_or(u16::MAX);
+        render::write_gif(p, &pictures, delay).map_err(|error| CliError::Write { path: p.to_path_buf(), error })?;
+    }
+    Ok(snaps)
+}
+
+/// A file written to a temporary sibling and renamed over its target on
+/// [`commit`](Self::commit); dropped uncommitted, the temporary is removed
+/// and the target never touched.
+struct AtomicFile {
+    target: PathBuf,
+    tmp: PathBuf,
+    file: Option<BufWriter<fs::File>>,
+}
+
+impl AtomicFile {
+    fn create(target: &Path) -> Result<Self, CliError> {
+        let fail = |error| CliError::Write { path: target.to_path_buf(), error };
+        let name = target.file_name().ok_or_else(|| fail(io::Error::other("not a file name")))?;
+        let mut tmp_name = OsString::from(".");
+        tmp_name.push(name);
+        tmp_name.push(format!(".{}.tmp", std::process::id()));
+        let tmp = target.with_file_name(tmp_name);
+        let file = fs::File::create(&tmp).map_err(fail)?;
+        Ok(Self { target: target.to_path_buf(), tmp, file: Some(BufWriter::new(file)) })
+    }
+
+    fn line(&mut self, text: &str) -> Result<(), CliError> {
+        let fail = |error| CliError::Write { path: self.target.clone(), error };
+        match &mut self.file {
+            Some(f) => writeln!(f, "{text}").map_err(fail),
+            None => Ok(()),
+        }
+    }
+
+    fn commit(mut self) -> Result<(), CliError> {
+        let fail = |error| CliError::Write { path: self.target.clone(), error };
+        if let Some(f) = self.file.take() {
+            let file = f.into_inner().map_err(|e| fail(e.into_error()))?;
+            file.sync_all().map_err(fail)?;
+        }
+        fs::rename(&self.tmp, &self.target).map_err(fail)
+    }
+}
+
+impl Drop for AtomicFile {
+    fn drop(&mut self) {
+        if self.file.is_some() {
+            self.file = None;
+            let _ = fs::remove_file(&self.tmp);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cli(args: &[&str]) -> (u8, String, String) {
+        let (mut out, mut err) = (Vec::new(), Vec::new());
+        let code = run_with_args(std::iter::once("umirope").chain(args.iter().copied()), &mut out, &mut err);
+        (code, String::from_utf8_lossy(&out).into_owned(), String::from_utf8_lossy(&err).into_owned())
+    }
+
+    fn tmp_dir(name: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("umirope-cli-{name}-{}", std::process::id()));
+        let _ = fs::remove_dir_all(&d);
+        fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    fn asset(name: &str) -> String {
+        scene::scenes_dir().join(name).to_string_lossy().into_owned()
+    }
+
+    #[test]
+    fn a_missing_scene_is_an_error_with_code_2() {
+        let (code, out, err) = cli(&["run", "/nonexistent/x.ron"]);
+        assert_eq!(code, EXIT_ERROR);
+        assert!(out.is_empty());
+        assert_eq!(err, "error: /nonexistent/x.ron: not found\n");
+    }
+
+    #[test]
+    fn bad_arguments_are_code_2_and_help_is_not() {
+        assert_eq!(cli(&["run"]).0, EXIT_ERROR);
+        assert_eq!(cli(&["run", "x.ron", "--frames", "0"]).0, EXIT_ERROR);
+        assert_eq!(cli(&["frobnicate"]).0, EXIT_ERROR);
+        let (code, out, _) = cli(&["--help"]);
+        assert_eq!(code, 0);
+        assert!(out.contains("compare"), "{out}");
+    }
+
+    #[test]
+    fn run_writes_a_trace_with_a_header_and_a_row_per_rope_per_state() {
+        let d = tmp_dir("trace");
+        let trace = d.join("t.csv");
+        let (code, out, err) =
+            cli(&["run", &asset("seed_grid.ron"), "--frames", "5", "--trace", &trace.to_string_lossy()]);
+        assert_eq!(code, 0, "{err}");
+        assert!(out.contains("wrote trace"), "{out}");
+        let text = fs::read_to_string(&trace).unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines[0], TRACE_HEADER);
+        assert_eq!(lines.len(), 1 + 6 * 4);
+        assert!(lines[1].starts_with("0,0,"));
+        assert!(lines[24].starts_with("5,3,"));
+        // bits and px agree
+        let cells: Vec<&str> = lines[24].split(',').collect();
+        let bits: f64 = cells[4].parse().unwrap();
+        let px: f64 = cells[10].parse().unwrap();
+        assert_eq!(bits / 65536.0, px);
+        // no temporary left behind
+        assert_eq!(fs::read_dir(&d).unwrap().count(), 1);
+        let _ = fs::remove_dir_all(&d);
+    }
+
+    #[test]
+    fn a_failed_write_leaves_nothing_behind() {
+        let d = tmp_dir("fail");
+        // the trace's folder does not exist
+        let trace = d.join("missing").join("t.csv");
+        let (code, _, err) =
+            cli(&["run", &asset("seed_grid.ron"), "--frames", "2", "--trace", &trace.to_string_lossy()]);
+        assert_eq!(code, EXIT_ERROR);
+        assert!(err.starts_with("error: ") && err.contains("cannot write"), "{err}");
+        assert_eq!(fs::read_dir(&d).unwrap().count(), 0);
+        let _ = fs::remove_dir_all(&d);
+    }
+
+    #[test]
+    fn a_bad_scene_names_file_line_and_field() {
+        let d = tmp_dir("bad");
+        let p = d.join("bad.ron");
+        fs::write(&p, "(\n  effects: [],\n  ropes: [(a: (pos: (0, 0)), b: (pos: (1, \"x\")), length: 1)],\n)\n")
+            .unwrap();
+        let (code, _, err) = cli(&["compare", &p.to_string_lossy()]);
+        assert_eq!(code, EXIT_ERROR);
+        assert!(err.contains("bad.ron:3:"), "{err}");
+        assert!(err.contains("ropes[0].b.pos[1]"), "{err}");
+        let _ = fs::remove_dir_all(&d);
+    }
+
+    #[test]
+    fn compare_prints_the_table() {
+        let (code, out, err) = cli(&["compare", &asset("pendulum_small.ron"), "--frames", "30"]);
+        assert_eq!(code, 0, "{err}");
+        assert!(out.contains("| rope"), "{out}");
+        assert!(out.contains("quantised"), "{out}");
+    }
+
+    #[test]
+    fn run_draws_png_and_gif() {
+        let d = tmp_dir("pics");
+        let (png, gif) = (d.join("a.png"), d.join("a.gif"));
+        let (code, _, err) = cli(&[
+            "run",
+            &asset("umihara.ron"),
+            "--frames",
+            "30",
+            "--png",
+            &png.to_string_lossy(),
+            "--gif",
+            &gif.to_string_lossy(),
+        ]);
+        assert_eq!(code, 0, "{err}");
+        assert!(fs::read(&png).unwrap().starts_with(b"\x89PNG"));
+        assert!(fs::read(&gif).unwrap().starts_with(b"GIF89a"));
+        let _ = fs::remove_dir_all(&d);
+    }
+}

@@ -1,0 +1,295 @@
+//! The simulation driver: a scene run frame by frame, on core ropes of any
+//! number system ([`Sim`]) or on the f64 reference ([`RefSim`]), with the
+//! reel program applied before each frame's step.
+//!
+//! # Frames
+//!
+//! State `0` is the scene as written; frame `f` (0-based) is the step from
+//! state `f` to state `f + 1`, and the reel cues whose `frame` is `f` are
+//! applied just before it. A run of `n` frames therefore has `n + 1`
+//! states, and [`run`] returns all of them: `run(scene, n)[f][i]` is rope
+//! `i` in state `f`.
+//!
+//! # The reference rope of a scene
+//!
+//! [`reference_rope`] builds a [`RefRope`] by the same effects rule as
+//! [`variant::config`]: only the effects the scene lists are on, a
+//! `Reel` effect without a rope `reel` gets limits `[1, 32767]` at rate 0,
+//! and `Substeps` runs `substeps` steps a frame.
+//! The reference is exact, so `MagnitudeLut` maps to `Magnitude`, and the
+//! reciprocal method has no counterpart. Points are pushed after the rope is
+//! made, exactly as the core ropes are built, so the spring's `len_prev`
+//! starts from the same (point-less) length on both sides.
+
+use glam::DVec2;
+
+use crate::num::SimReal;
+use crate::reference::{RefEnd, RefMetric, RefReel, RefRope, RefSolve};
+use crate::scene::{apply_reel_program, reel_cues};
+use crate::spec::{Effect, EndSpec, MetricKind, ReelSpec, Scene, SolveSpec};
+use crate::variant::{self, BuildError, SimRope, Snapshot};
+
+/// A scene running on core ropes.
+pub struct Sim<'s> {
+    scene: &'s Scene,
+    ropes: Vec<Box<dyn SimRope>>,
+    frame: u32,
+}
+
+impl<'s> Sim<'s> {
+    /// Every rope of `scene` as a core rope in number system `N`, at state 0.
+    ///
+    /// # Errors
+    /// The first value the core rejects (none in a loaded scene).
+    pub fn new<N: SimReal>(scene: &'s Scene) -> Result<Self, BuildError> {
+        Ok(Self { scene, ropes: variant::build_all::<N>(scene)?, frame: 0 })
+    }
+
+    /// The state number (frames stepped so far).
+    #[must_use]
+    pub fn frame(&self) -> u32 {
+        self.frame
+    }
+
+    /// The ropes, in scene order.
+    #[must_use]
+    pub fn ropes(&self) -> &[Box<dyn SimRope>] {
+        &self.ropes
+    }
+
+    /// One frame: this frame's reel cues, then every rope's step.
+    ///
+    /// # Errors
+    /// A reel rate the core rejects (none in a loaded scene).
+    pub fn step(&mut self) -> Result<(), BuildError> {
+        apply_reel_program(self.scene, self.frame, &mut self.ropes)?;
+        for rope in &mut self.ropes {
+            rope.step();
+        }
+        self.frame = self.frame.saturating_add(1);
+        Ok(())
+    }
+
+    /// Every rope's state now.
+    #[must_use]
+    pub fn snapshots(&self) -> Vec<Snapshot> {
+        self.ropes.iter().map(|r| r.snapshot()).collect()
+    }
+}
+
+/// Runs `scene` for `frames` frames on core ropes in number system `N`:
+/// `frames + 1` states (see the module doc), each one snapshot per rope.
+///
+/// # Errors
+/// The first value the core rejects (none in a loaded scene).
+pub fn run<N: SimReal>(scene: &Scene, frames: u32) -> Result<Vec<Vec<Snapshot>>, BuildError> {
+    let mut sim = Sim::new::<N>(scene)?;
+    let mut out = Vec::with_capacity(frames as usize + 1);
+    out.push(sim.snapshots());
+    for _ in 0..frames {
+        sim.step()?;
+        out.push(sim.snapshots());
+    }
+    Ok(out)
+}
+
+/// A scene running on the f64 reference.
+#[derive(Clone, Debug)]
+pub struct RefSim<'s> {
+    scene: &'s Scene,
+    ropes: Vec<RefRope>,
+    frame: u32,
+}
+
+impl<'s> RefSim<'s> {
+    /// Every rope of `scene` as a reference rope, at state 0.
+    #[must_use]
+    pub fn new(scene: &'s Scene) -> Self {
+        let ropes = (0..scene.ropes.len()).map(|i| reference_rope(scene, i)).collect();
+        Self { scene, ropes, frame: 0 }
+    }
+
+    /// The state number (frames stepped so far).
+    #[must_use]
+    pub fn frame(&self) -> u32 {
+        self.frame
+    }
+
+    /// The ropes, in scene order.
+    #[must_use]
+    pub fn ropes(&self) -> &[RefRope] {
+        &self.ropes
+    }
+
+    /// One frame: this frame's reel cues, then every rope's step.
+    pub fn step(&mut self) {
+        for (i, rate) in reel_cues(self.scene, self.frame) {
+            self.ropes[i].set_reel_rate(rate);
+        }
+        for rope in &mut self.ropes {
+            rope.step();
+        }
+        self.frame = self.frame.saturating_add(1);
+    }
+
+    /// Every rope's state now.
+    #[must_use]
+    pub fn snapshots(&self) -> Vec<Snapshot> {
+        self.ropes.iter().map(ref_snapshot).collect()
+    }
+}
+
+/// Runs `scene` for `frames` frames on the f64 reference: `frames + 1`
+/// states, as [`run`].
+#[must_use]
+pub fn run_reference(scene: &Scene, frames: u32) -> Vec<Vec<Snapshot>> {
+    let mut sim = RefSim::new(scene);
+    let mut out = Vec::with_capacity(frames as usize + 1);
+    out.push(sim.snapshots());
+    for _ in 0..frames {
+        sim.step();
+        out.push(sim.snapshots());
+    }
+    out
+}
+
+fn dvec(v: [f64; 2]) -> DVec2 {
+    DVec2::new(v[0], v[1])
+}
+
+fn ref_end(e: &EndSpec) -> RefEnd {
+    if e.locked { RefEnd::locked(dvec(e.pos)) } else { RefEnd::free(dvec(e.pos)).with_velocity(dvec(e.vel)) }
+}
+
+/// The metric the exact reference uses for a rope's metric.
+#[must_use]
+pub fn ref_metric(m: MetricKind) -> RefMetric {
+    match m {
+        MetricKind::Magnitude | MetricKind::MagnitudeLut => RefMetric::Magnitude,
+        MetricKind::Manhattan => RefMetric::Manhattan,
+        MetricKind::Octagonal => RefMetric::Octagonal,
+    }
+}
+
+/// Rope `i` of `scene` as an f64 reference rope, with the scene's values as
+/// written (no quantisation, no range checks: validate the scene first).
+///
+/// # Panics
+/// If `i` is not a rope index of `scene`.
+#[must_use]
+pub fn reference_rope(scene: &Scene, i: usize) -> RefRope {
+    let spec = &scene.ropes[i];
+    let on = |e| scene.effects.contains(&e);
+    let mut rope = RefRope::new(ref_end(&spec.a), ref_end(&spec.b), spec.length, ref_metric(spec.metric));
+    if on(Effect::Gravity) {
+        rope.gravity = Some(dvec(scene.gravity));
+    }
+    if on(Effect::Friction) {
+        rope.friction = Some(scene.friction);
+    }
+    if on(Effect::Constraint) {
+        rope.solve = Some(match spec.solve {
+            SolveSpec::Rigid => RefSolve::Rigid,
+            SolveSpec::Arc => RefSolve::Arc,
+            SolveSpec::Fraction(f) => RefSolve::Fraction(f),
+            SolveSpec::Spring { stiffness, damping } => RefSolve::Spring { stiffness, damping },
+        });
+    }
+    if on(Effect::Substeps) {
+        rope.substeps = scene.substeps.max(1);
+    }
+    if on(Effect::Reel) {
+        // the same default as `variant::config`
+        let r = spec.reel.unwrap_or(ReelSpec { rate: 0.0, min: 1.0, max: 32767.0 });
+        rope.reel = Some(RefReel { rate: r.rate, min: r.min, max: r.max });
+    }
+    for &p in &spec.points {
+        rope.push_back(dvec(p));
+    }
+    rope
+}
+
+/// A reference rope's state as a [`Snapshot`] (no raw bits).
+#[must_use]
+pub fn ref_snapshot(r: &RefRope) -> Snapshot {
+    Snapshot {
+        a: r.a.pos.to_array(),
+        b: r.b.pos.to_array(),
+        a_bits: None,
+        b_bits: None,
+        length: r.length,
+        measured: r.measured_length(),
+        length_bits: None,
+        measured_bits: None,
+        points: r.points.iter().map(|p| p.to_array()).collect(),
+    }
+}
+
+/// The true Euclidean length of a snapshot's polyline A → points → B (px),
+/// whatever the rope's own metric.
+#[must_use]
+pub fn euclidean_length(s: &Snapshot) -> f64 {
+    let mut len = 0.0;
+    let mut from = s.a;
+    for &p in s.points.iter().chain(std::iter::once(&s.b)) {
+        len += (p[0] - from[0]).hypot(p[1] - from[1]);
+        from = p;
+    }
+    len
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::num::F64;
+    use crate::scene;
+
+    fn asset(name: &str) -> Scene {
+        scene::load(scene::scenes_dir().join(name)).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    #[test]
+    fn a_run_has_one_state_per_frame_and_one_snapshot_per_rope() {
+        let s = asset("seed_grid.ron");
+        let fixed = run::<umirope::Fx>(&s, 10).unwrap();
+        let reference = run_reference(&s, 10);
+        assert_eq!(fixed.len(), 11);
+        assert_eq!(reference.len(), 11);
+        assert!(fixed.iter().chain(&reference).all(|f| f.len() == s.ropes.len()));
+        assert!(fixed[10][0].a_bits.is_some());
+    }
+
+    #[test]
+    fn the_core_as_f64_follows_the_reference_through_the_reel_program() {
+        let s = asset("umihara.ron");
+        let core = run::<F64>(&s, s.frames).unwrap();
+        let reference = run_reference(&s, s.frames);
+        let lengths: Vec<f64> = core.iter().map(|f| f[0].length).collect();
+        // the program reels both out and in
+        assert!(lengths.windows(2).any(|w| w[1] > w[0]));
+        assert!(lengths.windows(2).any(|w| w[1] < w[0]));
+        for (c, r) in core.iter().zip(&reference) {
+            for (c, r) in c.iter().zip(r) {
+                assert!((c.length - r.length).abs() < 1e-9);
+                let d = (c.b[0] - r.b[0]).hypot(c.b[1] - r.b[1]);
+                assert!(d < 1e-9, "{d}");
+            }
+        }
+    }
+
+    #[test]
+    fn euclidean_length_sums_the_polyline() {
+        let s = Snapshot {
+            a: [0.0, 0.0],
+            b: [3.0, 4.0 + 10.0],
+            a_bits: None,
+            b_bits: None,
+            length: 0.0,
+            measured: 0.0,
+            length_bits: None,
+            measured_bits: None,
+            points: vec![[3.0, 4.0]],
+        };
+        assert_eq!(euclidean_length(&s), 15.0);
+    }
+}

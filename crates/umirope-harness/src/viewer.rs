@@ -1,0 +1,729 @@
+//! The viewer: `umirope view [SCENE]`, a desktop window that steps a scene
+//! at a fixed 60 Hz and draws it with [`render::draw`] — the same renderer
+//! as the `--png`/`--gif` pictures of `umirope run`.
+//!
+//! | input | effect |
+//! |---|---|
+//! | ESC | quit |
+//! | TAB | reset the scene as written (every toggle below undone) |
+//! | SPACE | pause / run |
+//! | `.` | one frame, while paused |
+//! | B | rigid ⇄ bouncy (solve fraction 0.2) |
+//! | S | spring (k 0.125, c 0.25; the scene's own if it has them) ⇄ rigid |
+//! | M | cycle every rope's metric: Magnitude → MagnitudeLut → Manhattan → Octagonal |
+//! | Up / Down (held) | reel in / out at 2 px/frame |
+//! | left mouse (held) | drag the free end nearest the pointer; release to throw it |
+//!
+//! With no scene it shows `assets/scenes/seed_grid.ron`: the source
+//! material's four ropes in a 2×2 grid, each cell labelled with its metric,
+//! its ends and its solve. A status strip under the cells shows the frame,
+//! whether it runs, the points in each rope's deque, the reel rate and the
+//! operations the core counted in the last frame (the ropes run as
+//! [`Counted`]`<Fx>`, so the count is of the real code, not an estimate).
+//!
+//! A dragged rope steps once a frame (no substeps) with its end put under
+//! the pointer between Verlet and the solve. The viewer runs each rope with its scene's metric and the 256-entry
+//! reciprocal table with one Newton–Raphson step (the C library's choice),
+//! whatever `recip` the scene names; `umirope run` honours every `recip`.
+//!
+//! Everything but the window is [`Viewer`], which is tested headless by its
+//! pixels; [`main`] is the thin minifb loop around it. minifb loads X11 at
+//! run time, so building needs no system library; running needs a display
+//! (`DISPLAY`, e.g. Xvfb: see `scripts/viewer-screenshot.sh`).
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use umirope::{
+    Config, End, Fx, Lut, Magnitude, MagnitudeLut, Manhattan, Metric, Octagonal, Reel, Rope, Side, Solve, fx,
+};
+
+use crate::num::{self, Counted, OpCounts};
+use crate::render::{self, Canvas, theme};
+use crate::scene;
+use crate::spec::{MetricKind, Scene, SolveSpec};
+use crate::variant::{self, BuildError, CAPACITY, SimRope, Snapshot};
+
+/// The fixed step: 60 frames per second of wall time, however fast the
+/// display refreshes.
+pub const STEP: Duration = Duration::from_nanos(16_666_667);
+/// Manual reel rate, px/frame.
+pub const REEL_RATE: f64 = 2.0;
+/// The "bouncy" solve fraction (the source material's).
+pub const BOUNCY: Fx = fx!(0.2);
+/// Spring constants when the scene gives none (`umihara.ron`'s).
+pub const SPRING: (Fx, Fx) = (fx!(0.125), fx!(0.25));
+/// How close (px on screen) the pointer must be to grab a free end.
+pub const GRAB_PX: f64 = 16.0;
+/// Height of the status strip under the cells, px.
+pub const STRIP: u32 = 38;
+
+type N = Counted<Fx>;
+type ViewRopeOf<M> = Rope<N, M, Lut<256, 1>, CAPACITY>;
+
+/// A rope of any metric, counted.
+#[derive(Clone, Copy, Debug)]
+enum ViewRope {
+    Magnitude(ViewRopeOf<Magnitude>),
+    MagnitudeLut(ViewRopeOf<MagnitudeLut<256, 1>>),
+    Manhattan(ViewRopeOf<Manhattan>),
+    Octagonal(ViewRopeOf<Octagonal>),
+}
+
+macro_rules! each {
+    ($rope:expr, $r:ident => $body:expr) => {
+        match $rope {
+            ViewRope::Magnitude($r) => $body,
+            ViewRope::MagnitudeLut($r) => $body,
+            ViewRope::Manhattan($r) => $body,
+            ViewRope::Octagonal($r) => $body,
+        }
+    };
+}
+
+/// The same rope in metric `M`: ends, set length, points and effects kept,
+/// the interior re-measured.
+fn remade<M: Metric, M2: Metric>(r: &ViewRopeOf<M>) -> Result<ViewRopeOf<M2>, umirope::Error> {
+    let mut out = ViewRopeOf::<M2>::new(*r.a(), *r.b(), r.length(), Config::default())?;
+    for p in r.points().iter() {
+        out.push_back(p)?;
+    }
+    out.set_config(*r.config())?;
+    Ok(out)
+}
+
+impl ViewRope {
+    fn build(scene: &Scene, i: usize) -> Result<Self, BuildError> {
+        type L = Lut<256, 1>;
+        Ok(match scene.ropes[i].metric {
+            MetricKind::Magnitude => Self::Magnitude(variant::build_rope::<N, Magnitude, L>(scene, i)?),
+            MetricKind::MagnitudeLut => {
+                Self::MagnitudeLut(variant::build_rope::<N, MagnitudeLut<256, 1>, L>(scene, i)?)
+            }
+            MetricKind::Manhattan => Self::Manhattan(variant::build_rope::<N, Manhattan, L>(scene, i)?),
+            MetricKind::Octagonal => Self::Octagonal(variant::build_rope::<N, Octagonal, L>(scene, i)?),
+        })
+    }
+
+    fn metric(&self) -> MetricKind {
+        match self {
+            Self::Magnitude(_) => MetricKind::Magnitude,
+            Self::MagnitudeLut(_) => MetricKind::MagnitudeLut,
+            Self::Manhattan(_) => MetricKind::Manhattan,
+            Self::Octagonal(_) => MetricKind::Octagonal,
+        }
+    }
+
+    fn with_metric(&self, m: MetricKind) -> Result<Self, umirope::Error> {
+        Ok(match m {
+            MetricKind::Magnitude => Self::Magnitude(each!(self, r => remade(r))?),
+            MetricKind::MagnitudeLut => Self::MagnitudeLut(each!(self, r => remade(r))?),
+            MetricKind::Manhattan => Self::Manhattan(each!(self, r => remade(r))?),
+            MetricKind::Octagonal => Self::Octagonal(each!(self, r => remade(r))?),
+        })
+    }
+
+    fn snapshot(&self) -> Snapshot {
+        each!(self, r => r.snapshot())
+    }
+    fn step(&mut self) {
+        each!(self, r => Rope::step(r));
+    }
+    fn advance(&mut self) {
+        each!(self, r => r.advance());
+    }
+    fn constrain(&mut self) {
+        each!(self, r => r.constrain());
+    }
+    fn config(&self) -> Config<N> {
+        each!(self, r => *r.config())
+    }
+    fn set_config(&mut self, c: Config<N>) -> Result<(), umirope::Error> {
+        each!(self, r => r.set_config(c))
+    }
+    fn length(&self) -> N {
+        each!(self, r => r.length())
+    }
+    fn end(&self, side: Side) -> End<N> {
+        each!(self, r => *r.end(side))
+    }
+    fn set_end(&mut self, side: Side, e: End<N>) -> Result<(), umirope::Error> {
+        each!(self, r => r.set_end(side, e))
+    }
+    fn points(&self) -> usize {
+        each!(self, r => r.points().len())
+    }
+}
+
+/// A key press the viewer acts on (the window maps its keys to these).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Input {
+    /// TAB: the scene as written, every toggle undone.
+    Reset,
+    /// SPACE: pause or run.
+    TogglePause,
+    /// `.`: one frame, while paused.
+    Step,
+    /// B: rigid ⇄ bouncy.
+    ToggleBouncy,
+    /// S: spring ⇄ rigid.
+    ToggleSpring,
+    /// M: every rope's metric, one step round the cycle.
+    CycleMetric,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Drag {
+    rope: usize,
+    side: Side,
+    /// Where the pointer holds the end (world px), and where it held it
+    /// the frame before: the end is thrown with the difference.
+    target: [f64; 2],
+    last: [f64; 2],
+}
+
+/// The viewer's state: a scene, its ropes, and what the user has done.
+#[derive(Clone, Debug)]
+pub struct Viewer {
+    scene: Scene,
+    ropes: Vec<ViewRope>,
+    frame: u32,
+    paused: bool,
+    reel: f64,
+    ops: OpCounts,
+    drag: Option<Drag>,
+}
+
+fn fx_n(x: f64) -> Option<N> {
+    num::fx_from_f64(x).map(Counted)
+}
+
+fn metric_name(m: MetricKind) -> &'static str {
+    match m {
+        MetricKind::Magnitude => "Magnitude",
+        MetricKind::MagnitudeLut => "MagnitudeLut",
+        MetricKind::Manhattan => "Manhattan",
+        MetricKind::Octagonal => "Octagonal",
+    }
+}
+
+impl Viewer {
+    /// The viewer on `scene`, at frame 0, running.
+    ///
+    /// # Errors
+    /// A scene value the core rejects (none in a loaded scene).
+    pub fn new(scene: Scene) -> Result<Self, BuildError> {
+        let ropes = (0..scene.ropes.len()).map(|i| ViewRope::build(&scene, i)).collect::<Result<_, _>>()?;
+        Ok(Self { scene, ropes, frame: 0, paused: false, reel: 0.0, ops: OpCounts::default(), drag: None })
+    }
+
+    /// The scene shown.
+    #[must_use]
+    pub fn scene(&self) -> &Scene {
+        &self.scene
+    }
+
+    /// Frames stepped since the last reset.
+    #[must_use]
+    pub fn frame(&self) -> u32 {
+        self.frame
+    }
+
+    /// Whether time is stopped.
+    #[must_use]
+    pub fn paused(&self) -> bool {
+        self.paused
+    }
+
+    /// The operations the core counted in the last frame, all ropes.
+    #[must_use]
+    pub fn ops(&self) -> OpCounts {
+        self.ops
+    }
+
+    /// Every rope's state now.
+    #[must_use]
+    pub fn snapshots(&self) -> Vec<Snapshot> {
+        self.ropes.iter().map(ViewRope::snapshot).collect()
+    }
+
+    /// Rope `i`'s label: metric, ends, solve (`"Manhattan, A locked, rigid"`).
+    #[must_use]
+    pub fn label(&self, i: usize) -> String {
+        let Some(r) = self.ropes.get(i) else { return String::new() };
+        let ends = match (r.end(Side::A).locked, r.end(Side::B).locked) {
+            (false, false) => "both free",
+            (true, false) => "A locked",
+            (false, true) => "B locked",
+            (true, true) => "both locked",
+        };
+        let solve = match r.config().solve {
+            None => "no constraint".to_string(),
+            Some(Solve::Rigid) => "rigid".to_string(),
+            Some(Solve::Arc) => "arc".to_string(),
+            Some(Solve::Fraction(f)) if f.0 == BOUNCY => "bouncy".to_string(),
+            Some(Solve::Fraction(f)) => format!("fraction {:.2}", f.0),
+            Some(Solve::Spring { .. }) => "spring".to_string(),
+        };
+        format!("{}, {ends}, {solve}", metric_name(r.metric()))
+    }
+
+    /// Acts on a key press.
+    pub fn input(&mut self, key: Input) {
+        match key {
+            Input::Reset => {
+                if let Ok(fresh) = Self::new(self.scene.clone()) {
+                    *self = Self { paused: self.paused, ..fresh };
+                }
+            }
+            Input::TogglePause => self.paused = !self.paused,
+            Input::Step => {
+                if self.paused {
+                    self.step();
+                }
+            }
+            Input::ToggleBouncy => self.map_solve(|s, _| match s {
+                Some(Solve::Fraction(_)) => Some(Solve::Rigid),
+                _ => Some(Solve::Fraction(Counted(BOUNCY))),
+            }),
+            Input::ToggleSpring => self.map_solve(|s, own| match s {
+                Some(Solve::Spring { .. }) => Some(Solve::Rigid),
+                _ => Some(own),
+            }),
+            Input::CycleMetric => {
+                for r in &mut self.ropes {
+                    let next = match r.metric() {
+                        MetricKind::Magnitude => MetricKind::MagnitudeLut,
+                        MetricKind::MagnitudeLut => MetricKind::Manhattan,
+                        MetricKind::Manhattan => MetricKind::Octagonal,
+                        MetricKind::Octagonal => MetricKind::Magnitude,
+                    };
+                    // a rope whose interior would pass 32767 px keeps its metric
+                    if let Ok(n) = r.with_metric(next) {
+                        *r = n;
+                    }
+                }
+            }
+        }
+    }
+
+    /// Replaces every rope's solve by `f(current, the rope's spring)`.
+    fn map_solve(&mut self, f: impl Fn(Option<Solve<N>>, Solve<N>) -> Option<Solve<N>>) {
+        for (i, r) in self.ropes.iter_mut().enumerate() {
+            let (k, c) = match self.scene.ropes.get(i).map(|s| s.solve) {
+                Some(SolveSpec::Spring { stiffness, damping }) => {
+                    (fx_n(stiffness).unwrap_or(Counted(SPRING.0)), fx_n(damping).unwrap_or(Counted(SPRING.1)))
+                }
+                _ => (Counted(SPRING.0), Counted(SPRING.1)),
+            };
+            let own = Solve::Spring { stiffness: k, damping: c };
+            let cfg = Config { solve: f(r.config().solve, own), ..r.config() };
+            // values from the scene or constants in range: never refused
+            let _ = r.set_config(cfg);
+        }
+    }
+
+    /// Sets the manual reel: `-1` reels in, `1` pays out, `0` stops (the
+    /// window calls it every frame from Up/Down).
+    pub fn set_reel(&mut self, dir: i8) {
+        let rate = f64::from(dir.signum()) * REEL_RATE;
+        if rate == self.reel {
+            return;
+        }
+        self.reel = rate;
+        for r in &mut self.ropes {
+            let cfg = r.config();
+            let reel = match cfg.reel {
+                Some(reel) => Reel { rate: fx_n(rate).unwrap_or_default(), ..reel },
+                None => {
+                    // reeling a rope whose scene has none: from 8 px to twice its length
+                    let max = (r.length().0 + r.length().0).min(umirope::rope::LENGTH_MAX).max(fx!(8));
+                    Reel { rate: fx_n(rate).unwrap_or_default(), min: Counted(fx!(8)), max: Counted(max) }
+                }
+            };
+            let _ = r.set_config(Config { reel: Some(reel), ..cfg });
+        }
+    }
+
+    /// The pointer (canvas px, `None` outside the window) and whether the
+    /// left button is held: grabs, drags and throws free ends.
+    pub fn mouse(&mut self, pos: Option<[f64; 2]>, down: bool) {
+        match (pos, down) {
+            (Some(p), true) => {
+                if let Some(d) = self.drag {
+                    if let Some(w) = self.world_of(d.rope, p) {
+                        self.drag = Some(Drag { target: w, ..d });
+                    }
+                } else if let Some((rope, side)) = self.grab(p)
+                    && let Some(w) = self.world_of(rope, p)
+                {
+                    self.drag = Some(Drag { rope, side, target: w, last: w });
+                }
+            }
+            _ => self.drag = None,
+        }
+    }
+
+    /// The free end nearest canvas point `p`, within [`GRAB_PX`].
+    fn grab(&self, p: [f64; 2]) -> Option<(usize, Side)> {
+        let (cells, of) = render::layout(&self.scene.view, self.ropes.len());
+        let mut best: Option<(f64, usize, Side)> = None;
+        for (i, r) in self.ropes.iter().enumerate() {
+            let cell = &cells[of[i]];
+            for side in [Side::A, Side::B] {
+                let e = r.end(side);
+                if e.locked {
+                    continue;
+                }
+                let q = cell.to_px([num::fx_to_f64(e.pos.x.0), num::fx_to_f64(e.pos.y.0)]);
+                let d = (q[0] - p[0]).hypot(q[1] - p[1]);
+                if d <= GRAB_PX && best.is_none_or(|(bd, _, _)| d < bd) {
+                    best = Some((d, i, side));
+                }
+            }
+        }
+        best.map(|(_, i, s)| (i, s))
+    }
+
+    /// Canvas px → rope `i`'s world px, clamped to the core's domain.
+    fn world_of(&self, i: usize, p: [f64; 2]) -> Option<[f64; 2]> {
+        let (cells, of) = render::layout(&self.scene.view, self.ropes.len());
+        let cell = cells.get(*of.get(i)?)?;
+        (cell.scale > 0.0).then(|| {
+            let lim = 16383.0;
+            [
+                (cell.origin[0] + (p[0] - cell.offset[0]) / cell.scale).clamp(-lim, lim),
+                (cell.origin[1] + (p[1] - cell.offset[1]) / cell.scale).clamp(-lim, lim),
+            ]
+        })
+    }
+
+    /// One wall-clock tick of [`STEP`]: a frame, unless paused.
+    pub fn tick(&mut self) {
+        if !self.paused {
+            self.step();
+        }
+    }
+
+    /// One frame: the scene's reel cues, then each rope's advance, the
+    /// drag, and the solve, counted.
+    fn step(&mut self) {
+        for (i, rate) in scene::reel_cues(&self.scene, self.frame) {
+            if let (Some(r), Some(rate)) = (self.ropes.get_mut(i), fx_n(rate)) {
+                let _ = r.set_config(Config { reel: r.config().reel.map(|reel| Reel { rate, ..reel }), ..r.config() });
+            }
+        }
+        let drag = self.drag;
+        let ((), ops) = num::count(|| {
+            for (i, r) in self.ropes.iter_mut().enumerate() {
+                let Some(d) = drag.filter(|d| d.rope == i) else {
+                    r.step();
+                    continue;
+                };
+                // a dragged rope: one plain step (no substeps), the end put
+                // under the pointer between Verlet and the solve
+                r.advance();
+                if let (Some(x), Some(y), Some(lx), Some(ly)) =
+                    (fx_n(d.target[0]), fx_n(d.target[1]), fx_n(d.last[0]), fx_n(d.last[1]))
+                {
+                    let pos = umirope::Vec2::new(x, y);
+                    let prev = umirope::Vec2::new(lx, ly);
+                    let _ = r.set_end(d.side, End { pos, prev, locked: false });
+                }
+                r.constrain();
+            }
+        });
+        if let Some(d) = &mut self.drag {
+            d.last = d.target;
+        }
+        self.ops = ops;
+        self.frame = self.frame.saturating_add(1);
+    }
+
+    /// The picture: the scene by [`render::draw`], with the viewer's
+    /// labels, over a status strip of [`STRIP`] px.
+    #[must_use]
+    pub fn render(&self) -> Canvas {
+        let snaps = self.snapshots();
+        let labels: Vec<String> = (0..self.ropes.len()).map(|i| self.label(i)).collect();
+        let scene = render::draw(&self.scene, &snaps, &labels, self.frame);
+        let mut c = Canvas::new(scene.width, scene.height + STRIP, theme::BACKGROUND);
+        c.pixels[..scene.pixels.len()].copy_from_slice(&scene.pixels);
+        let y0 = i32::try_from(scene.height).unwrap_or(i32::MAX) + 4;
+        let points: Vec<String> = self.ropes.iter().map(|r| r.points().to_string()).collect();
+        let state = if self.paused { "PAUSED" } else { "running" };
+        let line1 =
+            format!("frame {}  {state}  60 Hz  points {}  reel {:+.0} px/f", self.frame, points.join("/"), self.reel);
+        let o = &self.ops;
+        let line2 = format!(
+            "ops/frame: {} mul  {} div  {} sqrt  {} add  {} cmp  {} shift  {} lookup",
+            o.muls(),
+            o.div,
+            o.sqrt_loop,
+            o.add,
+            o.cmp,
+            o.shift,
+            o.lookup
+        );
+        let line3 = "ESC quit TAB reset SPACE pause . step B bouncy S spring M metric Up/Dn reel";
+        c.text(4, y0, &line1, theme::TEXT);
+        c.text(4, y0 + 10, &line2, theme::DIM);
+        c.text(4, y0 + 20, line3, theme::DIM);
+        c
+    }
+}
+
+/// `umirope view`'s arguments.
+#[derive(Debug, Clone, clap::Args)]
+pub struct ViewArgs {
+    /// The scene file (RON); default: assets/scenes/seed_grid.ron.
+    pub scene: Option<PathBuf>,
+    /// Start paused.
+    #[arg(long)]
+    pub paused: bool,
+    /// Quit by itself after this many frames (for scripts).
+    #[arg(long, value_name = "FRAMES")]
+    pub quit_after: Option<u32>,
+}
+
+/// Runs `umirope view`: opens the window and loops until ESC, the window is
+/// closed, or `--quit-after` frames. Returns the exit code: 0, or 2 with
+/// `error: …` on `err` (a scene that does not load, no display).
+pub fn main(args: &ViewArgs, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
+    match run(args, out) {
+        Ok(()) => 0,
+        Err(e) => {
+            let _ = writeln!(err, "error: {e}");
+            crate::cli::EXIT_ERROR
+        }
+    }
+}
+
+fn run(args: &ViewArgs, out: &mut dyn Write) -> Result<(), String> {
+    use minifb::{Key, KeyRepeat, MouseButton, MouseMode, Window, WindowOptions};
+
+    let path = args.scene.clone().unwrap_or_else(|| scene::scenes_dir().join("seed_grid.ron"));
+    let s = scene::load(&path).map_err(|e| e.to_string())?;
+    let mut v = Viewer::new(s).map_err(|e| format!("{}: {e}", path.display()))?;
+    v.paused = args.paused;
+    let first = v.render();
+    let (w, h) = (first.width as usize, first.height as usize);
+    let title = format!("umirope view: {}", display_name(&path, v.scene()));
+    let mut win = Window::new(&title, w, h, WindowOptions::default())
+        .map_err(|e| format!("cannot open a window (is DISPLAY set? try Xvfb): {e}"))?;
+    // the display's pace, not the simulation's: the fixed step below keeps 60 Hz
+    win.set_target_fps(120);
+    let _ = writeln!(out, "{title}: ESC quit, TAB reset, SPACE pause, . step, B/S/M toggles, Up/Down reel");
+    let keys = [
+        (Key::Tab, Input::Reset),
+        (Key::Space, Input::TogglePause),
+        (Key::Period, Input::Step),
+        (Key::B, Input::ToggleBouncy),
+        (Key::S, Input::ToggleSpring),
+        (Key::M, Input::CycleMetric),
+    ];
+    let mut due = Instant::now();
+    let mut canvas = first;
+    while win.is_open() && !win.is_key_down(Key::Escape) {
+        for (k, input) in keys {
+            if win.is_key_pressed(k, KeyRepeat::No) {
+                v.input(input);
+            }
+        }
+        let dir = i8::from(win.is_key_down(Key::Down)) - i8::from(win.is_key_down(Key::Up));
+        v.set_reel(dir);
+        let pointer = win.get_mouse_pos(MouseMode::Discard).map(|(x, y)| [f64::from(x), f64::from(y)]);
+        v.mouse(pointer, win.get_mouse_down(MouseButton::Left));
+        // fixed 60 Hz: as many steps as wall time asks, at most 4 to catch up
+        let mut steps = 0;
+        while Instant::now() >= due && steps < 4 {
+            v.tick();
+            due += STEP;
+            steps += 1;
+        }
+        if Instant::now() >= due {
+            due = Instant::now() + STEP; // too far behind: drop time, not frames
+        }
+        if steps > 0 || v.paused() {
+            canvas = v.render();
+        }
+        win.update_with_buffer(&canvas.pixels, w, h).map_err(|e| format!("window: {e}"))?;
+        if args.quit_after.is_some_and(|n| v.frame() >= n) {
+            break;
+        }
+    }
+    Ok(())
+}
+
+fn display_name(path: &Path, s: &Scene) -> String {
+    if s.title.is_empty() { path.display().to_string() } else { s.title.clone() }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn seed() -> Viewer {
+        let s = scene::load(scene::scenes_dir().join("seed_grid.ron")).unwrap_or_else(|e| panic!("{e}"));
+        Viewer::new(s).unwrap()
+    }
+
+    fn dist_to_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+        let l2 = dx * dx + dy * dy;
+        let t = if l2 == 0.0 { 0.0 } else { (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2).clamp(0.0, 1.0) };
+        (p[0] - a[0] - t * dx).hypot(p[1] - a[1] - t * dy)
+    }
+
+    #[test]
+    fn a_paused_frame_renders_identically_twice() {
+        let mut v = seed();
+        for _ in 0..37 {
+            v.tick();
+        }
+        v.input(Input::TogglePause);
+        let a = v.render();
+        for _ in 0..10 {
+            v.tick(); // paused: time stands still
+        }
+        let b = v.render();
+        assert_eq!(v.frame(), 37);
+        assert_eq!(a, b, "a paused frame must render the same pixels");
+        assert_eq!((a.width, a.height), (640, 480 + STRIP));
+        assert!(a.pixels.iter().all(|p| theme::PALETTE.contains(p)));
+    }
+
+    #[test]
+    fn rope_pixels_lie_on_their_segments_in_each_labelled_cell() {
+        let mut v = seed();
+        for _ in 0..90 {
+            v.tick();
+        }
+        let c = v.render();
+        let (cells, of) = render::layout(&v.scene().view, 4);
+        for (i, s) in v.snapshots().iter().enumerate() {
+            let cell = &cells[of[i]];
+            let mut verts = vec![s.a];
+            verts.extend(&s.points);
+            verts.push(s.b);
+            let px: Vec<[f64; 2]> = verts.iter().map(|&p| cell.to_px(p)).collect();
+            let colour = render::rope_colour(i);
+            let mut n = 0;
+            for y in 0..480 {
+                for x in 0..640 {
+                    if c.get(x, y) == Some(colour) && cell.rect.contains(x, y) {
+                        // the label swatch is not drawn (one rope per cell)
+                        let p = [x as f64 + 0.5, y as f64 + 0.5];
+                        let d = px.windows(2).map(|w| dist_to_segment(p, w[0], w[1])).fold(f64::INFINITY, f64::min);
+                        assert!(d <= 0.7072, "rope {i}: pixel ({x}, {y}) is {d:.3} px off its polyline");
+                        n += 1;
+                    }
+                }
+            }
+            assert!(n > 100, "rope {i}: only {n} pixels");
+            // the cell is labelled with the rope's metric and ends
+            assert!(v.label(i).starts_with(["Magnitude", "Manhattan", "Magnitude", "Manhattan"][i]));
+            assert!(v.label(i).contains(if i < 2 { "both free" } else { "A locked" }), "{}", v.label(i));
+        }
+    }
+
+    #[test]
+    fn single_step_advances_exactly_one_frame_while_paused_and_counts_ops() {
+        let mut v = seed();
+        v.input(Input::Step); // not paused: ignored
+        assert_eq!(v.frame(), 0);
+        v.input(Input::TogglePause);
+        let before = v.render();
+        v.input(Input::Step);
+        assert_eq!(v.frame(), 1);
+        assert_ne!(before, v.render());
+        let ops = v.ops();
+        // two Magnitude ropes and two Manhattan ropes, each taut on frame 1
+        assert!(ops.muls() > 0 && ops.sqrt_loop >= 2, "{ops:?}");
+        assert_eq!(ops.div, 0, "the 16.16 core never divides");
+        // a frame stepped by the viewer is the harness's frame, bit for bit
+        let mut sim = crate::sim::Sim::new::<Fx>(v.scene()).unwrap();
+        sim.step().unwrap();
+        for (a, b) in v.snapshots().iter().zip(sim.snapshots()) {
+            assert_eq!((a.a_bits, a.b_bits, a.measured_bits), (b.a_bits, b.b_bits, b.measured_bits));
+        }
+    }
+
+    #[test]
+    fn toggles_change_solve_and_metric_and_reset_undoes_them() {
+        let mut v = seed();
+        v.input(Input::ToggleBouncy);
+        assert!(v.label(0).ends_with("bouncy"));
+        v.input(Input::ToggleBouncy);
+        assert!(v.label(0).ends_with("rigid"));
+        v.input(Input::ToggleSpring);
+        assert!(v.label(3).ends_with("spring"));
+        v.input(Input::CycleMetric);
+        assert!(v.label(0).starts_with("MagnitudeLut"));
+        assert!(v.label(1).starts_with("Octagonal"));
+        for _ in 0..20 {
+            v.tick();
+        }
+        v.input(Input::Reset);
+        assert_eq!(v.frame(), 0);
+        assert_eq!(v.label(0), "Magnitude, both free, rigid");
+        assert_eq!(v.render(), seed().render());
+    }
+
+    #[test]
+    fn reel_keys_change_the_set_length() {
+        let mut v = seed();
+        let l0 = v.snapshots()[0].length;
+        v.set_reel(-1);
+        for _ in 0..10 {
+            v.tick();
+        }
+        assert_eq!(v.snapshots()[0].length, l0 - 20.0);
+        v.set_reel(0);
+        v.tick();
+        assert_eq!(v.snapshots()[0].length, l0 - 20.0);
+        v.set_reel(1);
+        v.tick();
+        assert_eq!(v.snapshots()[0].length, l0 - 18.0);
+    }
+
+    #[test]
+    fn the_mouse_drags_a_free_end_and_not_a_locked_one() {
+        let mut v = seed();
+        let (cells, _) = render::layout(&v.scene().view, 4);
+        // rope 0's end B sits at world (250, 110) in cell 0
+        let at = cells[0].to_px([250.0, 110.0]);
+        v.mouse(Some(at), true);
+        let to = cells[0].to_px([200.0, 150.0]);
+        v.mouse(Some(to), true);
+        v.tick();
+        let b = v.snapshots()[0].b;
+        assert!((b[0] - 200.0).hypot(b[1] - 150.0) < 40.0, "dragged end at {b:?}");
+        v.mouse(Some(to), false);
+        // rope 2's end A is locked: grabbing there does nothing
+        let mut w = seed();
+        let a = cells[2].to_px([60.0, 130.0]);
+        w.mouse(Some(a), true);
+        w.mouse(Some(cells[2].to_px([10.0, 10.0])), true);
+        w.tick();
+        assert_eq!(w.snapshots()[2].a, [60.0, 130.0]);
+    }
+
+    #[test]
+    fn the_status_strip_shows_frame_and_ops() {
+        let mut v = seed();
+        v.tick();
+        let c = v.render();
+        let strip = (480..480 + i64::from(STRIP)).flat_map(|y| (0..640).map(move |x| (x, y)));
+        let lit = strip.filter(|&(x, y)| c.get(x, y) == Some(theme::TEXT)).count();
+        assert!(lit > 200, "only {lit} text pixels in the strip");
+        let mut alone = Canvas::new(640, 20, 0);
+        alone.text(4, 0, "frame 1  running", 1);
+        for y in 0..8 {
+            for x in 0..(4 + 8 * 16) {
+                assert_eq!(c.get(x, 484 + y) == Some(theme::TEXT), alone.get(x, y) == Some(1), "({x}, {y})");
+            }
+        }
+    }
+}

@@ -1,0 +1,68 @@
+//! # umirope-wrap
+//!
+//! Ropes that wrap around scenery and unwrap again — the part of the
+//! *Umihara Kawase* rope the source material left for later: "look at the
+//! collision, note the edges I cross, and push them on to the front or
+//! back" of the rope's point deque.
+//!
+//! - [`Scenery`]: parry shapes (convex polygons, boxes, polylines) in two
+//!   BVHs built once; only convex corners can hold a wrap.
+//! - [`WrapRope`]: a core [`umirope::Rope`] (16.16) plus the wrap state in
+//!   lock-step with its points. Each frame, between the core's `advance`
+//!   and `constrain`, each end's segment sweeps a triangle; corners inside
+//!   it are wrapped, and wrap points the rope straightens past are
+//!   unwrapped — several per frame, at both ends ([`wrap`] has the rule).
+//! - Every wrap decision is an exact integer orientation test on the 16.16
+//!   coordinates ([`orient`]), so events are deterministic and bit-exact;
+//!   parry only says where to look.
+//! - [`EndCollision`]: the optional effect that stops a free end at a
+//!   surface, or slides it along.
+//! - [`scenes`]: the wrapping scenes, built in Rust.
+//!
+//! ```
+//! use umirope::{Config, End, FxRope, Side, Vec2, fx};
+//! use umirope_wrap::{Event, Scenery, Shape, WrapRope};
+//!
+//! // a post, and a hand (end B) carried once around it
+//! let scenery = Scenery::new(vec![Shape::rect(90, 90, 110, 110)])?;
+//! let hook = End::locked(Vec2::from_ints(0, 100));
+//! let hand = End::locked(Vec2::from_ints(100, 160));
+//! let rope = FxRope::<16>::new(hook, hand, fx!(1000), Config::default())?;
+//! let mut rope = WrapRope::new(rope);
+//! let path = [(100, 160), (160, 160), (160, 40), (40, 40), (40, 160), (100, 160)];
+//! let mut events = Vec::new();
+//! for w in path.windows(2) {
+//!     for k in 1..=10 {
+//!         let (x, y) = (w[0].0 + (w[1].0 - w[0].0) * k / 10, w[0].1 + (w[1].1 - w[0].1) * k / 10);
+//!         rope.set_end(Side::B, End::locked(Vec2::from_ints(x, y)))?;
+//!         rope.step(&scenery, |e| events.push(e));
+//!     }
+//! }
+//! // once round: the four corners, and the first one again on the way back under it
+//! assert_eq!(rope.rope().points().len(), 5);
+//! assert!(events.iter().all(|e| matches!(e, Event::Wrapped { .. })));
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! # Cost
+//!
+//! A rope with an empty [`Scenery`] pays one branch per frame; a rope that
+//! does not use this crate pays nothing. The frame allocates nothing.
+//!
+//! # Feature flags
+//!
+//! None. Depends on `umirope` and `parry2d-f64` (default features off;
+//! `alloc` for its shapes and BVH).
+
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+
+pub mod collide;
+pub mod orient;
+pub mod scenery;
+pub mod scenes;
+pub mod wrap;
+
+pub use collide::EndCollision;
+pub use scenery::{Corner, CornerId, Scenery, SceneryError, Shape};
+pub use wrap::{Event, Winding, Wrap, WrapRope};

@@ -1,0 +1,493 @@
+//! `Scenery`: the static shapes a rope wraps around, their convex corners,
+//! and the parry BVHs that answer the spatial queries.
+//!
+//! Shapes are given in 16.16 coordinates ([`Shape`]) and converted to
+//! `parry2d-f64` shapes, which hold every 16.16 value exactly (a 16.16
+//! number has 32 significant bits; an f64 has 53). parry answers *where to
+//! look* — which corners lie near a swept triangle ([`Scenery::corners_near`]),
+//! where a moving end first meets a surface ([`Scenery::cast_ray`]) — and
+//! the segment checks the tests use ([`Scenery::intersects_segment`]). The
+//! wrap decisions themselves are exact integer tests ([`crate::orient`]).
+//!
+//! # Corners
+//!
+//! Only a convex corner can hold a wrap. Each one is stored with the rays
+//! along its edges ([`Corner::rays`]); the solid (or the wall, for a
+//! polyline) lies between them. A rope that sweeps onto the corner may wrap
+//! it only if no ray points behind the rope (see [`Corner::holds`]): that
+//! rejects the concave corners of a cave seen from inside, and a corner the
+//! rope is moving away from.
+
+use parry2d_f64::bounding_volume::{Aabb, BoundingVolume};
+use parry2d_f64::math::{Pose, Vector};
+use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy, BvhNode};
+use parry2d_f64::query::{self, PointQuery, Ray, RayIntersection};
+use parry2d_f64::shape::{ConvexPolygon, Polyline, Segment};
+use umirope::rope::POS_LIMIT;
+use umirope::{Fx, Vec2};
+
+use crate::orient::{P, cross_sign, dot_sign, segments_cross, turn};
+
+/// One piece of scenery, in 16.16 px (y down).
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum Shape {
+    /// A strictly convex polygon: at least 3 vertices, in either winding
+    /// order, no three consecutive ones collinear.
+    Convex(Vec<P>),
+    /// An axis-aligned box from `min` to `max` (each component of `min`
+    /// strictly below `max`'s).
+    Box {
+        /// Top-left corner (smallest x and y).
+        min: P,
+        /// Bottom-right corner.
+        max: P,
+    },
+    /// A zero-thickness wall through `points` (at least 2, no two
+    /// consecutive ones equal), closed back to the first point if `closed`.
+    /// Its open ends and the outer side of each bend are convex corners.
+    Polyline {
+        /// The vertices in order.
+        points: Vec<P>,
+        /// Whether the last point joins the first.
+        closed: bool,
+    },
+}
+
+impl Shape {
+    /// A box from whole-px bounds.
+    #[must_use]
+    pub fn rect(x0: i32, y0: i32, x1: i32, y1: i32) -> Self {
+        Self::Box { min: Vec2::from_ints(x0, y0), max: Vec2::from_ints(x1, y1) }
+    }
+
+    /// A polyline from whole-px points.
+    #[must_use]
+    pub fn polyline(points: &[(i32, i32)], closed: bool) -> Self {
+        Self::Polyline { points: points.iter().map(|&(x, y)| Vec2::from_ints(x, y)).collect(), closed }
+    }
+
+    /// A convex polygon from whole-px points.
+    #[must_use]
+    pub fn convex(points: &[(i32, i32)]) -> Self {
+        Self::Convex(points.iter().map(|&(x, y)| Vec2::from_ints(x, y)).collect())
+    }
+}
+
+/// Which corner: an index into [`Scenery::corners`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct CornerId(pub u32);
+
+impl CornerId {
+    /// No corner (a point the wrapping layer did not make, e.g. a pulley).
+    pub const NONE: Self = Self(u32::MAX);
+}
+
+impl Default for CornerId {
+    /// [`CornerId::NONE`].
+    fn default() -> Self {
+        Self::NONE
+    }
+}
+
+/// A convex corner of the scenery.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Corner {
+    /// Where it is (px).
+    pub pos: P,
+    /// The directions of its edges, from `pos` toward its neighbouring
+    /// vertices (a polyline's open end has one edge, given twice).
+    pub rays: [P; 2],
+    /// The index of its shape in [`Scenery::shapes`].
+    pub shape: u32,
+}
+
+impl Corner {
+    /// Whether a rope from a pivot at `pos − v`, sweeping in direction
+    /// `sigma` (the sign of `old × new` about the pivot), may wrap this
+    /// corner when it reaches it: no ray points behind the rope
+    /// (`sigma · (v × ray) < 0`), and some ray is ahead of it, or lies along
+    /// it pointing away from the pivot (a wall the rope lies over).
+    /// Exact.
+    #[must_use]
+    pub fn holds(&self, v: P, sigma: i32) -> bool {
+        let mut blocks = false;
+        for r in self.rays {
+            match sigma * cross_sign(v, r) {
+                s if s < 0 => return false,
+                0 => blocks |= dot_sign(v, r) > 0,
+                _ => blocks = true,
+            }
+        }
+        blocks
+    }
+}
+
+/// Why a [`Shape`] was rejected.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum SceneryError {
+    /// A vertex outside the rope's domain `[-16384, 16384)` px.
+    OutOfRange {
+        /// The shape's index.
+        shape: usize,
+    },
+    /// The shape's geometry is degenerate: the reason says how.
+    Degenerate {
+        /// The shape's index.
+        shape: usize,
+        /// What is wrong, e.g. `"polygon is not strictly convex"`.
+        reason: &'static str,
+    },
+}
+
+impl core::fmt::Display for SceneryError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            Self::OutOfRange { shape } => write!(f, "shape {shape}: a vertex is outside [-16384, 16384) px"),
+            Self::Degenerate { shape, reason } => write!(f, "shape {shape}: {reason}"),
+        }
+    }
+}
+
+impl std::error::Error for SceneryError {}
+
+/// A parry shape, as stored.
+#[derive(Clone, Debug)]
+enum Solid {
+    /// Convex polygons and boxes, with the vertices in 16.16 (positive
+    /// turns: the inside is where every `(vₖ₊₁ − vₖ) × (x − vₖ) > 0`).
+    Convex(ConvexPolygon, Vec<P>),
+    /// A wall: the polyline for ray casts, its segments in 16.16 for the
+    /// exact crossing test.
+    Wall(Polyline, Vec<[P; 2]>),
+}
+
+/// The scenery of a scene: shapes, their convex corners, and two BVHs
+/// (one over corners, one over shapes), built once.
+///
+/// ```
+/// use umirope_wrap::{Scenery, Shape};
+/// let scenery = Scenery::new(vec![Shape::rect(10, 10, 20, 20)])?;
+/// assert_eq!(scenery.corners().len(), 4);
+/// # Ok::<(), umirope_wrap::SceneryError>(())
+/// ```
+#[derive(Clone, Debug)]
+pub struct Scenery {
+    shapes: Vec<Shape>,
+    solids: Vec<Solid>,
+    corners: Vec<Corner>,
+    corner_bvh: Bvh,
+    shape_bvh: Bvh,
+}
+
+/// A 16.16 point as f64, exactly.
+#[must_use]
+pub fn to_f64(p: P) -> Vector {
+    const K: f64 = 1.0 / 65536.0;
+    Vector::new(f64::from(p.x.to_bits()) * K, f64::from(p.y.to_bits()) * K)
+}
+
+/// An f64 point rounded to the nearest 16.16 point, clamped into the
+/// rope's domain.
+#[must_use]
+pub fn from_f64(v: Vector) -> P {
+    let lim = f64::from(POS_LIMIT.to_bits());
+    let q = |x: f64| Fx::from_bits((x * 65536.0).round().clamp(-lim, lim) as i32);
+    Vec2::new(q(v.x), q(v.y))
+}
+
+fn in_domain(p: P) -> bool {
+    let lim = POS_LIMIT;
+    p.x.abs() <= lim && p.y.abs() <= lim
+}
+
+fn aabb_of(points: impl Iterator<Item = P>, pad: f64) -> Aabb {
+    let mut mins = Vector::splat(f64::INFINITY);
+    let mut maxs = Vector::splat(f64::NEG_INFINITY);
+    for p in points {
+        let v = to_f64(p);
+        mins = mins.min(v);
+        maxs = maxs.max(v);
+    }
+    Aabb::new(mins - Vector::splat(pad), maxs + Vector::splat(pad))
+}
+
+/// Tolerance of [`Scenery::intersects_segment`] (px of penetration).
+pub const CROSSING_TOLERANCE: f64 = 1e-6;
+
+impl Scenery {
+    /// Validates the shapes, finds their convex corners and builds the BVHs.
+    ///
+    /// # Errors
+    /// [`SceneryError`] naming the first bad shape.
+    pub fn new(shapes: Vec<Shape>) -> Result<Self, SceneryError> {
+        let mut solids = Vec::with_capacity(shapes.len());
+        let mut corners = Vec::new();
+        for (i, shape) in shapes.iter().enumerate() {
+            let id = u32::try_from(i).unwrap_or(u32::MAX);
+            let degenerate = |reason| SceneryError::Degenerate { shape: i, reason };
+            match shape {
+                Shape::Convex(_) | Shape::Box { .. } => {
+                    let mut pts = match shape {
+                        Shape::Box { min, max } => {
+                            if min.x >= max.x || min.y >= max.y {
+                                return Err(degenerate("box min is not below max"));
+                            }
+                            vec![*min, Vec2::new(max.x, min.y), *max, Vec2::new(min.x, max.y)]
+                        }
+                        Shape::Convex(p) => p.clone(),
+                        Shape::Polyline { .. } => unreachable!(),
+                    };
+                    if pts.len() < 3 {
+                        return Err(degenerate("polygon has fewer than 3 vertices"));
+                    }
+                    if !pts.iter().all(|&p| in_domain(p)) {
+                        return Err(SceneryError::OutOfRange { shape: i });
+                    }
+                    let n = pts.len();
+                    let turns: Vec<i32> = (0..n).map(|k| turn(pts[k], pts[(k + 1) % n], pts[(k + 2) % n])).collect();
+                    let s = turns[0];
+                    if s == 0 || turns.iter().any(|&t| t != s) || !simple_convex(&pts) {
+                        return Err(degenerate("polygon is not strictly convex"));
+                    }
+                    // parry wants counter-clockwise in its (y-up) sense: a positive cross
+                    if s < 0 {
+                        pts.reverse();
+                    }
+                    for k in 0..n {
+                        let (prev, cur, next) = (pts[(k + n - 1) % n], pts[k], pts[(k + 1) % n]);
+                        corners.push(Corner { pos: cur, rays: [prev - cur, next - cur], shape: id });
+                    }
+                    let poly = ConvexPolygon::from_convex_polyline_unmodified(pts.iter().map(|&p| to_f64(p)).collect())
+                        .ok_or(degenerate("polygon is not strictly convex"))?;
+                    solids.push(Solid::Convex(poly, pts));
+                }
+                Shape::Polyline { points, closed } => {
+                    let n = points.len();
+                    if n < 2 || (*closed && n < 3) {
+                        return Err(degenerate("polyline has too few points"));
+                    }
+                    if !points.iter().all(|&p| in_domain(p)) {
+                        return Err(SceneryError::OutOfRange { shape: i });
+                    }
+                    let segs: Vec<[P; 2]> =
+                        (0..if *closed { n } else { n - 1 }).map(|k| [points[k], points[(k + 1) % n]]).collect();
+                    if segs.iter().any(|[a, b]| a == b) {
+                        return Err(degenerate("polyline has a zero-length segment"));
+                    }
+                    for k in 0..n {
+                        let cur = points[k];
+                        let prev = if k > 0 {
+                            Some(points[k - 1])
+                        } else if *closed {
+                            Some(points[n - 1])
+                        } else {
+                            None
+                        };
+                        let next = if k + 1 < n {
+                            Some(points[k + 1])
+                        } else if *closed {
+                            Some(points[0])
+                        } else {
+                            None
+                        };
+                        let rays = match (prev, next) {
+                            (Some(a), Some(b)) => [a - cur, b - cur],
+                            (Some(a), None) | (None, Some(a)) => [a - cur, a - cur],
+                            (None, None) => unreachable!(),
+                        };
+                        if rays[0] != rays[1] && cross_sign(rays[0], rays[1]) == 0 {
+                            if dot_sign(rays[0], rays[1]) < 0 {
+                                continue; // a straight vertex holds nothing
+                            }
+                            return Err(degenerate("polyline folds back on itself"));
+                        }
+                        corners.push(Corner { pos: cur, rays, shape: id });
+                    }
+                    let verts: Vec<Vector> = points.iter().map(|&p| to_f64(p)).collect();
+                    let idx: Vec<[u32; 2]> = (0..segs.len())
+                        .map(|k| {
+                            let a = u32::try_from(k).unwrap_or(0);
+                            let b = u32::try_from((k + 1) % n).unwrap_or(0);
+                            [a, b]
+                        })
+                        .collect();
+                    solids.push(Solid::Wall(Polyline::new(verts, Some(idx)), segs));
+                }
+            }
+        }
+        let corner_bvh = Bvh::from_iter(
+            BvhBuildStrategy::Binned,
+            corners.iter().enumerate().map(|(i, c)| (i, aabb_of(core::iter::once(c.pos), 0.5))),
+        );
+        let shape_bvh = Bvh::from_iter(
+            BvhBuildStrategy::Binned,
+            solids.iter().enumerate().map(|(i, s)| (i, s.shape().compute_local_aabb().loosened(0.5))),
+        );
+        Ok(Self { shapes, solids, corners, corner_bvh, shape_bvh })
+    }
+
+    /// An empty scenery: a rope with it never wraps and pays only a branch.
+    #[must_use]
+    pub fn empty() -> Self {
+        Self {
+            shapes: Vec::new(),
+            solids: Vec::new(),
+            corners: Vec::new(),
+            corner_bvh: Bvh::new(),
+            shape_bvh: Bvh::new(),
+        }
+    }
+
+    /// The shapes, as given.
+    #[must_use]
+    pub fn shapes(&self) -> &[Shape] {
+        &self.shapes
+    }
+
+    /// Every convex corner; a [`CornerId`] indexes this.
+    #[must_use]
+    pub fn corners(&self) -> &[Corner] {
+        &self.corners
+    }
+
+    /// One corner (`None` for [`CornerId::NONE`] or out of range).
+    #[must_use]
+    pub fn corner(&self, id: CornerId) -> Option<&Corner> {
+        self.corners.get(id.0 as usize)
+    }
+
+    /// `true` if there is nothing to wrap on.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.corners.is_empty() && self.solids.is_empty()
+    }
+
+    /// The corners whose position may lie in the box around `points`
+    /// (a superset: the caller decides exactly). Lazy and allocation-free
+    /// (parry's traversal stack lives on the stack for shallow trees).
+    pub fn corners_near(&self, points: &[P]) -> impl Iterator<Item = (CornerId, &Corner)> + '_ {
+        let query = BvhNode::leaf(aabb_of(points.iter().copied(), 0.5), 0);
+        self.corner_bvh
+            .leaves(move |node: &BvhNode| node.intersects(&query))
+            .filter_map(move |i| self.corners.get(i as usize).map(|c| (CornerId(i), c)))
+    }
+
+    /// The first surface a ray meets within `max_time_of_impact` (in units
+    /// of `ray.dir`), as parry's `cast_ray` answers it, and which shape:
+    /// polygons are solid (a ray starting inside hits at 0).
+    #[must_use]
+    pub fn cast_ray(&self, ray: &Ray, max_time_of_impact: f64) -> Option<(usize, RayIntersection)> {
+        let (i, _) = self.shape_bvh.cast_ray(ray, max_time_of_impact, |i, best| {
+            self.solids.get(i as usize).and_then(|s| s.shape().cast_local_ray(ray, best, true))
+        })?;
+        let hit = self.solids.get(i as usize)?.shape().cast_local_ray_and_get_normal(ray, max_time_of_impact, true)?;
+        Some((i as usize, hit))
+    }
+
+    /// `true` if `p` is inside (or on) a solid shape (walls have no inside).
+    #[must_use]
+    pub fn contains_point(&self, p: P) -> bool {
+        let v = to_f64(p);
+        let aabb = Aabb::new(v, v);
+        self.shape_bvh.intersect_aabb(&aabb).any(|i| match self.solids.get(i as usize) {
+            Some(Solid::Convex(c, _)) => c.contains_local_point(v),
+            _ => false,
+        })
+    }
+
+    /// `true` if the segment `[a, b]` passes through the inside of a solid
+    /// shape deeper than [`CROSSING_TOLERANCE`] (parry's `contact` depth), or
+    /// properly crosses a wall segment (exact). A rope lying along an edge
+    /// or touching a corner does not intersect. This is the invariant the
+    /// wrapping keeps; the tests check it after every frame.
+    #[must_use]
+    pub fn intersects_segment(&self, a: P, b: P) -> bool {
+        let seg = Segment::new(to_f64(a), to_f64(b));
+        let aabb = aabb_of([a, b].into_iter(), 0.0);
+        self.shape_bvh.intersect_aabb(&aabb).any(|i| match self.solids.get(i as usize) {
+            Some(Solid::Convex(c, _)) => {
+                query::intersection_test(&Pose::IDENTITY, &seg, &Pose::IDENTITY, c).is_ok_and(|x| x.intersecting)
+                    && query::contact(&Pose::IDENTITY, &seg, &Pose::IDENTITY, c, 0.0)
+                        .ok()
+                        .flatten()
+                        .is_some_and(|k| k.dist < -CROSSING_TOLERANCE)
+            }
+            Some(Solid::Wall(_, segs)) => segs.iter().any(|&[c, d]| segments_cross(a, b, c, d)),
+            None => false,
+        })
+    }
+}
+
+impl Scenery {
+    /// `true` if moving from `a` toward `b` enters the inside of a solid
+    /// shape at once: `a` is inside one, or on its boundary with `b − a`
+    /// pointing strictly inward across every edge through `a`. Exact; walls
+    /// have no inside.
+    #[must_use]
+    pub fn enters_solid(&self, a: P, b: P) -> bool {
+        let d = b - a;
+        let v = to_f64(a);
+        let query = BvhNode::leaf(Aabb::new(v, v).loosened(0.5), 0);
+        self.shape_bvh.leaves(|node: &BvhNode| node.intersects(&query)).any(|i| {
+            let Some(Solid::Convex(_, pts)) = self.solids.get(i as usize) else { return false };
+            let n = pts.len();
+            (0..n).all(|k| {
+                let e = pts[(k + 1) % n] - pts[k];
+                match cross_sign(e, a - pts[k]) {
+                    0 => cross_sign(e, d) > 0,
+                    s => s > 0,
+                }
+            })
+        })
+    }
+}
+
+impl Scenery {
+    /// `true` if an end moving `a → b`, on a rope whose segment runs to
+    /// `pivot`, would land on or cross a wall: the closed path meets a wall
+    /// segment and `b` ends on the wall or past it, or `a` sits on the wall
+    /// and `b` leaves it for the side away from the pivot. Moving along a
+    /// wall's line is allowed. Exact.
+    #[must_use]
+    pub fn blocks_end_path(&self, pivot: P, a: P, b: P) -> bool {
+        let query = BvhNode::leaf(aabb_of([a, b].into_iter(), 0.5), 0);
+        self.shape_bvh.leaves(|node: &BvhNode| node.intersects(&query)).any(|i| {
+            let Some(Solid::Wall(_, segs)) = self.solids.get(i as usize) else { return false };
+            segs.iter().any(|&[c, d]| {
+                let (o1, o2) = (turn(a, b, c).signum(), turn(a, b, d).signum());
+                let (sa, sb) = (cross_sign(d - c, a - c), cross_sign(d - c, b - c));
+                if (o1 == 0 && o2 == 0) || o1 * o2 > 0 || sa * sb > 0 {
+                    return false; // collinear (along the wall), or apart
+                }
+                if sa != 0 {
+                    return true; // from one side onto the wall or through it
+                }
+                let sp = cross_sign(d - c, pivot - c);
+                sb != 0 && sp != 0 && sb != sp
+            })
+        })
+    }
+}
+
+impl Solid {
+    fn shape(&self) -> &dyn parry2d_f64::shape::Shape {
+        match self {
+            Self::Convex(c, _) => c,
+            Self::Wall(p, _) => p,
+        }
+    }
+}
+
+/// No edge of a convex polygon crosses another (rejects star polygons,
+/// whose turns all have one sign too).
+fn simple_convex(pts: &[P]) -> bool {
+    let n = pts.len();
+    (0..n).all(|i| {
+        (i + 2..n).all(|j| {
+            let (a, b) = (pts[i], pts[(i + 1) % n]);
+            let (c, d) = (pts[j], pts[(j + 1) % n]);
+            (j + 1) % n == i || !segments_cross(a, b, c, d)
+        })
+    })
+}

@@ -1,0 +1,461 @@
+//! `WrapRope`: a core [`Rope`] plus the wrap state kept in lock-step with
+//! its points, and the per-frame wrap/unwrap rule.
+//!
+//! # A frame ([`WrapRope::step`])
+//!
+//! 1. [`Rope::advance`]: reel, spring, Verlet.
+//! 2. End collision, if on ([`EndCollision`]): each free end's path
+//!    `last → pos` is cut short at the first surface (and slid along it).
+//! 3. **Wrap end A, then end B.** Each end's segment, from its pivot
+//!    (the neighbouring point, or the other end) to the end, sweeps the
+//!    triangle `(pivot, last, pos)` as the end moves along its path. The
+//!    sweep is cut into sub-sweeps at each event, earliest first:
+//!    - **wrap**: a corner `q` inside the swept region (below) that
+//!      [`Corner::holds`] the rope. The first one is the one with the
+//!      smallest sweep angle from the start direction `d`
+//!      (`q₁` before `q₂` ⇔ `σ·((q₁−P) × (q₂−P)) > 0`); of corners at the
+//!      same angle, the farthest. It is pushed on the end's side of the
+//!      deque with its winding, and the sweep goes on from `q` with
+//!      `d = q − P`.
+//!    - **unwrap**: the pivot `P` is a wrap point and the segment passes
+//!      its straight direction `u = P − F` (`F` the pivot's other
+//!      neighbour), turning against the stored winding: the turn at `P`
+//!      changes sign through 0 (not through a fold-back over the corner,
+//!      which flips the sign too). It comes first unless the first corner
+//!      is strictly before `u`. `P` is popped and the sweep goes on from
+//!      `F` with `d = u`.
+//!
+//!    The swept region of a sub-sweep from pivot `P` with start direction
+//!    `d`, end path `o → n`, `e = n − P` and `σ = sign(d × e)` is every `q ≠ P`
+//!    with
+//!
+//!    ```text
+//!    σ·(d × v) ≥ 0, and v points along d (d·v > 0) if it is 0   (at or past the start ray)
+//!    σ·(v × e) > 0                                           (strictly before the final ray)
+//!    q on P's side of the path line o → n, or on it          (v = q − P)
+//!    ```
+//!
+//!    Every test is an exact sign of an `i64` product ([`crate::orient`]).
+//!    The boundaries are chosen so that nothing is pushed that would make
+//!    a zero-length segment (`q ≠ P`; `q = n` lies on the final ray) and
+//!    a rope exactly straight through a corner is unwrapped: the state at
+//!    a position does not depend on which way the end arrived, so going
+//!    out and back along one path pairs every wrap with an unwrap.
+//! 4. [`Rope::constrain`]; the ends' motion in it (along their segments,
+//!    up to rounding) is swept the same way, and the end positions are
+//!    remembered as the start of next frame's sweep.
+//!
+//! End A's sweep runs with end B where it was at the start of the frame;
+//! B's runs with A where it is now: the segment moves first at one end,
+//! then at the other, which sweeps the same final configuration.
+
+use umirope::{End, Error, Fx, Lut, Magnitude, Metric, Points, Recip, Rope, Side};
+
+use crate::collide::{self, EndCollision};
+use crate::orient::{P, cross_sign, sign};
+use crate::scenery::{Corner, CornerId, Scenery};
+
+/// Which way the rope bends at a wrap point, traversed from end A to end
+/// B, as seen on screen (y down).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Winding {
+    /// Not a wrap: a point the layer did not make (a pulley). Never unwrapped.
+    #[default]
+    Pinned,
+    /// Turning clockwise on screen (`(p − prev) × (next − p) > 0`).
+    Clockwise,
+    /// Turning counter-clockwise on screen.
+    CounterClockwise,
+}
+
+impl Winding {
+    /// `1` clockwise, `-1` counter-clockwise, `0` pinned.
+    #[must_use]
+    pub const fn sign(self) -> i32 {
+        match self {
+            Self::Pinned => 0,
+            Self::Clockwise => 1,
+            Self::CounterClockwise => -1,
+        }
+    }
+
+    fn from_sign(s: i32) -> Self {
+        match s {
+            1.. => Self::Clockwise,
+            0 => Self::Pinned,
+            _ => Self::CounterClockwise,
+        }
+    }
+}
+
+/// The wrap state of one point of the rope's deque.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Wrap {
+    /// The corner it sits on ([`CornerId::NONE`] for a pinned point).
+    pub corner: CornerId,
+    /// Which way the rope bends there.
+    pub winding: Winding,
+}
+
+/// What happened during a frame's wrapping.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum Event {
+    /// A corner was pushed on `side`'s end of the deque.
+    Wrapped {
+        /// Which end's segment caught it.
+        side: Side,
+        /// The corner.
+        corner: CornerId,
+        /// The bend it holds.
+        winding: Winding,
+    },
+    /// A wrap point was popped from `side`'s end of the deque.
+    Unwrapped {
+        /// Which end's segment straightened past it.
+        side: Side,
+        /// The corner.
+        corner: CornerId,
+    },
+    /// A corner should have been wrapped but the rope refused the point
+    /// ([`Error::Full`] when the deque is full; [`Error::OutOfRange`] if the
+    /// interior length would pass its limit). Nothing was pushed, the rope
+    /// and the wrap state are consistent, and that end's sweep stopped for
+    /// this frame: its segment may cross the corner until it is unwrapped
+    /// or room is made.
+    Refused {
+        /// Which end.
+        side: Side,
+        /// The corner it could not hold.
+        corner: CornerId,
+        /// The core's reason.
+        error: Error,
+    },
+    /// An end had more events in one frame than [`EVENT_BUDGET`]; its
+    /// sweep stopped there (only degenerate motion gets here).
+    Budget {
+        /// Which end.
+        side: Side,
+    },
+}
+
+/// The most wrap/unwrap events one end may have in one frame (beyond
+/// it, [`Event::Budget`]).
+pub const EVENT_BUDGET: usize = 256;
+
+/// A core rope that wraps around [`Scenery`].
+///
+/// Plain `Copy` data, like the rope: the wrap state is a fixed-capacity
+/// deque of [`Wrap`] in lock-step with [`Rope::points`], plus the end
+/// positions the next sweep starts from. The frame does not allocate.
+///
+/// ```
+/// use umirope::{Config, End, FxRope, Vec2, fx};
+/// use umirope_wrap::{Scenery, Shape, WrapRope};
+///
+/// // a hook, and a box to the right of the line hanging from it
+/// let scenery = Scenery::new(vec![Shape::rect(110, 60, 140, 80)])?;
+/// let hook = End::locked(Vec2::from_ints(100, 0));
+/// let lure = End::free(Vec2::from_ints(20, 100));
+/// let cfg = Config::rigid().with_gravity(Vec2::new(fx!(0), fx!(0.25)));
+/// let rope = FxRope::<8>::new(hook, lure, fx!(128), cfg)?;
+/// let mut rope = WrapRope::new(rope);
+/// let mut wrapped = 0;
+/// for _ in 0..120 {
+///     rope.step(&scenery, |e| wrapped += matches!(e, umirope_wrap::Event::Wrapped { .. }) as u32);
+/// }
+/// assert!(wrapped > 0); // it swung under the box and caught its corner
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct WrapRope<M = Magnitude, R = Lut<256, 1>, const CAP: usize = 16> {
+    rope: Rope<Fx, M, R, CAP>,
+    wraps: Points<Wrap, CAP>,
+    /// Where each end was when the rope was last consistent (A, B).
+    last: [P; 2],
+    collision: Option<EndCollision>,
+}
+
+impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
+    /// Wraps a rope. Points it already has (pulleys) are pinned: they are
+    /// never unwrapped.
+    #[must_use]
+    pub fn new(rope: Rope<Fx, M, R, CAP>) -> Self {
+        let mut wraps = Points::new();
+        for _ in rope.points().iter() {
+            let _ = wraps.push_back(Wrap::default());
+        }
+        let last = [rope.a().pos, rope.b().pos];
+        Self { rope, wraps, last, collision: None }
+    }
+
+    /// With the end-collision effect on (free ends stop at, or slide
+    /// along, surfaces); `None` turns it off.
+    #[must_use]
+    pub fn with_end_collision(self, collision: Option<EndCollision>) -> Self {
+        Self { collision, ..self }
+    }
+
+    /// The end-collision effect in force.
+    #[must_use]
+    pub fn end_collision(&self) -> Option<EndCollision> {
+        self.collision
+    }
+
+    /// The rope.
+    #[must_use]
+    pub fn rope(&self) -> &Rope<Fx, M, R, CAP> {
+        &self.rope
+    }
+
+    /// The rope, to change its ends, length, reel or config. Pushing or
+    /// popping points through it breaks the lock-step: the next frame then
+    /// pins every point (see [`WrapRope::new`]).
+    pub fn rope_mut(&mut self) -> &mut Rope<Fx, M, R, CAP> {
+        &mut self.rope
+    }
+
+    /// The wrap state of each point, front (A's side) to back.
+    #[must_use]
+    pub fn wraps(&self) -> &Points<Wrap, CAP> {
+        &self.wraps
+    }
+
+    /// Moves an end (a hand, a teleport): the next frame's sweep runs from
+    /// where the end was to `end.pos`, so the rope wraps on the way.
+    ///
+    /// # Errors
+    /// As [`Rope::set_end`]; nothing changes.
+    pub fn set_end(&mut self, side: Side, end: End<Fx>) -> Result<(), Error> {
+        self.rope.set_end(side, end)
+    }
+
+    /// One frame: [`advance`](Self::advance), [`wrap`](Self::wrap),
+    /// [`constrain`](Self::constrain). Events go to `on_event` as they
+    /// happen, A's before B's.
+    pub fn step(&mut self, scenery: &Scenery, mut on_event: impl FnMut(Event)) {
+        self.advance();
+        self.wrap(scenery, &mut on_event);
+        self.constrain(scenery, &mut on_event);
+    }
+
+    /// The core's reel, spring and Verlet step.
+    pub fn advance(&mut self) {
+        self.rope.advance();
+    }
+
+    /// The core's positional solve, then a sweep of the ends' motion
+    /// during it, and remembers the end positions as the start of the next
+    /// sweep.
+    ///
+    /// The solve moves each end toward its pivot, along its segment — up
+    /// to the rounding of `d·(share/|d|)`, which can turn the segment by an
+    /// ulp past a corner it was touching. Sweeping that motion too (it is
+    /// almost always empty) keeps the invariant exact.
+    pub fn constrain(&mut self, scenery: &Scenery, on_event: &mut impl FnMut(Event)) {
+        let pre = [self.rope.a().pos, self.rope.b().pos];
+        self.rope.constrain();
+        if !scenery.is_empty() && self.wraps.len() == self.rope.points().len() {
+            let post_a = self.rope.a().pos;
+            if pre[0] != post_a {
+                self.sweep(scenery, Side::A, pre[0], post_a, pre[1], on_event);
+            }
+            let post_b = self.rope.b().pos;
+            if pre[1] != post_b {
+                self.sweep(scenery, Side::B, pre[1], post_b, post_a, on_event);
+            }
+        }
+        self.last = [self.rope.a().pos, self.rope.b().pos];
+    }
+
+    /// End collision (if on), then the wrap/unwrap sweep of both ends from
+    /// where they were at the last [`constrain`](Self::constrain) (or
+    /// construction) to where they are now. An empty scenery costs one
+    /// branch.
+    pub fn wrap(&mut self, scenery: &Scenery, on_event: &mut impl FnMut(Event)) {
+        if self.wraps.len() != self.rope.points().len() {
+            // points were pushed or popped behind our back: pin them all
+            *self = Self { collision: self.collision, last: self.last, ..Self::new(self.rope) };
+        }
+        if scenery.is_empty() {
+            return;
+        }
+        for side in [Side::A, Side::B] {
+            let i = side as usize;
+            let old = self.last[i];
+            let end = *self.rope.end(side);
+            // A sweeps with B where it was; B with A where it is now
+            let other = match side {
+                Side::A => self.last[1],
+                Side::B => self.rope.a().pos,
+            };
+            let mut legs = [old, end.pos, end.pos];
+            let mut n = 2;
+            if let Some(mode) = self.collision.filter(|_| !end.locked) {
+                let pivot = self.pivot(side, other).0;
+                if let Some(hit) = collide::resolve(scenery, mode, pivot, old, end) {
+                    legs = [old, hit.via, hit.end.pos];
+                    n = 3;
+                    // within the domain: both points came from it
+                    let _ = self.rope.set_end(side, hit.end);
+                }
+            }
+            for k in 1..n {
+                if !self.sweep(scenery, side, legs[k - 1], legs[k], other, on_event) {
+                    break;
+                }
+            }
+        }
+    }
+
+    /// The pivot of `side`'s segment, its wrap (if it is a point) and the
+    /// pivot's other neighbour.
+    fn pivot(&self, side: Side, other: P) -> (P, Option<Wrap>, P) {
+        let pts = self.rope.points();
+        let n = pts.len();
+        let (i, j) = match side {
+            Side::A => (0, 1),
+            Side::B => (n.wrapping_sub(1), n.wrapping_sub(2)),
+        };
+        match pts.get(i) {
+            Some(p) => (p, self.wraps.get(i), pts.get(j).unwrap_or(other)),
+            None => (other, None, other),
+        }
+    }
+
+    /// Sweeps `side`'s segment as its end moves `old → new` (see the
+    /// module doc). Returns `false` if the sweep had to stop early.
+    fn sweep(
+        &mut self,
+        scenery: &Scenery,
+        side: Side,
+        old: P,
+        new: P,
+        other: P,
+        on_event: &mut impl FnMut(Event),
+    ) -> bool {
+        let mut start: Option<P> = None;
+        for _ in 0..EVENT_BUDGET {
+            let (p, wrap, far) = self.pivot(side, other);
+            let d = start.unwrap_or(old - p);
+            let e = new - p;
+            let sigma = cross_sign(d, e);
+            let u = p - far;
+            let unwrap = wrap.is_some_and(|w| unwraps(side, u, d, e, sigma, w.winding));
+            let first = if sigma == 0 { None } else { first_corner(scenery, p, d, e, sigma, old, new) };
+            let pop = match first {
+                None => unwrap,
+                Some((_, v)) => unwrap && sigma * cross_sign(u, v) >= 0,
+            };
+            if pop {
+                let w = wrap.unwrap_or_default();
+                let popped = match side {
+                    Side::A => self.rope.pop_front().map(|_| self.wraps.pop_front()),
+                    Side::B => self.rope.pop_back().map(|_| self.wraps.pop_back()),
+                };
+                debug_assert!(popped.is_ok());
+                on_event(Event::Unwrapped { side, corner: w.corner });
+                start = Some(u);
+                continue;
+            }
+            let Some((id, v)) = first else { return true };
+            let q = p + v;
+            // the bend at q, traversed A → B: A → q → p, or p → q → B
+            let bend = match side {
+                Side::A => cross_sign(q - new, p - q),
+                Side::B => cross_sign(v, new - q),
+            };
+            let w = Wrap { corner: id, winding: Winding::from_sign(bend) };
+            let pushed = match side {
+                Side::A => self.rope.push_front(q),
+                Side::B => self.rope.push_back(q),
+            };
+            if let Err(error) = pushed {
+                on_event(Event::Refused { side, corner: id, error });
+                return false;
+            }
+            let ok = match side {
+                Side::A => self.wraps.push_front(w),
+                Side::B => self.wraps.push_back(w),
+            };
+            debug_assert!(ok.is_ok(), "the wrap deque has the rope's capacity");
+            on_event(Event::Wrapped { side, corner: id, winding: w.winding });
+            start = Some(v);
+        }
+        on_event(Event::Budget { side });
+        false
+    }
+}
+
+/// Whether the wrap point `p` (other neighbour `far`, winding `w`) is
+/// unwrapped in the sub-sweep of `side`'s segment from direction `d` to
+/// `e = end − p` (sense `sigma`): the segment passes the straight direction
+/// `u = p − far` (at or past `d`, at or before `e`) turning the unwinding
+/// way (`sigma = w` for A, `−w` for B). Passing `−u` instead (folding back
+/// over the corner) flips the turn's sign too but unwraps nothing. An end
+/// that starts on `p` (`d = 0`) or passes exactly through it unwraps it if
+/// its turn at `e` is the unwound one or straight; one that ends on `p`
+/// leaves it wrapped. Exact.
+fn unwraps(side: Side, u: P, d: P, e: P, sigma: i32, w: Winding) -> bool {
+    let w = match side {
+        Side::A => w.sign(),
+        Side::B => -w.sign(),
+    };
+    if w == 0 || e == P::ZERO {
+        return false;
+    }
+    let straight = |x: P| cross_sign(u, x) == 0 && sign(u.dot(x)) > 0;
+    if sigma == 0 {
+        // no rotation. An end that starts on p, or passes through it (its
+        // direction reverses), is judged by where it ends up: unwrapped if
+        // its turn there is the unwound one, as a sweep past u would leave it
+        let through = d == P::ZERO || sign(d.dot(e)) < 0;
+        return straight(e) || (through && w * cross_sign(u, e) > 0);
+    }
+    if sigma != w {
+        return false;
+    }
+    let from = sigma * cross_sign(d, u);
+    let to = sigma * cross_sign(u, e);
+    (from > 0 || (from == 0 && sign(d.dot(u)) > 0)) && (to > 0 || straight(e))
+}
+
+/// The first corner the sub-sweep from `p` reaches (module doc), as its id
+/// and `v = q − p`.
+fn first_corner(scenery: &Scenery, p: P, d: P, e: P, sigma: i32, old: P, new: P) -> Option<(CornerId, P)> {
+    let path = new - old;
+    let sp = cross_sign(path, p - old);
+    if sp == 0 {
+        // the pivot is on the end's path: the segment slides along it, sweeping nothing
+        return None;
+    }
+    let mut best: Option<(CornerId, P)> = None;
+    for (id, c) in scenery.corners_near(&[p, old, new]) {
+        let v = c.pos - p;
+        if !in_sweep(c, v, d, e, sigma) || sp * cross_sign(path, c.pos - old) < 0 {
+            continue;
+        }
+        best = match best {
+            None => Some((id, v)),
+            Some((bid, w)) => {
+                let s = sigma * cross_sign(v, w);
+                let (lv, lw) = (v.length_squared(), w.length_squared());
+                let first = s > 0 || (s == 0 && (lv > lw || (lv == lw && id < bid)));
+                if first { Some((id, v)) } else { best }
+            }
+        };
+    }
+    best
+}
+
+/// The wedge part of the swept region, and the corner's own test.
+fn in_sweep(c: &Corner, v: P, d: P, e: P, sigma: i32) -> bool {
+    if v == P::ZERO {
+        return false;
+    }
+    let s = sigma * cross_sign(d, v);
+    if s < 0 || (s == 0 && sign(d.dot(v)) <= 0) {
+        return false;
+    }
+    sigma * cross_sign(v, e) > 0 && c.holds(v, sigma)
+}

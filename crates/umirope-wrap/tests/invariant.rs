@@ -1,0 +1,188 @@
+//! Test 1 of the issue: after every frame, no rope segment crosses the
+//! inside of any shape (checked with parry against the segments), the wrap
+//! state is in lock-step with the points and the cached interior length is
+//! exact.
+//!
+//! `PROPTEST_CASES` sets the number of random swings (CI: 2000). The long
+//! run is `long_run_100k_swings` (ignored by default):
+//!
+//! ```text
+//! UMIROPE_SWINGS=100000 cargo test --release -p umirope-wrap --test invariant -- --ignored --nocapture
+//! ```
+
+mod common;
+
+use proptest::prelude::*;
+use umirope::{Config, End, Fx, FxRope, Solve, Vec2, fx};
+use umirope_wrap::{EndCollision, Event, Scenery, Shape, WrapRope};
+
+/// The random parts of one swing, as plain numbers.
+#[derive(Clone, Debug)]
+struct Swing {
+    /// Per cell of a 3×2 grid of 100 px cells from (0, 60): kind and 8 numbers in [0, 1000).
+    cells: [(u8, [u16; 8]); 6],
+    hook: (i32, i32),
+    bob: (i32, i32),
+    /// Initial velocity, 1/16 px/frame.
+    vel: (i32, i32),
+    stop: bool,
+    bouncy: bool,
+}
+
+fn cell_shape(i: usize, kind: u8, r: [u16; 8]) -> Option<Shape> {
+    let (cx, cy) = (i32::try_from(i % 3).unwrap() * 100, 60 + i32::try_from(i / 3).unwrap() * 100);
+    // a coordinate in [lo, hi) of the cell from one random number
+    let at = |k: usize, lo: i32, hi: i32| lo + i32::from(r[k]) * (hi - lo) / 1000;
+    match kind % 4 {
+        0 => None,
+        1 => {
+            let (x0, y0) = (at(0, 5, 60), at(1, 5, 60));
+            let (x1, y1) = (at(2, x0 + 2, 95), at(3, y0 + 2, 95));
+            Some(Shape::rect(cx + x0, cy + y0, cx + x1, cy + y1))
+        }
+        2 => {
+            // a triangle around the cell centre, strictly convex
+            let p = [
+                (cx + at(0, 5, 45), cy + at(1, 5, 45)),
+                (cx + at(2, 55, 95), cy + at(3, 5, 50)),
+                (cx + at(4, 10, 90), cy + at(5, 60, 95)),
+            ];
+            Some(Shape::convex(&p))
+        }
+        _ => {
+            let p = [
+                (cx + at(0, 5, 95), cy + at(1, 5, 95)),
+                (cx + at(2, 5, 95), cy + at(3, 5, 95)),
+                (cx + at(4, 5, 95), cy + at(5, 5, 95)),
+            ];
+            let n = if r[6].is_multiple_of(2) { 2 } else { 3 };
+            Some(Shape::polyline(&p[..n], false))
+        }
+    }
+}
+
+/// Builds the swing; `None` if the random numbers made a degenerate case
+/// (a collinear triangle, a bob inside a shape, a first segment through one).
+fn build(s: &Swing) -> Option<(Scenery, WrapRope<umirope::Magnitude, umirope::Lut<256, 1>, 32>)> {
+    let shapes: Vec<Shape> = s.cells.iter().enumerate().filter_map(|(i, &(k, r))| cell_shape(i, k, r)).collect();
+    let scenery = Scenery::new(shapes).ok()?;
+    let hook = Vec2::from_ints(s.hook.0, s.hook.1);
+    let bob = Vec2::from_ints(s.bob.0, s.bob.1);
+    if hook == bob || scenery.contains_point(bob) || scenery.intersects_segment(hook, bob) {
+        return None;
+    }
+    let vel = Vec2::new(Fx::from_bits(s.vel.0 << 12), Fx::from_bits(s.vel.1 << 12));
+    let mut cfg = Config::rigid().with_gravity(Vec2::new(fx!(0), fx!(0.25)));
+    if s.bouncy {
+        cfg = cfg.with_solve(Solve::Fraction(fx!(0.2)));
+    }
+    let len = umirope_wrap::scenes::distance(hook, bob);
+    let rope = FxRope::<32>::new(End::locked(hook), End::free(bob).with_velocity(vel), len, cfg).ok()?;
+    let mode = if s.stop { EndCollision::Stop } else { EndCollision::Slide };
+    Some((scenery, WrapRope::new(rope).with_end_collision(Some(mode))))
+}
+
+const FRAMES: u32 = 300;
+
+/// Runs one swing; `Err` names the frame and the broken invariant.
+/// Returns the number of wrap events.
+fn run(s: &Swing) -> Result<usize, String> {
+    let Some((scenery, mut rope)) = build(s) else { return Ok(0) };
+    common::check(&scenery, &rope).map_err(|e| format!("frame 0: {e}"))?;
+    let mut wraps = 0;
+    for f in 1..=FRAMES {
+        let mut refused = None;
+        rope.step(&scenery, |e| match e {
+            Event::Wrapped { .. } => wraps += 1,
+            Event::Refused { .. } | Event::Budget { .. } => refused = Some(e),
+            _ => {}
+        });
+        if let Some(e) = refused {
+            return Err(format!("frame {f}: {e:?}"));
+        }
+        common::check(&scenery, &rope).map_err(|e| format!("frame {f}: {e}"))?;
+    }
+    Ok(wraps)
+}
+
+fn swing() -> impl Strategy<Value = Swing> {
+    let cell = (0u8..4, proptest::array::uniform8(0u16..1000));
+    (
+        proptest::array::uniform6(cell),
+        (0i32..300, 0i32..50),
+        (-150i32..450, 0i32..280),
+        (-64i32..64, -64i32..64),
+        any::<bool>(),
+        any::<bool>(),
+    )
+        .prop_map(|(cells, hook, bob, vel, stop, bouncy)| Swing { cells, hook, bob, vel, stop, bouncy })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::default())]
+
+    #[test]
+    fn no_segment_crosses_the_scenery(s in swing()) {
+        if let Err(e) = run(&s) {
+            prop_assert!(false, "{e}\n{s:?}");
+        }
+    }
+}
+
+/// A small deterministic generator for the long run (xorshift64*).
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+    fn range(&mut self, lo: i32, hi: i32) -> i32 {
+        lo + i32::try_from(self.next() % u64::try_from(hi - lo).unwrap()).unwrap()
+    }
+}
+
+fn random_swing(rng: &mut Rng) -> Swing {
+    let mut cells = [(0u8, [0u16; 8]); 6];
+    for c in &mut cells {
+        c.0 = u8::try_from(rng.range(0, 4)).unwrap();
+        for v in &mut c.1 {
+            *v = u16::try_from(rng.range(0, 1000)).unwrap();
+        }
+    }
+    Swing {
+        cells,
+        hook: (rng.range(0, 300), rng.range(0, 50)),
+        bob: (rng.range(-150, 450), rng.range(0, 280)),
+        vel: (rng.range(-64, 64), rng.range(-64, 64)),
+        stop: rng.next().is_multiple_of(2),
+        bouncy: rng.next().is_multiple_of(2),
+    }
+}
+
+#[test]
+#[ignore = "the long run: UMIROPE_SWINGS (default 100000), in --release"]
+fn long_run_100k_swings() {
+    let n: u64 = std::env::var("UMIROPE_SWINGS").ok().and_then(|v| v.parse().ok()).unwrap_or(100_000);
+    let mut rng = Rng(0x005E_ED0F_0BE5);
+    let (mut built, mut wraps, mut failures) = (0u64, 0usize, 0u64);
+    for i in 0..n {
+        let s = random_swing(&mut rng);
+        if build(&s).is_some() {
+            built += 1;
+        }
+        match run(&s) {
+            Ok(w) => wraps += w,
+            Err(e) => {
+                failures += 1;
+                if failures <= 5 {
+                    println!("swing {i}: {e}\n{s:?}");
+                }
+            }
+        }
+    }
+    println!("{n} swings ({built} valid, {FRAMES} frames each): {wraps} wraps, {failures} failures");
+    assert_eq!(failures, 0);
+}

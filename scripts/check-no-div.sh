@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Checks the machine code of the release static library, built the way a C
+# engine links it (crates/umirope-ffi, --features panic-handler,
+# panic = "abort"): every function reachable from an exported umirope_*
+# symbol -- and so everything they inline -- must contain no divide
+# (div, idiv), no floating-point instruction (x87, SSE/AVX scalar or packed
+# float arithmetic, conversions, compares), no path to a panic, and no call
+# out of the library but memcpy/memmove/memset/memcmp/bcmp.
+#
+# The check itself is the Rust test crates/umirope-ffi/tests/machine_code.rs
+# (so `cargo test --workspace` runs it too); this script runs it on its own
+# and prints its report. Needs objdump (binutils) on an x86-64 host.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+if ! command -v "${OBJDUMP:-objdump}" >/dev/null 2>&1; then
+  echo "check-no-div: objdump not found (apt-get install -y binutils)" >&2
+  exit 1
+fi
+if [ "$(uname -m)" != "x86_64" ]; then
+  echo "check-no-div: the check reads x86-64 mnemonics; this host is $(uname -m)" >&2
+  exit 1
+fi
+
+cargo test -p umirope-ffi --test machine_code -- --nocapture

@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# Runs `umirope view` in a real window under Xvfb, sends it keys, and saves
+# a screenshot of the window:
+#
+#   scripts/viewer-screenshot.sh [OUT.png] [SCENE]      (default out/viewer.png, the seed grid)
+#
+# The keys: M four times (every metric, round to the scene's own), B twice
+# (bouncy and back), then SPACE (pause) and `.` (one frame), so the picture
+# is a paused frame of the labelled 2×2 grid with the status strip saying
+# PAUSED. ESC then closes the viewer, which must exit with status 0.
+#
+# Needs Xvfb, xdotool and ImageMagick's `import`; when run as root with
+# apt-get available and they are missing, it installs them
+# (xvfb xdotool imagemagick). Exits 0 with the PNG written, non-zero if the
+# viewer failed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+out="${1:-out/viewer.png}"
+scene="${2:-}"
+
+need=()
+command -v Xvfb >/dev/null 2>&1 || need+=(xvfb)
+command -v xdotool >/dev/null 2>&1 || need+=(xdotool)
+[ -x /usr/bin/import ] || need+=(imagemagick)
+if [ "${#need[@]}" -gt 0 ]; then
+  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
+    echo "viewer-screenshot: installing ${need[*]}"
+    apt-get update -qq >/dev/null
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need[@]}" >/dev/null
+  else
+    echo "viewer-screenshot: missing ${need[*]} (apt-get install -y ${need[*]})" >&2
+    exit 1
+  fi
+fi
+
+cargo build --release -p umirope-harness --bin umirope
+bin=target/release/umirope
+
+# a free display number
+n=99
+while [ -e "/tmp/.X${n}-lock" ] || [ -e "/tmp/.X11-unix/X${n}" ]; do n=$((n + 1)); done
+export DISPLAY=":${n}"
+
+xvfb_pid=""
+viewer_pid=""
+cleanup() {
+  [ -n "$viewer_pid" ] && kill "$viewer_pid" 2>/dev/null || true
+  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true
+}
+trap cleanup EXIT
+
+Xvfb "$DISPLAY" -screen 0 1024x768x24 -nolisten tcp >/dev/null 2>&1 &
+xvfb_pid=$!
+for _ in $(seq 50); do xdpyinfo >/dev/null 2>&1 && break; xdotool getmouselocation >/dev/null 2>&1 && break; sleep 0.1; done
+
+if [ -n "$scene" ]; then "$bin" view "$scene" & else "$bin" view & fi
+viewer_pid=$!
+
+wid=""
+for _ in $(seq 100); do
+  wid="$(xdotool search --name '^umirope view' 2>/dev/null | head -n 1 || true)"
+  [ -n "$wid" ] && break
+  kill -0 "$viewer_pid" 2>/dev/null || { echo "viewer-screenshot: the viewer exited early" >&2; wait "$viewer_pid"; exit 1; }
+  sleep 0.1
+done
+[ -n "$wid" ] || { echo "viewer-screenshot: no viewer window appeared" >&2; exit 1; }
+
+xdotool windowfocus --sync "$wid" 2>/dev/null || true
+sleep 1.5 # about 90 frames at 60 Hz: the ropes have snapped taut and swing
+key() { xdotool key --clearmodifiers "$@"; sleep 0.15; }
+key m; key m; key m; key m
+key b; key b
+key space
+key period
+sleep 0.5
+
+mkdir -p "$(dirname "$out")"
+/usr/bin/import -display "$DISPLAY" -window "$wid" "$out"
+echo "viewer-screenshot: wrote $out"
+
+key Escape
+for _ in $(seq 50); do kill -0 "$viewer_pid" 2>/dev/null || break; sleep 0.1; done
+if kill -0 "$viewer_pid" 2>/dev/null; then
+  echo "viewer-screenshot: ESC did not close the viewer" >&2
+  exit 1
+fi
+status=0
+wait "$viewer_pid" || status=$?
+viewer_pid=""
+[ "$status" = 0 ] || { echo "viewer-screenshot: the viewer exited with $status" >&2; exit 1; }
+echo "viewer-screenshot: viewer closed by ESC with status 0"

@@ -1,0 +1,59 @@
+//! Bit-exact determinism: a golden hash of the 16.16 trace of every asset
+//! scene, pinned here. Fixed point makes this meaningful: the same inputs
+//! give the same bits on any machine, in debug and in release (CI runs this
+//! file in both profiles).
+//!
+//! If a change to the core moves these hashes, it changed the simulation:
+//! say why in the commit, then re-pin with
+//! `cargo test --test determinism -- --nocapture`.
+
+use umirope::Fx;
+use umirope_harness::scene::{load, scenes_dir};
+use umirope_harness::sim::run;
+
+/// (scene file, FNV-1a of its 600-frame 16.16 trace).
+const GOLDEN: &[(&str, u64)] = &[
+    ("pendulum_small.ron", 0x64ab10c4407f1989),
+    ("pendulum_wide.ron", 0x8df5b5b5fe08ea44),
+    ("seed_grid.ron", 0x083e904a7d08eaf0),
+    ("seed_grid_bouncy.ron", 0x9228da8e08b1f085),
+    ("umihara.ron", 0x002e98e81367aa7a),
+];
+
+/// FNV-1a over every rope's raw 16.16 state at every frame.
+fn trace_hash(file: &str) -> u64 {
+    let scene = load(scenes_dir().join(file)).expect("loads");
+    let frames = run::<Fx>(&scene, 600).expect("builds");
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut eat = |x: i32| {
+        for byte in x.to_le_bytes() {
+            h ^= u64::from(byte);
+            h = h.wrapping_mul(0x0100_0000_01b3);
+        }
+    };
+    for frame in &frames {
+        for s in frame {
+            let (a, b) = (s.a_bits.expect("16.16"), s.b_bits.expect("16.16"));
+            for x in [a[0], a[1], b[0], b[1], s.length_bits.expect("16.16"), s.measured_bits.expect("16.16")] {
+                eat(x);
+            }
+        }
+    }
+    h
+}
+
+#[test]
+fn golden_trace_hashes() {
+    let mut files: Vec<String> = umirope_harness::scene::asset_scenes()
+        .expect("scenes")
+        .iter()
+        .map(|p| p.file_name().expect("file").to_string_lossy().into_owned())
+        .collect();
+    files.sort();
+    let got: Vec<(String, u64)> = files.iter().map(|f| (f.clone(), trace_hash(f))).collect();
+    for (f, h) in &got {
+        println!("    (\"{f}\", {h:#018x}),");
+    }
+    let want: Vec<(String, u64)> = GOLDEN.iter().map(|(f, h)| (f.to_string(), *h)).collect();
+    assert_eq!(got, want, "a trace changed (or a scene was added): see the module doc");
+}

@@ -1,0 +1,63 @@
+//! "Simulate only the effects a scene calls for", shown by counted
+//! operations: the same scene rope run under `Counted<Fx>` with different
+//! effect lists; an effect that is not listed does no work at all.
+
+use umirope::Fx;
+use umirope_harness::num::{Counted, OpCounts, count};
+use umirope_harness::scene::{load, scenes_dir};
+use umirope_harness::spec::{Effect, Scene};
+use umirope_harness::variant::build;
+
+/// Ops of one frame (after 10 frames of warm-up) of rope `i` of `scene`
+/// with only `effects` on.
+fn frame_ops(scene: &Scene, i: usize, effects: &[Effect]) -> OpCounts {
+    frame_ops_after(scene, i, effects, 10)
+}
+
+fn frame_ops_after(scene: &Scene, i: usize, effects: &[Effect], warm_up: usize) -> OpCounts {
+    let mut s = scene.clone();
+    s.effects = effects.to_vec();
+    let mut rope = build::<Counted<Fx>>(&s, i).expect("builds");
+    for _ in 0..warm_up {
+        rope.step();
+    }
+    count(|| rope.step()).1
+}
+
+#[test]
+fn effects_not_listed_do_no_work() {
+    let scene = load(scenes_dir().join("seed_grid.ron")).expect("loads");
+    // rope 2: Magnitude, A locked — one free end
+    let none = frame_ops(&scene, 2, &[]);
+    // Verlet alone: vel = pos − prev (2 subtracts), pos + vel (2 adds), and
+    // the domain clamp (2 compares per coordinate); nothing else
+    assert_eq!(none, OpCounts { add: 4, cmp: 4, ..OpCounts::default() });
+
+    let gravity = frame_ops(&scene, 2, &[Effect::Gravity]);
+    assert_eq!(gravity, OpCounts { add: none.add + 2, ..none }, "gravity: two adds per free end");
+
+    let friction = frame_ops(&scene, 2, &[Effect::Friction]);
+    assert_eq!(friction, OpCounts { mul_full: 2, ..none }, "friction: two multiplies per free end");
+
+    // the constraint on its own: measuring and solving, and only that
+    // (first frame: the rope starts stretched, so both solve)
+    let constraint = frame_ops_after(&scene, 2, &[Effect::Constraint], 0);
+    assert!(constraint.muls() > 0 && constraint.sqrt_loop > 0);
+    let all = frame_ops_after(&scene, 2, &[Effect::Gravity, Effect::Friction, Effect::Constraint], 0);
+    assert_eq!(all.muls(), constraint.muls() + 2, "friction's two multiplies and nothing else");
+    assert_eq!(all.sqrt_loop, constraint.sqrt_loop);
+
+    // reel listed but the scene has no reel program: the set length is
+    // clamped each frame (one add and two compares), nothing more
+    let reel = frame_ops(&scene, 2, &[Effect::Reel]);
+    assert_eq!(reel, OpCounts { add: none.add + 1, cmp: none.cmp + 2, ..none });
+}
+
+/// Both ends locked and no effects: a frame does nothing at all.
+#[test]
+fn nothing_listed_and_nothing_free_costs_nothing() {
+    let mut scene = load(scenes_dir().join("seed_grid.ron")).expect("loads");
+    scene.ropes[2].b.locked = true;
+    let ops = frame_ops(&scene, 2, &[]);
+    assert_eq!(ops, OpCounts::default());
+}

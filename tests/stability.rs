@@ -1,0 +1,233 @@
+//! Hard cases stay numerically stable: random scenes within the domain,
+//! mixed with hand-picked hard values, run on every metric and reciprocal
+//! variant. `PROPTEST_CASES` sets the cases per property (CI: 2,000).
+//!
+//! Properties: nothing panics; positions stay in the domain; once the ends
+//! are not driven (no gravity) the excess decays; on a damped run the
+//! energy does not grow; a rejected scene value is named, not half-built.
+
+use proptest::prelude::*;
+use umirope::Fx;
+use umirope_harness::num::SimReal;
+use umirope_harness::spec::{Effect, EndSpec, MetricKind, RecipKind, RopeSpec, Scene, SolveSpec, View};
+use umirope_harness::variant::{CAPACITY, SimRope, build};
+
+const EDGE: f64 = 16383.99;
+
+/// Coordinates: anywhere in the domain, near its edges, on exact 45°
+/// lines, sub-pixel, or on a small set that makes segments coincide.
+fn coord() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        -EDGE..EDGE,
+        -300.0..300.0f64,
+        prop::sample::select(vec![0.0, 1.0 / 65536.0, -1.0 / 65536.0, 0.5, 100.0, -100.0, EDGE, -EDGE, 181.02]),
+    ]
+}
+
+fn point() -> impl Strategy<Value = [f64; 2]> {
+    prop_oneof![
+        4 => (coord(), coord()).prop_map(|(x, y)| [x, y]),
+        // exact 45°
+        1 => coord().prop_map(|x| [x, x]),
+        1 => Just([100.0, 100.0]),
+    ]
+}
+
+fn velocity() -> impl Strategy<Value = [f64; 2]> {
+    prop_oneof![Just([0.0, 0.0]), (-5.0..5.0f64, -5.0..5.0f64).prop_map(|(x, y)| [x, y]), Just([200.0, -200.0])]
+}
+
+fn end() -> impl Strategy<Value = EndSpec> {
+    (point(), velocity(), any::<bool>()).prop_map(|(pos, vel, locked)| EndSpec { pos, vel, locked })
+}
+
+fn length() -> impl Strategy<Value = f64> {
+    prop_oneof![1.0 / 65536.0..1.0, 1.0..500.0f64, Just(32767.0), Just(1.0 / 65536.0)]
+}
+
+fn metric() -> impl Strategy<Value = MetricKind> {
+    prop::sample::select(vec![
+        MetricKind::Magnitude,
+        MetricKind::MagnitudeLut,
+        MetricKind::Manhattan,
+        MetricKind::Octagonal,
+    ])
+}
+
+fn recip() -> impl Strategy<Value = RecipKind> {
+    prop_oneof![
+        (prop::sample::select(vec![16u32, 64, 256]), 0u32..3).prop_map(|(entries, nr)| RecipKind::Lut { entries, nr }),
+        Just(RecipKind::IntTable),
+    ]
+}
+
+fn solve() -> impl Strategy<Value = SolveSpec> {
+    prop_oneof![
+        Just(SolveSpec::Rigid),
+        Just(SolveSpec::Arc),
+        (1.0 / 65536.0..1.0f64).prop_map(SolveSpec::Fraction),
+        (1.0 / 65536.0..1.0f64, 0.0..1.0f64).prop_map(|(stiffness, damping)| SolveSpec::Spring { stiffness, damping }),
+    ]
+}
+
+fn rope() -> impl Strategy<Value = RopeSpec> {
+    (end(), end(), length(), prop::collection::vec(point(), 0..=CAPACITY), metric(), recip(), solve(), any::<bool>())
+        .prop_map(|(a, mut b, length, points, metric, recip, solve, on_pulley)| {
+            // an end sitting exactly on its pulley
+            if on_pulley && let Some(p) = points.last() {
+                b.pos = *p;
+            }
+            RopeSpec { name: String::new(), a, b, length, points, metric, recip, solve, reel: None }
+        })
+}
+
+fn scene(r: RopeSpec, gravity: bool, friction: f64) -> Scene {
+    let mut effects = vec![Effect::Constraint, Effect::Friction];
+    if gravity {
+        effects.push(Effect::Gravity);
+    }
+    Scene {
+        title: String::new(),
+        frames: 200,
+        effects,
+        gravity: [0.0, 0.25],
+        friction,
+        substeps: 1,
+        reel_program: vec![],
+        view: View::default(),
+        ropes: vec![r],
+    }
+}
+
+fn in_domain(r: &dyn SimRope) -> bool {
+    let s = r.snapshot();
+    [s.a, s.b].iter().flatten().all(|c| c.abs() <= 16384.0)
+}
+
+/// Energy of a pendulum's free end B: kinetic `½|pos − prev|²` plus
+/// potential `−g·y` (y is down), with `y` read at the rope's set length
+/// (B pulled back onto the circle of radius `L` about A if it sits past
+/// it), so a solve's leftover stretch is not counted as lost height.
+fn energy(r: &dyn SimRope, prev: &umirope_harness::variant::Snapshot, g: f64) -> f64 {
+    let s = r.snapshot();
+    let ke = 0.5 * ((s.b[0] - prev.b[0]).powi(2) + (s.b[1] - prev.b[1]).powi(2));
+    let (dx, dy) = (s.b[0] - s.a[0], s.b[1] - s.a[1]);
+    let k = (s.length / (dx * dx + dy * dy).sqrt()).min(1.0);
+    ke - g * (s.a[1] + dy * k)
+}
+
+proptest! {
+    #[test]
+    fn random_scenes_never_panic_and_stay_in_the_domain(r in rope(), gravity in any::<bool>()) {
+        let s = scene(r, gravity, 0.99);
+        // a scene the core rejects must say which field; otherwise run it
+        match build::<Fx>(&s, 0) {
+            Err(e) => prop_assert!(e.field.starts_with("ropes[0]") || e.field == "gravity", "{e}"),
+            Ok(mut rope) => {
+                for _ in 0..200 {
+                    rope.step();
+                    prop_assert!(in_domain(rope.as_ref()));
+                }
+            }
+        }
+    }
+
+    /// Undriven (no gravity), damped, rigid, at most one end free of a lock:
+    /// the excess ends within a few ulp of zero.
+    #[test]
+    fn excess_decays_when_undriven(
+        mut r in rope(),
+        pts in prop::collection::vec((-300.0..300.0f64, -300.0..300.0f64), 0..4),
+        len in 1.0..3000.0f64,
+    ) {
+        r.points = pts.into_iter().map(|(x, y)| [x, y]).collect();
+        r.length = len;
+        r.solve = SolveSpec::Rigid;
+        r.recip = RecipKind::Lut { entries: 256, nr: 1 };
+        r.a.vel = [0.0, 0.0];
+        r.b.vel = [0.0, 0.0];
+        // a rope whose fixed interior is longer than its set length can never
+        // reach it: every metric is at most Manhattan, so bound it by that
+        // (and a locked end's own segment is as fixed as the interior)
+        let manhattan = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).abs() + (p[1] - q[1]).abs();
+        let mut fixed: f64 = r.points.windows(2).map(|w| manhattan(w[0], w[1])).sum();
+        match (r.points.first(), r.points.last()) {
+            (Some(&p0), Some(&pn)) => {
+                if r.a.locked { fixed += manhattan(r.a.pos, p0); }
+                if r.b.locked { fixed += manhattan(r.b.pos, pn); }
+            }
+            _ => r.b.locked = r.b.locked && !r.a.locked,
+        }
+        // so the set length is always reachable
+        r.length = fixed + len;
+        let s = scene(r, false, 0.9);
+        if let Ok(mut rope) = build::<Fx>(&s, 0) {
+            for _ in 0..400 {
+                rope.step();
+            }
+            let snap = rope.snapshot();
+            let excess = snap.measured - snap.length;
+            prop_assert!(excess <= 8.0 / 65536.0, "excess {} px", excess);
+        }
+    }
+
+    /// A damped swing's energy does not grow: between frame 50 (after the
+    /// start-up snap) and frame 300, with friction 0.95. The tolerance,
+    /// g × 0.01 px, covers the reading itself: the energy is read off
+    /// Verlet states, whose `½|pos − prev|²` lags the true speed by half a
+    /// step.
+    #[test]
+    fn damped_energy_does_not_grow(
+        ax in -200.0..200.0f64, ay in -200.0..200.0f64, bx in -200.0..200.0f64, by in -200.0..200.0f64,
+        len in 20.0..300.0f64, arc in any::<bool>()
+    ) {
+        let r = RopeSpec {
+            name: String::new(),
+            a: EndSpec { pos: [ax, ay], vel: [0.0, 0.0], locked: true },
+            b: EndSpec { pos: [bx, by], vel: [0.0, 0.0], locked: false },
+            length: len,
+            points: vec![],
+            metric: MetricKind::Magnitude,
+            recip: RecipKind::Lut { entries: 256, nr: 1 },
+            solve: if arc { SolveSpec::Arc } else { SolveSpec::Rigid },
+            reel: None,
+        };
+        let s = scene(r, true, 0.95);
+        let mut rope = build::<Fx>(&s, 0).expect("in range");
+        let mut prev = rope.snapshot();
+        let mut e50 = 0.0;
+        for f in 1..=300 {
+            rope.step();
+            if f == 50 { e50 = energy(rope.as_ref(), &prev, 0.25); }
+            if f == 300 {
+                let e300 = energy(rope.as_ref(), &prev, 0.25);
+                prop_assert!(e300 <= e50 + 0.25 * 0.01, "{} → {}", e50, e300);
+            }
+            prev = rope.snapshot();
+        }
+    }
+}
+
+/// Capacity-full point lists build; one more point is a named error.
+#[test]
+fn capacity_full_and_one_more() {
+    let pts: Vec<[f64; 2]> = (0..CAPACITY).map(|i| [i as f64, (i % 2) as f64]).collect();
+    let r = RopeSpec {
+        name: String::new(),
+        a: EndSpec { pos: [0.0, 0.0], vel: [0.0, 0.0], locked: true },
+        b: EndSpec { pos: [70.0, 0.0], vel: [0.0, 0.0], locked: false },
+        length: 100.0,
+        points: pts.clone(),
+        metric: MetricKind::Magnitude,
+        recip: RecipKind::default(),
+        solve: SolveSpec::Rigid,
+        reel: None,
+    };
+    assert!(build::<Fx>(&scene(r.clone(), true, 0.99), 0).is_ok());
+    let mut more = r;
+    more.points.push([1.0, 1.0]);
+    let e = build::<Fx>(&scene(more, true, 0.99), 0).err().expect("rejected");
+    assert_eq!(e.field, "ropes[0].points");
+    assert!(e.allowed.contains("64"));
+    let _ = Fx::from_f64(0.0);
+}
