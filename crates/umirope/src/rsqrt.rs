@@ -146,11 +146,25 @@ pub fn hypot_exact<O: Ops>(v: Vec2<Fx>, ops: &mut O) -> Fx {
     if r > i32::MAX as u64 { Fx::MAX } else { Fx::from_bits(r as i32) }
 }
 
-/// `round(√s)` for any `u64` (ties cannot occur: `√s` is never `k + ½`).
+/// `round(√s)` for any `u64` (ties cannot occur: `√s` is never `k + ½`),
+/// digit by digit: shifts, adds and compares only, 32 iterations at most.
+/// (`u64::isqrt` is not used: its method divides.)
 #[must_use]
 #[inline(always)]
 pub fn isqrt_round(s: u64) -> u64 {
-    let r = s.isqrt();
-    // √s ≥ r + ½  ⇔  s ≥ r² + r + ¼  ⇔  s > r² + r  (integers)
-    if s - r * r > r { r + 1 } else { r }
+    let mut rem = s;
+    let mut r: u64 = 0;
+    // the highest power of four ≤ s (1 for s ≤ 1)
+    let mut bit: u64 = 1 << ((63 - (s | 1).leading_zeros()) & !1);
+    while bit != 0 {
+        if rem >= r + bit {
+            rem -= r + bit;
+            r = (r >> 1) + bit;
+        } else {
+            r >>= 1;
+        }
+        bit >>= 2;
+    }
+    // r = ⌊√s⌋ and rem = s − r²; √s ≥ r + ½ ⇔ s − r² > r (integers)
+    if rem > r { r + 1 } else { r }
 }

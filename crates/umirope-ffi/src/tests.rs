@@ -1,0 +1,459 @@
+//! The C ABI called from Rust: every bad argument is refused and changes
+//! nothing; a good call does exactly what the core does.
+
+// Tests call the ABI the way C does; the SAFETY of each call is that every
+// pointer is to a live local of the right type (or deliberately bad, which
+// the function must refuse before touching it).
+#![allow(clippy::undocumented_unsafe_blocks)]
+
+use core::ptr;
+use std::vec::Vec;
+
+use umirope::{Config, End, Fx, Lut, Magnitude, Manhattan, Rope, Solve, Vec2, fx};
+
+use super::*;
+use UmiropeStatus as S;
+
+const A: u32 = UmiropeSide::A as u32;
+const B: u32 = UmiropeSide::B as u32;
+
+fn v(x: Fx, y: Fx) -> UmiropeVec2 {
+    UmiropeVec2 { x: x.to_bits(), y: y.to_bits() }
+}
+
+fn empty() -> UmiropeRope {
+    UmiropeRope { opaque: [0; UMIROPE_ROPE_WORDS] }
+}
+
+fn filled() -> UmiropeRope {
+    UmiropeRope { opaque: [0xABAB_ABAB_ABAB_ABAB; UMIROPE_ROPE_WORDS] }
+}
+
+/// The seed's first rope: A (60, 130) → (120, 60) → (200, 60) → B (250, 110).
+fn seed_desc(metric: UmiropeMetric, a_locked: bool) -> UmiropeRopeDesc {
+    UmiropeRopeDesc {
+        a: UmiropeEnd { pos: v(fx!(60), fx!(130)), vel: UmiropeVec2::default(), locked: u8::from(a_locked) },
+        b: UmiropeEnd { pos: v(fx!(250), fx!(110)), vel: UmiropeVec2::default(), locked: 0 },
+        length: fx!(230).to_bits(),
+        metric: metric as u32,
+    }
+}
+
+fn seed_rope(metric: UmiropeMetric) -> UmiropeRope {
+    let mut r = empty();
+    unsafe {
+        assert_eq!(umirope_rope_init(&mut r, &seed_desc(metric, false)), S::Ok);
+        assert_eq!(umirope_set_gravity(&mut r, v(fx!(0), fx!(0.3))), S::Ok);
+        assert_eq!(umirope_set_friction(&mut r, fx!(0.99).to_bits()), S::Ok);
+        assert_eq!(umirope_set_solve_rigid(&mut r), S::Ok);
+        assert_eq!(umirope_push_point(&mut r, B, v(fx!(120), fx!(60))), S::Ok);
+        assert_eq!(umirope_push_point(&mut r, B, v(fx!(200), fx!(60))), S::Ok);
+    }
+    r
+}
+
+fn core_seed<M: umirope::Metric>() -> Rope<Fx, M, Lut<256, 1>, UMIROPE_CAPACITY> {
+    let cfg = Config::rigid().with_gravity(Vec2::new(fx!(0), fx!(0.3))).with_friction(fx!(0.99));
+    let a = End::free(Vec2::new(fx!(60), fx!(130)));
+    let b = End::free(Vec2::new(fx!(250), fx!(110)));
+    let mut r = Rope::new(a, b, fx!(230), cfg).unwrap();
+    r.push_back(Vec2::new(fx!(120), fx!(60))).unwrap();
+    r.push_back(Vec2::new(fx!(200), fx!(60))).unwrap();
+    r
+}
+
+fn end_of(r: &UmiropeRope, side: u32) -> UmiropeEnd {
+    let mut e = UmiropeEnd::default();
+    assert_eq!(unsafe { umirope_get_end(r, side, &mut e) }, S::Ok);
+    e
+}
+
+#[test]
+fn sizes_are_the_constants_and_the_state_fits() {
+    assert_eq!(umirope_rope_size(), UMIROPE_ROPE_SIZE);
+    assert_eq!(umirope_rope_size(), 320);
+    assert_eq!(umirope_rope_align(), align_of::<u64>());
+    assert_eq!(umirope_capacity(), 16);
+    assert!(size_of::<State>() <= UMIROPE_ROPE_SIZE);
+    #[cfg(target_pointer_width = "64")]
+    assert_eq!(size_of::<umirope::FxRope<16>>(), 248);
+}
+
+#[test]
+fn init_then_queries_read_back_the_description() {
+    let mut r = empty();
+    let d = seed_desc(UmiropeMetric::Manhattan, true);
+    assert_eq!(unsafe { umirope_rope_init(&mut r, &d) }, S::Ok);
+    let a = end_of(&r, A);
+    assert_eq!(a, UmiropeEnd { vel: UmiropeVec2::default(), ..d.a });
+    assert_eq!(end_of(&r, B), d.b);
+    let (mut len, mut metric, mut fx_out, mut n) = (0, 9, 0, 9);
+    unsafe {
+        assert_eq!(umirope_get_length(&r, &mut len), S::Ok);
+        assert_eq!(umirope_get_metric(&r, &mut metric), S::Ok);
+        assert_eq!(umirope_get_effects(&r, &mut metric), S::Ok);
+        assert_eq!(metric, 0, "every effect starts off");
+        assert_eq!(umirope_measured_length(&r, &mut fx_out), S::Ok);
+        assert_eq!(umirope_point_count(&r, &mut n), S::Ok);
+    }
+    assert_eq!(len, fx!(230).to_bits());
+    assert_eq!(fx_out, (fx!(190) + fx!(20)).to_bits(), "Manhattan |190| + |−20|");
+    assert_eq!(n, 0);
+}
+
+#[test]
+fn a_stepped_ffi_rope_is_bit_for_bit_the_core_rope() {
+    let mut r = seed_rope(UmiropeMetric::Magnitude);
+    let mut core = core_seed::<Magnitude>();
+    for frame in 0..600 {
+        assert_eq!(unsafe { umirope_step(&mut r) }, S::Ok);
+        core.step();
+        let (a, b) = (end_of(&r, A), end_of(&r, B));
+        assert_eq!(a.pos, c_vec(core.a().pos), "frame {frame}");
+        assert_eq!(b.pos, c_vec(core.b().pos), "frame {frame}");
+        assert_eq!(b.vel, c_vec(core.b().velocity()), "frame {frame}");
+    }
+    let mut m = 0;
+    assert_eq!(unsafe { umirope_measured_length(&r, &mut m) }, S::Ok);
+    assert_eq!(m, core.measured_length().to_bits());
+    // and the whole state is the core's, byte for byte
+    let s = unsafe { state(&r) }.unwrap();
+    let Inner::Magnitude(inner) = &s.inner else { panic!("metric changed") };
+    assert_eq!(*inner, core);
+}
+
+#[test]
+fn changing_the_metric_keeps_everything_else_and_remeasures() {
+    let mut r = seed_rope(UmiropeMetric::Magnitude);
+    assert_eq!(unsafe { umirope_set_metric(&mut r, UmiropeMetric::Manhattan as u32) }, S::Ok);
+    let s = unsafe { state(&r) }.unwrap();
+    let Inner::Manhattan(inner) = &s.inner else { panic!("not Manhattan") };
+    let mut want = core_seed::<Manhattan>();
+    // the FFI re-sets the config after the points (len_prev measured with them)
+    want.set_config(*want.config()).unwrap();
+    assert_eq!(*inner, want);
+    assert_eq!(inner.interior_length(), fx!(80));
+    // and back
+    assert_eq!(unsafe { umirope_set_metric(&mut r, UmiropeMetric::Magnitude as u32) }, S::Ok);
+    let mut metric = 9;
+    assert_eq!(unsafe { umirope_get_metric(&r, &mut metric) }, S::Ok);
+    assert_eq!(metric, 0);
+}
+
+#[test]
+fn null_pointers_are_refused_by_every_call() {
+    let np = ptr::null_mut::<UmiropeRope>();
+    let r = seed_rope(UmiropeMetric::Magnitude);
+    let d = seed_desc(UmiropeMetric::Magnitude, false);
+    let g = UmiropeVec2::default();
+    unsafe {
+        let mut rr = empty();
+        assert_eq!(umirope_rope_init(np, &d), S::NullPointer);
+        assert_eq!(umirope_rope_init(&mut rr, ptr::null()), S::NullPointer);
+        assert_eq!(rr.opaque, empty().opaque);
+        assert_eq!(umirope_set_gravity(np, g), S::NullPointer);
+        assert_eq!(umirope_set_friction(np, 0), S::NullPointer);
+        assert_eq!(umirope_set_solve_rigid(np), S::NullPointer);
+        assert_eq!(umirope_set_solve_arc(np), S::NullPointer);
+        assert_eq!(umirope_set_solve_fraction(np, 1), S::NullPointer);
+        assert_eq!(umirope_set_solve_spring(np, 1, 0), S::NullPointer);
+        assert_eq!(umirope_set_reel(np, 0, 1, 2), S::NullPointer);
+        assert_eq!(umirope_set_reel_rate(np, 0), S::NullPointer);
+        assert_eq!(umirope_clear_effects(np, 0), S::NullPointer);
+        assert_eq!(umirope_set_metric(np, 0), S::NullPointer);
+        assert_eq!(umirope_step(np), S::NullPointer);
+        assert_eq!(umirope_step_all(np, 1), S::NullPointer);
+        assert_eq!(umirope_step_all(np, 0), S::Ok, "zero ropes: nothing to do");
+        assert_eq!(umirope_advance(np), S::NullPointer);
+        assert_eq!(umirope_constrain(np), S::NullPointer);
+        assert_eq!(umirope_set_end(np, A, &d.a), S::NullPointer);
+        assert_eq!(umirope_set_locked(np, A, 1), S::NullPointer);
+        assert_eq!(umirope_set_length(np, 1), S::NullPointer);
+        assert_eq!(umirope_push_point(np, A, g), S::NullPointer);
+        assert_eq!(umirope_pop_point(np, A, ptr::null_mut()), S::NullPointer);
+        // null outputs
+        assert_eq!(umirope_get_effects(&r, ptr::null_mut()), S::NullPointer);
+        assert_eq!(umirope_get_metric(&r, ptr::null_mut()), S::NullPointer);
+        assert_eq!(umirope_get_end(&r, A, ptr::null_mut()), S::NullPointer);
+        assert_eq!(umirope_get_length(&r, ptr::null_mut()), S::NullPointer);
+        assert_eq!(umirope_measured_length(&r, ptr::null_mut()), S::NullPointer);
+        assert_eq!(umirope_point_count(&r, ptr::null_mut()), S::NullPointer);
+        assert_eq!(umirope_get_point(&r, 0, ptr::null_mut()), S::NullPointer);
+        let mut rr = r_copy(&r);
+        assert_eq!(umirope_set_end(&mut rr, A, ptr::null()), S::NullPointer);
+        assert_eq!(rr.opaque, r.opaque);
+    }
+}
+
+/// The two ropes are equal as core ropes (padding bytes aside: two ropes
+/// written separately may differ in padding, which is not state).
+fn same(x: &UmiropeRope, y: &UmiropeRope) -> bool {
+    let (x, y) = unsafe { (state(x).unwrap(), state(y).unwrap()) };
+    match (&x.inner, &y.inner) {
+        (Inner::Magnitude(p), Inner::Magnitude(q)) => p == q,
+        (Inner::MagnitudeLut(p), Inner::MagnitudeLut(q)) => p == q,
+        (Inner::Manhattan(p), Inner::Manhattan(q)) => p == q,
+        (Inner::Octagonal(p), Inner::Octagonal(q)) => p == q,
+        _ => false,
+    }
+}
+
+fn r_copy(r: &UmiropeRope) -> UmiropeRope {
+    UmiropeRope { opaque: r.opaque }
+}
+
+#[test]
+fn misaligned_storage_and_outputs_are_refused_and_untouched() {
+    // storage one byte into a u64-aligned buffer
+    let mut buf = [0u64; UMIROPE_ROPE_WORDS + 1];
+    let before = buf;
+    let bad = unsafe { buf.as_mut_ptr().cast::<u8>().add(1) }.cast::<UmiropeRope>();
+    let d = seed_desc(UmiropeMetric::Magnitude, false);
+    unsafe {
+        assert_eq!(umirope_rope_init(bad, &d), S::Misaligned);
+        assert_eq!(umirope_step(bad), S::Misaligned);
+        assert_eq!(umirope_push_point(bad, A, UmiropeVec2::default()), S::Misaligned);
+    }
+    assert_eq!(buf, before);
+    // a misaligned output
+    let r = seed_rope(UmiropeMetric::Magnitude);
+    let mut out = [0u32; 3];
+    let bad_out = unsafe { out.as_mut_ptr().cast::<u8>().add(2) }.cast::<i32>();
+    assert_eq!(unsafe { umirope_get_length(&r, bad_out) }, S::Misaligned);
+    assert_eq!(out, [0; 3]);
+}
+
+#[test]
+fn storage_never_initialised_is_refused_and_untouched() {
+    for mut r in [empty(), filled()] {
+        let before = r.opaque;
+        let mut out = 7;
+        unsafe {
+            assert_eq!(umirope_step(&mut r), S::NotInitialized);
+            assert_eq!(umirope_set_gravity(&mut r, UmiropeVec2::default()), S::NotInitialized);
+            assert_eq!(umirope_push_point(&mut r, A, UmiropeVec2::default()), S::NotInitialized);
+            assert_eq!(umirope_get_length(&r, &mut out), S::NotInitialized);
+            assert_eq!(umirope_set_metric(&mut r, 1), S::NotInitialized);
+        }
+        assert_eq!(r.opaque, before);
+        assert_eq!(out, 7);
+    }
+    // the magic alone is not enough: the metric tag is checked too
+    let mut r = seed_rope(UmiropeMetric::Magnitude);
+    unsafe { r.opaque.as_mut_ptr().cast::<u8>().add(offset_of!(State, inner)).cast::<u32>().write(4) };
+    assert_eq!(unsafe { umirope_step(&mut r) }, S::NotInitialized);
+}
+
+/// Runs `f` on a seed rope and checks it fails with `want` and leaves every
+/// byte of the rope as it was.
+fn refused(want: UmiropeStatus, f: impl FnOnce(*mut UmiropeRope) -> UmiropeStatus) {
+    let mut r = seed_rope(UmiropeMetric::Magnitude);
+    unsafe { umirope_step(&mut r) };
+    let before = r.opaque;
+    assert_eq!(f(&mut r), want);
+    assert_eq!(r.opaque, before, "a refused call changed the rope");
+}
+
+#[test]
+fn out_of_domain_values_are_refused_and_change_nothing() {
+    let edge = 16384 << 16; // the first coordinate outside [-16384, 16384)
+    let o = S::OutOfRange;
+    unsafe {
+        refused(o, |r| umirope_set_gravity(r, v(fx!(0), fx!(64.5))));
+        refused(o, |r| umirope_set_friction(r, fx!(1.5).to_bits()));
+        refused(o, |r| umirope_set_friction(r, -1));
+        refused(o, |r| umirope_set_solve_fraction(r, 0));
+        refused(o, |r| umirope_set_solve_fraction(r, 65537));
+        refused(o, |r| umirope_set_solve_spring(r, 0, 0));
+        refused(o, |r| umirope_set_solve_spring(r, 65536, -1));
+        refused(o, |r| umirope_set_reel(r, fx!(257).to_bits(), 65536, 65536 * 2));
+        refused(o, |r| umirope_set_reel(r, 0, 65536 * 3, 65536 * 2));
+        refused(o, |r| umirope_set_reel_rate(r, fx!(-300).to_bits()));
+        refused(o, |r| umirope_set_length(r, 0));
+        refused(o, |r| umirope_set_substeps(r, 5));
+        refused(o, |r| umirope_set_length(r, -65536));
+        refused(o, |r| umirope_push_point(r, A, UmiropeVec2 { x: edge, y: 0 }));
+        refused(o, |r| umirope_push_point(r, B, UmiropeVec2 { x: 0, y: i32::MIN }));
+        let far = UmiropeEnd { pos: UmiropeVec2 { x: edge, y: 0 }, ..UmiropeEnd::default() };
+        refused(o, |r| umirope_set_end(r, A, &far));
+        // pos inside, pos − vel outside
+        let fast = UmiropeEnd { pos: v(fx!(16000), fx!(0)), vel: v(fx!(-1000), fx!(0)), locked: 0 };
+        refused(o, |r| umirope_set_end(r, B, &fast));
+        let mut out = UmiropeVec2 { x: 5, y: 5 };
+        refused(o, |r| umirope_get_point(r, 2, &mut out));
+        assert_eq!(out, UmiropeVec2 { x: 5, y: 5 });
+        // a refused init leaves the old rope in place
+        let mut d = seed_desc(UmiropeMetric::Magnitude, false);
+        d.length = 0;
+        refused(o, |r| umirope_rope_init(r, &d));
+        d.length = fx!(10).to_bits();
+        d.b.pos.y = edge;
+        refused(o, |r| umirope_rope_init(r, &d));
+        // Manhattan measures a diagonal √2 longer: past 32767 px is refused
+        let (p0, p1) = (v(fx!(-8485), fx!(-8485)), v(fx!(8485), fx!(8485))); // 24000 px, Manhattan 33940 px
+        let mut d = seed_desc(UmiropeMetric::Magnitude, false);
+        d.a.pos = v(fx!(-8484), fx!(-8485));
+        d.b.pos = v(fx!(8486), fx!(8485));
+        d.length = fx!(24000).to_bits();
+        let mut r = empty();
+        assert_eq!(umirope_rope_init(&mut r, &d), S::Ok);
+        assert_eq!(umirope_push_point(&mut r, B, p0), S::Ok);
+        assert_eq!(umirope_push_point(&mut r, B, p1), S::Ok);
+        let before = r.opaque;
+        assert_eq!(umirope_set_metric(&mut r, UmiropeMetric::Manhattan as u32), o);
+        assert_eq!(r.opaque, before);
+    }
+}
+
+#[test]
+fn enum_values_that_name_nothing_are_refused() {
+    let e = S::InvalidEnum;
+    let d = seed_desc(UmiropeMetric::Magnitude, false);
+    let mut locked2 = d;
+    locked2.a.locked = 2;
+    let mut metric4 = d;
+    metric4.metric = 4;
+    let mut out = UmiropeEnd::default();
+    unsafe {
+        refused(e, |r| umirope_rope_init(r, &metric4));
+        refused(e, |r| umirope_rope_init(r, &locked2));
+        refused(e, |r| umirope_set_metric(r, 4));
+        refused(e, |r| umirope_set_metric(r, u32::MAX));
+        refused(e, |r| umirope_set_locked(r, A, 2));
+        refused(e, |r| umirope_set_locked(r, 2, 1));
+        refused(e, |r| umirope_set_end(r, 2, &d.a));
+        refused(e, |r| umirope_set_end(r, A, &locked2.a));
+        refused(e, |r| umirope_push_point(r, 7, UmiropeVec2::default()));
+        refused(e, |r| umirope_pop_point(r, 2, ptr::null_mut()));
+        refused(e, |r| umirope_clear_effects(r, 32));
+        refused(e, |r| umirope_get_end(r, 2, &mut out));
+    }
+    assert_eq!(out, UmiropeEnd::default());
+}
+
+#[test]
+fn full_and_empty_deques_are_refused_and_change_nothing() {
+    let mut r = seed_rope(UmiropeMetric::Octagonal);
+    for k in 2..UMIROPE_CAPACITY {
+        let side = if k & 1 == 0 { A } else { B };
+        let k = i32::try_from(k).unwrap();
+        assert_eq!(unsafe { umirope_push_point(&mut r, side, v(Fx::from_int(k), fx!(10))) }, S::Ok);
+    }
+    let before = r.opaque;
+    assert_eq!(unsafe { umirope_push_point(&mut r, A, UmiropeVec2::default()) }, S::Full);
+    assert_eq!(unsafe { umirope_push_point(&mut r, B, UmiropeVec2::default()) }, S::Full);
+    assert_eq!(r.opaque, before);
+    let mut n = 0;
+    assert_eq!(unsafe { umirope_point_count(&r, &mut n) }, S::Ok);
+    assert_eq!(n, UMIROPE_CAPACITY);
+    // pop them all, alternating sides, front first is the last pushed on A
+    let mut front = UmiropeVec2::default();
+    assert_eq!(unsafe { umirope_pop_point(&mut r, A, &mut front) }, S::Ok);
+    assert_eq!(front, v(fx!(14), fx!(10)));
+    for _ in 1..UMIROPE_CAPACITY {
+        assert_eq!(unsafe { umirope_pop_point(&mut r, B, ptr::null_mut()) }, S::Ok);
+    }
+    let before = r.opaque;
+    let mut out = UmiropeVec2 { x: 1, y: 2 };
+    assert_eq!(unsafe { umirope_pop_point(&mut r, A, &mut out) }, S::Empty);
+    assert_eq!(unsafe { umirope_pop_point(&mut r, B, ptr::null_mut()) }, S::Empty);
+    assert_eq!(r.opaque, before);
+    assert_eq!(out, UmiropeVec2 { x: 1, y: 2 });
+}
+
+#[test]
+fn options_turn_effects_on_and_off() {
+    let mut r = seed_rope(UmiropeMetric::Magnitude);
+    let mut mask = 0;
+    unsafe {
+        assert_eq!(umirope_get_effects(&r, &mut mask), S::Ok);
+        assert_eq!(mask, UMIROPE_EFFECT_GRAVITY | UMIROPE_EFFECT_FRICTION | UMIROPE_EFFECT_SOLVE);
+        assert_eq!(umirope_set_reel_rate(&mut r, fx!(4).to_bits()), S::Ok);
+        assert_eq!(umirope_set_substeps(&mut r, 2), S::Ok);
+        assert_eq!(umirope_get_effects(&r, &mut mask), S::Ok);
+        assert_eq!(mask, UMIROPE_EFFECT_ALL);
+        assert_eq!(umirope_clear_effects(&mut r, UMIROPE_EFFECT_GRAVITY | UMIROPE_EFFECT_REEL | 16), S::Ok);
+        assert_eq!(umirope_get_effects(&r, &mut mask), S::Ok);
+        assert_eq!(mask, UMIROPE_EFFECT_FRICTION | UMIROPE_EFFECT_SOLVE);
+        assert_eq!(umirope_set_solve_spring(&mut r, fx!(0.5).to_bits(), fx!(0.1).to_bits()), S::Ok);
+        let s = state(&r).unwrap();
+        let c = each!(&s.inner, q => *q.config());
+        assert_eq!(c.solve, Some(Solve::Spring { stiffness: fx!(0.5), damping: fx!(0.1) }));
+        assert_eq!(umirope_set_solve_arc(&mut r), S::Ok);
+        let c = each!(&state(&r).unwrap().inner, q => *q.config());
+        assert_eq!(c.solve, Some(Solve::Arc));
+        assert_eq!(umirope_set_solve_fraction(&mut r, fx!(0.2).to_bits()), S::Ok);
+        assert_eq!(umirope_set_reel(&mut r, fx!(-8).to_bits(), fx!(20).to_bits(), fx!(230).to_bits()), S::Ok);
+        for _ in 0..100 {
+            assert_eq!(umirope_step(&mut r), S::Ok);
+        }
+        let mut len = 0;
+        assert_eq!(umirope_get_length(&r, &mut len), S::Ok);
+        assert_eq!(len, fx!(20).to_bits(), "reeled in to the minimum");
+        // lock and free B, set A's position and velocity
+        assert_eq!(umirope_set_locked(&mut r, B, 1), S::Ok);
+        assert_eq!(end_of(&r, B).locked, 1);
+        let e = UmiropeEnd { pos: v(fx!(1), fx!(2)), vel: v(fx!(0.5), fx!(-0.25)), locked: 0 };
+        assert_eq!(umirope_set_end(&mut r, A, &e), S::Ok);
+        assert_eq!(end_of(&r, A), e);
+        // a locked end is set at rest
+        let l = UmiropeEnd { locked: 1, ..e };
+        assert_eq!(umirope_set_end(&mut r, A, &l), S::Ok);
+        assert_eq!(end_of(&r, A), UmiropeEnd { vel: UmiropeVec2::default(), ..l });
+    }
+}
+
+#[test]
+fn advance_then_constrain_is_step_and_a_copy_is_a_snapshot() {
+    let mut r = seed_rope(UmiropeMetric::MagnitudeLut);
+    let mut q = r_copy(&r);
+    for _ in 0..50 {
+        unsafe {
+            assert_eq!(umirope_step(&mut r), S::Ok);
+            assert_eq!(umirope_advance(&mut q), S::Ok);
+            assert_eq!(umirope_constrain(&mut q), S::Ok);
+        }
+    }
+    assert!(same(&r, &q));
+    // restore a snapshot by copying and replay: the same frames again
+    let snap = r_copy(&r);
+    let run = |mut x: UmiropeRope| {
+        for _ in 0..30 {
+            unsafe { umirope_step(&mut x) };
+        }
+        x
+    };
+    assert!(same(&run(r_copy(&snap)), &run(snap)));
+}
+
+#[test]
+fn step_all_checks_every_rope_before_stepping_any() {
+    let mut ropes = [seed_rope(UmiropeMetric::Magnitude), seed_rope(UmiropeMetric::Manhattan), empty()];
+    let before: Vec<_> = ropes.iter().map(|r| r.opaque).collect();
+    assert_eq!(unsafe { umirope_step_all(ropes.as_mut_ptr(), 3) }, S::NotInitialized);
+    assert!(ropes.iter().zip(&before).all(|(r, b)| r.opaque == *b));
+    assert_eq!(unsafe { umirope_step_all(ropes.as_mut_ptr(), 2) }, S::Ok);
+    let mut one = seed_rope(UmiropeMetric::Magnitude);
+    assert_eq!(unsafe { umirope_step(&mut one) }, S::Ok);
+    assert!(same(&ropes[0], &one));
+    let mut two = seed_rope(UmiropeMetric::Manhattan);
+    assert!(!same(&ropes[1], &two));
+    assert_eq!(unsafe { umirope_step(&mut two) }, S::Ok);
+    assert!(same(&ropes[1], &two));
+}
+
+#[test]
+fn every_status_has_a_name() {
+    let name = |s: i32| unsafe { core::ffi::CStr::from_ptr(umirope_status_name(s)) }.to_str().unwrap();
+    let all =
+        [S::Ok, S::NullPointer, S::Misaligned, S::NotInitialized, S::OutOfRange, S::InvalidEnum, S::Full, S::Empty];
+    let names: Vec<&str> = all.iter().map(|&s| name(s as i32)).collect();
+    assert_eq!(names[0], "ok");
+    assert!(names.iter().all(|n| *n != "unknown status"));
+    let mut dedup = names.clone();
+    dedup.sort_unstable();
+    dedup.dedup();
+    assert_eq!(dedup.len(), all.len(), "names are distinct");
+    assert_eq!(name(8), "unknown status");
+    assert_eq!(name(-1), "unknown status");
+}
