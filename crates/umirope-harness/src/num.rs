@@ -215,7 +215,46 @@ pub struct OpCounts {
     pub sqrt_loop: u64,
 }
 
+impl std::ops::AddAssign for OpCounts {
+    #[inline]
+    fn add_assign(&mut self, b: Self) {
+        self.mul_full += b.mul_full;
+        self.mul_half += b.mul_half;
+        self.mul_narrow += b.mul_narrow;
+        self.div += b.div;
+        self.add += b.add;
+        self.shift += b.shift;
+        self.shift_bits += b.shift_bits;
+        self.shift_cycles += b.shift_cycles;
+        self.cmp += b.cmp;
+        self.clz += b.clz;
+        self.lookup += b.lookup;
+        self.sqrt_loop += b.sqrt_loop;
+    }
+}
+
 impl OpCounts {
+    /// Every count divided by `n` (rounded up): totals over `n` frames as
+    /// a per-frame figure. `n = 0` leaves the counts as they are.
+    #[must_use]
+    pub fn per(&self, n: u64) -> Self {
+        let d = |x: u64| x.div_ceil(n.max(1));
+        Self {
+            mul_full: d(self.mul_full),
+            mul_half: d(self.mul_half),
+            mul_narrow: d(self.mul_narrow),
+            div: d(self.div),
+            add: d(self.add),
+            shift: d(self.shift),
+            shift_bits: d(self.shift_bits),
+            shift_cycles: d(self.shift_cycles),
+            cmp: d(self.cmp),
+            clz: d(self.clz),
+            lookup: d(self.lookup),
+            sqrt_loop: d(self.sqrt_loop),
+        }
+    }
+
     /// All multiplies.
     #[must_use]
     pub fn muls(&self) -> u64 {

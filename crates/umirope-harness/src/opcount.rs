@@ -46,40 +46,6 @@ fn pendulum<N: SimReal, M: Metric, R: Recip>(len: f64) -> Rope<Counted<N>, M, R,
     }
 }
 
-fn per_frame(total: OpCounts, frames: usize) -> OpCounts {
-    let n = frames as u64;
-    let d = |x: u64| x.div_ceil(n);
-    OpCounts {
-        mul_full: d(total.mul_full),
-        mul_half: d(total.mul_half),
-        mul_narrow: d(total.mul_narrow),
-        div: d(total.div),
-        add: d(total.add),
-        shift: d(total.shift),
-        shift_bits: d(total.shift_bits),
-        shift_cycles: d(total.shift_cycles),
-        cmp: d(total.cmp),
-        clz: d(total.clz),
-        lookup: d(total.lookup),
-        sqrt_loop: d(total.sqrt_loop),
-    }
-}
-
-fn add(a: &mut OpCounts, b: OpCounts) {
-    a.mul_full += b.mul_full;
-    a.mul_half += b.mul_half;
-    a.mul_narrow += b.mul_narrow;
-    a.div += b.div;
-    a.add += b.add;
-    a.shift += b.shift;
-    a.shift_bits += b.shift_bits;
-    a.shift_cycles += b.shift_cycles;
-    a.cmp += b.cmp;
-    a.clz += b.clz;
-    a.lookup += b.lookup;
-    a.sqrt_loop += b.sqrt_loop;
-}
-
 /// Counts one variant.
 #[must_use]
 pub fn count_variant<N: SimReal, M: Metric, R: Recip>(name: &str) -> OpsRow {
@@ -93,9 +59,9 @@ pub fn count_variant<N: SimReal, M: Metric, R: Recip>(name: &str) -> OpsRow {
         let ((), sol) = count(|| rope.constrain());
         if taut {
             taut_frames += 1;
-            add(&mut solve, sol);
-            add(&mut step, adv);
-            add(&mut step, sol);
+            solve += sol;
+            step += adv;
+            step += sol;
         }
     }
     // slack: L = 200, the end 100 px from the pivot
@@ -104,15 +70,15 @@ pub fn count_variant<N: SimReal, M: Metric, R: Recip>(name: &str) -> OpsRow {
     for _ in 0..8 {
         slack.advance();
         let ((), sol) = count(|| slack.constrain());
-        add(&mut loose, sol);
+        loose += sol;
     }
-    let step_taut = per_frame(step, taut_frames.max(1));
+    let step_taut = step.per(taut_frames);
     let snes_cycles = cost::cycles(&step_taut);
     OpsRow {
         variant: name.to_string(),
         table_bytes: M::TABLE_BYTES + if M::TABLE_BYTES > 0 { 0 } else { R::TABLE_BYTES },
-        solve_taut: per_frame(solve, taut_frames.max(1)),
-        solve_slack: per_frame(loose, 8),
+        solve_taut: solve.per(taut_frames),
+        solve_slack: loose.per(8),
         step_taut,
         snes_cycles,
         ropes_per_tenth_frame: cost::ropes_per_tenth_frame(snes_cycles),
