@@ -419,6 +419,15 @@ impl<N: Real> Real for Counted<N> {
         self.0.recip_lut::<T, NR, _>(&mut Recorder)
     }
     #[inline]
+    fn recip_lin<const T: usize, O: Ops>(self, _ops: &mut O) -> N::Inv {
+        self.0.recip_lin::<T, _>(&mut Recorder)
+    }
+    #[inline]
+    fn hypot_lin<const T: usize, O: Ops>(v: Vec2<Self>, _ops: &mut O) -> (Self, N::Inv) {
+        let (l, i) = N::hypot_lin::<T, _>(inner(v), &mut Recorder);
+        (Self(l), i)
+    }
+    #[inline]
     fn recip_int<const T: usize, O: Ops>(self, _ops: &mut O) -> N::Inv {
         self.0.recip_int::<T, _>(&mut Recorder)
     }

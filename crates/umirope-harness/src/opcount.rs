@@ -7,7 +7,8 @@
 //! because the taut phase is the real cost.
 
 use umirope::{
-    Config, End, Fx, IntTable, Lut, Magnitude, MagnitudeLut, Manhattan, Metric, Octagonal, Recip, Rope, Vec2,
+    Config, End, Fx, IntTable, LinLut, Lut, Magnitude, MagnitudeLin, MagnitudeLut, Manhattan, Metric, Octagonal, Recip,
+    Rope, Vec2,
 };
 
 use crate::cost;
@@ -101,7 +102,9 @@ pub fn count_all() -> Vec<OpsRow> {
         count_variant::<Fx, MagnitudeLut<256, 0>, Lut<256, 0>>("16.16 magnitude rsqrt256+0nr"),
         count_variant::<Fx, MagnitudeLut<256, 1>, Lut<256, 1>>("16.16 magnitude rsqrt256+1nr"),
         count_variant::<Fx, MagnitudeLut<256, 2>, Lut<256, 2>>("16.16 magnitude rsqrt256+2nr"),
+        count_variant::<Fx, MagnitudeLin<256>, LinLut<256>>("16.16 magnitude rsqrt256 folded"),
         count_variant::<Fx, Manhattan, Lut<256, 0>>("16.16 manhattan + lut256+0nr"),
+        count_variant::<Fx, Manhattan, LinLut<256>>("16.16 manhattan + lut256 folded"),
         count_variant::<Fx, Manhattan, Lut<256, 1>>("16.16 manhattan + lut256+1nr"),
         count_variant::<Fx, Manhattan, IntTable<256>>("16.16 manhattan + int-table (source)"),
         count_variant::<Fx, Octagonal, Lut<256, 0>>("16.16 octagonal + lut256+0nr"),

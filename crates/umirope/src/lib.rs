@@ -69,11 +69,11 @@ pub mod vec2;
 
 pub use error::Error;
 pub use fx::Fx;
-pub use metric::{Magnitude, MagnitudeLut, Manhattan, Metric, Octagonal};
+pub use metric::{Magnitude, MagnitudeLin, MagnitudeLut, Manhattan, Metric, Octagonal};
 pub use ops::{NoOps, Op, Ops};
 pub use particle::End;
 pub use points::Points;
 pub use real::{FxInv, Real};
-pub use recip::{IntTable, Lut, Recip};
+pub use recip::{IntTable, LinLut, Lut, Recip};
 pub use rope::{Config, FxRope, Reel, Rope, Side, Solve};
 pub use vec2::Vec2;

@@ -4,6 +4,7 @@
 //! |---|---|---|
 //! | [`Magnitude`] | ≤ ½ ulp (correctly rounded) | 2 + a square-root loop |
 //! | [`MagnitudeLut<N, NR>`] | see [`crate::rsqrt`] (256 + 1 NR: 5.72e-6 + 1 ulp) | 2 + 3·NR + 1 |
+//! | [`MagnitudeLin<N>`] | 256: 5.69e-6 + 1 ulp (the folded step) | 2 + 1 + 1 |
 //! | [`Manhattan`] | +41.43% (`√2 − 1`, at 45°; exact on axes) | 0 |
 //! | [`Octagonal`] | −2.984%…+0.779% + 2 ulp (`max(M, 7/8·M + 1/2·m)`) | 0 |
 //!
@@ -75,6 +76,27 @@ impl<const T: usize, const NR: u32> Metric for MagnitudeLut<T, NR> {
     #[inline(always)]
     fn measure<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> (N, Option<N::Inv>) {
         let (len, inv) = N::hypot_lut::<T, NR, O>(d, ops);
+        (len, Some(inv))
+    }
+}
+
+/// Euclidean length by the folded `N`-entry reciprocal-square-root table
+/// ([`crate::rsqrt::hypot_lin`]): the accuracy of `MagnitudeLut<N, 1>` with
+/// one multiply for the root instead of three. Its own inverse; the rope's
+/// `R` is not used.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct MagnitudeLin<const N: usize>;
+
+impl<const T: usize> Metric for MagnitudeLin<T> {
+    const NAME: &'static str = "magnitude-rsqrt-lin";
+    const TABLE_BYTES: usize = 8 * T;
+    #[inline(always)]
+    fn length<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> N {
+        N::hypot_lin::<T, O>(d, ops).0
+    }
+    #[inline(always)]
+    fn measure<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> (N, Option<N::Inv>) {
+        let (len, inv) = N::hypot_lin::<T, O>(d, ops);
         (len, Some(inv))
     }
 }

@@ -66,6 +66,19 @@ pub trait Real:
     /// steps (exact for f64). `self <= 0` gives an inverse that scales
     /// everything to 0.
     fn recip_lut<const N: usize, const NR: u32, O: Ops>(self, ops: &mut O) -> Self::Inv;
+    /// `1/self` by the folded `N`-entry table (one Newton–Raphson step
+    /// folded into two coefficients: one multiply). The default is the
+    /// unfolded step, for number systems without such tables.
+    #[inline(always)]
+    fn recip_lin<const N: usize, O: Ops>(self, ops: &mut O) -> Self::Inv {
+        self.recip_lut::<N, 1, O>(ops)
+    }
+    /// `(|v|, 1/|v|)` by the folded `N`-entry reciprocal-square-root table.
+    /// The default is the unfolded step.
+    #[inline(always)]
+    fn hypot_lin<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> (Self, Self::Inv) {
+        Self::hypot_lut::<N, 1, O>(v, ops)
+    }
     /// `1/self` from the source material's table of `1/n`, indexed by the
     /// length rounded to a whole px, with `N` entries.
     fn recip_int<const N: usize, O: Ops>(self, ops: &mut O) -> Self::Inv;
@@ -143,6 +156,14 @@ impl Real for Fx {
     #[inline(always)]
     fn recip_lut<const N: usize, const NR: u32, O: Ops>(self, ops: &mut O) -> FxInv {
         recip::inv_lut::<N, NR, O>(self, ops)
+    }
+    #[inline(always)]
+    fn recip_lin<const N: usize, O: Ops>(self, ops: &mut O) -> FxInv {
+        recip::inv_lin::<N, O>(self, ops)
+    }
+    #[inline(always)]
+    fn hypot_lin<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> (Self, FxInv) {
+        rsqrt::hypot_lin::<N, O>(v, ops)
     }
     #[inline(always)]
     fn recip_int<const N: usize, O: Ops>(self, ops: &mut O) -> FxInv {

@@ -7,11 +7,11 @@
 //! `cargo test -p umirope --test recip` (the bounds below are the ones the
 //! tests assert):
 //!
-//! | entries (bytes) | 0 NR | 1 NR | 2 NR |
-//! |---|---|---|---|
-//! | 16 (32 B) | 3.04e-2 | 9.2e-4 | 8.5e-7 |
-//! | 64 (128 B) | 7.8e-3 | 6.02e-5 | 4.1e-9 |
-//! | 256 (512 B) | 1.96e-3 | 3.82e-6 | 9.4e-10 |
+//! | entries (bytes) | 0 NR | 1 NR | 2 NR | 1 NR folded ([`LinLut`], 8 B an entry) |
+//! |---|---|---|---|---|
+//! | 16 (32 B) | 3.04e-2 | 9.2e-4 | 8.5e-7 | 9.2e-4 |
+//! | 64 (128 B) | 7.8e-3 | 6.02e-5 | 4.1e-9 | 6.02e-5 |
+//! | 256 (512 B) | 1.96e-3 | 3.82e-6 | 9.4e-10 | 3.81e-6 |
 //!
 //! With 2 NR steps the Q1.31 arithmetic itself (truncation near 2⁻³¹) sets
 //! the floor. `Fx::recip` (256 + 1 NR) is within 1 ulp of the correctly
@@ -26,6 +26,9 @@
 //! relative error is the same at both ends of the interval,
 //! `2 / (a + b)`), stored as Q0.16. Each Newton–Raphson step
 //! `y ← y · (2 − f·y)` squares the relative error and costs two multiplies.
+//! One step from a constant `y₀` is a straight line in `f`
+//! (`2y₀ − y₀²·f`), so the folded table ([`LinLut`]) stores its two
+//! coefficients per interval and takes the step in one multiply.
 //! The result is the mantissa `y` in Q1.31 and a shift, [`FxInv`]: then
 //! `a / x = (a.bits · y) >> (46 − lz)` in 16.16, rounded, one more multiply.
 
@@ -107,6 +110,73 @@ pub fn inv_lut<const N: usize, const NR: u32, O: Ops>(x: Fx, ops: &mut O) -> FxI
     ops.op(Op::Shift(lz as u8));
     let y = recip_mantissa::<N, NR, O>(b << lz, ops);
     FxInv { y, shift: 46 - lz, narrow: NR == 0 }
+}
+
+/// The folded Newton–Raphson table for `N` intervals of `f ∈ [1, 2)`: one
+/// step `y₁ = y₀(2 − f·y₀) = 2y₀ − y₀²·f` from the interval's `y₀` (the
+/// value of [`recip_table`], held exactly) is a straight line in `f`, so
+/// entry `i` stores its two coefficients, `(2y₀` in Q1.31, `y₀²` in Q0.32`)`,
+/// and the step costs one multiply instead of two.
+#[must_use]
+#[allow(clippy::integer_division, clippy::integer_division_remainder_used)]
+pub const fn recip_lin_table<const N: usize>() -> [(u32, u32); N] {
+    // Const evaluation only.
+    assert!(N.is_power_of_two() && N >= 2 && N <= 4096, "table size must be a power of two in [2, 4096]");
+    let mut t = [(0u32, 0u32); N];
+    let mut i = 0;
+    while i < N {
+        // y₀ = 2N / (2N + 2i + 1), exactly as a ratio
+        let num = 2 * N as u128;
+        let den = (2 * N + 2 * i + 1) as u128;
+        // 2y₀ in Q1.31 and y₀² in Q0.32, rounded
+        let a = ((num << 32) + den / 2) / den;
+        let b = (((num * num) << 32) + den * den / 2) / (den * den);
+        t[i] = (a as u32, b as u32);
+        i += 1;
+    }
+    t
+}
+
+struct RecipLinTable<const N: usize>;
+impl<const N: usize> RecipLinTable<N> {
+    const T: [(u32, u32); N] = recip_lin_table::<N>();
+    const LOG2: u32 = N.trailing_zeros();
+}
+
+/// `y ≈ 2³¹ / f` (Q1.31) for `m = f · 2³¹` by the folded table: one lookup
+/// of two coefficients and **one** multiply, `y = a − b·f`. The same
+/// relative error as one Newton–Raphson step from [`recip_table`]'s value,
+/// without rounding `y₀` to 16 bits first (see the module table).
+#[must_use]
+#[inline(always)]
+pub fn recip_mantissa_lin<const N: usize, O: Ops>(m: u32, ops: &mut O) -> u32 {
+    let idx = ((m >> (31 - RecipLinTable::<N>::LOG2)) as usize) & (N - 1);
+    ops.op(Op::Shift((31 - RecipLinTable::<N>::LOG2) as u8));
+    ops.op(Op::Lookup(4));
+    ops.op(Op::Lookup(4));
+    let (a, b) = RecipLinTable::<N>::T[idx];
+    // y = a − b·f: Q0.32 · Q1.31 = Q1.63, >> 32 → Q1.31
+    let bf = ((b as u64) * (m as u64)) >> 32;
+    ops.op(Op::MulFull);
+    ops.op(Op::Shift(32));
+    ops.op(Op::Add);
+    (a as u64).saturating_sub(bf) as u32
+}
+
+/// `1/x` as an [`FxInv`] by the folded `N`-entry table (one multiply).
+/// `x <= 0` gives [`FxInv::ZERO`].
+#[must_use]
+#[inline(always)]
+pub fn inv_lin<const N: usize, O: Ops>(x: Fx, ops: &mut O) -> FxInv {
+    ops.op(Op::Cmp);
+    if x.to_bits() <= 0 {
+        return FxInv::ZERO;
+    }
+    let b = x.to_bits() as u32;
+    let lz = b.leading_zeros();
+    ops.op(Op::Clz);
+    ops.op(Op::Shift(lz as u8));
+    FxInv { y: recip_mantissa_lin::<N, O>(b << lz, ops), shift: 46 - lz, narrow: false }
 }
 
 /// The source material's table: entry `n` is `1/n` in Q0.16 (`1/1` held as
@@ -242,6 +312,21 @@ impl<const N: usize, const NR: u32> Recip for Lut<N, NR> {
     #[inline(always)]
     fn inv<R: Real, O: Ops>(x: R, ops: &mut O) -> R::Inv {
         x.recip_lut::<N, NR, O>(ops)
+    }
+}
+
+/// The folded Newton–Raphson table of `N` entries ([`inv_lin`]): the
+/// accuracy of `Lut<N, 1>` for one multiply instead of two, and 8 bytes an
+/// entry instead of 2.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct LinLut<const N: usize>;
+
+impl<const N: usize> Recip for LinLut<N> {
+    const NAME: &'static str = "lin";
+    const TABLE_BYTES: usize = 8 * N;
+    #[inline(always)]
+    fn inv<R: Real, O: Ops>(x: R, ops: &mut O) -> R::Inv {
+        x.recip_lin::<N, O>(ops)
     }
 }
 

@@ -6,11 +6,11 @@
 //! Max relative error of `1/√g`, `g ∈ [1, 4)`, asserted by
 //! `cargo test -p umirope --test rsqrt`:
 //!
-//! | entries (bytes) | 0 NR | 1 NR | 2 NR |
-//! |---|---|---|---|
-//! | 16 (32 B) | 2.95e-2 | 1.32e-3 | 2.6e-6 |
-//! | 64 (128 B) | 7.71e-3 | 8.91e-5 | 1.24e-8 |
-//! | 256 (512 B) | 1.96e-3 | 5.72e-6 | 1.14e-9 |
+//! | entries (bytes) | 0 NR | 1 NR | 2 NR | 1 NR folded ([`hypot_lin`], 8 B an entry) |
+//! |---|---|---|---|---|
+//! | 16 (32 B) | 2.95e-2 | 1.32e-3 | 2.6e-6 | 1.32e-3 |
+//! | 64 (128 B) | 7.71e-3 | 8.91e-5 | 1.24e-8 | 8.91e-5 |
+//! | 256 (512 B) | 1.96e-3 | 5.72e-6 | 1.14e-9 | 5.69e-6 |
 //!
 //! The length `|v|` and the quotient `a / |v|` carry the same relative
 //! error, plus at most 1 ulp of rounding.
@@ -23,7 +23,8 @@
 //! `g = m / 2⁶² ∈ [1, 4)` and `√s = √g · 2^(15 − e/2)` px. Half the table
 //! covers `[1, 2)`, half `[2, 4)`, each in equal intervals, with entries
 //! `2 / (√a + √b)` (equal relative error at both ends) in Q0.16. A step
-//! `y ← y · (3 − g·y²) / 2` costs three multiplies. Then
+//! `y ← y · (3 − g·y²) / 2` costs three multiplies; folded into two
+//! coefficients per interval (`1.5·y₀ − 0.5·y₀³·g`), one. Then
 //! `|v| = g · y · 2^(…)` (one multiply) and `a / |v| = (a.bits · y) >> (46 − e/2)`.
 
 use crate::fx::Fx;
@@ -98,6 +99,81 @@ pub fn rsqrt_mantissa<const N: usize, const NR: u32, O: Ops>(m: u64, ops: &mut O
     y
 }
 
+/// The folded Newton–Raphson table of reciprocal square roots, for the
+/// same intervals as [`rsqrt_table`]: one step
+/// `y₁ = y₀(3 − g·y₀²)/2 = 1.5·y₀ − 0.5·y₀³·g` from the interval's `y₀` is
+/// a straight line in `g`; entry `i` holds `(1.5·y₀` in Q1.31,
+/// `0.5·y₀³` in Q0.32`)`, so the step costs one multiply instead of three.
+#[must_use]
+#[allow(clippy::integer_division, clippy::integer_division_remainder_used)]
+pub const fn rsqrt_lin_table<const N: usize>() -> [(u32, u32); N] {
+    // Const evaluation only.
+    assert!(N.is_power_of_two() && N >= 4 && N <= 4096, "table size must be a power of two in [4, 4096]");
+    let h = (N / 2) as u128;
+    let mut t = [(0u32, 0u32); N];
+    let mut i = 0;
+    while i < N {
+        let (na, nb) =
+            if (i as u128) < h { (h + i as u128, h + i as u128 + 1) } else { (2 * i as u128, 2 * i as u128 + 2) };
+        // y₀ = 2 / (√a + √b) in Q.40
+        let sa = ((na << 80) / h).isqrt();
+        let sb = ((nb << 80) / h).isqrt();
+        let y0 = ((2u128 << 80) + (sa + sb) / 2) / (sa + sb);
+        // 1.5·y₀ in Q1.31; 0.5·y₀³ in Q0.32 (y₀³ is Q.120)
+        let a = (3 * y0 + (1 << 9)) >> 10;
+        let b = ((y0 * y0 * y0) + (1 << 88)) >> 89;
+        t[i] = (a as u32, b as u32);
+        i += 1;
+    }
+    t
+}
+
+struct RsqrtLinTable<const N: usize>;
+impl<const N: usize> RsqrtLinTable<N> {
+    const T: [(u32, u32); N] = rsqrt_lin_table::<N>();
+    const HALF_LOG2: u32 = N.trailing_zeros() - 1;
+}
+
+/// `y ≈ 2³¹ / √g` (Q1.31) for `m = g · 2⁶²` by the folded table: one lookup
+/// of two coefficients and **one** multiply, `y = a − b·g`.
+#[must_use]
+#[inline(always)]
+pub fn rsqrt_mantissa_lin<const N: usize, O: Ops>(m: u64, ops: &mut O) -> u32 {
+    let hb = RsqrtLinTable::<N>::HALF_LOG2;
+    let top = (m >> 63) as usize;
+    let idx = (top << hb) | ((((m << (1 - top)) >> (63 - hb)) as usize) & ((1 << hb) - 1));
+    ops.op(Op::Shift(1));
+    ops.op(Op::Shift((63 - hb) as u8));
+    ops.op(Op::Lookup(4));
+    ops.op(Op::Lookup(4));
+    let (a, b) = RsqrtLinTable::<N>::T[idx];
+    let g = m >> 32; // Q2.30
+    // y = a − b·g: Q0.32 · Q2.30 = Q2.62, >> 31 → Q1.31
+    let bg = ((b as u64) * g) >> 31;
+    ops.op(Op::MulFull);
+    ops.op(Op::Shift(31));
+    ops.op(Op::Add);
+    (a as u64).saturating_sub(bg) as u32
+}
+
+/// `(|v|, 1/|v|)` by the folded `N`-entry reciprocal-square-root table (one
+/// multiply for the root); otherwise as [`hypot_lut`].
+#[must_use]
+#[inline(always)]
+pub fn hypot_lin<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> (Fx, FxInv) {
+    let s = sum_sq(v, ops);
+    ops.op(Op::Cmp);
+    if s == 0 {
+        return (Fx::ZERO, FxInv::ZERO);
+    }
+    let e = s.leading_zeros() & !1;
+    let m = s << e;
+    ops.op(Op::Clz);
+    ops.op(Op::Shift(e as u8));
+    let y = rsqrt_mantissa_lin::<N, O>(m, ops);
+    root_and_inverse(m, e, y, false, ops)
+}
+
 /// `x² + y²` in Q32.32: exact (`u64` holds any `Vec2<Fx>`).
 #[inline(always)]
 fn sum_sq<O: Ops>(v: Vec2<Fx>, ops: &mut O) -> u64 {
@@ -123,16 +199,23 @@ pub fn hypot_lut<const N: usize, const NR: u32, O: Ops>(v: Vec2<Fx>, ops: &mut O
     ops.op(Op::Clz);
     ops.op(Op::Shift(e as u8));
     let y = rsqrt_mantissa::<N, NR, O>(m, ops);
+    root_and_inverse(m, e, y, NR == 0, ops)
+}
+
+/// `|v| = g·y · 2^(…)` and the inverse `y` with its shift, from the
+/// normalised `m = s << e` and `y ≈ 1/√g` (`narrow`: `y` has 16 bits).
+#[inline(always)]
+fn root_and_inverse<O: Ops>(m: u64, e: u32, y: u32, narrow: bool, ops: &mut O) -> (Fx, FxInv) {
     let half_e = e >> 1;
     // |v| = √g · 2^(31 − e/2) raw, √g = g·y: Q2.30 · Q1.31 = Q3.61
     let g = m >> 32;
     let sh = 30 + half_e;
     let len = ((g * y as u64) + (1u64 << (sh - 1))) >> sh;
-    ops.op(if NR == 0 { Op::MulHalf } else { Op::MulFull });
+    ops.op(if narrow { Op::MulHalf } else { Op::MulFull });
     ops.op(Op::Add);
     ops.op(Op::Shift(sh as u8));
     let len = if len > i32::MAX as u64 { Fx::MAX } else { Fx::from_bits(len as i32) };
-    (len, FxInv { y, shift: 46 - half_e, narrow: NR == 0 })
+    (len, FxInv { y, shift: 46 - half_e, narrow })
 }
 
 /// `|v|` exactly: the integer square root of the Q32.32 `x² + y²`,

@@ -1,7 +1,7 @@
 //! The reciprocal tables against f64: every 16-bit mantissa, a dense sweep
 //! of 32-bit ones, and each documented bound checked exactly.
 
-use umirope::recip::{inv_int, inv_lut, mul_inv, recip_mantissa};
+use umirope::recip::{inv_int, inv_lut, mul_inv, recip_mantissa, recip_mantissa_lin};
 use umirope::{Fx, NoOps};
 
 /// Max relative error of `recip_mantissa::<N, NR>` over `m = (2³¹ + k·step)`.
@@ -119,3 +119,32 @@ fn int_table_error_is_half_over_n() {
     assert!(worst_rel_n > 0.99, "the 1/(2n) bound is attained: {worst_rel_n}");
     assert_eq!(inv_int::<256, _>(Fx::ZERO, &mut NoOps).y, 0);
 }
+
+/// Max relative error of the folded table `recip_mantissa_lin::<N>`.
+fn max_err_lin<const N: usize>(step: u32) -> f64 {
+    let mut worst = 0.0f64;
+    let mut m: u64 = 1 << 31;
+    while m < (1u64 << 32) {
+        let y = recip_mantissa_lin::<N, _>(m as u32, &mut NoOps);
+        worst = worst.max(((y as f64) * (m as f64) / 2f64.powi(62) - 1.0).abs());
+        m += u64::from(step);
+    }
+    worst
+}
+
+macro_rules! lin_bound_test {
+    ($name:ident, $n:literal, $bound:expr) => {
+        #[test]
+        fn $name() {
+            let worst = max_err_lin::<$n>(1 << 16).max(max_err_lin::<$n>((1 << 9) + 1));
+            let bound: f64 = $bound;
+            println!("{} entries folded: max relative error {worst:.3e}", $n);
+            assert!(worst <= bound, "{worst:e} > documented {bound:e}");
+            assert!(worst >= bound * 0.8, "{worst:e} is well below documented {bound:e}: tighten the doc");
+        }
+    };
+}
+
+lin_bound_test!(lin16, 16, 9.2e-4);
+lin_bound_test!(lin64, 64, 6.02e-5);
+lin_bound_test!(lin256, 256, 3.81e-6);

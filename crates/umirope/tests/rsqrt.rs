@@ -1,7 +1,7 @@
 //! The reciprocal-square-root tables and the exact square root against
 //! f64 and exact integers, each documented bound checked exactly.
 
-use umirope::rsqrt::{hypot_exact, hypot_lut, isqrt_round, rsqrt_mantissa};
+use umirope::rsqrt::{hypot_exact, hypot_lin, hypot_lut, isqrt_round, rsqrt_mantissa, rsqrt_mantissa_lin};
 use umirope::{Fx, NoOps, Vec2};
 
 /// Max relative error of `rsqrt_mantissa::<N, NR>` over `m ∈ [2⁶², 2⁶⁴)`.
@@ -197,4 +197,60 @@ fn sub_pixel_vectors_keep_their_length() {
         let (l, _) = hypot_lut::<256, 1, _>(v, &mut NoOps);
         assert!((l.to_bits() as f64 - exact).abs() <= 1.0, "{bits}: {l:?}");
     }
+}
+
+fn max_err_lin<const N: usize>(step: u64) -> f64 {
+    let mut worst = 0.0f64;
+    let mut m: u64 = 1 << 62;
+    loop {
+        let y = rsqrt_mantissa_lin::<N, _>(m, &mut NoOps);
+        let g = m as f64 / 2f64.powi(62);
+        worst = worst.max(((y as f64) * g.sqrt() / 2f64.powi(31) - 1.0).abs());
+        match m.checked_add(step) {
+            Some(n) => m = n,
+            None => break,
+        }
+    }
+    worst
+}
+
+macro_rules! lin_bound_test {
+    ($name:ident, $n:literal, $bound:expr) => {
+        #[test]
+        fn $name() {
+            let worst = max_err_lin::<$n>(1 << 46).max(max_err_lin::<$n>((1 << 42) + 1));
+            let bound: f64 = $bound;
+            println!("{} entries folded: max relative error {worst:.3e}", $n);
+            assert!(worst <= bound, "{worst:e} > documented {bound:e}");
+            assert!(worst >= bound * 0.8, "{worst:e} is well below documented {bound:e}: tighten the doc");
+        }
+    };
+}
+
+lin_bound_test!(rsqrt_lin16, 16, 1.32e-3);
+lin_bound_test!(rsqrt_lin64, 64, 8.91e-5);
+lin_bound_test!(rsqrt_lin256, 256, 5.69e-6);
+
+/// `MagnitudeLin<256>`: length and inverse within 5.69e-6 + 1 ulp.
+#[test]
+fn hypot_lin256_length_and_inverse() {
+    let mut worst = 0.0f64;
+    for v in cases() {
+        let (len, inv) = hypot_lin::<256, _>(v, &mut NoOps);
+        let exact = (v.length_squared() as f64).sqrt();
+        if exact >= i32::MAX as f64 || exact == 0.0 {
+            continue;
+        }
+        let got = len.to_bits() as f64;
+        assert!((got - exact).abs() <= 1.0 + 5.69e-6 * exact, "{v:?}: {got} vs {exact}");
+        let q = umirope::recip::mul_inv(Fx::ONE, inv).to_bits() as f64;
+        let want = 65536.0 * 65536.0 / exact;
+        if want < i32::MAX as f64 {
+            assert!((q - want).abs() <= 1.0 + 5.69e-6 * want, "{v:?}: 1/len {q} vs {want}");
+        }
+        if exact > 65536.0 {
+            worst = worst.max(((got - exact).abs() - 1.0) / exact);
+        }
+    }
+    assert!(worst >= 0.5 * 5.69e-6, "the bound is attained: {worst:e}");
 }
