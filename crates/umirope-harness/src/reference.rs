@@ -276,22 +276,34 @@ impl RefRope {
 
     /// Pushes a point on the front (A's side).
     pub fn push_front(&mut self, p: DVec2) {
+        let before = self.measured_length();
         self.points.insert(0, p);
+        self.len_prev += self.measured_length() - before;
     }
 
-    /// Pushes a point on the back (B's side).
+    /// Pushes a point on the back (B's side). Like every push and pop, the
+    /// spring's `len_prev` moves by the measured length's change, so a new
+    /// pulley is not read as a stretch rate.
     pub fn push_back(&mut self, p: DVec2) {
+        let before = self.measured_length();
         self.points.push(p);
+        self.len_prev += self.measured_length() - before;
     }
 
     /// Pops the front point, if any.
     pub fn pop_front(&mut self) -> Option<DVec2> {
-        if self.points.is_empty() { None } else { Some(self.points.remove(0)) }
+        let before = self.measured_length();
+        let p = if self.points.is_empty() { None } else { Some(self.points.remove(0)) };
+        self.len_prev += self.measured_length() - before;
+        p
     }
 
     /// Pops the back point, if any.
     pub fn pop_back(&mut self) -> Option<DVec2> {
-        self.points.pop()
+        let before = self.measured_length();
+        let p = self.points.pop();
+        self.len_prev += self.measured_length() - before;
+        p
     }
 
     /// The rope's length now, summed over every segment in its metric (px).

@@ -18,8 +18,9 @@
 //! and `Substeps` runs `substeps` steps a frame.
 //! The reference is exact, so `MagnitudeLut` maps to `Magnitude`, and the
 //! reciprocal method has no counterpart. Points are pushed after the rope is
-//! made, exactly as the core ropes are built, so the spring's `len_prev`
-//! starts from the same (point-less) length on both sides.
+//! made, exactly as the core ropes are built; on both sides a push moves the
+//! spring's `len_prev` by the length it adds, so a pulley is not read as a
+//! stretch on the first frame.
 
 use glam::DVec2;
 

@@ -463,7 +463,9 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         let before = *self;
         self.points.push_front(p).map_err(|_| Error::Full { capacity: CAP })?;
         self.interior = interior;
-        self.check_measurable().inspect_err(|_| *self = before)
+        self.check_measurable().inspect_err(|_| *self = before)?;
+        self.carry_len_prev(&before);
+        Ok(())
     }
 
     /// Pushes a point on the back (end B's side).
@@ -477,7 +479,9 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         let before = *self;
         self.points.push_back(p).map_err(|_| Error::Full { capacity: CAP })?;
         self.interior = interior;
-        self.check_measurable().inspect_err(|_| *self = before)
+        self.check_measurable().inspect_err(|_| *self = before)?;
+        self.carry_len_prev(&before);
+        Ok(())
     }
 
     /// Pops the front point.
@@ -485,12 +489,14 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// # Errors
     /// [`Error::Empty`] if there are no points; the rope is unchanged.
     pub fn pop_front(&mut self) -> Result<Vec2<N>, Error> {
+        let before = *self;
         let p = self.points.pop_front().ok_or(Error::Empty)?;
         self.interior = match self.points.front() {
             // subtracting the same value that was added: exact in 16.16
             Some(q) if self.points.len() > 1 => self.interior - M::length(q - p, &mut NoOps),
             _ => N::ZERO,
         };
+        self.carry_len_prev(&before);
         Ok(p)
     }
 
@@ -499,12 +505,22 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// # Errors
     /// [`Error::Empty`] if there are no points; the rope is unchanged.
     pub fn pop_back(&mut self) -> Result<Vec2<N>, Error> {
+        let before = *self;
         let p = self.points.pop_back().ok_or(Error::Empty)?;
         self.interior = match self.points.back() {
             Some(q) if self.points.len() > 1 => self.interior - M::length(p - q, &mut NoOps),
             _ => N::ZERO,
         };
+        self.carry_len_prev(&before);
         Ok(p)
+    }
+
+    /// After a push or pop: the spring's `len_prev` moves by the same step
+    /// as the measured length, so a point added off the rope's line (a
+    /// pulley) is not read as a stretch rate on the next frame, and a wrap
+    /// point on the line changes nothing.
+    fn carry_len_prev(&mut self, before: &Self) {
+        self.len_prev = self.len_prev + (self.measured_length() - before.measured_length());
     }
 
     /// Locks or frees an end (a locked end never moves).

@@ -289,3 +289,19 @@ fn both_ends_locked() {
     }
     assert_eq!((*r.a(), *r.b()), (a, b));
 }
+
+/// Regression: a spring rope given a pulley after construction read the
+/// pulley's added length as a stretch rate on its first frame. A push now
+/// carries the spring's memory of the last length along with it.
+#[test]
+fn spring_rope_built_with_a_pulley_has_no_false_stretch_rate() {
+    let spring = Config::default().with_solve(Solve::Spring { stiffness: fx!(0.2), damping: fx!(1) });
+    let mut pushed = FxRope::<4>::new(End::locked(v(0.0, 0.0)), End::free(v(100.0, 50.0)), fx!(120), spring).unwrap();
+    pushed.push_back(v(100.0, 0.0)).unwrap();
+    // the same rope, its spring memory taken fresh from the geometry
+    let mut fresh = pushed;
+    fresh.set_config(spring).unwrap();
+    pushed.step();
+    fresh.step();
+    assert_eq!(pushed, fresh);
+}
