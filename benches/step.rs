@@ -17,7 +17,9 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use glam::DVec2;
-use umirope::{Fx, IntTable, Lut, Magnitude, MagnitudeLut, Manhattan, Metric, Octagonal, Recip, Rope};
+use umirope::{
+    Fx, IntTable, LinLut, Lut, Magnitude, MagnitudeLin, MagnitudeLut, Manhattan, Metric, Octagonal, Recip, Rope,
+};
 use umirope_harness::num::{F64, SimReal};
 use umirope_harness::reference::RefRope;
 use umirope_harness::scene::{load, scenes_dir};
@@ -81,8 +83,10 @@ fn variants(c: &mut Criterion, group: &str, s: &Scene) {
     bench_rope::<Fx, MagnitudeLut<256, 0>, Lut<256, 0>>(c, group, "16.16 rsqrt256+0", s);
     bench_rope::<Fx, MagnitudeLut<256, 1>, Lut<256, 1>>(c, group, "16.16 rsqrt256+1", s);
     bench_rope::<Fx, MagnitudeLut<256, 2>, Lut<256, 2>>(c, group, "16.16 rsqrt256+2", s);
+    bench_rope::<Fx, MagnitudeLin<256>, LinLut<256>>(c, group, "16.16 rsqrt256 folded", s);
     bench_rope::<Fx, Octagonal, Lut<256, 0>>(c, group, "16.16 octagonal + lut256+0", s);
     bench_rope::<Fx, Manhattan, Lut<256, 0>>(c, group, "16.16 manhattan + lut256+0", s);
+    bench_rope::<Fx, Manhattan, LinLut<256>>(c, group, "16.16 manhattan + lut256 folded", s);
     bench_rope::<Fx, Manhattan, IntTable<256>>(c, group, "16.16 manhattan + int-table (source)", s);
     bench_rope::<peer::FixedI16F16, Magnitude, Lut<256, 1>>(c, group, "fixed::I16F16 (its sqrt and /)", s);
 }

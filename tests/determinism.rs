@@ -18,6 +18,11 @@ const GOLDEN: &[(&str, u64)] = &[
     ("seed_grid.ron", 0x083e904a7d08eaf0),
     ("seed_grid_bouncy.ron", 0x9228da8e08b1f085),
     ("umihara.ron", 0x002e98e81367aa7a),
+    ("wrap_cave.ron", 0x024f89b34ecc1337),
+    ("wrap_hook_box.ron", 0x2011a6cf5d979a8b),
+    ("wrap_peg.ron", 0xd68b80ac63c68c55),
+    ("wrap_post.ron", 0x6bb1d996e739d7e8),
+    ("wrap_shared_corners.ron", 0x1c723e40512b639c),
 ];
 
 /// FNV-1a over every rope's raw 16.16 state at every frame.

@@ -88,13 +88,17 @@ fn locked_ends_never_move_on_any_scene() {
         let fixed = run::<Fx>(&s, 600).expect("builds");
         let reference = run_reference(&s, 600);
         for (i, spec) in s.ropes.iter().enumerate() {
+            // a carried end (`drive`) is locked but moved by the hand carrying it
+            let carried = |side| spec.drive.as_ref().is_some_and(|d| d.side == side);
+            let a_fixed = spec.a.locked && !carried(umirope_harness::spec::SideSpec::A);
+            let b_fixed = spec.b.locked && !carried(umirope_harness::spec::SideSpec::B);
             for frames in [&fixed, &reference] {
                 for f in frames.iter() {
-                    if spec.a.locked {
+                    if a_fixed {
                         assert!((f[i].a[0] - spec.a.pos[0]).abs() <= 1.0 / 131072.0, "{}: A moved", path.display());
                         assert!((f[i].a[1] - spec.a.pos[1]).abs() <= 1.0 / 131072.0);
                     }
-                    if spec.b.locked {
+                    if b_fixed {
                         assert!((f[i].b[0] - spec.b.pos[0]).abs() <= 1.0 / 131072.0, "{}: B moved", path.display());
                     }
                 }

@@ -35,9 +35,18 @@ fn max_end_error(x: &[Vec<Snapshot>], y: &[Vec<Snapshot>]) -> f64 {
 /// The core's algorithm run as f64 is the reference, to 1e-9 px, on every
 /// asset scene over 600 frames: the two implementations share no code, so
 /// this checks the core's model, not its arithmetic.
+///
+/// Scenes that wrap are the exception: the wrap layer decides with exact
+/// integer orientation tests on 16.16 coordinates, so it has no f64 form
+/// to run the core's algorithm through; `tests/wrap.rs` holds the 16.16
+/// wrapping to the f64 reference's wrapping instead.
 #[test]
 fn core_as_f64_agrees_with_the_reference() {
+    use umirope_harness::spec::Effect;
     for (name, scene) in scenes() {
+        if scene.effects.contains(&Effect::Wrap) && !scene.scenery.is_empty() {
+            continue;
+        }
         let core = run::<F64>(&scene, FRAMES).expect("builds");
         let reference = run_reference(&scene, FRAMES);
         let err = max_end_error(&core, &reference);

@@ -77,7 +77,19 @@ fn rope() -> impl Strategy<Value = RopeSpec> {
             if on_pulley && let Some(p) = points.last() {
                 b.pos = *p;
             }
-            RopeSpec { name: String::new(), a, b, length, points, metric, recip, solve, reel: None }
+            RopeSpec {
+                name: String::new(),
+                a,
+                b,
+                length,
+                points,
+                metric,
+                recip,
+                solve,
+                reel: None,
+                collision: None,
+                drive: None,
+            }
         })
 }
 
@@ -95,6 +107,7 @@ fn scene(r: RopeSpec, gravity: bool, friction: f64) -> Scene {
         substeps: 1,
         reel_program: vec![],
         view: View::default(),
+        scenery: vec![],
         ropes: vec![r],
     }
 }
@@ -191,6 +204,8 @@ proptest! {
             recip: RecipKind::Lut { entries: 256, nr: 1 },
             solve: if arc { SolveSpec::Arc } else { SolveSpec::Rigid },
             reel: None,
+            collision: None,
+            drive: None,
         };
         let s = scene(r, true, 0.95);
         let mut rope = build::<Fx>(&s, 0).expect("in range");
@@ -222,6 +237,8 @@ fn capacity_full_and_one_more() {
         recip: RecipKind::default(),
         solve: SolveSpec::Rigid,
         reel: None,
+        collision: None,
+        drive: None,
     };
     assert!(build::<Fx>(&scene(r.clone(), true, 0.99), 0).is_ok());
     let mut more = r;

@@ -6,6 +6,7 @@
 //!                                 out/seed_grid.png (2×2, labelled) and out/seed_grid.gif
 //! umirope run SCENE [--frames N] [--trace FILE.csv] [--png FILE] [--gif FILE]
 //! umirope compare SCENE [--frames N]
+//! umirope report [--out DIR] [--quick]
 //! ```
 //!
 //! Errors print `error: …` to stderr and exit with code 2; nothing panics,
@@ -55,6 +56,9 @@ enum Command {
     Run(RunArgs),
     /// Compare the 16.16 core against the f64 reference, per rope.
     Compare(CompareArgs),
+    /// Time, count and compare every variant; write JSON, Markdown and
+    /// plots to target/umirope-report/ (run it from a release build).
+    Report(crate::report::ReportArgs),
     /// Open the desktop viewer on a scene (default: the seed's 2×2 grid).
     #[cfg(feature = "viewer")]
     View(crate::viewer::ViewArgs),
@@ -161,6 +165,7 @@ where
         None => default_run(out),
         Some(Command::Run(a)) => run_cmd(&a, out),
         Some(Command::Compare(a)) => compare_cmd(&a, out),
+        Some(Command::Report(a)) => crate::report::main(&a, out),
         #[cfg(feature = "viewer")]
         Some(Command::View(a)) => return crate::viewer::main(&a, out, err),
     };

@@ -37,7 +37,7 @@ use std::path::{Path, PathBuf};
 
 use font8x8::legacy::{BASIC_LEGACY, LATIN_LEGACY};
 
-use crate::spec::{MetricKind, RopeSpec, Scene, SolveSpec, View};
+use crate::spec::{MetricKind, RopeSpec, Scene, ShapeSpec, SolveSpec, View};
 use crate::variant::Snapshot;
 
 /// The colours the renderer draws with (`0x00RRGGBB`): high contrast on a
@@ -61,10 +61,29 @@ pub mod theme {
     pub const LOCKED_END: u32 = 0x00FF_5555;
     /// Rope `i` is drawn in `ROPES[i % ROPES.len()]`.
     pub const ROPES: [u32; 6] = [0x00FF_D166, 0x0058_C4F6, 0x0056_D364, 0x00FF_A657, 0x00F7_78BA, 0x0039_D0C0];
-    /// Every colour above, in a fixed order: the GIF palette.
-    pub const PALETTE: [u32; 14] = [
-        BACKGROUND, WORLD, BORDER, TEXT, DIM, POINT, FREE_END, LOCKED_END, ROPES[0], ROPES[1], ROPES[2], ROPES[3],
-        ROPES[4], ROPES[5],
+    /// Scenery: the inside of solid shapes (dim, under everything else).
+    pub const SCENERY: u32 = 0x0026_2D38;
+    /// Scenery: outlines and walls.
+    pub const SCENERY_EDGE: u32 = 0x004A_5566;
+    /// Every colour above, in a fixed order: the GIF palette (new colours
+    /// go at the end, so the older ones keep their indices).
+    pub const PALETTE: [u32; 16] = [
+        BACKGROUND,
+        WORLD,
+        BORDER,
+        TEXT,
+        DIM,
+        POINT,
+        FREE_END,
+        LOCKED_END,
+        ROPES[0],
+        ROPES[1],
+        ROPES[2],
+        ROPES[3],
+        ROPES[4],
+        ROPES[5],
+        SCENERY,
+        SCENERY_EDGE,
     ];
 }
 
@@ -206,6 +225,38 @@ impl Canvas {
         }
         self.put_in(clip, x0.floor() as i64, y0.floor() as i64, color);
         self.put_in(clip, x1.floor() as i64, y1.floor() as i64, color);
+    }
+
+    /// A filled convex polygon (px, f64), clipped to `clip`: the pixels
+    /// whose centre lies inside it or on its boundary (a scanline at each
+    /// row's centre). Nothing is drawn for fewer than 3 vertices or a
+    /// non-finite one.
+    pub fn fill_convex_in(&mut self, clip: Rect, pts: &[[f64; 2]], color: u32) {
+        if pts.len() < 3 || !pts.iter().flatten().all(|v| v.is_finite()) {
+            return;
+        }
+        let (lo, hi) = pts.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p[1]), b.max(p[1])));
+        let rows = (lo.floor().max(f64::from(clip.y)) as i64)..=(hi.ceil().min(f64::from(clip.y + clip.h)) as i64);
+        for j in rows {
+            let yc = j as f64 + 0.5;
+            let (mut x0, mut x1) = (f64::INFINITY, f64::NEG_INFINITY);
+            for (k, p) in pts.iter().enumerate() {
+                let q = pts[(k + 1) % pts.len()];
+                if (p[1] <= yc && q[1] > yc) || (q[1] <= yc && p[1] > yc) {
+                    let x = p[0] + (yc - p[1]) * (q[0] - p[0]) / (q[1] - p[1]);
+                    x0 = x0.min(x);
+                    x1 = x1.max(x);
+                }
+            }
+            if x0 > x1 {
+                continue;
+            }
+            let from = ((x0 - 0.5).ceil().max(f64::from(clip.x))) as i64;
+            let to = ((x1 - 0.5).floor().min(f64::from(clip.x + clip.w))) as i64;
+            for i in from..=to {
+                self.put_in(clip, i, j, color);
+            }
+        }
     }
 
     /// A filled rectangle `[x, x+w) × [y, y+h)`.
@@ -462,11 +513,15 @@ fn chars_in(px: i32) -> usize {
 /// Rope `i`'s label is `labels[i]` if present and non-empty, else
 /// `scene.ropes[i].name`, else [`default_label`]; its ends are drawn locked
 /// or free per `scene.ropes[i]` (free if the scene has no such rope). Each
-/// rope is its polyline A → points → B in [`rope_colour`]`(i)`, the points
-/// as 5×5 squares, the ends as discs ([`theme::LOCKED_END`], radius 4, or
-/// [`theme::FREE_END`], radius 3), all clipped to the rope's cell. A cell
-/// that holds several ropes (`columns == 0`) marks each label and length
-/// line with a swatch of the rope's colour.
+/// rope is its polyline A → points → B in [`rope_colour`]`(i)`, its own
+/// points (pulleys, `scene.ropes[i].points`) as filled 5×5 squares and any
+/// other point (a wrap point on a scenery corner) as a 7×7 ring, the ends
+/// as discs ([`theme::LOCKED_END`], radius 4, or [`theme::FREE_END`],
+/// radius 3), all clipped to the rope's cell, over the scene's scenery
+/// (solids filled in [`theme::SCENERY`], outlines and walls in
+/// [`theme::SCENERY_EDGE`]). A cell that holds several ropes
+/// (`columns == 0`) marks each label and length line with a swatch of the
+/// rope's colour.
 #[must_use]
 pub fn draw(scene: &Scene, snaps: &[Snapshot], labels: &[String], frame: u32) -> Canvas {
     let view = &scene.view;
@@ -476,6 +531,11 @@ pub fn draw(scene: &Scene, snaps: &[Snapshot], labels: &[String], frame: u32) ->
         let w = cell.world_rect();
         c.fill_rect(w.x, w.y, w.w, w.h, theme::WORLD);
         c.rect(cell.rect.x, cell.rect.y, cell.rect.w, cell.rect.h, theme::BORDER);
+    }
+
+    // scenery under everything: solids filled (dim) and outlined, walls as lines
+    for cell in &cells {
+        draw_scenery(&mut c, cell, &scene.scenery);
     }
 
     // ropes, then points, then ends, so ends sit on top
@@ -490,9 +550,20 @@ pub fn draw(scene: &Scene, snaps: &[Snapshot], labels: &[String], frame: u32) ->
     }
     for (i, s) in snaps.iter().enumerate() {
         let cell = &cells[of[i]];
+        let pulleys = scene.ropes.get(i).map_or(&[][..], |r| &r.points[..]);
         for &p in &s.points {
             let [x, y] = cell.to_pixel(p);
-            c.dot_in(cell.rect, x, y, POINT_HALF, theme::POINT);
+            if pulleys.iter().any(|q| (q[0] - p[0]).abs() < 1e-4 && (q[1] - p[1]).abs() < 1e-4) {
+                c.dot_in(cell.rect, x, y, POINT_HALF, theme::POINT);
+            } else {
+                // a wrap point (not one of the rope's own points): a ring
+                let h = POINT_HALF + 1;
+                for d in -h..=h {
+                    for (dx, dy) in [(d, -h), (d, h), (-h, d), (h, d)] {
+                        c.put_in(cell.rect, x + i64::from(dx), y + i64::from(dy), theme::POINT);
+                    }
+                }
+            }
         }
         let spec = scene.ropes.get(i);
         for (pos, locked) in [(s.a, spec.is_some_and(|r| r.a.locked)), (s.b, spec.is_some_and(|r| r.b.locked))] {
@@ -545,6 +616,38 @@ pub fn draw(scene: &Scene, snaps: &[Snapshot], labels: &[String], frame: u32) ->
         bottom[k] += 1;
     }
     c
+}
+
+/// The scene's scenery in `cell`: boxes and convex polygons filled in
+/// [`theme::SCENERY`] and outlined in [`theme::SCENERY_EDGE`], polylines
+/// (walls) as lines in the edge colour.
+fn draw_scenery(c: &mut Canvas, cell: &Cell, scenery: &[ShapeSpec]) {
+    let outline = |c: &mut Canvas, pts: &[[f64; 2]], closed: bool| {
+        let n = pts.len();
+        let segs = if closed { n } else { n.saturating_sub(1) };
+        for k in 0..segs {
+            let (p, q) = (pts[k], pts[(k + 1) % n]);
+            c.line_in(cell.rect, p[0], p[1], q[0], q[1], theme::SCENERY_EDGE);
+        }
+    };
+    for shape in scenery {
+        match shape {
+            ShapeSpec::Box { min, max } => {
+                let pts = [*min, [max[0], min[1]], *max, [min[0], max[1]]].map(|p| cell.to_px(p));
+                c.fill_convex_in(cell.rect, &pts, theme::SCENERY);
+                outline(c, &pts, true);
+            }
+            ShapeSpec::Convex(v) => {
+                let pts: Vec<[f64; 2]> = v.iter().map(|&p| cell.to_px(p)).collect();
+                c.fill_convex_in(cell.rect, &pts, theme::SCENERY);
+                outline(c, &pts, true);
+            }
+            ShapeSpec::Polyline { points, closed } => {
+                let pts: Vec<[f64; 2]> = points.iter().map(|&p| cell.to_px(p)).collect();
+                outline(c, &pts, *closed);
+            }
+        }
+    }
 }
 
 /// A sibling temporary path of `path`: `.<name>.<pid>.tmp`.
@@ -672,6 +775,8 @@ mod tests {
             recip: crate::spec::RecipKind::default(),
             solve: SolveSpec::Rigid,
             reel: None,
+            collision: None,
+            drive: None,
         }
     }
 
@@ -705,6 +810,7 @@ mod tests {
             substeps: 1,
             reel_program: vec![],
             view: View { width: 640, height: 480, columns: 2, origin: [0.0, 0.0], extent: [320.0, 240.0] },
+            scenery: vec![],
             ropes: vec![
                 rope("Magnitude / Free", [40.0, 60.0], [250.0, 190.0], vec![], MetricKind::Magnitude, false),
                 rope(

@@ -30,7 +30,7 @@ use ron::error::{Error as RonError, Position, SpannedError};
 use ron::extensions::Extensions;
 
 use crate::num::{F64, quantise};
-use crate::spec::{Effect, EndSpec, ReelSpec, RopeSpec, Scene, SolveSpec};
+use crate::spec::{DriveSpec, Effect, EndSpec, ReelSpec, RopeSpec, Scene, SolveSpec};
 use crate::variant::{self, BuildError, SimRope};
 
 /// The most frames a scene (or `--frames`) may ask for.
@@ -215,6 +215,9 @@ pub fn validate(scene: &Scene) -> Result<(), BuildError> {
             }
         }
     }
+    // the scenery and the carried ends, whether or not the scene wraps
+    crate::wrapping::scenery(scene)?;
+    crate::wrapping::validate_drives(scene)?;
     validate_view(scene)
 }
 
@@ -269,6 +272,11 @@ pub fn quantised(scene: &Scene) -> Scene {
             }
         },
         reel: r.reel.map(|r| ReelSpec { rate: quantise(r.rate), min: quantise(r.min), max: quantise(r.max) }),
+        collision: r.collision,
+        drive: r
+            .drive
+            .as_ref()
+            .map(|d| DriveSpec { waypoints: d.waypoints.iter().copied().map(q2).collect(), ..d.clone() }),
     };
     let mut out = scene.clone();
     out.gravity = q2(scene.gravity);
@@ -277,6 +285,7 @@ pub fn quantised(scene: &Scene) -> Scene {
         cue.rate = quantise(cue.rate);
     }
     out.ropes = scene.ropes.iter().map(rope).collect();
+    out.scenery = scene.scenery.iter().map(|sh| crate::wrapping::quantise_shape(sh, q2)).collect();
     out
 }
 
@@ -861,6 +870,42 @@ mod tests {
             let src = OK.replace(from, to);
             assert_ne!(src, OK, "{from}");
             let e = parse(p(), &src).unwrap_err();
+            let SceneError::OutOfRange { field: f, allowed: a, .. } = &e else { panic!("{e:?}") };
+            assert_eq!(f, field, "{e}");
+            assert!(a.contains(allowed), "{e}");
+        }
+    }
+
+    #[test]
+    fn scenery_and_drive_values_are_named() {
+        let with = |scenery: &str, extra: &str| {
+            OK.replace("reel_program:", &format!("scenery: [{scenery}], reel_program:"))
+                .replace("solve: Fraction(0.5),", &format!("solve: Fraction(0.5), {extra}"))
+        };
+        let ok = with("Box(min: (50.0, 50.0), max: (60.0, 60.0))", "collision: Slide,");
+        let s = parse(p(), &ok).unwrap();
+        assert_eq!(s.scenery.len(), 1);
+        assert_eq!(s.ropes[0].collision, Some(crate::spec::CollisionSpec::Slide));
+        let cases = [
+            ("Box(min: (50.0, 50.0), max: (40.0, 60.0))", "", "scenery[0]", "min < max"),
+            ("Box(min: (50.0, 50.0), max: (16385.0, 60.0))", "", "scenery[0].max[0]", "[-16384, 16384)"),
+            ("Convex([(0.0, 0.0), (10.0, 0.0), (20.0, 0.0)])", "", "scenery[0]", "strictly convex"),
+            ("Polyline(points: [(1.0, 1.0)])", "", "scenery[0]", "polyline"),
+            (
+                "Box(min: (50.0, 50.0), max: (60.0, 60.0))",
+                "drive: (side: B, waypoints: [], frames_per_leg: 3),",
+                "ropes[0].drive.waypoints",
+                "at least one",
+            ),
+            (
+                "Box(min: (50.0, 50.0), max: (60.0, 60.0))",
+                "drive: (side: B, waypoints: [(0.0, 0.0)], frames_per_leg: 0),",
+                "ropes[0].drive.frames_per_leg",
+                "[1, 100000]",
+            ),
+        ];
+        for (scenery, extra, field, allowed) in cases {
+            let e = parse(p(), &with(scenery, extra)).unwrap_err();
             let SceneError::OutOfRange { field: f, allowed: a, .. } = &e else { panic!("{e:?}") };
             assert_eq!(f, field, "{e}");
             assert!(a.contains(allowed), "{e}");

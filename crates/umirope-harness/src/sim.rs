@@ -26,6 +26,7 @@ use glam::DVec2;
 
 use crate::num::SimReal;
 use crate::reference::{RefEnd, RefMetric, RefReel, RefRope, RefSolve};
+use crate::refwrap::{RefScenery, RefWrapRope};
 use crate::scene::{apply_reel_program, reel_cues};
 use crate::spec::{Effect, EndSpec, MetricKind, ReelSpec, Scene, SolveSpec};
 use crate::variant::{self, BuildError, SimRope, Snapshot};
@@ -94,11 +95,13 @@ pub fn run<N: SimReal>(scene: &Scene, frames: u32) -> Result<Vec<Vec<Snapshot>>,
     Ok(out)
 }
 
-/// A scene running on the f64 reference.
+/// A scene running on the f64 reference — with the reference's own f64
+/// wrapping ([`crate::refwrap`]) when the scene wraps.
 #[derive(Clone, Debug)]
 pub struct RefSim<'s> {
     scene: &'s Scene,
     ropes: Vec<RefRope>,
+    wrapping: Option<(RefScenery, Vec<RefWrapRope>)>,
     frame: u32,
 }
 
@@ -106,8 +109,15 @@ impl<'s> RefSim<'s> {
     /// Every rope of `scene` as a reference rope, at state 0.
     #[must_use]
     pub fn new(scene: &'s Scene) -> Self {
-        let ropes = (0..scene.ropes.len()).map(|i| reference_rope(scene, i)).collect();
-        Self { scene, ropes, frame: 0 }
+        let wrapping = crate::wrapping::wraps(scene).then(|| {
+            let ropes: Vec<RefWrapRope> = (0..scene.ropes.len()).map(|i| RefWrapRope::new(scene, i)).collect();
+            (RefScenery::new(&scene.scenery), ropes)
+        });
+        let ropes = match &wrapping {
+            Some((_, w)) => w.iter().map(|w| w.rope.clone()).collect(),
+            None => (0..scene.ropes.len()).map(|i| reference_rope(scene, i)).collect(),
+        };
+        Self { scene, ropes, wrapping, frame: 0 }
     }
 
     /// The state number (frames stepped so far).
@@ -124,11 +134,21 @@ impl<'s> RefSim<'s> {
 
     /// One frame: this frame's reel cues, then every rope's step.
     pub fn step(&mut self) {
-        for (i, rate) in reel_cues(self.scene, self.frame) {
-            self.ropes[i].set_reel_rate(rate);
-        }
-        for rope in &mut self.ropes {
-            rope.step();
+        if let Some((scenery, wraps)) = &mut self.wrapping {
+            for (i, rate) in reel_cues(self.scene, self.frame) {
+                wraps[i].rope.set_reel_rate(rate);
+            }
+            for (w, r) in wraps.iter_mut().zip(&mut self.ropes) {
+                w.step(scenery);
+                r.clone_from(&w.rope);
+            }
+        } else {
+            for (i, rate) in reel_cues(self.scene, self.frame) {
+                self.ropes[i].set_reel_rate(rate);
+            }
+            for rope in &mut self.ropes {
+                rope.step();
+            }
         }
         self.frame = self.frame.saturating_add(1);
     }

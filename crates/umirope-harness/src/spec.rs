@@ -34,8 +34,73 @@ pub struct Scene {
     /// Picture size and layout.
     #[serde(default)]
     pub view: View,
+    /// Static shapes the ropes wrap around (px, y down). Used for wrapping
+    /// with `Effect::Wrap`, and for end collision; drawn in every picture.
+    #[serde(default)]
+    pub scenery: Vec<ShapeSpec>,
     /// The ropes.
     pub ropes: Vec<RopeSpec>,
+}
+
+/// One piece of scenery, px (y down). Vertices are rounded to 16.16 and
+/// must lie in the rope's domain `[-16384, 16384)`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum ShapeSpec {
+    /// An axis-aligned box; each component of `min` strictly below `max`'s.
+    Box {
+        /// Top-left corner.
+        min: [f64; 2],
+        /// Bottom-right corner.
+        max: [f64; 2],
+    },
+    /// A strictly convex polygon (at least 3 vertices, either order).
+    Convex(Vec<[f64; 2]>),
+    /// A zero-thickness wall through `points` (at least 2), closed back to
+    /// the first if `closed` (a cave seen from inside).
+    Polyline {
+        /// The vertices in order.
+        points: Vec<[f64; 2]>,
+        /// Whether the last point joins the first.
+        #[serde(default)]
+        closed: bool,
+    },
+}
+
+/// How a free end meets scenery (a rope's `collision`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum CollisionSpec {
+    /// It stops at the surface and loses its velocity.
+    Stop,
+    /// It stops at the surface and keeps moving along it.
+    Slide,
+}
+
+/// Which end of a rope.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum SideSpec {
+    /// End A.
+    A,
+    /// End B.
+    B,
+}
+
+/// A carried end: locked, and moved along `waypoints` (straight between
+/// each pair, `frames_per_leg` frames a leg), then back the same way if
+/// `and_back`. Before frame `f` (0-based) the end is put where the path is
+/// at `f + 1`. Used only when the scene wraps (`Effect::Wrap` and scenery).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DriveSpec {
+    /// Which end is carried.
+    pub side: SideSpec,
+    /// The path, px; the first point is where the end starts (it replaces
+    /// the end's `pos`).
+    pub waypoints: Vec<[f64; 2]>,
+    /// Frames a leg, `[1, 100000]`.
+    pub frames_per_leg: u32,
+    /// Whether it comes back along the path.
+    #[serde(default)]
+    pub and_back: bool,
 }
 
 fn default_frames() -> u32 {
@@ -131,6 +196,13 @@ pub struct RopeSpec {
     /// Reel limits (used with `Effect::Reel`).
     #[serde(default)]
     pub reel: Option<ReelSpec>,
+    /// End collision with the scenery (used when the scene wraps): a free
+    /// end stops at, or slides along, surfaces. `None`: ends pass through.
+    #[serde(default)]
+    pub collision: Option<CollisionSpec>,
+    /// A carried end (used when the scene wraps).
+    #[serde(default)]
+    pub drive: Option<DriveSpec>,
 }
 
 /// One end.

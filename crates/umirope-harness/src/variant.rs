@@ -1,18 +1,24 @@
-//! Variants: a scene's [`RopeSpec`] turned into a core rope of the number
+//! Variants: a scene's [`RopeSpec`](crate::spec::RopeSpec) turned into a core rope of the number
 //! system, metric and reciprocal method it asks for, behind one trait.
 //!
 //! Every combination is a distinct monomorphised `Rope<N, M, R, 64>`; the
 //! harness holds them as `Box<dyn SimRope>` so a scene can pick at run time.
 
+use std::any::TypeId;
 use std::fmt;
+use std::sync::Arc;
 
 use umirope::{
     Config, End, Error, IntTable, Lut, Magnitude, MagnitudeLut, Manhattan, Metric, Octagonal, Recip, Reel, Rope, Side,
     Solve, Vec2,
 };
 
+use umirope::Fx;
+use umirope_wrap::Scenery;
+
 use crate::num::SimReal;
 use crate::spec::{Effect, EndSpec, MetricKind, RecipKind, Scene, SolveSpec};
+use crate::wrapping::{self, WrapLog, WrapSim};
 
 /// Points a harness rope can hold between its ends.
 pub const CAPACITY: usize = 64;
@@ -57,6 +63,11 @@ pub trait SimRope {
     fn snapshot(&self) -> Snapshot;
     /// A hash of the exact state (stable across runs and builds).
     fn state_hash(&self) -> u64;
+    /// Every wrap event so far, in order (empty for a rope that does not
+    /// wrap: see [`crate::wrapping`]).
+    fn wrap_log(&self) -> &[WrapLog] {
+        &[]
+    }
 }
 
 /// Why a scene value could not become a rope.
@@ -153,7 +164,18 @@ pub fn config<N: SimReal>(scene: &Scene, i: usize) -> Result<Config<N>, BuildErr
     Ok(c)
 }
 
-fn build_typed<N: SimReal, M: Metric, R: Recip>(scene: &Scene, i: usize) -> Result<Box<dyn SimRope>, BuildError> {
+fn build_typed<N: SimReal, M: Metric, R: Recip>(
+    scene: &Scene,
+    i: usize,
+    scenery: Option<&Arc<Scenery>>,
+) -> Result<Box<dyn SimRope>, BuildError> {
+    // wrapping decides on exact 16.16 coordinates: only the 16.16 rope wraps
+    if let Some(scenery) = scenery
+        && TypeId::of::<N>() == TypeId::of::<Fx>()
+    {
+        let rope = build_rope::<Fx, M, R>(scene, i)?;
+        return Ok(Box::new(WrapSim::new(scene, i, rope, Arc::clone(scenery))?));
+    }
     Ok(Box::new(build_rope::<N, M, R>(scene, i)?))
 }
 
@@ -185,12 +207,12 @@ pub fn build_rope<N: SimReal, M: Metric, R: Recip>(
 }
 
 macro_rules! lut_rope {
-    ($t:literal, $nr:literal, $n:ty, $i:expr, $metric:expr, $scene:expr) => {
+    ($t:literal, $nr:literal, $n:ty, $i:expr, $metric:expr, $scene:expr, $w:expr) => {
         match $metric {
-            MetricKind::Magnitude => build_typed::<$n, Magnitude, Lut<$t, $nr>>($scene, $i),
-            MetricKind::MagnitudeLut => build_typed::<$n, MagnitudeLut<$t, $nr>, Lut<$t, $nr>>($scene, $i),
-            MetricKind::Manhattan => build_typed::<$n, Manhattan, Lut<$t, $nr>>($scene, $i),
-            MetricKind::Octagonal => build_typed::<$n, Octagonal, Lut<$t, $nr>>($scene, $i),
+            MetricKind::Magnitude => build_typed::<$n, Magnitude, Lut<$t, $nr>>($scene, $i, $w),
+            MetricKind::MagnitudeLut => build_typed::<$n, MagnitudeLut<$t, $nr>, Lut<$t, $nr>>($scene, $i, $w),
+            MetricKind::Manhattan => build_typed::<$n, Manhattan, Lut<$t, $nr>>($scene, $i, $w),
+            MetricKind::Octagonal => build_typed::<$n, Octagonal, Lut<$t, $nr>>($scene, $i, $w),
         }
     };
 }
@@ -200,26 +222,41 @@ macro_rules! lut_rope {
 /// # Errors
 /// A [`BuildError`] naming the first field that is out of range.
 pub fn build<N: SimReal>(scene: &Scene, i: usize) -> Result<Box<dyn SimRope>, BuildError> {
+    let scenery = if wrapping::wraps(scene) { Some(Arc::new(wrapping::scenery(scene)?)) } else { None };
+    build_with::<N>(scene, i, scenery.as_ref())
+}
+
+/// As [`build`], with the scene's scenery already built (`Some` if the
+/// scene wraps: [`wrapping::wraps`]), so that several ropes share it.
+///
+/// # Errors
+/// A [`BuildError`] naming the first field that is out of range.
+pub fn build_with<N: SimReal>(
+    scene: &Scene,
+    i: usize,
+    scenery: Option<&Arc<Scenery>>,
+) -> Result<Box<dyn SimRope>, BuildError> {
+    let w = scenery;
     let spec = &scene.ropes[i];
     match spec.recip {
         RecipKind::IntTable => match spec.metric {
-            MetricKind::Magnitude => build_typed::<N, Magnitude, IntTable<256>>(scene, i),
+            MetricKind::Magnitude => build_typed::<N, Magnitude, IntTable<256>>(scene, i, w),
             // the int table has no square-root counterpart: the rsqrt metric
             // uses the 256-entry table with no Newton–Raphson step
-            MetricKind::MagnitudeLut => build_typed::<N, MagnitudeLut<256, 0>, IntTable<256>>(scene, i),
-            MetricKind::Manhattan => build_typed::<N, Manhattan, IntTable<256>>(scene, i),
-            MetricKind::Octagonal => build_typed::<N, Octagonal, IntTable<256>>(scene, i),
+            MetricKind::MagnitudeLut => build_typed::<N, MagnitudeLut<256, 0>, IntTable<256>>(scene, i, w),
+            MetricKind::Manhattan => build_typed::<N, Manhattan, IntTable<256>>(scene, i, w),
+            MetricKind::Octagonal => build_typed::<N, Octagonal, IntTable<256>>(scene, i, w),
         },
         RecipKind::Lut { entries, nr } => match (entries, nr) {
-            (16, 0) => lut_rope!(16, 0, N, i, spec.metric, scene),
-            (16, 1) => lut_rope!(16, 1, N, i, spec.metric, scene),
-            (16, 2) => lut_rope!(16, 2, N, i, spec.metric, scene),
-            (64, 0) => lut_rope!(64, 0, N, i, spec.metric, scene),
-            (64, 1) => lut_rope!(64, 1, N, i, spec.metric, scene),
-            (64, 2) => lut_rope!(64, 2, N, i, spec.metric, scene),
-            (256, 0) => lut_rope!(256, 0, N, i, spec.metric, scene),
-            (256, 1) => lut_rope!(256, 1, N, i, spec.metric, scene),
-            (256, 2) => lut_rope!(256, 2, N, i, spec.metric, scene),
+            (16, 0) => lut_rope!(16, 0, N, i, spec.metric, scene, w),
+            (16, 1) => lut_rope!(16, 1, N, i, spec.metric, scene, w),
+            (16, 2) => lut_rope!(16, 2, N, i, spec.metric, scene, w),
+            (64, 0) => lut_rope!(64, 0, N, i, spec.metric, scene, w),
+            (64, 1) => lut_rope!(64, 1, N, i, spec.metric, scene, w),
+            (64, 2) => lut_rope!(64, 2, N, i, spec.metric, scene, w),
+            (256, 0) => lut_rope!(256, 0, N, i, spec.metric, scene, w),
+            (256, 1) => lut_rope!(256, 1, N, i, spec.metric, scene, w),
+            (256, 2) => lut_rope!(256, 2, N, i, spec.metric, scene, w),
             _ => Err(BuildError {
                 field: format!("ropes[{i}].recip"),
                 allowed: "Lut(entries: 16 | 64 | 256, nr: 0 | 1 | 2) or IntTable".into(),
@@ -233,7 +270,9 @@ pub fn build<N: SimReal>(scene: &Scene, i: usize) -> Result<Box<dyn SimRope>, Bu
 /// # Errors
 /// The first rope that fails to build.
 pub fn build_all<N: SimReal>(scene: &Scene) -> Result<Vec<Box<dyn SimRope>>, BuildError> {
-    (0..scene.ropes.len()).map(|i| build::<N>(scene, i)).collect()
+    // the scenery is built once per scene and shared by its ropes
+    let scenery = if wrapping::wraps(scene) { Some(Arc::new(wrapping::scenery(scene)?)) } else { None };
+    (0..scene.ropes.len()).map(|i| build_with::<N>(scene, i, scenery.as_ref())).collect()
 }
 
 fn pair<N: SimReal>(v: Vec2<N>) -> [f64; 2] {

@@ -1,13 +1,14 @@
 //! `collide`: the optional end-collision effect — a free end cannot pass
 //! through scenery; it stops at, or slides along, the surface.
 //!
-//! The end's path `last → pos` is cast as a ray against the scenery
-//! (parry's `cast_ray`, in f64, on exact inputs). At a hit, the end stops
+//! An end on a surface whose motion goes in (an exact test,
+//! [`Scenery::entry_normal`]) stops where it is. Otherwise the end's path
+//! `last → pos` is cast as a ray against the scenery (parry's `cast_ray`,
+//! in f64, on exact inputs); if parry sees nothing, an exact test still
+//! stops an end that would finish inside a solid. At a hit, the end stops
 //! [`MARGIN`] px out from the hit point along the surface normal, rounded
 //! to 16.16; an exact inside test and a second ray cast confirm the way
-//! there is clear, or the end stays at `last`. An end that starts on a
-//! surface (the solve can pull it onto a corner or an edge) is stopped if
-//! the exact test says its motion goes in. To slide, the rest of the
+//! there is clear, or the end stays at `last`. To slide, the rest of the
 //! motion is projected on the surface (`r − n(r·n)`, `n` the hit normal)
 //! and cast again the same way. Walls (polylines) get a last exact check:
 //! an end may not land on one or cross it. The new velocity keeps only the
@@ -55,14 +56,19 @@ fn stop_short(scenery: &Scenery, a: P, b: P) -> Option<(P, Vector)> {
     if len == 0.0 {
         return None;
     }
-    let (_, hit) = scenery.cast_ray(&Ray::new(fa, dir), 1.0)?;
+    // starting on a surface (the solve can pull an end onto a corner or an
+    // edge, and an end may land exactly on one): the exact test says
+    // whether the motion goes in. Asked first: parry's ray cast does not
+    // report a ray that starts on the boundary and goes in.
+    if let Some(normal) = scenery.entry_normal(a, b) {
+        return Some((a, normal));
+    }
+    let Some((_, hit)) = scenery.cast_ray(&Ray::new(fa, dir), 1.0) else {
+        // parry saw nothing; the exact test has the last word on where it ends
+        return scenery.enters_solid(b, b).then_some((a, Vector::ZERO));
+    };
     if hit.time_of_impact > 0.0 {
         return Some((back_off(scenery, a, fa, fa + dir * hit.time_of_impact, hit.normal), hit.normal));
-    }
-    // starting on a surface (the solve can pull an end onto a corner or an
-    // edge): the exact test says whether the motion goes in
-    if scenery.enters_solid(a, b) {
-        return Some((a, hit.normal));
     }
     // it leaves the surface, or runs along it: look for the next one past a nudge
     let k = (MARGIN / len).min(1.0);

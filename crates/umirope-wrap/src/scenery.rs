@@ -99,6 +99,10 @@ pub struct Corner {
     pub rays: [P; 2],
     /// The index of its shape in [`Scenery::shapes`].
     pub shape: u32,
+    /// `true` for a corner of a solid shape (a polygon or box: the solid
+    /// fills the angle between the rays), `false` for a wall's (only the
+    /// rays themselves block).
+    pub solid: bool,
 }
 
 impl Corner {
@@ -256,7 +260,7 @@ impl Scenery {
                     }
                     for k in 0..n {
                         let (prev, cur, next) = (pts[(k + n - 1) % n], pts[k], pts[(k + 1) % n]);
-                        corners.push(Corner { pos: cur, rays: [prev - cur, next - cur], shape: id });
+                        corners.push(Corner { pos: cur, rays: [prev - cur, next - cur], shape: id, solid: true });
                     }
                     let poly = ConvexPolygon::from_convex_polyline_unmodified(pts.iter().map(|&p| to_f64(p)).collect())
                         .ok_or(degenerate("polygon is not strictly convex"))?;
@@ -302,7 +306,7 @@ impl Scenery {
                             }
                             return Err(degenerate("polyline folds back on itself"));
                         }
-                        corners.push(Corner { pos: cur, rays, shape: id });
+                        corners.push(Corner { pos: cur, rays, shape: id, solid: false });
                     }
                     let verts: Vec<Vector> = points.iter().map(|&p| to_f64(p)).collect();
                     let idx: Vec<[u32; 2]> = (0..segs.len())
@@ -413,10 +417,74 @@ impl Scenery {
                         .flatten()
                         .is_some_and(|k| k.dist < -CROSSING_TOLERANCE)
             }
-            Some(Solid::Wall(_, segs)) => segs.iter().any(|&[c, d]| segments_cross(a, b, c, d)),
+            Some(Solid::Wall(_, segs)) => wall_crosses(segs, a, b),
             None => false,
         })
     }
+
+    /// [`intersects_segment`](Self::intersects_segment) decided exactly on
+    /// the 16.16 coordinates, with no tolerance: `true` if `[a, b]` meets
+    /// the open inside of a solid shape (a separating-axis test on the
+    /// shape's edge lines and the segment's line, exact signs of `i64`
+    /// products), or crosses a wall. Touching a corner or lying along an
+    /// edge does not count; a sliver of one ulp does.
+    #[must_use]
+    pub fn intersects_segment_exact(&self, a: P, b: P) -> bool {
+        let aabb = aabb_of([a, b].into_iter(), 0.5);
+        self.shape_bvh.intersect_aabb(&aabb).any(|i| match self.solids.get(i as usize) {
+            Some(Solid::Convex(_, pts)) => convex_meets_segment(pts, a, b),
+            Some(Solid::Wall(_, segs)) => wall_crosses(segs, a, b),
+            None => false,
+        })
+    }
+}
+
+/// `true` if `[a, b]` meets the open inside of the convex polygon `pts`
+/// (positive turns). Two convex sets have disjoint insides exactly when a
+/// line weakly separates them, and for polygons one of their edge lines
+/// does: an edge of `pts` with `a` and `b` both on its outer closed side,
+/// or the segment's own line with every vertex on one closed side. Exact.
+fn convex_meets_segment(pts: &[P], a: P, b: P) -> bool {
+    let n = pts.len();
+    let edge_separates = (0..n).any(|k| {
+        let (v, e) = (pts[k], pts[(k + 1) % n] - pts[k]);
+        cross_sign(e, a - v) <= 0 && cross_sign(e, b - v) <= 0
+    });
+    if edge_separates {
+        return false;
+    }
+    if a == b {
+        return true;
+    }
+    let s = b - a;
+    let sides = pts.iter().map(|&v| cross_sign(s, v - a));
+    let (mut pos, mut neg) = (false, false);
+    for x in sides {
+        pos |= x > 0;
+        neg |= x < 0;
+    }
+    pos && neg
+}
+
+/// `true` if `[a, b]` crosses the wall `segs` (consecutive segments; closed
+/// when the last ends where the first starts): properly crosses one of its
+/// segments, or runs through one of its vertices strictly inside `[a, b]`
+/// with the wall's neighbouring vertices strictly on opposite sides of the
+/// line `a → b` (the wall passes from one side of the rope to the other at
+/// the vertex). A rope lying along a wall segment, touching a vertex whose
+/// edges are on one side, or ending on the wall does not cross it. Exact.
+fn wall_crosses(segs: &[[P; 2]], a: P, b: P) -> bool {
+    if segs.iter().any(|&[c, d]| segments_cross(a, b, c, d)) {
+        return true;
+    }
+    let n = segs.len();
+    let closed = n >= 3 && segs[n - 1][1] == segs[0][0];
+    let s = b - a;
+    // vertex k joins segs[k − 1] and segs[k]
+    (if closed { 0 } else { 1 }..n).any(|k| {
+        let (prev, v, next) = (segs[(k + n - 1) % n][0], segs[k][0], segs[k][1]);
+        cross_sign(s, v - a) == 0 && dot_sign(v - a, v - b) < 0 && cross_sign(s, prev - a) * cross_sign(s, next - a) < 0
+    })
 }
 
 impl Scenery {
@@ -426,19 +494,37 @@ impl Scenery {
     /// have no inside.
     #[must_use]
     pub fn enters_solid(&self, a: P, b: P) -> bool {
+        self.entry_normal(a, b).is_some()
+    }
+
+    /// As [`enters_solid`](Self::enters_solid), with the unit outward
+    /// normal of the edge the motion enters across (f64, y down): the
+    /// first edge through `a` that `b − a` points strictly into, or zero
+    /// if `a` is strictly inside.
+    #[must_use]
+    pub fn entry_normal(&self, a: P, b: P) -> Option<Vector> {
         let d = b - a;
         let v = to_f64(a);
         let query = BvhNode::leaf(Aabb::new(v, v).loosened(0.5), 0);
-        self.shape_bvh.leaves(|node: &BvhNode| node.intersects(&query)).any(|i| {
-            let Some(Solid::Convex(_, pts)) = self.solids.get(i as usize) else { return false };
+        self.shape_bvh.leaves(|node: &BvhNode| node.intersects(&query)).find_map(|i| {
+            let Some(Solid::Convex(_, pts)) = self.solids.get(i as usize) else { return None };
             let n = pts.len();
-            (0..n).all(|k| {
+            let mut normal = Vector::ZERO;
+            for k in 0..n {
                 let e = pts[(k + 1) % n] - pts[k];
                 match cross_sign(e, a - pts[k]) {
-                    0 => cross_sign(e, d) > 0,
-                    s => s > 0,
+                    0 if cross_sign(e, d) > 0 => {
+                        if normal == Vector::ZERO {
+                            // the inside is where e × (x − v) > 0: the outward normal is (e_y, −e_x)
+                            let fe = to_f64(e);
+                            normal = Vector::new(fe.y, -fe.x).normalize();
+                        }
+                    }
+                    s if s > 0 => {}
+                    _ => return None,
                 }
-            })
+            }
+            Some(normal)
         })
     }
 }

@@ -1,5 +1,7 @@
-//! `scenes`: the wrapping scenes, built in one place (for the tests now,
-//! and to be ported to scene files by the harness).
+//! `scenes`: the wrapping scenes, built in one place for this crate's
+//! tests (the harness's scene files `assets/scenes/wrap_*.ron` are ports
+//! of them; the tests here need the knobs, e.g. the peg pendulum's `L`,
+//! `d` and `g`).
 //!
 //! Each constructor returns a [`Scene`]: plain data (shapes, ends, set
 //! length, effects, frame count and an optional scripted motion of one

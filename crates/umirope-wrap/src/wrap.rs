@@ -35,15 +35,24 @@
 //!    q on P's side of the path line o → n, or on it          (v = q − P)
 //!    ```
 //!
+//!    A corner on the path line is one the end passes exactly through (or
+//!    starts on): it is swept only if the end leaves it over its solid, an
+//!    edge ray strictly inside the triangle's angle at `q`
+//!    (`leaves_over`). An end that runs along an edge, or passes through
+//!    a corner and on away from the solid, leaves it unwrapped whichever
+//!    way it came — which is what makes out-and-back paths retrace.
+//!
 //!    Every test is an exact sign of an `i64` product ([`crate::orient`]).
 //!    The boundaries are chosen so that nothing is pushed that would make
 //!    a zero-length segment (`q ≠ P`; `q = n` lies on the final ray) and
 //!    a rope exactly straight through a corner is unwrapped: the state at
 //!    a position does not depend on which way the end arrived, so going
 //!    out and back along one path pairs every wrap with an unwrap.
-//! 4. [`Rope::constrain`]; the ends' motion in it (along their segments,
-//!    up to rounding) is swept the same way, and the end positions are
-//!    remembered as the start of next frame's sweep.
+//! 4. [`Rope::constrain`]; with end collision on, a free end the solve's
+//!    rounding left strictly inside a solid is moved out by at most two
+//!    ulps; the ends' motion in it (along their segments, up to rounding)
+//!    is swept the same way, and the end positions are remembered as the
+//!    start of next frame's sweep.
 //!
 //! End A's sweep runs with end B where it was at the start of the frame;
 //! B's runs with A where it is now: the segment moves first at one end,
@@ -52,7 +61,7 @@
 use umirope::{End, Error, Fx, Lut, Magnitude, Metric, Points, Recip, Rope, Side};
 
 use crate::collide::{self, EndCollision};
-use crate::orient::{P, cross_sign, sign};
+use crate::orient::{P, cross_sign, dot_sign, sign};
 use crate::scenery::{Corner, CornerId, Scenery};
 
 /// Which way the rope bends at a wrap point, traversed from end A to end
@@ -255,6 +264,11 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     pub fn constrain(&mut self, scenery: &Scenery, on_event: &mut impl FnMut(Event)) {
         let pre = [self.rope.a().pos, self.rope.b().pos];
         self.rope.constrain();
+        if self.collision.is_some() && !scenery.is_empty() {
+            for side in [Side::A, Side::B] {
+                self.keep_out(scenery, side, pre[side as usize]);
+            }
+        }
         if !scenery.is_empty() && self.wraps.len() == self.rope.points().len() {
             let post_a = self.rope.a().pos;
             if pre[0] != post_a {
@@ -266,6 +280,35 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             }
         }
         self.last = [self.rope.a().pos, self.rope.b().pos];
+    }
+
+    /// With end collision on, the solve may not leave a free end inside a
+    /// solid. It moves the end along its segment, which is clear of the
+    /// scenery, so only its rounding can (an end sliding along an edge, its
+    /// segment lying on that edge): the end then takes the nearest 16.16
+    /// point (of those within 2 ulps, in a fixed order) that is not strictly
+    /// inside, or failing that its position before the solve. Exact.
+    fn keep_out(&mut self, scenery: &Scenery, side: Side, before: P) {
+        let end = *self.rope.end(side);
+        if end.locked || !scenery.enters_solid(end.pos, end.pos) {
+            return;
+        }
+        let ulp = |k: i32| Fx::from_bits(k);
+        let mut best: Option<(i32, P)> = None;
+        for dy in -2..=2 {
+            for dx in -2..=2 {
+                let q = P::new(end.pos.x.saturating_add(ulp(dx)), end.pos.y.saturating_add(ulp(dy)));
+                let dist = dx * dx + dy * dy;
+                if best.is_none_or(|(b, _)| dist < b) && !scenery.enters_solid(q, q) {
+                    best = Some((dist, q));
+                }
+            }
+        }
+        let pos = best.map_or(before, |(_, q)| q);
+        // within the domain: a neighbour of a point in it, or where it was
+        if self.rope.set_end(side, End { pos, ..end }).is_err() {
+            let _ = self.rope.set_end(side, End { pos: before, ..end });
+        }
     }
 
     /// End collision (if on), then the wrap/unwrap sweep of both ends from
@@ -394,15 +437,21 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
 /// way (`sigma = w` for A, `−w` for B). Passing `−u` instead (folding back
 /// over the corner) flips the turn's sign too but unwraps nothing. An end
 /// that starts on `p` (`d = 0`) or passes exactly through it unwraps it if
-/// its turn at `e` is the unwound one or straight; one that ends on `p`
-/// leaves it wrapped. Exact.
+/// its turn at `e` is the unwound one or straight. One that ends on `p`
+/// unwraps it: `far → p → end` is then the straight `far → end`, the same
+/// polyline, and a corner at the end's position is never wrapped on the
+/// way out, so the state at a position does not depend on the way the end
+/// came (`regression_an_end_landing_on_its_pivot_unwraps_it`). Exact.
 fn unwraps(side: Side, u: P, d: P, e: P, sigma: i32, w: Winding) -> bool {
     let w = match side {
         Side::A => w.sign(),
         Side::B => -w.sign(),
     };
-    if w == 0 || e == P::ZERO {
+    if w == 0 {
         return false;
+    }
+    if e == P::ZERO {
+        return true;
     }
     let straight = |x: P| cross_sign(u, x) == 0 && sign(u.dot(x)) > 0;
     if sigma == 0 {
@@ -432,7 +481,10 @@ fn first_corner(scenery: &Scenery, p: P, d: P, e: P, sigma: i32, old: P, new: P)
     let mut best: Option<(CornerId, P)> = None;
     for (id, c) in scenery.corners_near(&[p, old, new]) {
         let v = c.pos - p;
-        if !in_sweep(c, v, d, e, sigma) || sp * cross_sign(path, c.pos - old) < 0 {
+        // a corner on the path line is one the end passes through: it is
+        // swept only if the end leaves it over its solid
+        let side = sp * cross_sign(path, c.pos - old);
+        if !in_sweep(c, v, d, e, sigma) || side < 0 || (side == 0 && !leaves_over(c, p - c.pos, path)) {
             continue;
         }
         best = match best {
@@ -446,6 +498,31 @@ fn first_corner(scenery: &Scenery, p: P, d: P, e: P, sigma: i32, old: P, new: P)
         };
     }
     best
+}
+
+/// Whether an end leaving the corner `c` along `t`, on a segment running
+/// from `c` toward its pivot along `w`, sweeps over the corner's solid:
+/// the swept triangle's angle at `c` (between `w` and `t`) overlaps the
+/// solid's angle (between its edge rays) — an edge ray strictly inside the
+/// triangle's angle, or (a solid corner) `w` or `t` strictly inside the
+/// solid's, or the two angles the same. For a wall only the rays block.
+/// An end that slides along an edge, or leaves a corner the other way
+/// (back past the pivot's side), leaves the straight rope clear. Exact.
+fn leaves_over(c: &Corner, w: P, t: P) -> bool {
+    // x strictly inside the angle from a to b (less than a half turn)
+    let inside = |a: P, b: P, x: P| {
+        let k = cross_sign(a, b);
+        k != 0 && k * cross_sign(a, x) > 0 && k * cross_sign(x, b) > 0
+    };
+    let same = |a: P, b: P| cross_sign(a, b) == 0 && dot_sign(a, b) > 0;
+    if cross_sign(w, t) == 0 {
+        return false;
+    }
+    if c.rays.iter().any(|&r| inside(w, t, r)) {
+        return true;
+    }
+    let [r0, r1] = c.rays;
+    c.solid && (inside(r0, r1, w) || inside(r0, r1, t) || (same(r0, w) && same(r1, t)) || (same(r0, t) && same(r1, w)))
 }
 
 /// The wedge part of the swept region, and the corner's own test.

@@ -156,9 +156,10 @@ fn a_corner_exactly_at_the_end_position() {
     // and leaves it down the box's side: now it wraps, with a segment of non-zero length
     move_to(&mut r, &scenery, Side::B, (125, 115));
     assert_eq!(points(&r), [p(120, 100)]);
-    // back onto the corner: the end sits on its pivot, the wrap stays
+    // back onto the corner: the end on its pivot unwraps it, so the state
+    // there is the one it had on the way out
     move_to(&mut r, &scenery, Side::B, (120, 100));
-    assert_eq!(points(&r), [p(120, 100)]);
+    assert!(points(&r).is_empty());
     move_to(&mut r, &scenery, Side::B, (110, 60));
     assert!(points(&r).is_empty());
 }
@@ -183,11 +184,13 @@ fn a_full_deque_is_an_event_and_the_rope_stays_consistent() {
     let mut r = hand_rope::<2>((0, 100), (100, 160));
     let mut refused = Vec::new();
     for to in [(160, 160), (160, 40), (40, 40)] {
-        for e in move_to(&mut r, &scenery, Side::B, to) {
+        // a refused corner may be crossed (Event::Refused): only the bookkeeping holds
+        r.set_end(Side::B, End::locked(p(to.0, to.1))).unwrap();
+        r.step(&scenery, |e| {
             if let Event::Refused { error, corner, .. } = e {
                 refused.push((error, corner));
             }
-        }
+        });
         common::check_state(&scenery, &r).unwrap();
     }
     assert_eq!(r.rope().points().len(), 2);
@@ -245,4 +248,30 @@ fn golden_hash_of_the_post_winding() {
     assert_eq!(got, GOLDEN);
 }
 
-const GOLDEN: u64 = 0x5084_d8c7_1a4b_e823;
+// re-pinned after core commit 546f0df (a push or pop carries the spring's last
+// length along: it is in the rope's state); the events and positions are unchanged
+const GOLDEN: u64 = 0x0636_ca60_fcc2_86d7;
+
+#[test]
+fn regression_an_end_landing_on_its_pivot_unwraps_it() {
+    // found by the_way_back_retraces_the_way_out: box (122, 42)–(135, 62),
+    // the hand carried from (79, 90) through the corner (135, 62) to
+    // (163, 48) and back, three frames a leg, landing exactly on the corner
+    let scenery = Scenery::new(vec![Shape::rect(122, 42, 135, 62)]).unwrap();
+    let mut r = hand_rope::<8>((-60, -60), (79, 90));
+    let mut out = Vec::new();
+    for to in [(107, 76), (135, 62), (163, 48)] {
+        move_to(&mut r, &scenery, Side::B, to);
+        out.push(points(&r));
+    }
+    // on the way out the end lands on (135, 62): the rope runs along the
+    // box's underside from (122, 62), no point at the end's own position
+    assert_eq!(out[1], [p(122, 62)]);
+    assert_eq!(out[2], [p(122, 62), p(135, 62)]);
+    // back onto the corner: its pivot is unwrapped, as it was on the way out
+    move_to(&mut r, &scenery, Side::B, (135, 62));
+    assert_eq!(points(&r), out[1]);
+    move_to(&mut r, &scenery, Side::B, (107, 76));
+    move_to(&mut r, &scenery, Side::B, (79, 90));
+    assert!(points(&r).is_empty());
+}

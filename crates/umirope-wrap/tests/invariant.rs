@@ -1,14 +1,26 @@
 //! Test 1 of the issue: after every frame, no rope segment crosses the
-//! inside of any shape (checked with parry against the segments), the wrap
-//! state is in lock-step with the points and the cached interior length is
-//! exact.
+//! inside of any shape — checked twice, with parry against the segments
+//! ([`Scenery::intersects_segment`], 1e-6 px of tolerance) and exactly on
+//! the 16.16 coordinates ([`Scenery::intersects_segment_exact`], which also
+//! sees a rope run straight through a wall's vertex) — the wrap state is in
+//! lock-step with the points and the cached interior length is exact.
 //!
 //! `PROPTEST_CASES` sets the number of random swings (CI: 2000). The long
-//! run is `long_run_100k_swings` (ignored by default):
+//! run is `long_run_100k_swings` (ignored by default); `UMIROPE_SWINGS_FROM`
+//! replays one swing of it (the swings before it are drawn, not run):
 //!
 //! ```text
-//! UMIROPE_SWINGS=100000 cargo test --release -p umirope-wrap --test invariant -- --ignored --nocapture
+//! UMIROPE_SWINGS=150000 cargo test --release -p umirope-wrap --test invariant -- --ignored --nocapture
 //! ```
+//!
+//! Measured (2 cores, release): 150,000 swings, 105,558 of them valid (the
+//! rest start inside a shape or with the line through one), 300 frames
+//! each: about 273,000 wraps and **0 failures**, in 41 s. The two failures
+//! the first long run found (swings 102225 and 107854) were an end landing
+//! exactly on a box's surface and then moving in, which parry's ray cast
+//! does not report (now decided exactly, `collide`), and a start state
+//! with the line straight through a wall's vertex, wall on both sides
+//! (now seen by the checks, so rejected as invalid).
 
 mod common;
 
@@ -68,7 +80,7 @@ fn build(s: &Swing) -> Option<(Scenery, WrapRope<umirope::Magnitude, umirope::Lu
     let scenery = Scenery::new(shapes).ok()?;
     let hook = Vec2::from_ints(s.hook.0, s.hook.1);
     let bob = Vec2::from_ints(s.bob.0, s.bob.1);
-    if hook == bob || scenery.contains_point(bob) || scenery.intersects_segment(hook, bob) {
+    if hook == bob || scenery.contains_point(bob) || scenery.intersects_segment_exact(hook, bob) {
         return None;
     }
     let vel = Vec2::new(Fx::from_bits(s.vel.0 << 12), Fx::from_bits(s.vel.1 << 12));
@@ -165,11 +177,17 @@ fn random_swing(rng: &mut Rng) -> Swing {
 #[test]
 #[ignore = "the long run: UMIROPE_SWINGS (default 100000), in --release"]
 fn long_run_100k_swings() {
-    let n: u64 = std::env::var("UMIROPE_SWINGS").ok().and_then(|v| v.parse().ok()).unwrap_or(100_000);
+    let var = |k: &str| std::env::var(k).ok().and_then(|v| v.parse::<u64>().ok());
+    let n = var("UMIROPE_SWINGS").unwrap_or(100_000);
+    // UMIROPE_SWINGS_FROM: draw the swings before it but do not run them (to replay one)
+    let from = var("UMIROPE_SWINGS_FROM").unwrap_or(0);
     let mut rng = Rng(0x005E_ED0F_0BE5);
     let (mut built, mut wraps, mut failures) = (0u64, 0usize, 0u64);
     for i in 0..n {
         let s = random_swing(&mut rng);
+        if i < from {
+            continue;
+        }
         if build(&s).is_some() {
             built += 1;
         }

@@ -40,11 +40,16 @@ fn winding_four_and_a_half_times_round_a_post_and_back() {
     assert_eq!(wrapped, unwrapped, "unwraps are the wraps in reverse");
 }
 
-/// Carries end B along `path` and back, one waypoint a frame, and returns
+/// End B carried along `path` and back, three frames a leg.
+fn drive(path: &[(i32, i32)]) -> Drive {
+    let waypoints: Vec<_> = path.iter().map(|&(x, y)| Vec2::from_ints(x, y)).collect();
+    Drive { side: Side::B, waypoints, frames_per_leg: 3, and_back: true }
+}
+
+/// Carries end B along `path` and back (see [`drive`]), and returns
 /// the wrap deque after each frame.
 fn there_and_back(scenery: &Scenery, hook: (i32, i32), path: &[(i32, i32)]) -> Vec<Vec<umirope_wrap::Wrap>> {
-    let waypoints: Vec<_> = path.iter().map(|&(x, y)| Vec2::from_ints(x, y)).collect();
-    let drive = Drive { side: Side::B, waypoints, frames_per_leg: 3, and_back: true };
+    let drive = drive(path);
     let rope = FxRope::<64>::new(
         End::locked(Vec2::from_ints(hook.0, hook.1)),
         End::locked(drive.position(0)),
@@ -70,11 +75,16 @@ proptest! {
     /// Random boxes and a random path: the deque at each position on the
     /// way back is the deque at the same position on the way out.
     ///
-    /// Known to fail when the path runs exactly through a corner that then
-    /// becomes the pivot (shrinks to boxes = [(5, 1, 5, 2)],
-    /// path = [(202, 32), (300, 228)]; kept in the regressions file).
+    /// The carried end must go round the boxes: every frame's motion (the
+    /// 16.16 positions the drive rounds to, not the whole-px waypoints) is
+    /// checked exactly. Paths exactly through a corner, or along an edge,
+    /// are kept: those are the hard cases. (A path rounded an ulp through a
+    /// box's corner sweeps the rope across the box without meeting a corner
+    /// that holds it, and back across it catching the far side: that was
+    /// the case in the regressions file, `boxes = [(5, 1, 5, 2)]`,
+    /// `path = [(202, 32), (300, 228)]`, an invalid input the old
+    /// tolerance-based precondition let through.)
     #[test]
-    #[ignore = "known failure: a path exactly through a corner it then pivots on (see the doc)"]
     fn the_way_back_retraces_the_way_out(
         boxes in proptest::collection::vec((0i32..8, 0i32..8, 2i32..24, 2i32..24), 1..6),
         path in proptest::collection::vec((-40i32..360, -40i32..360), 2..7),
@@ -87,11 +97,10 @@ proptest! {
             .collect();
         let Ok(scenery) = Scenery::new(shapes) else { return Ok(()) };
         let hook = (-60, -60);
-        // the carried end must go round the boxes, not through them
-        let pts: Vec<_> = path.iter().map(|&(x, y)| umirope::Vec2::from_ints(x, y)).collect();
-        prop_assume!(pts.iter().all(|&p| !scenery.contains_point(p)));
-        prop_assume!(pts.windows(2).all(|w| !scenery.intersects_segment(w[0], w[1])));
-        prop_assume!(!scenery.intersects_segment(umirope::Vec2::from_ints(hook.0, hook.1), pts[0]));
+        let drive = drive(&path);
+        let at: Vec<_> = (0..=drive.frames()).map(|f| drive.position(f)).collect();
+        prop_assume!(at.windows(2).all(|w| !scenery.intersects_segment_exact(w[0], w[1])));
+        prop_assume!(!scenery.intersects_segment_exact(umirope::Vec2::from_ints(hook.0, hook.1), at[0]));
         let states = there_and_back(&scenery, hook, &path);
         let n = states.len() - 1;
         for k in 0..=n / 2 {

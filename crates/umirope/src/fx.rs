@@ -110,7 +110,7 @@ impl Fx {
     }
 
     /// Parses a decimal literal at compile time (`"-12.375"`), rounded to
-    /// nearest; used by [`fx!`](crate::fx). Saturates; a malformed literal
+    /// nearest; used by [`fx!`](macro@crate::fx). Saturates; a malformed literal
     /// is a compile error when used in a `const`.
     #[must_use]
     pub const fn from_decimal_str(s: &str) -> Self {

@@ -30,7 +30,7 @@
 //!   `clippy::float_arithmetic`, `clippy::integer_division` and
 //!   `clippy::integer_division_remainder_used`. Tables are built by
 //!   `const fn` at compile time (the only divisions, marked where they are).
-//! - No input panics: arithmetic saturates (see [`fx`]), constructors and
+//! - No input panics: arithmetic saturates (see [`fx`](mod@fx)), constructors and
 //!   mutators validate and return [`Error`], leaving the rope unchanged.
 //! - A [`Rope`] is plain `Copy` data with a stable `Hash`.
 //!

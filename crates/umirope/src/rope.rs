@@ -638,9 +638,12 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         };
         let both = !self.a.locked && !self.b.locked;
         let share = if both { amount.shr(1) } else { amount };
-        let inv_a = M::inv::<N, R, _>(sa.len, sa.inv, &mut ops);
+        // an inverse only where an end will move: a locked end's is never
+        // used (A's is also B's when there are no points)
+        let inv_a = (!self.a.locked || sb.is_none()).then(|| M::inv::<N, R, _>(sa.len, sa.inv, &mut ops));
         let inv_b = match &sb {
-            Some(sb) => M::inv::<N, R, _>(sb.len, sb.inv, &mut ops),
+            _ if self.b.locked => None,
+            Some(sb) => Some(M::inv::<N, R, _>(sb.len, sb.inv, &mut ops)),
             None => inv_a,
         };
         // the neighbour of B is A itself when there are no points
@@ -656,19 +659,19 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
                 _ => (self.b.prev, self.a.prev),
             };
             let (da_prev, db_prev) = (na - self.a.prev, nb - self.b.prev);
-            if !self.a.locked {
-                pull_along(&mut self.a.pos, sa.d, da_prev, sa.len, inv_a, share);
+            if let (false, Some(inv)) = (self.a.locked, inv_a) {
+                pull_along(&mut self.a.pos, sa.d, da_prev, sa.len, inv, share);
             }
-            if !self.b.locked {
-                pull_along(&mut self.b.pos, db, db_prev, lb, inv_b, share);
+            if let Some(inv) = inv_b {
+                pull_along(&mut self.b.pos, db, db_prev, lb, inv, share);
             }
             return;
         }
-        if !self.a.locked {
-            pull(&mut self.a.pos, sa.d, sa.len, inv_a, share);
+        if let (false, Some(inv)) = (self.a.locked, inv_a) {
+            pull(&mut self.a.pos, sa.d, sa.len, inv, share);
         }
-        if !self.b.locked {
-            pull(&mut self.b.pos, db, lb, inv_b, share);
+        if let Some(inv) = inv_b {
+            pull(&mut self.b.pos, db, lb, inv, share);
         }
     }
 

@@ -20,7 +20,7 @@ pub fn check<const CAP: usize>(
 ) -> Result<(), String> {
     check_state(scenery, r)?;
     for (i, w) in polyline(r).windows(2).enumerate() {
-        if scenery.intersects_segment(w[0], w[1]) {
+        if scenery.intersects_segment(w[0], w[1]) || scenery.intersects_segment_exact(w[0], w[1]) {
             return Err(format!("segment {i} {:?} → {:?} crosses the scenery (rope {:?})", w[0], w[1], polyline(r)));
         }
     }

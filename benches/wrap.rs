@@ -1,0 +1,119 @@
+#![allow(missing_docs)] // criterion_group! generates an undocumented fn
+//! Wrapping against scenery of 100, 1,000 and 10,000 corners (and none):
+//! the swing of `pendulum_wide.ron` (pivot (160, 20), L = 100 px, 30°,
+//! g = 0.25 px/frame², rigid solve, 16.16 with the exact square root and
+//! the 256-entry reciprocal table) through a field of 6×6 px boxes on a
+//! 40 px grid.
+//!
+//! The field is the `n / 4` grid cells nearest the pivot, so every size has
+//! the same boxes around the swing (the 100-corner field already covers a
+//! radius of about 110 px) and differs only in how many lie farther away:
+//! the timing shows what the BVH costs as the scenery grows, with the same
+//! wraps and unwraps each time. Boxes the rope's starting segment crosses,
+//! or that hold the pivot, are left out (a rope must start outside the
+//! scenery). Each measurement steps a copy of the rope 100 frames: figures
+//! are per 100 steps.
+//!
+//! `cargo bench --bench wrap`
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use umirope::{Config, End, Fx, FxRope, Vec2};
+use umirope_harness::num::SimReal;
+use umirope_wrap::{Event, Scenery, Shape, WrapRope};
+
+const STEPS: usize = 100;
+const PITCH: i32 = 40;
+const SIZE: i32 = 6;
+const PIVOT: (i32, i32) = (160, 20);
+
+/// Does the segment `p`–`q` (px) touch the box at `(x0, y0)`–`(x1, y1)`?
+/// (A sampled test: the segment is 100 px and the box 6 px, so 1/8 px
+/// steps cannot miss it.)
+fn crosses(p: (f64, f64), q: (f64, f64), x0: i32, y0: i32, x1: i32, y1: i32) -> bool {
+    (0..=800).any(|k| {
+        let t = f64::from(k) / 800.0;
+        let (x, y) = (p.0 + (q.0 - p.0) * t, p.1 + (q.1 - p.1) * t);
+        x >= f64::from(x0) - 1.0 && x <= f64::from(x1) + 1.0 && y >= f64::from(y0) - 1.0 && y <= f64::from(y1) + 1.0
+    })
+}
+
+fn start() -> (f64, f64) {
+    let th = 30f64.to_radians();
+    (f64::from(PIVOT.0) + 100.0 * th.sin(), f64::from(PIVOT.1) + 100.0 * th.cos())
+}
+
+/// The `corners / 4` boxes nearest the pivot.
+fn field(corners: usize) -> Vec<Shape> {
+    let (p, q) = ((f64::from(PIVOT.0), f64::from(PIVOT.1)), start());
+    let r = 80;
+    let mut cells: Vec<(i64, i32, i32)> = Vec::new();
+    for j in -r..=r {
+        for i in -r..=r {
+            // cells centred half a pitch off the pivot, so it sits between boxes
+            let (cx, cy) = (PIVOT.0 + PITCH / 2 + i * PITCH, PIVOT.1 + PITCH / 2 + j * PITCH);
+            let (dx, dy) = (i64::from(cx - PIVOT.0), i64::from(cy - PIVOT.1));
+            cells.push((dx * dx + dy * dy, cx, cy));
+        }
+    }
+    cells.sort_unstable();
+    cells
+        .into_iter()
+        .map(|(_, cx, cy)| (cx - SIZE / 2, cy - SIZE / 2, cx + SIZE / 2, cy + SIZE / 2))
+        .filter(|&(x0, y0, x1, y1)| !crosses(p, q, x0, y0, x1, y1))
+        .take(corners / 4)
+        .map(|(x0, y0, x1, y1)| Shape::rect(x0, y0, x1, y1))
+        .collect()
+}
+
+fn rope() -> WrapRope<umirope::Magnitude, umirope::Lut<256, 1>, 64> {
+    let n = |x: f64| Fx::from_f64(x).expect("in range");
+    let (x, y) = start();
+    let cfg = Config::rigid().with_gravity(Vec2::new(Fx::ZERO, n(0.25)));
+    let r = FxRope::<64>::new(
+        End::locked(Vec2::from_ints(PIVOT.0, PIVOT.1)),
+        End::free(Vec2::new(n(x), n(y))),
+        n(100.0),
+        cfg,
+    )
+    .expect("valid rope");
+    WrapRope::new(r)
+}
+
+fn wrap(c: &mut Criterion) {
+    let start = rope();
+    for corners in [0usize, 100, 1_000, 10_000] {
+        let scenery = Scenery::new(field(corners)).expect("valid scenery");
+        assert_eq!(scenery.corners().len(), corners, "every box corner is convex");
+        // what the timed frames do: count the events once
+        let (mut wraps, mut unwraps, mut other) = (0, 0, 0);
+        let mut r = start;
+        for _ in 0..STEPS {
+            r.step(&scenery, |e| match e {
+                Event::Wrapped { .. } => wraps += 1,
+                Event::Unwrapped { .. } => unwraps += 1,
+                _ => other += 1,
+            });
+        }
+        eprintln!(
+            "wrap/{corners} corners: {wraps} wraps, {unwraps} unwraps, {other} other events in {STEPS} frames \
+             ({} points at the end)",
+            r.rope().points().len()
+        );
+        c.bench_function(&format!("wrap/{corners} corners"), |b| {
+            b.iter(|| {
+                let mut r = start;
+                for _ in 0..STEPS {
+                    r.step(&scenery, |e| {
+                        black_box(e);
+                    });
+                }
+                black_box(r)
+            })
+        });
+    }
+}
+
+criterion_group!(benches, wrap);
+criterion_main!(benches);

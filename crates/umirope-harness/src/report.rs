@@ -1,0 +1,1230 @@
+//! `umirope report`: what accuracy costs, per variant — time per step,
+//! counted operations and SNES cycles, error against the f64 reference on
+//! every asset scene, and swing energy kept — written as JSON, Markdown and
+//! plots to `target/umirope-report/`.
+//!
+//! ```text
+//! cargo run --release -p umirope-harness -- report [--out DIR] [--quick]
+//! ```
+//!
+//! # What each figure is
+//!
+//! - **ns per step** (`taut`, `slack`): measured here, in process, with
+//!   [`std::time::Instant`]: the median of [`Options::runs`] samples, each
+//!   [`Options::iters`] copies of the rope stepped [`STEPS`] frames, on
+//!   `pendulum_wide.ron` (taut: the 30° swing, stretched every frame; slack:
+//!   the same rope with a set length of 1000 px, never reached) — the scenes
+//!   of `benches/step.rs`. Run it from a release build: a debug build is
+//!   marked `"build": "debug"` and its times mean nothing. **Criterion
+//!   (`cargo bench --bench step`) is the authoritative timing**; these
+//!   figures are for the table and the plots, from one process.
+//! - **ops per side** and **SNES cycles**: for the metric/reciprocal
+//!   variants, [`opcount::count_variant`] (the same rows as
+//!   `cargo bench --bench ops`: one taut frame of a rigid pendulum, per free
+//!   side); for the solve-mode rows, the whole frame of the taut scene
+//!   counted under [`Counted`] (every frame of it is taut), per free side.
+//!   SNES cycles by [`crate::cost`].
+//! - **error**: per asset scene, the maximum over the scene's frames of the
+//!   free ends' end-position error (px, Euclidean) against the f64
+//!   reference, with the scene's exact constants and with them quantised to
+//!   16.16 ([`scene::quantised`]). The reference runs every rope with the
+//!   exact Euclidean metric (the rope as physics has it), the variant runs
+//!   every rope as a core rope of exactly the types it times — so a cheap
+//!   metric pays for its own approximation here; each rope keeps its scene's
+//!   solve (solve-mode rows: that mode on both sides). Scenes that wrap are
+//!   left out: the reference knows no scenery.
+//! - **energy kept**: the method of `tests/energy.rs` — a frictionless
+//!   pendulum, L = 100 px, g = 0.25 px/frame², pivot locked, released from
+//!   rest at 30° and 60°, 10 periods; energy `(1 − cos θ_last)/(1 − cos θ₀)`
+//!   with `θ_last` the largest angle of the last period. Variant rows use
+//!   the timed scene's solve (Arc); solve-mode rows their own mode.
+//!
+//! # Files
+//!
+//! - `run-<unix seconds>.json`: one per run, [`Report`] (schema below);
+//! - `report.md`: [`markdown`] of the run;
+//! - `pareto-time.svg`, `pareto-snes.svg`: error against ns per step and
+//!   against SNES cycles, log axes, points labelled by variant, the Pareto
+//!   front drawn;
+//! - `amplitude.svg`: the swing's amplitude (°) over 10 periods at 30° and
+//!   60° for Rigid, Arc and Rigid × 8 substeps, in 16.16.
+//!
+//! # JSON schema ([`SCHEMA`] = 1)
+//!
+//! ```text
+//! {
+//!   "schema": 1,
+//!   "unix_time": u64, "build": "release" | "debug",
+//!   "machine": { "cpu": str, "cores": u64, "rustc": str|null,
+//!                "load_before": [f64; 3], "load_after": [f64; 3] },
+//!   "timing": { "steps": u64, "iters": u64, "runs": u64, "scene": str },
+//!   "scenes": [str],                      // asset scene files compared
+//!   "variants": [{
+//!     "variant": str,                     // as in benches/step.rs
+//!     "kind": "variant" | "solve",
+//!     "number": "f64" | "16.16", "metric": str, "recip": str, "solve": str,
+//!     "ns_per_step": { "taut": f64, "slack": f64 },
+//!     "ratio_to_reference": f64,          // taut ns / the f64 reference's
+//!     "ops_per_side": OpCounts | null,    // mul_full, mul_half, mul_narrow, div, add,
+//!                                         // shift, shift_bits, shift_cycles, cmp, clz,
+//!                                         // lookup, sqrt_loop
+//!     "ops_source": str,
+//!     "snes_cycles": u64 | null,
+//!     "errors": [{ "scene": str, "pos_max_exact_px": f64|null,
+//!                  "pos_max_quantised_px": f64|null }],
+//!     "energy_kept": { "deg30": f64|null, "deg60": f64|null }
+//!   }],
+//!   "amplitude": [{ "mode": str, "theta0_deg": f64,
+//!                   "points": [[periods, degrees]] }]
+//! }
+//! ```
+//!
+//! `null` is a figure that does not exist (no ops for the f64 reference)
+//! or a run that did not swing (no zero crossings to measure).
+
+use std::fs;
+use std::hint::black_box;
+use std::io::{self, Write};
+use std::path::{Path, PathBuf};
+use std::time::{Instant, SystemTime, UNIX_EPOCH};
+
+use clap::Args;
+use glam::DVec2;
+use plotters::prelude::*;
+use serde::Serialize;
+use umirope::{
+    Config, End, Fx, IntTable, LinLut, Lut, Magnitude, MagnitudeLin, MagnitudeLut, Manhattan, Metric, Octagonal, Recip,
+    Rope, Solve, Vec2,
+};
+
+use crate::cli::CliError;
+use crate::num::{Counted, F64, OpCounts, SimReal, count};
+use crate::opcount;
+use crate::reference::{RefEnd, RefMetric, RefRope, RefSolve};
+use crate::scene;
+use crate::sim::{RefSim, reference_rope};
+use crate::spec::{Effect, MetricKind, Scene, SolveSpec};
+use crate::variant::{CAPACITY, SimRope, Snapshot, build_rope};
+
+/// The version of the JSON layout (see the module doc).
+pub const SCHEMA: u32 = 1;
+
+/// Frames a rope is stepped from its copied start in one timed iteration
+/// (as `benches/step.rs`).
+pub const STEPS: usize = 100;
+
+/// The pendulum of the energy column: length (px).
+const L: f64 = 100.0;
+/// The pendulum of the energy column: gravity (px/frame²).
+const G: f64 = 0.25;
+
+/// `umirope report`'s arguments.
+#[derive(Debug, Args)]
+pub struct ReportArgs {
+    /// Where to write (default: target/umirope-report under the workspace root).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Few timing samples and short comparisons: checks the pipeline, not the figures.
+    #[arg(long)]
+    pub quick: bool,
+}
+
+/// How much to measure.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Options {
+    /// Timing samples per figure (the median is kept).
+    pub runs: usize,
+    /// Iterations of [`STEPS`] steps per sample.
+    pub iters: usize,
+    /// Frames compared per scene at most (`None`: the scene's own `frames`).
+    pub max_frames: Option<u32>,
+}
+
+impl Options {
+    /// The full run.
+    #[must_use]
+    pub fn full() -> Self {
+        Self { runs: 101, iters: 50, max_frames: None }
+    }
+
+    /// A run that checks the pipeline in seconds (figures not meaningful).
+    #[must_use]
+    pub fn quick() -> Self {
+        Self { runs: 3, iters: 2, max_frames: Some(60) }
+    }
+}
+
+/// The machine a run measured.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Machine {
+    /// `/proc/cpuinfo`'s model name.
+    pub cpu: String,
+    /// Logical cores.
+    pub cores: u64,
+    /// `rustc --version`, if it runs.
+    pub rustc: Option<String>,
+    /// `/proc/loadavg` (1, 5, 15 min) before measuring.
+    pub load_before: [f64; 3],
+    /// `/proc/loadavg` after.
+    pub load_after: [f64; 3],
+}
+
+/// How the timings were taken.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TimingSetup {
+    /// Steps per iteration.
+    pub steps: u64,
+    /// Iterations per sample.
+    pub iters: u64,
+    /// Samples per figure.
+    pub runs: u64,
+    /// The timed scene.
+    pub scene: String,
+}
+
+/// ns per step.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct NsPerStep {
+    /// The swing, stretched every frame: the solve always runs.
+    pub taut: f64,
+    /// The same rope, never stretched.
+    pub slack: f64,
+}
+
+/// One scene's end-position errors.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SceneErrors {
+    /// The scene file's name.
+    pub scene: String,
+    /// Max end-position error (px) against the reference with exact constants.
+    pub pos_max_exact_px: Option<f64>,
+    /// The same against the reference with the constants quantised to 16.16.
+    pub pos_max_quantised_px: Option<f64>,
+}
+
+/// Swing energy kept after 10 periods.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct EnergyKept {
+    /// Released at 30°.
+    pub deg30: Option<f64>,
+    /// Released at 60°.
+    pub deg60: Option<f64>,
+}
+
+/// One row of the report.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Row {
+    /// The variant's name, as in `benches/step.rs`.
+    pub variant: String,
+    /// `variant` (a metric/reciprocal choice) or `solve` (a solve mode).
+    pub kind: &'static str,
+    /// Number system.
+    pub number: &'static str,
+    /// Metric.
+    pub metric: String,
+    /// Reciprocal method.
+    pub recip: String,
+    /// Solve mode of the energy column (and of the errors, for solve rows).
+    pub solve: String,
+    /// Measured ns per step.
+    pub ns_per_step: NsPerStep,
+    /// `ns_per_step.taut` over the f64 reference's.
+    pub ratio_to_reference: f64,
+    /// Counted operations per side per frame.
+    pub ops_per_side: Option<OpCounts>,
+    /// Where the counts come from.
+    pub ops_source: &'static str,
+    /// Estimated SNES cycles per side per frame.
+    pub snes_cycles: Option<u64>,
+    /// Per asset scene.
+    pub errors: Vec<SceneErrors>,
+    /// Energy kept after 10 periods.
+    pub energy_kept: EnergyKept,
+}
+
+impl Row {
+    /// The largest end-position error over the asset scenes (exact
+    /// constants, or quantised); `None` if no scene ran.
+    #[must_use]
+    pub fn worst(&self, quantised: bool) -> Option<f64> {
+        self.errors
+            .iter()
+            .filter_map(|e| if quantised { e.pos_max_quantised_px } else { e.pos_max_exact_px })
+            .reduce(|a, b| if a.is_nan() || b.is_nan() { f64::NAN } else { a.max(b) })
+    }
+}
+
+/// The amplitude envelope of one swing.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct AmplitudeSeries {
+    /// The solve mode.
+    pub mode: String,
+    /// Release angle (°).
+    pub theta0_deg: f64,
+    /// `[time in periods, amplitude in °]` at each turning point.
+    pub points: Vec<[f64; 2]>,
+}
+
+/// A whole run.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Report {
+    /// [`SCHEMA`].
+    pub schema: u32,
+    /// When (s since 1970).
+    pub unix_time: u64,
+    /// `release` or `debug`.
+    pub build: &'static str,
+    /// Where.
+    pub machine: Machine,
+    /// How the timings were taken.
+    pub timing: TimingSetup,
+    /// The asset scenes compared.
+    pub scenes: Vec<String>,
+    /// One row per variant, then one per solve mode.
+    pub variants: Vec<Row>,
+    /// For `amplitude.svg`.
+    pub amplitude: Vec<AmplitudeSeries>,
+}
+
+// ---------------------------------------------------------------- timing
+
+fn median(mut xs: Vec<f64>) -> f64 {
+    xs.sort_by(f64::total_cmp);
+    xs.get(xs.len() / 2).copied().unwrap_or(f64::NAN)
+}
+
+/// ns per step: the median over `o.runs` samples of `o.iters` copies of
+/// `start` stepped [`STEPS`] frames.
+fn time_steps<T: Clone>(o: &Options, start: &T, mut step: impl FnMut(&mut T)) -> f64 {
+    let mut samples = Vec::with_capacity(o.runs);
+    for _ in 0..o.runs.max(1) {
+        let t = Instant::now();
+        for _ in 0..o.iters.max(1) {
+            let mut r = black_box(start.clone());
+            for _ in 0..STEPS {
+                step(&mut r);
+            }
+            black_box(&r);
+        }
+        samples.push(t.elapsed().as_nanos() as f64 / (o.iters.max(1) * STEPS) as f64);
+    }
+    median(samples)
+}
+
+/// The timed scenes: `pendulum_wide.ron`, and its slack copy.
+fn timed_scenes() -> Result<(Scene, Scene), CliError> {
+    let taut = scene::load(scene::scenes_dir().join("pendulum_wide.ron"))?;
+    let mut slack = taut.clone();
+    slack.ropes[0].length = 1000.0;
+    Ok((taut, slack))
+}
+
+// ---------------------------------------------------------------- errors
+
+/// The asset scenes, by file name — less those that wrap: the f64
+/// reference knows no scenery, so an error against it would measure the
+/// wrapping, not the arithmetic.
+fn asset_scenes() -> Result<Vec<(String, Scene)>, CliError> {
+    let mut out = Vec::new();
+    for p in scene::asset_scenes()? {
+        let name = p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        let s = scene::load(&p)?;
+        if !s.effects.contains(&Effect::Wrap) {
+            out.push((name, s));
+        }
+    }
+    Ok(out)
+}
+
+/// `s` with every rope's solve replaced and `substeps` steps a frame.
+fn with_solve(s: &Scene, solve: SolveSpec, substeps: u32) -> Scene {
+    let mut s = s.clone();
+    for r in &mut s.ropes {
+        r.solve = solve;
+    }
+    s.effects.retain(|e| *e != Effect::Substeps);
+    if substeps > 1 {
+        s.effects.push(Effect::Substeps);
+    }
+    s.substeps = substeps;
+    s
+}
+
+fn end_error(spec_a_locked: bool, spec_b_locked: bool, c: &Snapshot, r: &Snapshot) -> f64 {
+    let d = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).hypot(p[1] - q[1]);
+    let mut e: f64 = 0.0;
+    for (locked, p, q) in [(spec_a_locked, c.a, r.a), (spec_b_locked, c.b, r.b)] {
+        if !locked {
+            let x = d(p, q);
+            // NaN (a blown-up run) stays visible
+            e = if x.is_nan() { f64::NAN } else { e.max(x) };
+        }
+    }
+    e
+}
+
+/// Max end-position error of every rope of `scene` run as core ropes of
+/// exactly the types `N, M, R` (the scene's own metric and reciprocal
+/// choice are ignored, as in the benches), against `reference` (exact
+/// Euclidean) and its quantised copy, over `frames` frames. Frames run as
+/// [`crate::sim::Sim::step`] runs them: the reel cues, then each rope's step. `None`
+/// where the core rejects the scene.
+fn scene_errors<N: SimReal, M: Metric, R: Recip>(
+    scene: &Scene,
+    reference: &Scene,
+    frames: u32,
+) -> (Option<f64>, Option<f64>) {
+    let q = scene::quantised(reference);
+    let ropes: Result<Vec<Box<dyn SimRope>>, _> = (0..scene.ropes.len())
+        .map(|i| build_rope::<N, M, R>(scene, i).map(|r| Box::new(r) as Box<dyn SimRope>))
+        .collect();
+    let Ok(mut ropes) = ropes else { return (None, None) };
+    let (mut exact, mut quant) = (RefSim::new(reference), RefSim::new(&q));
+    let (mut e, mut eq) = (0.0f64, 0.0f64);
+    let worse = |m: f64, x: f64| if m.is_nan() || x.is_nan() { f64::NAN } else { m.max(x) };
+    for f in 0..=frames {
+        if f > 0 {
+            if scene::apply_reel_program(scene, f - 1, &mut ropes).is_err() {
+                return (None, None);
+            }
+            for r in &mut ropes {
+                r.step();
+            }
+            exact.step();
+            quant.step();
+        }
+        let (x, y) = (exact.snapshots(), quant.snapshots());
+        for (i, spec) in scene.ropes.iter().enumerate() {
+            let c = ropes[i].snapshot();
+            e = worse(e, end_error(spec.a.locked, spec.b.locked, &c, &x[i]));
+            eq = worse(eq, end_error(spec.a.locked, spec.b.locked, &c, &y[i]));
+        }
+    }
+    (Some(e), Some(eq))
+}
+
+/// Errors on every scene of `c` for core ropes of types `N, M, R`; `make`
+/// turns an asset scene into the one both sides run (before the reference
+/// is made Euclidean).
+fn errors_on<N: SimReal, M: Metric, R: Recip>(c: &Ctx, make: impl Fn(&Scene) -> Scene) -> Vec<SceneErrors> {
+    c.scenes
+        .iter()
+        .map(|(name, s)| {
+            let s = make(s);
+            let frames = c.o.max_frames.map_or(s.frames, |m| m.min(s.frames));
+            let (e, q) = scene_errors::<N, M, R>(&s, &euclidean(&s), frames);
+            SceneErrors { scene: name.clone(), pos_max_exact_px: e, pos_max_quantised_px: q }
+        })
+        .collect()
+}
+
+/// The Euclidean reference of a scene: every rope measured exactly.
+fn euclidean(s: &Scene) -> Scene {
+    let mut s = s.clone();
+    for r in &mut s.ropes {
+        r.metric = MetricKind::Magnitude;
+    }
+    s
+}
+
+// ---------------------------------------------------------------- energy
+
+/// The pendulum period at amplitude θ₀ (series to θ₀⁴), frames.
+fn period(theta0: f64) -> f64 {
+    2.0 * std::f64::consts::PI * (L / G).sqrt() * (1.0 + theta0.powi(2) / 16.0 + 11.0 * theta0.powi(4) / 3072.0)
+}
+
+/// What a swing measured.
+#[derive(Clone, Debug, Default, PartialEq)]
+struct Swing {
+    /// Energy kept after 10 periods, `None` if it did not swing.
+    energy: Option<f64>,
+    /// `[periods, degrees]` at each turning point.
+    envelope: Vec<[f64; 2]>,
+}
+
+/// Runs 10 periods of `step` (one frame; returns the free end relative to
+/// the pivot) and measures as `tests/energy.rs` does.
+fn measure(theta0: f64, mut step: impl FnMut() -> DVec2) -> Swing {
+    let t = period(theta0);
+    let frames = (t * 10.0).ceil() as usize;
+    let angle = |p: DVec2| p.x.atan2(p.y);
+    let mut last_amp = 0.0f64;
+    let mut crossings = 0usize;
+    let mut envelope = vec![[0.0, theta0.to_degrees()]];
+    let mut prev = step();
+    let (mut prev_th, mut prev_dth) = (angle(prev), 0.0f64);
+    for f in 1..frames {
+        let p = step();
+        let th = angle(p);
+        if f as f64 > frames as f64 - t {
+            last_amp = last_amp.max(th.abs());
+        }
+        if (prev.x < 0.0) != (p.x < 0.0) {
+            crossings += 1;
+        }
+        let dth = th - prev_th;
+        if dth * prev_dth < 0.0 {
+            envelope.push([(f - 1) as f64 / t, prev_th.abs().to_degrees()]);
+        }
+        if dth != 0.0 {
+            prev_dth = dth;
+        }
+        prev_th = th;
+        prev = p;
+    }
+    let energy = (crossings >= 2 && last_amp.is_finite()).then(|| (1.0 - last_amp.cos()) / (1.0 - theta0.cos()));
+    Swing { energy, envelope }
+}
+
+fn start(theta0: f64) -> DVec2 {
+    DVec2::new(L * theta0.sin(), L * theta0.cos())
+}
+
+fn ref_swing(theta0: f64, solve: RefSolve, substeps: u32) -> Swing {
+    let mut r = RefRope::new(RefEnd::locked(DVec2::ZERO), RefEnd::free(start(theta0)), L, RefMetric::Magnitude)
+        .with_solve(solve)
+        .with_gravity(DVec2::new(0.0, G));
+    r.substeps = substeps;
+    measure(theta0, || {
+        r.step();
+        r.b.pos
+    })
+}
+
+fn core_solve<N: SimReal>(s: SolveSpec) -> Option<Solve<N>> {
+    Some(match s {
+        SolveSpec::Rigid => Solve::Rigid,
+        SolveSpec::Arc => Solve::Arc,
+        SolveSpec::Fraction(f) => Solve::Fraction(N::from_f64(f)?),
+        SolveSpec::Spring { stiffness, damping } => {
+            Solve::Spring { stiffness: N::from_f64(stiffness)?, damping: N::from_f64(damping)? }
+        }
+    })
+}
+
+/// `substeps` as the core's log₂ field.
+fn log2_substeps(substeps: u32) -> Option<u8> {
+    (substeps > 1).then(|| u8::try_from(substeps.trailing_zeros()).unwrap_or(0))
+}
+
+fn core_swing<N: SimReal, M: Metric, R: Recip>(theta0: f64, solve: SolveSpec, substeps: u32) -> Swing {
+    let n = |x: f64| N::from_f64(x).unwrap_or(N::ZERO);
+    let p = start(theta0);
+    let Some(solve) = core_solve::<N>(solve) else { return Swing::default() };
+    let mut cfg = Config::default().with_solve(solve).with_gravity(Vec2::new(n(0.0), n(G)));
+    cfg.substeps = log2_substeps(substeps);
+    let Ok(mut r) = Rope::<N, M, R, 4>::new(
+        End::locked(Vec2::new(n(0.0), n(0.0))),
+        End::free(Vec2::new(n(p.x), n(p.y))),
+        n(L),
+        cfg,
+    ) else {
+        return Swing::default();
+    };
+    measure(theta0, || {
+        r.step();
+        DVec2::new(r.b().pos.x.to_f64(), r.b().pos.y.to_f64())
+    })
+}
+
+fn energy(swing: impl Fn(f64) -> Swing) -> EnergyKept {
+    EnergyKept { deg30: swing(30f64.to_radians()).energy, deg60: swing(60f64.to_radians()).energy }
+}
+
+// ---------------------------------------------------------------- rows
+
+/// A variant as the scene files name it.
+#[derive(Clone, Copy, Debug)]
+struct Spec {
+    name: &'static str,
+    metric: &'static str,
+    recip: &'static str,
+}
+
+fn solve_name(s: SolveSpec, substeps: u32) -> String {
+    let base = match s {
+        SolveSpec::Rigid => "Rigid".to_string(),
+        SolveSpec::Arc => "Arc".to_string(),
+        SolveSpec::Fraction(f) => format!("Fraction({f})"),
+        SolveSpec::Spring { stiffness, damping } => format!("Spring(k={stiffness}, c={damping})"),
+    };
+    if substeps > 1 { format!("{base} ×{substeps} substeps") } else { base }
+}
+
+/// What every row shares: the scenes and the options.
+struct Ctx {
+    o: Options,
+    taut: Scene,
+    slack: Scene,
+    scenes: Vec<(String, Scene)>,
+}
+
+/// A metric/reciprocal variant of the core in `N`.
+fn variant_row<N: SimReal, M: Metric, R: Recip>(c: &Ctx, v: Spec, ref_ns: f64) -> Row {
+    let taut_rope = build_rope::<N, M, R>(&c.taut, 0).ok();
+    let slack_rope = build_rope::<N, M, R>(&c.slack, 0).ok();
+    let t = |r: Option<Rope<N, M, R, CAPACITY>>| r.map_or(f64::NAN, |r| time_steps(&c.o, &r, |r| r.step()));
+    let ns = NsPerStep { taut: t(taut_rope), slack: t(slack_rope) };
+    let ops = opcount::count_variant::<N, M, R>(v.name);
+    let solve = c.taut.ropes[0].solve;
+    Row {
+        variant: v.name.to_string(),
+        kind: "variant",
+        number: N::KIND,
+        metric: v.metric.into(),
+        recip: v.recip.into(),
+        solve: solve_name(solve, 1),
+        ratio_to_reference: ns.taut / ref_ns,
+        ns_per_step: ns,
+        ops_per_side: Some(ops.step_taut),
+        ops_source: "opcount::count_variant (taut rigid pendulum; as `cargo bench --bench ops`)",
+        snes_cycles: Some(ops.snes_cycles),
+        errors: errors_on::<N, M, R>(c, Scene::clone),
+        energy_kept: energy(|th| core_swing::<N, M, R>(th, solve, 1)),
+    }
+}
+
+/// The f64 reference row (and its taut ns, the ratio's denominator).
+fn reference_row(c: &Ctx) -> Row {
+    let (taut, slack) = (reference_rope(&c.taut, 0), reference_rope(&c.slack, 0));
+    let ns = NsPerStep { taut: time_steps(&c.o, &taut, RefRope::step), slack: time_steps(&c.o, &slack, RefRope::step) };
+    let solve = c.taut.ropes[0].solve;
+    let ref_solve = match solve {
+        SolveSpec::Rigid => RefSolve::Rigid,
+        SolveSpec::Arc => RefSolve::Arc,
+        SolveSpec::Fraction(f) => RefSolve::Fraction(f),
+        SolveSpec::Spring { stiffness, damping } => RefSolve::Spring { stiffness, damping },
+    };
+    Row {
+        variant: "f64 reference".into(),
+        kind: "variant",
+        number: "f64",
+        metric: "Magnitude".into(),
+        recip: "divide".into(),
+        solve: solve_name(solve, 1),
+        ratio_to_reference: 1.0,
+        ns_per_step: ns,
+        ops_per_side: None,
+        ops_source: "none (independent f64 code, not counted)",
+        snes_cycles: None,
+        errors: c
+            .scenes
+            .iter()
+            .map(|(name, _)| SceneErrors {
+                scene: name.clone(),
+                pos_max_exact_px: Some(0.0),
+                pos_max_quantised_px: None,
+            })
+            .collect(),
+        energy_kept: energy(|th| ref_swing(th, ref_solve, 1)),
+    }
+}
+
+/// A solve mode, on 16.16 with the exact square root and the 256-entry
+/// reciprocal (the energy tests' variant).
+fn solve_row(c: &Ctx, name: &'static str, solve: SolveSpec, substeps: u32, ref_ns: f64) -> Row {
+    type M = Magnitude;
+    type R = Lut<256, 1>;
+    let taut_s = with_solve(&c.taut, solve, substeps);
+    let slack_s = with_solve(&c.slack, solve, substeps);
+    let t = |s: &Scene| build_rope::<Fx, M, R>(s, 0).map_or(f64::NAN, |r| time_steps(&c.o, &r, |r| r.step()));
+    let ns = NsPerStep { taut: t(&taut_s), slack: t(&slack_s) };
+    // the whole frame, counted, every frame of the taut scene
+    let ops = build_rope::<Counted<Fx>, M, R>(&taut_s, 0).ok().map(|mut r| {
+        const FRAMES: u64 = 64;
+        let mut total = OpCounts::default();
+        for _ in 0..FRAMES {
+            let ((), n) = count(|| r.step());
+            total = add(total, n);
+        }
+        per_frame(total, FRAMES)
+    });
+    Row {
+        variant: name.to_string(),
+        kind: "solve",
+        number: Fx::KIND,
+        metric: "Magnitude".into(),
+        recip: "lut256+1".into(),
+        solve: solve_name(solve, substeps),
+        ratio_to_reference: ns.taut / ref_ns,
+        ns_per_step: ns,
+        snes_cycles: ops.as_ref().map(crate::cost::cycles),
+        ops_per_side: ops,
+        ops_source: "the taut scene's whole frame under Counted, 64 frames",
+        errors: errors_on::<Fx, M, R>(c, |s| with_solve(s, solve, substeps)),
+        energy_kept: energy(|th| core_swing::<Fx, M, R>(th, solve, substeps)),
+    }
+}
+
+fn add(a: OpCounts, b: OpCounts) -> OpCounts {
+    OpCounts {
+        mul_full: a.mul_full + b.mul_full,
+        mul_half: a.mul_half + b.mul_half,
+        mul_narrow: a.mul_narrow + b.mul_narrow,
+        div: a.div + b.div,
+        add: a.add + b.add,
+        shift: a.shift + b.shift,
+        shift_bits: a.shift_bits + b.shift_bits,
+        shift_cycles: a.shift_cycles + b.shift_cycles,
+        cmp: a.cmp + b.cmp,
+        clz: a.clz + b.clz,
+        lookup: a.lookup + b.lookup,
+        sqrt_loop: a.sqrt_loop + b.sqrt_loop,
+    }
+}
+
+fn per_frame(t: OpCounts, n: u64) -> OpCounts {
+    let d = |x: u64| x.div_ceil(n);
+    OpCounts {
+        mul_full: d(t.mul_full),
+        mul_half: d(t.mul_half),
+        mul_narrow: d(t.mul_narrow),
+        div: d(t.div),
+        add: d(t.add),
+        shift: d(t.shift),
+        shift_bits: d(t.shift_bits),
+        shift_cycles: d(t.shift_cycles),
+        cmp: d(t.cmp),
+        clz: d(t.clz),
+        lookup: d(t.lookup),
+        sqrt_loop: d(t.sqrt_loop),
+    }
+}
+
+/// The amplitude envelopes: Rigid, Arc, Rigid × 8 at 30° and 60°, 16.16.
+fn amplitude() -> Vec<AmplitudeSeries> {
+    let mut out = Vec::new();
+    for (mode, solve, sub) in
+        [("Rigid", SolveSpec::Rigid, 1), ("Arc", SolveSpec::Arc, 1), ("Rigid ×8 substeps", SolveSpec::Rigid, 8)]
+    {
+        for deg in [30.0f64, 60.0] {
+            let s = core_swing::<Fx, Magnitude, Lut<256, 1>>(deg.to_radians(), solve, sub);
+            out.push(AmplitudeSeries { mode: mode.into(), theta0_deg: deg, points: s.envelope });
+        }
+    }
+    out
+}
+
+fn loadavg() -> [f64; 3] {
+    let text = fs::read_to_string("/proc/loadavg").unwrap_or_default();
+    let mut it = text.split_whitespace().map(|x| x.parse().unwrap_or(f64::NAN));
+    [it.next().unwrap_or(f64::NAN), it.next().unwrap_or(f64::NAN), it.next().unwrap_or(f64::NAN)]
+}
+
+fn machine(load_before: [f64; 3]) -> Machine {
+    let cpu = fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|t| {
+            t.lines()
+                .find(|l| l.starts_with("model name"))
+                .map(|l| l.split(':').nth(1).unwrap_or("").trim().to_string())
+        })
+        .unwrap_or_else(|| "unknown".into());
+    let cores = std::thread::available_parallelism().map_or(0, |n| n.get() as u64);
+    let rustc = std::process::Command::new("rustc")
+        .arg("--version")
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string());
+    Machine { cpu, cores, rustc, load_before, load_after: loadavg() }
+}
+
+macro_rules! variants {
+    ($c:expr, $ref_ns:expr, $( ($n:ty, $m:ty, $r:ty, $name:literal, $mk:expr, $rk:expr) ),* $(,)?) => {
+        vec![$( variant_row::<$n, $m, $r>($c, Spec { name: $name, metric: $mk, recip: $rk }, $ref_ns) ),*]
+    };
+}
+
+/// Measures everything (see the module doc).
+///
+/// # Errors
+/// An asset scene that does not load.
+pub fn build(o: &Options) -> Result<Report, CliError> {
+    let load_before = loadavg();
+    let (taut, slack) = timed_scenes()?;
+    let c = Ctx { o: o.clone(), taut, slack, scenes: asset_scenes()? };
+    let reference = reference_row(&c);
+    let ref_ns = reference.ns_per_step.taut;
+    let mut rows = vec![reference];
+    rows.extend(variants![&c, ref_ns,
+        (F64, Magnitude, Lut<256, 1>, "f64 core", "Magnitude", "divide"),
+        (Fx, Magnitude, Lut<256, 1>, "16.16 magnitude exact sqrt + lut256+1", "Magnitude", "lut256+1"),
+        (Fx, Magnitude, IntTable<256>, "16.16 magnitude exact sqrt + int-table (source)", "Magnitude", "int256"),
+        (Fx, MagnitudeLut<16, 0>, Lut<16, 0>, "16.16 rsqrt16+0", "MagnitudeLut", "rsqrt16+0"),
+        (Fx, MagnitudeLut<16, 1>, Lut<16, 1>, "16.16 rsqrt16+1", "MagnitudeLut", "rsqrt16+1"),
+        (Fx, MagnitudeLut<16, 2>, Lut<16, 2>, "16.16 rsqrt16+2", "MagnitudeLut", "rsqrt16+2"),
+        (Fx, MagnitudeLut<64, 0>, Lut<64, 0>, "16.16 rsqrt64+0", "MagnitudeLut", "rsqrt64+0"),
+        (Fx, MagnitudeLut<64, 1>, Lut<64, 1>, "16.16 rsqrt64+1", "MagnitudeLut", "rsqrt64+1"),
+        (Fx, MagnitudeLut<64, 2>, Lut<64, 2>, "16.16 rsqrt64+2", "MagnitudeLut", "rsqrt64+2"),
+        (Fx, MagnitudeLut<256, 0>, Lut<256, 0>, "16.16 rsqrt256+0", "MagnitudeLut", "rsqrt256+0"),
+        (Fx, MagnitudeLut<256, 1>, Lut<256, 1>, "16.16 rsqrt256+1", "MagnitudeLut", "rsqrt256+1"),
+        (Fx, MagnitudeLut<256, 2>, Lut<256, 2>, "16.16 rsqrt256+2", "MagnitudeLut", "rsqrt256+2"),
+        (Fx, MagnitudeLin<256>, LinLut<256>, "16.16 rsqrt256 folded", "MagnitudeLin", "rsqrt256 folded"),
+        (Fx, Octagonal, Lut<256, 0>, "16.16 octagonal + lut256+0", "Octagonal", "lut256+0"),
+        (Fx, Manhattan, Lut<256, 0>, "16.16 manhattan + lut256+0", "Manhattan", "lut256+0"),
+        (Fx, Manhattan, LinLut<256>, "16.16 manhattan + lut256 folded", "Manhattan", "lut256 folded"),
+        (Fx, Manhattan, IntTable<256>, "16.16 manhattan + int-table (source)", "Manhattan", "int256"),
+    ]);
+    for (name, solve, sub) in [
+        ("solve: Rigid", SolveSpec::Rigid, 1),
+        ("solve: Arc", SolveSpec::Arc, 1),
+        ("solve: Rigid ×8 substeps", SolveSpec::Rigid, 8),
+        ("solve: Spring k=0.5 c=0", SolveSpec::Spring { stiffness: 0.5, damping: 0.0 }, 1),
+    ] {
+        rows.push(solve_row(&c, name, solve, sub, ref_ns));
+    }
+    let unix_time = SystemTime::now().duration_since(UNIX_EPOCH).map_or(0, |d| d.as_secs());
+    Ok(Report {
+        schema: SCHEMA,
+        unix_time,
+        build: if cfg!(debug_assertions) { "debug" } else { "release" },
+        machine: machine(load_before),
+        timing: TimingSetup {
+            steps: STEPS as u64,
+            iters: o.iters as u64,
+            runs: o.runs as u64,
+            scene: "pendulum_wide.ron".into(),
+        },
+        scenes: c.scenes.iter().map(|(n, _)| n.clone()).collect(),
+        variants: rows,
+        amplitude: amplitude(),
+    })
+}
+
+// ---------------------------------------------------------------- output
+
+fn fmt_opt(x: Option<f64>, f: impl Fn(f64) -> String) -> String {
+    x.map_or_else(|| "–".into(), f)
+}
+
+fn sci(x: f64) -> String {
+    if x == 0.0 { "0".into() } else { format!("{x:.2e}") }
+}
+
+fn pct(x: f64) -> String {
+    format!("{:.1}%", x * 100.0)
+}
+
+/// The report as Markdown: the main table, then the errors per scene.
+#[must_use]
+pub fn markdown(r: &Report) -> String {
+    let mut s = format!(
+        "Run at unix time {} ({} build) on {} ({} cores), {}; load average {:.2} before, {:.2} after.\n\
+         ns per step: median of {} samples of {} × {} steps on {} (criterion, `cargo bench --bench step`, is the \
+         authoritative timing). Ops and SNES cycles per side per frame. Error: max end-position error (px) against \
+         the f64 Euclidean reference over the asset scenes ({}), exact / 16.16-quantised constants. Energy: kept \
+         after 10 periods of a frictionless pendulum (L = 100 px, g = 0.25 px/frame²).\n\n",
+        r.unix_time,
+        r.build,
+        r.machine.cpu,
+        r.machine.cores,
+        r.machine.rustc.as_deref().unwrap_or("rustc ?"),
+        r.machine.load_before[0],
+        r.machine.load_after[0],
+        r.timing.runs,
+        r.timing.iters,
+        r.timing.steps,
+        r.timing.scene,
+        r.scenes.join(", "),
+    );
+    s += "| variant | solve | ns/step taut | ns/step slack | × f64 ref | muls/side | div | SNES cycles | err exact px | err quantised px | energy 30° | energy 60° |\n";
+    s += "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for v in &r.variants {
+        s += &format!(
+            "| {} | {} | {:.2} | {:.2} | {:.2} | {} | {} | {} | {} | {} | {} | {} |\n",
+            v.variant,
+            v.solve,
+            v.ns_per_step.taut,
+            v.ns_per_step.slack,
+            v.ratio_to_reference,
+            v.ops_per_side.map_or_else(|| "–".into(), |o| o.muls().to_string()),
+            v.ops_per_side.map_or_else(|| "–".into(), |o| o.div.to_string()),
+            v.snes_cycles.map_or_else(|| "–".into(), |c| c.to_string()),
+            fmt_opt(v.worst(false), sci),
+            fmt_opt(v.worst(true), sci),
+            fmt_opt(v.energy_kept.deg30, pct),
+            fmt_opt(v.energy_kept.deg60, pct),
+        );
+    }
+    s += "\nMax end-position error per scene (px), exact / quantised constants:\n\n| variant |";
+    for n in &r.scenes {
+        s += &format!(" {n} |");
+    }
+    s += "\n|---|";
+    s += &"---:|".repeat(r.scenes.len());
+    s += "\n";
+    for v in &r.variants {
+        s += &format!("| {} |", v.variant);
+        for e in &v.errors {
+            s += &format!(" {} / {} |", fmt_opt(e.pos_max_exact_px, sci), fmt_opt(e.pos_max_quantised_px, sci));
+        }
+        s += "\n";
+    }
+    s
+}
+
+/// The smallest error shown on a log axis; smaller errors (the f64 core's
+/// rounding) are drawn at it.
+pub const ERROR_FLOOR: f64 = 1e-9;
+
+/// A short label for a plot point.
+fn short(name: &str) -> String {
+    name.trim_start_matches("16.16 ")
+        .replace("magnitude exact sqrt + ", "exact+")
+        .replace(" + int-table (source)", "+int")
+        .replace(" + lut256+0", "")
+        .replace("solve: ", "")
+}
+
+/// `(x, error, label)` for the Pareto plots: rows with a figure for `x`.
+fn pareto_points(r: &Report, x: impl Fn(&Row) -> Option<f64>) -> Vec<(f64, f64, String)> {
+    r.variants
+        .iter()
+        .filter(|v| v.kind == "variant")
+        .filter_map(|v| {
+            let e = v.worst(false)?;
+            let x = x(v)?;
+            (x.is_finite() && x > 0.0 && e.is_finite()).then(|| (x, e.max(ERROR_FLOOR), short(&v.variant)))
+        })
+        .collect()
+}
+
+/// The Pareto front of `(x, error)`: no other point is both cheaper and
+/// more accurate; sorted by x.
+fn front(points: &[(f64, f64, String)]) -> Vec<(f64, f64)> {
+    let mut p: Vec<(f64, f64)> = points.iter().map(|(x, e, _)| (*x, *e)).collect();
+    p.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    let mut out: Vec<(f64, f64)> = Vec::new();
+    for q in p {
+        if out.last().is_none_or(|l| q.1 < l.1) {
+            out.push(q);
+        }
+    }
+    out
+}
+
+/// Label offsets (px from each point) that overlap no earlier label, as far
+/// as a few candidate places allow; labels are ~6 px a character, 12 px high.
+fn labels(points: &[(f64, f64, String)], pixel: &[(i32, i32)]) -> Vec<(i32, i32)> {
+    const CANDIDATES: [(i32, i32); 7] = [(7, -6), (7, -18), (7, 6), (7, -30), (7, 18), (7, -42), (7, 30)];
+    let mut taken: Vec<(i32, i32, i32, i32)> = Vec::new();
+    let mut out = Vec::with_capacity(points.len());
+    for ((_, _, label), &(px, py)) in points.iter().zip(pixel) {
+        let w = i32::try_from(label.chars().count()).unwrap_or(40) * 6;
+        let boxed = |(dx, dy): (i32, i32)| (px + dx, py + dy, px + dx + w, py + dy + 12);
+        let free = |b: (i32, i32, i32, i32)| taken.iter().all(|t| b.2 <= t.0 || t.2 <= b.0 || b.3 <= t.1 || t.3 <= b.1);
+        let off = CANDIDATES.into_iter().find(|&o| free(boxed(o))).unwrap_or(CANDIDATES[0]);
+        taken.push(boxed(off));
+        out.push(off);
+    }
+    out
+}
+
+fn plot_err(e: impl std::fmt::Display) -> io::Error {
+    io::Error::other(e.to_string())
+}
+
+/// An error-against-cost plot as SVG text.
+fn pareto_svg(
+    title: &str,
+    x_label: &str,
+    points: &[(f64, f64, String)],
+    vline: Option<(f64, &str)>,
+) -> io::Result<String> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (900, 600)).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_err)?;
+        let (mut x0, mut x1) = points.iter().fold((f64::INFINITY, 0.0f64), |(a, b), p| (a.min(p.0), b.max(p.0)));
+        if let Some((x, _)) = vline {
+            x0 = x0.min(x);
+            x1 = x1.max(x);
+        }
+        let (y0, y1) = points.iter().fold((f64::INFINITY, 0.0f64), |(a, b), p| (a.min(p.1), b.max(p.1)));
+        let (x0, x1) = if x0.is_finite() { (x0 / 1.5, x1 * 1.5) } else { (1.0, 10.0) };
+        let (y0, y1) = if y0.is_finite() { (y0 / 3.0, y1 * 3.0) } else { (ERROR_FLOOR, 1.0) };
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 20))
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(70)
+            .build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())
+            .map_err(plot_err)?;
+        chart
+            .configure_mesh()
+            .x_desc(x_label)
+            .y_desc("max end-position error, px (log)")
+            .y_label_formatter(&|y| format!("{y:.0e}"))
+            .x_label_formatter(&|x| format!("{x:.0}"))
+            .draw()
+            .map_err(plot_err)?;
+        if let Some((x, label)) = vline {
+            chart
+                .draw_series(LineSeries::new([(x, y0), (x, y1)], MAGENTA.stroke_width(2)))
+                .map_err(plot_err)?
+                .label(label.to_string())
+                .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], MAGENTA.stroke_width(2)));
+        }
+        chart
+            .draw_series(LineSeries::new(front(points), RED.stroke_width(2)))
+            .map_err(plot_err)?
+            .label("Pareto front")
+            .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], RED.stroke_width(2)));
+        // labels placed greedily where they overlap no earlier label
+        let pixel: Vec<(i32, i32)> = points.iter().map(|(x, e, _)| chart.backend_coord(&(*x, *e))).collect();
+        let offsets = labels(points, &pixel);
+        chart
+            .draw_series(points.iter().zip(offsets).map(|((x, e, label), off)| {
+                EmptyElement::at((*x, *e))
+                    + Circle::new((0, 0), 4, BLUE.filled())
+                    + Text::new(label.clone(), off, ("sans-serif", 11))
+            }))
+            .map_err(plot_err)?;
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()
+            .map_err(plot_err)?;
+        root.present().map_err(plot_err)?;
+    }
+    Ok(svg)
+}
+
+/// `pareto-time.svg`: error against measured ns per step (taut).
+///
+/// # Errors
+/// Plotting failed.
+pub fn pareto_time_svg(r: &Report) -> io::Result<String> {
+    let pts = pareto_points(r, |v| (v.variant != "f64 reference").then_some(v.ns_per_step.taut));
+    let ref_ns = r.variants.iter().find(|v| v.variant == "f64 reference").map(|v| v.ns_per_step.taut);
+    let label = ref_ns.map(|n| format!("f64 reference: {n:.1} ns (error 0)"));
+    pareto_svg(
+        "Accuracy against time: every variant on the asset scenes",
+        "ns per step, taut (log)",
+        &pts,
+        ref_ns.filter(|n| n.is_finite() && *n > 0.0).zip(label.as_deref()),
+    )
+}
+
+/// `pareto-snes.svg`: error against estimated SNES cycles per side.
+///
+/// # Errors
+/// Plotting failed.
+pub fn pareto_snes_svg(r: &Report) -> io::Result<String> {
+    let pts = pareto_points(r, |v| v.snes_cycles.map(|c| c as f64));
+    pareto_svg("Accuracy against estimated SNES cost", "SNES CPU cycles per side per frame (log)", &pts, None)
+}
+
+/// `amplitude.svg`: the swing's amplitude over 10 periods per solve mode.
+///
+/// # Errors
+/// Plotting failed.
+pub fn amplitude_svg(r: &Report) -> io::Result<String> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_err)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption("Swing amplitude, 16.16, friction off (L = 100 px, g = 0.25 px/frame²)", ("sans-serif", 20))
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(55)
+            .build_cartesian_2d(0.0..10.0, 0.0..65.0)
+            .map_err(plot_err)?;
+        chart.configure_mesh().x_desc("time, periods").y_desc("amplitude, degrees").draw().map_err(plot_err)?;
+        let colour = |mode: &str| match mode {
+            "Rigid" => RED,
+            "Arc" => BLUE,
+            _ => GREEN,
+        };
+        for s in &r.amplitude {
+            let c = colour(&s.mode);
+            let pts: Vec<(f64, f64)> = s.points.iter().map(|p| (p[0], p[1])).collect();
+            let series = chart.draw_series(LineSeries::new(pts.clone(), c.stroke_width(2))).map_err(plot_err)?;
+            if s.theta0_deg == 30.0 {
+                series
+                    .label(s.mode.clone())
+                    .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], c.stroke_width(2)));
+            }
+            chart.draw_series(pts.iter().map(|&p| Circle::new(p, 2, c.filled()))).map_err(plot_err)?;
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()
+            .map_err(plot_err)?;
+        root.present().map_err(plot_err)?;
+    }
+    Ok(svg)
+}
+
+/// The files of one run.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Written {
+    /// `run-<unix>.json`.
+    pub json: PathBuf,
+    /// `report.md`.
+    pub markdown: PathBuf,
+    /// The SVGs.
+    pub plots: Vec<PathBuf>,
+}
+
+/// Writes `r` into `dir` (created if missing).
+///
+/// # Errors
+/// A file that cannot be written, or a plot that fails.
+pub fn write(r: &Report, dir: &Path) -> Result<Written, CliError> {
+    let fail = |path: &Path| {
+        let path = path.to_path_buf();
+        move |error| CliError::Write { path, error }
+    };
+    fs::create_dir_all(dir).map_err(fail(dir))?;
+    let json = dir.join(format!("run-{}.json", r.unix_time));
+    let text = serde_json::to_string_pretty(r).map_err(|e| CliError::Write { path: json.clone(), error: e.into() })?;
+    fs::write(&json, text + "\n").map_err(fail(&json))?;
+    let markdown_path = dir.join("report.md");
+    fs::write(&markdown_path, markdown(r)).map_err(fail(&markdown_path))?;
+    let mut plots = Vec::new();
+    for (name, svg) in [
+        ("pareto-time.svg", pareto_time_svg(r)),
+        ("pareto-snes.svg", pareto_snes_svg(r)),
+        ("amplitude.svg", amplitude_svg(r)),
+    ] {
+        let p = dir.join(name);
+        let svg = svg.map_err(fail(&p))?;
+        fs::write(&p, svg).map_err(fail(&p))?;
+        plots.push(p);
+    }
+    Ok(Written { json, markdown: markdown_path, plots })
+}
+
+/// `umirope report`: measure, write, print the table and where it went.
+///
+/// # Errors
+/// As [`build`] and [`write`](fn@write).
+pub fn main(a: &ReportArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let o = if a.quick { Options::quick() } else { Options::full() };
+    if cfg!(debug_assertions) {
+        let _ = writeln!(out, "note: a debug build — the timings mean nothing; use `cargo run --release`");
+    }
+    let r = build(&o)?;
+    let dir = a.out.clone().unwrap_or_else(|| scene::workspace_root().join("target").join("umirope-report"));
+    let w = write(&r, &dir)?;
+    let _ = write!(out, "{}", markdown(&r));
+    let _ = writeln!(out, "\nwrote {}\nwrote {}", w.json.display(), w.markdown.display());
+    for p in &w.plots {
+        let _ = writeln!(out, "wrote {}", p.display());
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// One quick run, shared by the tests.
+    fn quick() -> &'static Report {
+        static R: std::sync::OnceLock<Report> = std::sync::OnceLock::new();
+        R.get_or_init(|| build(&Options::quick()).unwrap_or_else(|e| panic!("{e}")))
+    }
+
+    /// The JSON has the documented shape, for every row.
+    #[test]
+    fn the_json_has_the_documented_shape() {
+        let r = quick();
+        let v: serde_json::Value = serde_json::to_value(r).unwrap();
+        assert_eq!(v["schema"], SCHEMA);
+        for k in ["unix_time", "build", "machine", "timing", "scenes", "variants", "amplitude"] {
+            assert!(!v[k].is_null(), "{k} missing");
+        }
+        for k in ["cpu", "cores", "load_before", "load_after"] {
+            assert!(!v["machine"][k].is_null(), "machine.{k} missing");
+        }
+        let scenes = v["scenes"].as_array().unwrap();
+        assert!(scenes.iter().any(|s| s == "pendulum_wide.ron"), "{scenes:?}");
+        let rows = v["variants"].as_array().unwrap();
+        // the 18 variants of benches/step.rs (less the fixed::I16F16 peer)
+        // and 4 solve modes
+        assert_eq!(rows.len(), 18 + 4);
+        for row in rows {
+            let name = row["variant"].as_str().unwrap();
+            assert!(row["ns_per_step"]["taut"].as_f64().is_some_and(|x| x > 0.0), "{name}");
+            assert!(row["ns_per_step"]["slack"].as_f64().is_some_and(|x| x > 0.0), "{name}");
+            assert!(row["ratio_to_reference"].is_number(), "{name}");
+            assert_eq!(row["errors"].as_array().unwrap().len(), scenes.len(), "{name}");
+            for e in row["errors"].as_array().unwrap() {
+                assert!(e["scene"].is_string() && e.get("pos_max_exact_px").is_some());
+                assert!(e.get("pos_max_quantised_px").is_some());
+            }
+            assert!(row["energy_kept"].get("deg30").is_some() && row["energy_kept"].get("deg60").is_some());
+            if name == "f64 reference" {
+                assert!(row["ops_per_side"].is_null() && row["snes_cycles"].is_null());
+            } else {
+                for k in ["mul_full", "mul_half", "mul_narrow", "div", "add", "shift", "cmp", "lookup", "sqrt_loop"] {
+                    assert!(row["ops_per_side"][k].is_u64(), "{name}: ops_per_side.{k}");
+                }
+                assert!(row["snes_cycles"].is_u64(), "{name}");
+            }
+        }
+        assert_eq!(v["amplitude"].as_array().unwrap().len(), 6);
+        // and it reads back
+        let text = serde_json::to_string(r).unwrap();
+        let back: serde_json::Value = serde_json::from_str(&text).unwrap();
+        assert_eq!(back["variants"].as_array().map(Vec::len), Some(rows.len()));
+    }
+
+    /// The figures the report exists to show are sane even in a quick run:
+    /// the f64 core follows the reference, 16.16 has no divide, Arc keeps
+    /// the swing and Rigid bleeds it.
+    #[test]
+    fn the_figures_are_sane() {
+        let r = quick();
+        let row = |n: &str| r.variants.iter().find(|v| v.variant == n).unwrap_or_else(|| panic!("{n}"));
+        assert!(row("f64 core").worst(false).unwrap() < 1e-6);
+        assert_eq!(row("16.16 rsqrt256+1").ops_per_side.unwrap().div, 0);
+        assert!(row("solve: Arc").energy_kept.deg30.unwrap() > 0.95);
+        assert!(row("solve: Rigid").energy_kept.deg30.unwrap() < 0.10);
+        let amp = &r.amplitude[0];
+        // a turning point every half period, from the release at 30°
+        assert!(amp.points.len() >= 20, "{amp:?}");
+        assert!(amp.points[0][0] == 0.0 && (amp.points[0][1] - 30.0).abs() < 1e-9, "{amp:?}");
+    }
+
+    #[test]
+    fn the_markdown_has_a_row_per_variant_and_the_plots_are_svg() {
+        let r = quick();
+        let md = markdown(r);
+        let table: Vec<&str> = md.lines().filter(|l| l.starts_with("| ")).collect();
+        // two tables, each with a header and one row per variant
+        assert_eq!(table.len(), 2 * (1 + r.variants.len()), "{md}");
+        for svg in [pareto_time_svg(r).unwrap(), pareto_snes_svg(r).unwrap(), amplitude_svg(r).unwrap()] {
+            assert!(svg.starts_with("<svg") && svg.contains("</svg>"), "{}", &svg[..svg.len().min(200)]);
+        }
+    }
+
+    #[test]
+    fn the_pareto_front_keeps_only_undominated_points() {
+        let p = |x: f64, e: f64| (x, e, String::new());
+        let f = front(&[p(1.0, 10.0), p(2.0, 5.0), p(3.0, 7.0), p(4.0, 1.0), p(0.5, 20.0)]);
+        assert_eq!(f, vec![(0.5, 20.0), (1.0, 10.0), (2.0, 5.0), (4.0, 1.0)]);
+    }
+
+    #[test]
+    fn writes_every_file() {
+        let r = quick();
+        let dir = std::env::temp_dir().join(format!("umirope-report-{}", std::process::id()));
+        let _ = fs::remove_dir_all(&dir);
+        let w = write(r, &dir).unwrap();
+        let json: serde_json::Value = serde_json::from_str(&fs::read_to_string(&w.json).unwrap()).unwrap();
+        assert_eq!(json["schema"], SCHEMA);
+        assert!(fs::read_to_string(&w.markdown).unwrap().contains("| variant |"));
+        assert_eq!(w.plots.len(), 3);
+        let _ = fs::remove_dir_all(&dir);
+    }
+}

@@ -1,0 +1,281 @@
+//! `wrapping`: scenes that wrap — the scene's scenery as a wrap-crate
+//! [`Scenery`], and a 16.16 core rope run through [`WrapRope`] behind the
+//! harness's [`SimRope`] trait.
+//!
+//! A scene wraps when it lists [`Effect::Wrap`] *and* has scenery
+//! ([`wraps`]); only then, and only for the 16.16 number system (the wrap
+//! crate decides with exact integer tests on 16.16 coordinates), does
+//! [`variant::build_all`](crate::variant::build_all) hand out a
+//! [`WrapSim`] instead of the plain core rope. Every other scene runs the
+//! core rope exactly as before: wrapping costs a scene nothing unless it
+//! asks. The scenery is built once per scene and shared by its ropes
+//! through an [`Arc`].
+//!
+//! The f64 reference of a wrapping scene ([`crate::sim::RefSim`]) wraps
+//! by its own f64 rule ([`crate::refwrap`]), so `umirope compare` holds
+//! like against like.
+//!
+//! A rope's `collision` turns on the wrap crate's end collision; its
+//! `drive` carries an end along a path ([`Drive`]): before frame `f`
+//! (0-based) the end is put, locked, where the path is at `f + 1`.
+
+use std::sync::Arc;
+
+use umirope::{End, Fx, Metric, Recip, Rope, Side, Vec2};
+use umirope_wrap::scenes::Drive;
+use umirope_wrap::{EndCollision, Event, Scenery, SceneryError, Shape, WrapRope};
+
+use crate::num::SimReal;
+use crate::spec::{CollisionSpec, Effect, Scene, ShapeSpec, SideSpec};
+use crate::variant::{BuildError, CAPACITY, SimRope, Snapshot};
+
+/// `true` if `scene` wraps: it lists [`Effect::Wrap`] and has scenery.
+#[must_use]
+pub fn wraps(scene: &Scene) -> bool {
+    scene.effects.contains(&Effect::Wrap) && !scene.scenery.is_empty()
+}
+
+/// `shape` with every vertex passed through `q` (the scene quantiser).
+#[must_use]
+pub fn quantise_shape(shape: &ShapeSpec, q: impl Fn([f64; 2]) -> [f64; 2]) -> ShapeSpec {
+    match shape {
+        ShapeSpec::Box { min, max } => ShapeSpec::Box { min: q(*min), max: q(*max) },
+        ShapeSpec::Convex(p) => ShapeSpec::Convex(p.iter().copied().map(q).collect()),
+        ShapeSpec::Polyline { points, closed } => {
+            ShapeSpec::Polyline { points: points.iter().copied().map(q).collect(), closed: *closed }
+        }
+    }
+}
+
+const DOMAIN: &str = "[-16384, 16384) px (the rope's domain), finite";
+
+fn point(v: [f64; 2], field: &str) -> Result<Vec2<Fx>, BuildError> {
+    let c = |x: f64, k: usize| {
+        Fx::from_f64(x)
+            .filter(|f| f.abs() <= umirope::rope::POS_LIMIT)
+            .ok_or_else(|| BuildError { field: format!("{field}[{k}]"), allowed: DOMAIN.into() })
+    };
+    Ok(Vec2::new(c(v[0], 0)?, c(v[1], 1)?))
+}
+
+fn points(v: &[[f64; 2]], field: &str) -> Result<Vec<Vec2<Fx>>, BuildError> {
+    v.iter().enumerate().map(|(k, &p)| point(p, &format!("{field}[{k}]"))).collect()
+}
+
+/// The scene's shapes in 16.16, each vertex rounded to nearest.
+///
+/// # Errors
+/// A vertex outside the domain, naming it (`scenery[2].Box.min[0]`).
+pub fn shapes(scene: &Scene) -> Result<Vec<Shape>, BuildError> {
+    scene
+        .scenery
+        .iter()
+        .enumerate()
+        .map(|(k, s)| {
+            let f = format!("scenery[{k}]");
+            Ok(match s {
+                ShapeSpec::Box { min, max } => {
+                    Shape::Box { min: point(*min, &format!("{f}.min"))?, max: point(*max, &format!("{f}.max"))? }
+                }
+                ShapeSpec::Convex(p) => Shape::Convex(points(p, &f)?),
+                ShapeSpec::Polyline { points: p, closed } => {
+                    Shape::Polyline { points: points(p, &format!("{f}.points"))?, closed: *closed }
+                }
+            })
+        })
+        .collect()
+}
+
+/// The scene's [`Scenery`] (shapes, corners, BVHs), validated.
+///
+/// # Errors
+/// A vertex out of range, or a degenerate shape (a box whose `min` is not
+/// below its `max`, a polygon that is not strictly convex, a polyline with
+/// too few points or a zero-length segment), naming the shape.
+pub fn scenery(scene: &Scene) -> Result<Scenery, BuildError> {
+    Scenery::new(shapes(scene)?).map_err(|e| match e {
+        SceneryError::Degenerate { shape, reason } => BuildError {
+            field: format!("scenery[{shape}]"),
+            allowed: format!(
+                "a box with min < max, a strictly convex polygon of 3 or more vertices, or a polyline of 2 or more \
+                 distinct consecutive points; here: {reason}"
+            ),
+        },
+        SceneryError::OutOfRange { shape } => BuildError { field: format!("scenery[{shape}]"), allowed: DOMAIN.into() },
+        other => BuildError { field: "scenery".into(), allowed: other.to_string() },
+    })
+}
+
+/// The most frames a leg of a drive may take.
+pub const MAX_FRAMES_PER_LEG: u32 = 100_000;
+
+/// Checks every rope's `drive`: at least one waypoint, each in the domain,
+/// and `frames_per_leg` in `[1, MAX_FRAMES_PER_LEG]`.
+///
+/// # Errors
+/// The first bad value, naming it.
+pub fn validate_drives(scene: &Scene) -> Result<(), BuildError> {
+    for (i, r) in scene.ropes.iter().enumerate() {
+        if r.drive.is_some() {
+            drive(scene, i)?;
+        }
+    }
+    Ok(())
+}
+
+/// Rope `i`'s drive in 16.16, if it has one.
+///
+/// # Errors
+/// As [`validate_drives`].
+pub fn drive(scene: &Scene, i: usize) -> Result<Option<Drive>, BuildError> {
+    let Some(d) = scene.ropes.get(i).and_then(|r| r.drive.as_ref()) else { return Ok(None) };
+    let f = format!("ropes[{i}].drive");
+    if d.waypoints.is_empty() {
+        return Err(BuildError { field: format!("{f}.waypoints"), allowed: "at least one point".into() });
+    }
+    if !(1..=MAX_FRAMES_PER_LEG).contains(&d.frames_per_leg) {
+        return Err(BuildError { field: format!("{f}.frames_per_leg"), allowed: format!("[1, {MAX_FRAMES_PER_LEG}]") });
+    }
+    Ok(Some(Drive {
+        side: side(d.side),
+        waypoints: points(&d.waypoints, &format!("{f}.waypoints"))?,
+        frames_per_leg: d.frames_per_leg,
+        and_back: d.and_back,
+    }))
+}
+
+/// The core's side for a scene's.
+#[must_use]
+pub fn side(s: SideSpec) -> Side {
+    match s {
+        SideSpec::A => Side::A,
+        SideSpec::B => Side::B,
+    }
+}
+
+/// The wrap crate's end collision for a scene's.
+#[must_use]
+pub fn collision(c: CollisionSpec) -> EndCollision {
+    match c {
+        CollisionSpec::Stop => EndCollision::Stop,
+        CollisionSpec::Slide => EndCollision::Slide,
+    }
+}
+
+/// What a wrap event did.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum WrapKind {
+    /// A corner was pushed on the end's side of the deque.
+    Wrapped,
+    /// A wrap point was popped.
+    Unwrapped,
+    /// A wrap was refused (the deque is full): the rope may cross the corner.
+    Refused,
+    /// An end ran out of its per-frame event budget.
+    Budget,
+}
+
+/// One wrap event of a run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WrapLog {
+    /// The frame it happened in (0-based: the step from state `frame` to
+    /// `frame + 1`).
+    pub frame: u32,
+    /// Which end's segment.
+    pub side: Side,
+    /// What happened.
+    pub kind: WrapKind,
+    /// Where the corner is, px (NaN for a budget event).
+    pub corner: [f64; 2],
+}
+
+/// A 16.16 core rope of metric `M` and reciprocal `R`, wrapping around the
+/// scene's scenery: what the harness runs for a rope of a scene that wraps.
+pub struct WrapSim<M: Metric, R: Recip> {
+    rope: WrapRope<M, R, CAPACITY>,
+    scenery: Arc<Scenery>,
+    drive: Option<Drive>,
+    frame: u32,
+    log: Vec<WrapLog>,
+}
+
+impl<M: Metric, R: Recip> WrapSim<M, R> {
+    /// Rope `i` of `scene`, already built as a core rope, wrapped. A carried
+    /// end is put, locked, at its path's first point before anything runs.
+    ///
+    /// # Errors
+    /// A bad drive (as [`validate_drives`]) or a waypoint the core rejects.
+    pub fn new(
+        scene: &Scene,
+        i: usize,
+        mut rope: Rope<Fx, M, R, CAPACITY>,
+        scenery: Arc<Scenery>,
+    ) -> Result<Self, BuildError> {
+        let drive = drive(scene, i)?;
+        if let Some(d) = &drive {
+            rope.set_end(d.side, End::locked(d.position(0)))
+                .map_err(|e| BuildError { field: format!("ropes[{i}].drive.waypoints[0]"), allowed: e.to_string() })?;
+        }
+        let collision = scene.ropes.get(i).and_then(|r| r.collision).map(collision);
+        let rope = WrapRope::new(rope).with_end_collision(collision);
+        Ok(Self { rope, scenery, drive, frame: 0, log: Vec::new() })
+    }
+
+    /// The wrapping rope.
+    #[must_use]
+    pub fn wrap_rope(&self) -> &WrapRope<M, R, CAPACITY> {
+        &self.rope
+    }
+
+    fn carry(&mut self) {
+        if let Some(d) = &self.drive {
+            let p = d.position(self.frame.saturating_add(1));
+            // a validated waypoint path stays in the domain
+            let _ = self.rope.set_end(d.side, End::locked(p));
+        }
+    }
+
+    fn record(scenery: &Scenery, log: &mut Vec<WrapLog>, frame: u32, e: Event) {
+        let at = |c| scenery.corner(c).map_or([f64::NAN; 2], |c| [c.pos.x.to_f64(), c.pos.y.to_f64()]);
+        let (side, kind, corner) = match e {
+            Event::Wrapped { side, corner, .. } => (side, WrapKind::Wrapped, at(corner)),
+            Event::Unwrapped { side, corner } => (side, WrapKind::Unwrapped, at(corner)),
+            Event::Refused { side, corner, .. } => (side, WrapKind::Refused, at(corner)),
+            Event::Budget { side } => (side, WrapKind::Budget, [f64::NAN; 2]),
+            _ => return,
+        };
+        log.push(WrapLog { frame, side, kind, corner });
+    }
+}
+
+impl<M: Metric, R: Recip> SimRope for WrapSim<M, R> {
+    fn step(&mut self) {
+        self.advance();
+        self.constrain();
+    }
+    /// The carried end's move, then the core's reel, spring and Verlet.
+    fn advance(&mut self) {
+        self.carry();
+        self.rope.advance();
+    }
+    /// End collision and wrapping, then the solve and its sweep.
+    fn constrain(&mut self) {
+        let (scenery, log, frame) = (&*self.scenery, &mut self.log, self.frame);
+        let mut on = |e| Self::record(scenery, log, frame, e);
+        self.rope.wrap(scenery, &mut on);
+        self.rope.constrain(scenery, &mut on);
+        self.frame = self.frame.saturating_add(1);
+    }
+    fn set_reel_rate(&mut self, rate: f64) -> Result<(), BuildError> {
+        SimRope::set_reel_rate(self.rope.rope_mut(), rate)
+    }
+    fn snapshot(&self) -> Snapshot {
+        SimRope::snapshot(self.rope.rope())
+    }
+    fn state_hash(&self) -> u64 {
+        SimRope::state_hash(self.rope.rope())
+    }
+    fn wrap_log(&self) -> &[WrapLog] {
+        &self.log
+    }
+}
