@@ -64,18 +64,23 @@ impl<const N: usize> RsqrtTable<N> {
     const HALF_LOG2: u32 = N.trailing_zeros() - 1;
 }
 
+/// The table index of `m = g · 2⁶²`: the octave (`g ∈ [2, 4)` is the top
+/// half of the table) and the next `hb` bits below the leading one.
+#[inline(always)]
+fn octave_index<O: Ops>(m: u64, hb: u32, ops: &mut O) -> usize {
+    let top = (m >> 63) as usize;
+    ops.op(Op::Shift(1));
+    ops.op(Op::Shift((63 - hb) as u8));
+    (top << hb) | ((((m << (1 - top)) >> (63 - hb)) as usize) & ((1 << hb) - 1))
+}
+
 /// `y ≈ 2³¹ / √g` (Q1.31) for `m = g · 2⁶²`, `m ∈ [2⁶², 2⁶⁴)`: table
 /// lookup and `NR` Newton–Raphson steps. Max relative error: see the module
 /// table. No input panics (`m < 2⁶²` reads the `[1, 2)` half).
 #[must_use]
 #[inline(always)]
 pub fn rsqrt_mantissa<const N: usize, const NR: u32, O: Ops>(m: u64, ops: &mut O) -> u32 {
-    let hb = RsqrtTable::<N>::HALF_LOG2;
-    // octave: top = 1 for g ∈ [2, 4); the next hb bits index that half
-    let top = (m >> 63) as usize;
-    let idx = (top << hb) | ((((m << (1 - top)) >> (63 - hb)) as usize) & ((1 << hb) - 1));
-    ops.op(Op::Shift(1));
-    ops.op(Op::Shift((63 - hb) as u8));
+    let idx = octave_index(m, RsqrtTable::<N>::HALF_LOG2, ops);
     ops.op(Op::Lookup(2));
     let g = (m >> 32) as u32; // Q2.30
     let mut y = (RsqrtTable::<N>::T[idx] as u32) << 15; // Q1.31
@@ -139,11 +144,7 @@ impl<const N: usize> RsqrtLinTable<N> {
 #[must_use]
 #[inline(always)]
 pub fn rsqrt_mantissa_lin<const N: usize, O: Ops>(m: u64, ops: &mut O) -> u32 {
-    let hb = RsqrtLinTable::<N>::HALF_LOG2;
-    let top = (m >> 63) as usize;
-    let idx = (top << hb) | ((((m << (1 - top)) >> (63 - hb)) as usize) & ((1 << hb) - 1));
-    ops.op(Op::Shift(1));
-    ops.op(Op::Shift((63 - hb) as u8));
+    let idx = octave_index(m, RsqrtLinTable::<N>::HALF_LOG2, ops);
     ops.op(Op::Lookup(4));
     ops.op(Op::Lookup(4));
     let (a, b) = RsqrtLinTable::<N>::T[idx];
