@@ -109,11 +109,18 @@ impl Fx {
         Self::saturate_i128(q)
     }
 
-    /// Parses a decimal literal at compile time (`"-12.375"`), rounded to
-    /// nearest; used by [`fx!`](macro@crate::fx). Saturates; a malformed literal
-    /// is a compile error when used in a `const`.
+    /// Parses a decimal literal (`"-12.375"`, `_` separators allowed),
+    /// rounded to nearest and saturating; `None` if it is not one. A `const
+    /// fn` with no panic: [`fx!`](macro@crate::fx) turns `None` into a
+    /// compile error.
+    ///
+    /// ```
+    /// use umirope::{Fx, fx};
+    /// assert_eq!(Fx::parse_decimal("1.5"), Some(fx!(1.5)));
+    /// assert_eq!(Fx::parse_decimal("1.2.3"), None);
+    /// ```
     #[must_use]
-    pub const fn from_decimal_str(s: &str) -> Self {
+    pub const fn parse_decimal(s: &str) -> Option<Self> {
         let b = s.as_bytes();
         let mut i = 0;
         let neg = !b.is_empty() && b[0] == b'-';
@@ -127,12 +134,15 @@ impl Fx {
         while i < b.len() {
             let c = b[i];
             if c == b'.' {
-                assert!(!seen_point, "fx!: two decimal points");
+                if seen_point {
+                    return None;
+                }
                 seen_point = true;
-            } else if c == b'_' {
-                // digit separator
-            } else {
-                assert!(c.is_ascii_digit(), "fx!: not a decimal literal");
+            } else if c != b'_' {
+                if !c.is_ascii_digit() {
+                    return None;
+                }
+                // past 30 significant digits the rest cannot move a 16.16 value
                 if num < (1i128 << 100) {
                     num = num * 10 + (c - b'0') as i128;
                     if seen_point {
@@ -143,9 +153,11 @@ impl Fx {
             }
             i += 1;
         }
-        assert!(digits > 0, "fx!: no digits");
+        if digits == 0 {
+            return None;
+        }
         let num = if neg { -num } else { num };
-        Self::from_ratio_i128(num, den)
+        Some(Self::from_ratio_i128(num, den))
     }
 
     #[allow(clippy::integer_division, clippy::integer_division_remainder_used)]
@@ -359,14 +371,26 @@ impl Fx {
 /// assert_eq!(G, Fx::from_ratio(18, 64));
 /// assert_eq!(fx!(-1.5).to_bits(), -0x18000);
 /// ```
+///
+/// Anything but a decimal number is a compile error, never a run-time one:
+///
+/// ```compile_fail
+/// let x = umirope::fx!("one");
+/// ```
 #[macro_export]
 macro_rules! fx {
     (- $lit:literal) => {{
-        const V: $crate::Fx = $crate::Fx::from_decimal_str(concat!("-", stringify!($lit)));
+        const V: $crate::Fx = match $crate::Fx::parse_decimal(concat!("-", stringify!($lit))) {
+            Some(v) => v,
+            None => panic!("fx!: not a decimal literal"),
+        };
         V
     }};
     ($lit:literal) => {{
-        const V: $crate::Fx = $crate::Fx::from_decimal_str(stringify!($lit));
+        const V: $crate::Fx = match $crate::Fx::parse_decimal(stringify!($lit)) {
+            Some(v) => v,
+            None => panic!("fx!: not a decimal literal"),
+        };
         V
     }};
 }

@@ -44,7 +44,8 @@ use crate::vec2::Vec2;
 #[allow(clippy::integer_division, clippy::integer_division_remainder_used)]
 pub const fn recip_table<const N: usize>() -> [u16; N] {
     // Const evaluation only: this division runs on the build machine.
-    assert!(N.is_power_of_two() && N >= 2 && N <= 4096, "table size must be a power of two in [2, 4096]");
+    // checked at compile time, for each table size used
+    const { assert!(N.is_power_of_two() && N >= 2 && N <= 4096, "table size must be a power of two in [2, 4096]") };
     let mut t = [0u16; N];
     let mut i = 0;
     while i < N {
@@ -121,7 +122,8 @@ pub fn inv_lut<const N: usize, const NR: u32, O: Ops>(x: Fx, ops: &mut O) -> FxI
 #[allow(clippy::integer_division, clippy::integer_division_remainder_used)]
 pub const fn recip_lin_table<const N: usize>() -> [(u32, u32); N] {
     // Const evaluation only.
-    assert!(N.is_power_of_two() && N >= 2 && N <= 4096, "table size must be a power of two in [2, 4096]");
+    // checked at compile time, for each table size used
+    const { assert!(N.is_power_of_two() && N >= 2 && N <= 4096, "table size must be a power of two in [2, 4096]") };
     let mut t = [(0u32, 0u32); N];
     let mut i = 0;
     while i < N {
@@ -185,7 +187,8 @@ pub fn inv_lin<const N: usize, O: Ops>(x: Fx, ops: &mut O) -> FxInv {
 #[allow(clippy::integer_division, clippy::integer_division_remainder_used)]
 pub const fn int_table<const N: usize>() -> [u16; N] {
     // Const evaluation only.
-    assert!(N >= 2 && N <= 65536, "table size must be in [2, 65536]");
+    // checked at compile time, for each table size used
+    const { assert!(N >= 2 && N <= 65536, "table size must be in [2, 65536]") };
     let mut t = [0u16; N];
     let mut n = 1;
     t[0] = 0xFFFF;
@@ -228,10 +231,12 @@ pub fn inv_int<const N: usize, O: Ops>(x: Fx, ops: &mut O) -> FxInv {
 #[must_use]
 #[inline(always)]
 pub fn mul_inv(a: Fx, inv: FxInv) -> Fx {
-    // |a.bits| < 2³¹ and y ≤ 2³² so the product fits in i64
-    let shift = if inv.shift > 62 { 62 } else { inv.shift };
+    // |a.bits| ≤ 2³¹ and y < 2³², so the product fits in i64; an `FxInv`
+    // built by hand may hold any shift and y, so keep the shift in [1, 62]
+    // and let the rounding term saturate rather than overflow
+    let shift = inv.shift.clamp(1, 62);
     let p = (a.to_bits() as i64) * (inv.y as i64);
-    Fx::saturate_bits((p + (1i64 << (shift - 1))) >> shift)
+    Fx::saturate_bits(p.saturating_add(1i64 << (shift - 1)) >> shift)
 }
 
 /// `v · clamp(num/x, 0, 1)` for `inv = 1/x`, the ratio held in Q0.32:

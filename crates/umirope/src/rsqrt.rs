@@ -39,7 +39,8 @@ use crate::vec2::Vec2;
 #[allow(clippy::integer_division, clippy::integer_division_remainder_used)]
 pub const fn rsqrt_table<const N: usize>() -> [u16; N] {
     // Const evaluation only: these divisions run on the build machine.
-    assert!(N.is_power_of_two() && N >= 4 && N <= 4096, "table size must be a power of two in [4, 4096]");
+    // checked at compile time, for each table size used
+    const { assert!(N.is_power_of_two() && N >= 4 && N <= 4096, "table size must be a power of two in [4, 4096]") };
     let h = (N / 2) as u128;
     let mut t = [0u16; N];
     let mut i = 0;
@@ -113,7 +114,8 @@ pub fn rsqrt_mantissa<const N: usize, const NR: u32, O: Ops>(m: u64, ops: &mut O
 #[allow(clippy::integer_division, clippy::integer_division_remainder_used)]
 pub const fn rsqrt_lin_table<const N: usize>() -> [(u32, u32); N] {
     // Const evaluation only.
-    assert!(N.is_power_of_two() && N >= 4 && N <= 4096, "table size must be a power of two in [4, 4096]");
+    // checked at compile time, for each table size used
+    const { assert!(N.is_power_of_two() && N >= 4 && N <= 4096, "table size must be a power of two in [4, 4096]") };
     let h = (N / 2) as u128;
     let mut t = [(0u32, 0u32); N];
     let mut i = 0;

@@ -126,9 +126,12 @@ fn constructors_and_literals() {
     assert_eq!(Fx::from_ratio(1, 0), Fx::ZERO);
     assert_eq!(Fx::from_ratio(98, 36_000).to_bits(), 178); // 9.8/3600 px/frame² = 178.40 ulp
     assert_eq!(Fx::from_ratio(1 << 40, 1), Fx::MAX);
-    assert_eq!(Fx::from_decimal_str("32767.99999"), Fx::MAX);
-    assert_eq!(Fx::from_decimal_str("99999999"), Fx::MAX);
-    assert_eq!(Fx::from_decimal_str("-99999999"), Fx::MIN);
+    assert_eq!(Fx::parse_decimal("32767.99999"), Some(Fx::MAX));
+    assert_eq!(Fx::parse_decimal("99999999"), Some(Fx::MAX));
+    assert_eq!(Fx::parse_decimal("-99999999"), Some(Fx::MIN));
+    for bad in ["", "-", "1.2.3", "1e5", "0x10", " 1", "+."] {
+        assert_eq!(Fx::parse_decimal(bad), None, "{bad:?}");
+    }
     assert_eq!(Fx::EPSILON.to_bits(), 1);
 }
 

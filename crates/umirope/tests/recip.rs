@@ -96,6 +96,12 @@ fn mul_inv_keeps_relative_precision() {
     // and negative numerators round symmetrically enough
     let qn = mul_inv(Fx::from_int(-10000), inv);
     assert!((qn.to_bits() as f64 + exact).abs() <= 1.0, "{qn:?}");
+    // a hand-built inverse with any shift scales without panicking
+    for shift in [0, 1, 63, u32::MAX] {
+        let _ = mul_inv(Fx::MAX, umirope::FxInv { y: u32::MAX, shift, narrow: false });
+        let v = umirope::Vec2::new(Fx::MIN, Fx::MAX);
+        let _ = umirope::recip::scale_frac(v, Fx::MAX, umirope::FxInv { y: u32::MAX, shift, narrow: false });
+    }
     // saturation instead of overflow
     let tiny = inv_lut::<256, 1, _>(Fx::EPSILON, &mut NoOps);
     assert_eq!(mul_inv(Fx::MAX, tiny), Fx::MAX);
