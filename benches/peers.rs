@@ -86,16 +86,7 @@ fn peers(c: &mut Criterion) {
         })
     });
 
-    let chain = peer::Chain::new(&s, 32);
-    c.bench_function("peers/jakobsen chain 32x10", |b| {
-        b.iter(|| {
-            let mut ch = chain.clone();
-            for _ in 0..STEPS {
-                ch.step(10);
-            }
-            black_box(ch.end())
-        })
-    });
+    peer::bench_chain(c, &s, STEPS);
 
     let (mut world, ball) = rapier_world(&s);
     c.bench_function("peers/rapier2d RopeJoint", |b| {

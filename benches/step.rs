@@ -136,17 +136,7 @@ fn effects(c: &mut Criterion) {
 
 /// The peer chain: 32 particles, 10 relaxation passes a frame.
 fn chain(c: &mut Criterion) {
-    let s = pendulum(false);
-    let chain = peer::Chain::new(&s, 32);
-    c.bench_function("peers/jakobsen chain 32x10", |b| {
-        b.iter(|| {
-            let mut ch = chain.clone();
-            for _ in 0..STEPS {
-                ch.step(10);
-            }
-            black_box(ch.end())
-        })
-    });
+    peer::bench_chain(c, &pendulum(false), STEPS);
 }
 
 criterion_group!(benches, step_taut, step_slack, points, effects, chain);

@@ -102,6 +102,22 @@ impl SimReal for FixedI16F16 {
     }
 }
 
+/// Benches the 32-particle chain with 10 relaxation passes a frame on rope
+/// 0 of `s`, `steps` frames an iteration (one definition for every bench
+/// that sets it beside the others).
+pub fn bench_chain(c: &mut criterion::Criterion, s: &Scene, steps: usize) {
+    let chain = Chain::new(s, 32);
+    c.bench_function("peers/jakobsen chain 32x10", |b| {
+        b.iter(|| {
+            let mut ch = chain.clone();
+            for _ in 0..steps {
+                ch.step(10);
+            }
+            std::hint::black_box(ch.end())
+        })
+    });
+}
+
 /// A Jakobsen (2001) rope: `n` Verlet particles from the scene's rope 0's
 /// end A to end B, particle 0 pinned, relaxed by distance constraints.
 #[derive(Clone, Debug)]
