@@ -38,7 +38,9 @@
 //!
 //! The rope is generic over its number system ([`Real`]: [`Fx`] here; f64
 //! and an operation counter in the harness), its [`Metric`] and its
-//! reciprocal method ([`Recip`]); each combination is monomorphised.
+//! reciprocal method ([`Recip`]); each combination is monomorphised. The pairs
+//! the project ships are one table, [`Variant`], turned into types by
+//! [`with_variant!`].
 //!
 //! # Feature flags
 //!
@@ -65,6 +67,7 @@ pub mod real;
 pub mod recip;
 pub mod rope;
 pub mod rsqrt;
+pub mod variant;
 pub mod vec2;
 
 pub use error::Error;
@@ -76,4 +79,5 @@ pub use points::Points;
 pub use real::{FxInv, Real};
 pub use recip::{IntTable, LinLut, Lut, Recip};
 pub use rope::{Config, FxRope, Reel, Rope, Side, Solve};
+pub use variant::{MetricId, RecipId, Variant};
 pub use vec2::Vec2;
