@@ -95,7 +95,7 @@ impl fmt::Display for RecipId {
 macro_rules! table {
     ($d:tt $( $(#[$doc:meta])* $name:ident = $label:literal, $metric:ident, $recip:expr, $m:ty, $r:ty; )*) => {
         /// A (metric, reciprocal) pair: one row of the table.
-        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
         #[repr(u8)]
         pub enum Variant {
             $( $(#[$doc])* $name, )*
@@ -161,6 +161,7 @@ macro_rules! table {
 
 table! { $
     /// Exact square root, reciprocal table of 256 with one Newton–Raphson step (the default).
+    #[default]
     Magnitude = "magnitude+lut256+1", Magnitude, RecipId::Lut { entries: 256, nr: 1 },
         crate::Magnitude, crate::Lut<256, 1>;
     /// Exact square root, the source material's integer table.
@@ -246,12 +247,6 @@ impl Variant {
     #[must_use]
     pub fn from_name(name: &str) -> Option<Self> {
         Self::ALL.into_iter().find(|v| v.name() == name)
-    }
-}
-
-impl Default for Variant {
-    fn default() -> Self {
-        Self::Magnitude
     }
 }
 
