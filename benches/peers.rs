@@ -20,11 +20,11 @@ use std::hint::black_box;
 use criterion::{Criterion, criterion_group, criterion_main};
 use rapier2d::prelude::*;
 use umirope::{Fx, LinLut, Lut, MagnitudeLin, MagnitudeLut};
-use umirope_harness::reference::RefRope;
+use umirope_harness::backend::build_rope;
 use umirope_harness::scene::{load, scenes_dir};
 use umirope_harness::sim::reference_rope;
 use umirope_harness::spec::Scene;
-use umirope_harness::variant::build_rope;
+use umirope_reference::RefRope;
 
 #[allow(dead_code)] // the I16F16 peer is timed in benches/step.rs
 mod peer;

@@ -20,12 +20,12 @@ use glam::DVec2;
 use umirope::{
     Fx, IntTable, LinLut, Lut, Magnitude, MagnitudeLin, MagnitudeLut, Manhattan, Metric, Octagonal, Recip, Rope,
 };
+use umirope_harness::backend::{CAPACITY, build_rope};
 use umirope_harness::num::{F64, SimReal};
-use umirope_harness::reference::RefRope;
 use umirope_harness::scene::{load, scenes_dir};
 use umirope_harness::sim::reference_rope;
 use umirope_harness::spec::Scene;
-use umirope_harness::variant::{CAPACITY, build_rope};
+use umirope_reference::RefRope;
 
 mod peer;
 

@@ -8,6 +8,7 @@
 //! `cargo test --test determinism -- --nocapture`.
 
 use umirope::Fx;
+use umirope_harness::hash::Fnv;
 use umirope_harness::scene::{load, scenes_dir};
 use umirope_harness::sim::run;
 
@@ -29,13 +30,8 @@ const GOLDEN: &[(&str, u64)] = &[
 fn trace_hash(file: &str) -> u64 {
     let scene = load(scenes_dir().join(file)).expect("loads");
     let frames = run::<Fx>(&scene, 600).expect("builds");
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    let mut eat = |x: i32| {
-        for byte in x.to_le_bytes() {
-            h ^= u64::from(byte);
-            h = h.wrapping_mul(0x0100_0000_01b3);
-        }
-    };
+    let mut h = Fnv::new();
+    let mut eat = |x: i32| h.eat_i32(x);
     for frame in &frames {
         for s in frame {
             let (a, b) = (s.a_bits.expect("16.16"), s.b_bits.expect("16.16"));
@@ -44,7 +40,7 @@ fn trace_hash(file: &str) -> u64 {
             }
         }
     }
-    h
+    h.0
 }
 
 #[test]

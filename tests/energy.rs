@@ -2,88 +2,36 @@
 //! periods and its period, for the f64 reference, the core in f64 and the
 //! core in 16.16, each with the bound that mode meets written here.
 //!
-//! The pendulum: pivot (end A) locked at the origin, L = 100 px,
-//! g = 0.25 px/frame², friction off, released from rest at θ₀. Energy is
-//! read off the amplitude of the last period, `E ∝ 1 − cos θ`, which needs
-//! no velocity estimate; the period from zero crossings over 10 periods.
+//! The pendulum ([`Pendulum::STANDARD`]): pivot (end A) locked at the
+//! origin, L = 100 px, g = 0.25 px/frame², friction off, released from rest
+//! at θ₀, measured by the harness's one swing measurement (as the report's
+//! energy column is).
 
-use glam::DVec2;
-use umirope::{Config, End, Fx, Lut, Magnitude, MagnitudeLut, Metric, Recip, Rope, Solve, Vec2};
+use umirope::{Fx, Lut, Magnitude, MagnitudeLut, Metric, Recip, Solve};
+use umirope_harness::measure::swing::{self as swing, Pendulum};
 use umirope_harness::num::{F64, SimReal};
-use umirope_harness::reference::{RefEnd, RefMetric, RefRope, RefSolve};
+use umirope_reference::RefSolve;
 
-const L: f64 = 100.0;
-const G: f64 = 0.25;
-
-/// The pendulum period at amplitude θ₀ (series to θ₀⁴).
-fn period(theta0: f64) -> f64 {
-    2.0 * std::f64::consts::PI * (L / G).sqrt() * (1.0 + theta0.powi(2) / 16.0 + 11.0 * theta0.powi(4) / 3072.0)
-}
-
-/// What a run measured.
+/// What a run measured (the harness's measurement, unwrapped: every run
+/// here swings).
 #[derive(Debug)]
 struct Swing {
     /// Energy kept after 10 periods: `(1 − cos θ_last)/(1 − cos θ₀)`.
     energy: f64,
-    /// Mean period over the run divided by [`period`].
+    /// Mean period over the run divided by the formula's.
     period_ratio: f64,
 }
 
-/// Runs 10 periods of `step`, which advances one frame and returns the
-/// free end's position relative to the pivot.
-fn measure(theta0: f64, mut step: impl FnMut() -> DVec2) -> Swing {
-    let t = period(theta0);
-    let frames = (t * 10.0).ceil() as usize;
-    let mut last_amp = 0.0f64;
-    let mut crossings = Vec::new();
-    let mut prev = step();
-    for f in 1..frames {
-        let p = step();
-        if f as f64 > frames as f64 - t {
-            last_amp = last_amp.max(p.x.atan2(p.y).abs());
-        }
-        if (prev.x < 0.0) != (p.x < 0.0) {
-            // interpolated crossing time
-            crossings.push(f as f64 - 1.0 + prev.x / (prev.x - p.x));
-        }
-        prev = p;
-    }
-    let half_periods = (crossings.len() - 1) as f64;
-    let mean = (crossings[crossings.len() - 1] - crossings[0]) / half_periods * 2.0;
-    Swing { energy: (1.0 - last_amp.cos()) / (1.0 - theta0.cos()), period_ratio: mean / t }
-}
-
-fn start(theta0: f64) -> DVec2 {
-    DVec2::new(L * theta0.sin(), L * theta0.cos())
+fn swung(s: swing::Swing) -> Swing {
+    Swing { energy: s.energy.expect("it swings"), period_ratio: s.period_ratio.expect("it swings") }
 }
 
 fn reference(theta0: f64, solve: RefSolve, substeps: u32) -> Swing {
-    let mut r = RefRope::new(RefEnd::locked(DVec2::ZERO), RefEnd::free(start(theta0)), L, RefMetric::Magnitude)
-        .with_solve(solve)
-        .with_gravity(DVec2::new(0.0, G));
-    r.substeps = substeps;
-    measure(theta0, || {
-        r.step();
-        r.b.pos
-    })
+    swung(Pendulum::STANDARD.reference(theta0, solve, substeps))
 }
 
 fn core<N: SimReal, M: Metric, R: Recip>(theta0: f64, solve: Solve<N>, substeps: Option<u8>) -> Swing {
-    let n = |x: f64| N::from_f64(x).expect("in range");
-    let p = start(theta0);
-    let mut cfg = Config::default().with_solve(solve).with_gravity(Vec2::new(n(0.0), n(G)));
-    cfg.substeps = substeps;
-    let mut r = Rope::<N, M, R, 4>::new(
-        End::locked(Vec2::new(n(0.0), n(0.0))),
-        End::free(Vec2::new(n(p.x), n(p.y))),
-        n(L),
-        cfg,
-    )
-    .expect("valid");
-    measure(theta0, || {
-        r.step();
-        DVec2::new(r.b().pos.x.to_f64(), r.b().pos.y.to_f64())
-    })
+    swung(Pendulum::STANDARD.core::<N, M, R>(theta0, solve, substeps))
 }
 
 fn deg(d: f64) -> f64 {

@@ -3,40 +3,26 @@
 //! end that never moves — on the asset scenes the CLI runs.
 
 use umirope::Fx;
+use umirope_harness::backend::Snapshot;
+use umirope_harness::measure::swing::{self, mean_period};
 use umirope_harness::scene::{load, scenes_dir};
 use umirope_harness::sim::{run, run_reference};
 use umirope_harness::spec::Scene;
-use umirope_harness::variant::Snapshot;
 
 fn scene(file: &str) -> Scene {
     load(scenes_dir().join(file)).expect("loads")
 }
 
-/// The mean period of rope 0's swing over its first `n` periods, from
-/// interpolated zero crossings of `x_B − x_A`.
+/// The mean period of rope 0's swing over its first `n` periods.
 fn measured_period(frames: &[Vec<Snapshot>], n: usize) -> f64 {
-    let mut crossings = Vec::new();
-    let rel = |f: &Vec<Snapshot>| f[0].b[0] - f[0].a[0];
-    for (i, w) in frames.windows(2).enumerate() {
-        let (p, q) = (rel(&w[0]), rel(&w[1]));
-        if (p < 0.0) != (q < 0.0) {
-            crossings.push(i as f64 + p / (p - q));
-        }
-        if crossings.len() > 2 * n {
-            break;
-        }
-    }
-    assert!(crossings.len() > 2 * n, "swung {} half periods", crossings.len());
-    (crossings[2 * n] - crossings[0]) / n as f64
+    mean_period(frames, 0, n).unwrap_or_else(|| panic!("swung fewer than {n} periods"))
 }
 
-/// `2π√(L/g) · (1 + θ₀²/16 + 11θ₀⁴/3072)`.
+/// `2π√(L/g) · (1 + θ₀²/16 + 11θ₀⁴/3072)` for rope 0 of `scene`.
 fn pendulum_period(scene: &Scene) -> f64 {
     let r = &scene.ropes[0];
     let (dx, dy) = (r.b.pos[0] - r.a.pos[0], r.b.pos[1] - r.a.pos[1]);
-    let theta0 = dx.atan2(dy);
-    let (l, g) = (r.length, scene.gravity[1]);
-    2.0 * std::f64::consts::PI * (l / g).sqrt() * (1.0 + theta0.powi(2) / 16.0 + 11.0 * theta0.powi(4) / 3072.0)
+    swing::pendulum_period(r.length, scene.gravity[1], dx.atan2(dy))
 }
 
 /// The pendulum keeps its period within 0.5% of the formula, in the

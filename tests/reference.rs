@@ -3,11 +3,11 @@
 //! within bounds justified below.
 
 use umirope::Fx;
+use umirope_harness::backend::Snapshot;
 use umirope_harness::num::F64;
 use umirope_harness::scene::{asset_scenes, load, quantised};
 use umirope_harness::sim::{run, run_reference};
 use umirope_harness::spec::Scene;
-use umirope_harness::variant::Snapshot;
 
 const FRAMES: u32 = 600;
 

@@ -8,9 +8,10 @@
 
 use proptest::prelude::*;
 use umirope::Fx;
+use umirope_harness::backend::{CAPACITY, SimRope};
 use umirope_harness::num::SimReal;
 use umirope_harness::spec::{Effect, EndSpec, MetricKind, RecipKind, RopeSpec, Scene, SolveSpec, View};
-use umirope_harness::variant::{CAPACITY, SimRope, build};
+use umirope_harness::variant::build;
 
 const EDGE: f64 = 16383.99;
 
@@ -121,7 +122,7 @@ fn in_domain(r: &dyn SimRope) -> bool {
 /// potential `−g·y` (y is down), with `y` read at the rope's set length
 /// (B pulled back onto the circle of radius `L` about A if it sits past
 /// it), so a solve's leftover stretch is not counted as lost height.
-fn energy(r: &dyn SimRope, prev: &umirope_harness::variant::Snapshot, g: f64) -> f64 {
+fn energy(r: &dyn SimRope, prev: &umirope_harness::backend::Snapshot, g: f64) -> f64 {
     let s = r.snapshot();
     let ke = 0.5 * ((s.b[0] - prev.b[0]).powi(2) + (s.b[1] - prev.b[1]).powi(2));
     let (dx, dy) = (s.b[0] - s.a[0], s.b[1] - s.a[1]);

@@ -1,6 +1,6 @@
 //! Issue test 5: the wrapping scenes run on the 16.16 core through the
 //! wrap crate and on the f64 reference with its own f64 wrapping
-//! (`umirope_harness::refwrap`, written apart from the wrap crate) agree on
+//! (`umirope_reference::wrap`, written apart from the wrap crate) agree on
 //! the sequence of wrap/unwrap events — which end, which corner, wrap or
 //! unwrap — and on each event's frame within ±1.
 //!
@@ -10,10 +10,11 @@
 //! the two-free-ends scene one frame apart.
 
 use umirope::Fx;
-use umirope_harness::refwrap;
+use umirope_harness::backend::reference::run_events;
+use umirope_harness::backend::{WrapKind, WrapLog};
 use umirope_harness::scene::{load, quantised, scenes_dir};
 use umirope_harness::sim::Sim;
-use umirope_harness::wrapping::{WrapKind, WrapLog};
+use umirope_reference::RefWrapKind;
 
 /// (scene, frames compared).
 const WINDOW: &[(&str, u32)] = &[
@@ -47,9 +48,9 @@ fn fixed_events(file: &str, frames: u32) -> Vec<(u32, bool, bool, [f64; 2])> {
 
 fn reference_events(file: &str, frames: u32) -> Vec<(u32, bool, bool, [f64; 2])> {
     let scene = quantised(&load(scenes_dir().join(file)).expect("loads"));
-    refwrap::run_events(&scene, frames)[0]
+    run_events(&scene, frames)[0]
         .iter()
-        .map(|e| (e.frame, e.a_side, e.kind == WrapKind::Wrapped, e.corner))
+        .map(|e| (e.frame, e.a_side, e.kind == RefWrapKind::Wrapped, e.corner))
         .collect()
 }
 

@@ -9,9 +9,9 @@ use std::fmt::Write as _;
 use std::process::Command;
 
 use umirope::{Config, End, Fx, Lut, Magnitude, Manhattan, Metric, Recip, Rope, Vec2, fx};
+use umirope_harness::backend::build_rope;
 use umirope_harness::scene;
 use umirope_harness::spec::{Effect, MetricKind, RecipKind, SolveSpec};
-use umirope_harness::variant::build_rope;
 
 /// The frames `seed_grid.ron` runs.
 const FRAMES: u32 = 600;

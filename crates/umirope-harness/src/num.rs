@@ -13,6 +13,8 @@ use std::ops::{Add, Mul, Neg, Sub};
 
 use umirope::{Fx, Op, Ops, Real, Vec2};
 
+pub use crate::counts::OpCounts;
+
 /// A number system as the harness sees it: a core [`Real`] that can be
 /// made from and read back as a scene's f64 values.
 pub trait SimReal: Real + 'static {
@@ -182,104 +184,6 @@ impl SimReal for F64 {
     #[inline]
     fn bits(self) -> Option<i32> {
         None
-    }
-}
-
-/// Operation counts, by kind.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, serde::Serialize)]
-pub struct OpCounts {
-    /// 32×32 multiplies.
-    pub mul_full: u64,
-    /// 32×16 multiplies.
-    pub mul_half: u64,
-    /// 16×16 multiplies.
-    pub mul_narrow: u64,
-    /// Divides.
-    pub div: u64,
-    /// Adds and subtracts.
-    pub add: u64,
-    /// Shifts.
-    pub shift: u64,
-    /// Bits shifted in all.
-    pub shift_bits: u64,
-    /// SNES cycles of those shifts, each charged by its own distance
-    /// ([`crate::cost::shift_cycles`]).
-    pub shift_cycles: u64,
-    /// Compares, min/max, abs.
-    pub cmp: u64,
-    /// Leading-zero counts.
-    pub clz: u64,
-    /// Table lookups.
-    pub lookup: u64,
-    /// Square-root loops.
-    pub sqrt_loop: u64,
-}
-
-impl std::ops::AddAssign for OpCounts {
-    #[inline]
-    fn add_assign(&mut self, b: Self) {
-        self.mul_full += b.mul_full;
-        self.mul_half += b.mul_half;
-        self.mul_narrow += b.mul_narrow;
-        self.div += b.div;
-        self.add += b.add;
-        self.shift += b.shift;
-        self.shift_bits += b.shift_bits;
-        self.shift_cycles += b.shift_cycles;
-        self.cmp += b.cmp;
-        self.clz += b.clz;
-        self.lookup += b.lookup;
-        self.sqrt_loop += b.sqrt_loop;
-    }
-}
-
-impl OpCounts {
-    /// Every count divided by `n` (rounded up): totals over `n` frames as
-    /// a per-frame figure. `n = 0` leaves the counts as they are.
-    #[must_use]
-    pub fn per(&self, n: u64) -> Self {
-        let d = |x: u64| x.div_ceil(n.max(1));
-        Self {
-            mul_full: d(self.mul_full),
-            mul_half: d(self.mul_half),
-            mul_narrow: d(self.mul_narrow),
-            div: d(self.div),
-            add: d(self.add),
-            shift: d(self.shift),
-            shift_bits: d(self.shift_bits),
-            shift_cycles: d(self.shift_cycles),
-            cmp: d(self.cmp),
-            clz: d(self.clz),
-            lookup: d(self.lookup),
-            sqrt_loop: d(self.sqrt_loop),
-        }
-    }
-
-    /// All multiplies.
-    #[must_use]
-    pub fn muls(&self) -> u64 {
-        self.mul_full + self.mul_half + self.mul_narrow
-    }
-
-    #[inline]
-    fn record(&mut self, op: Op) {
-        match op {
-            Op::MulFull => self.mul_full += 1,
-            Op::MulHalf => self.mul_half += 1,
-            Op::MulNarrow => self.mul_narrow += 1,
-            Op::Div => self.div += 1,
-            Op::Add => self.add += 1,
-            Op::Shift(b) => {
-                self.shift += 1;
-                self.shift_bits += u64::from(b);
-                self.shift_cycles += crate::cost::shift_cycles(u64::from(b));
-            }
-            Op::Cmp => self.cmp += 1,
-            Op::Clz => self.clz += 1,
-            Op::Lookup(_) => self.lookup += 1,
-            Op::SqrtLoop => self.sqrt_loop += 1,
-            _ => {}
-        }
     }
 }
 

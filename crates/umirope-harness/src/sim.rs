@@ -13,23 +13,24 @@
 //! # The reference rope of a scene
 //!
 //! [`reference_rope`] builds a [`RefRope`] by the same effects rule as
-//! [`variant::config`]: only the effects the scene lists are on, a
+//! [`crate::backend::config`]: only the effects the scene lists are on, a
 //! `Reel` effect without a rope `reel` gets limits `[1, 32767]` at rate 0,
 //! and `Substeps` runs `substeps` steps a frame.
-//! The reference is exact, so `MagnitudeLut` maps to `Magnitude`, and the
+//! The reference is exact, so `MagnitudeLut` and `MagnitudeLin` map to `Magnitude`, and the
 //! reciprocal method has no counterpart. Points are pushed after the rope is
 //! made, exactly as the core ropes are built; on both sides a push moves the
 //! spring's `len_prev` by the length it adds, so a pulley is not read as a
 //! stretch on the first frame.
 
-use glam::DVec2;
+use umirope_reference::{RefRope, RefScenery, RefWrapRope};
 
+pub use crate::backend::reference::{ref_metric, ref_snapshot, reference_rope};
+use crate::backend::reference::{ref_scenery, ref_wrap_rope};
+use crate::backend::{SimRope, Snapshot, wrapping};
+use crate::error::BuildError;
 use crate::num::SimReal;
-use crate::reference::{RefEnd, RefMetric, RefReel, RefRope, RefSolve};
-use crate::refwrap::{RefScenery, RefWrapRope};
-use crate::scene::{apply_reel_program, reel_cues};
-use crate::spec::{Effect, EndSpec, MetricKind, ReelSpec, Scene, SolveSpec};
-use crate::variant::{self, BuildError, SimRope, Snapshot};
+use crate::spec::Scene;
+use crate::variant;
 
 /// A scene running on core ropes.
 pub struct Sim<'s> {
@@ -95,8 +96,23 @@ pub fn run<N: SimReal>(scene: &Scene, frames: u32) -> Result<Vec<Vec<Snapshot>>,
     Ok(out)
 }
 
+/// Applies the reel program's cues for frame `frame` to core ropes (see
+/// [`Scene::reel_cues`]); call it before that frame's step.
+///
+/// # Errors
+/// A rate the core rejects (none in a loaded scene); the cues before it
+/// are applied.
+pub fn apply_reel_program(scene: &Scene, frame: u32, ropes: &mut [Box<dyn SimRope>]) -> Result<(), BuildError> {
+    for (i, rate) in scene.reel_cues(frame) {
+        if let Some(rope) = ropes.get_mut(i) {
+            rope.set_reel_rate(rate)?;
+        }
+    }
+    Ok(())
+}
+
 /// A scene running on the f64 reference — with the reference's own f64
-/// wrapping ([`crate::refwrap`]) when the scene wraps.
+/// wrapping ([`umirope_reference::wrap`]) when the scene wraps.
 #[derive(Clone, Debug)]
 pub struct RefSim<'s> {
     scene: &'s Scene,
@@ -109,9 +125,9 @@ impl<'s> RefSim<'s> {
     /// Every rope of `scene` as a reference rope, at state 0.
     #[must_use]
     pub fn new(scene: &'s Scene) -> Self {
-        let wrapping = crate::wrapping::wraps(scene).then(|| {
-            let ropes: Vec<RefWrapRope> = (0..scene.ropes.len()).map(|i| RefWrapRope::new(scene, i)).collect();
-            (RefScenery::new(&scene.scenery), ropes)
+        let wrapping = wrapping::wraps(scene).then(|| {
+            let ropes: Vec<RefWrapRope> = (0..scene.ropes.len()).map(|i| ref_wrap_rope(scene, i)).collect();
+            (ref_scenery(scene), ropes)
         });
         let ropes = match &wrapping {
             Some((_, w)) => w.iter().map(|w| w.rope.clone()).collect(),
@@ -135,7 +151,7 @@ impl<'s> RefSim<'s> {
     /// One frame: this frame's reel cues, then every rope's step.
     pub fn step(&mut self) {
         if let Some((scenery, wraps)) = &mut self.wrapping {
-            for (i, rate) in reel_cues(self.scene, self.frame) {
+            for (i, rate) in self.scene.reel_cues(self.frame) {
                 wraps[i].rope.set_reel_rate(rate);
             }
             for (w, r) in wraps.iter_mut().zip(&mut self.ropes) {
@@ -143,7 +159,7 @@ impl<'s> RefSim<'s> {
                 r.clone_from(&w.rope);
             }
         } else {
-            for (i, rate) in reel_cues(self.scene, self.frame) {
+            for (i, rate) in self.scene.reel_cues(self.frame) {
                 self.ropes[i].set_reel_rate(rate);
             }
             for rope in &mut self.ropes {
@@ -172,78 +188,6 @@ pub fn run_reference(scene: &Scene, frames: u32) -> Vec<Vec<Snapshot>> {
         out.push(sim.snapshots());
     }
     out
-}
-
-fn dvec(v: [f64; 2]) -> DVec2 {
-    DVec2::new(v[0], v[1])
-}
-
-fn ref_end(e: &EndSpec) -> RefEnd {
-    if e.locked { RefEnd::locked(dvec(e.pos)) } else { RefEnd::free(dvec(e.pos)).with_velocity(dvec(e.vel)) }
-}
-
-/// The metric the exact reference uses for a rope's metric.
-#[must_use]
-pub fn ref_metric(m: MetricKind) -> RefMetric {
-    match m {
-        MetricKind::Magnitude | MetricKind::MagnitudeLut => RefMetric::Magnitude,
-        MetricKind::Manhattan => RefMetric::Manhattan,
-        MetricKind::Octagonal => RefMetric::Octagonal,
-    }
-}
-
-/// Rope `i` of `scene` as an f64 reference rope, with the scene's values as
-/// written (no quantisation, no range checks: validate the scene first).
-///
-/// # Panics
-/// If `i` is not a rope index of `scene`.
-#[must_use]
-pub fn reference_rope(scene: &Scene, i: usize) -> RefRope {
-    let spec = &scene.ropes[i];
-    let on = |e| scene.effects.contains(&e);
-    let mut rope = RefRope::new(ref_end(&spec.a), ref_end(&spec.b), spec.length, ref_metric(spec.metric));
-    if on(Effect::Gravity) {
-        rope.gravity = Some(dvec(scene.gravity));
-    }
-    if on(Effect::Friction) {
-        rope.friction = Some(scene.friction);
-    }
-    if on(Effect::Constraint) {
-        rope.solve = Some(match spec.solve {
-            SolveSpec::Rigid => RefSolve::Rigid,
-            SolveSpec::Arc => RefSolve::Arc,
-            SolveSpec::Fraction(f) => RefSolve::Fraction(f),
-            SolveSpec::Spring { stiffness, damping } => RefSolve::Spring { stiffness, damping },
-        });
-    }
-    if on(Effect::Substeps) {
-        rope.substeps = scene.substeps.max(1);
-    }
-    if on(Effect::Reel) {
-        // the same default as `variant::config`
-        let r = spec.reel.unwrap_or(ReelSpec { rate: 0.0, min: 1.0, max: 32767.0 });
-        rope.reel = Some(RefReel { rate: r.rate, min: r.min, max: r.max });
-    }
-    for &p in &spec.points {
-        rope.push_back(dvec(p));
-    }
-    rope
-}
-
-/// A reference rope's state as a [`Snapshot`] (no raw bits).
-#[must_use]
-pub fn ref_snapshot(r: &RefRope) -> Snapshot {
-    Snapshot {
-        a: r.a.pos.to_array(),
-        b: r.b.pos.to_array(),
-        a_bits: None,
-        b_bits: None,
-        length: r.length,
-        measured: r.measured_length(),
-        length_bits: None,
-        measured_bits: None,
-        points: r.points.iter().map(|p| p.to_array()).collect(),
-    }
 }
 
 /// The true Euclidean length of a snapshot's polyline A → points → B (px),

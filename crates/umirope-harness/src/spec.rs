@@ -2,10 +2,13 @@
 //!
 //! These are plain serde types (f64, as a human writes them). The
 //! [`crate::variant`] module turns a [`RopeSpec`] into a core rope of the
-//! requested variant (quantising to 16.16 and validating), and the
-//! [`crate::reference`] module into an f64 reference rope.
+//! requested variant (quantising to 16.16 and validating), and
+//! [`crate::backend::reference`] into an f64 reference rope.
+
+use std::fmt;
 
 use serde::{Deserialize, Serialize};
+use umirope::{MetricId, RecipId, Variant};
 
 /// A whole scene file.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -225,8 +228,12 @@ pub enum MetricKind {
     /// Exact Euclidean (integer square root).
     #[default]
     Magnitude,
-    /// Euclidean by the reciprocal-square-root table sized by `recip`.
+    /// Euclidean by the reciprocal-square-root table sized by `recip`
+    /// (a `Lut`).
     MagnitudeLut,
+    /// Euclidean by the folded reciprocal-square-root table sized by
+    /// `recip` (a `Folded`).
+    MagnitudeLin,
     /// `|x| + |y|`.
     Manhattan,
     /// `max(M, 7/8·M + 1/2·m)`.
@@ -243,6 +250,12 @@ pub enum RecipKind {
         entries: u32,
         /// 0, 1 or 2.
         nr: u32,
+    },
+    /// A table of `entries` with one Newton–Raphson step folded into its
+    /// coefficients (one multiply).
+    Folded {
+        /// 256.
+        entries: u32,
     },
     /// The source material's table `1/n` by whole-px length (256 entries).
     IntTable,
@@ -285,4 +298,119 @@ pub struct ReelSpec {
     pub min: f64,
     /// Longest set length, px.
     pub max: f64,
+}
+
+impl MetricKind {
+    /// The core's name for this metric.
+    #[must_use]
+    pub const fn id(self) -> MetricId {
+        match self {
+            Self::Magnitude => MetricId::Magnitude,
+            Self::MagnitudeLut => MetricId::MagnitudeLut,
+            Self::MagnitudeLin => MetricId::MagnitudeLin,
+            Self::Manhattan => MetricId::Manhattan,
+            Self::Octagonal => MetricId::Octagonal,
+        }
+    }
+
+    /// The scene's name for a core metric.
+    #[must_use]
+    pub const fn from_id(id: MetricId) -> Self {
+        match id {
+            MetricId::Magnitude => Self::Magnitude,
+            MetricId::MagnitudeLut => Self::MagnitudeLut,
+            MetricId::MagnitudeLin => Self::MagnitudeLin,
+            MetricId::Manhattan => Self::Manhattan,
+            MetricId::Octagonal => Self::Octagonal,
+        }
+    }
+}
+
+impl RecipKind {
+    /// The core's name for this reciprocal method, if its sizes fit one.
+    #[must_use]
+    pub fn id(self) -> Option<RecipId> {
+        Some(match self {
+            Self::Lut { entries, nr } => {
+                RecipId::Lut { entries: u16::try_from(entries).ok()?, nr: u8::try_from(nr).ok()? }
+            }
+            Self::Folded { entries } => RecipId::Folded { entries: u16::try_from(entries).ok()? },
+            Self::IntTable => RecipId::IntTable { entries: 256 },
+        })
+    }
+
+    /// The scene's name for a core reciprocal method.
+    #[must_use]
+    pub fn from_id(id: RecipId) -> Self {
+        match id {
+            RecipId::Lut { entries, nr } => Self::Lut { entries: entries.into(), nr: nr.into() },
+            RecipId::Folded { entries } => Self::Folded { entries: entries.into() },
+            RecipId::IntTable { .. } => Self::IntTable,
+        }
+    }
+}
+
+/// The pairs a rope may name, as a scene writes them (for error messages).
+#[must_use]
+pub fn variant_choices() -> String {
+    Variant::ALL
+        .iter()
+        .map(|v| format!("{:?} + {:?}", MetricKind::from_id(v.metric()), RecipKind::from_id(v.recip())))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+impl RopeSpec {
+    /// The row of the core's variant table this rope's `metric` and `recip`
+    /// name, if the table has it.
+    #[must_use]
+    pub fn variant(&self) -> Option<Variant> {
+        Variant::find(self.metric.id(), self.recip.id()?)
+    }
+}
+
+impl fmt::Display for MetricKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.id().fmt(f)
+    }
+}
+
+impl fmt::Display for RecipKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.id() {
+            Some(id) => id.fmt(f),
+            None => write!(f, "{self:?}"),
+        }
+    }
+}
+
+impl fmt::Display for SolveSpec {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Self::Rigid => f.write_str("Rigid"),
+            Self::Arc => f.write_str("Arc"),
+            Self::Fraction(x) => write!(f, "Fraction({x})"),
+            Self::Spring { stiffness, damping } => write!(f, "Spring(k={stiffness}, c={damping})"),
+        }
+    }
+}
+
+impl Scene {
+    /// The reel program's changes before frame `frame` (0-based: frame `f` is
+    /// the step from state `f` to state `f + 1`), as `(rope index, rate)`, in
+    /// file order, with a cue for all ropes expanded to each. Empty unless the
+    /// scene lists [`Effect::Reel`]; cues naming a rope the scene does not have
+    /// are skipped (a loaded scene has none: [`crate::scene::validate`] rejects them).
+    pub fn reel_cues(&self, frame: u32) -> impl Iterator<Item = (usize, f64)> + '_ {
+        let n = self.ropes.len();
+        let on = self.effects.contains(&Effect::Reel);
+        self.reel_program.iter().filter(move |c| on && c.frame == frame).flat_map(move |c| {
+            let ropes = match c.rope {
+                Some(i) if i < n => i..i + 1,
+                Some(_) => 0..0,
+                None => 0..n,
+            };
+            ropes.map(move |i| (i, c.rate))
+        })
+    }
 }

@@ -17,7 +17,6 @@
 //!   parry only says where to look.
 //! - [`EndCollision`]: the optional effect that stops a free end at a
 //!   surface, or slides it along.
-//! - [`scenes`]: the wrapping scenes, built in Rust.
 //!
 //! ```
 //! use umirope::{Config, End, FxRope, Side, Vec2, fx};
@@ -83,7 +82,6 @@
 pub mod collide;
 pub mod orient;
 pub mod scenery;
-pub mod scenes;
 pub mod wrap;
 
 pub use collide::EndCollision;

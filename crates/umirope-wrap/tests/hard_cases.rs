@@ -222,20 +222,9 @@ fn a_concave_corner_never_holds_the_rope() {
 #[test]
 fn golden_hash_of_the_post_winding() {
     use std::hash::{Hash, Hasher};
-    /// FNV-1a: fixed, unlike the standard library's hasher.
-    struct Fnv(u64);
-    impl Hasher for Fnv {
-        fn finish(&self) -> u64 {
-            self.0
-        }
-        fn write(&mut self, bytes: &[u8]) {
-            for &b in bytes {
-                self.0 = (self.0 ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
-            }
-        }
-    }
-    let scene = umirope_wrap::scenes::post_winding(4);
-    let mut h = Fnv(0xcbf2_9ce4_8422_2325);
+    use umirope_harness::hash::Fnv;
+    let scene = common::scenes::post_winding(4);
+    let mut h = Fnv::new();
     scene
         .run::<32>(|f| {
             f.rope.hash(&mut h);

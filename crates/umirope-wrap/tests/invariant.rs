@@ -88,7 +88,7 @@ fn build(s: &Swing) -> Option<(Scenery, WrapRope<umirope::Magnitude, umirope::Lu
     if s.bouncy {
         cfg = cfg.with_solve(Solve::Fraction(fx!(0.2)));
     }
-    let len = umirope_wrap::scenes::distance(hook, bob);
+    let len = common::scenes::distance(hook, bob);
     let rope = FxRope::<32>::new(End::locked(hook), End::free(bob).with_velocity(vel), len, cfg).ok()?;
     let mode = if s.stop { EndCollision::Stop } else { EndCollision::Slide };
     Some((scenery, WrapRope::new(rope).with_end_collision(Some(mode))))

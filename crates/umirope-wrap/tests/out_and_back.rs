@@ -4,9 +4,9 @@
 
 mod common;
 
+use common::scenes::{self, Drive};
 use proptest::prelude::*;
 use umirope::{Config, End, FxRope, Side, Vec2, fx};
-use umirope_wrap::scenes::{self, Drive};
 use umirope_wrap::{Event, Scenery, Shape, WrapRope};
 
 #[test]

@@ -20,7 +20,9 @@
 use std::f64::consts::PI;
 
 use umirope::Fx;
-use umirope_wrap::scenes;
+mod common;
+
+use common::scenes;
 
 fn f(x: Fx) -> f64 {
     f64::from(x.to_bits()) / 65536.0

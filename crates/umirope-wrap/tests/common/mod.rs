@@ -1,6 +1,8 @@
 //! Shared checks for the wrap tests.
 #![allow(dead_code)]
 
+pub mod scenes;
+
 use umirope::{Fx, Magnitude, Metric, NoOps, Recip, Vec2};
 use umirope_wrap::{Scenery, WrapRope};
 

@@ -37,8 +37,8 @@ use std::path::{Path, PathBuf};
 
 use font8x8::legacy::{BASIC_LEGACY, LATIN_LEGACY};
 
-use crate::spec::{MetricKind, RopeSpec, Scene, ShapeSpec, SolveSpec, View};
-use crate::variant::Snapshot;
+use umirope_harness::backend::Snapshot;
+use umirope_harness::spec::{RopeSpec, Scene, ShapeSpec, View};
 
 /// The colours the renderer draws with (`0x00RRGGBB`): high contrast on a
 /// dark background.
@@ -474,22 +474,10 @@ pub fn layout(view: &View, n: usize) -> (Vec<Cell>, Vec<usize>) {
 }
 
 /// A label for a rope from its spec: `"<metric> / <solve>"`, e.g.
-/// `"Manhattan / Fraction 0.20"`.
+/// `"Manhattan / Fraction(0.2)"`.
 #[must_use]
 pub fn default_label(spec: &RopeSpec) -> String {
-    let metric = match spec.metric {
-        MetricKind::Magnitude => "Magnitude",
-        MetricKind::MagnitudeLut => "MagnitudeLut",
-        MetricKind::Manhattan => "Manhattan",
-        MetricKind::Octagonal => "Octagonal",
-    };
-    let solve = match spec.solve {
-        SolveSpec::Rigid => "Rigid".to_string(),
-        SolveSpec::Arc => "Arc".to_string(),
-        SolveSpec::Fraction(f) => format!("Fraction {f:.2}"),
-        SolveSpec::Spring { stiffness, damping } => format!("Spring k{stiffness} c{damping}"),
-    };
-    format!("{metric} / {solve}")
+    format!("{:?} / {}", spec.metric, spec.solve)
 }
 
 /// `s` cut to at most `max` chars, ending in `..` when cut.
@@ -758,7 +746,7 @@ pub fn write_gif(path: &Path, frames: &[Canvas], delay_cs: u16) -> io::Result<()
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spec::{EndSpec, RopeSpec};
+    use umirope_harness::spec::{EndSpec, MetricKind, RopeSpec, SolveSpec};
 
     fn end(pos: [f64; 2], locked: bool) -> EndSpec {
         EndSpec { pos, vel: [0.0, 0.0], locked }
@@ -772,7 +760,7 @@ mod tests {
             length: 100.0,
             points,
             metric,
-            recip: crate::spec::RecipKind::default(),
+            recip: umirope_harness::spec::RecipKind::default(),
             solve: SolveSpec::Rigid,
             reel: None,
             collision: None,

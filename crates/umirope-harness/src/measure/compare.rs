@@ -24,11 +24,12 @@
 
 use std::fmt;
 
+use crate::backend::Snapshot;
+use crate::error::BuildError;
 use crate::num::SimReal;
 use crate::scene::quantised;
 use crate::sim::{RefSim, Sim, euclidean_length};
-use crate::spec::{MetricKind, RecipKind, RopeSpec, Scene, SolveSpec};
-use crate::variant::{BuildError, Snapshot};
+use crate::spec::{RopeSpec, Scene};
 
 /// Maximum and final values of one error over a run.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -146,27 +147,15 @@ pub fn compare<N: SimReal>(scene: &Scene, frames: u32) -> Result<Comparison, Bui
 /// A short name of a rope's variant: metric, reciprocal method, solve.
 #[must_use]
 pub fn variant_name(spec: &RopeSpec) -> String {
-    let metric = match spec.metric {
-        MetricKind::Magnitude => "Magnitude",
-        MetricKind::MagnitudeLut => "MagnitudeLut",
-        MetricKind::Manhattan => "Manhattan",
-        MetricKind::Octagonal => "Octagonal",
-    };
-    let recip = match spec.recip {
-        RecipKind::Lut { entries, nr } => format!("lut{entries}/{nr}"),
-        RecipKind::IntTable => "int256".to_string(),
-    };
-    let solve = match spec.solve {
-        SolveSpec::Rigid => "rigid".to_string(),
-        SolveSpec::Arc => "arc".to_string(),
-        SolveSpec::Fraction(f) => format!("fraction {f}"),
-        SolveSpec::Spring { stiffness, damping } => format!("spring k={stiffness} c={damping}"),
-    };
-    format!("{metric} {recip} {solve}")
+    match spec.variant() {
+        Some(v) => format!("{v} {}", spec.solve),
+        None => format!("{} {} {}", spec.metric, spec.recip, spec.solve),
+    }
 }
 
 /// `x` in a short scientific form (`0` for exactly zero).
-fn sci(x: f64) -> String {
+#[must_use]
+pub fn sci(x: f64) -> String {
     if x == 0.0 { "0".to_string() } else { format!("{x:.2e}") }
 }
 

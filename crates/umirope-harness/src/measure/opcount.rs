@@ -6,13 +6,12 @@
 //! and the slack phase (the rope only measures itself) are counted apart,
 //! because the taut phase is the real cost.
 
-use umirope::{
-    Config, End, Fx, IntTable, LinLut, Lut, Magnitude, MagnitudeLin, MagnitudeLut, Manhattan, Metric, Octagonal, Recip,
-    Rope, Vec2,
-};
+use umirope::{Config, End, Fx, Lut, Magnitude, Metric, Recip, Rope, Variant, Vec2, with_variant};
 
-use crate::cost;
+use crate::backend;
+use crate::counts as cost;
 use crate::num::{Counted, F64, OpCounts, SimReal, count};
+use crate::spec::SolveSpec;
 
 /// One variant's counts.
 #[derive(Clone, Debug, serde::Serialize)]
@@ -35,11 +34,12 @@ pub struct OpsRow {
 
 const FRAMES: usize = 64;
 
-fn pendulum<N: SimReal, M: Metric, R: Recip>(len: f64) -> Rope<Counted<N>, M, R, 64> {
+fn pendulum<N: SimReal, M: Metric, R: Recip>(len: f64, solve: SolveSpec) -> Rope<Counted<N>, M, R, 64> {
     let c = |x: f64| Counted(N::from_f64(x).unwrap_or(N::ZERO));
     let a = End::locked(Vec2::new(c(0.0), c(0.0)));
     let b = End::free(Vec2::new(c(60.0), c(80.0)));
-    let cfg = Config::rigid().with_gravity(Vec2::new(c(0.0), c(0.25)));
+    let solve = backend::solve::<Counted<N>>(solve, "solve").unwrap_or(umirope::Solve::Rigid);
+    let cfg = Config::default().with_solve(solve).with_gravity(Vec2::new(c(0.0), c(0.25)));
     match Rope::new(a, b, c(len), cfg) {
         Ok(r) => r,
         // the figures above are in range for every number system
@@ -47,12 +47,12 @@ fn pendulum<N: SimReal, M: Metric, R: Recip>(len: f64) -> Rope<Counted<N>, M, R,
     }
 }
 
-/// Counts one variant.
+/// Counts one variant, solving with `solve`.
 #[must_use]
-pub fn count_variant<N: SimReal, M: Metric, R: Recip>(name: &str) -> OpsRow {
+pub fn count_variant<N: SimReal, M: Metric, R: Recip>(name: &str, solve: SolveSpec) -> OpsRow {
     // taut: L = 100 and the end starts at 100 px, falling
-    let mut rope = pendulum::<N, M, R>(100.0);
-    let (mut solve, mut step) = (OpCounts::default(), OpCounts::default());
+    let mut rope = pendulum::<N, M, R>(100.0, solve);
+    let (mut solved, mut step) = (OpCounts::default(), OpCounts::default());
     let mut taut_frames = 0;
     for _ in 0..FRAMES {
         let ((), adv) = count(|| rope.advance());
@@ -60,13 +60,13 @@ pub fn count_variant<N: SimReal, M: Metric, R: Recip>(name: &str) -> OpsRow {
         let ((), sol) = count(|| rope.constrain());
         if taut {
             taut_frames += 1;
-            solve += sol;
+            solved += sol;
             step += adv;
             step += sol;
         }
     }
     // slack: L = 200, the end 100 px from the pivot
-    let mut slack = pendulum::<N, M, R>(200.0);
+    let mut slack = pendulum::<N, M, R>(200.0, solve);
     let mut loose = OpCounts::default();
     for _ in 0..8 {
         slack.advance();
@@ -78,7 +78,7 @@ pub fn count_variant<N: SimReal, M: Metric, R: Recip>(name: &str) -> OpsRow {
     OpsRow {
         variant: name.to_string(),
         table_bytes: M::TABLE_BYTES + if M::TABLE_BYTES > 0 { 0 } else { R::TABLE_BYTES },
-        solve_taut: solve.per(taut_frames),
+        solve_taut: solved.per(taut_frames),
         solve_slack: loose.per(8),
         step_taut,
         snes_cycles,
@@ -86,30 +86,15 @@ pub fn count_variant<N: SimReal, M: Metric, R: Recip>(name: &str) -> OpsRow {
     }
 }
 
-/// Every variant the report covers, counted.
+/// Every row of the core's variant table in 16.16, and the same algorithm
+/// in f64, counted with `solve`.
 #[must_use]
-pub fn count_all() -> Vec<OpsRow> {
-    vec![
-        count_variant::<F64, Magnitude, Lut<256, 1>>("f64 core (sqrt + divide)"),
-        count_variant::<Fx, Magnitude, Lut<256, 1>>("16.16 magnitude exact + lut256+1nr"),
-        count_variant::<Fx, Magnitude, IntTable<256>>("16.16 magnitude exact + int-table (source)"),
-        count_variant::<Fx, MagnitudeLut<16, 0>, Lut<16, 0>>("16.16 magnitude rsqrt16+0nr"),
-        count_variant::<Fx, MagnitudeLut<16, 1>, Lut<16, 1>>("16.16 magnitude rsqrt16+1nr"),
-        count_variant::<Fx, MagnitudeLut<16, 2>, Lut<16, 2>>("16.16 magnitude rsqrt16+2nr"),
-        count_variant::<Fx, MagnitudeLut<64, 0>, Lut<64, 0>>("16.16 magnitude rsqrt64+0nr"),
-        count_variant::<Fx, MagnitudeLut<64, 1>, Lut<64, 1>>("16.16 magnitude rsqrt64+1nr"),
-        count_variant::<Fx, MagnitudeLut<64, 2>, Lut<64, 2>>("16.16 magnitude rsqrt64+2nr"),
-        count_variant::<Fx, MagnitudeLut<256, 0>, Lut<256, 0>>("16.16 magnitude rsqrt256+0nr"),
-        count_variant::<Fx, MagnitudeLut<256, 1>, Lut<256, 1>>("16.16 magnitude rsqrt256+1nr"),
-        count_variant::<Fx, MagnitudeLut<256, 2>, Lut<256, 2>>("16.16 magnitude rsqrt256+2nr"),
-        count_variant::<Fx, MagnitudeLin<256>, LinLut<256>>("16.16 magnitude rsqrt256 folded"),
-        count_variant::<Fx, Manhattan, Lut<256, 0>>("16.16 manhattan + lut256+0nr"),
-        count_variant::<Fx, Manhattan, LinLut<256>>("16.16 manhattan + lut256 folded"),
-        count_variant::<Fx, Manhattan, Lut<256, 1>>("16.16 manhattan + lut256+1nr"),
-        count_variant::<Fx, Manhattan, IntTable<256>>("16.16 manhattan + int-table (source)"),
-        count_variant::<Fx, Octagonal, Lut<256, 0>>("16.16 octagonal + lut256+0nr"),
-        count_variant::<Fx, Octagonal, Lut<256, 1>>("16.16 octagonal + lut256+1nr"),
-    ]
+pub fn count_all(solve: SolveSpec) -> Vec<OpsRow> {
+    let mut rows = vec![count_variant::<F64, Magnitude, Lut<256, 1>>("f64 core (sqrt + divide)", solve)];
+    for v in Variant::ALL {
+        rows.push(with_variant!(v, M, R => count_variant::<Fx, M, R>(&format!("16.16 {v}"), solve)));
+    }
+    rows
 }
 
 /// The source material's own count of its solve, per side: one divide, two
@@ -162,6 +147,8 @@ pub fn markdown(rows: &[OpsRow]) -> String {
 
 #[cfg(test)]
 mod tests {
+    use umirope::{MagnitudeLut, Octagonal};
+
     use super::*;
 
     /// The goals of the counting report, held as figures of the real code:
@@ -170,13 +157,13 @@ mod tests {
     /// square-root loop.
     #[test]
     fn per_side_goals() {
-        let oct = count_variant::<Fx, Octagonal, Lut<256, 0>>("oct");
+        let oct = count_variant::<Fx, Octagonal, Lut<256, 0>>("oct", SolveSpec::Rigid);
         assert!(oct.solve_taut.muls() <= 3, "{:?}", oct.solve_taut);
         assert_eq!(oct.solve_taut.div, 0);
-        let eu = count_variant::<Fx, MagnitudeLut<256, 1>, Lut<256, 1>>("eu");
+        let eu = count_variant::<Fx, MagnitudeLut<256, 1>, Lut<256, 1>>("eu", SolveSpec::Rigid);
         assert!(eu.solve_taut.muls() <= 9, "{:?}", eu.solve_taut);
         assert_eq!((eu.solve_taut.div, eu.solve_taut.sqrt_loop), (0, 0));
-        let f = count_variant::<F64, Magnitude, Lut<256, 1>>("f64");
+        let f = count_variant::<F64, Magnitude, Lut<256, 1>>("f64", SolveSpec::Rigid);
         assert_eq!(f.solve_taut.div, 1, "the float solve divides once per side");
     }
 

@@ -22,12 +22,15 @@ use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
 
-use crate::compare::compare;
+use umirope_harness::backend::Snapshot;
+use umirope_harness::error::BuildError;
+use umirope_harness::measure::compare::compare;
+use umirope_harness::scene::{self, MAX_FRAMES};
+use umirope_harness::sim::Sim;
+use umirope_harness::spec::Scene;
+
+pub use crate::error::CliError;
 use crate::render;
-use crate::scene::{self, MAX_FRAMES, SceneError};
-use crate::sim::Sim;
-use crate::spec::Scene;
-use crate::variant::{BuildError, Snapshot};
 
 /// The exit code of every error.
 pub const EXIT_ERROR: u8 = 2;
@@ -89,46 +92,6 @@ struct CompareArgs {
     /// Frames to run, overriding the scene's `frames`.
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_FRAMES)))]
     frames: Option<u32>,
-}
-
-/// Why a command failed.
-#[derive(Debug)]
-#[non_exhaustive]
-pub enum CliError {
-    /// The scene could not be loaded.
-    Scene(SceneError),
-    /// A scene value the core rejected while running.
-    Build {
-        /// The scene file.
-        path: PathBuf,
-        /// What was rejected.
-        error: BuildError,
-    },
-    /// A file could not be written.
-    Write {
-        /// The file.
-        path: PathBuf,
-        /// What the system said.
-        error: io::Error,
-    },
-}
-
-impl fmt::Display for CliError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::Scene(e) => e.fmt(f),
-            Self::Build { path, error } => write!(f, "{}: {error}", path.display()),
-            Self::Write { path, error } => write!(f, "{}: cannot write: {error}", path.display()),
-        }
-    }
-}
-
-impl std::error::Error for CliError {}
-
-impl From<SceneError> for CliError {
-    fn from(e: SceneError) -> Self {
-        Self::Scene(e)
-    }
 }
 
 /// Runs the CLI on `args` (the first is the program name), printing to

@@ -1,6 +1,6 @@
-//! `refwrap`: the f64 reference for wrapping — plain f64 geometry on
-//! `glam::DVec2` around the f64 reference rope ([`RefRope`]), written apart
-//! from the wrap crate so that a bug there cannot hide here.
+//! The f64 reference for wrapping — plain f64 geometry on `glam::DVec2`
+//! around the f64 reference rope ([`RefRope`]), written apart from the
+//! wrap crate so that a bug there cannot hide here.
 //!
 //! It is the textbook rule, simpler than the wrap crate's:
 //!
@@ -30,20 +30,52 @@
 
 use glam::DVec2;
 
-use crate::reference::{RefEnd, RefRope};
-use crate::sim::reference_rope;
-use crate::spec::{CollisionSpec, Scene, ShapeSpec, SideSpec};
-use crate::wrapping::WrapKind;
+use crate::rope::{RefEnd, RefRope};
+
+/// A piece of scenery, px (y down), as the reference takes it.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RefShape {
+    /// An axis-aligned box.
+    Box {
+        /// Top-left corner.
+        min: DVec2,
+        /// Bottom-right corner.
+        max: DVec2,
+    },
+    /// A convex polygon, either order.
+    Convex(Vec<DVec2>),
+    /// A zero-thickness wall, closed back to its first point if `closed`.
+    Polyline {
+        /// The wall's points.
+        points: Vec<DVec2>,
+        /// Whether the last point joins the first.
+        closed: bool,
+    },
+}
+
+/// End collision, as the reference does it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RefCollision {
+    /// Stop at the surface.
+    Stop,
+    /// Slide along it.
+    Slide,
+}
+
+/// What a reference wrap event did.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum RefWrapKind {
+    /// A corner was pushed on the end's side.
+    Wrapped,
+    /// A wrap point was popped.
+    Unwrapped,
+}
 
 /// How far short of a surface an end stops, px.
 const MARGIN: f64 = 1.0 / 256.0;
 
 /// The most events one end may have in one frame.
 const BUDGET: usize = 256;
-
-fn v(p: [f64; 2]) -> DVec2 {
-    DVec2::new(p[0], p[1])
-}
 
 fn sgn(x: f64) -> i32 {
     if x > 0.0 {
@@ -75,16 +107,16 @@ pub struct RefScenery {
 impl RefScenery {
     /// The scene's shapes (values as written).
     #[must_use]
-    pub fn new(shapes: &[ShapeSpec]) -> Self {
+    pub fn new(shapes: &[RefShape]) -> Self {
         let mut s = Self::default();
         for shape in shapes {
             match shape {
-                ShapeSpec::Box { min, max } => {
-                    s.solid(vec![v(*min), DVec2::new(max[0], min[1]), v(*max), DVec2::new(min[0], max[1])]);
+                RefShape::Box { min, max } => {
+                    s.solid(vec![*min, DVec2::new(max.x, min.y), *max, DVec2::new(min.x, max.y)]);
                 }
-                ShapeSpec::Convex(p) => s.solid(p.iter().map(|&p| v(p)).collect()),
-                ShapeSpec::Polyline { points, closed } => {
-                    let p: Vec<DVec2> = points.iter().map(|&p| v(p)).collect();
+                RefShape::Convex(p) => s.solid(p.clone()),
+                RefShape::Polyline { points, closed } => {
+                    let p: Vec<DVec2> = points.clone();
                     let n = p.len();
                     let segs = if *closed { n } else { n.saturating_sub(1) };
                     for k in 0..segs {
@@ -178,22 +210,29 @@ pub struct RefEvent {
     /// `true` for end A.
     pub a_side: bool,
     /// Wrapped or unwrapped.
-    pub kind: WrapKind,
+    pub kind: RefWrapKind,
     /// The corner, px.
     pub corner: [f64; 2],
 }
 
-/// A carried end, in f64.
+/// A carried end, in f64: locked, moved along straight legs between
+/// waypoints, `per` frames a leg, and back again if `and_back`.
 #[derive(Clone, Debug)]
-struct RefDrive {
-    a_side: bool,
-    waypoints: Vec<DVec2>,
-    per: u32,
-    and_back: bool,
+pub struct RefDrive {
+    /// `true` for end A.
+    pub a_side: bool,
+    /// The path; the first point is where the end starts (at least one).
+    pub waypoints: Vec<DVec2>,
+    /// Frames a leg (at least 1).
+    pub per: u32,
+    /// Whether it comes back along the path.
+    pub and_back: bool,
 }
 
 impl RefDrive {
-    fn position(&self, frame: u32) -> DVec2 {
+    /// Where the end is at `frame`.
+    #[must_use]
+    pub fn position(&self, frame: u32) -> DVec2 {
         let legs = u32::try_from(self.waypoints.len().saturating_sub(1)).unwrap_or(0);
         if legs == 0 {
             return self.waypoints[0];
@@ -218,7 +257,7 @@ pub struct RefWrapRope {
     pub rope: RefRope,
     /// The bend at each point (`1` clockwise on screen, `-1` counter-clockwise, `0` a pulley).
     pub bends: Vec<i32>,
-    collision: Option<CollisionSpec>,
+    collision: Option<RefCollision>,
     drive: Option<RefDrive>,
     last: [DVec2; 2],
     frame: u32,
@@ -227,28 +266,19 @@ pub struct RefWrapRope {
 }
 
 impl RefWrapRope {
-    /// Rope `i` of `scene` (values as written; run it on
-    /// [`crate::scene::quantised`] to start from the 16.16 run's values).
-    ///
-    /// # Panics
-    /// If `i` is not a rope index of `scene`.
+    /// `rope`, wrapping, with end collision `collision` and the carried
+    /// end `drive` (put at its first waypoint now).
     #[must_use]
-    pub fn new(scene: &Scene, i: usize) -> Self {
-        let mut rope = reference_rope(scene, i);
-        let spec = &scene.ropes[i];
-        let drive = spec.drive.as_ref().map(|d| RefDrive {
-            a_side: d.side == SideSpec::A,
-            waypoints: d.waypoints.iter().map(|&p| v(p)).collect(),
-            per: d.frames_per_leg.max(1),
-            and_back: d.and_back,
-        });
-        if let Some(d) = &drive {
-            let end = RefEnd::locked(d.waypoints[0]);
+    pub fn new(mut rope: RefRope, collision: Option<RefCollision>, drive: Option<RefDrive>) -> Self {
+        if let Some(d) = &drive
+            && let Some(&first) = d.waypoints.first()
+        {
+            let end = RefEnd::locked(first);
             if d.a_side { rope.a = end } else { rope.b = end }
         }
         let bends = vec![0; rope.points.len()];
         let last = [rope.a.pos, rope.b.pos];
-        Self { rope, bends, collision: spec.collision, drive, last, frame: 0, events: Vec::new() }
+        Self { rope, bends, collision, drive, last, frame: 0, events: Vec::new() }
     }
 
     /// One frame.
@@ -283,15 +313,15 @@ impl RefWrapRope {
     }
 
     /// End collision: where the end ends up (and its velocity is fixed up).
-    fn collide(&mut self, scenery: &RefScenery, a_side: bool, mode: CollisionSpec, old: DVec2, end: RefEnd) -> DVec2 {
+    fn collide(&mut self, scenery: &RefScenery, a_side: bool, mode: RefCollision, old: DVec2, end: RefEnd) -> DVec2 {
         let Some((t, n)) = scenery.first_hit(old, end.pos) else {
             return if scenery.inside(end.pos) { self.set(a_side, old, old) } else { end.pos };
         };
         let stop = old + (end.pos - old) * t + n * MARGIN;
         let stop = if scenery.inside(stop) || scenery.first_hit(old, stop).is_some() { old } else { stop };
         match mode {
-            CollisionSpec::Stop => self.set(a_side, stop, stop),
-            CollisionSpec::Slide => {
+            RefCollision::Stop => self.set(a_side, stop, stop),
+            RefCollision::Slide => {
                 let rest = end.pos - stop;
                 let target = stop + (rest - n * rest.dot(n));
                 let pos = match scenery.first_hit(stop, target) {
@@ -342,7 +372,7 @@ impl RefWrapRope {
                         self.rope.pop_back();
                         self.bends.pop();
                     }
-                    self.log(a_side, WrapKind::Unwrapped, p);
+                    self.log(a_side, RefWrapKind::Unwrapped, p);
                     // the rest of the sweep starts where the line far → p meets the path
                     e0 = meet(far, p, e0, e1).unwrap_or(e0);
                     continue;
@@ -387,12 +417,12 @@ impl RefWrapRope {
                 self.rope.push_back(c.pos);
                 self.bends.push(bend);
             }
-            self.log(a_side, WrapKind::Wrapped, c.pos);
+            self.log(a_side, RefWrapKind::Wrapped, c.pos);
             e0 = meet(p, c.pos, e0, e1).unwrap_or(e0);
         }
     }
 
-    fn log(&mut self, a_side: bool, kind: WrapKind, at: DVec2) {
+    fn log(&mut self, a_side: bool, kind: RefWrapKind, at: DVec2) {
         self.events.push(RefEvent { frame: self.frame, a_side, kind, corner: at.to_array() });
     }
 }
@@ -406,18 +436,4 @@ fn meet(a: DVec2, b: DVec2, e0: DVec2, e1: DVec2) -> Option<DVec2> {
     }
     let t = (a - e0).perp_dot(d) / den;
     (0.0..=1.0).contains(&t).then(|| e0 + s * t)
-}
-
-/// Runs every rope of `scene` on the wrapping reference for `frames` frames;
-/// returns each rope's events.
-#[must_use]
-pub fn run_events(scene: &Scene, frames: u32) -> Vec<Vec<RefEvent>> {
-    let scenery = RefScenery::new(&scene.scenery);
-    let mut ropes: Vec<RefWrapRope> = (0..scene.ropes.len()).map(|i| RefWrapRope::new(scene, i)).collect();
-    for _ in 0..frames {
-        for r in &mut ropes {
-            r.step(&scenery);
-        }
-    }
-    ropes.into_iter().map(|r| r.events).collect()
 }

@@ -35,15 +35,15 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use umirope::{
-    Config, End, Fx, Lut, Magnitude, MagnitudeLut, Manhattan, Metric, Octagonal, Reel, Rope, Side, Solve, fx,
-};
+use umirope::{Config, End, Fx, Metric, Recip, Reel, Rope, Side, Solve, Variant, fx, with_variant};
 
-use crate::num::{self, Counted, OpCounts};
+use umirope_harness::backend::{self as variant, CAPACITY, SimRope, Snapshot};
+use umirope_harness::error::BuildError;
+use umirope_harness::num::{self, Counted, OpCounts};
+use umirope_harness::scene;
+use umirope_harness::spec::{Scene, SolveSpec};
+
 use crate::render::{self, Canvas, theme};
-use crate::scene;
-use crate::spec::{MetricKind, Scene, SolveSpec};
-use crate::variant::{self, BuildError, CAPACITY, SimRope, Snapshot};
 
 /// The fixed step: 60 frames per second of wall time, however fast the
 /// display refreshes.
@@ -60,99 +60,134 @@ pub const GRAB_PX: f64 = 16.0;
 pub const STRIP: u32 = 38;
 
 type N = Counted<Fx>;
-type ViewRopeOf<M> = Rope<N, M, Lut<256, 1>, CAPACITY>;
 
-/// A rope of any metric, counted.
-#[derive(Clone, Copy, Debug)]
-enum ViewRope {
-    Magnitude(ViewRopeOf<Magnitude>),
-    MagnitudeLut(ViewRopeOf<MagnitudeLut<256, 1>>),
-    Manhattan(ViewRopeOf<Manhattan>),
-    Octagonal(ViewRopeOf<Octagonal>),
+/// What the viewer asks of a rope of any row of the variant table, counted.
+trait ViewOps: std::fmt::Debug {
+    fn variant(&self) -> Variant;
+    fn snapshot(&self) -> Snapshot;
+    fn step(&mut self);
+    fn advance(&mut self);
+    fn constrain(&mut self);
+    fn config(&self) -> Config<N>;
+    fn set_config(&mut self, c: Config<N>) -> Result<(), umirope::Error>;
+    fn length(&self) -> N;
+    fn end(&self, side: Side) -> End<N>;
+    fn set_end(&mut self, side: Side, e: End<N>) -> Result<(), umirope::Error>;
+    fn points(&self) -> Vec<umirope::Vec2<N>>;
+    fn boxed(&self) -> Box<dyn ViewOps>;
 }
 
-macro_rules! each {
-    ($rope:expr, $r:ident => $body:expr) => {
-        match $rope {
-            ViewRope::Magnitude($r) => $body,
-            ViewRope::MagnitudeLut($r) => $body,
-            ViewRope::Manhattan($r) => $body,
-            ViewRope::Octagonal($r) => $body,
-        }
-    };
+#[derive(Debug)]
+struct Typed<M: Metric, R: Recip> {
+    variant: Variant,
+    rope: Rope<N, M, R, CAPACITY>,
 }
 
-/// The same rope in metric `M`: ends, set length, points and effects kept,
-/// the interior re-measured.
-fn remade<M: Metric, M2: Metric>(r: &ViewRopeOf<M>) -> Result<ViewRopeOf<M2>, umirope::Error> {
-    let mut out = ViewRopeOf::<M2>::new(*r.a(), *r.b(), r.length(), Config::default())?;
-    for p in r.points().iter() {
-        out.push_back(p)?;
+impl<M: Metric + 'static, R: Recip + 'static> ViewOps for Typed<M, R> {
+    fn variant(&self) -> Variant {
+        self.variant
     }
-    out.set_config(*r.config())?;
-    Ok(out)
+    fn snapshot(&self) -> Snapshot {
+        SimRope::snapshot(&self.rope)
+    }
+    fn step(&mut self) {
+        self.rope.step();
+    }
+    fn advance(&mut self) {
+        self.rope.advance();
+    }
+    fn constrain(&mut self) {
+        self.rope.constrain();
+    }
+    fn config(&self) -> Config<N> {
+        *self.rope.config()
+    }
+    fn set_config(&mut self, c: Config<N>) -> Result<(), umirope::Error> {
+        self.rope.set_config(c)
+    }
+    fn length(&self) -> N {
+        self.rope.length()
+    }
+    fn end(&self, side: Side) -> End<N> {
+        *self.rope.end(side)
+    }
+    fn set_end(&mut self, side: Side, e: End<N>) -> Result<(), umirope::Error> {
+        self.rope.set_end(side, e)
+    }
+    fn points(&self) -> Vec<umirope::Vec2<N>> {
+        self.rope.points().iter().collect()
+    }
+    fn boxed(&self) -> Box<dyn ViewOps> {
+        Box::new(Self { variant: self.variant, rope: self.rope })
+    }
+}
+
+/// A rope of any variant, counted.
+#[derive(Debug)]
+struct ViewRope(Box<dyn ViewOps>);
+
+impl Clone for ViewRope {
+    fn clone(&self) -> Self {
+        Self(self.0.boxed())
+    }
 }
 
 impl ViewRope {
     fn build(scene: &Scene, i: usize) -> Result<Self, BuildError> {
-        type L = Lut<256, 1>;
-        Ok(match scene.ropes[i].metric {
-            MetricKind::Magnitude => Self::Magnitude(variant::build_rope::<N, Magnitude, L>(scene, i)?),
-            MetricKind::MagnitudeLut => {
-                Self::MagnitudeLut(variant::build_rope::<N, MagnitudeLut<256, 1>, L>(scene, i)?)
-            }
-            MetricKind::Manhattan => Self::Manhattan(variant::build_rope::<N, Manhattan, L>(scene, i)?),
-            MetricKind::Octagonal => Self::Octagonal(variant::build_rope::<N, Octagonal, L>(scene, i)?),
+        let v = umirope_harness::variant::variant_of(scene, i)?;
+        with_variant!(v, M, R => {
+            let rope = variant::build_rope::<N, M, R>(scene, i)?;
+            Ok(Self(Box::new(Typed::<M, R> { variant: v, rope })))
         })
     }
 
-    fn metric(&self) -> MetricKind {
-        match self {
-            Self::Magnitude(_) => MetricKind::Magnitude,
-            Self::MagnitudeLut(_) => MetricKind::MagnitudeLut,
-            Self::Manhattan(_) => MetricKind::Manhattan,
-            Self::Octagonal(_) => MetricKind::Octagonal,
-        }
+    fn variant(&self) -> Variant {
+        self.0.variant()
     }
 
-    fn with_metric(&self, m: MetricKind) -> Result<Self, umirope::Error> {
-        Ok(match m {
-            MetricKind::Magnitude => Self::Magnitude(each!(self, r => remade(r))?),
-            MetricKind::MagnitudeLut => Self::MagnitudeLut(each!(self, r => remade(r))?),
-            MetricKind::Manhattan => Self::Manhattan(each!(self, r => remade(r))?),
-            MetricKind::Octagonal => Self::Octagonal(each!(self, r => remade(r))?),
+    /// The same rope as variant `v`: ends, set length, points and effects
+    /// kept, the interior re-measured.
+    fn with_variant(&self, v: Variant) -> Result<Self, umirope::Error> {
+        let r = &self.0;
+        with_variant!(v, M, R => {
+            let mut out = Rope::<N, M, R, CAPACITY>::new(r.end(Side::A), r.end(Side::B), r.length(), Config::default())?;
+            for p in r.points() {
+                out.push_back(p)?;
+            }
+            out.set_config(r.config())?;
+            Ok(Self(Box::new(Typed::<M, R> { variant: v, rope: out })))
         })
     }
 
     fn snapshot(&self) -> Snapshot {
-        each!(self, r => r.snapshot())
+        self.0.snapshot()
     }
     fn step(&mut self) {
-        each!(self, r => Rope::step(r));
+        self.0.step();
     }
     fn advance(&mut self) {
-        each!(self, r => r.advance());
+        self.0.advance();
     }
     fn constrain(&mut self) {
-        each!(self, r => r.constrain());
+        self.0.constrain();
     }
     fn config(&self) -> Config<N> {
-        each!(self, r => *r.config())
+        self.0.config()
     }
     fn set_config(&mut self, c: Config<N>) -> Result<(), umirope::Error> {
-        each!(self, r => r.set_config(c))
+        self.0.set_config(c)
     }
     fn length(&self) -> N {
-        each!(self, r => r.length())
+        self.0.length()
     }
     fn end(&self, side: Side) -> End<N> {
-        each!(self, r => *r.end(side))
+        self.0.end(side)
     }
     fn set_end(&mut self, side: Side, e: End<N>) -> Result<(), umirope::Error> {
-        each!(self, r => r.set_end(side, e))
+        self.0.set_end(side, e)
     }
     fn points(&self) -> usize {
-        each!(self, r => r.points().len())
+        self.0.points().len()
     }
 }
 
@@ -169,7 +204,7 @@ pub enum Input {
     ToggleBouncy,
     /// S: spring ⇄ rigid.
     ToggleSpring,
-    /// M: every rope's metric, one step round the cycle.
+    /// M: every rope's variant, one row on round the core's variant table.
     CycleMetric,
 }
 
@@ -197,15 +232,6 @@ pub struct Viewer {
 
 fn fx_n(x: f64) -> Option<N> {
     num::fx_from_f64(x).map(Counted)
-}
-
-fn metric_name(m: MetricKind) -> &'static str {
-    match m {
-        MetricKind::Magnitude => "Magnitude",
-        MetricKind::MagnitudeLut => "MagnitudeLut",
-        MetricKind::Manhattan => "Manhattan",
-        MetricKind::Octagonal => "Octagonal",
-    }
 }
 
 impl Viewer {
@@ -266,7 +292,7 @@ impl Viewer {
             Some(Solve::Fraction(f)) => format!("fraction {:.2}", f.0),
             Some(Solve::Spring { .. }) => "spring".to_string(),
         };
-        format!("{}, {ends}, {solve}", metric_name(r.metric()))
+        format!("{}, {ends}, {solve}", r.variant())
     }
 
     /// Acts on a key press.
@@ -293,14 +319,11 @@ impl Viewer {
             }),
             Input::CycleMetric => {
                 for r in &mut self.ropes {
-                    let next = match r.metric() {
-                        MetricKind::Magnitude => MetricKind::MagnitudeLut,
-                        MetricKind::MagnitudeLut => MetricKind::Manhattan,
-                        MetricKind::Manhattan => MetricKind::Octagonal,
-                        MetricKind::Octagonal => MetricKind::Magnitude,
-                    };
-                    // a rope whose interior would pass 32767 px keeps its metric
-                    if let Ok(n) = r.with_metric(next) {
+                    // the next row of the variant table, round to the first
+                    let k = Variant::ALL.iter().position(|&v| v == r.variant()).unwrap_or(0);
+                    let next = Variant::ALL[(k + 1) % Variant::ALL.len()];
+                    // a rope whose interior would pass 32767 px keeps its variant
+                    if let Ok(n) = r.with_variant(next) {
                         *r = n;
                     }
                 }
@@ -409,7 +432,7 @@ impl Viewer {
     /// One frame: the scene's reel cues, then each rope's advance, the
     /// drag, and the solve, counted.
     fn step(&mut self) {
-        for (i, rate) in scene::reel_cues(&self.scene, self.frame) {
+        for (i, rate) in self.scene.reel_cues(self.frame) {
             if let (Some(r), Some(rate)) = (self.ropes.get_mut(i), fx_n(rate)) {
                 let _ = r.set_config(Config { reel: r.config().reel.map(|reel| Reel { rate, ..reel }), ..r.config() });
             }
@@ -622,8 +645,12 @@ mod tests {
                 }
             }
             assert!(n > 100, "rope {i}: only {n} pixels");
-            // the cell is labelled with the rope's metric and ends
-            assert!(v.label(i).starts_with(["Magnitude", "Manhattan", "Magnitude", "Manhattan"][i]));
+            // the cell is labelled with the rope's variant and ends
+            assert!(
+                v.label(i).starts_with(["magnitude+", "manhattan+", "magnitude+", "manhattan+"][i]),
+                "{}",
+                v.label(i)
+            );
             assert!(v.label(i).contains(if i < 2 { "both free" } else { "A locked" }), "{}", v.label(i));
         }
     }
@@ -643,7 +670,7 @@ mod tests {
         assert!(ops.muls() > 0 && ops.sqrt_loop >= 2, "{ops:?}");
         assert_eq!(ops.div, 0, "the 16.16 core never divides");
         // a frame stepped by the viewer is the harness's frame, bit for bit
-        let mut sim = crate::sim::Sim::new::<Fx>(v.scene()).unwrap();
+        let mut sim = umirope_harness::sim::Sim::new::<Fx>(v.scene()).unwrap();
         sim.step().unwrap();
         for (a, b) in v.snapshots().iter().zip(sim.snapshots()) {
             assert_eq!((a.a_bits, a.b_bits, a.measured_bits), (b.a_bits, b.b_bits, b.measured_bits));
@@ -659,15 +686,16 @@ mod tests {
         assert!(v.label(0).ends_with("rigid"));
         v.input(Input::ToggleSpring);
         assert!(v.label(3).ends_with("spring"));
+        // the next row of the variant table
         v.input(Input::CycleMetric);
-        assert!(v.label(0).starts_with("MagnitudeLut"));
-        assert!(v.label(1).starts_with("Octagonal"));
+        assert!(v.label(0).starts_with("magnitude+int256"), "{}", v.label(0));
+        assert!(v.label(1).starts_with("manhattan+lut256 folded"), "{}", v.label(1));
         for _ in 0..20 {
             v.tick();
         }
         v.input(Input::Reset);
         assert_eq!(v.frame(), 0);
-        assert_eq!(v.label(0), "Magnitude, both free, rigid");
+        assert_eq!(v.label(0), "magnitude+lut256+1, both free, rigid");
         assert_eq!(v.render(), seed().render());
     }
 

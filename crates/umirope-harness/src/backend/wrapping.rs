@@ -12,8 +12,8 @@
 //! through an [`Arc`].
 //!
 //! The f64 reference of a wrapping scene ([`crate::sim::RefSim`]) wraps
-//! by its own f64 rule ([`crate::refwrap`]), so `umirope compare` holds
-//! like against like.
+//! by its own f64 rule ([`umirope_reference::wrap`]), so `umirope compare`
+//! holds like against like.
 //!
 //! A rope's `collision` turns on the wrap crate's end collision; its
 //! `drive` carries an end along a path ([`Drive`]): before frame `f`
@@ -22,29 +22,19 @@
 use std::sync::Arc;
 
 use umirope::{End, Fx, Metric, Recip, Rope, Side, Vec2};
-use umirope_wrap::scenes::Drive;
 use umirope_wrap::{EndCollision, Event, Scenery, SceneryError, Shape, WrapRope};
 
 use crate::num::SimReal;
+
+use super::{CAPACITY, SimRope, Snapshot, WrapKind, WrapLog};
+use crate::drive::Drive;
+use crate::error::BuildError;
 use crate::spec::{CollisionSpec, Effect, Scene, ShapeSpec, SideSpec};
-use crate::variant::{BuildError, CAPACITY, SimRope, Snapshot};
 
 /// `true` if `scene` wraps: it lists [`Effect::Wrap`] and has scenery.
 #[must_use]
 pub fn wraps(scene: &Scene) -> bool {
     scene.effects.contains(&Effect::Wrap) && !scene.scenery.is_empty()
-}
-
-/// `shape` with every vertex passed through `q` (the scene quantiser).
-#[must_use]
-pub fn quantise_shape(shape: &ShapeSpec, q: impl Fn([f64; 2]) -> [f64; 2]) -> ShapeSpec {
-    match shape {
-        ShapeSpec::Box { min, max } => ShapeSpec::Box { min: q(*min), max: q(*max) },
-        ShapeSpec::Convex(p) => ShapeSpec::Convex(p.iter().copied().map(q).collect()),
-        ShapeSpec::Polyline { points, closed } => {
-            ShapeSpec::Polyline { points: points.iter().copied().map(q).collect(), closed: *closed }
-        }
-    }
 }
 
 const DOMAIN: &str = "[-16384, 16384) px (the rope's domain), finite";
@@ -160,33 +150,6 @@ pub fn collision(c: CollisionSpec) -> EndCollision {
         CollisionSpec::Stop => EndCollision::Stop,
         CollisionSpec::Slide => EndCollision::Slide,
     }
-}
-
-/// What a wrap event did.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum WrapKind {
-    /// A corner was pushed on the end's side of the deque.
-    Wrapped,
-    /// A wrap point was popped.
-    Unwrapped,
-    /// A wrap was refused (the deque is full): the rope may cross the corner.
-    Refused,
-    /// An end ran out of its per-frame event budget.
-    Budget,
-}
-
-/// One wrap event of a run.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct WrapLog {
-    /// The frame it happened in (0-based: the step from state `frame` to
-    /// `frame + 1`).
-    pub frame: u32,
-    /// Which end's segment.
-    pub side: Side,
-    /// What happened.
-    pub kind: WrapKind,
-    /// Where the corner is, px (NaN for a budget event).
-    pub corner: [f64; 2],
 }
 
 /// A 16.16 core rope of metric `M` and reciprocal `R`, wrapping around the

@@ -23,7 +23,7 @@
 //!   `cargo bench --bench ops`: one taut frame of a rigid pendulum, per free
 //!   side); for the solve-mode rows, the whole frame of the taut scene
 //!   counted under [`Counted`] (every frame of it is taut), per free side.
-//!   SNES cycles by [`crate::cost`].
+//!   SNES cycles by [`umirope_harness::counts`].
 //! - **error**: per asset scene, the maximum over the scene's frames of the
 //!   free ends' end-position error (px, Euclidean) against the f64
 //!   reference, with the scene's exact constants and with them quantised to
@@ -89,22 +89,22 @@ use std::path::{Path, PathBuf};
 use std::time::{Instant, SystemTime, UNIX_EPOCH};
 
 use clap::Args;
-use glam::DVec2;
 use plotters::prelude::*;
 use serde::Serialize;
-use umirope::{
-    Config, End, Fx, IntTable, LinLut, Lut, Magnitude, MagnitudeLin, MagnitudeLut, Manhattan, Metric, Octagonal, Recip,
-    Rope, Solve, Vec2,
-};
+use umirope::{Fx, Lut, Magnitude, Metric, Recip, Rope, Solve, Variant, with_variant};
 
-use crate::cli::CliError;
-use crate::num::{Counted, F64, OpCounts, SimReal, count};
-use crate::opcount;
-use crate::reference::{RefEnd, RefMetric, RefRope, RefSolve};
-use crate::scene;
-use crate::sim::{RefSim, reference_rope};
-use crate::spec::{Effect, MetricKind, Scene, SolveSpec};
-use crate::variant::{CAPACITY, SimRope, Snapshot, build_rope};
+use umirope_harness::backend::{self, CAPACITY, SimRope, Snapshot, build_rope};
+use umirope_harness::counts;
+use umirope_harness::measure::compare::sci;
+use umirope_harness::measure::opcount;
+use umirope_harness::measure::swing::{Pendulum, Swing};
+use umirope_harness::num::{Counted, F64, OpCounts, SimReal, count};
+use umirope_harness::scene;
+use umirope_harness::sim::{RefSim, apply_reel_program, reference_rope};
+use umirope_harness::spec::{Effect, MetricKind, Scene, SolveSpec};
+use umirope_reference::{RefRope, RefSolve};
+
+use crate::error::CliError;
 
 /// The version of the JSON layout (see the module doc).
 pub const SCHEMA: u32 = 1;
@@ -112,11 +112,6 @@ pub const SCHEMA: u32 = 1;
 /// Frames a rope is stepped from its copied start in one timed iteration
 /// (as `benches/step.rs`).
 pub const STEPS: usize = 100;
-
-/// The pendulum of the energy column: length (px).
-const L: f64 = 100.0;
-/// The pendulum of the energy column: gravity (px/frame²).
-const G: f64 = 0.25;
 
 /// `umirope report`'s arguments.
 #[derive(Debug, Args)]
@@ -367,7 +362,7 @@ fn end_error(spec_a_locked: bool, spec_b_locked: bool, c: &Snapshot, r: &Snapsho
 /// exactly the types `N, M, R` (the scene's own metric and reciprocal
 /// choice are ignored, as in the benches), against `reference` (exact
 /// Euclidean) and its quantised copy, over `frames` frames. Frames run as
-/// [`crate::sim::Sim::step`] runs them: the reel cues, then each rope's step. `None`
+/// [`umirope_harness::sim::Sim::step`] runs them: the reel cues, then each rope's step. `None`
 /// where the core rejects the scene.
 fn scene_errors<N: SimReal, M: Metric, R: Recip>(
     scene: &Scene,
@@ -384,7 +379,7 @@ fn scene_errors<N: SimReal, M: Metric, R: Recip>(
     let worse = |m: f64, x: f64| if m.is_nan() || x.is_nan() { f64::NAN } else { m.max(x) };
     for f in 0..=frames {
         if f > 0 {
-            if scene::apply_reel_program(scene, f - 1, &mut ropes).is_err() {
+            if apply_reel_program(scene, f - 1, &mut ropes).is_err() {
                 return (None, None);
             }
             for r in &mut ropes {
@@ -429,78 +424,9 @@ fn euclidean(s: &Scene) -> Scene {
 
 // ---------------------------------------------------------------- energy
 
-/// The pendulum period at amplitude θ₀ (series to θ₀⁴), frames.
-fn period(theta0: f64) -> f64 {
-    2.0 * std::f64::consts::PI * (L / G).sqrt() * (1.0 + theta0.powi(2) / 16.0 + 11.0 * theta0.powi(4) / 3072.0)
-}
-
-/// What a swing measured.
-#[derive(Clone, Debug, Default, PartialEq)]
-struct Swing {
-    /// Energy kept after 10 periods, `None` if it did not swing.
-    energy: Option<f64>,
-    /// `[periods, degrees]` at each turning point.
-    envelope: Vec<[f64; 2]>,
-}
-
-/// Runs 10 periods of `step` (one frame; returns the free end relative to
-/// the pivot) and measures as `tests/energy.rs` does.
-fn measure(theta0: f64, mut step: impl FnMut() -> DVec2) -> Swing {
-    let t = period(theta0);
-    let frames = (t * 10.0).ceil() as usize;
-    let angle = |p: DVec2| p.x.atan2(p.y);
-    let mut last_amp = 0.0f64;
-    let mut crossings = 0usize;
-    let mut envelope = vec![[0.0, theta0.to_degrees()]];
-    let mut prev = step();
-    let (mut prev_th, mut prev_dth) = (angle(prev), 0.0f64);
-    for f in 1..frames {
-        let p = step();
-        let th = angle(p);
-        if f as f64 > frames as f64 - t {
-            last_amp = last_amp.max(th.abs());
-        }
-        if (prev.x < 0.0) != (p.x < 0.0) {
-            crossings += 1;
-        }
-        let dth = th - prev_th;
-        if dth * prev_dth < 0.0 {
-            envelope.push([(f - 1) as f64 / t, prev_th.abs().to_degrees()]);
-        }
-        if dth != 0.0 {
-            prev_dth = dth;
-        }
-        prev_th = th;
-        prev = p;
-    }
-    let energy = (crossings >= 2 && last_amp.is_finite()).then(|| (1.0 - last_amp.cos()) / (1.0 - theta0.cos()));
-    Swing { energy, envelope }
-}
-
-fn start(theta0: f64) -> DVec2 {
-    DVec2::new(L * theta0.sin(), L * theta0.cos())
-}
-
-fn ref_swing(theta0: f64, solve: RefSolve, substeps: u32) -> Swing {
-    let mut r = RefRope::new(RefEnd::locked(DVec2::ZERO), RefEnd::free(start(theta0)), L, RefMetric::Magnitude)
-        .with_solve(solve)
-        .with_gravity(DVec2::new(0.0, G));
-    r.substeps = substeps;
-    measure(theta0, || {
-        r.step();
-        r.b.pos
-    })
-}
-
+/// The core's solve for a scene's (a value out of range: no swing).
 fn core_solve<N: SimReal>(s: SolveSpec) -> Option<Solve<N>> {
-    Some(match s {
-        SolveSpec::Rigid => Solve::Rigid,
-        SolveSpec::Arc => Solve::Arc,
-        SolveSpec::Fraction(f) => Solve::Fraction(N::from_f64(f)?),
-        SolveSpec::Spring { stiffness, damping } => {
-            Solve::Spring { stiffness: N::from_f64(stiffness)?, damping: N::from_f64(damping)? }
-        }
-    })
+    backend::solve::<N>(s, "solve").ok()
 }
 
 /// `substeps` as the core's log₂ field.
@@ -509,23 +435,8 @@ fn log2_substeps(substeps: u32) -> Option<u8> {
 }
 
 fn core_swing<N: SimReal, M: Metric, R: Recip>(theta0: f64, solve: SolveSpec, substeps: u32) -> Swing {
-    let n = |x: f64| N::from_f64(x).unwrap_or(N::ZERO);
-    let p = start(theta0);
     let Some(solve) = core_solve::<N>(solve) else { return Swing::default() };
-    let mut cfg = Config::default().with_solve(solve).with_gravity(Vec2::new(n(0.0), n(G)));
-    cfg.substeps = log2_substeps(substeps);
-    let Ok(mut r) = Rope::<N, M, R, 4>::new(
-        End::locked(Vec2::new(n(0.0), n(0.0))),
-        End::free(Vec2::new(n(p.x), n(p.y))),
-        n(L),
-        cfg,
-    ) else {
-        return Swing::default();
-    };
-    measure(theta0, || {
-        r.step();
-        DVec2::new(r.b().pos.x.to_f64(), r.b().pos.y.to_f64())
-    })
+    Pendulum::STANDARD.core::<N, M, R>(theta0, solve, log2_substeps(substeps))
 }
 
 fn energy(swing: impl Fn(f64) -> Swing) -> EnergyKept {
@@ -534,21 +445,8 @@ fn energy(swing: impl Fn(f64) -> Swing) -> EnergyKept {
 
 // ---------------------------------------------------------------- rows
 
-/// A variant as the scene files name it.
-#[derive(Clone, Copy, Debug)]
-struct Spec {
-    name: &'static str,
-    metric: &'static str,
-    recip: &'static str,
-}
-
 fn solve_name(s: SolveSpec, substeps: u32) -> String {
-    let base = match s {
-        SolveSpec::Rigid => "Rigid".to_string(),
-        SolveSpec::Arc => "Arc".to_string(),
-        SolveSpec::Fraction(f) => format!("Fraction({f})"),
-        SolveSpec::Spring { stiffness, damping } => format!("Spring(k={stiffness}, c={damping})"),
-    };
+    let base = s.to_string();
     if substeps > 1 { format!("{base} ×{substeps} substeps") } else { base }
 }
 
@@ -561,24 +459,24 @@ struct Ctx {
 }
 
 /// A metric/reciprocal variant of the core in `N`.
-fn variant_row<N: SimReal, M: Metric, R: Recip>(c: &Ctx, v: Spec, ref_ns: f64) -> Row {
+fn variant_row<N: SimReal, M: Metric, R: Recip>(c: &Ctx, name: &str, v: Variant, ref_ns: f64) -> Row {
     let taut_rope = build_rope::<N, M, R>(&c.taut, 0).ok();
     let slack_rope = build_rope::<N, M, R>(&c.slack, 0).ok();
     let t = |r: Option<Rope<N, M, R, CAPACITY>>| r.map_or(f64::NAN, |r| time_steps(&c.o, &r, |r| r.step()));
     let ns = NsPerStep { taut: t(taut_rope), slack: t(slack_rope) };
-    let ops = opcount::count_variant::<N, M, R>(v.name);
     let solve = c.taut.ropes[0].solve;
+    let ops = opcount::count_variant::<N, M, R>(name, solve);
     Row {
-        variant: v.name.to_string(),
+        variant: name.to_string(),
         kind: "variant",
         number: N::KIND,
-        metric: v.metric.into(),
-        recip: v.recip.into(),
+        metric: v.metric().to_string(),
+        recip: if N::KIND == "f64" { "divide".into() } else { v.recip().to_string() },
         solve: solve_name(solve, 1),
         ratio_to_reference: ns.taut / ref_ns,
         ns_per_step: ns,
         ops_per_side: Some(ops.step_taut),
-        ops_source: "opcount::count_variant (taut rigid pendulum; as `cargo bench --bench ops`)",
+        ops_source: "opcount::count_variant (taut pendulum, the timed scene's solve)",
         snes_cycles: Some(ops.snes_cycles),
         errors: errors_on::<N, M, R>(c, Scene::clone),
         energy_kept: energy(|th| core_swing::<N, M, R>(th, solve, 1)),
@@ -617,7 +515,7 @@ fn reference_row(c: &Ctx) -> Row {
                 pos_max_quantised_px: None,
             })
             .collect(),
-        energy_kept: energy(|th| ref_swing(th, ref_solve, 1)),
+        energy_kept: energy(|th| Pendulum::STANDARD.reference(th, ref_solve, 1)),
     }
 }
 
@@ -636,9 +534,9 @@ fn solve_row(c: &Ctx, name: &'static str, solve: SolveSpec, substeps: u32, ref_n
         let mut total = OpCounts::default();
         for _ in 0..FRAMES {
             let ((), n) = count(|| r.step());
-            total = add(total, n);
+            total += n;
         }
-        per_frame(total, FRAMES)
+        total.per(FRAMES)
     });
     Row {
         variant: name.to_string(),
@@ -649,46 +547,11 @@ fn solve_row(c: &Ctx, name: &'static str, solve: SolveSpec, substeps: u32, ref_n
         solve: solve_name(solve, substeps),
         ratio_to_reference: ns.taut / ref_ns,
         ns_per_step: ns,
-        snes_cycles: ops.as_ref().map(crate::cost::cycles),
+        snes_cycles: ops.as_ref().map(counts::cycles),
         ops_per_side: ops,
         ops_source: "the taut scene's whole frame under Counted, 64 frames",
         errors: errors_on::<Fx, M, R>(c, |s| with_solve(s, solve, substeps)),
         energy_kept: energy(|th| core_swing::<Fx, M, R>(th, solve, substeps)),
-    }
-}
-
-fn add(a: OpCounts, b: OpCounts) -> OpCounts {
-    OpCounts {
-        mul_full: a.mul_full + b.mul_full,
-        mul_half: a.mul_half + b.mul_half,
-        mul_narrow: a.mul_narrow + b.mul_narrow,
-        div: a.div + b.div,
-        add: a.add + b.add,
-        shift: a.shift + b.shift,
-        shift_bits: a.shift_bits + b.shift_bits,
-        shift_cycles: a.shift_cycles + b.shift_cycles,
-        cmp: a.cmp + b.cmp,
-        clz: a.clz + b.clz,
-        lookup: a.lookup + b.lookup,
-        sqrt_loop: a.sqrt_loop + b.sqrt_loop,
-    }
-}
-
-fn per_frame(t: OpCounts, n: u64) -> OpCounts {
-    let d = |x: u64| x.div_ceil(n);
-    OpCounts {
-        mul_full: d(t.mul_full),
-        mul_half: d(t.mul_half),
-        mul_narrow: d(t.mul_narrow),
-        div: d(t.div),
-        add: d(t.add),
-        shift: d(t.shift),
-        shift_bits: d(t.shift_bits),
-        shift_cycles: d(t.shift_cycles),
-        cmp: d(t.cmp),
-        clz: d(t.clz),
-        lookup: d(t.lookup),
-        sqrt_loop: d(t.sqrt_loop),
     }
 }
 
@@ -731,12 +594,6 @@ fn machine(load_before: [f64; 3]) -> Machine {
     Machine { cpu, cores, rustc, load_before, load_after: loadavg() }
 }
 
-macro_rules! variants {
-    ($c:expr, $ref_ns:expr, $( ($n:ty, $m:ty, $r:ty, $name:literal, $mk:expr, $rk:expr) ),* $(,)?) => {
-        vec![$( variant_row::<$n, $m, $r>($c, Spec { name: $name, metric: $mk, recip: $rk }, $ref_ns) ),*]
-    };
-}
-
 /// Measures everything (see the module doc).
 ///
 /// # Errors
@@ -748,25 +605,10 @@ pub fn build(o: &Options) -> Result<Report, CliError> {
     let reference = reference_row(&c);
     let ref_ns = reference.ns_per_step.taut;
     let mut rows = vec![reference];
-    rows.extend(variants![&c, ref_ns,
-        (F64, Magnitude, Lut<256, 1>, "f64 core", "Magnitude", "divide"),
-        (Fx, Magnitude, Lut<256, 1>, "16.16 magnitude exact sqrt + lut256+1", "Magnitude", "lut256+1"),
-        (Fx, Magnitude, IntTable<256>, "16.16 magnitude exact sqrt + int-table (source)", "Magnitude", "int256"),
-        (Fx, MagnitudeLut<16, 0>, Lut<16, 0>, "16.16 rsqrt16+0", "MagnitudeLut", "rsqrt16+0"),
-        (Fx, MagnitudeLut<16, 1>, Lut<16, 1>, "16.16 rsqrt16+1", "MagnitudeLut", "rsqrt16+1"),
-        (Fx, MagnitudeLut<16, 2>, Lut<16, 2>, "16.16 rsqrt16+2", "MagnitudeLut", "rsqrt16+2"),
-        (Fx, MagnitudeLut<64, 0>, Lut<64, 0>, "16.16 rsqrt64+0", "MagnitudeLut", "rsqrt64+0"),
-        (Fx, MagnitudeLut<64, 1>, Lut<64, 1>, "16.16 rsqrt64+1", "MagnitudeLut", "rsqrt64+1"),
-        (Fx, MagnitudeLut<64, 2>, Lut<64, 2>, "16.16 rsqrt64+2", "MagnitudeLut", "rsqrt64+2"),
-        (Fx, MagnitudeLut<256, 0>, Lut<256, 0>, "16.16 rsqrt256+0", "MagnitudeLut", "rsqrt256+0"),
-        (Fx, MagnitudeLut<256, 1>, Lut<256, 1>, "16.16 rsqrt256+1", "MagnitudeLut", "rsqrt256+1"),
-        (Fx, MagnitudeLut<256, 2>, Lut<256, 2>, "16.16 rsqrt256+2", "MagnitudeLut", "rsqrt256+2"),
-        (Fx, MagnitudeLin<256>, LinLut<256>, "16.16 rsqrt256 folded", "MagnitudeLin", "rsqrt256 folded"),
-        (Fx, Octagonal, Lut<256, 0>, "16.16 octagonal + lut256+0", "Octagonal", "lut256+0"),
-        (Fx, Manhattan, Lut<256, 0>, "16.16 manhattan + lut256+0", "Manhattan", "lut256+0"),
-        (Fx, Manhattan, LinLut<256>, "16.16 manhattan + lut256 folded", "Manhattan", "lut256 folded"),
-        (Fx, Manhattan, IntTable<256>, "16.16 manhattan + int-table (source)", "Manhattan", "int256"),
-    ]);
+    rows.push(variant_row::<F64, Magnitude, Lut<256, 1>>(&c, "f64 core", Variant::Magnitude, ref_ns));
+    for v in Variant::ALL {
+        rows.push(with_variant!(v, M, R => variant_row::<Fx, M, R>(&c, &format!("16.16 {v}"), v, ref_ns)));
+    }
     for (name, solve, sub) in [
         ("solve: Rigid", SolveSpec::Rigid, 1),
         ("solve: Arc", SolveSpec::Arc, 1),
@@ -797,10 +639,6 @@ pub fn build(o: &Options) -> Result<Report, CliError> {
 
 fn fmt_opt(x: Option<f64>, f: impl Fn(f64) -> String) -> String {
     x.map_or_else(|| "–".into(), f)
-}
-
-fn sci(x: f64) -> String {
-    if x == 0.0 { "0".into() } else { format!("{x:.2e}") }
 }
 
 fn pct(x: f64) -> String {
@@ -1149,9 +987,9 @@ mod tests {
         let scenes = v["scenes"].as_array().unwrap();
         assert!(scenes.iter().any(|s| s == "pendulum_wide.ron"), "{scenes:?}");
         let rows = v["variants"].as_array().unwrap();
-        // the 18 variants of benches/step.rs (less the fixed::I16F16 peer)
-        // and 4 solve modes
-        assert_eq!(rows.len(), 18 + 4);
+        // the f64 reference, the core in f64, every row of the variant
+        // table, and 4 solve modes
+        assert_eq!(rows.len(), 2 + umirope::Variant::ALL.len() + 4);
         for row in rows {
             let name = row["variant"].as_str().unwrap();
             assert!(row["ns_per_step"]["taut"].as_f64().is_some_and(|x| x > 0.0), "{name}");

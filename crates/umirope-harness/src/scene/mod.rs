@@ -22,16 +22,22 @@
 //! `implicit_some` extension is on): `rope: 1` and `rope: Some(1)` are the
 //! same.
 
-use std::collections::HashMap;
 use std::fmt;
 use std::path::{Path, PathBuf};
 
-use ron::error::{Error as RonError, Position, SpannedError};
+use ron::error::{Error as RonError, SpannedError};
 use ron::extensions::Extensions;
 
-use crate::num::{F64, quantise};
-use crate::spec::{DriveSpec, Effect, EndSpec, ReelSpec, RopeSpec, Scene, SolveSpec};
-use crate::variant::{self, BuildError, SimRope};
+use crate::error::BuildError;
+use crate::spec::Scene;
+
+mod locate;
+mod quantise;
+mod validate;
+
+use locate::{Walk, line_col, offset_of};
+pub use quantise::{quantise_shape, quantised};
+pub use validate::validate;
 
 /// The most frames a scene (or `--frames`) may ask for.
 pub const MAX_FRAMES: u32 = 1_000_000;
@@ -184,111 +190,6 @@ pub fn parse(path: impl AsRef<Path>, src: &str) -> Result<Scene, SceneError> {
     Ok(scene)
 }
 
-/// Checks every value of `scene` against what the core accepts, as both
-/// 16.16 and f64, and the scene-level limits (frames, reel program, view).
-///
-/// # Errors
-/// A [`BuildError`] naming the first field out of range.
-pub fn validate(scene: &Scene) -> Result<(), BuildError> {
-    let bad = |field: &str, allowed: &str| BuildError { field: field.into(), allowed: allowed.into() };
-    if !(1..=MAX_FRAMES).contains(&scene.frames) {
-        return Err(bad("frames", &format!("[1, {MAX_FRAMES}]")));
-    }
-    if scene.ropes.is_empty() {
-        return Err(bad("ropes", "at least one rope"));
-    }
-    let mut fixed = variant::build_all::<umirope::Fx>(scene)?;
-    let mut float = variant::build_all::<F64>(scene)?;
-    let n = scene.ropes.len();
-    for (k, cue) in scene.reel_program.iter().enumerate() {
-        let targets = match cue.rope {
-            Some(i) if i < n => i..i + 1,
-            Some(_) => {
-                return Err(bad(&format!("reel_program[{k}].rope"), &format!("a rope index 0..={}", n - 1)));
-            }
-            None => 0..n,
-        };
-        for i in targets {
-            for rope in [&mut fixed[i], &mut float[i]] {
-                rope.set_reel_rate(cue.rate)
-                    .map_err(|e| BuildError { field: format!("reel_program[{k}].rate"), allowed: e.allowed })?;
-            }
-        }
-    }
-    // the scenery and the carried ends, whether or not the scene wraps
-    crate::wrapping::scenery(scene)?;
-    crate::wrapping::validate_drives(scene)?;
-    validate_view(scene)
-}
-
-fn validate_view(scene: &Scene) -> Result<(), BuildError> {
-    let v = &scene.view;
-    let bad = |field: &str, allowed: String| Err(BuildError { field: format!("view.{field}"), allowed });
-    let side = format!("[16, {MAX_PICTURE}] px");
-    if !(16..=MAX_PICTURE).contains(&v.width) {
-        return bad("width", side);
-    }
-    if !(16..=MAX_PICTURE).contains(&v.height) {
-        return bad("height", side);
-    }
-    if v.columns > 64 {
-        return bad("columns", "[0, 64] (0: all ropes in one cell)".into());
-    }
-    for (k, x) in v.origin.iter().enumerate() {
-        if !x.is_finite() || x.abs() > 32768.0 {
-            return bad(&format!("origin[{k}]"), "[-32768, 32768] px".into());
-        }
-    }
-    for (k, x) in v.extent.iter().enumerate() {
-        if !(x.is_finite() && *x > 0.0 && *x <= 65536.0) {
-            return bad(&format!("extent[{k}]"), "(0, 65536] px".into());
-        }
-    }
-    Ok(())
-}
-
-/// `scene` with every simulation value rounded to the nearest 16.16 value
-/// ([`quantise`]): what the 16.16 core actually runs. The f64 reference run
-/// on this scene differs from the core by arithmetic alone, not by the
-/// constants. The view (picture layout) is left as it is.
-#[must_use]
-pub fn quantised(scene: &Scene) -> Scene {
-    let q2 = |v: [f64; 2]| [quantise(v[0]), quantise(v[1])];
-    let end = |e: &EndSpec| EndSpec { pos: q2(e.pos), vel: q2(e.vel), locked: e.locked };
-    let rope = |r: &RopeSpec| RopeSpec {
-        name: r.name.clone(),
-        a: end(&r.a),
-        b: end(&r.b),
-        length: quantise(r.length),
-        points: r.points.iter().copied().map(q2).collect(),
-        metric: r.metric,
-        recip: r.recip,
-        solve: match r.solve {
-            SolveSpec::Rigid => SolveSpec::Rigid,
-            SolveSpec::Arc => SolveSpec::Arc,
-            SolveSpec::Fraction(f) => SolveSpec::Fraction(quantise(f)),
-            SolveSpec::Spring { stiffness, damping } => {
-                SolveSpec::Spring { stiffness: quantise(stiffness), damping: quantise(damping) }
-            }
-        },
-        reel: r.reel.map(|r| ReelSpec { rate: quantise(r.rate), min: quantise(r.min), max: quantise(r.max) }),
-        collision: r.collision,
-        drive: r
-            .drive
-            .as_ref()
-            .map(|d| DriveSpec { waypoints: d.waypoints.iter().copied().map(q2).collect(), ..d.clone() }),
-    };
-    let mut out = scene.clone();
-    out.gravity = q2(scene.gravity);
-    out.friction = quantise(scene.friction);
-    for cue in &mut out.reel_program {
-        cue.rate = quantise(cue.rate);
-    }
-    out.ropes = scene.ropes.iter().map(rope).collect();
-    out.scenery = scene.scenery.iter().map(|sh| crate::wrapping::quantise_shape(sh, q2)).collect();
-    out
-}
-
 /// The workspace root (where `Cargo.toml`, `assets/` and `out/` are), as
 /// this crate was built.
 #[must_use]
@@ -325,39 +226,6 @@ pub fn asset_scenes() -> Result<Vec<PathBuf>, SceneError> {
     Ok(out)
 }
 
-/// The reel program's changes before frame `frame` (0-based: frame `f` is
-/// the step from state `f` to state `f + 1`), as `(rope index, rate)`, in
-/// file order, with a cue for all ropes expanded to each. Empty unless the
-/// scene lists [`Effect::Reel`]; cues naming a rope the scene does not have
-/// are skipped (a loaded scene has none: [`validate`] rejects them).
-pub fn reel_cues(scene: &Scene, frame: u32) -> impl Iterator<Item = (usize, f64)> + '_ {
-    let n = scene.ropes.len();
-    let on = scene.effects.contains(&Effect::Reel);
-    scene.reel_program.iter().filter(move |c| on && c.frame == frame).flat_map(move |c| {
-        let ropes = match c.rope {
-            Some(i) if i < n => i..i + 1,
-            Some(_) => 0..0,
-            None => 0..n,
-        };
-        ropes.map(move |i| (i, c.rate))
-    })
-}
-
-/// Applies the reel program's cues for frame `frame` to core ropes (see
-/// [`reel_cues`]); call it before that frame's step.
-///
-/// # Errors
-/// A rate the core rejects (none in a loaded scene); the cues before it
-/// are applied.
-pub fn apply_reel_program(scene: &Scene, frame: u32, ropes: &mut [Box<dyn SimRope>]) -> Result<(), BuildError> {
-    for (i, rate) in reel_cues(scene, frame) {
-        if let Some(rope) = ropes.get_mut(i) {
-            rope.set_reel_rate(rate)?;
-        }
-    }
-    Ok(())
-}
-
 // ---------------------------------------------------------------------------
 // Error places: which field is at a place in the text, and where a field is.
 
@@ -380,7 +248,7 @@ fn syntax_error(path: &Path, src: &str, e: &SpannedError) -> SceneError {
     }
 }
 
-/// A core field name, as [`BuildError::core`](crate::variant) prefixes it,
+/// A core field name, as [`BuildError::core`] prefixes it,
 /// spelled as the scene's path to the value (`ropes[0].b.pos.y` →
 /// `ropes[0].b.pos[1]`, `ropes[2].gravity.x` → `gravity[0]`), with the
 /// allowed range reworded where the scene writes the value differently
@@ -436,321 +304,11 @@ fn range_error(path: &Path, src: &str, e: BuildError) -> SceneError {
     }
 }
 
-/// The byte offset of a 1-based (line, column-in-chars) position, clamped
-/// to the text.
-fn offset_of(src: &str, p: Position) -> usize {
-    let (mut line, mut col) = (1, 1);
-    for (i, c) in src.char_indices() {
-        if line > p.line || (line == p.line && col >= p.col) {
-            return i;
-        }
-        if c == '\n' {
-            line += 1;
-            col = 1;
-        } else {
-            col += 1;
-        }
-    }
-    src.len()
-}
-
-/// The 1-based (line, column-in-chars) just after `bytes` (lossy UTF-8).
-fn line_col(bytes: &[u8]) -> (usize, usize) {
-    let text = String::from_utf8_lossy(bytes);
-    let line = 1 + text.matches('\n').count();
-    let col = 1 + text.rsplit('\n').next().map_or(0, |l| l.chars().count());
-    (line, col)
-}
-
-#[derive(Clone, Copy, PartialEq, Eq)]
-enum Bracket {
-    Paren,
-    Seq,
-    Map,
-}
-
-/// An open bracket while walking the text.
-struct Frame {
-    bracket: Bracket,
-    /// The identifier before `(` (a struct name or an enum variant).
-    name: Option<String>,
-    /// The last `name:` seen at this level since the last comma.
-    field: Option<String>,
-    /// Commas seen at this level.
-    index: usize,
-    /// Whether a `name:` key was seen at this level (a struct, not a tuple).
-    keyed: bool,
-}
-
-impl Frame {
-    /// This frame's part of a path to the value being read in it.
-    fn segment(&self) -> String {
-        match (self.bracket, &self.field, self.name.as_deref()) {
-            (Bracket::Seq, ..) => format!("[{}]", self.index),
-            (Bracket::Map, ..) => String::new(),
-            (Bracket::Paren, Some(field), _) => format!(".{field}"),
-            // between a struct's fields
-            (Bracket::Paren, None, _) if self.keyed => String::new(),
-            // `Some(x)` is x
-            (Bracket::Paren, None, Some("Some")) => String::new(),
-            (Bracket::Paren, None, Some(name)) if self.index == 0 => format!(".{name}"),
-            (Bracket::Paren, None, Some(name)) => format!(".{name}[{}]", self.index),
-            (Bracket::Paren, None, None) if self.index == 0 => String::new(),
-            (Bracket::Paren, None, None) => format!("[{}]", self.index),
-        }
-    }
-}
-
-/// A light walk over RON text that tracks the path of the value being read
-/// (`ropes[1].a.pos[0]`): brackets, `name:`, commas, strings, comments. It
-/// does not check the syntax (the parser did or will), and never panics.
-struct Walk {
-    /// The path of the value at the stopping place.
-    value: String,
-    /// The path of the innermost open bracket at the stopping place.
-    container: String,
-    /// Where each value's path first starts, as (line, column).
-    places: HashMap<String, (usize, usize)>,
-}
-
-impl Walk {
-    fn run(src: &str, stop: Option<usize>) -> Self {
-        let chars: Vec<(usize, char)> = src.char_indices().collect();
-        let mut frames: Vec<Frame> = Vec::new();
-        let mut places = HashMap::new();
-        let mut pending = true;
-        let mut pending_name: Option<String> = None;
-        let (mut line, mut col) = (1usize, 1usize);
-        let mut i = 0;
-        let path = |frames: &[Frame]| -> String {
-            let p: String = frames.iter().map(Frame::segment).collect();
-            p.strip_prefix('.').map(str::to_string).unwrap_or(p)
-        };
-        // advance one char, keeping line and column
-        let step = |i: &mut usize, line: &mut usize, col: &mut usize| {
-            if chars[*i].1 == '\n' {
-                *line += 1;
-                *col = 1;
-            } else {
-                *col += 1;
-            }
-            *i += 1;
-        };
-        while i < chars.len() {
-            let (at, c) = chars[i];
-            if stop.is_some_and(|s| at >= s) {
-                break;
-            }
-            let next = chars.get(i + 1).map(|x| x.1);
-            // whitespace and comments
-            if c.is_whitespace() {
-                step(&mut i, &mut line, &mut col);
-                continue;
-            }
-            if c == '/' && next == Some('/') {
-                while i < chars.len() && chars[i].1 != '\n' {
-                    step(&mut i, &mut line, &mut col);
-                }
-                continue;
-            }
-            if c == '/' && next == Some('*') {
-                skip_block_comment(&chars, &mut i, &mut line, &mut col, step);
-                continue;
-            }
-            // a value starts here: remember where its path first appears
-            let starts_value = !matches!(c, ',' | ':' | ')' | ']' | '}');
-            if starts_value && pending && !is_key(&chars, i) {
-                let p = path(&frames);
-                if !p.is_empty() {
-                    places.entry(p).or_insert((line, col));
-                }
-                pending = false;
-            }
-            match c {
-                '(' | '[' | '{' => {
-                    let bracket = match c {
-                        '(' => Bracket::Paren,
-                        '[' => Bracket::Seq,
-                        _ => Bracket::Map,
-                    };
-                    frames.push(Frame { bracket, name: pending_name.take(), field: None, index: 0, keyed: false });
-                    pending = true;
-                    step(&mut i, &mut line, &mut col);
-                }
-                ')' | ']' | '}' => {
-                    frames.pop();
-                    pending_name = None;
-                    step(&mut i, &mut line, &mut col);
-                }
-                ',' => {
-                    if let Some(f) = frames.last_mut() {
-                        f.index += 1;
-                        f.field = None;
-                    }
-                    pending = true;
-                    step(&mut i, &mut line, &mut col);
-                }
-                ':' => {
-                    pending = true;
-                    step(&mut i, &mut line, &mut col);
-                }
-                '"' | '\'' => {
-                    skip_quoted(&chars, &mut i, &mut line, &mut col, step);
-                    pending_name = None;
-                }
-                c if c.is_alphanumeric() || c == '_' || c == '#' || c == '-' || c == '+' || c == '.' => {
-                    let start = i;
-                    while i < chars.len() && is_word(chars[i].1) {
-                        step(&mut i, &mut line, &mut col);
-                    }
-                    let word: String = chars[start..i].iter().map(|x| x.1).collect();
-                    // raw and byte strings: r"…", r#"…"#, b"…", br"…"
-                    let raw =
-                        matches!(word.as_str(), "r" | "b" | "br") || word.starts_with("r#") || word.starts_with("br#");
-                    if raw && chars.get(i).is_some_and(|x| x.1 == '"' || x.1 == '\'') {
-                        let hashes = word.chars().filter(|&h| h == '#').count();
-                        skip_raw(&chars, &mut i, &mut line, &mut col, hashes, step);
-                        continue;
-                    }
-                    let word = word.strip_prefix("r#").map(str::to_string).unwrap_or(word);
-                    match next_significant(&chars, i) {
-                        Some(':') => {
-                            if let Some(f) = frames.last_mut() {
-                                f.field = Some(word);
-                                f.keyed = true;
-                            }
-                        }
-                        Some('(') => pending_name = Some(word),
-                        _ => pending_name = None,
-                    }
-                }
-                _ => step(&mut i, &mut line, &mut col),
-            }
-        }
-        let value = path(&frames);
-        let container = path(&frames[..frames.len().saturating_sub(1)]);
-        Self { value, container, places }
-    }
-}
-
-fn is_word(c: char) -> bool {
-    c.is_alphanumeric() || matches!(c, '_' | '#' | '-' | '+' | '.')
-}
-
-/// Whether the word at `i` is a `name:` key.
-fn is_key(chars: &[(usize, char)], i: usize) -> bool {
-    let mut j = i;
-    if !chars.get(j).is_some_and(|x| x.1.is_alphabetic() || x.1 == '_') {
-        return false;
-    }
-    while j < chars.len() && is_word(chars[j].1) {
-        j += 1;
-    }
-    next_significant(chars, j) == Some(':')
-}
-
-/// The next char from `i` that is not whitespace or inside a comment.
-fn next_significant(chars: &[(usize, char)], mut i: usize) -> Option<char> {
-    while let Some(&(_, c)) = chars.get(i) {
-        let next = chars.get(i + 1).map(|x| x.1);
-        if c.is_whitespace() {
-            i += 1;
-        } else if c == '/' && next == Some('/') {
-            while chars.get(i).is_some_and(|x| x.1 != '\n') {
-                i += 1;
-            }
-        } else if c == '/' && next == Some('*') {
-            let (mut l, mut k) = (0, 0);
-            skip_block_comment(chars, &mut i, &mut l, &mut k, |i, _, _| *i += 1);
-        } else {
-            return Some(c);
-        }
-    }
-    None
-}
-
-fn skip_block_comment(
-    chars: &[(usize, char)],
-    i: &mut usize,
-    line: &mut usize,
-    col: &mut usize,
-    step: impl Fn(&mut usize, &mut usize, &mut usize),
-) {
-    // RON block comments nest
-    let mut depth = 0usize;
-    while *i < chars.len() {
-        let c = chars[*i].1;
-        let next = chars.get(*i + 1).map(|x| x.1);
-        if c == '/' && next == Some('*') {
-            depth += 1;
-            step(i, line, col);
-            step(i, line, col);
-        } else if c == '*' && next == Some('/') {
-            step(i, line, col);
-            step(i, line, col);
-            depth = depth.saturating_sub(1);
-            if depth == 0 {
-                return;
-            }
-        } else {
-            step(i, line, col);
-        }
-    }
-}
-
-fn skip_quoted(
-    chars: &[(usize, char)],
-    i: &mut usize,
-    line: &mut usize,
-    col: &mut usize,
-    step: impl Fn(&mut usize, &mut usize, &mut usize),
-) {
-    let quote = chars[*i].1;
-    step(i, line, col);
-    while *i < chars.len() {
-        let c = chars[*i].1;
-        step(i, line, col);
-        if c == '\\' {
-            if *i < chars.len() {
-                step(i, line, col);
-            }
-        } else if c == quote {
-            return;
-        }
-    }
-}
-
-fn skip_raw(
-    chars: &[(usize, char)],
-    i: &mut usize,
-    line: &mut usize,
-    col: &mut usize,
-    hashes: usize,
-    step: impl Fn(&mut usize, &mut usize, &mut usize),
-) {
-    if hashes == 0 {
-        // b"…" / b'…' take escapes like a plain string; r"…" has none, but
-        // skipping an escape there only matters for a backslash right
-        // before the closing quote
-        skip_quoted(chars, i, line, col, step);
-        return;
-    }
-    step(i, line, col);
-    while *i < chars.len() {
-        let c = chars[*i].1;
-        step(i, line, col);
-        if c == '"' && (0..hashes).all(|k| chars.get(*i + k).is_some_and(|x| x.1 == '#')) {
-            for _ in 0..hashes {
-                step(i, line, col);
-            }
-            return;
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::backend as variant;
+    use crate::spec::{Effect, SolveSpec};
 
     const OK: &str = r#"(
         title: "t",
@@ -965,12 +523,12 @@ mod tests {
     #[test]
     fn reel_cues_expand_and_follow_the_effect() {
         let s = parse(p(), OK).unwrap();
-        assert_eq!(reel_cues(&s, 2).collect::<Vec<_>>(), [(0, 1.0)]);
-        assert_eq!(reel_cues(&s, 3).collect::<Vec<_>>(), [(0, -2.0)]);
-        assert_eq!(reel_cues(&s, 4).count(), 0);
+        assert_eq!(s.reel_cues(2).collect::<Vec<_>>(), [(0, 1.0)]);
+        assert_eq!(s.reel_cues(3).collect::<Vec<_>>(), [(0, -2.0)]);
+        assert_eq!(s.reel_cues(4).count(), 0);
         let mut off = s.clone();
         off.effects.retain(|e| *e != Effect::Reel);
-        assert_eq!(reel_cues(&off, 2).count(), 0);
+        assert_eq!(off.reel_cues(2).count(), 0);
     }
 
     #[test]

@@ -157,19 +157,15 @@ impl RefEnd {
         if self.locked {
             return;
         }
-        // vel = (pos − prev) · friction
-        let mut vel = self.pos - self.prev;
-        if let Some(f) = friction {
-            vel *= f;
-        }
+        // vel = (pos − prev) · friction. Multiply by defined values only:
+        // `if let Some(f)` compiles to a branchless multiply by the `None`
+        // payload, which is uninitialised — a subnormal there costs every
+        // step a microcode assist. 1.0 and +0.0 change nothing.
+        let vel = (self.pos - self.prev) * friction.unwrap_or(1.0);
         // prev = pos
         self.prev = self.pos;
         // pos += vel + gravity + accel
-        let mut pos = self.pos + vel;
-        if let Some(g) = gravity {
-            pos += g;
-        }
-        pos += accel;
+        let pos = self.pos + vel + gravity.unwrap_or(DVec2::ZERO) + accel;
         // |x|, |y| ≤ POS_LIMIT
         self.pos = pos.clamp(DVec2::splat(-POS_LIMIT), DVec2::splat(POS_LIMIT));
     }

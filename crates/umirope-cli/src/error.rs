@@ -1,0 +1,49 @@
+//! `CliError`: why a command failed — the one error type of the CLI, the
+//! report and the viewer.
+
+use std::fmt;
+use std::io;
+use std::path::PathBuf;
+
+use umirope_harness::error::BuildError;
+use umirope_harness::scene::SceneError;
+
+/// Why a command failed.
+#[derive(Debug)]
+#[non_exhaustive]
+pub enum CliError {
+    /// The scene could not be loaded.
+    Scene(SceneError),
+    /// A scene value the core rejected while running.
+    Build {
+        /// The scene file.
+        path: PathBuf,
+        /// What was rejected.
+        error: BuildError,
+    },
+    /// A file could not be written.
+    Write {
+        /// The file.
+        path: PathBuf,
+        /// What the system said.
+        error: io::Error,
+    },
+}
+
+impl fmt::Display for CliError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Scene(e) => e.fmt(f),
+            Self::Build { path, error } => write!(f, "{}: {error}", path.display()),
+            Self::Write { path, error } => write!(f, "{}: cannot write: {error}", path.display()),
+        }
+    }
+}
+
+impl std::error::Error for CliError {}
+
+impl From<SceneError> for CliError {
+    fn from(e: SceneError) -> Self {
+        Self::Scene(e)
+    }
+}

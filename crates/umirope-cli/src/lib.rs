@@ -1,0 +1,15 @@
+//! # umirope-cli
+//!
+//! The `umirope` command over the harness: [`cli`] (argument parsing and
+//! the subcommands `run`, `compare`, `report`, `view`), [`report`] (the
+//! accuracy / ops / time report as JSON, Markdown and plots), [`render`]
+//! (PNG and GIF pictures of a run) and [`viewer`] (the desktop viewer).
+//! Everything it shows is computed by `umirope-harness`; nothing here
+//! simulates.
+
+pub mod cli;
+pub mod error;
+pub mod render;
+pub mod report;
+#[cfg(feature = "viewer")]
+pub mod viewer;

@@ -1,0 +1,7 @@
+//! Measurement: a scene's core ropes against the f64 reference
+//! ([`compare`]), operations counted per side and frame ([`opcount`]), and
+//! a swing's period, amplitude and energy ([`swing`]).
+
+pub mod compare;
+pub mod opcount;
+pub mod swing;
