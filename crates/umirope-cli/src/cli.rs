@@ -9,14 +9,16 @@
 //! umirope report [--out DIR] [--quick]
 //! ```
 //!
-//! Errors print `error: …` to stderr and exit with code 2; nothing panics,
-//! and no file is ever left half-written (each is written to a temporary
-//! file in the same folder, then renamed over the target).
+//! Errors print `error: …` to stderr and exit with code 2; nothing panics.
+//! Outputs are checked before a run starts (never the input, never two on
+//! one file) and written to what was named: a regular file whole or not at
+//! all (a temporary sibling renamed over it), a device or FIFO straight,
+//! `-` to standard output ([`crate::output`]).
 
 use std::ffi::OsString;
 use std::fmt;
 use std::fs;
-use std::io::{self, BufWriter, Write};
+use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -30,6 +32,7 @@ use umirope_harness::sim::Sim;
 use umirope_harness::spec::Scene;
 
 pub use crate::error::CliError;
+use crate::output::{self, Sink, Target};
 use crate::render;
 
 /// The exit code of every error.
@@ -74,7 +77,8 @@ struct RunArgs {
     /// Frames to run, overriding the scene's `frames`.
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_FRAMES)))]
     frames: Option<u32>,
-    /// Write a CSV trace: one row per rope per state, raw 16.16 bits and px.
+    /// Write a CSV trace: one row per rope per state, raw 16.16 bits and px
+    /// (`-`: standard output).
     #[arg(long, value_name = "FILE.csv")]
     trace: Option<PathBuf>,
     /// Write a picture of the last state (PNG).
@@ -165,15 +169,21 @@ fn default_run(out: &mut dyn Write) -> Result<(), CliError> {
     fs::create_dir_all(&dir).map_err(|error| CliError::Write { path: dir.clone(), error })?;
     let png = dir.join("seed_grid.png");
     let gif = dir.join("seed_grid.gif");
-    simulate(&path, &s, s.frames, None, Some(&png), Some(&gif))?;
+    let outputs = Outputs::plan(&path, None, Some(&png), Some(&gif))?;
+    simulate(&path, &s, s.frames, &outputs)?;
     say(out, format_args!("wrote {}\nwrote {}\n", png.display(), gif.display()));
     Ok(())
 }
 
 fn run_cmd(a: &RunArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    // the outputs are checked before the scene is even read
+    let outputs = Outputs::plan(&a.scene, a.trace.as_deref(), a.png.as_deref(), a.gif.as_deref())?;
     let s = load(&a.scene)?;
     let frames = a.frames.unwrap_or(s.frames);
-    let last = simulate(&a.scene, &s, frames, a.trace.as_deref(), a.png.as_deref(), a.gif.as_deref())?;
+    let last = simulate(&a.scene, &s, frames, &outputs)?;
+    // with the trace on standard output, the summary goes to nothing
+    let mut sink = io::sink();
+    let out: &mut dyn Write = if outputs.trace == Some(Target::Stdout) { &mut sink } else { out };
     let title = if s.title.is_empty() { "scene" } else { &s.title };
     say(out, format_args!("{title}: {frames} frames on the 16.16 core\n"));
     for (i, (spec, snap)) in s.ropes.iter().zip(&last).enumerate() {
@@ -236,37 +246,68 @@ pub fn trace_row(frame: u32, rope: usize, s: &Snapshot) -> String {
     )
 }
 
+/// Where a run writes: each output checked and resolved before it starts.
+#[derive(Debug, Default)]
+struct Outputs {
+    trace: Option<Target>,
+    png: Option<Target>,
+    gif: Option<Target>,
+}
+
+impl Outputs {
+    /// Checks the outputs named for a run of `scene` ([`output::plan`]).
+    fn plan(scene: &Path, trace: Option<&Path>, png: Option<&Path>, gif: Option<&Path>) -> Result<Self, CliError> {
+        let named: Vec<(&'static str, &Path)> = [("--trace", trace), ("--png", png), ("--gif", gif)]
+            .into_iter()
+            .filter_map(|(f, p)| Some((f, p?)))
+            .collect();
+        let mut planned = output::plan(scene, &named)?.into_iter();
+        let mut take = |p: Option<&Path>| p.and_then(|_| planned.next());
+        Ok(Self { trace: take(trace), png: take(png), gif: take(gif) })
+    }
+}
+
 /// Runs `s` for `frames` frames on the 16.16 core, streaming the trace and
-/// collecting the GIF's pictures as it goes; returns the last state. Every
-/// file is written whole or not at all.
-fn simulate(
-    path: &Path,
-    s: &Scene,
-    frames: u32,
-    trace: Option<&Path>,
-    png: Option<&Path>,
-    gif: Option<&Path>,
-) -> Result<Vec<Snapshot>, CliError> {
+/// the GIF's pictures as it goes (memory does not grow with the run);
+/// returns the last state. Every file is written whole or not at all.
+fn simulate(path: &Path, s: &Scene, frames: u32, out: &Outputs) -> Result<Vec<Snapshot>, CliError> {
+    let fail = |t: &Target| {
+        let path = t.path().to_path_buf();
+        move |error| CliError::Write { path, error }
+    };
     let mut sim = Sim::new::<umirope::Fx>(s).map_err(build_err(path))?;
-    let mut trace = trace.map(AtomicFile::create).transpose()?;
+    let mut trace = match &out.trace {
+        Some(t) => Some((t.create().map_err(fail(t))?, t)),
+        None => None,
+    };
     // one picture every `every` frames, a multiple of 3 frames (5/100 s at
     // 60 Hz) so the GIF's delay is exact
     let every = frames.div_ceil(GIF_MAX_PICTURES).div_ceil(3).max(1) * 3;
-    let mut pictures = Vec::new();
     let labels: Vec<String> = Vec::new();
     let mut snaps = sim.snapshots();
+    let mut gif = match &out.gif {
+        Some(t) => {
+            let first = render::draw(s, &snaps, &labels, 0);
+            let delay = u16::try_from(every / 3 * 5).unwrap_or(u16::MAX);
+            let sink = t.create().map_err(fail(t))?;
+            Some((render::GifStream::new(sink, first.width, first.height, delay).map_err(fail(t))?, t))
+        }
+        None => None,
+    };
     loop {
         let f = sim.frame();
-        if let Some(t) = &mut trace {
+        if let Some((w, t)) = &mut trace {
             if f == 0 {
-                t.line(TRACE_HEADER)?;
+                writeln!(w, "{TRACE_HEADER}").map_err(fail(t))?;
             }
             for (i, snap) in snaps.iter().enumerate() {
-                t.line(&trace_row(f, i, snap))?;
+                writeln!(w, "{}", trace_row(f, i, snap)).map_err(fail(t))?;
             }
         }
-        if gif.is_some() && (f % every == 0 || f == frames) {
-            pictures.push(render::draw(s, &snaps, &labels, f));
+        if let Some((g, t)) = &mut gif
+            && (f % every == 0 || f == frames)
+        {
+            g.push(&render::draw(s, &snaps, &labels, f)).map_err(fail(t))?;
         }
         if f == frames {
             break;
@@ -274,66 +315,17 @@ fn simulate(
         sim.step().map_err(build_err(path))?;
         snaps = sim.snapshots();
     }
-    if let Some(t) = trace {
-        t.commit()?;
+    if let Some((w, t)) = trace {
+        w.commit().map_err(fail(t))?;
     }
-    if let Some(p) = png {
+    if let Some(t) = &out.png {
         let canvas = render::draw(s, &snaps, &labels, frames);
-        render::write_png(p, &canvas).map_err(|error| CliError::Write { path: p.to_path_buf(), error })?;
+        output::write_with(t, |w| render::encode_png(w, &canvas)).map_err(fail(t))?;
     }
-    if let Some(p) = gif {
-        let delay = u16::try_from(every / 3 * 5).unwrap_or(u16::MAX);
-        render::write_gif(p, &pictures, delay).map_err(|error| CliError::Write { path: p.to_path_buf(), error })?;
+    if let Some((g, t)) = gif {
+        g.finish().and_then(Sink::commit).map_err(fail(t))?;
     }
     Ok(snaps)
-}
-
-/// A file written to a temporary sibling and renamed over its target on
-/// [`commit`](Self::commit); dropped uncommitted, the temporary is removed
-/// and the target never touched.
-struct AtomicFile {
-    target: PathBuf,
-    tmp: PathBuf,
-    file: Option<BufWriter<fs::File>>,
-}
-
-impl AtomicFile {
-    fn create(target: &Path) -> Result<Self, CliError> {
-        let fail = |error| CliError::Write { path: target.to_path_buf(), error };
-        let name = target.file_name().ok_or_else(|| fail(io::Error::other("not a file name")))?;
-        let mut tmp_name = OsString::from(".");
-        tmp_name.push(name);
-        tmp_name.push(format!(".{}.tmp", std::process::id()));
-        let tmp = target.with_file_name(tmp_name);
-        let file = fs::File::create(&tmp).map_err(fail)?;
-        Ok(Self { target: target.to_path_buf(), tmp, file: Some(BufWriter::new(file)) })
-    }
-
-    fn line(&mut self, text: &str) -> Result<(), CliError> {
-        let fail = |error| CliError::Write { path: self.target.clone(), error };
-        match &mut self.file {
-            Some(f) => writeln!(f, "{text}").map_err(fail),
-            None => Ok(()),
-        }
-    }
-
-    fn commit(mut self) -> Result<(), CliError> {
-        let fail = |error| CliError::Write { path: self.target.clone(), error };
-        if let Some(f) = self.file.take() {
-            let file = f.into_inner().map_err(|e| fail(e.into_error()))?;
-            file.sync_all().map_err(fail)?;
-        }
-        fs::rename(&self.tmp, &self.target).map_err(fail)
-    }
-}
-
-impl Drop for AtomicFile {
-    fn drop(&mut self) {
-        if self.file.is_some() {
-            self.file = None;
-            let _ = fs::remove_file(&self.tmp);
-        }
-    }
 }
 
 #[cfg(test)]
@@ -407,7 +399,8 @@ mod tests {
         let (code, _, err) =
             cli(&["run", &asset("seed_grid.ron"), "--frames", "2", "--trace", &trace.to_string_lossy()]);
         assert_eq!(code, EXIT_ERROR);
-        assert!(err.starts_with("error: ") && err.contains("cannot write"), "{err}");
+        // refused before the run, naming the option and why
+        assert!(err.starts_with("error: --trace ") && err.contains("folder does not exist"), "{err}");
         assert_eq!(fs::read_dir(&d).unwrap().count(), 0);
         let _ = fs::remove_dir_all(&d);
     }

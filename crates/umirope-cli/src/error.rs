@@ -21,6 +21,16 @@ pub enum CliError {
         /// What was rejected.
         error: BuildError,
     },
+    /// An output the run would not write: it is the input, another
+    /// output, a directory, or in a folder that does not exist.
+    Output {
+        /// The option that names it (`--png`).
+        flag: &'static str,
+        /// The path as given.
+        path: PathBuf,
+        /// Why.
+        reason: String,
+    },
     /// A file could not be written.
     Write {
         /// The file.
@@ -35,6 +45,9 @@ impl fmt::Display for CliError {
         match self {
             Self::Scene(e) => e.fmt(f),
             Self::Build { path, error } => write!(f, "{}: {error}", path.display()),
+            Self::Output { flag, path, reason } => {
+                write!(f, "{flag} {}: {reason}; nothing was written", path.display())
+            }
             Self::Write { path, error } => write!(f, "{}: cannot write: {error}", path.display()),
         }
     }

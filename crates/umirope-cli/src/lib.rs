@@ -9,6 +9,7 @@
 
 pub mod cli;
 pub mod error;
+pub mod output;
 pub mod render;
 pub mod report;
 #[cfg(feature = "viewer")]

@@ -31,11 +31,12 @@
 //! top-left, the frame number top-right, and `m <measured> / L <set>` per
 //! rope bottom-left.
 
-use std::fs::{self, File};
-use std::io::{self, BufWriter, Write};
-use std::path::{Path, PathBuf};
+use std::io::{self, Write};
+use std::path::Path;
 
 use font8x8::legacy::{BASIC_LEGACY, LATIN_LEGACY};
+
+use crate::output::{self, Target};
 
 use umirope_harness::backend::Snapshot;
 use umirope_harness::spec::{RopeSpec, Scene, ShapeSpec, View};
@@ -638,47 +639,27 @@ fn draw_scenery(c: &mut Canvas, cell: &Cell, scenery: &[ShapeSpec]) {
     }
 }
 
-/// A sibling temporary path of `path`: `.<name>.<pid>.tmp`.
-fn temp_path(path: &Path) -> PathBuf {
-    let name = path.file_name().map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
-    path.with_file_name(format!(".{name}.{}.tmp", std::process::id()))
-}
-
-/// Writes through `f` to a temporary file beside `path`, then renames it
-/// over `path`: `path` is either untouched or complete. On error the
-/// temporary file is removed.
-fn write_atomic(path: &Path, f: impl FnOnce(&mut BufWriter<File>) -> io::Result<()>) -> io::Result<()> {
-    let tmp = temp_path(path);
-    let result = (|| {
-        let mut w = BufWriter::new(File::create(&tmp)?);
-        f(&mut w)?;
-        let file = w.into_inner().map_err(io::IntoInnerError::into_error)?;
-        file.sync_all()?;
-        drop(file);
-        fs::rename(&tmp, path)
-    })();
-    if result.is_err() {
-        let _ = fs::remove_file(&tmp);
-    }
-    result
-}
-
-/// Writes `c` as an 8-bit RGB PNG at `path` (via a temporary file and a
-/// rename, so `path` is never half-written).
+/// Encodes `c` as an 8-bit RGB PNG into `w`.
 ///
 /// # Errors
-/// The file cannot be created, written or renamed, or the PNG encoder
-/// refuses the canvas (e.g. zero width).
+/// Writing fails, or the PNG encoder refuses the canvas (e.g. zero width).
+pub fn encode_png(w: impl Write, c: &Canvas) -> io::Result<()> {
+    let mut enc = png::Encoder::new(w, c.width, c.height);
+    enc.set_color(png::ColorType::Rgb);
+    enc.set_depth(png::BitDepth::Eight);
+    let mut writer = enc.write_header()?;
+    writer.write_image_data(&c.to_rgb8())?;
+    writer.finish()?;
+    Ok(())
+}
+
+/// Writes `c` as a PNG at `path` (via a temporary file and a rename, so
+/// `path` is never half-written).
+///
+/// # Errors
+/// As [`encode_png`], or the file cannot be created or renamed.
 pub fn write_png(path: &Path, c: &Canvas) -> io::Result<()> {
-    write_atomic(path, |w| {
-        let mut enc = png::Encoder::new(w, c.width, c.height);
-        enc.set_color(png::ColorType::Rgb);
-        enc.set_depth(png::BitDepth::Eight);
-        let mut writer = enc.write_header()?;
-        writer.write_image_data(&c.to_rgb8())?;
-        writer.finish()?;
-        Ok(())
-    })
+    output::write_with(&Target::Replace(path.to_path_buf()), |w| encode_png(w, c))
 }
 
 /// Maps each pixel to its index in [`theme::PALETTE`]: exact for every
@@ -709,42 +690,83 @@ fn indexed(c: &Canvas) -> Vec<u8> {
         .collect()
 }
 
+fn gif_err(e: gif::EncodingError) -> io::Error {
+    match e {
+        gif::EncodingError::Io(e) => e,
+        other => io::Error::other(other),
+    }
+}
+
+/// A looping GIF written a frame at a time, with the fixed global palette
+/// [`theme::PALETTE`] (no per-frame quantisation: fast and deterministic).
+/// It holds one frame at a time, so memory does not grow with the run.
+pub struct GifStream<W: Write> {
+    enc: gif::Encoder<W>,
+    size: (u16, u16),
+    delay_cs: u16,
+}
+
+impl<W: Write> GifStream<W> {
+    /// A GIF of `width × height` frames, `delay_cs` hundredths of a second each.
+    ///
+    /// # Errors
+    /// `InvalidInput` if a side exceeds 65535 px; or writing the header fails.
+    pub fn new(w: W, width: u32, height: u32, delay_cs: u16) -> io::Result<Self> {
+        let invalid = |m: &str| io::Error::new(io::ErrorKind::InvalidInput, m.to_string());
+        let gw = u16::try_from(width).map_err(|_| invalid("gif: width exceeds 65535"))?;
+        let gh = u16::try_from(height).map_err(|_| invalid("gif: height exceeds 65535"))?;
+        let palette: Vec<u8> =
+            theme::PALETTE.iter().flat_map(|&p| [(p >> 16) as u8, (p >> 8) as u8, p as u8]).collect();
+        let mut enc = gif::Encoder::new(w, gw, gh, &palette).map_err(gif_err)?;
+        enc.set_repeat(gif::Repeat::Infinite).map_err(gif_err)?;
+        Ok(Self { enc, size: (gw, gh), delay_cs })
+    }
+
+    /// Appends a frame.
+    ///
+    /// # Errors
+    /// `InvalidInput` if `c` is not the stream's size; or writing fails.
+    pub fn push(&mut self, c: &Canvas) -> io::Result<()> {
+        if (c.width, c.height) != (u32::from(self.size.0), u32::from(self.size.1)) {
+            return Err(io::Error::new(io::ErrorKind::InvalidInput, "gif: frames differ in size"));
+        }
+        let mut frame = gif::Frame::from_indexed_pixels(self.size.0, self.size.1, indexed(c), None);
+        frame.delay = self.delay_cs;
+        self.enc.write_frame(&frame).map_err(gif_err)
+    }
+
+    /// Ends the GIF and hands back the writer.
+    ///
+    /// # Errors
+    /// Writing the trailer fails.
+    pub fn finish(self) -> io::Result<W> {
+        self.enc.into_inner().map_err(gif_err)
+    }
+}
+
 /// Writes `frames` as a looping GIF at `path`, `delay_cs` hundredths of a
-/// second per frame, with the fixed global palette [`theme::PALETTE`] (no
-/// per-frame quantisation: fast and deterministic). Written via a temporary
-/// file and a rename.
+/// second per frame ([`GifStream`]), via a temporary file and a rename.
 ///
 /// # Errors
 /// `InvalidInput` if there are no frames, the frames differ in size, or a
 /// side exceeds 65535 px; otherwise any error creating, encoding, writing
 /// or renaming the file.
 pub fn write_gif(path: &Path, frames: &[Canvas], delay_cs: u16) -> io::Result<()> {
-    let invalid = |m: &str| io::Error::new(io::ErrorKind::InvalidInput, m.to_string());
-    let first = frames.first().ok_or_else(|| invalid("write_gif: no frames"))?;
-    if frames.iter().any(|f| f.width != first.width || f.height != first.height) {
-        return Err(invalid("write_gif: frames differ in size"));
-    }
-    let w = u16::try_from(first.width).map_err(|_| invalid("write_gif: width exceeds 65535"))?;
-    let h = u16::try_from(first.height).map_err(|_| invalid("write_gif: height exceeds 65535"))?;
-    let palette: Vec<u8> = theme::PALETTE.iter().flat_map(|&p| [(p >> 16) as u8, (p >> 8) as u8, p as u8]).collect();
-    let gif_err = |e: gif::EncodingError| match e {
-        gif::EncodingError::Io(e) => e,
-        other => io::Error::other(other),
-    };
-    write_atomic(path, |out| {
-        let mut enc = gif::Encoder::new(out, w, h, &palette).map_err(gif_err)?;
-        enc.set_repeat(gif::Repeat::Infinite).map_err(gif_err)?;
+    let first = frames.first().ok_or_else(|| io::Error::new(io::ErrorKind::InvalidInput, "gif: no frames"))?;
+    output::write_with(&Target::Replace(path.to_path_buf()), |w| {
+        let mut g = GifStream::new(w, first.width, first.height, delay_cs)?;
         for f in frames {
-            let mut frame = gif::Frame::from_indexed_pixels(w, h, indexed(f), None);
-            frame.delay = delay_cs;
-            enc.write_frame(&frame).map_err(gif_err)?;
+            g.push(f)?;
         }
-        enc.into_inner().map_err(gif_err)?.flush()
+        g.finish()?.flush()
     })
 }
 
 #[cfg(test)]
 mod tests {
+    use std::fs::{self, File};
+    use std::path::PathBuf;
+
     use super::*;
     use umirope_harness::spec::{EndSpec, MetricKind, RopeSpec, SolveSpec};
 
