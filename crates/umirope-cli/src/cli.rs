@@ -184,7 +184,7 @@ fn run_cmd(a: &RunArgs, out: &mut dyn Write) -> Result<(), CliError> {
     // with the trace on standard output, the summary goes to nothing
     let mut sink = io::sink();
     let out: &mut dyn Write = if outputs.trace == Some(Target::Stdout) { &mut sink } else { out };
-    let title = if s.title.is_empty() { "scene" } else { &s.title };
+    let title = if s.title.is_empty() { "scene".to_string() } else { scene::printable(&s.title) };
     say(out, format_args!("{title}: {frames} frames on the 16.16 core\n"));
     for (i, (spec, snap)) in s.ropes.iter().zip(&last).enumerate() {
         say(

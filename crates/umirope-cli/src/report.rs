@@ -101,7 +101,7 @@ use umirope_harness::measure::swing::{Pendulum, Swing};
 use umirope_harness::num::{Counted, F64, OpCounts, SimReal, count};
 use umirope_harness::scene;
 use umirope_harness::sim::{RefSim, apply_reel_program, reference_rope};
-use umirope_harness::spec::{Effect, MetricKind, Scene, SolveSpec};
+use umirope_harness::spec::{Effect, MetricKind, ReelSchedule, Scene, SolveSpec};
 use umirope_reference::{RefRope, RefSolve};
 
 use crate::error::CliError;
@@ -375,11 +375,12 @@ fn scene_errors<N: SimReal, M: Metric, R: Recip>(
         .collect();
     let Ok(mut ropes) = ropes else { return (None, None) };
     let (mut exact, mut quant) = (RefSim::new(reference), RefSim::new(&q));
+    let reel = ReelSchedule::new(scene);
     let (mut e, mut eq) = (0.0f64, 0.0f64);
     let worse = |m: f64, x: f64| if m.is_nan() || x.is_nan() { f64::NAN } else { m.max(x) };
     for f in 0..=frames {
         if f > 0 {
-            if apply_reel_program(scene, f - 1, &mut ropes).is_err() {
+            if apply_reel_program(scene, &reel, f - 1, &mut ropes).is_err() {
                 return (None, None);
             }
             for r in &mut ropes {

@@ -41,7 +41,7 @@ use umirope_harness::backend::{self as variant, CAPACITY, SimRope, Snapshot};
 use umirope_harness::error::BuildError;
 use umirope_harness::num::{self, Counted, OpCounts};
 use umirope_harness::scene;
-use umirope_harness::spec::{Scene, SolveSpec};
+use umirope_harness::spec::{ReelSchedule, Scene, SolveSpec};
 
 use crate::render::{self, Canvas, theme};
 
@@ -222,6 +222,7 @@ struct Drag {
 #[derive(Clone, Debug)]
 pub struct Viewer {
     scene: Scene,
+    schedule: ReelSchedule,
     ropes: Vec<ViewRope>,
     frame: u32,
     paused: bool,
@@ -241,7 +242,8 @@ impl Viewer {
     /// A scene value the core rejects (none in a loaded scene).
     pub fn new(scene: Scene) -> Result<Self, BuildError> {
         let ropes = (0..scene.ropes.len()).map(|i| ViewRope::build(&scene, i)).collect::<Result<_, _>>()?;
-        Ok(Self { scene, ropes, frame: 0, paused: false, reel: 0.0, ops: OpCounts::default(), drag: None })
+        let schedule = ReelSchedule::new(&scene);
+        Ok(Self { scene, schedule, ropes, frame: 0, paused: false, reel: 0.0, ops: OpCounts::default(), drag: None })
     }
 
     /// The scene shown.
@@ -432,7 +434,7 @@ impl Viewer {
     /// One frame: the scene's reel cues, then each rope's advance, the
     /// drag, and the solve, counted.
     fn step(&mut self) {
-        for (i, rate) in self.scene.reel_cues(self.frame) {
+        for (i, rate) in self.schedule.at(&self.scene, self.frame).collect::<Vec<_>>() {
             if let (Some(r), Some(rate)) = (self.ropes.get_mut(i), fx_n(rate)) {
                 let _ = r.set_config(Config { reel: r.config().reel.map(|reel| Reel { rate, ..reel }), ..r.config() });
             }

@@ -29,12 +29,13 @@ use crate::backend::reference::{ref_scenery, ref_wrap_rope};
 use crate::backend::{SimRope, Snapshot, wrapping};
 use crate::error::BuildError;
 use crate::num::SimReal;
-use crate::spec::Scene;
+use crate::spec::{ReelSchedule, Scene};
 use crate::variant;
 
 /// A scene running on core ropes.
 pub struct Sim<'s> {
     scene: &'s Scene,
+    reel: ReelSchedule,
     ropes: Vec<Box<dyn SimRope>>,
     frame: u32,
 }
@@ -45,7 +46,7 @@ impl<'s> Sim<'s> {
     /// # Errors
     /// The first value the core rejects (none in a loaded scene).
     pub fn new<N: SimReal>(scene: &'s Scene) -> Result<Self, BuildError> {
-        Ok(Self { scene, ropes: variant::build_all::<N>(scene)?, frame: 0 })
+        Ok(Self { scene, reel: ReelSchedule::new(scene), ropes: variant::build_all::<N>(scene)?, frame: 0 })
     }
 
     /// The state number (frames stepped so far).
@@ -65,7 +66,7 @@ impl<'s> Sim<'s> {
     /// # Errors
     /// A reel rate the core rejects (none in a loaded scene).
     pub fn step(&mut self) -> Result<(), BuildError> {
-        apply_reel_program(self.scene, self.frame, &mut self.ropes)?;
+        apply_reel_program(self.scene, &self.reel, self.frame, &mut self.ropes)?;
         for rope in &mut self.ropes {
             rope.step();
         }
@@ -97,13 +98,18 @@ pub fn run<N: SimReal>(scene: &Scene, frames: u32) -> Result<Vec<Vec<Snapshot>>,
 }
 
 /// Applies the reel program's cues for frame `frame` to core ropes (see
-/// [`Scene::reel_cues`]); call it before that frame's step.
+/// [`ReelSchedule::at`]); call it before that frame's step.
 ///
 /// # Errors
 /// A rate the core rejects (none in a loaded scene); the cues before it
 /// are applied.
-pub fn apply_reel_program(scene: &Scene, frame: u32, ropes: &mut [Box<dyn SimRope>]) -> Result<(), BuildError> {
-    for (i, rate) in scene.reel_cues(frame) {
+pub fn apply_reel_program(
+    scene: &Scene,
+    reel: &ReelSchedule,
+    frame: u32,
+    ropes: &mut [Box<dyn SimRope>],
+) -> Result<(), BuildError> {
+    for (i, rate) in reel.at(scene, frame) {
         if let Some(rope) = ropes.get_mut(i) {
             rope.set_reel_rate(rate)?;
         }
@@ -116,6 +122,7 @@ pub fn apply_reel_program(scene: &Scene, frame: u32, ropes: &mut [Box<dyn SimRop
 #[derive(Clone, Debug)]
 pub struct RefSim<'s> {
     scene: &'s Scene,
+    reel: ReelSchedule,
     ropes: Vec<RefRope>,
     wrapping: Option<(RefScenery, Vec<RefWrapRope>)>,
     frame: u32,
@@ -133,7 +140,7 @@ impl<'s> RefSim<'s> {
             Some((_, w)) => w.iter().map(|w| w.rope.clone()).collect(),
             None => (0..scene.ropes.len()).map(|i| reference_rope(scene, i)).collect(),
         };
-        Self { scene, ropes, wrapping, frame: 0 }
+        Self { scene, reel: ReelSchedule::new(scene), ropes, wrapping, frame: 0 }
     }
 
     /// The state number (frames stepped so far).
@@ -151,7 +158,7 @@ impl<'s> RefSim<'s> {
     /// One frame: this frame's reel cues, then every rope's step.
     pub fn step(&mut self) {
         if let Some((scenery, wraps)) = &mut self.wrapping {
-            for (i, rate) in self.scene.reel_cues(self.frame) {
+            for (i, rate) in self.reel.at(self.scene, self.frame) {
                 wraps[i].rope.set_reel_rate(rate);
             }
             for (w, r) in wraps.iter_mut().zip(&mut self.ropes) {
@@ -159,7 +166,7 @@ impl<'s> RefSim<'s> {
                 r.clone_from(&w.rope);
             }
         } else {
-            for (i, rate) in self.scene.reel_cues(self.frame) {
+            for (i, rate) in self.reel.at(self.scene, self.frame) {
                 self.ropes[i].set_reel_rate(rate);
             }
             for rope in &mut self.ropes {

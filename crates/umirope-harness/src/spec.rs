@@ -395,16 +395,38 @@ impl fmt::Display for SolveSpec {
     }
 }
 
-impl Scene {
-    /// The reel program's changes before frame `frame` (0-based: frame `f` is
-    /// the step from state `f` to state `f + 1`), as `(rope index, rate)`, in
-    /// file order, with a cue for all ropes expanded to each. Empty unless the
-    /// scene lists [`Effect::Reel`]; cues naming a rope the scene does not have
-    /// are skipped (a loaded scene has none: [`crate::scene::validate`] rejects them).
-    pub fn reel_cues(&self, frame: u32) -> impl Iterator<Item = (usize, f64)> + '_ {
-        let n = self.ropes.len();
-        let on = self.effects.contains(&Effect::Reel);
-        self.reel_program.iter().filter(move |c| on && c.frame == frame).flat_map(move |c| {
+/// A scene's reel program sorted once by frame (file order kept within a
+/// frame), so that a frame's cues are found by a binary search, not a scan
+/// of every cue every frame.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct ReelSchedule {
+    /// `(frame, cue index)`, sorted.
+    order: Vec<(u32, usize)>,
+    ropes: usize,
+    on: bool,
+}
+
+impl ReelSchedule {
+    /// The schedule of `scene`'s reel program. Empty unless the scene lists
+    /// [`Effect::Reel`].
+    #[must_use]
+    pub fn new(scene: &Scene) -> Self {
+        let mut order: Vec<(u32, usize)> = scene.reel_program.iter().enumerate().map(|(k, c)| (c.frame, k)).collect();
+        order.sort_unstable();
+        Self { order, ropes: scene.ropes.len(), on: scene.effects.contains(&Effect::Reel) }
+    }
+
+    /// The reel program's changes before frame `frame` (0-based: frame `f`
+    /// is the step from state `f` to state `f + 1`), as `(rope index,
+    /// rate)`, in file order, with a cue for all ropes expanded to each.
+    /// Cues naming a rope the scene does not have are skipped (a loaded
+    /// scene has none: [`crate::scene::validate`] rejects them).
+    pub fn at<'a>(&'a self, scene: &'a Scene, frame: u32) -> impl Iterator<Item = (usize, f64)> + 'a {
+        let start = self.order.partition_point(|&(f, _)| f < frame);
+        let end = self.order.partition_point(|&(f, _)| f <= frame);
+        let n = self.ropes;
+        let cues = if self.on { &self.order[start..end] } else { &[][..] };
+        cues.iter().filter_map(move |&(_, k)| scene.reel_program.get(k)).flat_map(move |c| {
             let ropes = match c.rope {
                 Some(i) if i < n => i..i + 1,
                 Some(_) => 0..0,

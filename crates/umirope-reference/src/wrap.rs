@@ -233,20 +233,23 @@ impl RefDrive {
     /// Where the end is at `frame`.
     #[must_use]
     pub fn position(&self, frame: u32) -> DVec2 {
-        let legs = u32::try_from(self.waypoints.len().saturating_sub(1)).unwrap_or(0);
+        let Some(&first) = self.waypoints.first() else { return DVec2::ZERO };
+        // in u64, saturating: a long path of long legs does not wrap round
+        let legs = self.waypoints.len().saturating_sub(1) as u64;
         if legs == 0 {
-            return self.waypoints[0];
+            return first;
         }
-        let out = legs * self.per;
-        let total = if self.and_back { 2 * out } else { out };
-        let mut f = frame.min(total);
+        let per = u64::from(self.per.max(1));
+        let out = legs.saturating_mul(per);
+        let total = if self.and_back { out.saturating_mul(2) } else { out };
+        let mut f = u64::from(frame).min(total);
         if f > out {
-            f = 2 * out - f;
+            f = out.saturating_mul(2) - f;
         }
-        let (leg, k) = ((f / self.per) as usize, f % self.per);
+        let (leg, k) = (usize::try_from(f / per).unwrap_or(usize::MAX), f % per);
         let a = self.waypoints[leg.min(self.waypoints.len() - 1)];
-        let Some(&b) = self.waypoints.get(leg + 1) else { return a };
-        a + (b - a) * (f64::from(k) / f64::from(self.per))
+        let Some(&b) = self.waypoints.get(leg.saturating_add(1)) else { return a };
+        a + (b - a) * (k as f64 / per as f64)
     }
 }
 

@@ -95,6 +95,19 @@ fn num<N: SimReal>(x: f64, field: impl FnOnce() -> String) -> Result<N, BuildErr
         .ok_or_else(|| BuildError { field: field(), allowed: format!("[-32768, 32768) and finite (16.16); got {x}") })
 }
 
+/// A value that must be above 0: refused, saying why, if it is above 0 but
+/// rounds to 0 in 16.16 (where the core would see 0 and call it out of
+/// range).
+fn positive<N: SimReal>(x: f64, allowed: &str, field: impl FnOnce() -> String) -> Result<N, BuildError> {
+    if x > 0.0 && crate::num::fx_from_f64(x) == Some(umirope::Fx::ZERO) {
+        return Err(BuildError {
+            field: field(),
+            allowed: format!("{allowed}; {x} rounds to 0 in 16.16 (its step is 2⁻¹⁶ ≈ 0.0000153)"),
+        });
+    }
+    num(x, field)
+}
+
 fn vec<N: SimReal>(v: [f64; 2], field: &str) -> Result<Vec2<N>, BuildError> {
     Ok(Vec2::new(num(v[0], || format!("{field}[0]"))?, num(v[1], || format!("{field}[1]"))?))
 }
@@ -115,9 +128,9 @@ pub fn solve<N: SimReal>(s: SolveSpec, field: &str) -> Result<Solve<N>, BuildErr
     Ok(match s {
         SolveSpec::Rigid => Solve::Rigid,
         SolveSpec::Arc => Solve::Arc,
-        SolveSpec::Fraction(f) => Solve::Fraction(num(f, || format!("{field}.Fraction"))?),
+        SolveSpec::Fraction(f) => Solve::Fraction(positive(f, "(0, 1]", || format!("{field}.Fraction"))?),
         SolveSpec::Spring { stiffness, damping } => Solve::Spring {
-            stiffness: num(stiffness, || format!("{field}.stiffness"))?,
+            stiffness: positive(stiffness, "(0, 1]", || format!("{field}.stiffness"))?,
             damping: num(damping, || format!("{field}.damping"))?,
         },
     })
@@ -155,7 +168,7 @@ pub fn config<N: SimReal>(scene: &Scene, i: usize) -> Result<Config<N>, BuildErr
         let r = spec.reel.unwrap_or(crate::spec::ReelSpec { rate: 0.0, min: 1.0, max: 32767.0 });
         c.reel = Some(Reel {
             rate: num(r.rate, || format!("{p}.reel.rate"))?,
-            min: num(r.min, || format!("{p}.reel.min"))?,
+            min: positive(r.min, "(0, max]", || format!("{p}.reel.min"))?,
             max: num(r.max, || format!("{p}.reel.max"))?,
         });
     }
@@ -176,7 +189,7 @@ pub fn build_rope<N: SimReal, M: Metric, R: Recip>(
     let p = format!("ropes[{i}]");
     let a = end::<N>(&spec.a, &format!("{p}.a"))?;
     let b = end::<N>(&spec.b, &format!("{p}.b"))?;
-    let length = num(spec.length, || format!("{p}.length"))?;
+    let length = positive(spec.length, "(0, 32767] px", || format!("{p}.length"))?;
     let cfg = config::<N>(scene, i)?;
     let mut rope = Rope::<N, M, R, CAPACITY>::new(a, b, length, cfg).map_err(|e| BuildError::core(&p, e))?;
     if spec.points.len() > CAPACITY {

@@ -37,7 +37,7 @@ pub fn wraps(scene: &Scene) -> bool {
     scene.effects.contains(&Effect::Wrap) && !scene.scenery.is_empty()
 }
 
-const DOMAIN: &str = "[-16384, 16384) px (the rope's domain), finite";
+const DOMAIN: &str = "|x|, |y| ≤ 16384 − 2⁻¹⁶ px (16383.9999847: the rope's domain), finite";
 
 fn point(v: [f64; 2], field: &str) -> Result<Vec2<Fx>, BuildError> {
     let c = |x: f64, k: usize| {
@@ -64,12 +64,13 @@ pub fn shapes(scene: &Scene) -> Result<Vec<Shape>, BuildError> {
         .map(|(k, s)| {
             let f = format!("scenery[{k}]");
             Ok(match s {
-                ShapeSpec::Box { min, max } => {
-                    Shape::Box { min: point(*min, &format!("{f}.min"))?, max: point(*max, &format!("{f}.max"))? }
-                }
-                ShapeSpec::Convex(p) => Shape::Convex(points(p, &f)?),
+                ShapeSpec::Box { min, max } => Shape::Box {
+                    min: point(*min, &format!("{f}.Box.min"))?,
+                    max: point(*max, &format!("{f}.Box.max"))?,
+                },
+                ShapeSpec::Convex(p) => Shape::Convex(points(p, &format!("{f}.Convex"))?),
                 ShapeSpec::Polyline { points: p, closed } => {
-                    Shape::Polyline { points: points(p, &format!("{f}.points"))?, closed: *closed }
+                    Shape::Polyline { points: points(p, &format!("{f}.Polyline.points"))?, closed: *closed }
                 }
             })
         })

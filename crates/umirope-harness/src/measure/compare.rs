@@ -179,7 +179,11 @@ impl Comparison {
             .to_vec(),
         ];
         for r in &self.ropes {
-            let name = if r.name.is_empty() { format!("{}", r.index) } else { format!("{} {}", r.index, r.name) };
+            let name = if r.name.is_empty() {
+                format!("{}", r.index)
+            } else {
+                format!("{} {}", r.index, crate::scene::printable(&r.name))
+            };
             for (which, e) in [("exact", &r.exact), ("quantised", &r.quantised)] {
                 let first = which == "exact";
                 rows.push(vec![
@@ -201,7 +205,7 @@ impl Comparison {
 
 impl fmt::Display for Comparison {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let title = if self.title.is_empty() { "scene" } else { &self.title };
+        let title = if self.title.is_empty() { "scene".to_string() } else { crate::scene::printable(&self.title) };
         writeln!(
             f,
             "{title}: {} core against the f64 reference (exact and 16.16-quantised constants), \

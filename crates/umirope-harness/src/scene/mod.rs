@@ -37,7 +37,7 @@ mod validate;
 
 use locate::{Walk, line_col, offset_of};
 pub use quantise::{quantise_shape, quantised};
-pub use validate::validate;
+pub use validate::{MAX_CUES, MAX_ROPES, MAX_SHAPES, MAX_VERTICES, MAX_WAYPOINTS, validate};
 
 /// The most frames a scene (or `--frames`) may ask for.
 pub const MAX_FRAMES: u32 = 1_000_000;
@@ -184,6 +184,8 @@ pub fn load(path: impl AsRef<Path>) -> Result<Scene, SceneError> {
 /// a wrong type; [`SceneError::OutOfRange`] for a value the core rejects.
 pub fn parse(path: impl AsRef<Path>, src: &str) -> Result<Scene, SceneError> {
     let path = path.as_ref();
+    // a byte-order mark is not part of the text (editors on some systems write one)
+    let src = src.strip_prefix('\u{feff}').unwrap_or(src);
     let options = ron::Options::default().with_default_extension(Extensions::IMPLICIT_SOME);
     let scene: Scene = options.from_str(src).map_err(|e| syntax_error(path, src, &e))?;
     validate(&scene).map_err(|e| range_error(path, src, e))?;
@@ -239,13 +241,14 @@ fn syntax_error(path: &Path, src: &str, e: &SpannedError) -> SceneError {
         RonError::NoSuchStructField { found, .. } => Some(join(found)),
         _ => Some(walk.value).filter(|v| !v.is_empty()),
     };
-    SceneError::Syntax {
-        path: path.to_path_buf(),
-        line: e.span.start.line,
-        column: e.span.start.col,
-        field,
-        message: e.code.to_string(),
-    }
+    // `frames: 10.0`: RON reads the integer 10, then trips on `.0`
+    let message = match &e.code {
+        RonError::ExpectedComma if src[at..].starts_with('.') && src[..at].ends_with(|c: char| c.is_ascii_digit()) => {
+            "a whole number is expected here (no decimal point)".to_string()
+        }
+        other => other.to_string(),
+    };
+    SceneError::Syntax { path: path.to_path_buf(), line: e.span.start.line, column: e.span.start.col, field, message }
 }
 
 /// A core field name, as [`BuildError::core`] prefixes it,
@@ -278,7 +281,21 @@ fn scene_field(e: BuildError) -> BuildError {
     } else {
         (format!("{rope}{}", xy(&rest)), allowed)
     };
-    BuildError { field, allowed }
+    // a core field that is a description, not a name (`points[0].measured
+    // length`): the path is the value written, the description says why
+    match field.rsplit_once('.') {
+        Some((path, what)) if what.contains(' ') => {
+            BuildError { field: path.to_string(), allowed: format!("{what}: {allowed}") }
+        }
+        _ => BuildError { field, allowed },
+    }
+}
+
+/// `text` as it can go to a terminal or into a table: control characters
+/// (newlines, escapes, tabs) written as Rust escapes, everything else as it is.
+#[must_use]
+pub fn printable(text: &str) -> String {
+    text.chars().map(|c| if c.is_control() { c.escape_default().to_string() } else { c.to_string() }).collect()
 }
 
 fn range_error(path: &Path, src: &str, e: BuildError) -> SceneError {
@@ -308,7 +325,7 @@ fn range_error(path: &Path, src: &str, e: BuildError) -> SceneError {
 mod tests {
     use super::*;
     use crate::backend as variant;
-    use crate::spec::{Effect, SolveSpec};
+    use crate::spec::{Effect, ReelSchedule, SolveSpec};
 
     const OK: &str = r#"(
         title: "t",
@@ -446,7 +463,8 @@ mod tests {
         assert_eq!(s.ropes[0].collision, Some(crate::spec::CollisionSpec::Slide));
         let cases = [
             ("Box(min: (50.0, 50.0), max: (40.0, 60.0))", "", "scenery[0]", "min < max"),
-            ("Box(min: (50.0, 50.0), max: (16385.0, 60.0))", "", "scenery[0].max[0]", "[-16384, 16384)"),
+            ("Box(min: (50.0, 50.0), max: (16385.0, 60.0))", "", "scenery[0].Box.max[0]", "16384 − 2⁻¹⁶"),
+            ("Convex([(0.0, 0.0), (16384.0, 0.0), (20.0, 20.0)])", "", "scenery[0].Convex[1][0]", "16383.9999847"),
             ("Convex([(0.0, 0.0), (10.0, 0.0), (20.0, 0.0)])", "", "scenery[0]", "strictly convex"),
             ("Polyline(points: [(1.0, 1.0)])", "", "scenery[0]", "polyline"),
             (
@@ -523,12 +541,80 @@ mod tests {
     #[test]
     fn reel_cues_expand_and_follow_the_effect() {
         let s = parse(p(), OK).unwrap();
-        assert_eq!(s.reel_cues(2).collect::<Vec<_>>(), [(0, 1.0)]);
-        assert_eq!(s.reel_cues(3).collect::<Vec<_>>(), [(0, -2.0)]);
-        assert_eq!(s.reel_cues(4).count(), 0);
+        assert_eq!(ReelSchedule::new(&s).at(&s, 2).collect::<Vec<_>>(), [(0, 1.0)]);
+        assert_eq!(ReelSchedule::new(&s).at(&s, 3).collect::<Vec<_>>(), [(0, -2.0)]);
+        assert_eq!(ReelSchedule::new(&s).at(&s, 4).count(), 0);
         let mut off = s.clone();
         off.effects.retain(|e| *e != Effect::Reel);
-        assert_eq!(off.reel_cues(2).count(), 0);
+        assert_eq!(ReelSchedule::new(&off).at(&off, 2).count(), 0);
+    }
+
+    #[test]
+    fn regression_a_byte_order_mark_is_not_a_syntax_error() {
+        let s = parse(p(), &format!("\u{feff}{OK}")).unwrap();
+        assert_eq!(s.frames, 10);
+    }
+
+    #[test]
+    fn regression_a_decimal_frame_count_says_a_whole_number_is_expected() {
+        let e = parse(p(), &OK.replace("frames: 10,", "frames: 10.0,")).unwrap_err();
+        let text = e.to_string();
+        assert!(text.contains("field frames") && text.contains("whole number"), "{text}");
+    }
+
+    #[test]
+    fn regression_a_value_that_rounds_to_zero_in_16_16_says_so() {
+        for (from, to, field) in [
+            ("length: 50.0", "length: 1e-300", "ropes[0].length"),
+            ("solve: Fraction(0.5)", "solve: Fraction(0.000001)", "ropes[0].solve.Fraction"),
+        ] {
+            let e = parse(p(), &OK.replace(from, to)).unwrap_err();
+            let SceneError::OutOfRange { field: f, allowed, .. } = &e else { panic!("{e:?}") };
+            assert_eq!(f, field, "{e}");
+            assert!(allowed.contains("rounds to 0 in 16.16"), "{e}");
+        }
+    }
+
+    #[test]
+    fn regression_a_point_that_makes_the_rope_too_long_is_named_by_its_path() {
+        let src = OK.replace("points: [(10.0, 10.0)]", "points: [(16000.0, 16000.0), (-16000.0, -16000.0)]");
+        let e = parse(p(), &src).unwrap_err();
+        let SceneError::OutOfRange { field, allowed, .. } = &e else { panic!("{e:?}") };
+        assert!(!field.contains(' '), "a field path, not a description: {e}");
+        assert!(field.starts_with("ropes[0].points"), "{e}");
+        assert!(allowed.contains("32767"), "{e}");
+    }
+
+    #[test]
+    fn counts_past_the_limits_are_refused_naming_the_limit() {
+        let cue = "(frame: 1, rate: 0.5), ";
+        let src = OK.replace("reel_program: [", &format!("reel_program: [{}", cue.repeat(MAX_CUES)));
+        let e = parse(p(), &src).unwrap_err();
+        assert_eq!(e.field(), Some("reel_program"), "{e}");
+        assert!(e.to_string().contains(&format!("at most {MAX_CUES}")), "{e}");
+        let boxes = "Box(min: (50.0, 50.0), max: (60.0, 60.0)), ".repeat(MAX_SHAPES + 1);
+        let e = parse(p(), &OK.replace("reel_program:", &format!("scenery: [{boxes}], reel_program:"))).unwrap_err();
+        assert_eq!(e.field(), Some("scenery"), "{e}");
+    }
+
+    #[test]
+    fn the_reel_schedule_finds_each_frames_cues_in_file_order() {
+        let mut s = parse(p(), OK).unwrap();
+        s.reel_program = vec![
+            crate::spec::ReelCue { frame: 5, rope: None, rate: 1.0 },
+            crate::spec::ReelCue { frame: 2, rope: Some(0), rate: 2.0 },
+            crate::spec::ReelCue { frame: 5, rope: Some(0), rate: 3.0 },
+        ];
+        let r = ReelSchedule::new(&s);
+        assert_eq!(r.at(&s, 2).collect::<Vec<_>>(), [(0, 2.0)]);
+        assert_eq!(r.at(&s, 5).collect::<Vec<_>>(), [(0, 1.0), (0, 3.0)]);
+        assert_eq!(r.at(&s, 3).count(), 0);
+    }
+
+    #[test]
+    fn regression_control_characters_are_escaped_for_the_terminal() {
+        assert_eq!(printable("a\nb\u{1b}[2Jc\td"), "a\\nb\\u{1b}[2Jc\\td");
+        assert_eq!(printable("Umihara – ウミハラ"), "Umihara – ウミハラ");
     }
 
     #[test]
