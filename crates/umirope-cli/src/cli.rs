@@ -7,7 +7,12 @@
 //! umirope run SCENE [--frames N] [--trace FILE.csv] [--png FILE] [--gif FILE]
 //! umirope compare SCENE [--frames N]
 //! umirope report [--out DIR] [--quick]
+//! umirope view [SCENE] [--paused] [--quit-after FRAMES]
 //! ```
+//!
+//! `report` writes JSON, Markdown and plots to `--out` (default
+//! `target/umirope-report/`); `view`, the desktop viewer, is built with the
+//! crate's default feature `viewer`.
 //!
 //! Errors print `error: …` to stderr and exit with code 2; nothing panics,
 //! and no file is ever left half-written (each is written to a temporary

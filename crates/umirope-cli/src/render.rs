@@ -2,7 +2,8 @@
 //! then encoded as PNG or GIF.
 //!
 //! Everything that puts a rope on screen goes through [`draw`]: the CLI's
-//! pictures now, a desktop viewer later (it blits [`Canvas::pixels`]).
+//! PNG and GIF pictures, and the desktop viewer (which blits
+//! [`Canvas::pixels`]).
 //! Drawing is integer-exact and deterministic: no anti-aliasing, no
 //! blending, so the same snapshot always gives the same pixels and every
 //! pixel has one of the [`theme`] colours, which lets [`write_gif`] use one
