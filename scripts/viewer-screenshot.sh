@@ -4,7 +4,8 @@
 #
 #   scripts/viewer-screenshot.sh [OUT.png] [SCENE]      (default out/viewer.png, the seed grid)
 #
-# The keys: M four times (every metric, round to the scene's own), B twice
+# The keys: M once for each of the 18 rows of the core's variant table
+# (every variant, round to the scene's own), B twice
 # (bouncy and back), then SPACE (pause) and `.` (one frame), so the picture
 # is a paused frame of the labelled 2×2 grid with the status strip saying
 # PAUSED. ESC then closes the viewer, which must exit with status 0.
@@ -34,7 +35,7 @@ if [ "${#need[@]}" -gt 0 ]; then
   fi
 fi
 
-cargo build --release -p umirope-harness --bin umirope
+cargo build --release -p umirope-cli --bin umirope
 bin=target/release/umirope
 
 # a free display number
@@ -69,7 +70,7 @@ done
 xdotool windowfocus --sync "$wid" 2>/dev/null || true
 sleep 1.5 # about 90 frames at 60 Hz: the ropes have snapped taut and swing
 key() { xdotool key --clearmodifiers "$@"; sleep 0.15; }
-key m; key m; key m; key m
+for _ in $(seq 18); do key m; done
 key b; key b
 key space
 key period

@@ -4,7 +4,7 @@
 //! plots to `target/umirope-report/`.
 //!
 //! ```text
-//! cargo run --release -p umirope-harness -- report [--out DIR] [--quick]
+//! cargo run --release -- report [--out DIR] [--quick]
 //! ```
 //!
 //! # What each figure is

@@ -10,21 +10,20 @@
 //! | `.` | one frame, while paused |
 //! | B | rigid ⇄ bouncy (solve fraction 0.2) |
 //! | S | spring (k 0.125, c 0.25; the scene's own if it has them) ⇄ rigid |
-//! | M | cycle every rope's metric: Magnitude → MagnitudeLut → Manhattan → Octagonal |
+//! | M | every rope to the next row of the core's variant table ([`umirope::Variant::ALL`]), round to the first |
 //! | Up / Down (held) | reel in / out at 2 px/frame |
 //! | left mouse (held) | drag the free end nearest the pointer; release to throw it |
 //!
 //! With no scene it shows `assets/scenes/seed_grid.ron`: the source
-//! material's four ropes in a 2×2 grid, each cell labelled with its metric,
+//! material's four ropes in a 2×2 grid, each cell labelled with its variant,
 //! its ends and its solve. A status strip under the cells shows the frame,
 //! whether it runs, the points in each rope's deque, the reel rate and the
 //! operations the core counted in the last frame (the ropes run as
 //! [`Counted`]`<Fx>`, so the count is of the real code, not an estimate).
 //!
 //! A dragged rope steps once a frame (no substeps) with its end put under
-//! the pointer between Verlet and the solve. The viewer runs each rope with its scene's metric and the 256-entry
-//! reciprocal table with one Newton–Raphson step (the C library's choice),
-//! whatever `recip` the scene names; `umirope run` honours every `recip`.
+//! the pointer between Verlet and the solve. Each rope runs as the variant
+//! its scene names (its `metric` and `recip`), as `umirope run` runs it.
 //!
 //! Everything but the window is [`Viewer`], which is tested headless by its
 //! pixels; [`main`] is the thin minifb loop around it. minifb loads X11 at
