@@ -29,7 +29,7 @@ use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
 
-use umirope_harness::backend::Snapshot;
+use umirope_harness::backend::{Snapshot, WrapKind, WrapLog, wrapping};
 use umirope_harness::error::BuildError;
 use umirope_harness::measure::compare::compare;
 use umirope_harness::scene::{self, MAX_FRAMES};
@@ -92,6 +92,10 @@ struct RunArgs {
     /// Write the run as an animated GIF.
     #[arg(long, value_name = "FILE")]
     gif: Option<PathBuf>,
+    /// Write every wrap event (wrap, unwrap, refusal, budget stop) as CSV
+    /// (`-`: standard output).
+    #[arg(long, value_name = "FILE.csv")]
+    events: Option<PathBuf>,
 }
 
 #[derive(Debug, Args)]
@@ -174,7 +178,7 @@ fn default_run(out: &mut dyn Write) -> Result<(), CliError> {
     fs::create_dir_all(&dir).map_err(|error| CliError::Write { path: dir.clone(), error })?;
     let png = dir.join("seed_grid.png");
     let gif = dir.join("seed_grid.gif");
-    let outputs = Outputs::plan(&path, None, Some(&png), Some(&gif))?;
+    let outputs = Outputs::plan(&path, None, Some(&png), Some(&gif), None)?;
     simulate(&path, &s, s.frames, &outputs)?;
     say(out, format_args!("wrote {}\nwrote {}\n", png.display(), gif.display()));
     Ok(())
@@ -182,13 +186,14 @@ fn default_run(out: &mut dyn Write) -> Result<(), CliError> {
 
 fn run_cmd(a: &RunArgs, out: &mut dyn Write) -> Result<(), CliError> {
     // the outputs are checked before the scene is even read
-    let outputs = Outputs::plan(&a.scene, a.trace.as_deref(), a.png.as_deref(), a.gif.as_deref())?;
+    let outputs = Outputs::plan(&a.scene, a.trace.as_deref(), a.png.as_deref(), a.gif.as_deref(), a.events.as_deref())?;
     let s = load(&a.scene)?;
     let frames = a.frames.unwrap_or(s.frames);
-    let last = simulate(&a.scene, &s, frames, &outputs)?;
-    // with the trace on standard output, the summary goes to nothing
+    let (last, logs) = simulate(&a.scene, &s, frames, &outputs)?;
+    // with a CSV on standard output, the summary goes to nothing
     let mut sink = io::sink();
-    let out: &mut dyn Write = if outputs.trace == Some(Target::Stdout) { &mut sink } else { out };
+    let on_stdout = [&outputs.trace, &outputs.events].iter().any(|t| **t == Some(Target::Stdout));
+    let out: &mut dyn Write = if on_stdout { &mut sink } else { out };
     let title = if s.title.is_empty() { "scene".to_string() } else { scene::printable(&s.title) };
     say(out, format_args!("{title}: {frames} frames on the 16.16 core\n"));
     for (i, (spec, snap)) in s.ropes.iter().zip(&last).enumerate() {
@@ -207,7 +212,23 @@ fn run_cmd(a: &RunArgs, out: &mut dyn Write) -> Result<(), CliError> {
             ),
         );
     }
-    for (what, p) in [("trace", &a.trace), ("png", &a.png), ("gif", &a.gif)] {
+    if wrapping::wraps(&s) {
+        for (i, log) in logs.iter().enumerate() {
+            let n = |k: WrapKind| log.iter().filter(|e| e.kind == k).count();
+            say(
+                out,
+                format_args!(
+                    "rope {i} wrapping: {} wraps, {} unwraps, {} refused (deque full: the rope may cross a corner), {} \
+                     budget stops\n",
+                    n(WrapKind::Wrapped),
+                    n(WrapKind::Unwrapped),
+                    n(WrapKind::Refused),
+                    n(WrapKind::Budget)
+                ),
+            );
+        }
+    }
+    for (what, p) in [("trace", &a.trace), ("png", &a.png), ("gif", &a.gif), ("events", &a.events)] {
         if let Some(p) = p {
             say(out, format_args!("wrote {what} {}\n", p.display()));
         }
@@ -257,25 +278,38 @@ struct Outputs {
     trace: Option<Target>,
     png: Option<Target>,
     gif: Option<Target>,
+    events: Option<Target>,
 }
 
 impl Outputs {
     /// Checks the outputs named for a run of `scene` ([`output::plan`]).
-    fn plan(scene: &Path, trace: Option<&Path>, png: Option<&Path>, gif: Option<&Path>) -> Result<Self, CliError> {
-        let named: Vec<(&'static str, &Path)> = [("--trace", trace), ("--png", png), ("--gif", gif)]
-            .into_iter()
-            .filter_map(|(f, p)| Some((f, p?)))
-            .collect();
+    fn plan(
+        scene: &Path,
+        trace: Option<&Path>,
+        png: Option<&Path>,
+        gif: Option<&Path>,
+        events: Option<&Path>,
+    ) -> Result<Self, CliError> {
+        let named: Vec<(&'static str, &Path)> =
+            [("--trace", trace), ("--png", png), ("--gif", gif), ("--events", events)]
+                .into_iter()
+                .filter_map(|(f, p)| Some((f, p?)))
+                .collect();
         let mut planned = output::plan(scene, &named)?.into_iter();
         let mut take = |p: Option<&Path>| p.and_then(|_| planned.next());
-        Ok(Self { trace: take(trace), png: take(png), gif: take(gif) })
+        Ok(Self { trace: take(trace), png: take(png), gif: take(gif), events: take(events) })
     }
 }
 
 /// Runs `s` for `frames` frames on the 16.16 core, streaming the trace and
 /// the GIF's pictures as it goes (memory does not grow with the run);
 /// returns the last state. Every file is written whole or not at all.
-fn simulate(path: &Path, s: &Scene, frames: u32, out: &Outputs) -> Result<Vec<Snapshot>, CliError> {
+fn simulate(
+    path: &Path,
+    s: &Scene,
+    frames: u32,
+    out: &Outputs,
+) -> Result<(Vec<Snapshot>, Vec<Vec<WrapLog>>), CliError> {
     let fail = |t: &Target| {
         let path = t.path().to_path_buf();
         move |error| CliError::Write { path, error }
@@ -330,7 +364,41 @@ fn simulate(path: &Path, s: &Scene, frames: u32, out: &Outputs) -> Result<Vec<Sn
     if let Some((g, t)) = gif {
         g.finish().and_then(Sink::commit).map_err(fail(t))?;
     }
-    Ok(snaps)
+    let logs: Vec<Vec<WrapLog>> = sim.ropes().iter().map(|r| r.wrap_log().to_vec()).collect();
+    if let Some(t) = &out.events {
+        output::write_with(t, |w| {
+            writeln!(w, "{EVENTS_HEADER}")?;
+            for (i, log) in logs.iter().enumerate() {
+                for e in log {
+                    writeln!(w, "{}", event_row(i, e))?;
+                }
+            }
+            Ok(())
+        })
+        .map_err(fail(t))?;
+    }
+    Ok((snaps, logs))
+}
+
+/// The event log's header.
+pub const EVENTS_HEADER: &str = "frame,rope,side,event,corner_x_px,corner_y_px";
+
+/// One event row: the frame it happened in (0-based), the rope, the end
+/// (`A`/`B`), what happened, and the corner (empty for a budget stop).
+#[must_use]
+pub fn event_row(rope: usize, e: &WrapLog) -> String {
+    let side = match e.side {
+        umirope::Side::A => "A",
+        umirope::Side::B => "B",
+    };
+    let kind = match e.kind {
+        WrapKind::Wrapped => "wrapped",
+        WrapKind::Unwrapped => "unwrapped",
+        WrapKind::Refused => "refused",
+        WrapKind::Budget => "budget",
+    };
+    let c = |x: f64| if x.is_finite() { x.to_string() } else { String::new() };
+    format!("{},{rope},{side},{kind},{},{}", e.frame, c(e.corner[0]), c(e.corner[1]))
 }
 
 #[cfg(test)]
