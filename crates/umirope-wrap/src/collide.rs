@@ -1,5 +1,8 @@
-//! `collide`: the optional end-collision effect — a free end cannot pass
-//! through scenery; it stops at, or slides along, the surface.
+//! `collide`: the parry scenery's end collision for `Stop` and `Slide` —
+//! a free end cannot pass through scenery; it stops at, or slides along,
+//! the surface — kept from before the core's exact rule
+//! ([`umirope::wrap::collide`]) so the scenes' traces stay bit-identical.
+//! [`crate::scenery::Exact`] uses the core's rule instead.
 //!
 //! An end on a surface whose motion goes in (an exact test,
 //! [`Scenery::entry_normal`]) stops where it is. Otherwise the end's path
@@ -21,31 +24,18 @@
 
 use parry2d_f64::math::Vector;
 use parry2d_f64::query::Ray;
+pub use umirope::wrap::EndCollision;
+use umirope::wrap::collide::Contact;
 use umirope::{End, Fx};
 
 use crate::orient::P;
 use crate::scenery::{Scenery, from_f64, to_f64};
 
-/// How a free end meets scenery.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum EndCollision {
-    /// It stops at the surface and loses its velocity.
-    Stop,
-    /// It stops at the surface and keeps moving along it.
-    Slide,
-}
-
 /// How far short of a surface an end stops (px): 1/256.
 pub const MARGIN: f64 = 1.0 / 256.0;
 
-/// The result of a collision: the path now bends at `via`.
-pub(crate) struct Hit {
-    /// Where the end met the surface (minus the margin).
-    pub via: P,
-    /// The end after the collision: position, and `prev` set so that
-    /// `pos − prev` is the velocity it keeps.
-    pub end: End<Fx>,
-}
+/// The result of a collision (the core's [`Contact`]).
+type Hit = Contact;
 
 /// The point `m` short of the first surface on `a → b`, if one is hit;
 /// `a` itself if even that is not clear.
@@ -97,7 +87,7 @@ fn back_off(scenery: &Scenery, a: P, fa: Vector, hit: Vector, normal: Vector) ->
 /// whose segment runs to `pivot`. Walls get a last, exact say
 /// ([`Scenery::blocks_end_path`]): an end that would land on a wall or
 /// cross it stays at `last` with no velocity.
-pub(crate) fn resolve(scenery: &Scenery, mode: EndCollision, pivot: P, last: P, end: End<Fx>) -> Option<Hit> {
+pub fn resolve(scenery: &Scenery, mode: EndCollision, pivot: P, last: P, end: End<Fx>) -> Option<Hit> {
     let halt = Hit { via: last, end: End { pos: last, prev: last, locked: end.locked } };
     let hit = match apply(scenery, mode, last, end) {
         Some(h) if scenery.blocks_end_path(pivot, last, h.via) || scenery.blocks_end_path(pivot, h.via, h.end.pos) => {
@@ -115,6 +105,7 @@ fn apply(scenery: &Scenery, mode: EndCollision, last: P, end: End<Fx>) -> Option
     let vel = to_f64(end.pos - end.prev);
     match mode {
         EndCollision::Stop => Some(Hit { via: stop, end: End { pos: stop, prev: stop, locked: end.locked } }),
+        EndCollision::Stick => Some(Hit { via: stop, end: End { pos: stop, prev: stop, locked: true } }),
         EndCollision::Slide => {
             // r − n(r·n): the rest of the motion, along the surface
             let rest = to_f64(end.pos) - to_f64(stop);

@@ -5,18 +5,22 @@
 //! collision, note the edges I cross, and push them on to the front or
 //! back" of the rope's point deque.
 //!
+//! The wrap decision itself — the sweep, the unwrap rule, the exact
+//! predicates, the wrap deque, the events, end collision — lives in the
+//! no_std core ([`umirope::wrap`]) behind the [`SceneryQuery`] trait. This
+//! crate is the std answer to that trait:
+//!
 //! - [`Scenery`]: parry shapes (convex polygons, boxes, polylines) in two
-//!   BVHs built once; only convex corners can hold a wrap.
-//! - [`WrapRope`]: a core [`umirope::Rope`] (16.16) plus the wrap state in
-//!   lock-step with its points. Each frame, between the core's `advance`
-//!   and `constrain`, each end's segment sweeps a triangle; corners inside
-//!   it are wrapped, and wrap points the rope straightens past are
-//!   unwrapped — several per frame, at both ends ([`wrap`] has the rule).
-//! - Every wrap decision is an exact integer orientation test on the 16.16
-//!   coordinates ([`orient`]), so events are deterministic and bit-exact;
-//!   parry only says where to look.
-//! - [`EndCollision`]: the optional effect that stops a free end at a
-//!   surface, or slides it along.
+//!   BVHs built once; only convex corners can hold a wrap. It implements
+//!   [`SceneryQuery`] with the core's exact per-shape tests, so it decides
+//!   exactly as the core's [`ArrayScenery`](umirope::wrap::ArrayScenery)
+//!   does on the same shapes; parry only says where to look.
+//! - [`WrapRope`], [`Event`], [`Wrap`], [`Winding`], [`EndCollision`]:
+//!   re-exported from the core (a [`WrapRope`] steps over any
+//!   [`SceneryQuery`]).
+//! - End collision keeps this crate's parry ray casts for `Stop` and
+//!   `Slide` ([`collide`]); [`Exact`] turns on the core's exact rule
+//!   instead (and `Stick` always uses it).
 //! - [`scenes`]: the wrapping scenes, built in Rust.
 //!
 //! ```
@@ -81,11 +85,13 @@
 #![deny(missing_docs)]
 
 pub mod collide;
-pub mod orient;
 pub mod scenery;
 pub mod scenes;
-pub mod wrap;
 
-pub use collide::EndCollision;
-pub use scenery::{Corner, CornerId, Scenery, SceneryError, Shape};
-pub use wrap::{Event, Winding, Wrap, WrapRope};
+/// The exact orientation tests (moved to the core: [`umirope::wrap::orient`]).
+pub use umirope::wrap::orient;
+/// The wrap/unwrap rule and [`WrapRope`] (moved to the core: [`umirope::wrap::rope`]).
+pub use umirope::wrap::rope as wrap;
+
+pub use scenery::{Exact, Scenery, SceneryError, Shape};
+pub use umirope::wrap::{Corner, CornerId, EndCollision, Event, SceneryQuery, Winding, Wrap, WrapRope};

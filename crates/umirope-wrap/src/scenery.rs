@@ -26,6 +26,10 @@ use parry2d_f64::shape::{ConvexPolygon, Polyline, Segment};
 use umirope::rope::POS_LIMIT;
 use umirope::{Fx, Vec2};
 
+use umirope::wrap::shape::{Convex, Wall};
+use umirope::wrap::{Contact, Corner, CornerId, EndCollision, Face, SceneryQuery, collide as exact};
+use umirope::End;
+
 use crate::orient::{P, cross_sign, dot_sign, segments_cross, turn};
 
 /// One piece of scenery, in 16.16 px (y down).
@@ -73,59 +77,6 @@ impl Shape {
     }
 }
 
-/// Which corner: an index into [`Scenery::corners`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct CornerId(pub u32);
-
-impl CornerId {
-    /// No corner (a point the wrapping layer did not make, e.g. a pulley).
-    pub const NONE: Self = Self(u32::MAX);
-}
-
-impl Default for CornerId {
-    /// [`CornerId::NONE`].
-    fn default() -> Self {
-        Self::NONE
-    }
-}
-
-/// A convex corner of the scenery.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub struct Corner {
-    /// Where it is (px).
-    pub pos: P,
-    /// The directions of its edges, from `pos` toward its neighbouring
-    /// vertices (a polyline's open end has one edge, given twice).
-    pub rays: [P; 2],
-    /// The index of its shape in [`Scenery::shapes`].
-    pub shape: u32,
-    /// `true` for a corner of a solid shape (a polygon or box: the solid
-    /// fills the angle between the rays), `false` for a wall's (only the
-    /// rays themselves block).
-    pub solid: bool,
-}
-
-impl Corner {
-    /// Whether a rope from a pivot at `pos − v`, sweeping in direction
-    /// `sigma` (the sign of `old × new` about the pivot), may wrap this
-    /// corner when it reaches it: no ray points behind the rope
-    /// (`sigma · (v × ray) < 0`), and some ray is ahead of it, or lies along
-    /// it pointing away from the pivot (a wall the rope lies over).
-    /// Exact.
-    #[must_use]
-    pub fn holds(&self, v: P, sigma: i32) -> bool {
-        let mut blocks = false;
-        for r in self.rays {
-            match sigma * cross_sign(v, r) {
-                s if s < 0 => return false,
-                0 => blocks |= dot_sign(v, r) > 0,
-                _ => blocks = true,
-            }
-        }
-        blocks
-    }
-}
-
 /// Why a [`Shape`] was rejected.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[non_exhaustive]
@@ -161,9 +112,9 @@ enum Solid {
     /// Convex polygons and boxes, with the vertices in 16.16 (positive
     /// turns: the inside is where every `(vₖ₊₁ − vₖ) × (x − vₖ) > 0`).
     Convex(ConvexPolygon, Vec<P>),
-    /// A wall: the polyline for ray casts, its segments in 16.16 for the
-    /// exact crossing test.
-    Wall(Polyline, Vec<[P; 2]>),
+    /// A wall: the polyline for ray casts, its points in 16.16 (and
+    /// whether it is closed) for the exact tests.
+    Wall(Polyline, Vec<P>, bool),
 }
 
 /// The scenery of a scene: shapes, their convex corners, and two BVHs
@@ -316,7 +267,7 @@ impl Scenery {
                             [a, b]
                         })
                         .collect();
-                    solids.push(Solid::Wall(Polyline::new(verts, Some(idx)), segs));
+                    solids.push(Solid::Wall(Polyline::new(verts, Some(idx)), points.clone(), *closed));
                 }
             }
         }
@@ -417,7 +368,7 @@ impl Scenery {
                         .flatten()
                         .is_some_and(|k| k.dist < -CROSSING_TOLERANCE)
             }
-            Some(Solid::Wall(_, segs)) => wall_crosses(segs, a, b),
+            Some(Solid::Wall(_, pts, closed)) => Wall::new(pts, *closed).crosses(a, b),
             None => false,
         })
     }
@@ -432,59 +383,11 @@ impl Scenery {
     pub fn intersects_segment_exact(&self, a: P, b: P) -> bool {
         let aabb = aabb_of([a, b].into_iter(), 0.5);
         self.shape_bvh.intersect_aabb(&aabb).any(|i| match self.solids.get(i as usize) {
-            Some(Solid::Convex(_, pts)) => convex_meets_segment(pts, a, b),
-            Some(Solid::Wall(_, segs)) => wall_crosses(segs, a, b),
+            Some(Solid::Convex(_, pts)) => Convex::new(pts).meets_segment(a, b),
+            Some(Solid::Wall(_, pts, closed)) => Wall::new(pts, *closed).crosses(a, b),
             None => false,
         })
     }
-}
-
-/// `true` if `[a, b]` meets the open inside of the convex polygon `pts`
-/// (positive turns). Two convex sets have disjoint insides exactly when a
-/// line weakly separates them, and for polygons one of their edge lines
-/// does: an edge of `pts` with `a` and `b` both on its outer closed side,
-/// or the segment's own line with every vertex on one closed side. Exact.
-fn convex_meets_segment(pts: &[P], a: P, b: P) -> bool {
-    let n = pts.len();
-    let edge_separates = (0..n).any(|k| {
-        let (v, e) = (pts[k], pts[(k + 1) % n] - pts[k]);
-        cross_sign(e, a - v) <= 0 && cross_sign(e, b - v) <= 0
-    });
-    if edge_separates {
-        return false;
-    }
-    if a == b {
-        return true;
-    }
-    let s = b - a;
-    let sides = pts.iter().map(|&v| cross_sign(s, v - a));
-    let (mut pos, mut neg) = (false, false);
-    for x in sides {
-        pos |= x > 0;
-        neg |= x < 0;
-    }
-    pos && neg
-}
-
-/// `true` if `[a, b]` crosses the wall `segs` (consecutive segments; closed
-/// when the last ends where the first starts): properly crosses one of its
-/// segments, or runs through one of its vertices strictly inside `[a, b]`
-/// with the wall's neighbouring vertices strictly on opposite sides of the
-/// line `a → b` (the wall passes from one side of the rope to the other at
-/// the vertex). A rope lying along a wall segment, touching a vertex whose
-/// edges are on one side, or ending on the wall does not cross it. Exact.
-fn wall_crosses(segs: &[[P; 2]], a: P, b: P) -> bool {
-    if segs.iter().any(|&[c, d]| segments_cross(a, b, c, d)) {
-        return true;
-    }
-    let n = segs.len();
-    let closed = n >= 3 && segs[n - 1][1] == segs[0][0];
-    let s = b - a;
-    // vertex k joins segs[k − 1] and segs[k]
-    (if closed { 0 } else { 1 }..n).any(|k| {
-        let (prev, v, next) = (segs[(k + n - 1) % n][0], segs[k][0], segs[k][1]);
-        cross_sign(s, v - a) == 0 && dot_sign(v - a, v - b) < 0 && cross_sign(s, prev - a) * cross_sign(s, next - a) < 0
-    })
 }
 
 impl Scenery {
@@ -539,19 +442,8 @@ impl Scenery {
     pub fn blocks_end_path(&self, pivot: P, a: P, b: P) -> bool {
         let query = BvhNode::leaf(aabb_of([a, b].into_iter(), 0.5), 0);
         self.shape_bvh.leaves(|node: &BvhNode| node.intersects(&query)).any(|i| {
-            let Some(Solid::Wall(_, segs)) = self.solids.get(i as usize) else { return false };
-            segs.iter().any(|&[c, d]| {
-                let (o1, o2) = (turn(a, b, c).signum(), turn(a, b, d).signum());
-                let (sa, sb) = (cross_sign(d - c, a - c), cross_sign(d - c, b - c));
-                if (o1 == 0 && o2 == 0) || o1 * o2 > 0 || sa * sb > 0 {
-                    return false; // collinear (along the wall), or apart
-                }
-                if sa != 0 {
-                    return true; // from one side onto the wall or through it
-                }
-                let sp = cross_sign(d - c, pivot - c);
-                sb != 0 && sp != 0 && sb != sp
-            })
+            let Some(Solid::Wall(_, pts, closed)) = self.solids.get(i as usize) else { return false };
+            Wall::new(pts, *closed).blocking_segment(pivot, a, b).is_some()
         })
     }
 }
@@ -560,7 +452,7 @@ impl Solid {
     fn shape(&self) -> &dyn parry2d_f64::shape::Shape {
         match self {
             Self::Convex(c, _) => c,
-            Self::Wall(p, _) => p,
+            Self::Wall(p, _, _) => p,
         }
     }
 }
@@ -576,4 +468,108 @@ fn simple_convex(pts: &[P]) -> bool {
             (j + 1) % n == i || !segments_cross(a, b, c, d)
         })
     })
+}
+
+impl Scenery {
+    /// The shapes whose BVH box meets `[lo, hi]` (loosened by 0.5 px).
+    fn solids_near(&self, lo: P, hi: P) -> impl Iterator<Item = (u32, &Solid)> + '_ {
+        let query = BvhNode::leaf(aabb_of([lo, hi].into_iter(), 0.5), 0);
+        self.shape_bvh
+            .leaves(move |node: &BvhNode| node.intersects(&query))
+            .filter_map(move |i| self.solids.get(i as usize).map(|s| (i, s)))
+    }
+}
+
+fn bounds(a: P, b: P) -> (P, P) {
+    (Vec2::new(a.x.min(b.x), a.y.min(b.y)), Vec2::new(a.x.max(b.x), a.y.max(b.y)))
+}
+
+/// The exact queries, with the core's per-shape tests
+/// ([`umirope::wrap::shape`]) — the same the core's array scenery runs —
+/// and parry's BVHs as the broad phase. End collision (`Stop`, `Slide`)
+/// keeps this crate's parry ray casts ([`crate::collide`]); `Stick` is the
+/// core's exact rule. [`Exact`] runs the core's rule for all three.
+impl SceneryQuery for Scenery {
+    #[inline]
+    fn is_empty(&self) -> bool {
+        Scenery::is_empty(self)
+    }
+
+    #[inline]
+    fn for_each_corner_in<F: FnMut(CornerId, &Corner)>(&self, min: P, max: P, mut f: F) {
+        let query = BvhNode::leaf(aabb_of([min, max].into_iter(), 0.5), 0);
+        for i in self.corner_bvh.leaves(|node: &BvhNode| node.intersects(&query)) {
+            if let Some(c) = self.corners.get(i as usize) {
+                f(CornerId(i), c);
+            }
+        }
+    }
+
+    fn strictly_contains(&self, p: P) -> bool {
+        self.enters_solid(p, p)
+    }
+
+    fn blocks_path(&self, pivot: P, a: P, b: P) -> bool {
+        let (lo, hi) = bounds(a, b);
+        self.solids_near(lo, hi).any(|(_, s)| match s {
+            Solid::Convex(_, pts) => Convex::new(pts).meets_segment(a, b),
+            Solid::Wall(_, pts, closed) => Wall::new(pts, *closed).blocking_segment(pivot, a, b).is_some(),
+        })
+    }
+
+    fn face(&self, pivot: P, a: P, b: P) -> Option<Face> {
+        let (lo, hi) = bounds(a, b);
+        self.solids_near(lo, hi)
+            .filter_map(|(i, s)| {
+                let face = match s {
+                    Solid::Convex(_, pts) => {
+                        let c = Convex::new(pts);
+                        if c.meets_segment(a, b) {
+                            c.entry_face(a, b).map(|(from, edge)| Face { from, edge, solid: true })
+                        } else {
+                            None
+                        }
+                    }
+                    Solid::Wall(_, pts, closed) => Wall::new(pts, *closed)
+                        .blocking_segment(pivot, a, b)
+                        .map(|[c, d]| Face { from: c, edge: d - c, solid: false }),
+                };
+                face.map(|f| (i, f))
+            })
+            .min_by_key(|&(i, _)| i)
+            .map(|(_, f)| f)
+    }
+
+    fn resolve_end(&self, mode: EndCollision, pivot: P, last: P, end: End<Fx>) -> Option<Contact> {
+        match mode {
+            EndCollision::Stop | EndCollision::Slide => crate::collide::resolve(self, mode, pivot, last, end),
+            _ => exact::resolve(self, mode, pivot, last, end),
+        }
+    }
+}
+
+/// A parry [`Scenery`] whose end collision is the core's exact rule
+/// ([`umirope::wrap::collide`]) for every mode, as on the core's array
+/// scenery: the same swings then give the same events on both.
+#[derive(Clone, Copy, Debug)]
+pub struct Exact<'a>(pub &'a Scenery);
+
+impl SceneryQuery for Exact<'_> {
+    #[inline]
+    fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+    #[inline]
+    fn for_each_corner_in<F: FnMut(CornerId, &Corner)>(&self, min: P, max: P, f: F) {
+        self.0.for_each_corner_in(min, max, f);
+    }
+    fn strictly_contains(&self, p: P) -> bool {
+        self.0.strictly_contains(p)
+    }
+    fn blocks_path(&self, pivot: P, a: P, b: P) -> bool {
+        self.0.blocks_path(pivot, a, b)
+    }
+    fn face(&self, pivot: P, a: P, b: P) -> Option<Face> {
+        self.0.face(pivot, a, b)
+    }
 }

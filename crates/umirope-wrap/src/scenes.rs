@@ -12,7 +12,7 @@ use umirope::{Config, End, Error, Fx, Lut, Magnitude, Metric, NoOps, Rope, Side,
 use crate::collide::EndCollision;
 use crate::orient::P;
 use crate::scenery::{Scenery, SceneryError, Shape};
-use crate::wrap::{Event, WrapRope};
+use umirope::wrap::{Event, WrapRope};
 
 /// A scripted end: it is locked and carried along `waypoints` (a
 /// straight line between each pair, `frames_per_leg` frames a leg), then

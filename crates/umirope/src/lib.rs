@@ -34,6 +34,12 @@
 //!   mutators validate and return [`Error`], leaving the rope unchanged.
 //! - A [`Rope`] is plain `Copy` data with a stable `Hash`.
 //!
+//! # Wrapping
+//!
+//! [`wrap`]: the wrap decision (sweep, unwrap rule, exact predicates, the
+//! wrap deque, end collision) behind a scenery query trait, and a scenery
+//! over caller-owned arrays — all no_std and no alloc like the rest.
+//!
 //! # Variants
 //!
 //! The rope is generic over its number system ([`Real`]: [`Fx`] here; f64
@@ -66,6 +72,7 @@ pub mod recip;
 pub mod rope;
 pub mod rsqrt;
 pub mod vec2;
+pub mod wrap;
 
 pub use error::Error;
 pub use fx::Fx;
@@ -77,3 +84,4 @@ pub use real::{FxInv, Real};
 pub use recip::{IntTable, LinLut, Lut, Recip};
 pub use rope::{Config, FxRope, Reel, Rope, Side, Solve};
 pub use vec2::Vec2;
+pub use wrap::{ArrayScenery, EndCollision, Event, SceneryQuery, WrapRope};

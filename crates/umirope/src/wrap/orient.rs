@@ -1,7 +1,7 @@
 //! `orient`: the exact orientation tests every wrap decision is made with.
 //!
 //! All inputs are 16.16 points inside the rope's domain (`|x|, |y| < 2¹⁴`
-//! px, [`umirope::rope::POS_LIMIT`]), so a difference of two points is
+//! px, [`POS_LIMIT`](crate::rope::POS_LIMIT)), so a difference of two points is
 //! exact in 16.16 and a cross or dot product of two differences is exact in
 //! `i64` Q32.32 (each factor is below 2³¹ raw, each product below 2⁶²).
 //! Nothing here rounds: the same inputs give the same answer on every
@@ -9,7 +9,7 @@
 
 use core::cmp::Ordering;
 
-use umirope::{Fx, Vec2};
+use crate::{Fx, Vec2};
 
 /// A 16.16 point or difference (px).
 pub type P = Vec2<Fx>;

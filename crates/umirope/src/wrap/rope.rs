@@ -42,7 +42,7 @@
 //!    a corner and on away from the solid, leaves it unwrapped whichever
 //!    way it came — which is what makes out-and-back paths retrace.
 //!
-//!    Every test is an exact sign of an `i64` product ([`crate::orient`]).
+//!    Every test is an exact sign of an `i64` product ([`super::orient`]).
 //!    The boundaries are chosen so that nothing is pushed that would make
 //!    a zero-length segment (`q ≠ P`; `q = n` lies on the final ray) and
 //!    a rope exactly straight through a corner is unwrapped: the state at
@@ -58,11 +58,11 @@
 //! B's runs with A where it is now: the segment moves first at one end,
 //! then at the other, which sweeps the same final configuration.
 
-use umirope::{End, Error, Fx, Lut, Magnitude, Metric, Points, Recip, Rope, Side};
-
-use crate::collide::{self, EndCollision};
-use crate::orient::{P, cross_sign, dot_sign, sign};
-use crate::scenery::{Corner, CornerId, Scenery};
+use super::collide::EndCollision;
+use super::corner::{Corner, CornerId};
+use super::orient::{P, cross_sign, dot_sign, sign};
+use super::query::SceneryQuery;
+use crate::{Config, End, Error, Fx, Lut, Magnitude, Metric, Points, Recip, Rope, Side, Vec2};
 
 /// Which way the rope bends at a wrap point, traversed from end A to end
 /// B, as seen on screen (y down).
@@ -146,35 +146,73 @@ pub enum Event {
         /// Which end.
         side: Side,
     },
+    /// A free end hit a surface with [`EndCollision::Stick`] and locked
+    /// there (the lure hooked on).
+    Hooked {
+        /// Which end.
+        side: Side,
+        /// Where it holds (px).
+        at: P,
+    },
+    /// The frame did not run: the rope asks for something the wrapping
+    /// layer does not do. Today that is substeps ([`substeps_refused`]):
+    /// nothing moved.
+    Unsupported {
+        /// What was refused, naming the field.
+        error: Error,
+    },
+}
+
+/// Why a rope with substeps cannot wrap: the error
+/// [`WrapRope::try_new`] returns and [`Event::Unsupported`] carries.
+///
+/// The wrap sweep runs once a frame, between the core's `advance` and
+/// `constrain`; the core's substeps run both several times inside
+/// `Rope::step`, which the layer never calls. Rather than silently run one
+/// step a frame, the combination is refused.
+#[must_use]
+pub const fn substeps_refused() -> Error {
+    Error::OutOfRange {
+        field: "config.substeps",
+        allowed: "off (None) on a wrapping rope: wrapping runs one step a frame",
+    }
+}
+
+/// `true` if `config` asks for substeps.
+#[inline(always)]
+fn has_substeps(config: &Config<Fx>) -> bool {
+    config.substeps.is_some()
 }
 
 /// The most wrap/unwrap events one end may have in one frame (beyond
 /// it, [`Event::Budget`]).
 pub const EVENT_BUDGET: usize = 256;
 
-/// A core rope that wraps around [`Scenery`].
+/// A core rope that wraps around a scenery ([`SceneryQuery`]).
 ///
 /// Plain `Copy` data, like the rope: the wrap state is a fixed-capacity
 /// deque of [`Wrap`] in lock-step with [`Rope::points`], plus the end
 /// positions the next sweep starts from. The frame does not allocate.
 ///
 /// ```
+/// use umirope::wrap::{ArrayScenery, Event, Rect, Shapes, Storage, WrapRope};
 /// use umirope::{Config, End, FxRope, Vec2, fx};
-/// use umirope_wrap::{Scenery, Shape, WrapRope};
 ///
 /// // a hook, and a box to the right of the line hanging from it
-/// let scenery = Scenery::new(vec![Shape::rect(110, 60, 140, 80)])?;
+/// let boxes = [Rect::from_ints(110, 60, 140, 80)];
+/// let mut storage = Storage::<4, 20, 16>::new();
+/// let scenery = ArrayScenery::new(Shapes { boxes: &boxes, ..Shapes::default() }, storage.buffers(), 4)?;
 /// let hook = End::locked(Vec2::from_ints(100, 0));
 /// let lure = End::free(Vec2::from_ints(20, 100));
 /// let cfg = Config::rigid().with_gravity(Vec2::new(fx!(0), fx!(0.25)));
 /// let rope = FxRope::<8>::new(hook, lure, fx!(128), cfg)?;
-/// let mut rope = WrapRope::new(rope);
+/// let mut rope = WrapRope::try_new(rope)?;
 /// let mut wrapped = 0;
 /// for _ in 0..120 {
-///     rope.step(&scenery, |e| wrapped += matches!(e, umirope_wrap::Event::Wrapped { .. }) as u32);
+///     rope.step(&scenery, |e| wrapped += matches!(e, Event::Wrapped { .. }) as u32);
 /// }
 /// assert!(wrapped > 0); // it swung under the box and caught its corner
-/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// # Ok::<(), Box<dyn core::error::Error>>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct WrapRope<M = Magnitude, R = Lut<256, 1>, const CAP: usize = 16> {
@@ -196,6 +234,17 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         }
         let last = [rope.a().pos, rope.b().pos];
         Self { rope, wraps, last, collision: None }
+    }
+
+    /// As [`WrapRope::new`], refusing a rope the layer cannot run.
+    ///
+    /// # Errors
+    /// [`substeps_refused`] if the rope's config asks for substeps.
+    pub fn try_new(rope: Rope<Fx, M, R, CAP>) -> Result<Self, Error> {
+        if has_substeps(rope.config()) {
+            return Err(substeps_refused());
+        }
+        Ok(Self::new(rope))
     }
 
     /// With the end-collision effect on (free ends stop at, or slide
@@ -242,14 +291,25 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// One frame: [`advance`](Self::advance), [`wrap`](Self::wrap),
     /// [`constrain`](Self::constrain). Events go to `on_event` as they
     /// happen, A's before B's.
-    pub fn step(&mut self, scenery: &Scenery, mut on_event: impl FnMut(Event)) {
+    ///
+    /// A rope whose config asks for substeps does not move:
+    /// [`Event::Unsupported`] (see [`substeps_refused`]).
+    pub fn step<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, mut on_event: impl FnMut(Event)) {
+        if has_substeps(self.rope.config()) {
+            on_event(Event::Unsupported { error: substeps_refused() });
+            return;
+        }
         self.advance();
         self.wrap(scenery, &mut on_event);
         self.constrain(scenery, &mut on_event);
     }
 
     /// The core's reel, spring and Verlet step.
+    /// With substeps asked for, it does nothing (see [`WrapRope::step`]).
     pub fn advance(&mut self) {
+        if has_substeps(self.rope.config()) {
+            return;
+        }
         self.rope.advance();
     }
 
@@ -261,7 +321,12 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// to the rounding of `d·(share/|d|)`, which can turn the segment by an
     /// ulp past a corner it was touching. Sweeping that motion too (it is
     /// almost always empty) keeps the invariant exact.
-    pub fn constrain(&mut self, scenery: &Scenery, on_event: &mut impl FnMut(Event)) {
+    ///
+    /// With substeps asked for, it does nothing (see [`WrapRope::step`]).
+    pub fn constrain<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, on_event: &mut impl FnMut(Event)) {
+        if has_substeps(self.rope.config()) {
+            return;
+        }
         let pre = [self.rope.a().pos, self.rope.b().pos];
         self.rope.constrain();
         if self.collision.is_some() && !scenery.is_empty() {
@@ -288,9 +353,9 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// segment lying on that edge): the end then takes the nearest 16.16
     /// point (of those within 2 ulps, in a fixed order) that is not strictly
     /// inside, or failing that its position before the solve. Exact.
-    fn keep_out(&mut self, scenery: &Scenery, side: Side, before: P) {
+    fn keep_out<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, side: Side, before: P) {
         let end = *self.rope.end(side);
-        if end.locked || !scenery.enters_solid(end.pos, end.pos) {
+        if end.locked || !scenery.strictly_contains(end.pos) {
             return;
         }
         let ulp = |k: i32| Fx::from_bits(k);
@@ -299,7 +364,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             for dx in -2..=2 {
                 let q = P::new(end.pos.x.saturating_add(ulp(dx)), end.pos.y.saturating_add(ulp(dy)));
                 let dist = dx * dx + dy * dy;
-                if best.is_none_or(|(b, _)| dist < b) && !scenery.enters_solid(q, q) {
+                if best.is_none_or(|(b, _)| dist < b) && !scenery.strictly_contains(q) {
                     best = Some((dist, q));
                 }
             }
@@ -315,7 +380,14 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// where they were at the last [`constrain`](Self::constrain) (or
     /// construction) to where they are now. An empty scenery costs one
     /// branch.
-    pub fn wrap(&mut self, scenery: &Scenery, on_event: &mut impl FnMut(Event)) {
+    ///
+    /// With substeps asked for, it reports [`Event::Unsupported`] and does
+    /// nothing (see [`WrapRope::step`]).
+    pub fn wrap<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, on_event: &mut impl FnMut(Event)) {
+        if has_substeps(self.rope.config()) {
+            on_event(Event::Unsupported { error: substeps_refused() });
+            return;
+        }
         if self.wraps.len() != self.rope.points().len() {
             // points were pushed or popped behind our back: pin them all
             *self = Self { collision: self.collision, last: self.last, ..Self::new(self.rope) };
@@ -334,19 +406,25 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             };
             let mut legs = [old, end.pos, end.pos];
             let mut n = 2;
+            let mut hooked = None;
             if let Some(mode) = self.collision.filter(|_| !end.locked) {
                 let pivot = self.pivot(side, other).0;
-                if let Some(hit) = collide::resolve(scenery, mode, pivot, old, end) {
+                if let Some(hit) = scenery.resolve_end(mode, pivot, old, end) {
                     legs = [old, hit.via, hit.end.pos];
                     n = 3;
                     // within the domain: both points came from it
-                    let _ = self.rope.set_end(side, hit.end);
+                    if self.rope.set_end(side, hit.end).is_ok() && hit.end.locked {
+                        hooked = Some(hit.end.pos);
+                    }
                 }
             }
             for k in 1..n {
                 if !self.sweep(scenery, side, legs[k - 1], legs[k], other, on_event) {
                     break;
                 }
+            }
+            if let Some(at) = hooked {
+                on_event(Event::Hooked { side, at });
             }
         }
     }
@@ -368,9 +446,9 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
 
     /// Sweeps `side`'s segment as its end moves `old → new` (see the
     /// module doc). Returns `false` if the sweep had to stop early.
-    fn sweep(
+    fn sweep<S: SceneryQuery + ?Sized>(
         &mut self,
-        scenery: &Scenery,
+        scenery: &S,
         side: Side,
         old: P,
         new: P,
@@ -471,7 +549,7 @@ fn unwraps(side: Side, u: P, d: P, e: P, sigma: i32, w: Winding) -> bool {
 
 /// The first corner the sub-sweep from `p` reaches (module doc), as its id
 /// and `v = q − p`.
-fn first_corner(scenery: &Scenery, p: P, d: P, e: P, sigma: i32, old: P, new: P) -> Option<(CornerId, P)> {
+fn first_corner<S: SceneryQuery + ?Sized>(scenery: &S, p: P, d: P, e: P, sigma: i32, old: P, new: P) -> Option<(CornerId, P)> {
     let path = new - old;
     let sp = cross_sign(path, p - old);
     if sp == 0 {
@@ -479,13 +557,15 @@ fn first_corner(scenery: &Scenery, p: P, d: P, e: P, sigma: i32, old: P, new: P)
         return None;
     }
     let mut best: Option<(CornerId, P)> = None;
-    for (id, c) in scenery.corners_near(&[p, old, new]) {
+    let lo = Vec2::new(p.x.min(old.x).min(new.x), p.y.min(old.y).min(new.y));
+    let hi = Vec2::new(p.x.max(old.x).max(new.x), p.y.max(old.y).max(new.y));
+    scenery.for_each_corner_in(lo, hi, |id, c| {
         let v = c.pos - p;
         // a corner on the path line is one the end passes through: it is
         // swept only if the end leaves it over its solid
         let side = sp * cross_sign(path, c.pos - old);
         if !in_sweep(c, v, d, e, sigma) || side < 0 || (side == 0 && !leaves_over(c, p - c.pos, path)) {
-            continue;
+            return;
         }
         best = match best {
             None => Some((id, v)),
@@ -496,7 +576,7 @@ fn first_corner(scenery: &Scenery, p: P, d: P, e: P, sigma: i32, old: P, new: P)
                 if first { Some((id, v)) } else { best }
             }
         };
-    }
+    });
     best
 }
 

@@ -1,0 +1,198 @@
+//! `collide`: the optional end-collision effect, decided exactly — a free
+//! end cannot pass into a solid or through a wall; it stops at the
+//! surface, slides along it, or sticks to it (the lure hooks on).
+//!
+//! # The rule ([`resolve`])
+//!
+//! An end moved `last → pos` this frame. If the path is clear
+//! ([`SceneryQuery::blocks_path`]) nothing happens. Otherwise the end goes
+//! as far along it as it can: the farthest point of the path, found by
+//! bisection on the parameter (`t = k/2ⁿ`, `n ≤ 24`, shifts only), from
+//! which the way back to `last` is clear. Touching a solid's boundary is
+//! clear; landing on a wall is not. Then:
+//!
+//! - **Stop**: the end stays there, velocity zero.
+//! - **Stick**: the same, and the end is locked (`Event::Hooked`).
+//! - **Slide**: the rest of the motion `r = pos − stop` is projected on the
+//!   face it met, `r_t = t̂ (r · t̂)` (`t̂` the unit edge direction; exact on
+//!   an axis-aligned face, within a few ulps on others), kept on the
+//!   outside of the face's line (nudged out by doubling ulp steps if the
+//!   rounding put it in), and followed as far as it is clear. The velocity
+//!   keeps its part along the face if it pointed in (`v − n(v·n)`), all of
+//!   it otherwise: an inelastic contact.
+//!
+//! An end that sits exactly on a face (a whole-pixel wall, say) and moves
+//! into it stops at once and slides from there: the slide leg along the
+//! face's line is clear, so the end moves on, where a ray cast from the
+//! boundary would report a hit at 0 and freeze it.
+//!
+//! No divide: the unit direction comes from the exact square root and the
+//! reciprocal table (`Lut<256, 1>`), a bisection step is a shift.
+
+use super::orient::{P, cross_sign};
+use super::query::{Face, SceneryQuery};
+use crate::rope::POS_LIMIT;
+use crate::{End, Fx, NoOps, Real, Vec2};
+
+/// How a free end meets scenery.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum EndCollision {
+    /// It stops at the surface and loses its velocity.
+    Stop,
+    /// It stops at the surface and keeps moving along it.
+    Slide,
+    /// It stops at the surface and locks there (a lure hooking on):
+    /// [`Event::Hooked`](super::Event::Hooked).
+    Stick,
+}
+
+/// The result of a collision: the path now bends at `via`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Contact {
+    /// Where the end met the surface.
+    pub via: P,
+    /// The end after the collision: position, and `prev` set so that
+    /// `pos − prev` is the velocity it keeps.
+    pub end: End<Fx>,
+}
+
+/// The most bisection steps along a path (a 256 px motion resolves to 1 ulp).
+const BISECT_BITS: u32 = 24;
+
+/// The farthest point of `a → b` clear of the scenery from `a`, and the
+/// first blocked point past it (`(a, a)` if `a` itself is inside a solid).
+/// `b` must be blocked.
+fn clear_until<S: SceneryQuery + ?Sized>(scenery: &S, pivot: P, a: P, b: P) -> (P, P) {
+    if scenery.blocks_path(pivot, a, a) {
+        return (a, a);
+    }
+    let (dx, dy) = (i64::from(b.x.to_bits()) - i64::from(a.x.to_bits()), i64::from(b.y.to_bits()) - i64::from(a.y.to_bits()));
+    let most = dx.unsigned_abs().max(dy.unsigned_abs());
+    // one step ≈ one ulp along the longer axis, at most 2^24 steps
+    let bits = (u64::BITS - most.leading_zeros()).min(BISECT_BITS);
+    let at = |k: i64| {
+        // a + d·k/2^bits, floor; between a and b, so in the domain
+        let x = i64::from(a.x.to_bits()) + ((dx * k) >> bits);
+        let y = i64::from(a.y.to_bits()) + ((dy * k) >> bits);
+        Vec2::new(Fx::saturate_bits(x), Fx::saturate_bits(y))
+    };
+    let (mut lo, mut hi) = (0i64, 1i64 << bits);
+    while hi - lo > 1 {
+        let mid = (lo + hi) >> 1;
+        if scenery.blocks_path(pivot, a, at(mid)) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    (at(lo), at(hi))
+}
+
+/// `r` projected on the direction of `edge`: exact on an axis-aligned
+/// edge, else `t̂ (r · t̂)` with `t̂` in 16.16 (error ≈ `|r| · 2⁻¹⁶`).
+#[must_use]
+pub fn project(r: P, edge: P) -> P {
+    if edge.x == Fx::ZERO {
+        return Vec2::new(Fx::ZERO, r.y);
+    }
+    if edge.y == Fx::ZERO {
+        return Vec2::new(r.x, Fx::ZERO);
+    }
+    // scale the edge so its larger component is in [2^28, 2^29) raw: its
+    // length is then in [4096, 11586) px, and 1/|e| a precise FxInv
+    let m = edge.x.to_bits().unsigned_abs().max(edge.y.to_bits().unsigned_abs());
+    let lz = m.leading_zeros();
+    let scale = |c: Fx| {
+        let b = c.to_bits();
+        Fx::from_bits(if lz >= 3 { b << (lz - 3) } else { b >> (3 - lz) })
+    };
+    let e = Vec2::new(scale(edge.x), scale(edge.y));
+    let len = Fx::hypot(e, &mut NoOps);
+    let inv = len.recip_lut::<256, 1, _>(&mut NoOps);
+    let unit = Fx::scale_frac(e, Fx::ONE, inv, &mut NoOps);
+    let s = Fx::saturate_bits(r.dot(unit) >> 16);
+    unit.scale(s)
+}
+
+/// Which side of `face` is in: the sign of `edge × (x − from)` there, or
+/// 0 if it cannot be told (a wall with the end and its pivot on its line).
+fn inward(face: &Face, stop: P, pivot: P) -> i32 {
+    if face.solid {
+        return 1;
+    }
+    // a wall: the side the end is not on (or, on the wall, the pivot is not on)
+    match cross_sign(face.edge, stop - face.from) {
+        0 => -cross_sign(face.edge, pivot - face.from),
+        s => -s,
+    }
+}
+
+/// `target`, moved out of the face's inside: a solid's closed outside, or
+/// strictly the end's side of a wall, by doubling ulp steps along the
+/// outward normal's signs.
+fn outside(face: &Face, inward: i32, target: P) -> P {
+    let bad = |q: P| {
+        let s = inward * cross_sign(face.edge, q - face.from);
+        if face.solid { s > 0 } else { s >= 0 }
+    };
+    if inward == 0 || !bad(target) {
+        return target;
+    }
+    // d(e × w)/dw = (−e_y, e_x): step against it, times the inward sign
+    let sx = -inward * face.edge.y.to_bits().signum();
+    let sy = inward * face.edge.x.to_bits().signum();
+    let mut k = 1i32;
+    while k < (1 << 20) {
+        let q = Vec2::new(
+            target.x.saturating_add(Fx::from_bits(sx * k)).clamp(-POS_LIMIT, POS_LIMIT),
+            target.y.saturating_add(Fx::from_bits(sy * k)).clamp(-POS_LIMIT, POS_LIMIT),
+        );
+        if !bad(q) {
+            return q;
+        }
+        k <<= 1;
+    }
+    target
+}
+
+fn clamp(p: P) -> P {
+    p.clamp(-POS_LIMIT, POS_LIMIT)
+}
+
+/// The exact end collision (module doc) for an end that moved
+/// `last → end.pos` on a rope whose segment runs to `pivot`; `None` if the
+/// path is clear.
+pub fn resolve<S: SceneryQuery + ?Sized>(
+    scenery: &S,
+    mode: EndCollision,
+    pivot: P,
+    last: P,
+    end: End<Fx>,
+) -> Option<Contact> {
+    if !scenery.blocks_path(pivot, last, end.pos) {
+        return None;
+    }
+    let (stop, next) = clear_until(scenery, pivot, last, end.pos);
+    let halt = |locked| Some(Contact { via: stop, end: End { pos: stop, prev: stop, locked } });
+    match mode {
+        EndCollision::Stop => halt(end.locked),
+        EndCollision::Stick => halt(true),
+        EndCollision::Slide => {
+            let Some(face) = scenery.face(pivot, stop, next) else { return halt(end.locked) };
+            let side = inward(&face, stop, pivot);
+            // r_t = t̂ (r · t̂): the rest of the motion, along the face
+            let along = project(end.pos - stop, face.edge);
+            let target = outside(&face, side, clamp(stop + along));
+            let pos = if scenery.blocks_path(pivot, stop, target) {
+                clear_until(scenery, pivot, stop, target).0
+            } else {
+                target
+            };
+            // v − n(v·n) if v points in, else v
+            let vel = end.pos - end.prev;
+            let keep = if side * cross_sign(face.edge, vel) > 0 { project(vel, face.edge) } else { vel };
+            let prev = clamp(pos - keep);
+            Some(Contact { via: stop, end: End { pos, prev, locked: end.locked } })
+        }
+    }
+}

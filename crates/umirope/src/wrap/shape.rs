@@ -1,0 +1,350 @@
+//! `shape`: the exact tests on one convex polygon or one wall (polyline)
+//! that every scenery answers its queries with — validation, convex
+//! corners, "does this segment meet the inside", "which face does this
+//! motion enter". Both sceneries (the array one here, parry's in the wrap
+//! crate) call these, so they decide alike.
+//!
+//! Every test is an exact sign of an `i64` (or, comparing two entry
+//! parameters, `i128`) product of 16.16 coordinates inside the rope's
+//! domain ([`super::orient`]). No `%` and no `/`: indices wrap by compare.
+
+use super::corner::Corner;
+use super::orient::{P, cross_sign, dot_sign, segments_cross, turn};
+use crate::rope::POS_LIMIT;
+
+/// `true` if `p` lies in the rope's domain, `|x|, |y| ≤ POS_LIMIT`.
+#[must_use]
+pub fn in_domain(p: P) -> bool {
+    p.x.abs() <= POS_LIMIT && p.y.abs() <= POS_LIMIT
+}
+
+#[inline]
+const fn next(k: usize, n: usize) -> usize {
+    if k + 1 >= n { 0 } else { k + 1 }
+}
+
+#[inline]
+const fn prev(k: usize, n: usize) -> usize {
+    if k == 0 { n - 1 } else { k - 1 }
+}
+
+/// A strictly convex polygon, read in positive-turn order (the inside is
+/// where every `(vₖ₊₁ − vₖ) × (x − vₖ) > 0`) whichever way it is stored.
+#[derive(Clone, Copy, Debug)]
+pub struct Convex<'a> {
+    pts: &'a [P],
+    reversed: bool,
+}
+
+impl<'a> Convex<'a> {
+    /// A view of `pts` (at least 3 vertices, validated by
+    /// [`Convex::check`]); reversed if they turn negatively.
+    #[must_use]
+    pub fn new(pts: &'a [P]) -> Self {
+        let reversed = match pts {
+            [a, b, c, ..] => turn(*a, *b, *c) < 0,
+            _ => false,
+        };
+        Self { pts, reversed }
+    }
+
+    /// Number of vertices.
+    #[must_use]
+    #[inline]
+    pub fn len(&self) -> usize {
+        self.pts.len()
+    }
+
+    /// `true` if it has no vertices (never, once validated).
+    #[must_use]
+    #[inline]
+    pub fn is_empty(&self) -> bool {
+        self.pts.is_empty()
+    }
+
+    /// Vertex `k` in positive-turn order (`k < len`).
+    #[must_use]
+    #[inline]
+    pub fn vertex(&self, k: usize) -> P {
+        let n = self.pts.len();
+        let i = if self.reversed { n.wrapping_sub(1).wrapping_sub(k) } else { k };
+        self.pts.get(i).copied().unwrap_or_default()
+    }
+
+    /// Checks a polygon: at least 3 vertices in the domain, strictly
+    /// convex (every turn of one sign, no edge crossing another).
+    ///
+    /// # Errors
+    /// What is wrong: `"fewer than 3 vertices"`, `"a vertex outside [-16384, 16384) px"`
+    /// or `"not strictly convex"`.
+    pub fn check(pts: &[P]) -> Result<(), &'static str> {
+        let n = pts.len();
+        if n < 3 {
+            return Err("fewer than 3 vertices");
+        }
+        if !pts.iter().all(|&p| in_domain(p)) {
+            return Err("a vertex outside [-16384, 16384) px");
+        }
+        let v = |k: usize| pts.get(k).copied().unwrap_or_default();
+        let s = turn(v(0), v(1), v(2));
+        let all = (0..n).all(|k| turn(v(k), v(next(k, n)), v(next(next(k, n), n))) == s);
+        let simple = (0..n).all(|i| {
+            (i + 2..n).all(|j| next(j, n) == i || !segments_cross(v(i), v(next(i, n)), v(j), v(next(j, n))))
+        });
+        if s == 0 || !all || !simple { Err("not strictly convex") } else { Ok(()) }
+    }
+
+    /// Its corners, in positive-turn order, each with the rays toward its
+    /// two neighbours.
+    pub fn corners(&self, shape: u32, mut f: impl FnMut(Corner)) {
+        let n = self.len();
+        for k in 0..n {
+            let (p, c, q) = (self.vertex(prev(k, n)), self.vertex(k), self.vertex(next(k, n)));
+            f(Corner { pos: c, rays: [p - c, q - c], shape, solid: true });
+        }
+    }
+
+    /// `true` if `p` is strictly inside.
+    #[must_use]
+    pub fn strictly_contains(&self, p: P) -> bool {
+        let n = self.len();
+        (0..n).all(|k| {
+            let v = self.vertex(k);
+            cross_sign(self.vertex(next(k, n)) - v, p - v) > 0
+        })
+    }
+
+    /// `true` if `[a, b]` meets the open inside. Two convex sets have
+    /// disjoint insides exactly when a line weakly separates them, and for
+    /// polygons one of their edge lines does: an edge with `a` and `b` both
+    /// on its outer closed side, or the segment's own line with every
+    /// vertex on one closed side. Touching a corner or lying along an edge
+    /// does not count; a sliver of one ulp does.
+    #[must_use]
+    pub fn meets_segment(&self, a: P, b: P) -> bool {
+        let n = self.len();
+        let edge_separates = (0..n).any(|k| {
+            let (v, e) = (self.vertex(k), self.vertex(next(k, n)) - self.vertex(k));
+            cross_sign(e, a - v) <= 0 && cross_sign(e, b - v) <= 0
+        });
+        if edge_separates {
+            return false;
+        }
+        if a == b {
+            return true;
+        }
+        let s = b - a;
+        let (mut pos, mut neg) = (false, false);
+        for k in 0..n {
+            let x = cross_sign(s, self.vertex(k) - a);
+            pos |= x > 0;
+            neg |= x < 0;
+        }
+        pos && neg
+    }
+
+    /// The edge `a → b` enters the polygon through, as `(vertex, edge)`:
+    /// of the edges with `a` on their closed outer side and `b` strictly
+    /// inside, the one crossed last (the entry of a clipped segment),
+    /// ties to the lower index. `None` if there is none.
+    #[must_use]
+    pub fn entry_face(&self, a: P, b: P) -> Option<(P, P)> {
+        let n = self.len();
+        let d = b - a;
+        // entry parameter t = num/den, num = −(e × (a − v)) ≥ 0, den = e × d > 0
+        let mut best: Option<(i128, i128, P, P)> = None;
+        for k in 0..n {
+            let v = self.vertex(k);
+            let e = self.vertex(next(k, n)) - v;
+            let (sa, den) = (e.cross(a - v), e.cross(d));
+            if sa > 0 || den <= 0 {
+                continue;
+            }
+            let (num, den) = (-i128::from(sa), i128::from(den));
+            let later = best.is_none_or(|(bn, bd, _, _)| num * bd > bn * den);
+            if later {
+                best = Some((num, den, v, e));
+            }
+        }
+        best.map(|(_, _, v, e)| (v, e))
+    }
+}
+
+/// A zero-thickness wall: a polyline, closed back to its first point if
+/// `closed`.
+#[derive(Clone, Copy, Debug)]
+pub struct Wall<'a> {
+    pts: &'a [P],
+    closed: bool,
+}
+
+impl<'a> Wall<'a> {
+    /// A view of a polyline (validated by [`Wall::check`]).
+    #[must_use]
+    pub const fn new(pts: &'a [P], closed: bool) -> Self {
+        Self { pts, closed }
+    }
+
+    /// Number of segments.
+    #[must_use]
+    #[inline]
+    pub fn segments(&self) -> usize {
+        let n = self.pts.len();
+        if self.closed { n } else { n.saturating_sub(1) }
+    }
+
+    /// Segment `k` (`k < segments()`).
+    #[must_use]
+    #[inline]
+    pub fn segment(&self, k: usize) -> [P; 2] {
+        let n = self.pts.len();
+        let at = |i: usize| self.pts.get(i).copied().unwrap_or_default();
+        [at(k), at(next(k, n))]
+    }
+
+    /// Checks a polyline: at least 2 points (3 if closed) in the domain,
+    /// no zero-length segment, no vertex where it folds back on itself.
+    ///
+    /// # Errors
+    /// What is wrong.
+    pub fn check(pts: &[P], closed: bool) -> Result<(), &'static str> {
+        let n = pts.len();
+        if n < 2 || (closed && n < 3) {
+            return Err("too few points (2, or 3 if closed)");
+        }
+        if !pts.iter().all(|&p| in_domain(p)) {
+            return Err("a point outside [-16384, 16384) px");
+        }
+        let w = Wall::new(pts, closed);
+        if (0..w.segments()).any(|k| {
+            let [a, b] = w.segment(k);
+            a == b
+        }) {
+            return Err("a zero-length segment");
+        }
+        let mut folds = false;
+        w.corners_or_folds(0, |_| {}, &mut folds);
+        if folds { Err("folds back on itself") } else { Ok(()) }
+    }
+
+    /// Its convex corners: its open ends, and every vertex where it bends
+    /// (both sides of a bend are convex for a wall; a straight vertex holds
+    /// nothing).
+    pub fn corners(&self, shape: u32, f: impl FnMut(Corner)) {
+        let mut folds = false;
+        self.corners_or_folds(shape, f, &mut folds);
+    }
+
+    fn corners_or_folds(&self, shape: u32, mut f: impl FnMut(Corner), folds: &mut bool) {
+        let n = self.pts.len();
+        let at = |i: usize| self.pts.get(i).copied().unwrap_or_default();
+        for k in 0..n {
+            let cur = at(k);
+            let before = if k > 0 {
+                Some(at(k - 1))
+            } else if self.closed {
+                Some(at(n - 1))
+            } else {
+                None
+            };
+            let after = if k + 1 < n {
+                Some(at(k + 1))
+            } else if self.closed {
+                Some(at(0))
+            } else {
+                None
+            };
+            let rays = match (before, after) {
+                (Some(a), Some(b)) => [a - cur, b - cur],
+                (Some(a), None) | (None, Some(a)) => [a - cur, a - cur],
+                (None, None) => continue,
+            };
+            if rays[0] != rays[1] && cross_sign(rays[0], rays[1]) == 0 {
+                if dot_sign(rays[0], rays[1]) < 0 {
+                    continue; // a straight vertex holds nothing
+                }
+                *folds = true;
+                continue;
+            }
+            f(Corner { pos: cur, rays, shape, solid: false });
+        }
+    }
+
+    /// `true` if `[a, b]` crosses the wall: properly crosses one of its
+    /// segments, or runs through one of its vertices strictly inside
+    /// `[a, b]` with the wall's neighbouring vertices strictly on opposite
+    /// sides of the line `a → b` (the wall passes from one side of the rope
+    /// to the other there). Lying along a segment, touching a vertex whose
+    /// edges are on one side, or ending on the wall does not cross it.
+    #[must_use]
+    pub fn crosses(&self, a: P, b: P) -> bool {
+        let n = self.segments();
+        if (0..n).any(|k| {
+            let [c, d] = self.segment(k);
+            segments_cross(a, b, c, d)
+        }) {
+            return true;
+        }
+        let closed = n >= 3 && self.segment(n - 1)[1] == self.segment(0)[0];
+        let s = b - a;
+        // vertex k joins segment k − 1 and segment k
+        (if closed { 0 } else { 1 }..n).any(|k| {
+            let (before, v, after) = (self.segment(prev(k, n))[0], self.segment(k)[0], self.segment(k)[1]);
+            cross_sign(s, v - a) == 0
+                && dot_sign(v - a, v - b) < 0
+                && cross_sign(s, before - a) * cross_sign(s, after - a) < 0
+        })
+    }
+
+    /// The first segment (by index) an end moving `a → b`, on a rope whose
+    /// segment runs to `pivot`, would land on or cross: the closed path
+    /// meets it and `b` ends on the wall or past it, or `a` sits on it and
+    /// `b` leaves it for the side away from the pivot. Moving along the
+    /// wall's line is allowed.
+    #[must_use]
+    pub fn blocking_segment(&self, pivot: P, a: P, b: P) -> Option<[P; 2]> {
+        (0..self.segments()).map(|k| self.segment(k)).find(|&[c, d]| {
+            let (o1, o2) = (turn(a, b, c), turn(a, b, d));
+            let (sa, sb) = (cross_sign(d - c, a - c), cross_sign(d - c, b - c));
+            if (o1 == 0 && o2 == 0) || o1 * o2 > 0 || sa * sb > 0 {
+                return false; // collinear (along the wall), or apart
+            }
+            if sa != 0 {
+                return true; // from one side onto the wall or through it
+            }
+            let sp = cross_sign(d - c, pivot - c);
+            sb != 0 && sp != 0 && sb != sp
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Vec2;
+
+    fn p(x: i32, y: i32) -> P {
+        Vec2::from_ints(x, y)
+    }
+
+    #[test]
+    fn either_winding_reads_positive() {
+        let cw = [p(0, 0), p(10, 0), p(10, 10), p(0, 10)];
+        let ccw = [p(0, 10), p(10, 10), p(10, 0), p(0, 0)];
+        for pts in [&cw[..], &ccw[..]] {
+            let c = Convex::new(pts);
+            assert!(c.strictly_contains(p(5, 5)));
+            assert!(!c.strictly_contains(p(10, 5)), "the boundary is not inside");
+            assert!(c.meets_segment(p(-5, 5), p(5, 5)));
+            assert!(!c.meets_segment(p(-5, 0), p(15, 0)), "along an edge");
+            assert_eq!(c.entry_face(p(-5, 5), p(5, 5)).map(|(_, e)| e.x.to_bits() == 0), Some(true));
+        }
+    }
+
+    #[test]
+    fn a_folding_wall_is_rejected() {
+        assert_eq!(Wall::check(&[p(0, 0), p(10, 0), p(5, 0)], false), Err("folds back on itself"));
+        assert_eq!(Wall::check(&[p(0, 0), p(0, 0)], false), Err("a zero-length segment"));
+        assert!(Wall::check(&[p(0, 0), p(10, 0), p(10, 10)], false).is_ok());
+    }
+}
