@@ -65,6 +65,13 @@ fn stop_short(scenery: &Scenery, a: P, b: P) -> Option<(P, Vector)> {
     let fo = fa + dir * k;
     let (_, hit) = scenery.cast_ray(&Ray::new(fo, fb - fo), 1.0)?;
     if hit.time_of_impact <= 0.0 {
+        // still on the boundary: the ray runs along a face (parry reports a
+        // ray starting on a solid's boundary as a hit at 0). The exact test
+        // decides: a path that meets no solid's open inside is clear, so an
+        // end on a whole-pixel face slides along it instead of freezing
+        if !scenery.meets_solid(a, b) {
+            return None;
+        }
         return Some((a, hit.normal));
     }
     Some((back_off(scenery, a, fa, fo + (fb - fo) * hit.time_of_impact, hit.normal), hit.normal))

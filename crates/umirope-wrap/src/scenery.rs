@@ -471,6 +471,14 @@ fn simple_convex(pts: &[P]) -> bool {
 }
 
 impl Scenery {
+    /// `true` if `[a, b]` meets the open inside of a solid shape (exact;
+    /// walls are not asked).
+    #[must_use]
+    pub fn meets_solid(&self, a: P, b: P) -> bool {
+        let (lo, hi) = bounds(a, b);
+        self.solids_near(lo, hi).any(|(_, s)| matches!(s, Solid::Convex(_, pts) if Convex::new(pts).meets_segment(a, b)))
+    }
+
     /// The shapes whose BVH box meets `[lo, hi]` (loosened by 0.5 px).
     fn solids_near(&self, lo: P, hi: P) -> impl Iterator<Item = (u32, &Solid)> + '_ {
         let query = BvhNode::leaf(aabb_of([lo, hi].into_iter(), 0.5), 0);

@@ -26,7 +26,7 @@ mod common;
 
 use proptest::prelude::*;
 use umirope::{Config, End, Fx, FxRope, Solve, Vec2, fx};
-use umirope_wrap::{EndCollision, Event, Scenery, Shape, WrapRope};
+use umirope_wrap::{EndCollision, Event, Exact, Scenery, Shape, WrapRope};
 
 /// The random parts of one swing, as plain numbers.
 #[derive(Clone, Debug)]
@@ -76,8 +76,17 @@ fn cell_shape(i: usize, kind: u8, r: [u16; 8]) -> Option<Shape> {
 /// Builds the swing; `None` if the random numbers made a degenerate case
 /// (a collinear triangle, a bob inside a shape, a first segment through one).
 fn build(s: &Swing) -> Option<(Scenery, WrapRope<umirope::Magnitude, umirope::Lut<256, 1>, 32>)> {
-    let shapes: Vec<Shape> = s.cells.iter().enumerate().filter_map(|(i, &(k, r))| cell_shape(i, k, r)).collect();
-    let scenery = Scenery::new(shapes).ok()?;
+    let scenery = Scenery::new(shapes(s)).ok()?;
+    let rope = rope_for(s, &scenery)?;
+    Some((scenery, rope))
+}
+
+fn shapes(s: &Swing) -> Vec<Shape> {
+    s.cells.iter().enumerate().filter_map(|(i, &(k, r))| cell_shape(i, k, r)).collect()
+}
+
+/// The swing's rope, or `None` if it starts in or through the scenery.
+fn rope_for(s: &Swing, scenery: &Scenery) -> Option<WrapRope<umirope::Magnitude, umirope::Lut<256, 1>, 32>> {
     let hook = Vec2::from_ints(s.hook.0, s.hook.1);
     let bob = Vec2::from_ints(s.bob.0, s.bob.1);
     if hook == bob || scenery.contains_point(bob) || scenery.intersects_segment_exact(hook, bob) {
@@ -91,7 +100,7 @@ fn build(s: &Swing) -> Option<(Scenery, WrapRope<umirope::Magnitude, umirope::Lu
     let len = umirope_wrap::scenes::distance(hook, bob);
     let rope = FxRope::<32>::new(End::locked(hook), End::free(bob).with_velocity(vel), len, cfg).ok()?;
     let mode = if s.stop { EndCollision::Stop } else { EndCollision::Slide };
-    Some((scenery, WrapRope::new(rope).with_end_collision(Some(mode))))
+    Some(WrapRope::new(rope).with_end_collision(Some(mode)))
 }
 
 const FRAMES: u32 = 300;
@@ -117,6 +126,40 @@ fn run(s: &Swing) -> Result<usize, String> {
     Ok(wraps)
 }
 
+/// Runs one swing on the core's array scenery and on the parry scenery
+/// with the core's exact end collision ([`Exact`]), shapes in the array's
+/// order: the same events and the same rope after every frame, and the
+/// invariant on the array run. Returns the number of wrap events.
+fn run_both(s: &Swing) -> Result<usize, String> {
+    let shapes = common::array_order(&shapes(s));
+    let Ok(parry) = Scenery::new(shapes.clone()) else { return Ok(0) };
+    let Some(start) = rope_for(s, &parry) else { return Ok(0) };
+    let run = common::with_array(&shapes, 4, |array| {
+        let (mut on_parry, mut on_array) = (start, start);
+        let mut wraps = 0;
+        for f in 1..=FRAMES {
+            let (mut ep, mut ea) = (Vec::new(), Vec::new());
+            on_parry.step(&Exact(&parry), |e| ep.push(e));
+            on_array.step(array, |e| ea.push(e));
+            if ep != ea || on_parry != on_array {
+                return Err(format!("frame {f}: parry {ep:?} vs array {ea:?}"));
+            }
+            if let Some(e) = ea.iter().find(|e| matches!(e, Event::Refused { .. } | Event::Budget { .. })) {
+                return Err(format!("frame {f}: {e:?}"));
+            }
+            wraps += ea.iter().filter(|e| matches!(e, Event::Wrapped { .. })).count();
+            common::check(&parry, &on_array).map_err(|e| format!("frame {f} (array): {e}"))?;
+            for (i, w) in common::polyline(&on_array).windows(2).enumerate() {
+                if array.intersects_segment_exact(w[0], w[1]) {
+                    return Err(format!("frame {f}: segment {i} crosses the array scenery"));
+                }
+            }
+        }
+        Ok(wraps)
+    });
+    run.unwrap_or_else(|| Err("the array scenery rejected shapes parry accepted".into()))
+}
+
 fn swing() -> impl Strategy<Value = Swing> {
     let cell = (0u8..4, proptest::array::uniform8(0u16..1000));
     (
@@ -136,6 +179,15 @@ proptest! {
     #[test]
     fn no_segment_crosses_the_scenery(s in swing()) {
         if let Err(e) = run(&s) {
+            prop_assert!(false, "{e}\n{s:?}");
+        }
+    }
+
+    /// The same random swings give the same events on both sceneries
+    /// (and the invariant holds on the array scenery).
+    #[test]
+    fn same_events_on_both_sceneries(s in swing()) {
+        if let Err(e) = run_both(&s) {
             prop_assert!(false, "{e}\n{s:?}");
         }
     }
@@ -191,7 +243,7 @@ fn long_run_100k_swings() {
         if build(&s).is_some() {
             built += 1;
         }
-        match run(&s) {
+        match run(&s).and_then(|w| run_both(&s).map(|v| w + v)) {
             Ok(w) => wraps += w,
             Err(e) => {
                 failures += 1;

@@ -7,7 +7,7 @@ mod common;
 use proptest::prelude::*;
 use umirope::{Config, End, FxRope, Side, Vec2, fx};
 use umirope_wrap::scenes::{self, Drive};
-use umirope_wrap::{Event, Scenery, Shape, WrapRope};
+use umirope_wrap::{Event, Scenery, SceneryQuery, Shape, WrapRope};
 
 #[test]
 fn winding_four_and_a_half_times_round_a_post_and_back() {
@@ -49,6 +49,17 @@ fn drive(path: &[(i32, i32)]) -> Drive {
 /// Carries end B along `path` and back (see [`drive`]), and returns
 /// the wrap deque after each frame.
 fn there_and_back(scenery: &Scenery, hook: (i32, i32), path: &[(i32, i32)]) -> Vec<Vec<umirope_wrap::Wrap>> {
+    there_and_back_on(scenery, scenery, hook, path)
+}
+
+/// [`there_and_back`] over any scenery (`checks`: the parry scenery of the
+/// same shapes, for the bookkeeping checks).
+fn there_and_back_on(
+    scenery: &impl SceneryQuery,
+    checks: &Scenery,
+    hook: (i32, i32),
+    path: &[(i32, i32)],
+) -> Vec<Vec<umirope_wrap::Wrap>> {
     let drive = drive(path);
     let rope = FxRope::<64>::new(
         End::locked(Vec2::from_ints(hook.0, hook.1)),
@@ -63,7 +74,7 @@ fn there_and_back(scenery: &Scenery, hook: (i32, i32), path: &[(i32, i32)]) -> V
         rope.set_end(Side::B, End::locked(drive.position(f))).unwrap();
         rope.step(scenery, |e| assert!(!matches!(e, Event::Refused { .. } | Event::Budget { .. }), "{e:?}"));
         // the carried end is not stopped by the boxes: only the bookkeeping holds
-        common::check_state(scenery, &rope).unwrap();
+        common::check_state(checks, &rope).unwrap();
         states.push(rope.wraps().iter().collect());
     }
     states
@@ -106,6 +117,9 @@ proptest! {
         for k in 0..=n / 2 {
             prop_assert_eq!(&states[k], &states[n - k], "frame {} vs {}", k, n - k);
         }
+        // the core's array scenery (boxes only: the same corner ids) retraces the same states
+        let on_array = common::with_array(scenery.shapes(), 4, |array| there_and_back_on(array, &scenery, hook, &path));
+        prop_assert_eq!(on_array.as_ref(), Some(&states));
     }
 }
 

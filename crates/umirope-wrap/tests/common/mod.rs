@@ -57,3 +57,44 @@ pub fn check_state<const CAP: usize>(
     }
     Ok(())
 }
+
+use umirope::wrap::{ArrayScenery, Buffers, Corner, Polyline, Rect, Shapes};
+use umirope_wrap::Shape;
+
+/// `shapes` in the order the array scenery numbers them: boxes, convex
+/// polygons, polylines (a parry scenery built from this list numbers its
+/// corners the same way).
+pub fn array_order(shapes: &[Shape]) -> Vec<Shape> {
+    let rank = |s: &Shape| match s {
+        Shape::Box { .. } => 0,
+        Shape::Convex(_) => 1,
+        Shape::Polyline { .. } => 2,
+    };
+    let mut v = shapes.to_vec();
+    v.sort_by_key(rank);
+    v
+}
+
+/// Builds the core's array scenery from `shapes` (in [`array_order`]) with
+/// cells of `2^cell_log2` px, and hands it to `f`; `None` if it rejects them.
+pub fn with_array<R>(shapes: &[Shape], cell_log2: u8, f: impl FnOnce(&ArrayScenery<'_>) -> R) -> Option<R> {
+    let shapes = array_order(shapes);
+    let boxes: Vec<Rect> =
+        shapes.iter().filter_map(|s| if let Shape::Box { min, max } = s { Some(Rect { min: *min, max: *max }) } else { None }).collect();
+    let polys: Vec<&[Vec2<Fx>]> =
+        shapes.iter().filter_map(|s| if let Shape::Convex(p) = s { Some(p.as_slice()) } else { None }).collect();
+    let lines: Vec<Polyline<'_>> = shapes
+        .iter()
+        .filter_map(|s| {
+            if let Shape::Polyline { points, closed } = s { Some(Polyline { points, closed: *closed }) } else { None }
+        })
+        .collect();
+    let s = Shapes { boxes: &boxes, polygons: &polys, polylines: &lines };
+    let sizes = ArrayScenery::sizes(&s, cell_log2).ok()?;
+    let mut corners = vec![Corner::default(); sizes.corners];
+    let mut cells = vec![0u32; sizes.cells];
+    let mut entries = vec![0u32; sizes.entries];
+    let buffers = Buffers { corners: &mut corners, cells: &mut cells, entries: &mut entries };
+    let scenery = ArrayScenery::new(s, buffers, cell_log2).ok()?;
+    Some(f(&scenery))
+}

@@ -1,0 +1,217 @@
+//! End collision without parry: the core's exact `Stop`, `Slide` and
+//! `Stick` on the array scenery (and on parry through [`Exact`]), the
+//! slide itself measured, and the array scenery's validation and broad
+//! phase.
+
+mod common;
+
+use umirope::wrap::{ArrayScenery, ArraySceneryError, Buffers, Corner, Rect, Shapes, substeps_refused};
+use umirope::{Config, End, Fx, FxRope, Side, Vec2, fx};
+use umirope_wrap::{EndCollision, Event, Exact, Scenery, SceneryQuery, Shape, WrapRope};
+
+type Rope = WrapRope<umirope::Magnitude, umirope::Lut<256, 1>, 8>;
+
+fn f(x: Fx) -> f64 {
+    f64::from(x.to_bits()) / 65536.0
+}
+
+fn p(x: i32, y: i32) -> Vec2<Fx> {
+    Vec2::from_ints(x, y)
+}
+
+/// A slack rope (length 1000 px, so the solve never acts) from a hook at
+/// `hook` to a free lure at `at` moving at `vel`, under `g` px/frame² down.
+fn lure(hook: Vec2<Fx>, at: Vec2<Fx>, vel: Vec2<Fx>, g: Fx, mode: EndCollision) -> Rope {
+    let cfg = Config::rigid().with_gravity(Vec2::new(Fx::ZERO, g));
+    let rope = FxRope::<8>::new(End::locked(hook), End::free(at).with_velocity(vel), fx!(1000), cfg).unwrap();
+    WrapRope::try_new(rope).unwrap().with_end_collision(Some(mode))
+}
+
+fn run(rope: &mut Rope, scenery: &impl SceneryQuery, frames: u32) -> Vec<Event> {
+    let mut ev = Vec::new();
+    for _ in 0..frames {
+        rope.step(scenery, |e| ev.push(e));
+    }
+    ev
+}
+
+/// Free fall from rest, `n` frames of Verlet at `g`: `y₀ + g·n(n+1)/2`.
+fn fallen(g: Fx, n: i32) -> Fx {
+    Fx::from_bits(g.to_bits() * n * (n + 1) / 2)
+}
+
+#[test]
+fn slide_on_a_whole_pixel_wall_slides_at_free_fall_speed() {
+    // the lure is thrown right at a wall whose face is x = 100, whole px:
+    // it lands exactly on the face and must slide down it as in free fall
+    let wall = [Shape::rect(100, -200, 140, 400)];
+    let g = fx!(0.25);
+    for start_x in [96, 100] {
+        common::with_array(&wall, 4, |array| {
+            let mut r = lure(p(-300, -100), p(start_x, 0), Vec2::new(fx!(2), Fx::ZERO), g, EndCollision::Slide);
+            let n = 40;
+            run(&mut r, array, 40);
+            let b = r.rope().b();
+            assert_eq!(b.pos.x, fx!(100), "on the face");
+            // the horizontal motion is stopped, the vertical one untouched: exact on an axis-aligned face
+            assert_eq!(b.pos.y, fallen(g, n), "slid down at free-fall speed from x = {start_x}");
+            assert_eq!(b.velocity(), Vec2::new(Fx::ZERO, Fx::from_bits(g.to_bits() * n)));
+        })
+        .unwrap();
+    }
+}
+
+#[test]
+fn slide_on_an_off_grid_slope_slides_at_g_sin_theta() {
+    // a 3:4 slope (sin θ = 3/5 along the face) with off-grid vertices, the
+    // lure resting on it: it accelerates along the face at g·sin θ
+    let o = Vec2::new(Fx::from_bits((50 << 16) + 12345), Fx::from_bits((100 << 16) + 777));
+    let d = Vec2::new(fx!(400), fx!(300));
+    let slope = [Shape::Convex(vec![o, o + d, Vec2::new(o.x, o.y + d.y)])];
+    let g = fx!(0.25);
+    let scenery = Scenery::new(slope.to_vec()).unwrap();
+    // start just above the face, a tenth of the way down
+    let at = Vec2::new(o.x + fx!(40), o.y + fx!(30) - fx!(0.5));
+    common::with_array(&slope, 4, |array| {
+        let mut r = lure(p(-300, -300), at, Vec2::ZERO, g, EndCollision::Slide);
+        let mut exact = lure(p(-300, -300), at, Vec2::ZERO, g, EndCollision::Slide);
+        let n = 60;
+        for _ in 0..n {
+            r.step(array, |_| {});
+            exact.step(&Exact(&scenery), |_| {});
+            assert_eq!(r, exact, "the same on both sceneries");
+            assert!(!scenery.contains_point(r.rope().b().pos) || !scenery.strictly_contains(r.rope().b().pos));
+        }
+        let v = r.rope().b().velocity();
+        // speed along the face after n frames: about n·g·sin θ (the first
+        // frame falls the half pixel onto it)
+        let speed = f(v.x).hypot(f(v.y)) / (f64::from(n) * f(g) * 0.6);
+        assert!((speed - 1.0).abs() < 0.03, "speed ratio {speed}, v = {v:?}");
+        // and its direction is the face's
+        let k = f(v.x) * 3.0 - f(v.y) * 4.0;
+        assert!(k.abs() < 1e-3 * f(v.x), "not along the face: {v:?}");
+        let b = r.rope().b().pos;
+        assert!(!scenery.strictly_contains(b), "inside the slope: {b:?}");
+    })
+    .unwrap();
+}
+
+#[test]
+fn stop_stops_dead_on_a_whole_pixel_wall() {
+    let wall = [Shape::rect(100, -200, 140, 400)];
+    common::with_array(&wall, 4, |array| {
+        let mut r = lure(p(-300, -100), p(96, 0), Vec2::new(fx!(2), Fx::ZERO), fx!(0.25), EndCollision::Stop);
+        run(&mut r, array, 3);
+        // it reaches the face on frame 2 and stops there, all velocity lost
+        let b = *r.rope().b();
+        assert_eq!(b.pos.x, fx!(100));
+        assert_eq!(b.velocity().x, Fx::ZERO);
+        // then it falls along the face from rest (gravity does not press it in)
+        run(&mut r, array, 10);
+        assert_eq!(r.rope().b().pos, Vec2::new(fx!(100), b.pos.y + fallen(fx!(0.25), 10)));
+    })
+    .unwrap();
+}
+
+#[test]
+fn stick_hooks_a_thrown_lure_onto_a_ceiling_and_the_thrower_swings_on_it() {
+    // a ceiling slab; the thrower (end A) holds the line, the lure (end
+    // B) is thrown up and right on a slack line
+    let ceiling = [Shape::rect(0, 0, 400, 20)];
+    let g = fx!(0.25);
+    common::with_array(&ceiling, 4, |array| {
+        let cfg = Config::rigid().with_gravity(Vec2::new(Fx::ZERO, g));
+        let thrower = End::locked(p(100, 150));
+        let thrown = End::free(p(100, 148)).with_velocity(Vec2::new(fx!(1.5), fx!(-9)));
+        let rope = FxRope::<8>::new(thrower, thrown, fx!(180), cfg).unwrap();
+        let mut r = WrapRope::try_new(rope).unwrap().with_end_collision(Some(EndCollision::Stick));
+        let mut hooked = None;
+        let mut frame = 0;
+        while hooked.is_none() && frame < 100 {
+            frame += 1;
+            r.step(array, |e| {
+                if let Event::Hooked { side, at } = e {
+                    hooked = Some((side, at));
+                }
+            });
+        }
+        let (side, at) = hooked.expect("the lure hooked on");
+        assert_eq!(side, Side::B);
+        assert_eq!(at.y, fx!(20), "on the ceiling's underside: {at:?}");
+        assert!(r.rope().b().locked);
+        assert_eq!(r.rope().b().pos, at);
+        // the thrower lets go of the ground and swings on the line: it stays
+        // within reach of the hook, and the hook never moves
+        r.rope_mut().set_locked(Side::A, false);
+        for _ in 0..600 {
+            r.step(array, |e| assert!(!matches!(e, Event::Hooked { .. }), "hooks once"));
+            assert_eq!(r.rope().b().pos, at);
+            assert!(r.rope().excess() <= fx!(0.01));
+        }
+        let a = r.rope().a().pos;
+        assert!(a.y > fx!(100), "hangs below the hook: {a:?}");
+        assert!(a.x != fx!(100), "and swings: {a:?}");
+    })
+    .unwrap();
+}
+
+#[test]
+fn the_parry_slide_on_a_whole_pixel_wall() {
+    // the parry scenery keeps its f64 ray casts for Slide (bit-identical
+    // traces); it slides from a whole-pixel face too
+    let scenery = Scenery::new(vec![Shape::rect(100, -200, 140, 400)]).unwrap();
+    let g = fx!(0.25);
+    let mut r = lure(p(-300, -100), p(96, 0), Vec2::new(fx!(2), Fx::ZERO), g, EndCollision::Slide);
+    run(&mut r, &scenery, 40);
+    let b = r.rope().b().pos;
+    assert!(b.x <= fx!(100));
+    assert!(b.y > fallen(g, 40) - fx!(1), "parry's slide froze at {b:?}");
+}
+
+#[test]
+fn substeps_and_wrapping_are_refused() {
+    let cfg = Config::rigid().with_substeps_log2(2);
+    let rope = FxRope::<8>::new(End::locked(p(0, 0)), End::free(p(10, 10)), fx!(20), cfg).unwrap();
+    assert_eq!(WrapRope::try_new(rope).err(), Some(substeps_refused()));
+    // given anyway (or set later through rope_mut), the frame does not run, visibly
+    let mut r = WrapRope::new(rope);
+    let scenery = Scenery::new(vec![Shape::rect(100, 100, 110, 110)]).unwrap();
+    let mut ev = Vec::new();
+    r.step(&scenery, |e| ev.push(e));
+    assert_eq!(ev, [Event::Unsupported { error: substeps_refused() }]);
+    assert_eq!(*r.rope(), rope);
+    assert!(substeps_refused().to_string().contains("config.substeps"));
+}
+
+#[test]
+fn array_scenery_names_the_bad_field() {
+    let boxes = [Rect::from_ints(0, 0, 10, 10), Rect::from_ints(20, 20, 20, 30)];
+    let shapes = Shapes { boxes: &boxes, ..Shapes::default() };
+    let e = ArrayScenery::sizes(&shapes, 4).unwrap_err();
+    assert!(matches!(e, ArraySceneryError::Shape { list: "boxes", index: 1, .. }), "{e:?}");
+    assert!(e.to_string().starts_with("boxes[1]: min is not below max"), "{e}");
+    let tri: &[Vec2<Fx>] = &[p(0, 0), p(10, 10), p(20, 20)];
+    let polys = [tri];
+    let e = ArrayScenery::sizes(&Shapes { polygons: &polys, ..Shapes::default() }, 4).unwrap_err();
+    assert!(matches!(e, ArraySceneryError::Shape { list: "polygons", index: 0, problem: "not strictly convex", .. }));
+    let ok = Shapes { boxes: &boxes[..1], ..Shapes::default() };
+    assert!(matches!(ArrayScenery::sizes(&ok, 1), Err(ArraySceneryError::CellLog2 { given: 1, .. })));
+    let sizes = ArrayScenery::sizes(&ok, 4).unwrap();
+    let mut corners = vec![Corner::default(); sizes.corners - 1];
+    let (mut cells, mut entries) = (vec![0; sizes.cells], vec![0; sizes.entries]);
+    let e = ArrayScenery::new(ok, Buffers { corners: &mut corners, cells: &mut cells, entries: &mut entries }, 4);
+    assert_eq!(e.unwrap_err(), ArraySceneryError::Buffer { field: "buffers.corners", needed: 4, given: 3 });
+}
+
+#[test]
+fn the_grid_visits_only_the_corners_near_the_query() {
+    // 10,000 corners on a 40 px pitch: a 100 px query box sees a few dozen
+    let shapes: Vec<Shape> = (0..2500).map(|i| Shape::rect((i % 50) * 40, (i / 50) * 40, (i % 50) * 40 + 6, (i / 50) * 40 + 6)).collect();
+    common::with_array(&shapes, 5, |array| {
+        assert_eq!(array.corners().len(), 10_000);
+        let mut seen = 0;
+        array.for_each_corner_in(p(500, 500), p(600, 600), |_, _| seen += 1);
+        assert!((16..=100).contains(&seen), "{seen} corners visited");
+    })
+    .unwrap();
+}
