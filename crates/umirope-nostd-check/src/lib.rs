@@ -1,6 +1,7 @@
-//! Links the umirope core into a `#![no_std]` static library with its own
-//! panic handler. If anything in the core's dependency graph pulled in
-//! `std`, the two panic handlers would clash and this would not build.
+//! Links the umirope core — the rope and the wrap layer over the array
+//! scenery — into a `#![no_std]` static library with its own panic
+//! handler. If anything in the core's dependency graph pulled in `std`,
+//! the two panic handlers would clash and this would not build.
 
 #![no_std]
 
@@ -35,6 +36,44 @@ fn run<M: umirope::Metric, R: umirope::Recip>(r: &mut Rope<umirope::Fx, M, R, 4>
         r.step();
     }
     r.b().pos.x.to_bits() ^ r.b().pos.y.to_bits()
+}
+
+/// Swings a rope round a post, a slope and a wall of the array scenery
+/// (caller-owned arrays, no alloc) for `frames` frames with each end
+/// collision mode, and returns a checksum of the wrap events and end B, so
+/// the wrap layer and the array scenery are compiled to machine code.
+#[unsafe(no_mangle)]
+pub extern "C" fn umirope_nostd_wrap_check(frames: u32) -> i32 {
+    use umirope::wrap::{ArrayScenery, EndCollision, Event, Polyline, Rect, Shapes, Storage, WrapRope};
+    static BOXES: [Rect; 1] = [Rect::from_ints(90, 60, 110, 80)];
+    static SLOPE: [Vec2<umirope::Fx>; 3] = [Vec2::from_ints(120, 140), Vec2::from_ints(200, 100), Vec2::from_ints(200, 140)];
+    static POLYGONS: [&[Vec2<umirope::Fx>]; 1] = [&SLOPE];
+    static WALL: [Vec2<umirope::Fx>; 3] = [Vec2::from_ints(0, 120), Vec2::from_ints(40, 150), Vec2::from_ints(40, 200)];
+    static POLYLINES: [Polyline<'static>; 1] = [Polyline { points: &WALL, closed: false }];
+    let shapes = Shapes { boxes: &BOXES, polygons: &POLYGONS, polylines: &POLYLINES };
+    let mut storage = Storage::<16, 128, 128>::new();
+    let Ok(scenery) = ArrayScenery::new(shapes, storage.buffers(), 5) else { return -1 };
+    let hook = End::locked(Vec2::new(fx!(100), fx!(0)));
+    let lure = End::free(Vec2::new(fx!(20), fx!(100))).with_velocity(Vec2::new(fx!(2), fx!(0)));
+    let cfg = Config::rigid().with_gravity(Vec2::new(fx!(0), fx!(0.25)));
+    let mut sum = 0i32;
+    for mode in [None, Some(EndCollision::Stop), Some(EndCollision::Slide), Some(EndCollision::Stick)] {
+        let Ok(rope) = FxRope::<8>::new(hook, lure, fx!(130), cfg) else { return -2 };
+        let Ok(rope) = WrapRope::try_new(rope) else { return -3 };
+        let mut rope = rope.with_end_collision(mode);
+        for _ in 0..frames {
+            rope.step(&scenery, |e| {
+                sum = sum.wrapping_add(match e {
+                    Event::Wrapped { .. } => 1,
+                    Event::Unwrapped { .. } => 16,
+                    Event::Hooked { .. } => 256,
+                    _ => 4096,
+                });
+            });
+        }
+        sum = sum.wrapping_add(rope.rope().b().pos.x.to_bits() ^ rope.rope().b().pos.y.to_bits());
+    }
+    sum
 }
 
 #[panic_handler]
