@@ -1,5 +1,7 @@
 #![allow(missing_docs)] // criterion_group! generates an undocumented fn
-//! Wrapping against scenery of 100, 1,000 and 10,000 corners (and none):
+//! Wrapping against scenery of 100, 1,000 and 10,000 corners (and none),
+//! on the parry scenery (BVH) and on the core's array scenery (uniform
+//! grid of 32 px cells over caller-owned memory), beside the plain step:
 //! the swing of `pendulum_wide.ron` (pivot (160, 20), L = 100 px, 30°,
 //! g = 0.25 px/frame², rigid solve, 16.16 with the exact square root and
 //! the 256-entry reciprocal table) through a field of 6×6 px boxes on a
@@ -14,11 +16,13 @@
 //! scenery). Each measurement steps a copy of the rope 100 frames: figures
 //! are per 100 steps.
 //!
-//! `cargo bench --bench wrap`
+//! `cargo bench --bench wrap`: `plain` is the core rope's own step (no
+//! wrapping layer), `parry/N` and `array/N` the wrapping step on N corners.
 
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use umirope::wrap::{ArrayScenery, Buffers, Corner, Rect, SceneryQuery, Shapes};
 use umirope::{Config, End, Fx, FxRope, Vec2};
 use umirope_harness::num::SimReal;
 use umirope_wrap::{Event, Scenery, Shape, WrapRope};
@@ -81,37 +85,70 @@ fn rope() -> WrapRope<umirope::Magnitude, umirope::Lut<256, 1>, 64> {
     WrapRope::new(r)
 }
 
+type BenchRope = WrapRope<umirope::Magnitude, umirope::Lut<256, 1>, 64>;
+
+/// Counts what the timed frames do, once, and times them.
+fn bench_on(c: &mut Criterion, name: &str, start: BenchRope, scenery: &impl SceneryQuery) {
+    let (mut wraps, mut unwraps, mut other) = (0, 0, 0);
+    let mut r = start;
+    for _ in 0..STEPS {
+        r.step(scenery, |e| match e {
+            Event::Wrapped { .. } => wraps += 1,
+            Event::Unwrapped { .. } => unwraps += 1,
+            _ => other += 1,
+        });
+    }
+    eprintln!(
+        "{name}: {wraps} wraps, {unwraps} unwraps, {other} other events in {STEPS} frames ({} points at the end)",
+        r.rope().points().len()
+    );
+    c.bench_function(name, |b| {
+        b.iter(|| {
+            let mut r = start;
+            for _ in 0..STEPS {
+                r.step(scenery, |e| {
+                    black_box(e);
+                });
+            }
+            black_box(r)
+        })
+    });
+}
+
+/// The array scenery's cells: 32 px.
+const CELL_LOG2: u8 = 5;
+
 fn wrap(c: &mut Criterion) {
     let start = rope();
+    let plain = *start.rope();
+    c.bench_function("plain", |b| {
+        b.iter(|| {
+            let mut r = plain;
+            for _ in 0..STEPS {
+                r.step();
+            }
+            black_box(r)
+        })
+    });
     for corners in [0usize, 100, 1_000, 10_000] {
-        let scenery = Scenery::new(field(corners)).expect("valid scenery");
+        let shapes = field(corners);
+        let scenery = Scenery::new(shapes.clone()).expect("valid scenery");
         assert_eq!(scenery.corners().len(), corners, "every box corner is convex");
-        // what the timed frames do: count the events once
-        let (mut wraps, mut unwraps, mut other) = (0, 0, 0);
-        let mut r = start;
-        for _ in 0..STEPS {
-            r.step(&scenery, |e| match e {
-                Event::Wrapped { .. } => wraps += 1,
-                Event::Unwrapped { .. } => unwraps += 1,
-                _ => other += 1,
-            });
-        }
-        eprintln!(
-            "wrap/{corners} corners: {wraps} wraps, {unwraps} unwraps, {other} other events in {STEPS} frames \
-             ({} points at the end)",
-            r.rope().points().len()
-        );
-        c.bench_function(&format!("wrap/{corners} corners"), |b| {
-            b.iter(|| {
-                let mut r = start;
-                for _ in 0..STEPS {
-                    r.step(&scenery, |e| {
-                        black_box(e);
-                    });
-                }
-                black_box(r)
+        bench_on(c, &format!("parry/{corners} corners"), start, &scenery);
+        let boxes: Vec<Rect> = shapes
+            .iter()
+            .map(|s| match s {
+                Shape::Box { min, max } => Rect { min: *min, max: *max },
+                _ => unreachable!("the field is boxes"),
             })
-        });
+            .collect();
+        let shapes = Shapes { boxes: &boxes, ..Shapes::default() };
+        let sizes = ArrayScenery::sizes(&shapes, CELL_LOG2).expect("valid shapes");
+        let mut k = vec![Corner::default(); sizes.corners];
+        let (mut cells, mut entries) = (vec![0u32; sizes.cells], vec![0u32; sizes.entries]);
+        let buffers = Buffers { corners: &mut k, cells: &mut cells, entries: &mut entries };
+        let array = ArrayScenery::new(shapes, buffers, CELL_LOG2).expect("valid scenery");
+        bench_on(c, &format!("array/{corners} corners"), start, &array);
     }
 }
 

@@ -97,7 +97,13 @@ impl Engine {
         };
         let ropes = [
             // released from rest, level with the hook: falls onto the crate and slides off it
-            rope(End::locked(Vec2::from_ints(24, 8)), End::free(Vec2::from_ints(104, 8)), fx!(80), rigid, EndCollision::Slide)?,
+            rope(
+                End::locked(Vec2::from_ints(24, 8)),
+                End::free(Vec2::from_ints(104, 8)),
+                fx!(80),
+                rigid,
+                EndCollision::Slide,
+            )?,
             // hanging, kicked right: swings up under the ledge and wraps it; stops where it hits
             rope(
                 End::locked(Vec2::from_ints(128, 8)),

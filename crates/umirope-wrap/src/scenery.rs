@@ -26,9 +26,9 @@ use parry2d_f64::shape::{ConvexPolygon, Polyline, Segment};
 use umirope::rope::POS_LIMIT;
 use umirope::{Fx, Vec2};
 
+use umirope::End;
 use umirope::wrap::shape::{Convex, Wall};
 use umirope::wrap::{Contact, Corner, CornerId, EndCollision, Face, SceneryQuery, collide as exact};
-use umirope::End;
 
 use crate::orient::{P, cross_sign, dot_sign, segments_cross, turn};
 
@@ -476,7 +476,8 @@ impl Scenery {
     #[must_use]
     pub fn meets_solid(&self, a: P, b: P) -> bool {
         let (lo, hi) = bounds(a, b);
-        self.solids_near(lo, hi).any(|(_, s)| matches!(s, Solid::Convex(_, pts) if Convex::new(pts).meets_segment(a, b)))
+        self.solids_near(lo, hi)
+            .any(|(_, s)| matches!(s, Solid::Convex(_, pts) if Convex::new(pts).meets_segment(a, b)))
     }
 
     /// The shapes whose BVH box meets `[lo, hi]` (loosened by 0.5 px).

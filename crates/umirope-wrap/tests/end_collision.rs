@@ -206,7 +206,8 @@ fn array_scenery_names_the_bad_field() {
 #[test]
 fn the_grid_visits_only_the_corners_near_the_query() {
     // 10,000 corners on a 40 px pitch: a 100 px query box sees a few dozen
-    let shapes: Vec<Shape> = (0..2500).map(|i| Shape::rect((i % 50) * 40, (i / 50) * 40, (i % 50) * 40 + 6, (i / 50) * 40 + 6)).collect();
+    let shapes: Vec<Shape> =
+        (0..2500).map(|i| Shape::rect((i % 50) * 40, (i / 50) * 40, (i % 50) * 40 + 6, (i / 50) * 40 + 6)).collect();
     common::with_array(&shapes, 5, |array| {
         assert_eq!(array.corners().len(), 10_000);
         let mut seen = 0;

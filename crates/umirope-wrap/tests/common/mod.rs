@@ -79,8 +79,10 @@ pub fn array_order(shapes: &[Shape]) -> Vec<Shape> {
 /// cells of `2^cell_log2` px, and hands it to `f`; `None` if it rejects them.
 pub fn with_array<R>(shapes: &[Shape], cell_log2: u8, f: impl FnOnce(&ArrayScenery<'_>) -> R) -> Option<R> {
     let shapes = array_order(shapes);
-    let boxes: Vec<Rect> =
-        shapes.iter().filter_map(|s| if let Shape::Box { min, max } = s { Some(Rect { min: *min, max: *max }) } else { None }).collect();
+    let boxes: Vec<Rect> = shapes
+        .iter()
+        .filter_map(|s| if let Shape::Box { min, max } = s { Some(Rect { min: *min, max: *max }) } else { None })
+        .collect();
     let polys: Vec<&[Vec2<Fx>]> =
         shapes.iter().filter_map(|s| if let Shape::Convex(p) = s { Some(p.as_slice()) } else { None }).collect();
     let lines: Vec<Polyline<'_>> = shapes

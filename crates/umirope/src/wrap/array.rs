@@ -120,7 +120,12 @@ impl<const CORNERS: usize, const CELLS: usize, const ENTRIES: usize> Storage<COR
     /// Zeroed storage.
     #[must_use]
     pub const fn new() -> Self {
-        const ZERO: Corner = Corner { pos: Vec2::new(Fx::ZERO, Fx::ZERO), rays: [Vec2::new(Fx::ZERO, Fx::ZERO); 2], shape: 0, solid: false };
+        const ZERO: Corner = Corner {
+            pos: Vec2::new(Fx::ZERO, Fx::ZERO),
+            rays: [Vec2::new(Fx::ZERO, Fx::ZERO); 2],
+            shape: 0,
+            solid: false,
+        };
         Self { corners: [ZERO; CORNERS], cells: [0; CELLS], entries: [0; ENTRIES] }
     }
 
@@ -351,15 +356,7 @@ impl<'a> ArrayScenery<'a> {
             row.copy_within(0..n, 1);
             row[0] = 0;
         }
-        Ok(Self {
-            shapes,
-            corners,
-            corner_start,
-            corner_items,
-            shape_start,
-            shape_items,
-            grid,
-        })
+        Ok(Self { shapes, corners, corner_start, corner_items, shape_start, shape_items, grid })
     }
 
     /// Every convex corner; a [`CornerId`] indexes this.
@@ -512,7 +509,8 @@ impl<'a> ArrayScenery<'a> {
         let cols = self.grid.cols as usize;
         for j in j0..=j1 {
             let row = j as usize * cols;
-            let (a, b) = (self.start(self.shape_start, row + i0 as usize), self.start(self.shape_start, row + i1 as usize + 1));
+            let (a, b) =
+                (self.start(self.shape_start, row + i0 as usize), self.start(self.shape_start, row + i1 as usize + 1));
             if self.shape_items.get(a..b).is_some_and(|items| items.iter().any(|&s| pred(s))) {
                 return true;
             }
@@ -548,8 +546,10 @@ impl SceneryQuery for ArrayScenery<'_> {
         for j in j0..=j1 {
             // the cells of a row are contiguous: one run of entries
             let row = j as usize * cols;
-            let (a, b) =
-                (self.start(self.corner_start, row + i0 as usize), self.start(self.corner_start, row + i1 as usize + 1));
+            let (a, b) = (
+                self.start(self.corner_start, row + i0 as usize),
+                self.start(self.corner_start, row + i1 as usize + 1),
+            );
             for &id in self.corner_items.get(a..b).unwrap_or(&[]) {
                 if let Some(c) = self.corners.get(id as usize) {
                     f(CornerId(id), c);
@@ -584,7 +584,11 @@ impl SceneryQuery for ArrayScenery<'_> {
                 return false;
             }
             let solid = |c: Convex<'_>| {
-                if c.meets_segment(a, b) { c.entry_face(a, b).map(|(from, edge)| Face { from, edge, solid: true }) } else { None }
+                if c.meets_segment(a, b) {
+                    c.entry_face(a, b).map(|(from, edge)| Face { from, edge, solid: true })
+                } else {
+                    None
+                }
             };
             let face = match self.shape(s) {
                 Some(ShapeRef::Box(v)) => solid(Convex::new(&v)),

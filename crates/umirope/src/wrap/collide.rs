@@ -66,7 +66,8 @@ fn clear_until<S: SceneryQuery + ?Sized>(scenery: &S, pivot: P, a: P, b: P) -> (
     if scenery.blocks_path(pivot, a, a) {
         return (a, a);
     }
-    let (dx, dy) = (i64::from(b.x.to_bits()) - i64::from(a.x.to_bits()), i64::from(b.y.to_bits()) - i64::from(a.y.to_bits()));
+    let (dx, dy) =
+        (i64::from(b.x.to_bits()) - i64::from(a.x.to_bits()), i64::from(b.y.to_bits()) - i64::from(a.y.to_bits()));
     let most = dx.unsigned_abs().max(dy.unsigned_abs());
     // one step ≈ one ulp along the longer axis, at most 2^24 steps
     let bits = (u64::BITS - most.leading_zeros()).min(BISECT_BITS);

@@ -549,7 +549,15 @@ fn unwraps(side: Side, u: P, d: P, e: P, sigma: i32, w: Winding) -> bool {
 
 /// The first corner the sub-sweep from `p` reaches (module doc), as its id
 /// and `v = q − p`.
-fn first_corner<S: SceneryQuery + ?Sized>(scenery: &S, p: P, d: P, e: P, sigma: i32, old: P, new: P) -> Option<(CornerId, P)> {
+fn first_corner<S: SceneryQuery + ?Sized>(
+    scenery: &S,
+    p: P,
+    d: P,
+    e: P,
+    sigma: i32,
+    old: P,
+    new: P,
+) -> Option<(CornerId, P)> {
     let path = new - old;
     let sp = cross_sign(path, p - old);
     if sp == 0 {

@@ -88,9 +88,8 @@ impl<'a> Convex<'a> {
         let v = |k: usize| pts.get(k).copied().unwrap_or_default();
         let s = turn(v(0), v(1), v(2));
         let all = (0..n).all(|k| turn(v(k), v(next(k, n)), v(next(next(k, n), n))) == s);
-        let simple = (0..n).all(|i| {
-            (i + 2..n).all(|j| next(j, n) == i || !segments_cross(v(i), v(next(i, n)), v(j), v(next(j, n))))
-        });
+        let simple = (0..n)
+            .all(|i| (i + 2..n).all(|j| next(j, n) == i || !segments_cross(v(i), v(next(i, n)), v(j), v(next(j, n)))));
         if s == 0 || !all || !simple { Err("not strictly convex") } else { Ok(()) }
     }
 
