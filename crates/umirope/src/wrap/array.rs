@@ -301,7 +301,8 @@ impl<'a> ArrayScenery<'a> {
         check("buffers.cells", sizes.cells, cells.len())?;
         check("buffers.entries", sizes.entries, entries.len())?;
         let n = grid.cells();
-        let corners = &mut corners[..sizes.corners];
+        let too_short = |field, given| ArraySceneryError::Buffer { field, needed: 0, given };
+        let corners = corners.get_mut(..sizes.corners).ok_or(too_short("buffers.corners", 0))?;
         let mut k = 0;
         Self::each_corner(&shapes, |c| {
             if let Some(slot) = corners.get_mut(k) {
@@ -309,8 +310,12 @@ impl<'a> ArrayScenery<'a> {
             }
             k += 1;
         });
-        let (corner_start, shape_start) = cells[..sizes.cells].split_at_mut(n + 1);
-        let (corner_items, shape_items) = entries[..sizes.entries].split_at_mut(sizes.corners);
+        // (the lengths were checked above: no panic path here)
+        let cells = cells.get_mut(..sizes.cells).ok_or(too_short("buffers.cells", 0))?;
+        let (corner_start, shape_start) = cells.split_at_mut_checked(n + 1).ok_or(too_short("buffers.cells", 0))?;
+        let entries = entries.get_mut(..sizes.entries).ok_or(too_short("buffers.entries", 0))?;
+        let (corner_items, shape_items) =
+            entries.split_at_mut_checked(sizes.corners).ok_or(too_short("buffers.entries", 0))?;
         // compressed rows: count, prefix-sum, place (advancing each start),
         // then shift the starts back
         corner_start.fill(0);
@@ -331,8 +336,10 @@ impl<'a> ArrayScenery<'a> {
             }
         });
         for row in [&mut *corner_start, &mut *shape_start] {
-            for i in 1..row.len() {
-                row[i] += row[i - 1];
+            let mut sum = 0u32;
+            for x in row.iter_mut() {
+                sum = sum.saturating_add(*x);
+                *x = sum;
             }
         }
         for (id, c) in corners.iter().enumerate() {
@@ -353,8 +360,11 @@ impl<'a> ArrayScenery<'a> {
             }
         });
         for row in [&mut *corner_start, &mut *shape_start] {
-            row.copy_within(0..n, 1);
-            row[0] = 0;
+            // each start now holds its cell's end: shift them back by one
+            let mut before = 0u32;
+            for x in row.iter_mut() {
+                before = core::mem::replace(x, before);
+            }
         }
         Ok(Self { shapes, corners, corner_start, corner_items, shape_start, shape_items, grid })
     }
