@@ -34,6 +34,12 @@
 //!   mutators validate and return [`Error`], leaving the rope unchanged.
 //! - A [`Rope`] is plain `Copy` data with a stable `Hash`.
 //!
+//! # Wrapping
+//!
+//! [`wrap`]: the wrap decision (sweep, unwrap rule, exact predicates, the
+//! wrap deque, end collision) behind a scenery query trait, and a scenery
+//! over caller-owned arrays — all no_std and no alloc like the rest.
+//!
 //! # Variants
 //!
 //! The rope is generic over its number system ([`Real`]: [`Fx`] here; f64
@@ -69,6 +75,7 @@ pub mod rope;
 pub mod rsqrt;
 pub mod variant;
 pub mod vec2;
+pub mod wrap;
 
 pub use error::Error;
 pub use fx::Fx;
@@ -81,3 +88,4 @@ pub use recip::{IntTable, LinLut, Lut, Recip};
 pub use rope::{Config, FxRope, Reel, Rope, Side, Solve};
 pub use variant::{MetricId, RecipId, Variant};
 pub use vec2::Vec2;
+pub use wrap::{ArrayScenery, EndCollision, Event, SceneryQuery, WrapRope};
