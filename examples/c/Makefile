@@ -1,6 +1,8 @@
 # Builds the C engine against the umirope static library and runs it.
 #   make -C examples/c run            # 600 frames of the seed grid
 #   make -C examples/c run FRAMES=60
+#   make -C examples/c bench          # ns a rope-step, C ABI beside the Rust API
+#   make -C examples/c instructions   # the same, in instructions (callgrind)
 # The library is the C build: no std, its own panic handler, panic = "abort",
 # in its own target directory (target/ffi-c) so it never clobbers the
 # workspace build.
@@ -13,9 +15,10 @@ FRAMES ?= 600
 TARGET_DIR ?= $(ROOT)/target/ffi-c
 LIB := $(TARGET_DIR)/release/libumirope_ffi.a
 EXE := $(TARGET_DIR)/c-engine
+BENCH := $(TARGET_DIR)/c-bench
 INCLUDE := $(ROOT)/crates/umirope-ffi/include
 
-.PHONY: all run lib clean
+.PHONY: all run lib bench bench-exe rust-bench instructions clean
 
 all: $(EXE)
 
@@ -29,5 +32,20 @@ $(EXE): main.c $(INCLUDE)/umirope.h lib
 run: $(EXE)
 	$(EXE) $(FRAMES)
 
+bench-exe: lib
+	$(CC) $(CFLAGS) -I$(INCLUDE) bench.c $(LIB) -o $(BENCH)
+
+# The Rust API's figure for the same ropes, built in the same target
+# directory (release, the workspace's profile).
+rust-bench:
+	cd $(ROOT) && CARGO_TARGET_DIR=$(TARGET_DIR) $(CARGO) build -p umirope-ffi --release --example step_bench
+
+bench: bench-exe rust-bench
+	$(BENCH)
+	$(TARGET_DIR)/release/examples/step_bench
+
+instructions: bench-exe rust-bench
+	C_BENCH=$(BENCH) RUST_BENCH=$(TARGET_DIR)/release/examples/step_bench ./instructions.sh
+
 clean:
-	rm -f $(EXE)
+	rm -f $(EXE) $(BENCH)

@@ -41,7 +41,7 @@
 // Reeling: the set length changes by the reel rate every frame.
 #define UMIROPE_EFFECT_REEL 8
 
-// Substeps: the frame runs as `2^k` smaller steps.
+// Substeps: the frame runs as `2^log2_steps` smaller steps.
 #define UMIROPE_EFFECT_SUBSTEPS 16
 
 // Every effect bit.
@@ -65,10 +65,12 @@ enum UmiropeStatus
     UMIROPE_STATUS_NULL_POINTER = 1,
     // A pointer was not aligned for its type (see [`umirope_rope_align`]).
     UMIROPE_STATUS_MISALIGNED = 2,
-    // The rope storage was never initialised by [`umirope_rope_init`].
+    // The rope storage was never initialised by [`umirope_rope_init`]
+    // (its rope tag is not there).
     UMIROPE_STATUS_NOT_INITIALIZED = 3,
-    // A number outside its domain (a coordinate outside `[-16384, 16384)`,
-    // a length outside `(0, 32767]`, a point index past the end, …).
+    // A number outside its domain (a coordinate with |x| > 16384 − 2⁻¹⁶
+    // px, a length outside `(0, 32767]`, a rope that would measure more
+    // than 32767 px, a point index past the end, …).
     UMIROPE_STATUS_OUT_OF_RANGE = 4,
     // An enum or boolean argument that names no variant.
     UMIROPE_STATUS_INVALID_ENUM = 5,
@@ -76,6 +78,11 @@ enum UmiropeStatus
     UMIROPE_STATUS_FULL = 6,
     // The point deque is empty.
     UMIROPE_STATUS_EMPTY = 7,
+    // The storage carries the rope tag but is not a rope: a damaged
+    // snapshot (an index, count, tag, substep count or flag out of range,
+    // a position outside the domain, a length out of range, a byte that
+    // should be zero). Every call refuses it and leaves it as it is.
+    UMIROPE_STATUS_CORRUPT = 8,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -130,7 +137,8 @@ typedef uint32_t UmiropeSide;
 
 // A rope's storage: opaque to C, [`UMIROPE_ROPE_SIZE`] bytes. Declare it
 // anywhere (static, stack, inside an engine struct), then call
-// [`umirope_rope_init`]. Copying it with `memcpy` copies the rope.
+// [`umirope_rope_init`]. Copying it with `memcpy` copies the rope, and two
+// ropes in the same state have the same bytes.
 typedef struct UmiropeRope {
     uint64_t opaque[UMIROPE_ROPE_WORDS];
 } UmiropeRope;
@@ -148,7 +156,8 @@ typedef struct UmiropeVec2 {
 
 // One end of a rope, as the engine sets and reads it.
 typedef struct UmiropeEnd {
-    // Position, px, each coordinate in `[-16384, 16384)`.
+    // Position, px: each coordinate |x| ≤ 16384 − 2⁻¹⁶ (raw |bits| ≤
+    // 1073741823; ±16384 itself is outside).
     struct UmiropeVec2 pos;
     // Velocity, px/frame (`pos − prev` of the Verlet particle); `pos − vel`
     // must be in the domain too. Ignored when setting a locked end (it is
@@ -193,13 +202,18 @@ size_t umirope_capacity(void);
 const char *umirope_status_name(int32_t status);
 
 // Initialises a rope in `rope`'s storage from `desc`: the two ends, the set
-// length and the metric, no points, every effect off. Overwrites whatever
-// the storage held (an initialised rope included).
+// length and the metric, no points, every effect off. Writes every byte of
+// the storage (whatever it held, an initialised rope included), so the
+// result depends on `desc` alone.
+//
+// The rope as placed must measure at most 32767 px in its metric (for a
+// new rope, the segment A → B).
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`; `OUT_OF_RANGE` for a coordinate, velocity
-// or length outside its domain; `INVALID_ENUM` for a metric or `locked`
-// value that names nothing. On error the storage is untouched.
+// or length outside its domain, or ends further apart than 32767 px in the
+// metric; `INVALID_ENUM` for a metric or `locked` value that names
+// nothing. On error the storage is untouched.
 //
 // # Safety
 // `rope` is null or points to [`UMIROPE_ROPE_SIZE`] writable bytes; `desc`
@@ -210,7 +224,8 @@ UmiropeStatus umirope_rope_init(struct UmiropeRope *rope, const struct UmiropeRo
 // component in `[-64, 64]`.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `OUT_OF_RANGE`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+// `OUT_OF_RANGE`.
 //
 // # Safety
 // `rope` is null or points to a rope's storage that no one else uses
@@ -221,17 +236,21 @@ UmiropeStatus umirope_set_gravity(struct UmiropeRope *rope, struct UmiropeVec2 g
 // `[0, 1]` (raw `[0, 65536]`), every frame.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `OUT_OF_RANGE`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+// `OUT_OF_RANGE`.
 //
 // # Safety
 // As [`umirope_set_gravity`].
 UmiropeStatus umirope_set_friction(struct UmiropeRope *rope, UmiropeFx f);
 
-// Turns the constraint on as the rigid solve: the whole excess is removed
-// every frame.
+// Turns the constraint on as the rigid solve, the source material's: the
+// whole excess is removed every frame, pulling each end along its
+// *current* direction. That bleeds swing energy (about `g/L` of damping a
+// frame: a frictionless 30° swing keeps about 4% of its energy after 10
+// periods); [`umirope_set_solve_arc`] does not, at the same cost.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
 // As [`umirope_set_gravity`].
@@ -239,10 +258,11 @@ UmiropeStatus umirope_set_solve_rigid(struct UmiropeRope *rope);
 
 // Turns the constraint on as the energy-faithful rigid solve: the whole
 // excess is removed every frame, pulling each end along its direction at
-// the start of the frame (a frictionless swing keeps its energy).
+// the start of the frame, so a frictionless swing keeps its energy (the
+// rigid solve of [`umirope_set_solve_rigid`] bleeds it). Same cost.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
 // As [`umirope_set_gravity`].
@@ -250,10 +270,12 @@ UmiropeStatus umirope_set_solve_arc(struct UmiropeRope *rope);
 
 // Turns the constraint on as a partial solve: `fraction` of the excess,
 // in `(0, 1]`, is removed every frame (0.2 = 13107 is the source
-// material's "bouncy").
+// material's "bouncy"), pulling along the current direction as the rigid
+// solve does.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `OUT_OF_RANGE`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+// `OUT_OF_RANGE`.
 //
 // # Safety
 // As [`umirope_set_gravity`].
@@ -264,7 +286,8 @@ UmiropeStatus umirope_set_solve_fraction(struct UmiropeRope *rope, UmiropeFx fra
 // `(0, 1]`, `damping` `c` in `[0, 1]`.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `OUT_OF_RANGE`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+// `OUT_OF_RANGE`.
 //
 // # Safety
 // As [`umirope_set_gravity`].
@@ -275,7 +298,8 @@ UmiropeStatus umirope_set_solve_spring(struct UmiropeRope *rope, UmiropeFx stiff
 // `0 < min ≤ max ≤ 32767` px.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `OUT_OF_RANGE`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+// `OUT_OF_RANGE`.
 //
 // # Safety
 // As [`umirope_set_gravity`].
@@ -285,29 +309,32 @@ UmiropeStatus umirope_set_reel(struct UmiropeRope *rope, UmiropeFx rate, Umirope
 // reeling on with limits `(0, 32767]` if it was off.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `OUT_OF_RANGE`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+// `OUT_OF_RANGE`.
 //
 // # Safety
 // As [`umirope_set_gravity`].
 UmiropeStatus umirope_set_reel_rate(struct UmiropeRope *rope, UmiropeFx rate);
 
-// Runs each frame as `2^log2` steps (`log2` in `[1, 4]`: 2 to 16 steps,
-// gravity, friction, spring and reel rate scaled to match); 0 turns
-// substeps off.
+// Runs each frame as `2^log2_steps` steps. The argument is a base-2
+// logarithm, not a count: `log2_steps` in `[1, 4]` gives 2, 4, 8 or 16
+// steps a frame (gravity, friction, spring and reel rate scaled to
+// match); 0 turns substeps off (one step a frame).
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `OUT_OF_RANGE`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+// `OUT_OF_RANGE` for `log2_steps > 4`.
 //
 // # Safety
 // As [`umirope_set_gravity`].
-UmiropeStatus umirope_set_substeps(struct UmiropeRope *rope, uint8_t log2);
+UmiropeStatus umirope_set_substeps(struct UmiropeRope *rope, uint8_t log2_steps);
 
 // Turns off the effects whose bits are set in `mask`
 // (`UMIROPE_EFFECT_*`; 0 does nothing).
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`; `INVALID_ENUM` for a
-// bit outside [`UMIROPE_EFFECT_ALL`].
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+// `INVALID_ENUM` for a bit outside [`UMIROPE_EFFECT_ALL`].
 //
 // # Safety
 // As [`umirope_set_gravity`].
@@ -316,7 +343,7 @@ UmiropeStatus umirope_clear_effects(struct UmiropeRope *rope, uint32_t mask);
 // Writes the bits of the effects that are on (`UMIROPE_EFFECT_*`) to `out`.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
 // As [`umirope_set_gravity`]; `out` is null or writable.
@@ -327,9 +354,9 @@ UmiropeStatus umirope_get_effects(const struct UmiropeRope *rope, uint32_t *out)
 // re-measured in the new metric.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`; `INVALID_ENUM` for an
-// unknown metric; `OUT_OF_RANGE` if the interior length would pass
-// 32767 px in the new metric.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+// `INVALID_ENUM` for an unknown metric; `OUT_OF_RANGE` if the rope would
+// measure more than 32767 px in the new metric.
 //
 // # Safety
 // As [`umirope_set_gravity`].
@@ -338,7 +365,7 @@ UmiropeStatus umirope_set_metric(struct UmiropeRope *rope, uint32_t metric);
 // Writes the rope's metric ([`UmiropeMetric`] value) to `out`.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
 // As [`umirope_get_effects`].
@@ -346,19 +373,24 @@ UmiropeStatus umirope_get_metric(const struct UmiropeRope *rope, uint32_t *out);
 
 // One frame: reel, spring, Verlet, then the positional solve.
 //
+// A free end that would cross the domain's edge is clamped onto it
+// (each coordinate to ±(16384 − 2⁻¹⁶) px): its velocity on that axis is
+// cut to what was left to the edge, and is zero once it rests there; it
+// is not reflected.
+//
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
 // As [`umirope_set_gravity`].
 UmiropeStatus umirope_step(struct UmiropeRope *rope);
 
-// One frame for each of `count` ropes in the array `ropes`. Every rope is
-// checked before any is stepped.
+// One frame for each of `count` ropes in the array `ropes`, in place.
+// Every rope is checked before any is stepped.
 //
 // # Errors
-// `NULL_POINTER` (with `count > 0`), `MISALIGNED`, `NOT_INITIALIZED` if
-// any rope is not initialised; then no rope is stepped.
+// `NULL_POINTER` (with `count > 0`), `MISALIGNED`, `NOT_INITIALIZED` or
+// `CORRUPT` if any rope is; then no rope is stepped or changed.
 //
 // # Safety
 // `ropes` is null or points to `count` rope storages that no one else
@@ -369,7 +401,7 @@ UmiropeStatus umirope_step_all(struct UmiropeRope *ropes, size_t count);
 // this and [`umirope_constrain`].
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
 // As [`umirope_set_gravity`].
@@ -378,7 +410,7 @@ UmiropeStatus umirope_advance(struct UmiropeRope *rope);
 // The positional solve only (a spring rope does nothing here).
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
 // As [`umirope_set_gravity`].
@@ -388,7 +420,8 @@ UmiropeStatus umirope_constrain(struct UmiropeRope *rope);
 // (`pos − prev`, px/frame) and whether it is locked.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `INVALID_ENUM`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+// `INVALID_ENUM`.
 //
 // # Safety
 // As [`umirope_get_effects`].
@@ -396,11 +429,14 @@ UmiropeStatus umirope_get_end(const struct UmiropeRope *rope, uint32_t side, str
 
 // Replaces end `side` ([`UmiropeSide`]) with `end` (a locked end is set at
 // rest: its `vel` is ignored). This is how an engine drags or teleports an
-// end.
+// end. The rope as placed — the whole path A → points → B in its metric —
+// must still measure at most 32767 px.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `INVALID_ENUM`,
-// `OUT_OF_RANGE` (`pos` or `pos − vel` outside `[-16384, 16384)`).
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+// `INVALID_ENUM`; `OUT_OF_RANGE` for `pos` or `pos − vel` outside the
+// domain (|x| ≤ 16384 − 2⁻¹⁶ px), or a path A → points → B longer than
+// 32767 px.
 //
 // # Safety
 // As [`umirope_set_gravity`]; `end` is null or readable.
@@ -410,7 +446,8 @@ UmiropeStatus umirope_set_end(struct UmiropeRope *rope, uint32_t side, const str
 // velocity.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `INVALID_ENUM`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+// `INVALID_ENUM`.
 //
 // # Safety
 // As [`umirope_set_gravity`].
@@ -419,7 +456,7 @@ UmiropeStatus umirope_set_locked(struct UmiropeRope *rope, uint32_t side, uint8_
 // Writes the set length `L` (px) to `out`.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
 // As [`umirope_get_effects`].
@@ -428,17 +465,20 @@ UmiropeStatus umirope_get_length(const struct UmiropeRope *rope, UmiropeFx *out)
 // Sets the set length `L`, px, in `(0, 32767]`.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `OUT_OF_RANGE`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+// `OUT_OF_RANGE`.
 //
 // # Safety
 // As [`umirope_set_gravity`].
 UmiropeStatus umirope_set_length(struct UmiropeRope *rope, UmiropeFx length);
 
-// Writes the measured length now (px, in the rope's metric: end A →
-// points → end B) to `out`.
+// Writes the measured length now (px, in the rope's metric: the whole path
+// end A → points → end B) to `out`. The rope as placed measures at most
+// 32767 px; ends flung apart in motion can stretch it past that, and the
+// figure then saturates.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
 // As [`umirope_get_effects`].
@@ -447,7 +487,7 @@ UmiropeStatus umirope_measured_length(const struct UmiropeRope *rope, UmiropeFx 
 // Writes the number of points between the ends to `out`.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
 // As [`umirope_get_effects`].
@@ -456,8 +496,8 @@ UmiropeStatus umirope_point_count(const struct UmiropeRope *rope, size_t *out);
 // Writes point `index` (0 = end A's neighbour) to `out`.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`; `OUT_OF_RANGE` if
-// `index` is not below the point count.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+// `OUT_OF_RANGE` if `index` is not below the point count.
 //
 // # Safety
 // As [`umirope_get_effects`].
@@ -467,9 +507,10 @@ UmiropeStatus umirope_get_point(const struct UmiropeRope *rope, size_t index, st
 // wrap point the engine found, or a pulley.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `INVALID_ENUM`; `FULL`
-// at [`UMIROPE_CAPACITY`] points; `OUT_OF_RANGE` for a coordinate outside
-// `[-16384, 16384)` or an interior length past 32767 px.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+// `INVALID_ENUM`; `FULL` at [`UMIROPE_CAPACITY`] points; `OUT_OF_RANGE`
+// for a coordinate with |x| > 16384 − 2⁻¹⁶ px, or if the rope's path
+// A → points → B would measure more than 32767 px with the point.
 //
 // # Safety
 // As [`umirope_set_gravity`].
@@ -479,8 +520,8 @@ UmiropeStatus umirope_push_point(struct UmiropeRope *rope, uint32_t side, struct
 // `out`, which may be null to discard it.
 //
 // # Errors
-// `NULL_POINTER` (rope), `MISALIGNED`, `NOT_INITIALIZED`, `INVALID_ENUM`;
-// `EMPTY` with no points.
+// `NULL_POINTER` (rope), `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+// `INVALID_ENUM`; `EMPTY` with no points.
 //
 // # Safety
 // As [`umirope_set_gravity`]; `out` is null or writable.

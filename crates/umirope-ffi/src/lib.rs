@@ -12,11 +12,23 @@
 //! copy is stale (`UMIROPE_BLESS=1 cargo test -p umirope-ffi --test header`
 //! rewrites it).
 //!
-//! # Units
+//! # Units and domain
 //!
 //! Every number is raw 16.16 fixed point in an `int32_t` ([`UmiropeFx`]):
 //! `value_px = bits / 65536`. px, px/frame, px/frame² at a fixed 60 Hz step,
 //! +x right, +y down — the core's units (see the `umirope` crate).
+//!
+//! Positions live in the open square |x|, |y| < 16384 px: each coordinate
+//! satisfies |x| ≤ 16384 − 2⁻¹⁶ px, raw |bits| ≤ 0x3FFF_FFFF (1073741823),
+//! so −16384 px is outside it too.
+//!
+//! # Storage
+//!
+//! Every byte of a rope's storage is a function of the rope's state: two
+//! ropes in the same state (however they got there, whatever the storage
+//! held before [`umirope_rope_init`]) are equal under `memcmp`, so an engine
+//! can compare or hash rope storage to detect a desync. The layout is
+//! described in the `storage` module; C treats it as opaque.
 //!
 //! # Status codes
 //!
@@ -26,13 +38,20 @@
 //! variant, a push on a full deque or a pop from an empty one — returns an
 //! error and **changes nothing**: neither the rope nor any output.
 //!
+//! Storage that carries the rope tag but breaks any invariant of a rope (a
+//! snapshot damaged on disk or on the wire: an index, count, tag or substep
+//! count out of range, a position outside the domain, a length out of
+//! range, a byte that should be zero) is refused by every call with
+//! [`UmiropeStatus::Corrupt`], and is not changed. Nothing in a damaged
+//! snapshot can crash or hang the library.
+//!
 //! # Variants
 //!
 //! One rope type for C: capacity [`UMIROPE_CAPACITY`] points, reciprocal by
 //! the 256-entry table with one Newton–Raphson step, and a metric chosen at
-//! run time ([`UmiropeMetric`]), kept as an enum inside the opaque storage.
-//! Each metric is its own monomorphised core rope; the dispatch is one
-//! `match` per call, not per operation.
+//! run time ([`UmiropeMetric`]), kept as a tag in the storage. Each metric
+//! is its own monomorphised core rope; the dispatch is one `match` per
+//! call (per rope in [`umirope_step_all`]), not per operation.
 //!
 //! # Panics
 //!
@@ -65,13 +84,16 @@
 #[cfg(any(test, not(feature = "panic-handler")))]
 extern crate std;
 
+mod storage;
+
 use core::ffi::c_char;
-use core::mem::{align_of, offset_of, size_of};
+use core::mem::{align_of, size_of};
 
 use umirope::{
-    Config, End, Error, Fx, Lut, Magnitude, MagnitudeLut, Manhattan, Metric, Octagonal, Points, Reel, Rope, Side,
-    Solve, Vec2,
+    Config, End, Error, Fx, Lut, Magnitude, MagnitudeLut, Manhattan, Metric, Octagonal, Points, Reel, Side, Solve, Vec2,
 };
+
+use storage::{FfiRope, Kind, Layout};
 
 /// A 16.16 fixed-point number, raw bits: `value = bits / 65536`.
 pub type UmiropeFx = i32;
@@ -85,12 +107,10 @@ pub const UMIROPE_ROPE_WORDS: usize = 40;
 /// Size of a [`UmiropeRope`] in bytes (RAM cost of one rope).
 pub const UMIROPE_ROPE_SIZE: usize = UMIROPE_ROPE_WORDS * 8;
 
-/// The storage tag that marks an initialised rope ("UMR" and layout version 1).
-const MAGIC: u32 = 0x554D_5201;
-
 /// A rope's storage: opaque to C, [`UMIROPE_ROPE_SIZE`] bytes. Declare it
 /// anywhere (static, stack, inside an engine struct), then call
-/// [`umirope_rope_init`]. Copying it with `memcpy` copies the rope.
+/// [`umirope_rope_init`]. Copying it with `memcpy` copies the rope, and two
+/// ropes in the same state have the same bytes.
 #[repr(C)]
 pub struct UmiropeRope {
     opaque: [u64; UMIROPE_ROPE_WORDS],
@@ -110,7 +130,8 @@ pub struct UmiropeVec2 {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct UmiropeEnd {
-    /// Position, px, each coordinate in `[-16384, 16384)`.
+    /// Position, px: each coordinate |x| ≤ 16384 − 2⁻¹⁶ (raw |bits| ≤
+    /// 1073741823; ±16384 itself is outside).
     pub pos: UmiropeVec2,
     /// Velocity, px/frame (`pos − prev` of the Verlet particle); `pos − vel`
     /// must be in the domain too. Ignored when setting a locked end (it is
@@ -147,10 +168,12 @@ pub enum UmiropeStatus {
     NullPointer = 1,
     /// A pointer was not aligned for its type (see [`umirope_rope_align`]).
     Misaligned = 2,
-    /// The rope storage was never initialised by [`umirope_rope_init`].
+    /// The rope storage was never initialised by [`umirope_rope_init`]
+    /// (its rope tag is not there).
     NotInitialized = 3,
-    /// A number outside its domain (a coordinate outside `[-16384, 16384)`,
-    /// a length outside `(0, 32767]`, a point index past the end, …).
+    /// A number outside its domain (a coordinate with |x| > 16384 − 2⁻¹⁶
+    /// px, a length outside `(0, 32767]`, a rope that would measure more
+    /// than 32767 px, a point index past the end, …).
     OutOfRange = 4,
     /// An enum or boolean argument that names no variant.
     InvalidEnum = 5,
@@ -158,6 +181,11 @@ pub enum UmiropeStatus {
     Full = 6,
     /// The point deque is empty.
     Empty = 7,
+    /// The storage carries the rope tag but is not a rope: a damaged
+    /// snapshot (an index, count, tag, substep count or flag out of range,
+    /// a position outside the domain, a length out of range, a byte that
+    /// should be zero). Every call refuses it and leaves it as it is.
+    Corrupt = 8,
 }
 
 /// How segment lengths are measured (the core's `Metric`).
@@ -193,41 +221,17 @@ pub const UMIROPE_EFFECT_FRICTION: u32 = 2;
 pub const UMIROPE_EFFECT_SOLVE: u32 = 4;
 /// Reeling: the set length changes by the reel rate every frame.
 pub const UMIROPE_EFFECT_REEL: u32 = 8;
-/// Substeps: the frame runs as `2^k` smaller steps.
+/// Substeps: the frame runs as `2^log2_steps` smaller steps.
 pub const UMIROPE_EFFECT_SUBSTEPS: u32 = 16;
 /// Every effect bit.
 pub const UMIROPE_EFFECT_ALL: u32 = 31;
 
-type FfiRope<M> = Rope<Fx, M, Lut<256, 1>, UMIROPE_CAPACITY>;
-
-/// The rope of each metric. `repr(u32)`: the tag is a `u32` at offset 0, so
-/// it can be checked before the storage is read as this type.
-#[repr(u32)]
-#[derive(Clone, Copy)]
-enum Inner {
-    Magnitude(FfiRope<Magnitude>) = 0,
-    MagnitudeLut(FfiRope<MagnitudeLut<256, 1>>) = 1,
-    Manhattan(FfiRope<Manhattan>) = 2,
-    Octagonal(FfiRope<Octagonal>) = 3,
-}
-
-/// What the opaque storage holds once initialised.
-#[repr(C)]
-#[derive(Clone, Copy)]
-struct State {
-    magic: u32,
-    inner: Inner,
-}
-
 // The storage must hold the state: checked at compile time, on every target.
-const _: () = assert!(size_of::<State>() <= size_of::<UmiropeRope>(), "UMIROPE_ROPE_WORDS is too small");
-const _: () = assert!(align_of::<State>() <= align_of::<UmiropeRope>(), "UmiropeRope is under-aligned");
-const _: () = assert!(offset_of!(State, magic) == 0);
+const _: () = assert!(storage::ROPE_AT + storage::ROPE_BYTES <= size_of::<UmiropeRope>());
+const _: () = assert!(align_of::<FfiRope<Magnitude>>() <= align_of::<UmiropeRope>(), "UmiropeRope is under-aligned");
 // The RAM budget of the core rope itself, on 64-bit targets (usize indices).
 #[cfg(target_pointer_width = "64")]
-const _: () = assert!(size_of::<FfiRope<Magnitude>>() == CORE_ROPE_BYTES);
-#[cfg(target_pointer_width = "64")]
-const _: () = assert!(size_of::<State>() == CORE_ROPE_BYTES + 16);
+const _: () = assert!(storage::ROPE_BYTES == CORE_ROPE_BYTES);
 
 /// `size_of` a core `FxRope<16>` on a 64-bit target: 8 bytes per point
 /// plus 120 bytes (ends, cached lengths, config, deque indices).
@@ -241,13 +245,27 @@ pub const UMIROPE_TABLE_BYTES: usize = 1024;
 const _: () =
     assert!(UMIROPE_TABLE_BYTES == <Lut<256, 1> as umirope::Recip>::TABLE_BYTES + MagnitudeLut::<256, 1>::TABLE_BYTES);
 
+/// Runs `$body` with `$m` naming the core metric type of `$kind` (a
+/// [`Kind`]): the one place the metrics are listed for dispatch.
 macro_rules! each {
-    ($inner:expr, $r:ident => $body:expr) => {
-        match $inner {
-            Inner::Magnitude($r) => $body,
-            Inner::MagnitudeLut($r) => $body,
-            Inner::Manhattan($r) => $body,
-            Inner::Octagonal($r) => $body,
+    ($kind:expr, $m:ident => $body:expr) => {
+        match $kind {
+            Kind::Magnitude => {
+                type $m = Magnitude;
+                $body
+            }
+            Kind::MagnitudeLut => {
+                type $m = MagnitudeLut<256, 1>;
+                $body
+            }
+            Kind::Manhattan => {
+                type $m = Manhattan;
+                $body
+            }
+            Kind::Octagonal => {
+                type $m = Octagonal;
+                $body
+            }
         }
     };
 }
@@ -274,32 +292,6 @@ fn assemble<M: Metric>(p: &Parts) -> Result<FfiRope<M>, Error> {
     }
     r.set_config(p.config)?;
     Ok(r)
-}
-
-impl Inner {
-    fn from_parts(metric: u32, p: &Parts) -> Result<Self, UmiropeStatus> {
-        let inner = match metric {
-            0 => Self::Magnitude(assemble(p)?),
-            1 => Self::MagnitudeLut(assemble(p)?),
-            2 => Self::Manhattan(assemble(p)?),
-            3 => Self::Octagonal(assemble(p)?),
-            _ => return Err(UmiropeStatus::InvalidEnum),
-        };
-        Ok(inner)
-    }
-
-    fn metric(&self) -> u32 {
-        match self {
-            Self::Magnitude(_) => UmiropeMetric::Magnitude as u32,
-            Self::MagnitudeLut(_) => UmiropeMetric::MagnitudeLut as u32,
-            Self::Manhattan(_) => UmiropeMetric::Manhattan as u32,
-            Self::Octagonal(_) => UmiropeMetric::Octagonal as u32,
-        }
-    }
-
-    fn parts(&self) -> Parts {
-        each!(self, r => parts(r))
-    }
 }
 
 impl From<Error> for UmiropeStatus {
@@ -329,7 +321,6 @@ const fn fx(v: UmiropeVec2) -> Vec2<Fx> {
 const fn c_vec(v: Vec2<Fx>) -> UmiropeVec2 {
     UmiropeVec2 { x: v.x.to_bits(), y: v.y.to_bits() }
 }
-
 fn side(s: u32) -> Result<Side, UmiropeStatus> {
     match s {
         0 => Ok(Side::A),
@@ -366,41 +357,92 @@ fn checked<T>(p: *const T) -> Result<(), UmiropeStatus> {
     }
 }
 
-/// The state behind `rope`, after checking the pointer, the magic tag and
-/// the metric tag.
+/// A checked storage: where it is, its metric and its effects (the rope
+/// itself is checked by [`Slot::load`] or [`storage::enter`]).
+#[derive(Clone, Copy)]
+struct Slot {
+    base: *mut u8,
+    kind: Kind,
+    config: Config<Fx>,
+}
+
+/// The storage behind `rope`: pointer, rope tag, header and tail checked.
 ///
 /// # Safety
-/// `rope` is null or points to `UMIROPE_ROPE_SIZE` readable bytes that no
-/// one else accesses for `'a`.
-unsafe fn state<'a>(rope: *const UmiropeRope) -> Result<&'a State, UmiropeStatus> {
+/// `rope` is null or points to `UMIROPE_ROPE_SIZE` readable bytes. The
+/// slot is written through only by functions whose caller guarantees the
+/// bytes are writable.
+#[inline(always)]
+unsafe fn slot(rope: *const UmiropeRope) -> Result<Slot, UmiropeStatus> {
     checked(rope)?;
-    let base = rope.cast::<u8>();
-    // SAFETY: non-null and aligned for UmiropeRope, whose alignment is at
-    // least u32's; offset 0 and the tag offset are inside the storage
-    // (const-asserted sizes). The caller guarantees the bytes are readable.
-    let (magic, tag) = unsafe { (base.cast::<u32>().read(), base.add(offset_of!(State, inner)).cast::<u32>().read()) };
-    if magic != MAGIC || tag > UmiropeMetric::Octagonal as u32 {
-        return Err(UmiropeStatus::NotInitialized);
+    let base = rope.cast::<u8>().cast_mut();
+    // SAFETY: non-null, aligned, and the caller guarantees the bytes.
+    let c = unsafe { storage::check_header(base) }?;
+    Ok(Slot { base, kind: c.kind, config: c.config })
+}
+
+/// Where the fields of `M`'s core rope are.
+#[inline(always)]
+fn layout<M: Metric>(kind: Kind) -> Result<Layout, UmiropeStatus> {
+    Layout::of::<M>(kind).ok_or(UmiropeStatus::Corrupt)
+}
+
+impl Slot {
+    /// A checked copy of the rope; `M` is the slot's metric.
+    ///
+    /// # Safety
+    /// As [`slot`]; `M` is the type [`each!`] names for `self.kind`.
+    #[inline(always)]
+    unsafe fn load<M: Metric>(&self) -> Result<FfiRope<M>, UmiropeStatus> {
+        let l = layout::<M>(self.kind)?;
+        // SAFETY: a checked storage of metric M.
+        unsafe { storage::load::<M>(self.base, l, self.config) }.ok_or(UmiropeStatus::Corrupt)
     }
-    // SAFETY: the storage was written as a `State` by `umirope_rope_init`
-    // (magic and enum tag check out), is large and aligned enough
-    // (const-asserted), and the caller guarantees exclusive access.
-    Ok(unsafe { &*rope.cast::<State>() })
+
+    /// Writes `r` over the whole storage.
+    ///
+    /// # Safety
+    /// As [`Slot::load`], and the storage is writable.
+    unsafe fn store<M: Metric>(&self, r: &FfiRope<M>) -> Result<(), UmiropeStatus> {
+        let l = layout::<M>(self.kind)?;
+        // SAFETY: forwarded from the caller.
+        unsafe { storage::store(self.base, self.kind, l, r) };
+        Ok(())
+    }
 }
 
-/// [`state`], mutable.
-///
-/// # Safety
-/// As [`state`], and the bytes are writable.
-unsafe fn state_mut<'a>(rope: *mut UmiropeRope) -> Result<&'a mut State, UmiropeStatus> {
-    // SAFETY: forwarded from the caller.
-    unsafe { state(rope) }?;
-    // SAFETY: as in `state`, and the caller guarantees the bytes are
-    // writable and not aliased.
-    Ok(unsafe { &mut *rope.cast::<State>() })
+/// Reads a value from the checked rope behind `$rope` (a copy named `$r`):
+/// `Result<T, UmiropeStatus>`. The storage is only read.
+macro_rules! read {
+    ($rope:expr, $r:ident => $value:expr) => {{
+        // SAFETY: forwarded from the caller.
+        let s = unsafe { slot($rope) }?;
+        each!(s.kind, M => {
+            // SAFETY: as above; `M` is the storage's metric.
+            let $r = unsafe { s.load::<M>() }?;
+            Ok::<_, UmiropeStatus>($value)
+        })
+    }};
 }
 
-/// Writes `v` to a checked output pointer.
+/// Runs `$body` on a checked copy (`$r`, mutable) of the rope behind
+/// `$rope` and stores it back if the body gets to its end: a refused call
+/// (`?` in the body) changes no byte of the storage.
+macro_rules! modify {
+    ($rope:expr, $r:ident => $body:expr) => {{
+        // SAFETY: forwarded from the caller.
+        let s = unsafe { slot($rope.cast_const()) }?;
+        each!(s.kind, M => {
+            // SAFETY: as above; `M` is the storage's metric.
+            let mut $r = unsafe { s.load::<M>() }?;
+            $body;
+            // SAFETY: the caller guarantees the storage is writable.
+            unsafe { s.store(&$r) }
+        })
+    }};
+}
+
+/// Writes a checked output.
 ///
 /// # Safety
 /// `out` passed [`checked`] and points to writable memory for a `T`.
@@ -456,19 +498,25 @@ pub extern "C" fn umirope_status_name(status: i32) -> *const c_char {
         5 => c"invalid enum value",
         6 => c"point deque full",
         7 => c"point deque empty",
+        8 => c"rope storage corrupt",
         _ => c"unknown status",
     };
     s.as_ptr()
 }
 
 /// Initialises a rope in `rope`'s storage from `desc`: the two ends, the set
-/// length and the metric, no points, every effect off. Overwrites whatever
-/// the storage held (an initialised rope included).
+/// length and the metric, no points, every effect off. Writes every byte of
+/// the storage (whatever it held, an initialised rope included), so the
+/// result depends on `desc` alone.
+///
+/// The rope as placed must measure at most 32767 px in its metric (for a
+/// new rope, the segment A → B).
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`; `OUT_OF_RANGE` for a coordinate, velocity
-/// or length outside its domain; `INVALID_ENUM` for a metric or `locked`
-/// value that names nothing. On error the storage is untouched.
+/// or length outside its domain, or ends further apart than 32767 px in the
+/// metric; `INVALID_ENUM` for a metric or `locked` value that names
+/// nothing. On error the storage is untouched.
 ///
 /// # Safety
 /// `rope` is null or points to [`UMIROPE_ROPE_SIZE`] writable bytes; `desc`
@@ -487,10 +535,14 @@ pub unsafe extern "C" fn umirope_rope_init(rope: *mut UmiropeRope, desc: *const 
             config: Config::default(),
             points: Points::new(),
         };
-        let inner = Inner::from_parts(d.metric, &p)?;
-        // SAFETY: checked non-null and aligned; the caller guarantees
-        // UMIROPE_ROPE_SIZE writable bytes, which hold a State (const-asserted).
-        unsafe { put(rope.cast::<State>(), State { magic: MAGIC, inner }) };
+        let kind = Kind::from_tag(d.metric).ok_or(UmiropeStatus::InvalidEnum)?;
+        each!(kind, M => {
+            let r = assemble::<M>(&p)?;
+            let l = layout::<M>(kind)?;
+            // SAFETY: checked non-null and aligned; the caller guarantees
+            // UMIROPE_ROPE_SIZE writable bytes.
+            unsafe { storage::store(rope.cast::<u8>(), kind, l, &r) };
+        });
         Ok(())
     })
 }
@@ -502,19 +554,16 @@ pub unsafe extern "C" fn umirope_rope_init(rope: *mut UmiropeRope, desc: *const 
 /// Applies `f` to the config and validates the result through the core.
 ///
 /// # Safety
-/// As [`state_mut`].
+/// As [`umirope_set_gravity`].
 unsafe fn configure(
     rope: *mut UmiropeRope,
     f: impl FnOnce(Config<Fx>) -> Result<Config<Fx>, UmiropeStatus>,
 ) -> UmiropeStatus {
     run(|| {
-        // SAFETY: forwarded from the caller.
-        let s = unsafe { state_mut(rope) }?;
-        each!(&mut s.inner, r => {
+        modify!(rope, r => {
             let c = f(*r.config())?;
             r.set_config(c)?;
-        });
-        Ok(())
+        })
     })
 }
 
@@ -522,7 +571,8 @@ unsafe fn configure(
 /// component in `[-64, 64]`.
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `OUT_OF_RANGE`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+/// `OUT_OF_RANGE`.
 ///
 /// # Safety
 /// `rope` is null or points to a rope's storage that no one else uses
@@ -537,7 +587,8 @@ pub unsafe extern "C" fn umirope_set_gravity(rope: *mut UmiropeRope, g: UmiropeV
 /// `[0, 1]` (raw `[0, 65536]`), every frame.
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `OUT_OF_RANGE`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+/// `OUT_OF_RANGE`.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
@@ -547,11 +598,14 @@ pub unsafe extern "C" fn umirope_set_friction(rope: *mut UmiropeRope, f: Umirope
     unsafe { configure(rope, |c| Ok(c.with_friction(Fx::from_bits(f)))) }
 }
 
-/// Turns the constraint on as the rigid solve: the whole excess is removed
-/// every frame.
+/// Turns the constraint on as the rigid solve, the source material's: the
+/// whole excess is removed every frame, pulling each end along its
+/// *current* direction. That bleeds swing energy (about `g/L` of damping a
+/// frame: a frictionless 30° swing keeps about 4% of its energy after 10
+/// periods); [`umirope_set_solve_arc`] does not, at the same cost.
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
@@ -563,10 +617,11 @@ pub unsafe extern "C" fn umirope_set_solve_rigid(rope: *mut UmiropeRope) -> Umir
 
 /// Turns the constraint on as the energy-faithful rigid solve: the whole
 /// excess is removed every frame, pulling each end along its direction at
-/// the start of the frame (a frictionless swing keeps its energy).
+/// the start of the frame, so a frictionless swing keeps its energy (the
+/// rigid solve of [`umirope_set_solve_rigid`] bleeds it). Same cost.
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
@@ -578,10 +633,12 @@ pub unsafe extern "C" fn umirope_set_solve_arc(rope: *mut UmiropeRope) -> Umirop
 
 /// Turns the constraint on as a partial solve: `fraction` of the excess,
 /// in `(0, 1]`, is removed every frame (0.2 = 13107 is the source
-/// material's "bouncy").
+/// material's "bouncy"), pulling along the current direction as the rigid
+/// solve does.
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `OUT_OF_RANGE`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+/// `OUT_OF_RANGE`.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
@@ -596,7 +653,8 @@ pub unsafe extern "C" fn umirope_set_solve_fraction(rope: *mut UmiropeRope, frac
 /// `(0, 1]`, `damping` `c` in `[0, 1]`.
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `OUT_OF_RANGE`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+/// `OUT_OF_RANGE`.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
@@ -616,7 +674,8 @@ pub unsafe extern "C" fn umirope_set_solve_spring(
 /// `0 < min ≤ max ≤ 32767` px.
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `OUT_OF_RANGE`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+/// `OUT_OF_RANGE`.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
@@ -636,41 +695,39 @@ pub unsafe extern "C" fn umirope_set_reel(
 /// reeling on with limits `(0, 32767]` if it was off.
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `OUT_OF_RANGE`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+/// `OUT_OF_RANGE`.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_set_reel_rate(rope: *mut UmiropeRope, rate: UmiropeFx) -> UmiropeStatus {
-    run(|| {
-        // SAFETY: forwarded from the caller.
-        let s = unsafe { state_mut(rope) }?;
-        each!(&mut s.inner, r => r.set_reel_rate(Fx::from_bits(rate))?);
-        Ok(())
-    })
+    run(|| modify!(rope, r => r.set_reel_rate(Fx::from_bits(rate))?))
 }
 
-/// Runs each frame as `2^log2` steps (`log2` in `[1, 4]`: 2 to 16 steps,
-/// gravity, friction, spring and reel rate scaled to match); 0 turns
-/// substeps off.
+/// Runs each frame as `2^log2_steps` steps. The argument is a base-2
+/// logarithm, not a count: `log2_steps` in `[1, 4]` gives 2, 4, 8 or 16
+/// steps a frame (gravity, friction, spring and reel rate scaled to
+/// match); 0 turns substeps off (one step a frame).
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `OUT_OF_RANGE`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+/// `OUT_OF_RANGE` for `log2_steps > 4`.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn umirope_set_substeps(rope: *mut UmiropeRope, log2: u8) -> UmiropeStatus {
+pub unsafe extern "C" fn umirope_set_substeps(rope: *mut UmiropeRope, log2_steps: u8) -> UmiropeStatus {
     // SAFETY: forwarded from the caller.
-    unsafe { configure(rope, |c| Ok(Config { substeps: (log2 != 0).then_some(log2), ..c })) }
+    unsafe { configure(rope, |c| Ok(Config { substeps: (log2_steps != 0).then_some(log2_steps), ..c })) }
 }
 
 /// Turns off the effects whose bits are set in `mask`
 /// (`UMIROPE_EFFECT_*`; 0 does nothing).
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`; `INVALID_ENUM` for a
-/// bit outside [`UMIROPE_EFFECT_ALL`].
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+/// `INVALID_ENUM` for a bit outside [`UMIROPE_EFFECT_ALL`].
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
@@ -705,17 +762,15 @@ pub unsafe extern "C" fn umirope_clear_effects(rope: *mut UmiropeRope, mask: u32
 /// Writes the bits of the effects that are on (`UMIROPE_EFFECT_*`) to `out`.
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`]; `out` is null or writable.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_get_effects(rope: *const UmiropeRope, out: *mut u32) -> UmiropeStatus {
     run(|| {
-        // SAFETY: forwarded from the caller.
-        let s = unsafe { state(rope) }?;
+        let c = read!(rope, r => *r.config())?;
         checked(out)?;
-        let c = each!(&s.inner, r => *r.config());
         let bit = |on: bool, b: u32| if on { b } else { 0 };
         let mask = bit(c.gravity.is_some(), UMIROPE_EFFECT_GRAVITY)
             | bit(c.friction.is_some(), UMIROPE_EFFECT_FRICTION)
@@ -733,40 +788,47 @@ pub unsafe extern "C" fn umirope_get_effects(rope: *const UmiropeRope, out: *mut
 /// re-measured in the new metric.
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`; `INVALID_ENUM` for an
-/// unknown metric; `OUT_OF_RANGE` if the interior length would pass
-/// 32767 px in the new metric.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+/// `INVALID_ENUM` for an unknown metric; `OUT_OF_RANGE` if the rope would
+/// measure more than 32767 px in the new metric.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_set_metric(rope: *mut UmiropeRope, metric: u32) -> UmiropeStatus {
     run(|| {
-        // SAFETY: forwarded from the caller.
-        let s = unsafe { state_mut(rope) }?;
-        if s.inner.metric() == metric {
+        let p = read!(rope.cast_const(), r => parts(&r))?;
+        let kind = Kind::from_tag(metric).ok_or(UmiropeStatus::InvalidEnum)?;
+        // SAFETY: forwarded from the caller (checked just now).
+        let s = unsafe { slot(rope.cast_const()) }?;
+        if s.kind == kind {
             return Ok(());
         }
-        s.inner = Inner::from_parts(metric, &s.inner.parts())?;
-        Ok(())
+        each!(kind, M => {
+            let r = assemble::<M>(&p)?;
+            // SAFETY: the caller guarantees the storage is writable; `s`
+            // now names the new metric, which `M` is.
+            unsafe { Slot { kind, ..s }.store(&r) }
+        })
     })
 }
 
 /// Writes the rope's metric ([`UmiropeMetric`] value) to `out`.
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 ///
 /// # Safety
 /// As [`umirope_get_effects`].
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_get_metric(rope: *const UmiropeRope, out: *mut u32) -> UmiropeStatus {
     run(|| {
-        // SAFETY: forwarded from the caller.
-        let s = unsafe { state(rope) }?;
+        read!(rope, _r => ())?;
+        // SAFETY: forwarded from the caller (checked just now).
+        let kind = unsafe { slot(rope) }?.kind;
         checked(out)?;
         // SAFETY: checked; the caller guarantees it is writable.
-        unsafe { put(out, s.inner.metric()) };
+        unsafe { put(out, kind as u32) };
         Ok(())
     })
 }
@@ -775,29 +837,135 @@ pub unsafe extern "C" fn umirope_get_metric(rope: *const UmiropeRope, out: *mut 
 // stepping
 // ---------------------------------------------------------------------------
 
+/// What a frame call runs on the rope, in place.
+#[derive(Clone, Copy)]
+enum Work {
+    Step,
+    Advance,
+    Constrain,
+}
+
+impl Work {
+    #[inline(always)]
+    fn on<M: Metric>(self, r: &mut FfiRope<M>) {
+        match self {
+            Self::Step => r.step(),
+            Self::Advance => r.advance(),
+            Self::Constrain => r.constrain(),
+        }
+    }
+}
+
+/// Checks the rope behind `rope` and runs `w` on it in the storage itself
+/// (no copy of the rope in or out).
+///
+/// # Safety
+/// As [`umirope_set_gravity`].
+#[inline(always)]
+unsafe fn frame(rope: *mut UmiropeRope, w: Work) -> UmiropeStatus {
+    run(|| {
+        // SAFETY: forwarded from the caller.
+        let s = unsafe { slot(rope.cast_const()) }?;
+        each!(s.kind, M => {
+            let l = layout::<M>(s.kind)?;
+            // SAFETY: a checked, writable storage of metric M.
+            let r = unsafe { storage::enter::<M>(s.base, l, s.config) }.ok_or(UmiropeStatus::Corrupt)?;
+            w.on(r);
+            // SAFETY: `r` is not used again.
+            unsafe { storage::leave(s.base, l) };
+        });
+        Ok(())
+    })
+}
+
 /// One frame: reel, spring, Verlet, then the positional solve.
 ///
+/// A free end that would cross the domain's edge is clamped onto it
+/// (each coordinate to ±(16384 − 2⁻¹⁶) px): its velocity on that axis is
+/// cut to what was left to the edge, and is zero once it rests there; it
+/// is not reflected.
+///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_step(rope: *mut UmiropeRope) -> UmiropeStatus {
-    run(|| {
-        // SAFETY: forwarded from the caller.
-        let s = unsafe { state_mut(rope) }?;
-        each!(&mut s.inner, r => r.step());
-        Ok(())
-    })
+    // SAFETY: forwarded from the caller.
+    unsafe { frame(rope, Work::Step) }
 }
 
-/// One frame for each of `count` ropes in the array `ropes`. Every rope is
-/// checked before any is stepped.
+/// [`storage::enter`] for the rope at `rope`, whatever its metric; the
+/// reference is dropped at once (the rope stays entered: its config bytes
+/// written) for [`step_entered`].
+///
+/// # Safety
+/// As [`umirope_set_gravity`].
+#[inline(always)]
+unsafe fn enter_any(rope: *mut UmiropeRope) -> Result<(), UmiropeStatus> {
+    // SAFETY: forwarded from the caller.
+    let s = unsafe { slot(rope.cast_const()) }?;
+    each!(s.kind, M => {
+        let l = layout::<M>(s.kind)?;
+        // SAFETY: a checked, writable storage of metric M.
+        unsafe { storage::enter::<M>(s.base, l, s.config) }.ok_or(UmiropeStatus::Corrupt)?;
+    });
+    Ok(())
+}
+
+/// The metric of a rope [`enter_any`] accepted, and its layout.
+///
+/// # Safety
+/// `rope` was accepted by [`enter_any`] in this call.
+#[inline(always)]
+unsafe fn entered(rope: *mut UmiropeRope) -> Option<Kind> {
+    // SAFETY: the header was read and checked by `enter_any`.
+    Kind::from_tag(unsafe { rope.cast::<storage::Header>().read() }.metric)
+}
+
+/// Steps a rope [`enter_any`] accepted and leaves it at rest.
+///
+/// # Safety
+/// As [`entered`].
+#[inline(always)]
+unsafe fn step_entered(rope: *mut UmiropeRope) {
+    // SAFETY: forwarded from the caller.
+    let Some(kind) = (unsafe { entered(rope) }) else { return };
+    let base = rope.cast::<u8>();
+    each!(kind, M => {
+        let Some(l) = Layout::of::<M>(kind) else { return };
+        // SAFETY: entered: every byte with a validity rule is valid (its
+        // config was written by `enter_any`), and the caller guarantees
+        // exclusive access.
+        let r = unsafe { &mut *base.add(storage::ROPE_AT).cast::<FfiRope<M>>() };
+        r.step();
+        // SAFETY: `r` is not used again.
+        unsafe { storage::leave(base, l) };
+    });
+}
+
+/// Leaves a rope [`enter_any`] accepted at rest, unstepped.
+///
+/// # Safety
+/// As [`entered`].
+unsafe fn leave_entered(rope: *mut UmiropeRope) {
+    // SAFETY: forwarded from the caller.
+    let Some(kind) = (unsafe { entered(rope) }) else { return };
+    each!(kind, M => {
+        if let Some(l) = Layout::of::<M>(kind) {
+            // SAFETY: no reference into the rope is live.
+            unsafe { storage::leave(rope.cast::<u8>(), l) };
+        }
+    });
+}
+
+/// One frame for each of `count` ropes in the array `ropes`, in place.
+/// Every rope is checked before any is stepped.
 ///
 /// # Errors
-/// `NULL_POINTER` (with `count > 0`), `MISALIGNED`, `NOT_INITIALIZED` if
-/// any rope is not initialised; then no rope is stepped.
+/// `NULL_POINTER` (with `count > 0`), `MISALIGNED`, `NOT_INITIALIZED` or
+/// `CORRUPT` if any rope is; then no rope is stepped or changed.
 ///
 /// # Safety
 /// `ropes` is null or points to `count` rope storages that no one else
@@ -811,12 +979,17 @@ pub unsafe extern "C" fn umirope_step_all(ropes: *mut UmiropeRope, count: usize)
         checked(ropes)?;
         for i in 0..count {
             // SAFETY: inside the caller's array of `count` ropes.
-            unsafe { state(ropes.add(i)) }?;
+            if let Err(e) = unsafe { enter_any(ropes.add(i)) } {
+                for j in 0..i {
+                    // SAFETY: entered just now.
+                    unsafe { leave_entered(ropes.add(j)) };
+                }
+                return Err(e);
+            }
         }
         for i in 0..count {
-            // SAFETY: as above; checked just now.
-            let s = unsafe { state_mut(ropes.add(i)) }?;
-            each!(&mut s.inner, r => r.step());
+            // SAFETY: entered just now.
+            unsafe { step_entered(ropes.add(i)) };
         }
         Ok(())
     })
@@ -826,35 +999,27 @@ pub unsafe extern "C" fn umirope_step_all(ropes: *mut UmiropeRope, count: usize)
 /// this and [`umirope_constrain`].
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_advance(rope: *mut UmiropeRope) -> UmiropeStatus {
-    run(|| {
-        // SAFETY: forwarded from the caller.
-        let s = unsafe { state_mut(rope) }?;
-        each!(&mut s.inner, r => r.advance());
-        Ok(())
-    })
+    // SAFETY: forwarded from the caller.
+    unsafe { frame(rope, Work::Advance) }
 }
 
 /// The positional solve only (a spring rope does nothing here).
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_constrain(rope: *mut UmiropeRope) -> UmiropeStatus {
-    run(|| {
-        // SAFETY: forwarded from the caller.
-        let s = unsafe { state_mut(rope) }?;
-        each!(&mut s.inner, r => r.constrain());
-        Ok(())
-    })
+    // SAFETY: forwarded from the caller.
+    unsafe { frame(rope, Work::Constrain) }
 }
 
 // ---------------------------------------------------------------------------
@@ -865,18 +1030,21 @@ pub unsafe extern "C" fn umirope_constrain(rope: *mut UmiropeRope) -> UmiropeSta
 /// (`pos − prev`, px/frame) and whether it is locked.
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `INVALID_ENUM`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+/// `INVALID_ENUM`.
 ///
 /// # Safety
 /// As [`umirope_get_effects`].
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_get_end(rope: *const UmiropeRope, side: u32, out: *mut UmiropeEnd) -> UmiropeStatus {
     run(|| {
-        // SAFETY: forwarded from the caller.
-        let s = unsafe { state(rope) }?;
+        let (a, b) = read!(rope, r => (*r.a(), *r.b()))?;
         let side = self::side(side)?;
         checked(out)?;
-        let e = each!(&s.inner, r => c_end(r.end(side)));
+        let e = c_end(match side {
+            Side::A => &a,
+            Side::B => &b,
+        });
         // SAFETY: checked; the caller guarantees it is writable.
         unsafe { put(out, e) };
         Ok(())
@@ -885,25 +1053,27 @@ pub unsafe extern "C" fn umirope_get_end(rope: *const UmiropeRope, side: u32, ou
 
 /// Replaces end `side` ([`UmiropeSide`]) with `end` (a locked end is set at
 /// rest: its `vel` is ignored). This is how an engine drags or teleports an
-/// end.
+/// end. The rope as placed — the whole path A → points → B in its metric —
+/// must still measure at most 32767 px.
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `INVALID_ENUM`,
-/// `OUT_OF_RANGE` (`pos` or `pos − vel` outside `[-16384, 16384)`).
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+/// `INVALID_ENUM`; `OUT_OF_RANGE` for `pos` or `pos − vel` outside the
+/// domain (|x| ≤ 16384 − 2⁻¹⁶ px), or a path A → points → B longer than
+/// 32767 px.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`]; `end` is null or readable.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_set_end(rope: *mut UmiropeRope, side: u32, end: *const UmiropeEnd) -> UmiropeStatus {
     run(|| {
-        // SAFETY: forwarded from the caller.
-        let s = unsafe { state_mut(rope) }?;
-        let side = self::side(side)?;
-        checked(end)?;
-        // SAFETY: checked; the caller guarantees it is readable.
-        let e = core_end(&unsafe { get(end) })?;
-        each!(&mut s.inner, r => r.set_end(side, e)?);
-        Ok(())
+        modify!(rope, r => {
+            let side = self::side(side)?;
+            checked(end)?;
+            // SAFETY: checked; the caller guarantees it is readable.
+            let e = core_end(&unsafe { get(end) })?;
+            r.set_end(side, e)?;
+        })
     })
 }
 
@@ -911,36 +1081,35 @@ pub unsafe extern "C" fn umirope_set_end(rope: *mut UmiropeRope, side: u32, end:
 /// velocity.
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `INVALID_ENUM`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+/// `INVALID_ENUM`.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_set_locked(rope: *mut UmiropeRope, side: u32, locked: u8) -> UmiropeStatus {
     run(|| {
-        // SAFETY: forwarded from the caller.
-        let s = unsafe { state_mut(rope) }?;
-        let (side, locked) = (self::side(side)?, flag(locked)?);
-        each!(&mut s.inner, r => r.set_locked(side, locked));
-        Ok(())
+        modify!(rope, r => {
+            let (side, locked) = (self::side(side)?, flag(locked)?);
+            r.set_locked(side, locked);
+        })
     })
 }
 
 /// Writes the set length `L` (px) to `out`.
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 ///
 /// # Safety
 /// As [`umirope_get_effects`].
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_get_length(rope: *const UmiropeRope, out: *mut UmiropeFx) -> UmiropeStatus {
     run(|| {
-        // SAFETY: forwarded from the caller.
-        let s = unsafe { state(rope) }?;
+        let v = read!(rope, r => r.length().to_bits())?;
         checked(out)?;
         // SAFETY: checked; the caller guarantees it is writable.
-        unsafe { put(out, each!(&s.inner, r => r.length().to_bits())) };
+        unsafe { put(out, v) };
         Ok(())
     })
 }
@@ -948,36 +1117,33 @@ pub unsafe extern "C" fn umirope_get_length(rope: *const UmiropeRope, out: *mut 
 /// Sets the set length `L`, px, in `(0, 32767]`.
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `OUT_OF_RANGE`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+/// `OUT_OF_RANGE`.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_set_length(rope: *mut UmiropeRope, length: UmiropeFx) -> UmiropeStatus {
-    run(|| {
-        // SAFETY: forwarded from the caller.
-        let s = unsafe { state_mut(rope) }?;
-        each!(&mut s.inner, r => r.set_length(Fx::from_bits(length))?);
-        Ok(())
-    })
+    run(|| modify!(rope, r => r.set_length(Fx::from_bits(length))?))
 }
 
-/// Writes the measured length now (px, in the rope's metric: end A →
-/// points → end B) to `out`.
+/// Writes the measured length now (px, in the rope's metric: the whole path
+/// end A → points → end B) to `out`. The rope as placed measures at most
+/// 32767 px; ends flung apart in motion can stretch it past that, and the
+/// figure then saturates.
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 ///
 /// # Safety
 /// As [`umirope_get_effects`].
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_measured_length(rope: *const UmiropeRope, out: *mut UmiropeFx) -> UmiropeStatus {
     run(|| {
-        // SAFETY: forwarded from the caller.
-        let s = unsafe { state(rope) }?;
+        let v = read!(rope, r => r.measured_length().to_bits())?;
         checked(out)?;
         // SAFETY: checked; the caller guarantees it is writable.
-        unsafe { put(out, each!(&s.inner, r => r.measured_length().to_bits())) };
+        unsafe { put(out, v) };
         Ok(())
     })
 }
@@ -989,18 +1155,17 @@ pub unsafe extern "C" fn umirope_measured_length(rope: *const UmiropeRope, out: 
 /// Writes the number of points between the ends to `out`.
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 ///
 /// # Safety
 /// As [`umirope_get_effects`].
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_point_count(rope: *const UmiropeRope, out: *mut usize) -> UmiropeStatus {
     run(|| {
-        // SAFETY: forwarded from the caller.
-        let s = unsafe { state(rope) }?;
+        let n = read!(rope, r => r.points().len())?;
         checked(out)?;
         // SAFETY: checked; the caller guarantees it is writable.
-        unsafe { put(out, each!(&s.inner, r => r.points().len())) };
+        unsafe { put(out, n) };
         Ok(())
     })
 }
@@ -1008,8 +1173,8 @@ pub unsafe extern "C" fn umirope_point_count(rope: *const UmiropeRope, out: *mut
 /// Writes point `index` (0 = end A's neighbour) to `out`.
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`; `OUT_OF_RANGE` if
-/// `index` is not below the point count.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+/// `OUT_OF_RANGE` if `index` is not below the point count.
 ///
 /// # Safety
 /// As [`umirope_get_effects`].
@@ -1020,10 +1185,9 @@ pub unsafe extern "C" fn umirope_get_point(
     out: *mut UmiropeVec2,
 ) -> UmiropeStatus {
     run(|| {
-        // SAFETY: forwarded from the caller.
-        let s = unsafe { state(rope) }?;
+        let p = read!(rope, r => r.points().get(index))?;
         checked(out)?;
-        let p = each!(&s.inner, r => r.points().get(index)).ok_or(UmiropeStatus::OutOfRange)?;
+        let p = p.ok_or(UmiropeStatus::OutOfRange)?;
         // SAFETY: checked; the caller guarantees it is writable.
         unsafe { put(out, c_vec(p)) };
         Ok(())
@@ -1034,23 +1198,20 @@ pub unsafe extern "C" fn umirope_get_point(
 /// wrap point the engine found, or a pulley.
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `INVALID_ENUM`; `FULL`
-/// at [`UMIROPE_CAPACITY`] points; `OUT_OF_RANGE` for a coordinate outside
-/// `[-16384, 16384)` or an interior length past 32767 px.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+/// `INVALID_ENUM`; `FULL` at [`UMIROPE_CAPACITY`] points; `OUT_OF_RANGE`
+/// for a coordinate with |x| > 16384 − 2⁻¹⁶ px, or if the rope's path
+/// A → points → B would measure more than 32767 px with the point.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_push_point(rope: *mut UmiropeRope, side: u32, p: UmiropeVec2) -> UmiropeStatus {
     run(|| {
-        // SAFETY: forwarded from the caller.
-        let s = unsafe { state_mut(rope) }?;
-        let side = self::side(side)?;
-        each!(&mut s.inner, r => match side {
+        modify!(rope, r => match self::side(side)? {
             Side::A => r.push_front(fx(p))?,
             Side::B => r.push_back(fx(p))?,
-        });
-        Ok(())
+        })
     })
 }
 
@@ -1058,27 +1219,28 @@ pub unsafe extern "C" fn umirope_push_point(rope: *mut UmiropeRope, side: u32, p
 /// `out`, which may be null to discard it.
 ///
 /// # Errors
-/// `NULL_POINTER` (rope), `MISALIGNED`, `NOT_INITIALIZED`, `INVALID_ENUM`;
-/// `EMPTY` with no points.
+/// `NULL_POINTER` (rope), `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+/// `INVALID_ENUM`; `EMPTY` with no points.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`]; `out` is null or writable.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_pop_point(rope: *mut UmiropeRope, side: u32, out: *mut UmiropeVec2) -> UmiropeStatus {
     run(|| {
-        // SAFETY: forwarded from the caller.
-        let s = unsafe { state_mut(rope) }?;
-        let side = self::side(side)?;
-        if !out.is_null() {
-            checked(out)?;
-        }
-        let p = each!(&mut s.inner, r => match side {
-            Side::A => r.pop_front()?,
-            Side::B => r.pop_back()?,
-        });
+        let popped: Vec2<Fx>;
+        modify!(rope, r => {
+            let side = self::side(side)?;
+            if !out.is_null() {
+                checked(out)?;
+            }
+            popped = match side {
+                Side::A => r.pop_front()?,
+                Side::B => r.pop_back()?,
+            };
+        })?;
         if !out.is_null() {
             // SAFETY: checked; the caller guarantees it is writable.
-            unsafe { put(out, c_vec(p)) };
+            unsafe { put(out, c_vec(popped)) };
         }
         Ok(())
     })

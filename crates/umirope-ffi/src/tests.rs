@@ -9,7 +9,7 @@
 use core::ptr;
 use std::vec::Vec;
 
-use umirope::{Config, End, Fx, Lut, Magnitude, Manhattan, Rope, Solve, Vec2, fx};
+use umirope::{Config, End, Fx, Lut, Magnitude, Manhattan, Metric, Rope, Solve, Vec2, fx};
 
 use super::*;
 use UmiropeStatus as S;
@@ -62,6 +62,16 @@ fn core_seed<M: umirope::Metric>() -> Rope<Fx, M, Lut<256, 1>, UMIROPE_CAPACITY>
     r
 }
 
+/// The core rope in `r`'s storage, which must be of metric `M`.
+fn core_of<M: Metric>(r: &UmiropeRope) -> FfiRope<M> {
+    let mut tag = 9;
+    assert_eq!(unsafe { umirope_get_metric(r, &mut tag) }, S::Ok);
+    let s = unsafe { slot(r) }.unwrap();
+    let want = each!(s.kind, K => core::any::TypeId::of::<K>());
+    assert_eq!(want, core::any::TypeId::of::<M>(), "the rope is not of this metric");
+    unsafe { s.load::<M>() }.unwrap()
+}
+
 fn end_of(r: &UmiropeRope, side: u32) -> UmiropeEnd {
     let mut e = UmiropeEnd::default();
     assert_eq!(unsafe { umirope_get_end(r, side, &mut e) }, S::Ok);
@@ -74,7 +84,7 @@ fn sizes_are_the_constants_and_the_state_fits() {
     assert_eq!(umirope_rope_size(), 320);
     assert_eq!(umirope_rope_align(), align_of::<u64>());
     assert_eq!(umirope_capacity(), 16);
-    assert!(size_of::<State>() <= UMIROPE_ROPE_SIZE);
+    assert_eq!(storage::ROPE_AT, 56);
     #[cfg(target_pointer_width = "64")]
     assert_eq!(size_of::<umirope::FxRope<16>>(), 248);
 }
@@ -116,22 +126,19 @@ fn a_stepped_ffi_rope_is_bit_for_bit_the_core_rope() {
     let mut m = 0;
     assert_eq!(unsafe { umirope_measured_length(&r, &mut m) }, S::Ok);
     assert_eq!(m, core.measured_length().to_bits());
-    // and the whole state is the core's, byte for byte
-    let s = unsafe { state(&r) }.unwrap();
-    let Inner::Magnitude(inner) = &s.inner else { panic!("metric changed") };
-    assert_eq!(*inner, core);
+    // and the whole state is the core's
+    assert_eq!(core_of::<Magnitude>(&r), core);
 }
 
 #[test]
 fn changing_the_metric_keeps_everything_else_and_remeasures() {
     let mut r = seed_rope(UmiropeMetric::Magnitude);
     assert_eq!(unsafe { umirope_set_metric(&mut r, UmiropeMetric::Manhattan as u32) }, S::Ok);
-    let s = unsafe { state(&r) }.unwrap();
-    let Inner::Manhattan(inner) = &s.inner else { panic!("not Manhattan") };
+    let inner = core_of::<Manhattan>(&r);
     let mut want = core_seed::<Manhattan>();
     // the FFI re-sets the config after the points (len_prev measured with them)
     want.set_config(*want.config()).unwrap();
-    assert_eq!(*inner, want);
+    assert_eq!(inner, want);
     assert_eq!(inner.interior_length(), fx!(80));
     // and back
     assert_eq!(unsafe { umirope_set_metric(&mut r, UmiropeMetric::Magnitude as u32) }, S::Ok);
@@ -185,17 +192,9 @@ fn null_pointers_are_refused_by_every_call() {
     }
 }
 
-/// The two ropes are equal as core ropes (padding bytes aside: two ropes
-/// written separately may differ in padding, which is not state).
+/// The two ropes are the same: byte for byte (the storage is canonical).
 fn same(x: &UmiropeRope, y: &UmiropeRope) -> bool {
-    let (x, y) = unsafe { (state(x).unwrap(), state(y).unwrap()) };
-    match (&x.inner, &y.inner) {
-        (Inner::Magnitude(p), Inner::Magnitude(q)) => p == q,
-        (Inner::MagnitudeLut(p), Inner::MagnitudeLut(q)) => p == q,
-        (Inner::Manhattan(p), Inner::Manhattan(q)) => p == q,
-        (Inner::Octagonal(p), Inner::Octagonal(q)) => p == q,
-        _ => false,
-    }
+    x.opaque == y.opaque
 }
 
 fn r_copy(r: &UmiropeRope) -> UmiropeRope {
@@ -238,10 +237,13 @@ fn storage_never_initialised_is_refused_and_untouched() {
         assert_eq!(r.opaque, before);
         assert_eq!(out, 7);
     }
-    // the magic alone is not enough: the metric tag is checked too
+    // the magic alone is not enough: the metric tag is checked too, and a
+    // rope tag over a bad metric is a damaged rope
     let mut r = seed_rope(UmiropeMetric::Magnitude);
-    unsafe { r.opaque.as_mut_ptr().cast::<u8>().add(offset_of!(State, inner)).cast::<u32>().write(4) };
-    assert_eq!(unsafe { umirope_step(&mut r) }, S::NotInitialized);
+    unsafe { r.opaque.as_mut_ptr().cast::<u8>().add(4).cast::<u32>().write(4) };
+    let before = r.opaque;
+    assert_eq!(unsafe { umirope_step(&mut r) }, S::Corrupt);
+    assert_eq!(r.opaque, before);
 }
 
 /// Runs `f` on a seed rope and checks it fails with `want` and leaves every
@@ -376,11 +378,10 @@ fn options_turn_effects_on_and_off() {
         assert_eq!(umirope_get_effects(&r, &mut mask), S::Ok);
         assert_eq!(mask, UMIROPE_EFFECT_FRICTION | UMIROPE_EFFECT_SOLVE);
         assert_eq!(umirope_set_solve_spring(&mut r, fx!(0.5).to_bits(), fx!(0.1).to_bits()), S::Ok);
-        let s = state(&r).unwrap();
-        let c = each!(&s.inner, q => *q.config());
+        let c = *core_of::<Magnitude>(&r).config();
         assert_eq!(c.solve, Some(Solve::Spring { stiffness: fx!(0.5), damping: fx!(0.1) }));
         assert_eq!(umirope_set_solve_arc(&mut r), S::Ok);
-        let c = each!(&state(&r).unwrap().inner, q => *q.config());
+        let c = *core_of::<Magnitude>(&r).config();
         assert_eq!(c.solve, Some(Solve::Arc));
         assert_eq!(umirope_set_solve_fraction(&mut r, fx!(0.2).to_bits()), S::Ok);
         assert_eq!(umirope_set_reel(&mut r, fx!(-8).to_bits(), fx!(20).to_bits(), fx!(230).to_bits()), S::Ok);
@@ -445,8 +446,17 @@ fn step_all_checks_every_rope_before_stepping_any() {
 #[test]
 fn every_status_has_a_name() {
     let name = |s: i32| unsafe { core::ffi::CStr::from_ptr(umirope_status_name(s)) }.to_str().unwrap();
-    let all =
-        [S::Ok, S::NullPointer, S::Misaligned, S::NotInitialized, S::OutOfRange, S::InvalidEnum, S::Full, S::Empty];
+    let all = [
+        S::Ok,
+        S::NullPointer,
+        S::Misaligned,
+        S::NotInitialized,
+        S::OutOfRange,
+        S::InvalidEnum,
+        S::Full,
+        S::Empty,
+        S::Corrupt,
+    ];
     let names: Vec<&str> = all.iter().map(|&s| name(s as i32)).collect();
     assert_eq!(names[0], "ok");
     assert!(names.iter().all(|n| *n != "unknown status"));
@@ -454,6 +464,6 @@ fn every_status_has_a_name() {
     dedup.sort_unstable();
     dedup.dedup();
     assert_eq!(dedup.len(), all.len(), "names are distinct");
-    assert_eq!(name(8), "unknown status");
+    assert_eq!(name(9), "unknown status");
     assert_eq!(name(-1), "unknown status");
 }

@@ -1,0 +1,567 @@
+//! `storage`: what a rope's storage holds, byte for byte, and how a call
+//! reaches the core rope inside it.
+//!
+//! # The bytes
+//!
+//! | bytes | what |
+//! |---|---|
+//! | 0–55 | [`Header`]: magic, metric tag, and the effects as plain integers |
+//! | 56–303 | the core rope `Rope<Fx, M, Lut<256, 1>, 16>` (64-bit targets) |
+//! | 304–319 | zero |
+//!
+//! Every byte is a function of the rope's state, so two peers can compare
+//! or hash their storage to detect a desync:
+//!
+//! - `umirope_rope_init` writes all of it (nothing of the caller's bytes
+//!   is left);
+//! - the core rope's padding (3 bytes in each end) is zeroed after every
+//!   call that writes the rope;
+//! - the point deque's ring always starts at slot 0, whichever end the
+//!   points were pushed on (the core's ring keeps its push history);
+//! - the core rope's `Config` bytes are zero at rest (below).
+//!
+//! # Why the config lives in the header
+//!
+//! The core's `Config` is made of `Option`s and an enum, whose tags,
+//! padding and `None` payloads sit wherever the compiler puts them. From
+//! outside the core their bytes can neither be zeroed (canonical storage)
+//! nor checked (a flipped tag byte read as a `Solve` is undefined
+//! behaviour: a wild jump). So the header holds the config as plain
+//! integers, every field checked and every unused one zero, and the core
+//! rope's config bytes are zero at rest: each call checks the header,
+//! writes the decoded `Config` into the rope, and zeroes those bytes again
+//! on its way out (or works on a copy, for the read-only calls).
+//!
+//! # Where the core rope's fields are
+//!
+//! The core rope's fields are private and its layout is the compiler's.
+//! The offsets of its ends, its points and its config are read once per
+//! process and metric from the addresses its accessors return (`a()`,
+//! `b()`, `points()`, `config()`) on a rope built for the purpose
+//! ([`Layout::of`]). `End`'s fields are public, so its padding is known at
+//! compile time. The rest of the rope is three lengths (the interior, the
+//! set length and the spring's last length): checked at compile time, the
+//! field sizes add up to the rope's, so there is no padding between them.
+//! If the core grows a field, that assertion fails and this module must
+//! learn where the new field's padding is.
+//!
+//! The core has no constructor from raw parts (it validates and measures),
+//! so the rope cannot be rebuilt from a plain record each call without
+//! paying for a measurement; this is why the core rope itself is stored.
+
+use core::mem::{MaybeUninit, offset_of, size_of};
+use core::ptr;
+use core::sync::atomic::{AtomicU32, Ordering};
+
+use umirope::rope::{GRAVITY_LIMIT, LENGTH_MAX, POS_LIMIT, REEL_RATE_LIMIT};
+use umirope::{Config, End, Fx, Lut, Metric, Points, Reel, Rope, Solve, Vec2};
+
+use crate::{
+    UMIROPE_CAPACITY, UMIROPE_EFFECT_FRICTION, UMIROPE_EFFECT_GRAVITY, UMIROPE_EFFECT_REEL, UMIROPE_ROPE_SIZE,
+    UmiropeStatus,
+};
+
+/// The core rope of metric `M` that a storage holds.
+pub(crate) type FfiRope<M> = Rope<Fx, M, Lut<256, 1>, UMIROPE_CAPACITY>;
+/// Its point deque.
+pub(crate) type FfiPoints = Points<Vec2<Fx>, UMIROPE_CAPACITY>;
+
+/// The tag that marks an initialised rope: "UMR" and layout version 2.
+pub(crate) const MAGIC: u32 = 0x554D_5202;
+
+/// Where the core rope starts in the storage, bytes.
+pub(crate) const ROPE_AT: usize = size_of::<Header>();
+/// The core rope's size, bytes (the same for every metric: checked below).
+pub(crate) const ROPE_BYTES: usize = size_of::<FfiRope<umirope::Magnitude>>();
+/// The zero bytes after the core rope.
+const TAIL_AT: usize = ROPE_AT + ROPE_BYTES;
+const TAIL_BYTES: usize = UMIROPE_ROPE_SIZE - TAIL_AT;
+
+const END_BYTES: usize = size_of::<End<Fx>>();
+const CONFIG_BYTES: usize = size_of::<Config<Fx>>();
+const LOCKED_AT: usize = offset_of!(End<Fx>, locked);
+
+/// `true` for the bytes of an `End<Fx>` that hold a field; the others are
+/// padding.
+const END_FIELD: [bool; END_BYTES] = {
+    let mut m = [false; END_BYTES];
+    let fields = [
+        (offset_of!(End<Fx>, pos), size_of::<Vec2<Fx>>()),
+        (offset_of!(End<Fx>, prev), size_of::<Vec2<Fx>>()),
+        (LOCKED_AT, size_of::<bool>()),
+    ];
+    let mut f = 0;
+    while f < fields.len() {
+        let (at, n) = fields[f];
+        let mut i = 0;
+        while i < n {
+            m[at + i] = true;
+            i += 1;
+        }
+        f += 1;
+    }
+    m
+};
+
+/// A core rope is its two ends, its points, its config and three `Fx`
+/// lengths, with no padding between them (the sizes add up).
+const fn is_its_fields<M>() -> bool {
+    size_of::<Rope<Fx, M, Lut<256, 1>, UMIROPE_CAPACITY>>()
+        == 2 * END_BYTES + size_of::<FfiPoints>() + CONFIG_BYTES + 3 * size_of::<Fx>()
+}
+
+const _: () = {
+    assert!(size_of::<Header>() == 56 && ROPE_AT.is_multiple_of(8), "the header is 14 plain words, no padding");
+    assert!(size_of::<Vec2<Fx>>() == 8 && size_of::<bool>() == 1);
+    assert!(size_of::<FfiPoints>() == 8 * UMIROPE_CAPACITY + 2 * size_of::<usize>(), "the deque has no padding");
+    assert!(is_its_fields::<umirope::Magnitude>());
+    assert!(is_its_fields::<umirope::MagnitudeLut<256, 1>>());
+    assert!(is_its_fields::<umirope::Manhattan>());
+    assert!(is_its_fields::<umirope::Octagonal>());
+    assert!(ROPE_BYTES == size_of::<FfiRope<umirope::MagnitudeLut<256, 1>>>());
+    assert!(ROPE_BYTES == size_of::<FfiRope<umirope::Manhattan>>());
+    assert!(ROPE_BYTES == size_of::<FfiRope<umirope::Octagonal>>());
+    assert!(TAIL_AT <= UMIROPE_ROPE_SIZE, "UMIROPE_ROPE_WORDS is too small");
+    assert!(ROPE_BYTES < 256, "field offsets are packed in bytes");
+};
+
+/// The metric tags of the header (`UmiropeMetric` values).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Kind {
+    Magnitude = 0,
+    MagnitudeLut = 1,
+    Manhattan = 2,
+    Octagonal = 3,
+}
+
+impl Kind {
+    #[inline(always)]
+    pub(crate) const fn from_tag(tag: u32) -> Option<Self> {
+        match tag {
+            0 => Some(Self::Magnitude),
+            1 => Some(Self::MagnitudeLut),
+            2 => Some(Self::Manhattan),
+            3 => Some(Self::Octagonal),
+            _ => None,
+        }
+    }
+}
+
+/// `Header::solve`: no constraint.
+const SOLVE_OFF: u32 = 0;
+const SOLVE_RIGID: u32 = 1;
+const SOLVE_ARC: u32 = 2;
+const SOLVE_FRACTION: u32 = 3;
+const SOLVE_SPRING: u32 = 4;
+
+/// The effect bits the header keeps in `effects` (the solve and substeps
+/// have fields of their own).
+const FLAGS: u32 = UMIROPE_EFFECT_GRAVITY | UMIROPE_EFFECT_FRICTION | UMIROPE_EFFECT_REEL;
+
+/// The first 56 bytes of a rope's storage: what it is, and its effects as
+/// plain integers (raw 16.16 where a number). A field of an effect that is
+/// off is zero, so equal configs are equal bytes.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Header {
+    /// [`MAGIC`].
+    pub(crate) magic: u32,
+    /// A [`Kind`].
+    pub(crate) metric: u32,
+    /// `UMIROPE_EFFECT_GRAVITY | _FRICTION | _REEL` bits that are on.
+    effects: u32,
+    /// `SOLVE_*`.
+    solve: u32,
+    /// log2 of the substeps a frame, 0 = off.
+    substeps: u32,
+    gravity: [i32; 2],
+    friction: i32,
+    /// The fraction, or the spring's stiffness and damping.
+    solve_params: [i32; 2],
+    /// Rate, min, max.
+    reel: [i32; 3],
+    /// Zero.
+    reserved: u32,
+}
+
+/// `lo ≤ v ≤ hi`, one compare (for `lo ≤ hi`).
+#[inline(always)]
+const fn within(v: i32, lo: i32, hi: i32) -> bool {
+    v.wrapping_sub(lo).cast_unsigned() <= hi.wrapping_sub(lo).cast_unsigned()
+}
+
+impl Header {
+    /// The header of a rope of metric `kind` with effects `c`.
+    pub(crate) fn new(kind: Kind, c: &Config<Fx>) -> Self {
+        let mut h = Self {
+            magic: MAGIC,
+            metric: kind as u32,
+            effects: 0,
+            solve: SOLVE_OFF,
+            substeps: c.substeps.map_or(0, u32::from),
+            gravity: [0; 2],
+            friction: 0,
+            solve_params: [0; 2],
+            reel: [0; 3],
+            reserved: 0,
+        };
+        if let Some(g) = c.gravity {
+            h.effects |= UMIROPE_EFFECT_GRAVITY;
+            h.gravity = [g.x.to_bits(), g.y.to_bits()];
+        }
+        if let Some(f) = c.friction {
+            h.effects |= UMIROPE_EFFECT_FRICTION;
+            h.friction = f.to_bits();
+        }
+        if let Some(r) = c.reel {
+            h.effects |= UMIROPE_EFFECT_REEL;
+            h.reel = [r.rate.to_bits(), r.min.to_bits(), r.max.to_bits()];
+        }
+        (h.solve, h.solve_params) = match c.solve {
+            None => (SOLVE_OFF, [0, 0]),
+            Some(Solve::Rigid) => (SOLVE_RIGID, [0, 0]),
+            Some(Solve::Arc) => (SOLVE_ARC, [0, 0]),
+            Some(Solve::Fraction(f)) => (SOLVE_FRACTION, [f.to_bits(), 0]),
+            Some(Solve::Spring { stiffness, damping }) => (SOLVE_SPRING, [stiffness.to_bits(), damping.to_bits()]),
+        };
+        h
+    }
+
+    /// The config this header holds, if every field is in the range the
+    /// core accepts (the ranges of `Rope::set_config`; a test holds the
+    /// two to each other) and every unused field is zero.
+    #[inline(always)]
+    pub(crate) fn config(&self) -> Option<Config<Fx>> {
+        let one = Fx::ONE.to_bits();
+        let len_max = LENGTH_MAX.to_bits();
+        let on = |bit: u32| self.effects & bit != 0;
+        let [gx, gy] = self.gravity;
+        let [p, q] = self.solve_params;
+        let [rate, min, max] = self.reel;
+        let (g, rl) = (GRAVITY_LIMIT.to_bits(), REEL_RATE_LIMIT.to_bits());
+        let ok = (self.effects & !FLAGS == 0)
+            & (self.reserved == 0)
+            & (self.substeps <= 4)
+            & if on(UMIROPE_EFFECT_GRAVITY) { within(gx, -g, g) & within(gy, -g, g) } else { (gx | gy) == 0 }
+            & if on(UMIROPE_EFFECT_FRICTION) { within(self.friction, 0, one) } else { self.friction == 0 }
+            & if on(UMIROPE_EFFECT_REEL) {
+                within(rate, -rl, rl) & within(min, 1, len_max) & within(max, min, len_max)
+            } else {
+                (rate | min | max) == 0
+            }
+            & match self.solve {
+                SOLVE_OFF | SOLVE_RIGID | SOLVE_ARC => (p | q) == 0,
+                SOLVE_FRACTION => within(p, 1, one) & (q == 0),
+                SOLVE_SPRING => within(p, 1, one) & within(q, 0, one),
+                _ => false,
+            };
+        if !ok {
+            return None;
+        }
+        let fx = Fx::from_bits;
+        Some(Config {
+            gravity: on(UMIROPE_EFFECT_GRAVITY).then_some(Vec2::new(fx(gx), fx(gy))),
+            friction: on(UMIROPE_EFFECT_FRICTION).then_some(fx(self.friction)),
+            solve: match self.solve {
+                SOLVE_RIGID => Some(Solve::Rigid),
+                SOLVE_ARC => Some(Solve::Arc),
+                SOLVE_FRACTION => Some(Solve::Fraction(fx(p))),
+                SOLVE_SPRING => Some(Solve::Spring { stiffness: fx(p), damping: fx(q) }),
+                _ => None,
+            },
+            reel: on(UMIROPE_EFFECT_REEL).then_some(Reel { rate: fx(rate), min: fx(min), max: fx(max) }),
+            substeps: u8::try_from(self.substeps).ok().filter(|&k| k != 0),
+        })
+    }
+}
+
+/// A checked storage: its header, metric and config.
+#[derive(Clone, Copy)]
+pub(crate) struct Checked {
+    pub(crate) kind: Kind,
+    pub(crate) config: Config<Fx>,
+}
+
+/// Reads and checks the header and the zero tail of the storage at `base`.
+///
+/// # Errors
+/// `NOT_INITIALIZED` if the magic is not there; `CORRUPT` for anything
+/// else wrong.
+///
+/// # Safety
+/// `base` is non-null, 8-aligned and points to [`UMIROPE_ROPE_SIZE`]
+/// readable bytes.
+#[inline(always)]
+pub(crate) unsafe fn check_header(base: *const u8) -> Result<Checked, UmiropeStatus> {
+    // SAFETY: the header is 56 plain-integer bytes at the start of the
+    // storage (aligned: the storage is 8-aligned, the header 4-aligned).
+    let h = unsafe { base.cast::<Header>().read() };
+    if h.magic != MAGIC {
+        return Err(UmiropeStatus::NotInitialized);
+    }
+    let mut tail = 0u8;
+    for i in 0..TAIL_BYTES {
+        // SAFETY: inside the storage.
+        tail |= unsafe { base.add(TAIL_AT + i).read() };
+    }
+    match (Kind::from_tag(h.metric), h.config()) {
+        (Some(kind), Some(config)) if tail == 0 => Ok(Checked { kind, config }),
+        _ => Err(UmiropeStatus::Corrupt),
+    }
+}
+
+/// Where a core rope's ends, points and config are, bytes from its start.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Layout {
+    a: usize,
+    b: usize,
+    points: usize,
+    config: usize,
+}
+
+/// [`Layout`]s learnt so far, one per metric, packed a byte an offset (0:
+/// not yet).
+static LAYOUTS: [AtomicU32; 4] = [const { AtomicU32::new(0) }; 4];
+
+impl Layout {
+    /// The layout of `FfiRope<M>` (`kind` names `M`): learnt on first use,
+    /// one relaxed load after that. `None` only if the core could not build
+    /// the probe rope (it always can: its numbers are in range).
+    #[inline(always)]
+    pub(crate) fn of<M: Metric>(kind: Kind) -> Option<Self> {
+        let slot = match kind {
+            Kind::Magnitude => &LAYOUTS[0],
+            Kind::MagnitudeLut => &LAYOUTS[1],
+            Kind::Manhattan => &LAYOUTS[2],
+            Kind::Octagonal => &LAYOUTS[3],
+        };
+        match slot.load(Ordering::Relaxed) {
+            0 => Self::learn::<M>(slot),
+            packed => Some(Self::unpack(packed)),
+        }
+    }
+
+    /// Reads the offsets off a probe rope. Two threads racing here store
+    /// the same value.
+    #[cold]
+    #[inline(never)]
+    fn learn<M: Metric>(slot: &AtomicU32) -> Option<Self> {
+        let rest = End::free(Vec2::<Fx>::ZERO);
+        let probe = FfiRope::<M>::new(rest, rest, Fx::ONE, Config::default()).ok()?;
+        let base = ptr::from_ref(&probe).addr();
+        let at = |p: usize| p.wrapping_sub(base);
+        let l = Self {
+            a: at(ptr::from_ref(probe.a()).addr()),
+            b: at(ptr::from_ref(probe.b()).addr()),
+            points: at(ptr::from_ref(probe.points()).addr()),
+            config: at(ptr::from_ref(probe.config()).addr()),
+        };
+        // inside the rope (as they must be): a wrong offset would write
+        // outside it
+        let inside = |at: usize, n: usize| at.checked_add(n).is_some_and(|end| end <= ROPE_BYTES);
+        let ok = inside(l.a, END_BYTES)
+            && inside(l.b, END_BYTES)
+            && inside(l.points, size_of::<FfiPoints>())
+            && inside(l.config, CONFIG_BYTES);
+        if !ok {
+            return None;
+        }
+        slot.store(l.pack(), Ordering::Relaxed);
+        Some(l)
+    }
+
+    #[inline(always)]
+    fn pack(self) -> u32 {
+        let b = |v: usize| u32::from(u8::try_from(v).unwrap_or(0));
+        b(self.a) | b(self.b) << 8 | b(self.points) << 16 | b(self.config) << 24
+    }
+
+    #[inline(always)]
+    fn unpack(v: u32) -> Self {
+        let b = |s: u32| ((v >> s) & 0xFF) as usize;
+        Self { a: b(0), b: b(8), points: b(16), config: b(24) }
+    }
+}
+
+/// The core rope at `p` is at rest: its config bytes are zero, its ends'
+/// padding is zero and their `locked` bytes are 0 or 1. Reads bytes only.
+///
+/// # Safety
+/// `p` points to [`ROPE_BYTES`] readable bytes.
+#[inline(always)]
+unsafe fn at_rest(p: *const u8, l: Layout) -> bool {
+    let mut zero = 0u8;
+    for i in 0..CONFIG_BYTES {
+        // SAFETY: inside the rope (`Layout::learn` checked the offsets).
+        zero |= unsafe { p.add(l.config + i).read() };
+    }
+    let mut locked = 0u8;
+    for e in [l.a, l.b] {
+        for (i, &field) in END_FIELD.iter().enumerate() {
+            if !field {
+                // SAFETY: as above.
+                zero |= unsafe { p.add(e + i).read() };
+            }
+        }
+        // SAFETY: as above.
+        locked |= unsafe { p.add(e + LOCKED_AT).read() };
+    }
+    zero == 0 && locked <= 1
+}
+
+/// Zeroes the core rope's config bytes and its ends' padding: the rope at
+/// `p` is at rest again.
+///
+/// # Safety
+/// `p` points to [`ROPE_BYTES`] writable bytes, and no reference into them
+/// is live.
+#[inline(always)]
+unsafe fn rest(p: *mut u8, l: Layout) {
+    // SAFETY: inside the rope; bytes may be written over anything.
+    unsafe { p.add(l.config).write_bytes(0, CONFIG_BYTES) };
+    for e in [l.a, l.b] {
+        for (i, &field) in END_FIELD.iter().enumerate() {
+            if !field {
+                // SAFETY: as above.
+                unsafe { p.add(e + i).write(0) };
+            }
+        }
+    }
+}
+
+/// [`rest`] for the rope in the storage at `base`: the way out of
+/// [`enter`].
+///
+/// # Safety
+/// As [`rest`], for the storage at `base`.
+#[inline(always)]
+pub(crate) unsafe fn leave(base: *mut u8, l: Layout) {
+    // SAFETY: forwarded from the caller; the rope is inside the storage.
+    unsafe { rest(base.add(ROPE_AT), l) };
+}
+
+/// Every invariant of a core rope that a snapshot could break and the
+/// core does not re-establish: every position (ends, previous positions,
+/// points) in the domain, the set length in `(0, 32767]`, the cached
+/// interior length in `[0, 32767]` (and 0 with fewer than two points),
+/// at most `UMIROPE_CAPACITY` points, and the deque in canonical form (its
+/// ring at slot 0, unused slots zero). The interior length is not
+/// re-measured against the points: that would cost a square root a point
+/// a frame; a wrong one is a rope with a different hidden length, which
+/// the core steps like any other.
+#[inline(always)]
+pub(crate) fn sound<M: Metric>(r: &FfiRope<M>) -> bool {
+    let lim = POS_LIMIT.to_bits();
+    let len_max = LENGTH_MAX.to_bits();
+    let dom = |v: Vec2<Fx>| within(v.x.to_bits(), -lim, lim) & within(v.y.to_bits(), -lim, lim);
+    let (a, b, pts) = (r.a(), r.b(), r.points());
+    let n = pts.len();
+    let interior = r.interior_length().to_bits();
+    let ok = dom(a.pos)
+        & dom(a.prev)
+        & dom(b.pos)
+        & dom(b.prev)
+        & within(r.length().to_bits(), 1, len_max)
+        & if n < 2 { interior == 0 } else { within(interior, 0, len_max) }
+        & (n <= UMIROPE_CAPACITY);
+    if !ok {
+        return false;
+    }
+    if n == 0 {
+        return *pts == FfiPoints::new();
+    }
+    let mut canon = FfiPoints::new();
+    let mut inside = true;
+    for q in pts.iter() {
+        inside &= dom(q);
+        let _ = canon.push_back(q); // n ≤ capacity: never full
+    }
+    inside && canon == *pts
+}
+
+/// The rope's points with the ring at slot 0 (the core's `push_front` and
+/// `pop_front` move it).
+fn canonical(pts: &FfiPoints) -> FfiPoints {
+    let mut c = FfiPoints::new();
+    for q in pts.iter() {
+        let _ = c.push_back(q); // at most capacity points: never full
+    }
+    c
+}
+
+/// The rope in the storage at `base`, in place: checks the rope's bytes,
+/// writes `config` into it and checks the rope. `None` (and the storage as
+/// it was) if anything is wrong. Leave with [`rest`].
+///
+/// # Safety
+/// `base` is a checked storage ([`check_header`]) of metric `M`, writable,
+/// that no one else uses while the reference lives; `l` is `M`'s layout.
+#[inline(always)]
+pub(crate) unsafe fn enter<'a, M: Metric>(base: *mut u8, l: Layout, config: Config<Fx>) -> Option<&'a mut FfiRope<M>> {
+    // SAFETY: the rope's bytes are inside the storage.
+    let p = unsafe { base.add(ROPE_AT) };
+    // SAFETY: forwarded from the caller.
+    if !unsafe { at_rest(p, l) } {
+        return None;
+    }
+    // SAFETY: the config field of the rope, aligned as in any rope (the
+    // rope is 8-aligned at ROPE_AT, and `Config` at its own offset).
+    unsafe { p.add(l.config).cast::<Config<Fx>>().write(config) };
+    // SAFETY: every byte with a validity rule is now valid: the `locked`
+    // bools are 0 or 1 (checked), the config was just written, and the
+    // rest of the rope is `i32`s and `usize`s, valid at any value.
+    let r = unsafe { &mut *p.cast::<FfiRope<M>>() };
+    if sound(r) {
+        Some(r)
+    } else {
+        // SAFETY: `r` is not used again; back to the bytes it had.
+        unsafe { p.add(l.config).write_bytes(0, CONFIG_BYTES) };
+        None
+    }
+}
+
+/// A checked copy of the rope in the storage at `base` (which is only
+/// read), or `None` if anything is wrong.
+///
+/// # Safety
+/// `base` is a checked storage of metric `M`; `l` is `M`'s layout.
+#[inline(always)]
+pub(crate) unsafe fn load<M: Metric>(base: *const u8, l: Layout, config: Config<Fx>) -> Option<FfiRope<M>> {
+    // SAFETY: the rope's bytes are inside the storage.
+    let p = unsafe { base.add(ROPE_AT) };
+    // SAFETY: forwarded from the caller.
+    if !unsafe { at_rest(p, l) } {
+        return None;
+    }
+    let mut copy = MaybeUninit::<FfiRope<M>>::uninit();
+    let q = copy.as_mut_ptr().cast::<u8>();
+    // SAFETY: ROPE_BYTES from the storage into the copy, which do not
+    // overlap; then the config into its field of the copy.
+    unsafe {
+        ptr::copy_nonoverlapping(p, q, ROPE_BYTES);
+        q.add(l.config).cast::<Config<Fx>>().write(config);
+    }
+    // SAFETY: as in `enter`: every byte with a validity rule is valid.
+    let r = unsafe { copy.assume_init() };
+    sound(&r).then_some(r)
+}
+
+/// Writes rope `r` of metric `kind` to the storage at `base`, every byte
+/// of it: header, rope (ring at slot 0, at rest) and the zero tail.
+///
+/// # Safety
+/// `base` is non-null, 8-aligned and points to [`UMIROPE_ROPE_SIZE`]
+/// writable bytes that no one else uses; `l` is `M`'s layout.
+pub(crate) unsafe fn store<M: Metric>(base: *mut u8, kind: Kind, l: Layout, r: &FfiRope<M>) {
+    // SAFETY: every write is inside the storage and aligned for its type
+    // (the storage is 8-aligned; the rope at ROPE_AT, a multiple of 8; its
+    // fields at their own offsets).
+    unsafe {
+        base.cast::<Header>().write(Header::new(kind, r.config()));
+        let p = base.add(ROPE_AT);
+        p.cast::<FfiRope<M>>().write(*r);
+        p.add(l.points).cast::<FfiPoints>().write(canonical(r.points()));
+        rest(p, l);
+        base.add(TAIL_AT).write_bytes(0, TAIL_BYTES);
+    }
+}

@@ -1,0 +1,113 @@
+/*
+ * The cost of a rope-step through the C ABI: umirope_step_all over 1, 4 and
+ * 64 ropes of each metric, in ns a rope.
+ *
+ * Every rope is pendulum_wide.ron's: pivot A locked at (160, 20), B at 30
+ * degrees from the vertical on a 100 px rope, gravity 0.25 px/frame^2, the
+ * Arc solve, no points. The Rust figure beside it comes from the same ropes
+ * stepped through the Rust API in the same way
+ * (crates/umirope-ffi/examples/step_bench.rs); `make -C examples/c bench`
+ * runs both.
+ *
+ *   bench                          the table (best of 7 runs per cell)
+ *   bench count METRIC ROPES FRAMES  steps FRAMES frames and nothing else
+ *                                  (for instruction counts under callgrind)
+ */
+#define _POSIX_C_SOURCE 199309L
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "umirope.h"
+
+#define MAX_ROPES 64
+
+static UmiropeRope ropes[MAX_ROPES];
+
+static const char *const metric_names[] = {"magnitude", "magnitude-rsqrt", "manhattan", "octagonal"};
+
+static void check(UmiropeStatus s, const char *what) {
+    if (s != UMIROPE_STATUS_OK) {
+        fprintf(stderr, "%s: %s\n", what, umirope_status_name(s));
+        exit(1);
+    }
+}
+
+static void setup(int n, uint32_t metric) {
+    int i;
+    for (i = 0; i < n; i++) {
+        UmiropeRopeDesc d;
+        UmiropeVec2 g;
+        memset(&d, 0, sizeof d);
+        d.a.pos.x = UMIROPE_FX_INT(160);
+        d.a.pos.y = UMIROPE_FX_INT(20);
+        d.a.locked = 1;
+        d.b.pos.x = UMIROPE_FX_INT(210);
+        d.b.pos.y = 6986264; /* 20 + 100 cos 30 deg = 106.6025404 px */
+        d.length = UMIROPE_FX_INT(100);
+        d.metric = metric;
+        check(umirope_rope_init(&ropes[i], &d), "init");
+        g.x = 0;
+        g.y = 16384; /* 0.25 px/frame^2 */
+        check(umirope_set_gravity(&ropes[i], g), "gravity");
+        check(umirope_set_solve_arc(&ropes[i]), "arc");
+    }
+}
+
+static double now_ns(void) {
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec * 1e9 + (double)t.tv_nsec;
+}
+
+static void run(int n, long frames) {
+    long f;
+    for (f = 0; f < frames; f++) {
+        check(umirope_step_all(ropes, (size_t)n), "step_all");
+    }
+}
+
+/* Best of 7 runs of about 2M rope-steps each, ns a rope-step. */
+static double bench(int n, uint32_t metric) {
+    long frames = 2000000L / n;
+    double best = 1e30;
+    int rep;
+    setup(n, metric);
+    run(n, frames / 4);
+    for (rep = 0; rep < 7; rep++) {
+        double t0, dt;
+        setup(n, metric);
+        t0 = now_ns();
+        run(n, frames);
+        dt = (now_ns() - t0) / ((double)frames * n);
+        if (dt < best) {
+            best = dt;
+        }
+    }
+    return best;
+}
+
+int main(int argc, char **argv) {
+    static const int counts[] = {1, 4, 64};
+    uint32_t m;
+    int k;
+    if (argc == 5 && strcmp(argv[1], "count") == 0) {
+        int n = atoi(argv[3]);
+        if (n < 1 || n > MAX_ROPES) {
+            fprintf(stderr, "ropes in [1, %d]\n", MAX_ROPES);
+            return 1;
+        }
+        setup(n, (uint32_t)atoi(argv[2]));
+        run(n, atol(argv[4]));
+        return 0;
+    }
+    printf("# side metric ropes ns_per_rope_step\n");
+    for (m = 0; m < 4; m++) {
+        for (k = 0; k < 3; k++) {
+            printf("c %s %d %.2f\n", metric_names[m], counts[k], bench(counts[k], m));
+            fflush(stdout);
+        }
+    }
+    return 0;
+}
