@@ -441,14 +441,19 @@ pub(crate) unsafe fn leave(base: *mut u8, l: Layout) {
 }
 
 /// Every invariant of a core rope that a snapshot could break and the
-/// core does not re-establish: every position (ends, previous positions,
-/// points) in the domain, the set length in `(0, 32767]`, the cached
-/// interior length in `[0, 32767]` (and 0 with fewer than two points),
-/// at most `UMIROPE_CAPACITY` points, and the deque in canonical form (its
-/// ring at slot 0, unused slots zero). The interior length is not
-/// re-measured against the points: that would cost a square root a point
-/// a frame; a wrong one is a rope with a different hidden length, which
-/// the core steps like any other.
+/// core does not re-establish: every position (the ends and the points)
+/// in the domain, the set length in `(0, 32767]`, the cached interior
+/// length in `[0, 32767]` (and 0 with fewer than two points), at most
+/// `UMIROPE_CAPACITY` points, and the deque in canonical form (its ring at
+/// slot 0, unused slots zero).
+///
+/// Not checked, because the core itself reaches states outside them: an
+/// end's previous position (after a substepped frame the core sets
+/// `prev = pos − 2ᵏ·v` of the last substep, which can lie outside the
+/// domain; all its arithmetic on it saturates), and the interior length
+/// against the points (re-measuring it would cost a square root a point a
+/// frame; a wrong one is a rope with a different hidden length, which the
+/// core steps like any other). The spring's last length is any `Fx`.
 #[inline(always)]
 pub(crate) fn sound<M: Metric>(r: &FfiRope<M>) -> bool {
     let lim = POS_LIMIT.to_bits();
@@ -458,9 +463,7 @@ pub(crate) fn sound<M: Metric>(r: &FfiRope<M>) -> bool {
     let n = pts.len();
     let interior = r.interior_length().to_bits();
     let ok = dom(a.pos)
-        & dom(a.prev)
         & dom(b.pos)
-        & dom(b.prev)
         & within(r.length().to_bits(), 1, len_max)
         & if n < 2 { interior == 0 } else { within(interior, 0, len_max) }
         & (n <= UMIROPE_CAPACITY);

@@ -467,3 +467,340 @@ fn every_status_has_a_name() {
     assert_eq!(name(9), "unknown status");
     assert_eq!(name(-1), "unknown status");
 }
+
+// ---------------------------------------------------------------------------
+// canonical storage
+// ---------------------------------------------------------------------------
+
+fn storage_filled(fill: u64) -> UmiropeRope {
+    UmiropeRope { opaque: [fill; UMIROPE_ROPE_WORDS] }
+}
+
+const FILLS: [u64; 4] = [0, 0xABAB_ABAB_ABAB_ABAB, u64::MAX, 0x0123_4567_89AB_CDEF];
+
+#[test]
+fn init_leaves_no_byte_of_what_the_storage_held() {
+    // regression: bytes 4–7 and 264–319 kept the caller's garbage
+    for metric in [UmiropeMetric::Magnitude, UmiropeMetric::MagnitudeLut, UmiropeMetric::Manhattan] {
+        let d = seed_desc(metric, true);
+        let mut want = empty();
+        assert_eq!(unsafe { umirope_rope_init(&mut want, &d) }, S::Ok);
+        for fill in FILLS {
+            let mut r = storage_filled(fill);
+            assert_eq!(unsafe { umirope_rope_init(&mut r, &d) }, S::Ok);
+            assert!(same(&r, &want), "init over {fill:#x} differs");
+        }
+    }
+}
+
+#[test]
+fn set_end_writes_no_stray_padding() {
+    // regression: set_end wrote padding bytes (seen at 189 and 209)
+    for fill in FILLS {
+        let mut r = storage_filled(fill);
+        unsafe { assert_eq!(umirope_rope_init(&mut r, &seed_desc(UmiropeMetric::Octagonal, false)), S::Ok) };
+        let before = r.opaque;
+        for side in [A, B] {
+            let e = end_of(&r, side);
+            assert_eq!(unsafe { umirope_set_end(&mut r, side, &e) }, S::Ok);
+        }
+        assert_eq!(r.opaque, before, "writing the ends back changed bytes");
+    }
+}
+
+/// Two ropes brought to one state by different histories, in storages
+/// that held different bytes, are byte-identical.
+#[test]
+fn equal_states_from_different_histories_are_equal_bytes() {
+    let (p, q) = (v(fx!(120), fx!(60)), v(fx!(200), fx!(60)));
+    let fresh = |fill: u64| {
+        let mut r = storage_filled(fill);
+        unsafe { assert_eq!(umirope_rope_init(&mut r, &seed_desc(UmiropeMetric::Magnitude, false)), S::Ok) };
+        r
+    };
+    unsafe {
+        // pushed back in order, against pushed front in reverse order
+        let mut x = fresh(0);
+        assert_eq!(umirope_push_point(&mut x, B, p), S::Ok);
+        assert_eq!(umirope_push_point(&mut x, B, q), S::Ok);
+        let mut y = fresh(FILLS[1]);
+        assert_eq!(umirope_push_point(&mut y, A, q), S::Ok);
+        assert_eq!(umirope_push_point(&mut y, A, p), S::Ok);
+        assert!(same(&x, &y), "push order");
+        // a point pushed and popped again leaves no trace
+        let mut z = fresh(FILLS[2]);
+        assert_eq!(umirope_push_point(&mut z, A, v(fx!(7), fx!(9))), S::Ok);
+        assert_eq!(umirope_push_point(&mut z, B, p), S::Ok);
+        assert_eq!(umirope_push_point(&mut z, B, q), S::Ok);
+        assert_eq!(umirope_pop_point(&mut z, A, ptr::null_mut()), S::Ok);
+        assert!(same(&x, &z), "push and pop");
+        // effects set and cleared, a metric changed and changed back
+        for r in [&mut x, &mut y] {
+            assert_eq!(umirope_set_gravity(r, v(fx!(0), fx!(0.3))), S::Ok);
+            assert_eq!(umirope_set_solve_rigid(r), S::Ok);
+        }
+        assert_eq!(umirope_set_friction(&mut y, fx!(0.5).to_bits()), S::Ok);
+        assert_eq!(umirope_set_reel(&mut y, fx!(1).to_bits(), fx!(1).to_bits(), fx!(300).to_bits()), S::Ok);
+        assert_eq!(umirope_set_substeps(&mut y, 3), S::Ok);
+        assert_eq!(
+            umirope_clear_effects(&mut y, UMIROPE_EFFECT_FRICTION | UMIROPE_EFFECT_REEL | UMIROPE_EFFECT_SUBSTEPS),
+            S::Ok
+        );
+        assert_eq!(umirope_set_metric(&mut y, UmiropeMetric::Manhattan as u32), S::Ok);
+        assert_eq!(umirope_set_metric(&mut y, UmiropeMetric::Magnitude as u32), S::Ok);
+        assert!(same(&x, &y), "effects and metric");
+        // stepped: one by one against all at once
+        let mut pair = [r_copy(&x), r_copy(&x)];
+        for _ in 0..200 {
+            assert_eq!(umirope_step(&mut x), S::Ok);
+            assert_eq!(umirope_advance(&mut y), S::Ok);
+            assert_eq!(umirope_constrain(&mut y), S::Ok);
+            assert_eq!(umirope_step_all(pair.as_mut_ptr(), 2), S::Ok);
+        }
+        assert!(same(&x, &y) && same(&x, &pair[0]) && same(&x, &pair[1]), "stepping");
+        assert!(!same(&x, &z), "the ropes moved");
+    }
+}
+
+// ---------------------------------------------------------------------------
+// damaged snapshots
+// ---------------------------------------------------------------------------
+
+/// Ropes whose storages between them use every field: each metric, each
+/// solve, 0, 1, 2 and 16 points pushed on both ends, substeps, reel,
+/// friction, locked ends; each stepped a few frames.
+fn damage_ropes() -> Vec<(&'static str, UmiropeRope)> {
+    let mut out = Vec::new();
+    let mut add = |name, metric: UmiropeMetric, a_locked, f: &dyn Fn(&mut UmiropeRope)| {
+        let mut r = filled();
+        unsafe { assert_eq!(umirope_rope_init(&mut r, &seed_desc(metric, a_locked)), S::Ok) };
+        f(&mut r);
+        for _ in 0..5 {
+            assert_eq!(unsafe { umirope_step(&mut r) }, S::Ok, "{name}");
+        }
+        out.push((name, r));
+    };
+    let g = v(fx!(0), fx!(0.3));
+    add("magnitude rigid, 2 points, friction", UmiropeMetric::Magnitude, false, &|r| unsafe {
+        assert_eq!(umirope_set_gravity(r, g), S::Ok);
+        assert_eq!(umirope_set_friction(r, fx!(0.99).to_bits()), S::Ok);
+        assert_eq!(umirope_set_solve_rigid(r), S::Ok);
+        assert_eq!(umirope_push_point(r, B, v(fx!(120), fx!(60))), S::Ok);
+        assert_eq!(umirope_push_point(r, B, v(fx!(200), fx!(60))), S::Ok);
+    });
+    add("rsqrt arc, no points, A locked", UmiropeMetric::MagnitudeLut, true, &|r| unsafe {
+        assert_eq!(umirope_set_gravity(r, g), S::Ok);
+        assert_eq!(umirope_set_solve_arc(r), S::Ok);
+    });
+    add("manhattan spring, 1 point, reel, 4 substeps", UmiropeMetric::Manhattan, false, &|r| unsafe {
+        assert_eq!(umirope_set_gravity(r, g), S::Ok);
+        assert_eq!(umirope_set_solve_spring(r, fx!(0.5).to_bits(), fx!(0.1).to_bits()), S::Ok);
+        assert_eq!(umirope_set_reel(r, fx!(-1).to_bits(), fx!(50).to_bits(), fx!(400).to_bits()), S::Ok);
+        assert_eq!(umirope_set_substeps(r, 2), S::Ok);
+        assert_eq!(umirope_push_point(r, A, v(fx!(150), fx!(40))), S::Ok);
+    });
+    add("octagonal fraction, 16 points, 16 substeps", UmiropeMetric::Octagonal, false, &|r| unsafe {
+        assert_eq!(umirope_set_gravity(r, g), S::Ok);
+        assert_eq!(umirope_set_solve_fraction(r, fx!(0.2).to_bits()), S::Ok);
+        assert_eq!(umirope_set_substeps(r, 4), S::Ok);
+        assert_eq!(umirope_set_length(r, fx!(2000).to_bits()), S::Ok);
+        for k in 0..UMIROPE_CAPACITY {
+            let side = if k & 1 == 0 { A } else { B };
+            let k = i32::try_from(k).unwrap();
+            assert_eq!(umirope_push_point(r, side, v(Fx::from_int(100 + 10 * k), Fx::from_int(50 - k))), S::Ok);
+        }
+    });
+    add("magnitude, no effects, B locked", UmiropeMetric::Magnitude, false, &|r| unsafe {
+        assert_eq!(umirope_set_locked(r, B, 1), S::Ok);
+    });
+    out
+}
+
+/// What every call says of a storage: `Ok` or the one refusal.
+fn verdict(r: &UmiropeRope) -> UmiropeStatus {
+    let mut x = r_copy(r);
+    let stepped = unsafe { umirope_step(&mut x) };
+    let (mut e, mut n, mut m, mut p) = (UmiropeEnd::default(), 0usize, 0u32, UmiropeVec2::default());
+    let reads = unsafe {
+        [
+            umirope_get_end(r, B, &mut e),
+            umirope_point_count(r, &mut n),
+            umirope_get_effects(r, &mut m),
+            umirope_get_metric(r, &mut m),
+            umirope_get_point(r, 0, &mut p),
+        ]
+    };
+    let mut y = r_copy(r);
+    let length = unsafe { umirope_set_length(&mut y, fx!(100).to_bits()) };
+    for s in reads.iter().take(4).chain([&length]) {
+        assert_eq!(*s, stepped, "calls disagree about one storage");
+    }
+    if stepped != S::Ok {
+        assert_eq!(x.opaque, r.opaque, "a refused step changed the storage");
+        assert_eq!(y.opaque, r.opaque, "a refused set_length changed the storage");
+    }
+    stepped
+}
+
+/// An accepted storage is a valid rope: in the domain, canonical (storing
+/// the rope it holds writes the same bytes), and it steps.
+fn assert_valid(r: &UmiropeRope) {
+    let lim = umirope::rope::POS_LIMIT.to_bits();
+    let dom = |p: UmiropeVec2| p.x.abs() <= lim && p.y.abs() <= lim;
+    for side in [A, B] {
+        let e = end_of(r, side);
+        assert!(dom(e.pos) && e.locked <= 1, "{e:?}");
+    }
+    let mut n = 0;
+    assert_eq!(unsafe { umirope_point_count(r, &mut n) }, S::Ok);
+    assert!(n <= UMIROPE_CAPACITY);
+    for i in 0..n {
+        let mut p = UmiropeVec2::default();
+        assert_eq!(unsafe { umirope_get_point(r, i, &mut p) }, S::Ok);
+        assert!(dom(p), "{p:?}");
+    }
+    let s = unsafe { slot(r) }.unwrap();
+    each!(s.kind, M => {
+        let rope = unsafe { s.load::<M>() }.unwrap();
+        let mut again = filled();
+        unsafe { storage::store(again.opaque.as_mut_ptr().cast(), s.kind, layout::<M>(s.kind).unwrap(), &rope) };
+        assert!(same(&again, r), "an accepted storage is not canonical");
+    });
+    let mut x = r_copy(r);
+    for _ in 0..3 {
+        assert_eq!(unsafe { umirope_step(&mut x) }, S::Ok);
+    }
+}
+
+/// Regression: single flipped bytes crashed the library (SEGV at bytes
+/// 248–251) or hung it (a flipped substep count). Every single-bit flip of
+/// several stored ropes is either refused (CORRUPT; NOT_INITIALIZED where
+/// it hits the rope tag) by every call, changing nothing, or accepted as a
+/// valid in-domain rope that steps.
+#[test]
+fn every_single_bit_flip_is_refused_or_a_valid_rope() {
+    let bits = UMIROPE_ROPE_SIZE * 8;
+    let (mut corrupt, mut not_init, mut accepted) = (0, 0, 0);
+    let ropes = damage_ropes();
+    for (name, rope) in &ropes {
+        assert_eq!(verdict(rope), S::Ok, "{name}");
+        assert_valid(rope);
+        for bit in 0..bits {
+            let mut x = r_copy(rope);
+            let word = x.opaque.get_mut(bit / 64).unwrap();
+            *word ^= 1 << (bit & 63);
+            match verdict(&x) {
+                S::Ok => {
+                    assert_valid(&x);
+                    accepted += 1;
+                }
+                S::Corrupt => corrupt += 1,
+                S::NotInitialized => {
+                    assert!(bit < 32, "{name}: bit {bit} is not in the rope tag");
+                    not_init += 1;
+                }
+                other => panic!("{name}: bit {bit}: {other:?}"),
+            }
+            // in a batch, one damaged rope stops them all
+            if bit % 97 == 0 {
+                let mut batch = [r_copy(rope), r_copy(&x), r_copy(rope)];
+                let before = batch.each_ref().map(|r| r.opaque);
+                let st = unsafe { umirope_step_all(batch.as_mut_ptr(), 3) };
+                if st != S::Ok {
+                    assert!(batch.iter().zip(&before).all(|(r, b)| r.opaque == *b), "{name}: bit {bit}");
+                }
+            }
+        }
+    }
+    let total = ropes.len() * bits;
+    std::eprintln!(
+        "{total} single-bit flips of {} ropes: {corrupt} refused as corrupt, {not_init} as not initialised \
+         (the rope tag), {accepted} accepted as valid ropes",
+        ropes.len()
+    );
+    assert_eq!(corrupt + not_init + accepted, total);
+    assert_eq!(not_init, ropes.len() * 32, "every flip of the rope tag");
+}
+
+/// A flipped substep count used to hang the library: counts past 4 are
+/// refused, whatever else the storage holds.
+#[test]
+fn a_substep_count_past_four_is_refused_not_run() {
+    let mut r = seed_rope(UmiropeMetric::Magnitude);
+    assert_eq!(unsafe { umirope_set_substeps(&mut r, 4) }, S::Ok);
+    for k in [5u32, 31, 255, u32::MAX] {
+        let mut x = r_copy(&r);
+        unsafe { x.opaque.as_mut_ptr().cast::<u8>().add(16).cast::<u32>().write(k) };
+        let before = x.opaque;
+        assert_eq!(unsafe { umirope_step(&mut x) }, S::Corrupt);
+        assert_eq!(x.opaque, before);
+    }
+}
+
+/// The header stores a config exactly when the core takes it: the two
+/// range checks are one rule.
+#[test]
+fn the_header_accepts_exactly_the_configs_the_core_accepts() {
+    use umirope::Reel;
+    use umirope::rope::{GRAVITY_LIMIT, LENGTH_MAX, REEL_RATE_LIMIT};
+    let f = Fx::from_bits;
+    let (one, g, rl, lm) =
+        (Fx::ONE.to_bits(), GRAVITY_LIMIT.to_bits(), REEL_RATE_LIMIT.to_bits(), LENGTH_MAX.to_bits());
+    let mut cfgs: Vec<Config<Fx>> = std::vec![Config::default()];
+    for x in [-g - 1, -g, 0, g, g + 1] {
+        cfgs.push(Config::default().with_gravity(Vec2::new(f(x), f(0))));
+        cfgs.push(Config::default().with_gravity(Vec2::new(f(0), f(x))));
+    }
+    for x in [-1, 0, 1, one, one + 1] {
+        cfgs.push(Config::default().with_friction(f(x)));
+        cfgs.push(Config::default().with_solve(Solve::Fraction(f(x))));
+        for k in [0, 1, one, one + 1] {
+            cfgs.push(Config::default().with_solve(Solve::Spring { stiffness: f(k), damping: f(x) }));
+        }
+    }
+    cfgs.push(Config::rigid());
+    cfgs.push(Config::default().with_solve(Solve::Arc));
+    for rate in [-rl - 1, -rl, 0, rl, rl + 1] {
+        for (min, max) in [(0, 1), (1, 1), (1, lm), (2, 1), (lm, lm), (1, lm + 1), (-1, 5)] {
+            cfgs.push(Config::default().with_reel(Reel { rate: f(rate), min: f(min), max: f(max) }));
+        }
+    }
+    for k in 0..=6 {
+        cfgs.push(Config::default().with_substeps_log2(k));
+    }
+    let base = core_seed::<Magnitude>();
+    let mut both = 0;
+    for c in &cfgs {
+        let core = base.clone().set_config(*c).is_ok();
+        let header = storage::Header::new(storage::Kind::Magnitude, c).config() == Some(*c);
+        assert_eq!(core, header, "{c:?}");
+        both += usize::from(core);
+    }
+    assert!(both > 20 && both < cfgs.len(), "{both} of {} accepted", cfgs.len());
+}
+
+/// The domain's edge, as the header says: a free end that would cross it
+/// stops on it, its velocity on that axis cut to what was left to the
+/// edge, then zero; not reflected.
+#[test]
+fn an_end_reaching_the_domain_edge_is_clamped_and_stops() {
+    let lim = umirope::rope::POS_LIMIT.to_bits();
+    let mut d = seed_desc(UmiropeMetric::Magnitude, true);
+    d.a.pos = v(fx!(16000), fx!(0));
+    d.b = UmiropeEnd { pos: v(fx!(16383), fx!(0)), vel: v(fx!(10), fx!(0)), locked: 0 };
+    d.length = fx!(1000).to_bits();
+    let mut r = empty();
+    assert_eq!(unsafe { umirope_rope_init(&mut r, &d) }, S::Ok);
+    assert_eq!(unsafe { umirope_step(&mut r) }, S::Ok);
+    let b = end_of(&r, B);
+    assert_eq!(b.pos.x, lim);
+    assert_eq!(b.vel.x, lim - fx!(16383).to_bits(), "cut to what was left");
+    assert_eq!(unsafe { umirope_step(&mut r) }, S::Ok);
+    let b = end_of(&r, B);
+    assert_eq!((b.pos.x, b.vel.x), (lim, 0), "at rest on the edge");
+    // and −16384 px itself is outside the domain
+    let out = UmiropeEnd { pos: v(Fx::from_bits(-(1 << 30)), fx!(0)), ..UmiropeEnd::default() };
+    let before = r.opaque;
+    assert_eq!(unsafe { umirope_set_end(&mut r, A, &out) }, S::OutOfRange);
+    assert_eq!(r.opaque, before);
+}
