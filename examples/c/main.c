@@ -67,7 +67,9 @@ static UmiropeVec2 vec(int32_t x, int32_t y) {
     return v;
 }
 
-static void setup(UmiropeRope *rope, const struct cell *c) {
+/* The rope of cell c; its two pulleys pushed on end B's side in order, or
+ * (from_a) on end A's side in reverse order: the same rope either way. */
+static void setup_pulleys(UmiropeRope *rope, const struct cell *c, int from_a) {
     UmiropeRopeDesc d;
     memset(&d, 0, sizeof d);
     d.a.pos = vec(UMIROPE_FX_INT(60), UMIROPE_FX_INT(130));
@@ -80,8 +82,43 @@ static void setup(UmiropeRope *rope, const struct cell *c) {
     CHECK(umirope_set_friction(rope, FRICTION));
     CHECK(umirope_set_solve_rigid(rope));
     /* the two pulleys, A's side first */
-    CHECK(umirope_push_point(rope, UMIROPE_SIDE_B, vec(UMIROPE_FX_INT(120), UMIROPE_FX_INT(60))));
-    CHECK(umirope_push_point(rope, UMIROPE_SIDE_B, vec(UMIROPE_FX_INT(200), UMIROPE_FX_INT(60))));
+    if (from_a) {
+        CHECK(umirope_push_point(rope, UMIROPE_SIDE_A, vec(UMIROPE_FX_INT(200), UMIROPE_FX_INT(60))));
+        CHECK(umirope_push_point(rope, UMIROPE_SIDE_A, vec(UMIROPE_FX_INT(120), UMIROPE_FX_INT(60))));
+    } else {
+        CHECK(umirope_push_point(rope, UMIROPE_SIDE_B, vec(UMIROPE_FX_INT(120), UMIROPE_FX_INT(60))));
+        CHECK(umirope_push_point(rope, UMIROPE_SIDE_B, vec(UMIROPE_FX_INT(200), UMIROPE_FX_INT(60))));
+    }
+}
+
+static void setup(UmiropeRope *rope, const struct cell *c) { setup_pulleys(rope, c, 0); }
+
+/* Rope storage is canonical: one state is one set of bytes, however the
+ * rope got there and whatever the storage held before, so peers can memcmp
+ * or hash their ropes to detect a desync. And a damaged snapshot is
+ * refused, not run. */
+static void show_storage(void) {
+    static UmiropeRope x, y, damaged;
+    int f;
+    memset(&x, 0x00, sizeof x);
+    memset(&y, 0xA5, sizeof y);
+    setup_pulleys(&x, &cells[1], 0);
+    setup_pulleys(&y, &cells[1], 1);
+    for (f = 0; f < 30; f++) {
+        CHECK(umirope_step(&x));
+        CHECK(umirope_step_all(&y, 1));
+    }
+    if (memcmp(&x, &y, sizeof x) != 0) {
+        fprintf(stderr, "canonical storage: two ropes in one state differ in their bytes\n");
+        exit(1);
+    }
+    fprintf(stderr, "canonical storage: same state, same bytes\n");
+    memcpy(&damaged, &x, sizeof damaged);
+    ((unsigned char *)&damaged)[16] ^= 0x20; /* a bit of the substep count */
+    fprintf(stderr, "damaged snapshot: %s\n", umirope_status_name(umirope_step(&damaged)));
+    if (umirope_step(&damaged) != UMIROPE_STATUS_CORRUPT) {
+        exit(1);
+    }
 }
 
 /* A bad argument is refused and changes nothing: show it once, on stderr. */
@@ -129,6 +166,7 @@ int main(int argc, char **argv) {
         fprintf(stderr, "rope %d: %s\n", i, cells[i].name);
     }
     show_refusals();
+    show_storage();
     printf("# frame rope a.x a.y b.x b.y length measured points\n");
     trace(0);
     /* the main loop: one fixed 60 Hz step per frame */

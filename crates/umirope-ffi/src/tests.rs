@@ -687,7 +687,7 @@ fn every_single_bit_flip_is_refused_or_a_valid_rope() {
         assert_valid(rope);
         for bit in 0..bits {
             let mut x = r_copy(rope);
-            let word = x.opaque.get_mut(bit / 64).unwrap();
+            let word = x.opaque.get_mut(bit >> 6).unwrap();
             *word ^= 1 << (bit & 63);
             match verdict(&x) {
                 S::Ok => {
@@ -702,7 +702,7 @@ fn every_single_bit_flip_is_refused_or_a_valid_rope() {
                 other => panic!("{name}: bit {bit}: {other:?}"),
             }
             // in a batch, one damaged rope stops them all
-            if bit % 97 == 0 {
+            if bit & 127 == 0 {
                 let mut batch = [r_copy(rope), r_copy(&x), r_copy(rope)];
                 let before = batch.each_ref().map(|r| r.opaque);
                 let st = unsafe { umirope_step_all(batch.as_mut_ptr(), 3) };

@@ -113,6 +113,10 @@ fn c_engine_trace_is_bit_for_bit_the_core_trace() {
     let err = String::from_utf8_lossy(&run.stderr);
     assert!(err.contains("push (20000, 0): value out of range"), "{err}");
     assert!(err.contains("step(NULL): null pointer"), "{err}");
+    // that two ropes in one state are one set of bytes, and a damaged
+    // snapshot is refused
+    assert!(err.contains("canonical storage: same state, same bytes"), "{err}");
+    assert!(err.contains("damaged snapshot: rope storage corrupt"), "{err}");
 }
 
 /// `main.c`'s literal numbers are `seed_grid.ron`'s: the ropes the scene

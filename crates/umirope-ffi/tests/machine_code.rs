@@ -74,6 +74,35 @@ fn parse(dis: &str) -> BTreeMap<String, Func> {
     funcs
 }
 
+/// Function symbols that share an address, from `objdump -t`: LLVM merges
+/// identical functions (the monomorphs of a generic that does not use its
+/// type parameter's code) and the disassembly labels only one name of
+/// each address. Maps every such name to all names at its address.
+fn aliases(table: &str) -> BTreeMap<String, Vec<String>> {
+    let mut at: BTreeMap<(String, String, String), Vec<String>> = BTreeMap::new();
+    let mut member = String::new();
+    for line in table.lines() {
+        if let Some((m, _)) = line.split_once(":     file format") {
+            member = m.to_string();
+            continue;
+        }
+        // "0000000000000000 g     F .text._ZN…E\t00000000000000d5 .hidden _ZN…E"
+        let words: Vec<&str> = line.split_whitespace().collect();
+        let (Some(value), Some(name)) = (words.first(), words.last()) else { continue };
+        let Some(section) = words.iter().find(|w| w.starts_with(".text")) else { continue };
+        if value.len() == 16 && value.chars().all(|c| c.is_ascii_hexdigit()) && words.contains(&"F") {
+            at.entry((member.clone(), section.to_string(), value.to_string())).or_default().push(name.to_string());
+        }
+    }
+    let mut out = BTreeMap::new();
+    for names in at.into_values().filter(|n| n.len() > 1) {
+        for n in &names {
+            out.insert(n.clone(), names.clone());
+        }
+    }
+    out
+}
+
 fn is_divide(m: &str) -> bool {
     matches!(m, "div" | "divb" | "divw" | "divl" | "divq" | "idiv" | "idivb" | "idivw" | "idivl" | "idivq")
 }
@@ -124,6 +153,14 @@ fn mnemonic_classes() {
     for m in ["imul", "mul", "shr", "movsd", "movss", "xorps", "pxor", "movups", "movaps", "andps", "cmp", "add"] {
         assert!(!is_float(m) && !is_divide(m), "{m}");
     }
+    let table = "lib.a(x.o):     file format elf64-x86-64\n\nSYMBOL TABLE:\n\
+        0000000000000000 g     F .text._ZN1fE\t0000000000000010 _ZN1fE\n\
+        0000000000000000 g     F .text._ZN1fE\t0000000000000010 .hidden _ZN1gE\n\
+        0000000000000000 l    d  .text._ZN1fE\t0000000000000000 .text._ZN1fE\n\
+        0000000000000000 g     F .text._ZN1hE\t0000000000000010 _ZN1hE\n";
+    let a = aliases(table);
+    assert_eq!(a["_ZN1gE"], ["_ZN1fE", "_ZN1gE"]);
+    assert!(!a.contains_key("_ZN1hE"));
     let sample = "0000000000000000 <umirope_step>:\n   0:\tpush   %rbx\n   1:\tcall   6 <umirope_step+0x6>\t2: R_X86_64_PLT32\t_ZN3foo17hE-0x4\n  75:\tdiv    %r8w\n\n0000000000000000 <_ZN3foo17hE>:\n   0:\tret\n";
     let f = parse(sample);
     assert_eq!(f["umirope_step"].insns.len(), 3);
@@ -144,6 +181,16 @@ fn exported_functions_have_no_divide_no_float_and_no_panic() {
     let dis = String::from_utf8_lossy(&out.stdout);
     assert!(dis.contains("x86-64"), "this check reads x86-64 mnemonics; objdump says:\n{}", &dis[..dis.len().min(400)]);
     let funcs = parse(&dis);
+    let table = Command::new(&objdump).arg("-t").arg(&lib).output().expect("objdump -t");
+    assert!(table.status.success(), "objdump -t failed: {}", String::from_utf8_lossy(&table.stderr));
+    let aliases = aliases(&String::from_utf8_lossy(&table.stdout));
+    // a symbol as the disassembly names it (itself, or an alias at its address)
+    let labelled = |sym: &str| -> Option<&String> {
+        funcs
+            .get_key_value(sym)
+            .map(|(k, _)| k)
+            .or_else(|| aliases.get(sym)?.iter().find_map(|n| funcs.get_key_value(n.as_str()).map(|(k, _)| k)))
+    };
 
     // every function reachable from an exported symbol, with how it was reached
     let roots: Vec<&String> = funcs.keys().filter(|n| n.starts_with("umirope_")).collect();
@@ -154,7 +201,7 @@ fn exported_functions_have_no_divide_no_float_and_no_panic() {
     let mut external: BTreeMap<&str, &str> = BTreeMap::new();
     while let Some(name) = queue.pop_front() {
         for (sym, branch) in &funcs[name].refs {
-            if funcs.contains_key(sym) {
+            if let Some(sym) = labelled(sym) {
                 if seen.insert(sym) {
                     parent.insert(sym, name);
                     queue.push_back(sym);
