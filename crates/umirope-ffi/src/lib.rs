@@ -357,13 +357,14 @@ fn checked<T>(p: *const T) -> Result<(), UmiropeStatus> {
     }
 }
 
-/// A checked storage: where it is, its metric and its effects (the rope
-/// itself is checked by [`Slot::load`] or [`storage::enter`]).
+/// A storage with its tags checked: where it is, its metric and its header
+/// (the config and the rope are checked by [`Slot::load`] or
+/// [`storage::enter`]).
 #[derive(Clone, Copy)]
 struct Slot {
     base: *mut u8,
     kind: Kind,
-    config: Config<Fx>,
+    header: storage::Header,
 }
 
 /// The storage behind `rope`: pointer, rope tag, header and tail checked.
@@ -378,7 +379,7 @@ unsafe fn slot(rope: *const UmiropeRope) -> Result<Slot, UmiropeStatus> {
     let base = rope.cast::<u8>().cast_mut();
     // SAFETY: non-null, aligned, and the caller guarantees the bytes.
     let c = unsafe { storage::check_header(base) }?;
-    Ok(Slot { base, kind: c.kind, config: c.config })
+    Ok(Slot { base, kind: c.kind, header: c.header })
 }
 
 /// Where the fields of `M`'s core rope are.
@@ -396,7 +397,7 @@ impl Slot {
     unsafe fn load<M: Metric>(&self) -> Result<FfiRope<M>, UmiropeStatus> {
         let l = layout::<M>(self.kind)?;
         // SAFETY: a checked storage of metric M.
-        unsafe { storage::load::<M>(self.base, l, self.config) }.ok_or(UmiropeStatus::Corrupt)
+        unsafe { storage::load::<M>(self.base, l, &self.header) }.ok_or(UmiropeStatus::Corrupt)
     }
 
     /// Writes `r` over the whole storage.
@@ -869,7 +870,7 @@ unsafe fn frame(rope: *mut UmiropeRope, w: Work) -> UmiropeStatus {
         each!(s.kind, M => {
             let l = layout::<M>(s.kind)?;
             // SAFETY: a checked, writable storage of metric M.
-            let r = unsafe { storage::enter::<M>(s.base, l, s.config) }.ok_or(UmiropeStatus::Corrupt)?;
+            let r = unsafe { storage::enter::<M>(s.base, l, &s.header) }.ok_or(UmiropeStatus::Corrupt)?;
             w.on(r);
             // SAFETY: `r` is not used again.
             unsafe { storage::leave(s.base, l) };
@@ -909,7 +910,7 @@ unsafe fn enter_any(rope: *mut UmiropeRope) -> Result<(), UmiropeStatus> {
     each!(s.kind, M => {
         let l = layout::<M>(s.kind)?;
         // SAFETY: a checked, writable storage of metric M.
-        unsafe { storage::enter::<M>(s.base, l, s.config) }.ok_or(UmiropeStatus::Corrupt)?;
+        unsafe { storage::enter::<M>(s.base, l, &s.header) }.ok_or(UmiropeStatus::Corrupt)?;
     });
     Ok(())
 }

@@ -123,7 +123,16 @@ const _: () = {
     assert!(ROPE_BYTES == size_of::<FfiRope<umirope::Octagonal>>());
     assert!(TAIL_AT <= UMIROPE_ROPE_SIZE, "UMIROPE_ROPE_WORDS is too small");
     assert!(ROPE_BYTES < 256, "field offsets are packed in bytes");
+    assert!(TAIL_AT.is_multiple_of(8) && TAIL_BYTES.is_multiple_of(8));
+    assert!(CONFIG_BYTES.is_multiple_of(4) && core::mem::align_of::<Config<Fx>>() >= 4);
 };
+
+/// `End<Fx>` is `pos`, `prev`, `locked` and three bytes of padding, in that
+/// order: then its last four bytes, read as a little-endian `u32`, are at
+/// most 1 exactly when `locked` is a valid bool and the padding is zero.
+/// (Any other order takes the byte-by-byte path.)
+const END_TAIL_WORD: bool =
+    END_BYTES == 20 && offset_of!(End<Fx>, pos) == 0 && offset_of!(End<Fx>, prev) == 8 && LOCKED_AT == 16;
 
 /// The metric tags of the header (`UmiropeMetric` values).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -275,14 +284,17 @@ impl Header {
     }
 }
 
-/// A checked storage: its header, metric and config.
+/// A storage whose rope tag, metric tag and zero tail are checked: its
+/// metric and header (the config in it is checked where it is decoded, by
+/// [`enter`] and [`load`]).
 #[derive(Clone, Copy)]
 pub(crate) struct Checked {
     pub(crate) kind: Kind,
-    pub(crate) config: Config<Fx>,
+    pub(crate) header: Header,
 }
 
-/// Reads and checks the header and the zero tail of the storage at `base`.
+/// Reads the header of the storage at `base` and checks its tags and the
+/// zero tail.
 ///
 /// # Errors
 /// `NOT_INITIALIZED` if the magic is not there; `CORRUPT` for anything
@@ -299,13 +311,13 @@ pub(crate) unsafe fn check_header(base: *const u8) -> Result<Checked, UmiropeSta
     if h.magic != MAGIC {
         return Err(UmiropeStatus::NotInitialized);
     }
-    let mut tail = 0u8;
-    for i in 0..TAIL_BYTES {
-        // SAFETY: inside the storage.
-        tail |= unsafe { base.add(TAIL_AT + i).read() };
+    let mut tail = 0u64;
+    for i in 0..TAIL_BYTES >> 3 {
+        // SAFETY: inside the storage, 8-aligned (TAIL_AT is a multiple of 8).
+        tail |= unsafe { base.add(TAIL_AT).cast::<u64>().add(i).read() };
     }
-    match (Kind::from_tag(h.metric), h.config()) {
-        (Some(kind), Some(config)) if tail == 0 => Ok(Checked { kind, config }),
+    match Kind::from_tag(h.metric) {
+        Some(kind) if tail == 0 => Ok(Checked { kind, header: h }),
         _ => Err(UmiropeStatus::Corrupt),
     }
 }
@@ -317,11 +329,76 @@ pub(crate) struct Layout {
     b: usize,
     points: usize,
     config: usize,
+    deque: Deque,
+}
+
+/// Where the point deque's fields are, in words (`u64`s) from its start.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Deque {
+    head: usize,
+    len: usize,
+    buf: usize,
 }
 
 /// [`Layout`]s learnt so far, one per metric, packed a byte an offset (0:
 /// not yet).
 static LAYOUTS: [AtomicU32; 4] = [const { AtomicU32::new(0) }; 4];
+/// The [`Deque`] learnt, packed a byte a field (0: not yet).
+static DEQUE: AtomicU32 = AtomicU32::new(0);
+
+impl Deque {
+    /// The deque's layout, learnt on first use.
+    #[inline(always)]
+    fn get() -> Option<Self> {
+        match DEQUE.load(Ordering::Relaxed) {
+            0 => Self::learn(),
+            v => {
+                let b = |s: u32| ((v >> s) & 0xFF) as usize;
+                Some(Self { head: b(0), len: b(8), buf: b(16) })
+            }
+        }
+    }
+
+    /// Reads the fields' places off a probe deque with its ring at slot 15
+    /// and 4 points: the words 15 and 4 are the head and the length, the
+    /// other 16 the slots. A deque is only integers with no padding, so
+    /// reading its words is sound.
+    #[cold]
+    #[inline(never)]
+    fn learn() -> Option<Self> {
+        let pt = |k: i32| Vec2::new(Fx::from_bits(0x0101_0000 + k), Fx::from_bits(0x0202_0000 + k));
+        let mut q = FfiPoints::new();
+        for k in 0..3 {
+            q.push_back(pt(k)).ok()?;
+        }
+        q.push_front(pt(3)).ok()?;
+        // SAFETY: a deque is 18 words of integers (checked at compile time).
+        let w = unsafe { ptr::from_ref(&q).cast::<[u64; DEQUE_WORDS]>().read() };
+        let at = |v: u64| w.iter().position(|&x| x == v);
+        let (head, len) = (at(15)?, at(4)?);
+        let buf = (0..=DEQUE_WORDS - UMIROPE_CAPACITY)
+            .find(|&b| !(b..b + UMIROPE_CAPACITY).contains(&head) && !(b..b + UMIROPE_CAPACITY).contains(&len))?;
+        // a `Vec2<Fx>` word is x and y, in the target's order
+        let word = |v: Vec2<Fx>| {
+            let (x, y) = (v.x.to_bits().cast_unsigned(), v.y.to_bits().cast_unsigned());
+            let mut b = [0u8; 8];
+            b[..4].copy_from_slice(&x.to_ne_bytes());
+            b[4..].copy_from_slice(&y.to_ne_bytes());
+            u64::from_ne_bytes(b)
+        };
+        let slot = |i: usize| w.get(buf + i).copied();
+        let ok = (0..3).all(|k| slot(k) == Some(word(pt(k as i32))))
+            && slot(UMIROPE_CAPACITY - 1) == Some(word(pt(3)))
+            && (3..UMIROPE_CAPACITY - 1).all(|k| slot(k) == Some(0));
+        if !ok {
+            return None;
+        }
+        let d = Self { head, len, buf };
+        let b = |v: usize| u32::from(u8::try_from(v).unwrap_or(0));
+        DEQUE.store(b(head) | b(len) << 8 | b(buf) << 16 | 1 << 24, Ordering::Relaxed);
+        Some(d)
+    }
+}
 
 impl Layout {
     /// The layout of `FfiRope<M>` (`kind` names `M`): learnt on first use,
@@ -335,9 +412,10 @@ impl Layout {
             Kind::Manhattan => &LAYOUTS[2],
             Kind::Octagonal => &LAYOUTS[3],
         };
+        let deque = Deque::get()?;
         match slot.load(Ordering::Relaxed) {
-            0 => Self::learn::<M>(slot),
-            packed => Some(Self::unpack(packed)),
+            0 => Self::learn::<M>(slot, deque),
+            packed => Some(Self::unpack(packed, deque)),
         }
     }
 
@@ -345,7 +423,7 @@ impl Layout {
     /// the same value.
     #[cold]
     #[inline(never)]
-    fn learn<M: Metric>(slot: &AtomicU32) -> Option<Self> {
+    fn learn<M: Metric>(slot: &AtomicU32, deque: Deque) -> Option<Self> {
         let rest = End::free(Vec2::<Fx>::ZERO);
         let probe = FfiRope::<M>::new(rest, rest, Fx::ONE, Config::default()).ok()?;
         let base = ptr::from_ref(&probe).addr();
@@ -355,6 +433,7 @@ impl Layout {
             b: at(ptr::from_ref(probe.b()).addr()),
             points: at(ptr::from_ref(probe.points()).addr()),
             config: at(ptr::from_ref(probe.config()).addr()),
+            deque,
         };
         // inside the rope (as they must be): a wrong offset would write
         // outside it
@@ -362,7 +441,8 @@ impl Layout {
         let ok = inside(l.a, END_BYTES)
             && inside(l.b, END_BYTES)
             && inside(l.points, size_of::<FfiPoints>())
-            && inside(l.config, CONFIG_BYTES);
+            && inside(l.config, CONFIG_BYTES)
+            && l.points.is_multiple_of(8);
         if !ok {
             return None;
         }
@@ -377,40 +457,89 @@ impl Layout {
     }
 
     #[inline(always)]
-    fn unpack(v: u32) -> Self {
+    fn unpack(v: u32, deque: Deque) -> Self {
         let b = |s: u32| ((v >> s) & 0xFF) as usize;
-        Self { a: b(0), b: b(8), points: b(16), config: b(24) }
+        Self { a: b(0), b: b(8), points: b(16), config: b(24), deque }
     }
 }
 
 /// The core rope at `p` is at rest: its config bytes are zero, its ends'
-/// padding is zero and their `locked` bytes are 0 or 1. Reads bytes only.
+/// padding is zero and their `locked` bytes are 0 or 1, and its point
+/// deque is canonical with every point in the domain (see
+/// [`points_canonical`]). Reads bytes only.
 ///
 /// # Safety
-/// `p` points to [`ROPE_BYTES`] readable bytes.
+/// `p` points to [`ROPE_BYTES`] readable bytes, 8-aligned.
 #[inline(always)]
 unsafe fn at_rest(p: *const u8, l: Layout) -> bool {
-    let mut zero = 0u8;
-    for i in 0..CONFIG_BYTES {
-        // SAFETY: inside the rope (`Layout::learn` checked the offsets).
-        zero |= unsafe { p.add(l.config + i).read() };
-    }
-    let mut locked = 0u8;
-    for e in [l.a, l.b] {
-        for (i, &field) in END_FIELD.iter().enumerate() {
-            if !field {
-                // SAFETY: as above.
-                zero |= unsafe { p.add(e + i).read() };
+    // SAFETY: the config field's bytes, 4-aligned (its alignment).
+    let words = unsafe { p.add(l.config).cast::<[u32; CONFIG_BYTES >> 2]>().read() };
+    let zero = words.iter().fold(0, |acc, w| acc | w) == 0;
+    let ends = if END_TAIL_WORD {
+        // SAFETY: the last 4 bytes of each end, 4-aligned (an end's alignment).
+        let tail = |e: usize| u32::from_le_bytes(unsafe { p.add(e + 16).cast::<[u8; 4]>().read() });
+        (tail(l.a) <= 1) & (tail(l.b) <= 1)
+    } else {
+        let mut pad = 0u8;
+        let mut locked = 0u8;
+        for e in [l.a, l.b] {
+            for (i, &field) in END_FIELD.iter().enumerate() {
+                if !field {
+                    // SAFETY: inside the rope (`Layout::learn` checked the offsets).
+                    pad |= unsafe { p.add(e + i).read() };
+                }
             }
+            // SAFETY: as above.
+            locked |= unsafe { p.add(e + LOCKED_AT).read() };
         }
-        // SAFETY: as above.
-        locked |= unsafe { p.add(e + LOCKED_AT).read() };
+        pad == 0 && locked <= 1
+    };
+    // SAFETY: the deque's words, inside the rope and 8-aligned (checked
+    // when the layout was learnt).
+    zero & ends && unsafe { points_canonical(p.add(l.points).cast::<u64>(), l.deque) }
+}
+
+/// The deque as words: `Points<Vec2<Fx>, 16>` has no padding (checked at
+/// compile time), so every one of its bytes is an initialised integer.
+const DEQUE_WORDS: usize = size_of::<FfiPoints>() >> 3;
+
+/// The point deque at `w` (its words) in canonical form: at most
+/// `UMIROPE_CAPACITY` points, its ring at slot 0, every point in use in
+/// the domain, every slot not in use zero (`Vec2::default()`).
+///
+/// # Safety
+/// `w` points to the [`DEQUE_WORDS`] readable words of a deque laid out as
+/// `d` says.
+#[inline(always)]
+unsafe fn points_canonical(w: *const u64, d: Deque) -> bool {
+    // SAFETY: the head and length words of the deque.
+    let (head, len) = unsafe { (w.add(d.head).read(), w.add(d.len).read()) };
+    if head != 0 || len > UMIROPE_CAPACITY as u64 {
+        return false;
     }
-    zero == 0 && locked <= 1
+    // SAFETY: its 16 slots, one word each.
+    let slot = |i: usize| unsafe { w.add(d.buf + i).read() };
+    if len == 0 {
+        // the common case (no wrap points): every slot zero
+        return (0..UMIROPE_CAPACITY).fold(0, |acc, i| acc | slot(i)) == 0;
+    }
+    let lim = POS_LIMIT.to_bits();
+    let mut inside = true;
+    for i in 0..UMIROPE_CAPACITY {
+        let v = slot(i);
+        if (i as u64) < len {
+            // a `Vec2<Fx>`: x and y, one in each half of the word
+            let (x, y) = ((v as u32).cast_signed(), ((v >> 32) as u32).cast_signed());
+            inside &= within(x, -lim, lim) & within(y, -lim, lim);
+        } else {
+            inside &= v == 0;
+        }
+    }
+    inside
 }
 
 /// Zeroes the core rope's config bytes and its ends' padding: the rope at
-/// `p` is at rest again.
+/// `p` is at rest again (its deque is kept canonical by its writers).
 ///
 /// # Safety
 /// `p` points to [`ROPE_BYTES`] writable bytes, and no reference into them
@@ -440,12 +569,13 @@ pub(crate) unsafe fn leave(base: *mut u8, l: Layout) {
     unsafe { rest(base.add(ROPE_AT), l) };
 }
 
-/// Every invariant of a core rope that a snapshot could break and the
-/// core does not re-establish: every position (the ends and the points)
-/// in the domain, the set length in `(0, 32767]`, the cached interior
-/// length in `[0, 32767]` (and 0 with fewer than two points), at most
-/// `UMIROPE_CAPACITY` points, and the deque in canonical form (its ring at
-/// slot 0, unused slots zero).
+/// The invariants of a core rope that a snapshot could break, the core
+/// does not re-establish, and [`at_rest`] cannot see (the fields behind
+/// private names, read through the accessors): both ends in the domain,
+/// the set length in `(0, 32767]`, the cached interior length in
+/// `[0, 32767]` (and 0 with fewer than two points). [`at_rest`] checks the
+/// deque: at most `UMIROPE_CAPACITY` points, its ring at slot 0, every
+/// point in use in the domain, unused slots zero.
 ///
 /// Not checked, because the core itself reaches states outside them: an
 /// end's previous position (after a substepped frame the core sets
@@ -459,27 +589,11 @@ pub(crate) fn sound<M: Metric>(r: &FfiRope<M>) -> bool {
     let lim = POS_LIMIT.to_bits();
     let len_max = LENGTH_MAX.to_bits();
     let dom = |v: Vec2<Fx>| within(v.x.to_bits(), -lim, lim) & within(v.y.to_bits(), -lim, lim);
-    let (a, b, pts) = (r.a(), r.b(), r.points());
-    let n = pts.len();
     let interior = r.interior_length().to_bits();
-    let ok = dom(a.pos)
-        & dom(b.pos)
+    dom(r.a().pos)
+        & dom(r.b().pos)
         & within(r.length().to_bits(), 1, len_max)
-        & if n < 2 { interior == 0 } else { within(interior, 0, len_max) }
-        & (n <= UMIROPE_CAPACITY);
-    if !ok {
-        return false;
-    }
-    if n == 0 {
-        return *pts == FfiPoints::new();
-    }
-    let mut canon = FfiPoints::new();
-    let mut inside = true;
-    for q in pts.iter() {
-        inside &= dom(q);
-        let _ = canon.push_back(q); // n ≤ capacity: never full
-    }
-    inside && canon == *pts
+        & if r.points().len() < 2 { interior == 0 } else { within(interior, 0, len_max) }
 }
 
 /// The rope's points with the ring at slot 0 (the core's `push_front` and
@@ -493,20 +607,22 @@ fn canonical(pts: &FfiPoints) -> FfiPoints {
 }
 
 /// The rope in the storage at `base`, in place: checks the rope's bytes,
-/// writes `config` into it and checks the rope. `None` (and the storage as
+/// decodes the config from header `h`, writes it into the rope and checks
+/// the rope. `None` (and the storage as
 /// it was) if anything is wrong. Leave with [`rest`].
 ///
 /// # Safety
 /// `base` is a checked storage ([`check_header`]) of metric `M`, writable,
 /// that no one else uses while the reference lives; `l` is `M`'s layout.
 #[inline(always)]
-pub(crate) unsafe fn enter<'a, M: Metric>(base: *mut u8, l: Layout, config: Config<Fx>) -> Option<&'a mut FfiRope<M>> {
+pub(crate) unsafe fn enter<'a, M: Metric>(base: *mut u8, l: Layout, h: &Header) -> Option<&'a mut FfiRope<M>> {
     // SAFETY: the rope's bytes are inside the storage.
     let p = unsafe { base.add(ROPE_AT) };
     // SAFETY: forwarded from the caller.
     if !unsafe { at_rest(p, l) } {
         return None;
     }
+    let config = h.config()?;
     // SAFETY: the config field of the rope, aligned as in any rope (the
     // rope is 8-aligned at ROPE_AT, and `Config` at its own offset).
     unsafe { p.add(l.config).cast::<Config<Fx>>().write(config) };
@@ -529,13 +645,14 @@ pub(crate) unsafe fn enter<'a, M: Metric>(base: *mut u8, l: Layout, config: Conf
 /// # Safety
 /// `base` is a checked storage of metric `M`; `l` is `M`'s layout.
 #[inline(always)]
-pub(crate) unsafe fn load<M: Metric>(base: *const u8, l: Layout, config: Config<Fx>) -> Option<FfiRope<M>> {
+pub(crate) unsafe fn load<M: Metric>(base: *const u8, l: Layout, h: &Header) -> Option<FfiRope<M>> {
     // SAFETY: the rope's bytes are inside the storage.
     let p = unsafe { base.add(ROPE_AT) };
     // SAFETY: forwarded from the caller.
     if !unsafe { at_rest(p, l) } {
         return None;
     }
+    let config = h.config()?;
     let mut copy = MaybeUninit::<FfiRope<M>>::uninit();
     let q = copy.as_mut_ptr().cast::<u8>();
     // SAFETY: ROPE_BYTES from the storage into the copy, which do not
