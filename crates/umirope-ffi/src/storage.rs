@@ -48,6 +48,20 @@
 //! The core has no constructor from raw parts (it validates and measures),
 //! so the rope cannot be rebuilt from a plain record each call without
 //! paying for a measurement; this is why the core rope itself is stored.
+//!
+//! # What the checks cost
+//!
+//! `make -C examples/c instructions` (callgrind, the bench's pendulum: Arc
+//! solve, no points) counts `umirope_step_all` at about 290 instructions a
+//! rope above the Rust step it wraps (Manhattan 632 against 341, Magnitude
+//! 894 against 601). Roughly: 80 decode and range-check the header's config
+//! and write it into the rope, 40 check the bytes at rest (config bytes,
+//! end padding, the deque), 25 check the rope through its accessors, 50
+//! read the layout and dispatch on the metric twice (every rope is checked
+//! before any is stepped), the rest loads and spills. The config write is
+//! the floor of this design; a core `Config` of plain values with a stated
+//! layout, or a core constructor from raw parts, would let the rope stay
+//! in place whole and be checked in a few tens of instructions.
 
 use core::mem::{MaybeUninit, offset_of, size_of};
 use core::ptr;
