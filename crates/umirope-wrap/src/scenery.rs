@@ -30,7 +30,7 @@ use umirope::End;
 use umirope::wrap::shape::{Convex, Wall};
 use umirope::wrap::{Contact, Corner, CornerId, EndCollision, Face, SceneryQuery, collide as exact};
 
-use crate::orient::{P, cross_sign, dot_sign, segments_cross, turn};
+use crate::orient::{P, cross_sign, dot_sign, turn};
 
 /// One piece of scenery, in 16.16 px (y down).
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
@@ -200,11 +200,11 @@ impl Scenery {
                         return Err(SceneryError::OutOfRange { shape: i });
                     }
                     let n = pts.len();
-                    let turns: Vec<i32> = (0..n).map(|k| turn(pts[k], pts[(k + 1) % n], pts[(k + 2) % n])).collect();
-                    let s = turns[0];
-                    if s == 0 || turns.iter().any(|&t| t != s) || !simple_convex(&pts) {
+                    // O(n): a 60,000-vertex polygon is checked in a blink
+                    if !umirope::wrap::shape::strictly_convex(&pts) {
                         return Err(degenerate("polygon is not strictly convex"));
                     }
+                    let s = turn(pts[0], pts[1], pts[2]);
                     // parry wants counter-clockwise in its (y-up) sense: a positive cross
                     if s < 0 {
                         pts.reverse();
@@ -455,19 +455,6 @@ impl Solid {
             Self::Wall(p, _, _) => p,
         }
     }
-}
-
-/// No edge of a convex polygon crosses another (rejects star polygons,
-/// whose turns all have one sign too).
-fn simple_convex(pts: &[P]) -> bool {
-    let n = pts.len();
-    (0..n).all(|i| {
-        (i + 2..n).all(|j| {
-            let (a, b) = (pts[i], pts[(i + 1) % n]);
-            let (c, d) = (pts[j], pts[(j + 1) % n]);
-            (j + 1) % n == i || !segments_cross(a, b, c, d)
-        })
-    })
 }
 
 impl Scenery {

@@ -28,6 +28,35 @@ const fn prev(k: usize, n: usize) -> usize {
     if k == 0 { n - 1 } else { k - 1 }
 }
 
+/// `true` if the closed polygon `pts` is strictly convex, in O(n): every
+/// turn has one sign (none straight), and the edge direction goes round
+/// exactly once. With every turn of one sign the direction turns by less
+/// than π an edge, always the same way, so it goes round once exactly when
+/// it enters the upper half-plane once — which tells a convex polygon
+/// from a star whose turns all have one sign too.
+#[must_use]
+pub fn strictly_convex(pts: &[P]) -> bool {
+    let n = pts.len();
+    if n < 3 {
+        return false;
+    }
+    let v = |k: usize| pts.get(k).copied().unwrap_or_default();
+    let s = turn(v(0), v(1), v(2));
+    if s == 0 || !(0..n).all(|k| turn(v(k), v(next(k, n)), v(next(next(k, n), n))) == s) {
+        return false;
+    }
+    // the edge k → k+1 points into the upper half-plane [0, π) (y > 0, or
+    // y = 0 and x > 0); count the edges where the turning direction enters it
+    let upper = |k: usize| {
+        let e = v(next(k, n)) - v(k);
+        let (x, y) = (e.x.to_bits(), e.y.to_bits());
+        y > 0 || (y == 0 && x > 0)
+    };
+    let entries =
+        (0..n).filter(|&k| if s > 0 { !upper(k) && upper(next(k, n)) } else { upper(k) && !upper(next(k, n)) }).count();
+    entries == 1
+}
+
 /// A strictly convex polygon, read in positive-turn order (the inside is
 /// where every `(vₖ₊₁ − vₖ) × (x − vₖ) > 0`) whichever way it is stored.
 #[derive(Clone, Copy, Debug)]
@@ -85,12 +114,7 @@ impl<'a> Convex<'a> {
         if !pts.iter().all(|&p| in_domain(p)) {
             return Err("a vertex outside [-16384, 16384) px");
         }
-        let v = |k: usize| pts.get(k).copied().unwrap_or_default();
-        let s = turn(v(0), v(1), v(2));
-        let all = (0..n).all(|k| turn(v(k), v(next(k, n)), v(next(next(k, n), n))) == s);
-        let simple = (0..n)
-            .all(|i| (i + 2..n).all(|j| next(j, n) == i || !segments_cross(v(i), v(next(i, n)), v(j), v(next(j, n)))));
-        if s == 0 || !all || !simple { Err("not strictly convex") } else { Ok(()) }
+        if strictly_convex(pts) { Ok(()) } else { Err("not strictly convex") }
     }
 
     /// Its corners, in positive-turn order, each with the rays toward its
