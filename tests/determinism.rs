@@ -14,6 +14,7 @@ use umirope_harness::sim::run;
 
 /// (scene file, FNV-1a of its 600-frame 16.16 trace).
 const GOLDEN: &[(&str, u64)] = &[
+    ("lure_throw.ron", 0xcb851cfd6807b95e),
     ("pendulum_small.ron", 0x64ab10c4407f1989),
     ("pendulum_wide.ron", 0x8df5b5b5fe08ea44),
     ("seed_grid.ron", 0x083e904a7d08eaf0),

@@ -79,3 +79,30 @@ fn wrap_events_agree_with_the_f64_reference() {
         }
     }
 }
+
+/// `lure_throw.ron`: the lure thrown on a slack line hooks onto the
+/// ceiling's underside (end collision `Stick`) and locks there; the thrower
+/// then swings under it on the taut line, touching nothing.
+#[test]
+fn the_thrown_lure_hooks_onto_the_ceiling_and_the_thrower_swings() {
+    let scene = load(scenes_dir().join("lure_throw.ron")).expect("loads");
+    let mut sim = Sim::new::<umirope::Fx>(&scene).expect("builds");
+    let mut xs = Vec::new();
+    for _ in 0..scene.frames {
+        sim.step().expect("runs");
+        xs.push(sim.snapshots()[0].b[0]);
+    }
+    let log = sim.ropes()[0].wrap_log();
+    let hooks: Vec<&WrapLog> = log.iter().filter(|e| e.kind == WrapKind::Hooked).collect();
+    assert_eq!(hooks.len(), 1, "one hook, the lure's: {log:?}");
+    let hook = hooks[0];
+    assert_eq!(hook.side, umirope::Side::A);
+    assert_eq!(hook.corner[1], 20.0, "on the ceiling's underside: {hook:?}");
+    let last = sim.snapshots()[0].clone();
+    assert_eq!(last.a, hook.corner, "the hook holds where it hit");
+    // taut, swinging: the thrower goes back and forth under the hook
+    assert!((last.measured - last.length).abs() < 0.05, "{last:?}");
+    let after: Vec<f64> = xs[hook.frame as usize + 40..].to_vec();
+    let (lo, hi) = after.iter().fold((f64::MAX, f64::MIN), |(l, h), &x| (l.min(x), h.max(x)));
+    assert!(lo < hook.corner[0] - 10.0 && hi > hook.corner[0] + 10.0, "swings either side of the hook: {lo}..{hi}");
+}

@@ -219,11 +219,12 @@ fn run_cmd(a: &RunArgs, out: &mut dyn Write) -> Result<(), CliError> {
                 out,
                 format_args!(
                     "rope {i} wrapping: {} wraps, {} unwraps, {} refused (deque full: the rope may cross a corner), {} \
-                     budget stops\n",
+                     budget stops, {} hooked\n",
                     n(WrapKind::Wrapped),
                     n(WrapKind::Unwrapped),
                     n(WrapKind::Refused),
-                    n(WrapKind::Budget)
+                    n(WrapKind::Budget),
+                    n(WrapKind::Hooked)
                 ),
             );
         }
@@ -396,6 +397,7 @@ pub fn event_row(rope: usize, e: &WrapLog) -> String {
         WrapKind::Unwrapped => "unwrapped",
         WrapKind::Refused => "refused",
         WrapKind::Budget => "budget",
+        WrapKind::Hooked => "hooked",
     };
     let c = |x: f64| if x.is_finite() { x.to_string() } else { String::new() };
     format!("{},{rope},{side},{kind},{},{}", e.frame, c(e.corner[0]), c(e.corner[1]))

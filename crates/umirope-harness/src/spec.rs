@@ -76,6 +76,8 @@ pub enum CollisionSpec {
     Stop,
     /// It stops at the surface and keeps moving along it.
     Slide,
+    /// It stops at the surface and locks there: the lure hooks on.
+    Stick,
 }
 
 /// Which end of a rope.

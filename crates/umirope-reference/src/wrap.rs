@@ -60,6 +60,8 @@ pub enum RefCollision {
     Stop,
     /// Slide along it.
     Slide,
+    /// Stop at the surface and lock there (the lure hooks on).
+    Stick,
 }
 
 /// What a reference wrap event did.
@@ -324,6 +326,15 @@ impl RefWrapRope {
         let stop = if scenery.inside(stop) || scenery.first_hit(old, stop).is_some() { old } else { stop };
         match mode {
             RefCollision::Stop => self.set(a_side, stop, stop),
+            RefCollision::Stick => {
+                let pos = self.set(a_side, stop, stop);
+                if a_side {
+                    self.rope.a.locked = true
+                } else {
+                    self.rope.b.locked = true
+                }
+                pos
+            }
             RefCollision::Slide => {
                 let rest = end.pos - stop;
                 let target = stop + (rest - n * rest.dot(n));

@@ -50,6 +50,9 @@ pub enum WrapKind {
     Refused,
     /// An end ran out of its per-frame event budget.
     Budget,
+    /// A free end hit a surface and locked there (end collision `Stick`);
+    /// the "corner" is where it holds.
+    Hooked,
 }
 
 /// One wrap event of a run.

@@ -116,6 +116,7 @@ pub fn ref_wrap_rope(scene: &Scene, i: usize) -> RefWrapRope {
     let collision = spec.collision.map(|c| match c {
         CollisionSpec::Stop => RefCollision::Stop,
         CollisionSpec::Slide => RefCollision::Slide,
+        CollisionSpec::Stick => RefCollision::Stick,
     });
     let drive = spec.drive.as_ref().filter(|d| !d.waypoints.is_empty()).map(|d| RefDrive {
         a_side: d.side == SideSpec::A,

@@ -150,6 +150,7 @@ pub fn collision(c: CollisionSpec) -> EndCollision {
     match c {
         CollisionSpec::Stop => EndCollision::Stop,
         CollisionSpec::Slide => EndCollision::Slide,
+        CollisionSpec::Stick => EndCollision::Stick,
     }
 }
 
@@ -206,6 +207,7 @@ impl<M: Metric, R: Recip> WrapSim<M, R> {
             Event::Unwrapped { side, corner } => (side, WrapKind::Unwrapped, at(corner)),
             Event::Refused { side, corner, .. } => (side, WrapKind::Refused, at(corner)),
             Event::Budget { side } => (side, WrapKind::Budget, [f64::NAN; 2]),
+            Event::Hooked { side, at } => (side, WrapKind::Hooked, [at.x.to_f64(), at.y.to_f64()]),
             _ => return,
         };
         log.push(WrapLog { frame, side, kind, corner });
