@@ -97,6 +97,58 @@ pub fn scenery(scene: &Scene) -> Result<Scenery, BuildError> {
     })
 }
 
+/// Checks that no rope of a wrapping scene starts through a solid: each
+/// segment of A → points → B (as written, rounded to 16.16) must not meet
+/// the open inside of a box or polygon — wrapping keeps a rope out of the
+/// scenery, it cannot take one out that starts inside.
+///
+/// # Errors
+/// The first rope that crosses a solid, naming the rope, its segment and
+/// the shape.
+pub fn validate_start(scene: &Scene, scenery: &Scenery) -> Result<(), BuildError> {
+    if !wraps(scene) {
+        return Ok(());
+    }
+    let solids: Vec<(usize, Vec<Vec2<Fx>>)> = shapes(scene)?
+        .into_iter()
+        .enumerate()
+        .filter_map(|(k, s)| match s {
+            Shape::Box { min, max } => Some((k, vec![min, Vec2::new(max.x, min.y), max, Vec2::new(min.x, max.y)])),
+            Shape::Convex(p) => Some((k, p)),
+            Shape::Polyline { .. } => None,
+        })
+        .collect();
+    for (i, r) in scene.ropes.iter().enumerate() {
+        let mut path = vec![point(r.a.pos, &format!("ropes[{i}].a.pos"))?];
+        path.extend(points(&r.points, &format!("ropes[{i}].points"))?);
+        path.push(point(r.b.pos, &format!("ropes[{i}].b.pos"))?);
+        if let Some(d) = &r.drive
+            && let Some(&w) = d.waypoints.first()
+        {
+            // a carried end starts at its first waypoint
+            let at = point(w, &format!("ropes[{i}].drive.waypoints[0]"))?;
+            let k = if d.side == SideSpec::A { 0 } else { path.len() - 1 };
+            path[k] = at;
+        }
+        for (s, seg) in path.windows(2).enumerate() {
+            if !scenery.meets_solid(seg[0], seg[1]) {
+                continue;
+            }
+            let shape = solids
+                .iter()
+                .find(|(_, pts)| umirope::wrap::shape::Convex::new(pts).meets_segment(seg[0], seg[1]))
+                .map_or_else(|| "a solid".to_string(), |(k, _)| format!("scenery[{k}]"));
+            return Err(BuildError {
+                field: format!("ropes[{i}]"),
+                allowed: format!(
+                    "a rope that starts outside the scenery; its segment {s} (of A → points → B) crosses {shape}"
+                ),
+            });
+        }
+    }
+    Ok(())
+}
+
 /// The most frames a leg of a drive may take.
 pub const MAX_FRAMES_PER_LEG: u32 = 100_000;
 

@@ -618,6 +618,21 @@ mod tests {
     }
 
     #[test]
+    fn regression_a_rope_that_starts_through_a_solid_is_refused_naming_rope_and_shape() {
+        let src = OK.replace("effects: [Gravity, Friction, Constraint, Reel],", "effects: [Gravity, Constraint, Wrap],").replace(
+            "reel_program:",
+            "scenery: [Box(min: (100.0, 100.0), max: (110.0, 110.0)), Box(min: (12.0, 12.0), max: (20.0, 30.0))], reel_program:",
+        );
+        let e = parse(p(), &src).unwrap_err();
+        let SceneError::OutOfRange { field, allowed, .. } = &e else { panic!("{e:?}") };
+        assert_eq!(field, "ropes[0]", "{e}");
+        assert!(allowed.contains("segment 1") && allowed.contains("scenery[1]"), "{e}");
+        // without Wrap the scenery is only drawn, and the rope may cross it
+        let drawn = src.replace("effects: [Gravity, Constraint, Wrap],", "effects: [Gravity, Constraint],");
+        assert!(parse(p(), &drawn).is_ok());
+    }
+
+    #[test]
     fn garbage_never_panics() {
         for src in ["", "(", ")", "[[[", "\"", "'", "/*", "r#\"", "(a: (b: [1, 2", "(ropes: [(a: ", "é(ü:"] {
             assert!(parse(p(), src).is_err());

@@ -75,6 +75,7 @@ pub fn validate(scene: &Scene) -> Result<(), BuildError> {
     // scenery is built once, for both number systems
     let scenery = Arc::new(wrapping::scenery(scene)?);
     wrapping::validate_drives(scene)?;
+    wrapping::validate_start(scene, &scenery)?;
     let shared = wrapping::wraps(scene).then_some(&scenery);
     let build = |fixed: bool| {
         (0..scene.ropes.len())
