@@ -158,8 +158,9 @@ pub fn config<N: SimReal>(scene: &Scene, i: usize) -> Result<Config<N>, BuildErr
     if on(Effect::Constraint) {
         c.solve = Some(solve(spec.solve, &format!("{p}.solve"))?);
     }
-    if on(Effect::Substeps) && scene.substeps > 1 {
+    if on(Effect::Substeps) {
         c.substeps = match scene.substeps {
+            1 => None,
             2 => Some(1),
             4 => Some(2),
             8 => Some(3),

@@ -234,7 +234,13 @@ impl<M: Metric, R: Recip> WrapSim<M, R> {
                 .map_err(|e| BuildError { field: format!("ropes[{i}].drive.waypoints[0]"), allowed: e.to_string() })?;
         }
         let collision = scene.ropes.get(i).and_then(|r| r.collision).map(collision);
-        let rope = WrapRope::new(rope).with_end_collision(collision);
+        // the wrap sweep runs once a frame: substeps and wrapping are refused
+        let rope = WrapRope::try_new(rope)
+            .map_err(|e| BuildError {
+                field: "substeps".into(),
+                allowed: format!("1 in a scene that wraps (Effect::Wrap with scenery); the core says: {e}"),
+            })?
+            .with_end_collision(collision);
         Ok(Self { rope, scenery, drive, frame: 0, log: Vec::new() })
     }
 

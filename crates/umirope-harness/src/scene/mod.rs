@@ -633,6 +633,31 @@ mod tests {
     }
 
     #[test]
+    fn substeps_in_a_scene_that_wraps_are_refused() {
+        let src = OK
+            .replace(
+                "effects: [Gravity, Friction, Constraint, Reel],",
+                "effects: [Gravity, Constraint, Wrap, Substeps],",
+            )
+            .replace("frames: 10,", "frames: 10, substeps: 4,")
+            .replace("reel_program:", "scenery: [Box(min: (100.0, 100.0), max: (110.0, 110.0))], reel_program:");
+        let e = parse(p(), &src).unwrap_err();
+        assert_eq!(e.field(), Some("substeps"), "{e}");
+        assert!(e.to_string().contains("wraps"), "{e}");
+    }
+
+    #[test]
+    fn regression_zero_substeps_are_refused() {
+        let src = OK
+            .replace("effects: [Gravity, Friction, Constraint, Reel],", "effects: [Gravity, Constraint, Substeps],")
+            .replace("frames: 10,", "frames: 10, substeps: 0,");
+        let e = parse(p(), &src).unwrap_err();
+        assert_eq!(e.field(), Some("substeps"), "{e}");
+        assert!(e.to_string().contains("1, 2, 4, 8 or 16"), "{e}");
+        assert!(parse(p(), &src.replace("substeps: 0,", "substeps: 1,")).is_ok());
+    }
+
+    #[test]
     fn garbage_never_panics() {
         for src in ["", "(", ")", "[[[", "\"", "'", "/*", "r#\"", "(a: (b: [1, 2", "(ropes: [(a: ", "é(ü:"] {
             assert!(parse(p(), src).is_err());
