@@ -36,11 +36,15 @@ use std::time::{Duration, Instant};
 
 use umirope::{Config, End, Fx, Metric, Recip, Reel, Rope, Side, Solve, Variant, fx, with_variant};
 
-use umirope_harness::backend::{self as variant, CAPACITY, SimRope, Snapshot};
+use std::sync::Arc;
+
+use umirope_harness::backend::wrapping::{self, WrapSim};
+use umirope_harness::backend::{self as variant, CAPACITY, SimRope, Snapshot, WrapKind, WrapLog};
 use umirope_harness::error::BuildError;
 use umirope_harness::num::{self, Counted, OpCounts};
 use umirope_harness::scene;
 use umirope_harness::spec::{ReelSchedule, Scene, SolveSpec};
+use umirope_wrap::Scenery;
 
 use crate::render::{self, Canvas, theme};
 
@@ -74,6 +78,10 @@ trait ViewOps: std::fmt::Debug {
     fn set_end(&mut self, side: Side, e: End<N>) -> Result<(), umirope::Error>;
     fn points(&self) -> Vec<umirope::Vec2<N>>;
     fn boxed(&self) -> Box<dyn ViewOps>;
+    /// The wrap events so far, for a rope that wraps.
+    fn wrap_log(&self) -> Option<&[WrapLog]> {
+        None
+    }
 }
 
 #[derive(Debug)]
@@ -121,6 +129,90 @@ impl<M: Metric + 'static, R: Recip + 'static> ViewOps for Typed<M, R> {
     }
 }
 
+/// A 16.16 core rope wrapping round the scene's scenery (the harness's
+/// [`WrapSim`]): wrapping decides on exact 16.16 coordinates, so these
+/// ropes run as `Fx` and their operations are not counted.
+#[derive(Clone, Debug)]
+struct WrapTyped<M: Metric, R: Recip> {
+    variant: Variant,
+    sim: WrapSim<M, R>,
+}
+
+/// `Fx` → the viewer's counted number.
+fn up(x: Fx) -> N {
+    Counted(x)
+}
+
+fn up_v(v: umirope::Vec2<Fx>) -> umirope::Vec2<N> {
+    umirope::Vec2::new(up(v.x), up(v.y))
+}
+
+fn down_v(v: umirope::Vec2<N>) -> umirope::Vec2<Fx> {
+    umirope::Vec2::new(v.x.0, v.y.0)
+}
+
+fn map_solve<A: Copy, B>(s: Solve<A>, f: impl Fn(A) -> B) -> Solve<B> {
+    match s {
+        Solve::Rigid => Solve::Rigid,
+        Solve::Arc => Solve::Arc,
+        Solve::Fraction(x) => Solve::Fraction(f(x)),
+        Solve::Spring { stiffness, damping } => Solve::Spring { stiffness: f(stiffness), damping: f(damping) },
+    }
+}
+
+fn map_config<A: Copy, B>(c: Config<A>, f: impl Fn(A) -> B + Copy) -> Config<B> {
+    Config {
+        gravity: c.gravity.map(|g| umirope::Vec2::new(f(g.x), f(g.y))),
+        friction: c.friction.map(f),
+        solve: c.solve.map(|s| map_solve(s, f)),
+        reel: c.reel.map(|r| Reel { rate: f(r.rate), min: f(r.min), max: f(r.max) }),
+        substeps: c.substeps,
+    }
+}
+
+impl<M: Metric + 'static, R: Recip + 'static> ViewOps for WrapTyped<M, R> {
+    fn variant(&self) -> Variant {
+        self.variant
+    }
+    fn snapshot(&self) -> Snapshot {
+        SimRope::snapshot(&self.sim)
+    }
+    fn step(&mut self) {
+        SimRope::step(&mut self.sim);
+    }
+    fn advance(&mut self) {
+        SimRope::advance(&mut self.sim);
+    }
+    fn constrain(&mut self) {
+        SimRope::constrain(&mut self.sim);
+    }
+    fn config(&self) -> Config<N> {
+        map_config(*self.sim.wrap_rope().rope().config(), up)
+    }
+    fn set_config(&mut self, c: Config<N>) -> Result<(), umirope::Error> {
+        self.sim.wrap_rope_mut().rope_mut().set_config(map_config(c, |x: N| x.0))
+    }
+    fn length(&self) -> N {
+        up(self.sim.wrap_rope().rope().length())
+    }
+    fn end(&self, side: Side) -> End<N> {
+        let e = *self.sim.wrap_rope().rope().end(side);
+        End { pos: up_v(e.pos), prev: up_v(e.prev), locked: e.locked }
+    }
+    fn set_end(&mut self, side: Side, e: End<N>) -> Result<(), umirope::Error> {
+        self.sim.wrap_rope_mut().set_end(side, End { pos: down_v(e.pos), prev: down_v(e.prev), locked: e.locked })
+    }
+    fn points(&self) -> Vec<umirope::Vec2<N>> {
+        self.sim.wrap_rope().rope().points().iter().map(up_v).collect()
+    }
+    fn boxed(&self) -> Box<dyn ViewOps> {
+        Box::new(self.clone())
+    }
+    fn wrap_log(&self) -> Option<&[WrapLog]> {
+        Some(SimRope::wrap_log(&self.sim))
+    }
+}
+
 /// A rope of any variant, counted.
 #[derive(Debug)]
 struct ViewRope(Box<dyn ViewOps>);
@@ -132,12 +224,24 @@ impl Clone for ViewRope {
 }
 
 impl ViewRope {
-    fn build(scene: &Scene, i: usize) -> Result<Self, BuildError> {
+    /// Rope `i` of `scene`: counted, or — in a scene that wraps — wrapping
+    /// round `scenery`.
+    fn build(scene: &Scene, i: usize, scenery: Option<&Arc<Scenery>>) -> Result<Self, BuildError> {
         let v = umirope_harness::variant::variant_of(scene, i)?;
         with_variant!(v, M, R => {
+            if let Some(scenery) = scenery {
+                let rope = variant::build_rope::<Fx, M, R>(scene, i)?;
+                let sim = WrapSim::new(scene, i, rope, Arc::clone(scenery))?;
+                return Ok(Self(Box::new(WrapTyped::<M, R> { variant: v, sim })));
+            }
             let rope = variant::build_rope::<N, M, R>(scene, i)?;
             Ok(Self(Box::new(Typed::<M, R> { variant: v, rope })))
         })
+    }
+
+    /// Whether it wraps.
+    fn wraps(&self) -> bool {
+        self.0.wrap_log().is_some()
     }
 
     fn variant(&self) -> Variant {
@@ -147,6 +251,10 @@ impl ViewRope {
     /// The same rope as variant `v`: ends, set length, points and effects
     /// kept, the interior re-measured.
     fn with_variant(&self, v: Variant) -> Result<Self, umirope::Error> {
+        if self.wraps() {
+            // its wrap state is tied to its points: it keeps its variant
+            return Ok(self.clone());
+        }
         let r = &self.0;
         with_variant!(v, M, R => {
             let mut out = Rope::<N, M, R, CAPACITY>::new(r.end(Side::A), r.end(Side::B), r.length(), Config::default())?;
@@ -240,7 +348,10 @@ impl Viewer {
     /// # Errors
     /// A scene value the core rejects (none in a loaded scene).
     pub fn new(scene: Scene) -> Result<Self, BuildError> {
-        let ropes = (0..scene.ropes.len()).map(|i| ViewRope::build(&scene, i)).collect::<Result<_, _>>()?;
+        // the scenery is built once and shared by the scene's wrapping ropes
+        let scenery = if wrapping::wraps(&scene) { Some(Arc::new(wrapping::scenery(&scene)?)) } else { None };
+        let ropes =
+            (0..scene.ropes.len()).map(|i| ViewRope::build(&scene, i, scenery.as_ref())).collect::<Result<_, _>>()?;
         let schedule = ReelSchedule::new(&scene);
         Ok(Self { scene, schedule, ropes, frame: 0, paused: false, reel: 0.0, ops: OpCounts::default(), drag: None })
     }
@@ -465,6 +576,17 @@ impl Viewer {
         self.frame = self.frame.saturating_add(1);
     }
 
+    /// Wraps, unwraps and refusals so far over every wrapping rope; `None`
+    /// if no rope wraps.
+    #[must_use]
+    pub fn wrap_counts(&self) -> Option<(usize, usize, usize)> {
+        let logs: Vec<&[WrapLog]> = self.ropes.iter().filter_map(|r| r.0.wrap_log()).collect();
+        (!logs.is_empty()).then(|| {
+            let n = |k: WrapKind| logs.iter().map(|l| l.iter().filter(|e| e.kind == k).count()).sum();
+            (n(WrapKind::Wrapped), n(WrapKind::Unwrapped), n(WrapKind::Refused))
+        })
+    }
+
     /// The picture: the scene by [`render::draw`], with the viewer's
     /// labels, over a status strip of [`STRIP`] px.
     #[must_use]
@@ -477,8 +599,11 @@ impl Viewer {
         let y0 = i32::try_from(scene.height).unwrap_or(i32::MAX) + 4;
         let points: Vec<String> = self.ropes.iter().map(|r| r.points().to_string()).collect();
         let state = if self.paused { "PAUSED" } else { "running" };
-        let line1 =
+        let mut line1 =
             format!("frame {}  {state}  60 Hz  points {}  reel {:+.0} px/f", self.frame, points.join("/"), self.reel);
+        if let Some((w, u, refused)) = self.wrap_counts() {
+            line1 += &format!("  wraps {w} unwraps {u} refused {refused}");
+        }
         let o = &self.ops;
         let line2 = format!(
             "ops/frame: {} mul  {} div  {} sqrt  {} add  {} cmp  {} shift  {} lookup",
@@ -737,6 +862,57 @@ mod tests {
         w.mouse(Some(cells[2].to_px([10.0, 10.0])), true);
         w.tick();
         assert_eq!(w.snapshots()[2].a, [60.0, 130.0]);
+    }
+
+    /// A post, a hook to its left and a free end dragged once round it by
+    /// the mouse: the viewer wraps it (four corners, then the first again
+    /// on the way back under it), counts the wraps in the status strip, never
+    /// draws the rope inside the post, and unwraps it all when the end is
+    /// dragged back the way it came.
+    #[test]
+    fn dragging_an_end_round_a_post_wraps_and_unwraps_it() {
+        let src = r#"(
+            title: "drag round a post",
+            effects: [Constraint, Wrap],
+            view: (width: 400, height: 400, columns: 0, origin: (0.0, 0.0), extent: (200.0, 200.0)),
+            scenery: [Box(min: (90.0, 90.0), max: (110.0, 110.0))],
+            ropes: [(a: (pos: (0.0, 100.0), locked: true), b: (pos: (100.0, 160.0)), length: 1000.0)],
+        )"#;
+        let scene = scene::parse("drag.ron", src).unwrap();
+        let mut v = Viewer::new(scene).unwrap();
+        assert_eq!(v.wrap_counts(), Some((0, 0, 0)));
+        let (cells, _) = render::layout(&v.scene().view, 1);
+        let path = [[100.0, 160.0], [160.0, 160.0], [160.0, 40.0], [40.0, 40.0], [40.0, 160.0], [100.0, 160.0]];
+        let mut drag = |v: &mut Viewer, path: &[[f64; 2]]| {
+            for w in path.windows(2) {
+                for k in 1..=10 {
+                    let t = f64::from(k) / 10.0;
+                    let p = [w[0][0] + (w[1][0] - w[0][0]) * t, w[0][1] + (w[1][1] - w[0][1]) * t];
+                    v.mouse(Some(cells[0].to_px(p)), true);
+                    v.tick();
+                }
+            }
+        };
+        v.mouse(Some(cells[0].to_px(path[0])), true);
+        drag(&mut v, &path);
+        let (wraps, unwraps, refused) = v.wrap_counts().unwrap();
+        assert_eq!((wraps, unwraps, refused), (5, 0, 0), "once round: the four corners and the first again");
+        assert_eq!(v.snapshots()[0].points.len(), 5);
+        // the rope is drawn round the post, never across it
+        let c = v.render();
+        let inside = cells[0].to_px([92.0, 92.0]);
+        let far = cells[0].to_px([108.0, 108.0]);
+        for y in inside[1] as i64..far[1] as i64 {
+            for x in inside[0] as i64..far[0] as i64 {
+                assert_ne!(c.get(x, y), Some(render::rope_colour(0)), "rope drawn inside the post at ({x}, {y})");
+            }
+        }
+        // back the way it came: every wrap undone
+        let back: Vec<[f64; 2]> = path.iter().rev().copied().collect();
+        drag(&mut v, &back);
+        let (_, unwraps, _) = v.wrap_counts().unwrap();
+        assert_eq!(unwraps, 5);
+        assert!(v.snapshots()[0].points.is_empty());
     }
 
     #[test]

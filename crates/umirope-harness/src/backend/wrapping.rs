@@ -208,6 +208,7 @@ pub fn collision(c: CollisionSpec) -> EndCollision {
 
 /// A 16.16 core rope of metric `M` and reciprocal `R`, wrapping around the
 /// scene's scenery: what the harness runs for a rope of a scene that wraps.
+#[derive(Clone, Debug)]
 pub struct WrapSim<M: Metric, R: Recip> {
     rope: WrapRope<M, R, CAPACITY>,
     scenery: Arc<Scenery>,
@@ -248,6 +249,12 @@ impl<M: Metric, R: Recip> WrapSim<M, R> {
     #[must_use]
     pub fn wrap_rope(&self) -> &WrapRope<M, R, CAPACITY> {
         &self.rope
+    }
+
+    /// The wrapping rope, to change (an end put under a pointer, a solve
+    /// switched): its wrap state stays in lock-step with its points.
+    pub fn wrap_rope_mut(&mut self) -> &mut WrapRope<M, R, CAPACITY> {
+        &mut self.rope
     }
 
     fn carry(&mut self) {
