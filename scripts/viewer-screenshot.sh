@@ -80,8 +80,11 @@ mkdir -p "$(dirname "$out")"
 /usr/bin/import -display "$DISPLAY" -window "$wid" "$out"
 echo "viewer-screenshot: wrote $out"
 
-key Escape
-for _ in $(seq 50); do kill -0 "$viewer_pid" 2>/dev/null || break; sleep 0.1; done
+# ESC, again every 2 s under load (a press can land between two polls), for up to 20 s
+for attempt in $(seq 10); do
+  key Escape
+  for _ in $(seq 20); do kill -0 "$viewer_pid" 2>/dev/null || break 2; sleep 0.1; done
+done
 if kill -0 "$viewer_pid" 2>/dev/null; then
   echo "viewer-screenshot: ESC did not close the viewer" >&2
   exit 1

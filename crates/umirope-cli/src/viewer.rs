@@ -599,13 +599,10 @@ impl Viewer {
         let y0 = i32::try_from(scene.height).unwrap_or(i32::MAX) + 4;
         let points: Vec<String> = self.ropes.iter().map(|r| r.points().to_string()).collect();
         let state = if self.paused { "PAUSED" } else { "running" };
-        let mut line1 =
+        let line1 =
             format!("frame {}  {state}  60 Hz  points {}  reel {:+.0} px/f", self.frame, points.join("/"), self.reel);
-        if let Some((w, u, refused)) = self.wrap_counts() {
-            line1 += &format!("  wraps {w} unwraps {u} refused {refused}");
-        }
         let o = &self.ops;
-        let line2 = format!(
+        let counted = format!(
             "ops/frame: {} mul  {} div  {} sqrt  {} add  {} cmp  {} shift  {} lookup",
             o.muls(),
             o.div,
@@ -615,6 +612,11 @@ impl Viewer {
             o.shift,
             o.lookup
         );
+        // wrapping ropes run as 16.16 (uncounted): their strip line is the wrap log
+        let line2 = match self.wrap_counts() {
+            Some((w, u, refused)) => format!("wrapping: {w} wraps  {u} unwraps  {refused} refused"),
+            None => counted,
+        };
         let line3 = "ESC quit TAB reset SPACE pause . step B bouncy S spring M metric Up/Dn reel";
         c.text(4, y0, &line1, theme::TEXT);
         c.text(4, y0 + 10, &line2, theme::DIM);
@@ -674,7 +676,9 @@ fn run(args: &ViewArgs, out: &mut dyn Write) -> Result<(), String> {
     ];
     let mut due = Instant::now();
     let mut canvas = first;
-    while win.is_open() && !win.is_key_down(Key::Escape) {
+    // ESC as a press, not a held key: a short press between two polls of a
+    // busy frame still quits
+    while win.is_open() && !win.is_key_down(Key::Escape) && !win.is_key_pressed(Key::Escape, KeyRepeat::No) {
         for (k, input) in keys {
             if win.is_key_pressed(k, KeyRepeat::No) {
                 v.input(input);
@@ -883,7 +887,7 @@ mod tests {
         assert_eq!(v.wrap_counts(), Some((0, 0, 0)));
         let (cells, _) = render::layout(&v.scene().view, 1);
         let path = [[100.0, 160.0], [160.0, 160.0], [160.0, 40.0], [40.0, 40.0], [40.0, 160.0], [100.0, 160.0]];
-        let mut drag = |v: &mut Viewer, path: &[[f64; 2]]| {
+        let drag = |v: &mut Viewer, path: &[[f64; 2]]| {
             for w in path.windows(2) {
                 for k in 1..=10 {
                     let t = f64::from(k) / 10.0;
