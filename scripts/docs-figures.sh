@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Regenerates every measured figure the docs link to, under docs/report/:
+#
+#   scripts/docs-figures.sh            (all of it: several minutes)
+#
+# - report.md, run-*.json, pareto-*.svg, amplitude.svg: `umirope report`
+# - ops.md: `cargo bench --bench ops` (operations counted by running the code)
+# - instructions.md: `scripts/instructions.sh` (callgrind, load-proof)
+# - criterion.md: `cargo bench --bench step --bench wrap`, summarised
+#
+# Nothing in docs/ is typed by hand: rerun this and commit what it writes.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=docs/report
+mkdir -p "$out"
+rm -f "$out"/run-*.json
+cargo run --release -- report --out "$out"
+cargo bench --bench ops > "$out/ops.md"
+bash scripts/instructions.sh > "$out/instructions.md"
+cargo bench --bench step --bench wrap -- --warm-up-time 1 --measurement-time 3
+python3 scripts/criterion-summary.py target/criterion > "$out/criterion.md"
+echo "docs-figures: wrote $out"
