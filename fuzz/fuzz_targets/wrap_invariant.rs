@@ -1,33 +1,41 @@
-//! Random scenery and random end motion on a wrapping 16.16 rope: after
-//! every frame no rope segment crosses the inside of any shape (exactly,
-//! [`Scenery::intersects_segment_exact`]), the wrap state is in lock-step
-//! with the points, every wrap point sits on its corner, and the cached
-//! interior length is exact. Nothing panics.
+//! Random scenery and random end motion on a wrapping 16.16 rope, on both
+//! sceneries — the parry one and the core's no_std array scenery over the
+//! same shapes: after every frame no rope segment crosses the inside of any
+//! shape (exactly), the wrap state is in lock-step with the points, every
+//! wrap point sits on its corner, and the cached interior length is exact.
+//! Nothing panics.
 //!
-//! The end motion is a free end under gravity with end collision, kicked by
-//! random impulses, or a locked hand carried to random places along paths
-//! that do not pass through scenery (a carried end is not collided: a path
-//! through a solid would be an invalid input, not a wrap failure).
+//! The shapes: up to 32 boxes, convex polygons (3 to 6 vertices, on a
+//! circle) and walls, off the whole-pixel grid, in a 1024 px world. The
+//! ends: one or both free (under gravity, kicked at random) or a locked
+//! hand carried along paths that do not pass through scenery; end
+//! collision Stop, Slide or Stick. A refused wrap (a full deque) lets a
+//! rope cross a corner by design: after one, the run goes on and keeps the
+//! bookkeeping checks, not the crossing check.
 #![no_main]
 
 use arbitrary::Arbitrary;
 use libfuzzer_sys::fuzz_target;
+use umirope::wrap::{ArrayScenery, Buffers, Corner, Polyline, Rect, SceneryQuery, Shapes};
 use umirope::{Config, End, Fx, FxRope, Magnitude, Metric, NoOps, Side, Solve, Vec2};
 use umirope_wrap::{EndCollision, Event, Scenery, Shape, WrapRope};
 
 #[derive(Arbitrary, Debug, Clone, Copy)]
 enum ShapeIn {
+    /// x, y, w, h (px / 4 and px).
     Box(u8, u8, u8, u8),
-    Tri(u8, u8, u8, u8, u8, u8),
+    /// centre x, y, radius, vertices (3..=6), turn (1/256 of a circle).
+    Poly(u8, u8, u8, u8, u8),
+    /// a wall through two or three points.
     Wall(u8, u8, u8, u8, Option<(u8, u8)>),
 }
 
 #[derive(Arbitrary, Debug, Clone, Copy)]
 enum Motion {
-    /// Let the free end swing.
+    /// Let the free ends swing.
     Swing,
-    /// Add this velocity (1/16 px/frame) to the free end.
-    Kick(i8, i8),
+    /// Add this velocity (1/16 px/frame) to a free end.
+    Kick(bool, i8, i8),
     /// Carry the hand (end B, locked) by this much (1/4 px).
     Carry(i8, i8),
 }
@@ -37,30 +45,50 @@ struct Input {
     shapes: Vec<ShapeIn>,
     hook: (u8, u8),
     bob: (u8, u8),
-    /// Sub-pixel offsets of the ends (raw 16.16 fraction bits).
+    /// Sub-pixel offsets: of the ends, and of the scenery (raw 16.16 bits).
     frac: (u16, u16),
-    stop: bool,
+    shape_frac: u16,
+    /// 0 Stop, 1 Slide, 2 Stick.
+    collision: u8,
     bouncy: bool,
     hand: bool,
+    /// End A free too.
+    both_free: bool,
     motion: Vec<Motion>,
 }
 
-fn p(x: u8, y: u8) -> Vec2<Fx> {
-    // a 256 × 256 px world, shapes on whole px
-    Vec2::from_ints(i32::from(x), i32::from(y))
+/// World px: 4 px a step of the input, plus a sub-pixel offset.
+fn p(x: u8, y: u8, frac: i32) -> Vec2<Fx> {
+    let c = |v: u8| Fx::from_bits((i32::from(v) << 18) + frac);
+    Vec2::new(c(x), c(y))
 }
 
-fn shape(s: ShapeIn) -> Shape {
+fn shape(s: ShapeIn, frac: i32) -> Shape {
     match s {
         ShapeIn::Box(x, y, w, h) => {
-            let (x0, y0) = (i32::from(x), i32::from(y));
-            Shape::rect(x0, y0, x0 + 1 + i32::from(w % 64), y0 + 1 + i32::from(h % 64))
+            let min = p(x, y, frac);
+            let size = |v: u8| Fx::from_int(1 + i32::from(v % 96));
+            Shape::Box { min, max: Vec2::new(min.x + size(w), min.y + size(h)) }
         }
-        ShapeIn::Tri(a, b, c, d, e, f) => Shape::Convex(vec![p(a, b), p(c, d), p(e, f)]),
+        ShapeIn::Poly(x, y, r, n, turn) => {
+            // a polygon on a circle: convex for any radius of a few px and up
+            let c = p(x, y, frac);
+            let r = 4.0 + f64::from(r % 64);
+            let n = 3 + usize::from(n % 4);
+            let t0 = f64::from(turn) / 256.0 * std::f64::consts::TAU;
+            let v = (0..n)
+                .map(|k| {
+                    let a = t0 + std::f64::consts::TAU * k as f64 / n as f64;
+                    let d = |x: f64| Fx::from_bits((x * 65536.0).round() as i32);
+                    Vec2::new(c.x + d(r * a.cos()), c.y + d(r * a.sin()))
+                })
+                .collect();
+            Shape::Convex(v)
+        }
         ShapeIn::Wall(a, b, c, d, more) => {
-            let mut v = vec![p(a, b), p(c, d)];
+            let mut v = vec![p(a, b, frac), p(c, d, frac)];
             if let Some((e, f)) = more {
-                v.push(p(e, f));
+                v.push(p(e, f, frac));
             }
             Shape::Polyline { points: v, closed: false }
         }
@@ -69,37 +97,97 @@ fn shape(s: ShapeIn) -> Shape {
 
 type Rope = WrapRope<Magnitude, umirope::Lut<256, 1>, 32>;
 
-fn check(scenery: &Scenery, r: &Rope) {
+/// What both sceneries must answer alike for the checks.
+trait Check: SceneryQuery {
+    fn crosses(&self, a: Vec2<Fx>, b: Vec2<Fx>) -> bool;
+    fn corner_at(&self, id: umirope::wrap::CornerId) -> Option<Vec2<Fx>>;
+}
+
+impl Check for Scenery {
+    fn crosses(&self, a: Vec2<Fx>, b: Vec2<Fx>) -> bool {
+        self.intersects_segment_exact(a, b)
+    }
+    fn corner_at(&self, id: umirope::wrap::CornerId) -> Option<Vec2<Fx>> {
+        self.corner(id).map(|c| c.pos)
+    }
+}
+
+impl Check for ArrayScenery<'_> {
+    fn crosses(&self, a: Vec2<Fx>, b: Vec2<Fx>) -> bool {
+        self.intersects_segment_exact(a, b)
+    }
+    fn corner_at(&self, id: umirope::wrap::CornerId) -> Option<Vec2<Fx>> {
+        self.corner(id).map(|c| c.pos)
+    }
+}
+
+fn check(scenery: &impl Check, r: &Rope, crossing: bool) {
     let rope = r.rope();
     assert_eq!(r.wraps().len(), rope.points().len(), "lock-step");
     for (w, q) in r.wraps().iter().zip(rope.points().iter()) {
-        if let Some(c) = scenery.corner(w.corner) {
-            assert_eq!(c.pos, q, "a wrap point off its corner");
+        if let Some(c) = scenery.corner_at(w.corner) {
+            assert_eq!(c, q, "a wrap point off its corner");
         }
     }
     let pts: Vec<_> = rope.points().iter().collect();
     let sum = pts.windows(2).fold(Fx::ZERO, |s, w| s + Magnitude::length(w[1] - w[0], &mut NoOps));
     assert_eq!(sum, rope.interior_length(), "cached interior length");
+    if !crossing {
+        return;
+    }
     let mut line = vec![rope.a().pos];
     line.extend(pts.iter().copied());
     line.push(rope.b().pos);
     for w in line.windows(2) {
-        assert!(
-            !scenery.intersects_segment_exact(w[0], w[1]),
-            "segment {:?} → {:?} crosses the scenery: {line:?}",
-            w[0],
-            w[1]
-        );
+        assert!(!scenery.crosses(w[0], w[1]), "segment {:?} → {:?} crosses the scenery: {line:?}", w[0], w[1]);
+    }
+}
+
+/// Runs the input's motion on `scenery`.
+fn run(input: &Input, scenery: &impl Check, rope: Rope) {
+    let mut rope = rope;
+    let mut crossing = true;
+    check(scenery, &rope, crossing);
+    for &m in input.motion.iter().take(400) {
+        match m {
+            Motion::Swing => {}
+            Motion::Kick(a_side, x, y) => {
+                let side = if a_side { Side::A } else { Side::B };
+                let end = *rope.rope().end(side);
+                if !end.locked {
+                    let kick = Vec2::new(Fx::from_bits(i32::from(x) << 12), Fx::from_bits(i32::from(y) << 12));
+                    let _ = rope.set_end(side, End { prev: end.prev - kick, ..end });
+                }
+            }
+            Motion::Carry(x, y) => {
+                let end = *rope.rope().end(Side::B);
+                if end.locked && input.hand {
+                    let step = Vec2::new(Fx::from_bits(i32::from(x) << 14), Fx::from_bits(i32::from(y) << 14));
+                    let to = end.pos + step;
+                    let pivot = rope.rope().points().iter().last().unwrap_or(rope.rope().a().pos);
+                    let clear = !scenery.crosses(end.pos, to) && !scenery.blocks_path(pivot, end.pos, to) && to != pivot;
+                    if clear {
+                        let _ = rope.set_end(Side::B, End::locked(to));
+                    }
+                }
+            }
+        }
+        let mut refused = false;
+        rope.step(scenery, |e| refused |= matches!(e, Event::Refused { .. } | Event::Budget { .. }));
+        // a refused wrap may leave the rope across a corner, by design
+        crossing &= !refused;
+        check(scenery, &rope, crossing);
     }
 }
 
 fuzz_target!(|input: Input| {
-    let shapes: Vec<Shape> = input.shapes.iter().take(8).map(|&s| shape(s)).collect();
-    let Ok(scenery) = Scenery::new(shapes) else { return };
-    let hook = p(input.hook.0, input.hook.1);
+    let frac = i32::from(input.shape_frac);
+    let shapes: Vec<Shape> = input.shapes.iter().take(32).map(|&s| shape(s, frac)).collect();
+    let Ok(parry) = Scenery::new(shapes.clone()) else { return };
     let off = Vec2::new(Fx::from_bits(i32::from(input.frac.0)), Fx::from_bits(i32::from(input.frac.1)));
-    let bob = p(input.bob.0, input.bob.1) + off;
-    if hook == bob || scenery.intersects_segment_exact(hook, bob) || scenery.intersects_segment_exact(bob, bob) {
+    let hook = p(input.hook.0, input.hook.1, 0);
+    let bob = p(input.bob.0, input.bob.1, 0) + off;
+    if hook == bob || parry.crosses(hook, bob) || parry.strictly_contains(hook) || parry.strictly_contains(bob) {
         return;
     }
     let mut cfg = Config::rigid().with_gravity(Vec2::new(Fx::ZERO, Fx::from_bits(1 << 14)));
@@ -107,38 +195,35 @@ fuzz_target!(|input: Input| {
         cfg = cfg.with_solve(Solve::Fraction(Fx::from_bits(1 << 14)));
     }
     let len = Magnitude::length(bob - hook, &mut NoOps);
+    let a = if input.both_free && !input.hand { End::free(hook) } else { End::locked(hook) };
     let b = if input.hand { End::locked(bob) } else { End::free(bob) };
-    let Ok(rope) = FxRope::<32>::new(End::locked(hook), b, len.max(Fx::ONE), cfg) else { return };
-    let mode = if input.stop { EndCollision::Stop } else { EndCollision::Slide };
-    let mut rope: Rope = WrapRope::new(rope).with_end_collision(Some(mode));
-    check(&scenery, &rope);
-    for &m in input.motion.iter().take(400) {
-        let end = *rope.rope().end(Side::B);
-        match m {
-            Motion::Swing => {}
-            Motion::Kick(x, y) if !end.locked => {
-                let kick = Vec2::new(Fx::from_bits(i32::from(x) << 12), Fx::from_bits(i32::from(y) << 12));
-                let _ = rope.set_end(Side::B, End { prev: end.prev - kick, ..end });
-            }
-            Motion::Carry(x, y) if end.locked => {
-                let step = Vec2::new(Fx::from_bits(i32::from(x) << 14), Fx::from_bits(i32::from(y) << 14));
-                let to = end.pos + step;
-                let pivot = rope.rope().points().iter().last().unwrap_or(rope.rope().a().pos);
-                let clear = !scenery.intersects_segment_exact(end.pos, to)
-                    && !scenery.blocks_end_path(pivot, end.pos, to)
-                    && to != pivot;
-                if clear {
-                    let _ = rope.set_end(Side::B, End::locked(to));
-                }
-            }
-            _ => {}
-        }
-        let mut refused = false;
-        rope.step(&scenery, |e| refused |= matches!(e, Event::Refused { .. } | Event::Budget { .. }));
-        if refused {
-            // a refused wrap may leave the rope across a corner, by design
-            return;
-        }
-        check(&scenery, &rope);
-    }
+    let Ok(core) = FxRope::<32>::new(a, b, len.max(Fx::ONE), cfg) else { return };
+    let mode = match input.collision % 3 {
+        0 => EndCollision::Stop,
+        1 => EndCollision::Slide,
+        _ => EndCollision::Stick,
+    };
+    let Ok(rope) = WrapRope::try_new(core) else { return };
+    let rope: Rope = rope.with_end_collision(Some(mode));
+    run(&input, &parry, rope);
+
+    // the same shapes on the core's array scenery, in its order (boxes,
+    // polygons, walls)
+    let boxes: Vec<Rect> =
+        shapes.iter().filter_map(|s| if let Shape::Box { min, max } = s { Some(Rect { min: *min, max: *max }) } else { None }).collect();
+    let polys: Vec<&[Vec2<Fx>]> =
+        shapes.iter().filter_map(|s| if let Shape::Convex(p) = s { Some(p.as_slice()) } else { None }).collect();
+    let lines: Vec<Polyline<'_>> = shapes
+        .iter()
+        .filter_map(|s| if let Shape::Polyline { points, closed } = s { Some(Polyline { points, closed: *closed }) } else { None })
+        .collect();
+    let s = Shapes { boxes: &boxes, polygons: &polys, polylines: &lines };
+    let cell_log2 = 5;
+    let Ok(sizes) = ArrayScenery::sizes(&s, cell_log2) else { return };
+    let mut corners = vec![Corner::default(); sizes.corners];
+    let mut cells = vec![0u32; sizes.cells];
+    let mut entries = vec![0u32; sizes.entries];
+    let buffers = Buffers { corners: &mut corners, cells: &mut cells, entries: &mut entries };
+    let Ok(array) = ArrayScenery::new(s, buffers, cell_log2) else { return };
+    run(&input, &array, rope);
 });
