@@ -64,12 +64,18 @@
 //!   not leave a free end inside a solid (it is moved out by at most two
 //!   ulps).
 //!
-//! Measured: the invariant's long run, 150,000 random swings (105,558
-//! valid) × 300 frames, about 273,000 wraps, **0 failures** in 41 s on two
-//! cores (`UMIROPE_SWINGS=150000 cargo test --release -p umirope-wrap
-//! --test invariant -- --ignored --nocapture`); the out-and-back property
-//! at 300,000 random cases, 0 failures.
+//! - with end collision on, the solve may not carry a free end into a
+//!   solid or across a wall: the exact `Stop` leaves an end at the farthest
+//!   clear point of its path, which can be a fraction of an ulp from a
+//!   wall, and the solve's rounding would otherwise step it over
+//!   ([`umirope::wrap::collide::settle`]).
 //!
+//! Measured: the invariant's long run, 150,000 random swings (105,558
+//! valid) × 300 frames, once on this scenery with its own `Stop` and
+//! `Slide` and once on both sceneries with the core's exact rule, 558,341
+//! wraps, **0 failures** in 88 s (`UMIROPE_SWINGS=150000 cargo test
+//! --release -p umirope-wrap --test invariant -- --ignored --nocapture`).
+
 //! # Cost
 //!
 //! A rope with an empty [`Scenery`] pays one branch per frame; a rope that

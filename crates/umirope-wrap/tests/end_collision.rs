@@ -6,7 +6,7 @@
 mod common;
 
 use umirope::wrap::{ArrayScenery, ArraySceneryError, Buffers, Corner, Rect, Shapes, substeps_refused};
-use umirope::{Config, End, Fx, FxRope, Side, Vec2, fx};
+use umirope::{Config, End, Fx, FxRope, Side, Solve, Vec2, fx};
 use umirope_wrap::{EndCollision, Event, Exact, Scenery, SceneryQuery, Shape, WrapRope};
 
 type Rope = WrapRope<umirope::Magnitude, umirope::Lut<256, 1>, 8>;
@@ -151,6 +151,41 @@ fn stick_hooks_a_thrown_lure_onto_a_ceiling_and_the_thrower_swings_on_it() {
         let a = r.rope().a().pos;
         assert!(a.y > fx!(100), "hangs below the hook: {a:?}");
         assert!(a.x != fx!(100), "and swings: {a:?}");
+    })
+    .unwrap();
+}
+
+#[test]
+fn regression_the_solve_pulls_a_resting_end_across_a_wall() {
+    // found by the invariant's long run (swing 1055): a bouncy rope's end,
+    // stopped by the exact rule 0.07 ulp short of a wall (the farthest
+    // clear point of its path), was pulled across the wall's line by the
+    // rounding of the solve's step toward the hook, and its segment then
+    // crossed the wall. The state of the frame before, rebuilt
+    let wall = [Shape::polyline(&[(66, 72), (45, 150), (68, 68)], false)];
+    let scenery = Scenery::new(wall.to_vec()).unwrap();
+    let hook = p(81, 4);
+    let pos = Vec2::new(Fx::from_bits(0x3f_f9bb), Fx::from_bits(0x4f_8500));
+    let prev = Vec2::new(Fx::from_bits(0x3f_f9ba), Fx::from_bits(0x4f_8503));
+    let cfg = Config::rigid().with_gravity(Vec2::new(fx!(0), fx!(0.25))).with_solve(Solve::Fraction(fx!(0.2)));
+    let len = common::scenes::distance(hook, p(13, 41));
+    let rope = FxRope::<8>::new(End::locked(hook), End { pos, prev, locked: false }, len, cfg).unwrap();
+    // the wall's line through (66, 72) and (45, 150): the hook's side is positive
+    let side = |q: Vec2<Fx>| umirope_wrap::orient::cross_sign(p(45, 150) - p(66, 72), q - p(66, 72));
+    assert_eq!((side(hook), side(pos)), (1, 1));
+    common::with_array(&wall, 4, |array| {
+        for mode in [EndCollision::Stop, EndCollision::Slide] {
+            let mut on_array = WrapRope::try_new(rope).unwrap().with_end_collision(Some(mode));
+            let mut on_parry = on_array;
+            for _ in 0..20 {
+                on_array.step(array, |_| {});
+                on_parry.step(&Exact(&scenery), |_| {});
+                assert_eq!(on_array, on_parry);
+                let b = on_array.rope().b().pos;
+                assert_eq!(side(b), 1, "{mode:?}: the end went onto or across the wall: {b:?}");
+                assert!(!scenery.intersects_segment_exact(hook, b), "{mode:?}: the segment crosses the wall");
+            }
+        }
     })
     .unwrap();
 }

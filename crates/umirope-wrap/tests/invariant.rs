@@ -1,30 +1,42 @@
 //! Test 1 of the issue: after every frame, no rope segment crosses the
-//! inside of any shape — checked twice, with parry against the segments
+//! inside of any shape — checked with parry against the segments
 //! ([`Scenery::intersects_segment`], 1e-6 px of tolerance) and exactly on
 //! the 16.16 coordinates ([`Scenery::intersects_segment_exact`], which also
-//! sees a rope run straight through a wall's vertex) — the wrap state is in
-//! lock-step with the points and the cached interior length is exact.
+//! sees a rope run straight through a wall's vertex, and the array
+//! scenery's own exact test) — the wrap state is in lock-step with the
+//! points and the cached interior length is exact. Each swing runs on the
+//! parry scenery with its own `Stop` and `Slide`, and on both sceneries with
+//! the core's exact end collision, which must agree event for event.
 //!
-//! `PROPTEST_CASES` sets the number of random swings (CI: 2000). The long
-//! run is `long_run_100k_swings` (ignored by default); `UMIROPE_SWINGS_FROM`
-//! replays one swing of it (the swings before it are drawn, not run):
+//! `PROPTEST_CASES` sets the number of valid random swings each property
+//! runs (CI: 2000; a degenerate swing is rejected and redrawn, and the
+//! valid ones are counted). The long run is `long_run_100k_swings`
+//! (ignored by default); `UMIROPE_SWINGS_FROM` replays one swing of it (the
+//! swings before it are drawn, not run):
 //!
 //! ```text
 //! UMIROPE_SWINGS=150000 cargo test --release -p umirope-wrap --test invariant -- --ignored --nocapture
 //! ```
 //!
-//! Measured (2 cores, release): 150,000 swings, 105,558 of them valid (the
-//! rest start inside a shape or with the line through one), 300 frames
-//! each: about 273,000 wraps and **0 failures**, in 41 s. The two failures
-//! the first long run found (swings 102225 and 107854) were an end landing
-//! exactly on a box's surface and then moving in, which parry's ray cast
-//! does not report (now decided exactly, `collide`), and a start state
-//! with the line straight through a wall's vertex, wall on both sides
-//! (now seen by the checks, so rejected as invalid).
+//! Measured (release): 150,000 swings, 105,558 of them valid (the rest
+//! start inside a shape or with the line through one), 300 frames each:
+//! 558,341 wraps (the parry run's and the exact runs') and **0 failures**, in 88 s. The
+//! failures the long runs found: an end landing exactly on a box's surface
+//! and then moving in, which parry's ray cast does not report (now decided
+//! exactly, `collide`); a start state with the line straight through a
+//! wall's vertex, wall on both sides (now seen by the checks, so rejected
+//! as invalid); and, with the exact end collision, an end stopped a
+//! fraction of an ulp short of a wall and then pulled across it by the
+//! rounding of the solve (10 of 21,030 valid swings; now kept out by
+//! `umirope::wrap::collide::settle`,
+//! `regression_the_solve_pulls_a_resting_end_across_a_wall`).
 
 mod common;
 
+use std::cell::Cell;
+
 use proptest::prelude::*;
+use proptest::test_runner::{FileFailurePersistence, TestCaseError, TestRunner};
 use umirope::{Config, End, Fx, FxRope, Solve, Vec2, fx};
 use umirope_wrap::{EndCollision, Event, Exact, Scenery, Shape, WrapRope};
 
@@ -105,10 +117,11 @@ fn rope_for(s: &Swing, scenery: &Scenery) -> Option<WrapRope<umirope::Magnitude,
 
 const FRAMES: u32 = 300;
 
-/// Runs one swing; `Err` names the frame and the broken invariant.
-/// Returns the number of wrap events.
-fn run(s: &Swing) -> Result<usize, String> {
-    let Some((scenery, mut rope)) = build(s) else { return Ok(0) };
+/// Runs one swing on the parry scenery (its own `Stop` and `Slide`): `Err`
+/// names the frame and the broken invariant; `Ok(None)` if the swing is
+/// degenerate ([`build`]), else the number of wrap events.
+fn run(s: &Swing) -> Result<Option<usize>, String> {
+    let Some((scenery, mut rope)) = build(s) else { return Ok(None) };
     common::check(&scenery, &rope).map_err(|e| format!("frame 0: {e}"))?;
     let mut wraps = 0;
     for f in 1..=FRAMES {
@@ -123,18 +136,19 @@ fn run(s: &Swing) -> Result<usize, String> {
         }
         common::check(&scenery, &rope).map_err(|e| format!("frame {f}: {e}"))?;
     }
-    Ok(wraps)
+    Ok(Some(wraps))
 }
 
 /// Runs one swing on the core's array scenery and on the parry scenery
 /// with the core's exact end collision ([`Exact`]), shapes in the array's
 /// order: the same events and the same rope after every frame, and the
-/// invariant on the array run (the segment checks only if `segments`).
-/// Returns the number of wrap events.
-fn run_both(s: &Swing, segments: bool) -> Result<usize, String> {
+/// whole invariant (no segment through a solid, checked with parry, exactly
+/// on the parry shapes and exactly on the array's) after every frame.
+/// `Ok(None)` if the swing is degenerate, else the number of wrap events.
+fn run_both(s: &Swing) -> Result<Option<usize>, String> {
     let shapes = common::array_order(&shapes(s));
-    let Ok(parry) = Scenery::new(shapes.clone()) else { return Ok(0) };
-    let Some(start) = rope_for(s, &parry) else { return Ok(0) };
+    let Ok(parry) = Scenery::new(shapes.clone()) else { return Ok(None) };
+    let Some(start) = rope_for(s, &parry) else { return Ok(None) };
     let run = common::with_array(&shapes, 4, |array| {
         let (mut on_parry, mut on_array) = (start, start);
         let mut wraps = 0;
@@ -149,23 +163,14 @@ fn run_both(s: &Swing, segments: bool) -> Result<usize, String> {
                 return Err(format!("frame {f}: {e:?}"));
             }
             wraps += ea.iter().filter(|e| matches!(e, Event::Wrapped { .. })).count();
-            // KNOWN DEFECT (open): with the core's exact end collision an end
-            // comes to rest exactly on a face, and about 1 valid swing in 2,000
-            // then has a segment cross a solid (the long run: 10 of 21,030 valid
-            // swings at UMIROPE_SWINGS=30000). The long run checks it; the
-            // property test checks the bookkeeping only, so CI does not flake.
-            if segments {
-                common::check(&parry, &on_array).map_err(|e| format!("frame {f} (array): {e}"))?;
-                for (i, w) in common::polyline(&on_array).windows(2).enumerate() {
-                    if array.intersects_segment_exact(w[0], w[1]) {
-                        return Err(format!("frame {f}: segment {i} crosses the array scenery"));
-                    }
+            common::check(&parry, &on_array).map_err(|e| format!("frame {f} (array): {e}"))?;
+            for (i, w) in common::polyline(&on_array).windows(2).enumerate() {
+                if array.intersects_segment_exact(w[0], w[1]) {
+                    return Err(format!("frame {f}: segment {i} crosses the array scenery"));
                 }
-            } else {
-                common::check_state(&parry, &on_array).map_err(|e| format!("frame {f} (array): {e}"))?;
             }
         }
-        Ok(wraps)
+        Ok(Some(wraps))
     });
     run.unwrap_or_else(|| Err("the array scenery rejected shapes parry accepted".into()))
 }
@@ -183,24 +188,50 @@ fn swing() -> impl Strategy<Value = Swing> {
         .prop_map(|(cells, hook, bob, vel, stop, bouncy)| Swing { cells, hook, bob, vel, stop, bouncy })
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig::default())]
-
-    #[test]
-    fn no_segment_crosses_the_scenery(s in swing()) {
-        if let Err(e) = run(&s) {
-            prop_assert!(false, "{e}\n{s:?}");
-        }
+/// Runs `PROPTEST_CASES` (default 256) valid random swings through `one`
+/// and counts them: a degenerate swing is rejected (`prop_assume!`) and
+/// replaced by a new one, never passed as a success. Failures persist to
+/// `invariant.proptest-regressions`, replayed first.
+fn property(one: fn(&Swing) -> Result<Option<usize>, String>) {
+    let defaults = ProptestConfig::default();
+    // about 30% of the random swings are degenerate: room for 4 rejects a case
+    let config = ProptestConfig {
+        source_file: Some(file!()),
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        max_global_rejects: defaults.cases.saturating_mul(4).max(defaults.max_global_rejects),
+        ..defaults
+    };
+    let cases = config.cases;
+    let (valid, wraps) = (Cell::new(0u32), Cell::new(0usize));
+    let mut runner = TestRunner::new(config);
+    let result = runner.run(&swing(), |s| {
+        let outcome = one(&s).map_err(TestCaseError::fail)?;
+        prop_assume!(outcome.is_some(), "a degenerate swing");
+        let w = outcome.unwrap_or_default();
+        valid.set(valid.get() + 1);
+        wraps.set(wraps.get() + w);
+        Ok(())
+    });
+    if let Err(e) = result {
+        panic!("{e}\n{runner}");
     }
+    // proptest counts the passing cases it drew (the persisted failures run
+    // first, on top); ours says each of them ran a valid swing to the end
+    assert!(valid.get() >= cases, "{} valid swings run, {cases} asked for", valid.get());
+    assert!(wraps.get() >= valid.get() as usize, "{} wraps in {} swings", wraps.get(), valid.get());
+    println!("{} valid swings, {} wraps", valid.get(), wraps.get());
+}
 
-    /// The same random swings give the same events on both sceneries
-    /// (and the invariant holds on the array scenery).
-    #[test]
-    fn same_events_on_both_sceneries(s in swing()) {
-        if let Err(e) = run_both(&s, false) {
-            prop_assert!(false, "{e}\n{s:?}");
-        }
-    }
+#[test]
+fn no_segment_crosses_the_scenery() {
+    property(run);
+}
+
+/// The same random swings give the same events on both sceneries, and no
+/// segment crosses a solid with the core's exact end collision.
+#[test]
+fn same_events_on_both_sceneries_and_no_segment_crosses() {
+    property(run_both);
 }
 
 /// A small deterministic generator for the long run (xorshift64*).
@@ -244,17 +275,19 @@ fn long_run_100k_swings() {
     // UMIROPE_SWINGS_FROM: draw the swings before it but do not run them (to replay one)
     let from = var("UMIROPE_SWINGS_FROM").unwrap_or(0);
     let mut rng = Rng(0x005E_ED0F_0BE5);
-    let (mut built, mut wraps, mut failures) = (0u64, 0usize, 0u64);
+    let (mut built, mut both, mut wraps, mut failures) = (0u64, 0u64, 0usize, 0u64);
+    let clock = std::time::Instant::now();
     for i in 0..n {
         let s = random_swing(&mut rng);
         if i < from {
             continue;
         }
-        if build(&s).is_some() {
-            built += 1;
-        }
-        match run(&s).and_then(|w| run_both(&s, true).map(|v| w + v)) {
-            Ok(w) => wraps += w,
+        match run(&s).and_then(|w| run_both(&s).map(|v| (w, v))) {
+            Ok((w, v)) => {
+                built += u64::from(w.is_some());
+                both += u64::from(v.is_some());
+                wraps += w.unwrap_or(0) + v.unwrap_or(0);
+            }
             Err(e) => {
                 failures += 1;
                 if failures <= 5 {
@@ -263,6 +296,10 @@ fn long_run_100k_swings() {
             }
         }
     }
-    println!("{n} swings ({built} valid, {FRAMES} frames each): {wraps} wraps, {failures} failures");
+    println!(
+        "{n} swings ({built} valid on parry, {both} on both sceneries, {FRAMES} frames each): {wraps} wraps, \
+         {failures} failures, {:.1} s",
+        clock.elapsed().as_secs_f64()
+    );
     assert_eq!(failures, 0);
 }

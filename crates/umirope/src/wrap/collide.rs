@@ -26,6 +26,12 @@
 //! face's line is clear, so the end moves on, where a ray cast from the
 //! boundary would report a hit at 0 and freeze it.
 //!
+//! After the solve ([`settle`]): the solve moves an end along its segment,
+//! and its rounding may not carry the end into a solid or across a wall —
+//! the farthest clear point of a path can lie a fraction of an ulp from a
+//! wall, and a step of the rounded `d·(share/|d|)` toward the pivot can
+//! land across it.
+//!
 //! No divide: the unit direction comes from the exact square root and the
 //! reciprocal table (`Lut<256, 1>`), a bisection step is a shift.
 
@@ -154,6 +160,53 @@ fn outside(face: &Face, inward: i32, target: P) -> P {
         k <<= 1;
     }
     target
+}
+
+/// Where the solve may leave a free end it moved `before → pos` (on a
+/// rope whose segment runs to `pivot`, `before` clear): `pos` if that
+/// motion is clear ([`SceneryQuery::blocks_path`]), else the nearest
+/// point to it that is.
+///
+/// The solve moves an end along its segment, which is clear of the
+/// scenery, so only its rounding (an ulp or so across the segment) can
+/// block it, and only where the end rests on or within an ulp of a
+/// surface — which the exact `Stop` and `Slide` leave it at, the farthest
+/// clear point of its path:
+///
+/// - an end strictly inside a solid (an end sliding along an edge, its
+///   segment lying on that edge) takes the nearest 16.16 point, of those
+///   within 2 ulps in a fixed order, that is not strictly inside, or
+///   failing that `before`;
+/// - a motion still blocked — across a wall's line (a wall has no
+///   inside), or through a sliver of a solid — stops at its farthest clear
+///   point, by the bisection of [`resolve`].
+///
+/// Without the second rule an end resting a fraction of an ulp from a
+/// wall would be pulled across it, and its segment would cross the wall
+/// (`regression_the_solve_pulls_a_resting_end_across_a_wall`). Exact.
+pub fn settle<S: SceneryQuery + ?Sized>(scenery: &S, pivot: P, before: P, pos: P) -> P {
+    if pos == before || !scenery.blocks_path(pivot, before, pos) {
+        return pos;
+    }
+    let mut pos = pos;
+    if scenery.strictly_contains(pos) {
+        let ulp = |k: i32| Fx::from_bits(k);
+        let mut best: Option<(i32, P)> = None;
+        for dy in -2..=2 {
+            for dx in -2..=2 {
+                let q = Vec2::new(pos.x.saturating_add(ulp(dx)), pos.y.saturating_add(ulp(dy)));
+                let dist = dx * dx + dy * dy;
+                if best.is_none_or(|(b, _)| dist < b) && !scenery.strictly_contains(q) {
+                    best = Some((dist, q));
+                }
+            }
+        }
+        pos = best.map_or(before, |(_, q)| q);
+    }
+    if pos == before || !scenery.blocks_path(pivot, before, pos) {
+        return pos;
+    }
+    clear_until(scenery, pivot, before, pos).0
 }
 
 fn clamp(p: P) -> P {

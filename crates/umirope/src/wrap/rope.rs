@@ -58,7 +58,7 @@
 //! B's runs with A where it is now: the segment moves first at one end,
 //! then at the other, which sweeps the same final configuration.
 
-use super::collide::EndCollision;
+use super::collide::{self, EndCollision};
 use super::corner::{Corner, CornerId};
 use super::orient::{P, cross_sign, dot_sign, sign};
 use super::query::SceneryQuery;
@@ -347,30 +347,23 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         self.last = [self.rope.a().pos, self.rope.b().pos];
     }
 
-    /// With end collision on, the solve may not leave a free end inside a
-    /// solid. It moves the end along its segment, which is clear of the
-    /// scenery, so only its rounding can (an end sliding along an edge, its
-    /// segment lying on that edge): the end then takes the nearest 16.16
-    /// point (of those within 2 ulps, in a fixed order) that is not strictly
-    /// inside, or failing that its position before the solve. Exact.
+    /// With end collision on, the solve may not carry a free end into a
+    /// solid or across a wall ([`collide::settle`]). Exact.
     fn keep_out<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, side: Side, before: P) {
         let end = *self.rope.end(side);
-        if end.locked || !scenery.strictly_contains(end.pos) {
+        if end.locked || end.pos == before {
             return;
         }
-        let ulp = |k: i32| Fx::from_bits(k);
-        let mut best: Option<(i32, P)> = None;
-        for dy in -2..=2 {
-            for dx in -2..=2 {
-                let q = P::new(end.pos.x.saturating_add(ulp(dx)), end.pos.y.saturating_add(ulp(dy)));
-                let dist = dx * dx + dy * dy;
-                if best.is_none_or(|(b, _)| dist < b) && !scenery.strictly_contains(q) {
-                    best = Some((dist, q));
-                }
-            }
+        let other = match side {
+            Side::A => self.rope.b().pos,
+            Side::B => self.rope.a().pos,
+        };
+        let pivot = self.pivot(side, other).0;
+        let pos = collide::settle(scenery, pivot, before, end.pos);
+        if pos == end.pos {
+            return;
         }
-        let pos = best.map_or(before, |(_, q)| q);
-        // within the domain: a neighbour of a point in it, or where it was
+        // within the domain: a point of the solve's motion or a neighbour of one
         if self.rope.set_end(side, End { pos, ..end }).is_err() {
             let _ = self.rope.set_end(side, End { pos: before, ..end });
         }
