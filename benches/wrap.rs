@@ -18,10 +18,22 @@
 //!
 //! `cargo bench --bench wrap`: `plain` is the core rope's own step (no
 //! wrapping layer), `parry/N` and `array/N` the wrapping step on N corners.
+//!
+//! Instruction counts (load-proof): `UMIROPE_WRAP_CASE=<name>` runs only
+//! that case's 100 frames, 100 times, in [`counted`], with no criterion, so
+//! callgrind can count just those:
+//!
+//! ```text
+//! cargo bench --bench wrap --no-run
+//! UMIROPE_WRAP_CASE="array/100 corners" valgrind --tool=callgrind \
+//!     --toggle-collect='*counted*' target/release/deps/wrap-<hash>
+//! ```
+//!
+//! (divide the `Collected` count by 10,000 for instructions per step).
 
 use std::hint::black_box;
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{Criterion, criterion_group};
 use umirope::wrap::{ArrayScenery, Buffers, Corner, Rect, SceneryQuery, Shapes};
 use umirope::{Config, End, Fx, FxRope, Vec2};
 use umirope_harness::num::SimReal;
@@ -87,8 +99,40 @@ fn rope() -> WrapRope<umirope::Magnitude, umirope::Lut<256, 1>, 64> {
 
 type BenchRope = WrapRope<umirope::Magnitude, umirope::Lut<256, 1>, 64>;
 
+/// Runs `start` for [`STEPS`] frames, `REPEAT` times: what callgrind counts.
+const REPEAT: usize = 100;
+
+#[inline(never)]
+fn counted(mut step: impl FnMut()) {
+    for _ in 0..REPEAT * STEPS {
+        step();
+    }
+}
+
+/// The case `UMIROPE_WRAP_CASE` names, if any.
+fn only() -> Option<String> {
+    std::env::var("UMIROPE_WRAP_CASE").ok()
+}
+
 /// Counts what the timed frames do, once, and times them.
 fn bench_on(c: &mut Criterion, name: &str, start: BenchRope, scenery: &impl SceneryQuery) {
+    if let Some(case) = only() {
+        if case == name {
+            let mut r = start;
+            let mut k = 0;
+            counted(|| {
+                if k % STEPS == 0 {
+                    r = start;
+                }
+                k += 1;
+                r.step(scenery, |e| {
+                    black_box(e);
+                });
+            });
+            black_box(r);
+        }
+        return;
+    }
     let (mut wraps, mut unwraps, mut other) = (0, 0, 0);
     let mut r = start;
     for _ in 0..STEPS {
@@ -121,15 +165,30 @@ const CELL_LOG2: u8 = 5;
 fn wrap(c: &mut Criterion) {
     let start = rope();
     let plain = *start.rope();
-    c.bench_function("plain", |b| {
-        b.iter(|| {
+    if let Some(case) = only() {
+        if case == "plain" {
             let mut r = plain;
-            for _ in 0..STEPS {
+            let mut k = 0;
+            counted(|| {
+                if k % STEPS == 0 {
+                    r = plain;
+                }
+                k += 1;
                 r.step();
-            }
-            black_box(r)
-        })
-    });
+            });
+            black_box(r);
+        }
+    } else {
+        c.bench_function("plain", |b| {
+            b.iter(|| {
+                let mut r = plain;
+                for _ in 0..STEPS {
+                    r.step();
+                }
+                black_box(r)
+            })
+        });
+    }
     for corners in [0usize, 100, 1_000, 10_000] {
         let shapes = field(corners);
         let scenery = Scenery::new(shapes.clone()).expect("valid scenery");
@@ -153,4 +212,13 @@ fn wrap(c: &mut Criterion) {
 }
 
 criterion_group!(benches, wrap);
-criterion_main!(benches);
+
+fn main() {
+    if only().is_some() {
+        // one case, counted, no criterion
+        wrap(&mut Criterion::default());
+        return;
+    }
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+}

@@ -133,6 +133,8 @@ pub struct Scenery {
     corners: Vec<Corner>,
     corner_bvh: Bvh,
     shape_bvh: Bvh,
+    /// [`Corner::fingerprint`] of `corners`.
+    fingerprint: u64,
 }
 
 /// A 16.16 point as f64, exactly.
@@ -279,7 +281,8 @@ impl Scenery {
             BvhBuildStrategy::Binned,
             solids.iter().enumerate().map(|(i, s)| (i, s.shape().compute_local_aabb().loosened(0.5))),
         );
-        Ok(Self { shapes, solids, corners, corner_bvh, shape_bvh })
+        let fingerprint = Corner::fingerprint(&corners);
+        Ok(Self { shapes, solids, corners, corner_bvh, shape_bvh, fingerprint })
     }
 
     /// An empty scenery: a rope with it never wraps and pays only a branch.
@@ -291,6 +294,7 @@ impl Scenery {
             corners: Vec::new(),
             corner_bvh: Bvh::new(),
             shape_bvh: Bvh::new(),
+            fingerprint: Corner::fingerprint(&[]),
         }
     }
 
@@ -505,6 +509,11 @@ impl SceneryQuery for Scenery {
     }
 
     #[inline]
+    fn fingerprint(&self) -> Option<u64> {
+        Some(self.fingerprint)
+    }
+
+    #[inline]
     fn for_each_corner_in<F: FnMut(CornerId, &Corner)>(&self, min: P, max: P, mut f: F) {
         let query = BvhNode::leaf(aabb_of([min, max].into_iter(), 0.5), 0);
         for i in self.corner_bvh.leaves(|node: &BvhNode| node.intersects(&query)) {
@@ -567,6 +576,10 @@ impl SceneryQuery for Exact<'_> {
     #[inline]
     fn is_empty(&self) -> bool {
         self.0.is_empty()
+    }
+    #[inline]
+    fn fingerprint(&self) -> Option<u64> {
+        self.0.fingerprint()
     }
     #[inline]
     fn for_each_corner_in<F: FnMut(CornerId, &Corner)>(&self, min: P, max: P, f: F) {

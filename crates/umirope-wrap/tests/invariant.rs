@@ -141,7 +141,8 @@ fn run(s: &Swing) -> Result<Option<usize>, String> {
 
 /// Runs one swing on the core's array scenery and on the parry scenery
 /// with the core's exact end collision ([`Exact`]), shapes in the array's
-/// order: the same events and the same rope after every frame, and the
+/// order, and on the array scenery with no wedges ([`common::Uncached`]):
+/// the same events and the same rope after every frame, and the
 /// whole invariant (no segment through a solid, checked with parry, exactly
 /// on the parry shapes and exactly on the array's) after every frame.
 /// `Ok(None)` if the swing is degenerate, else the number of wrap events.
@@ -150,14 +151,18 @@ fn run_both(s: &Swing) -> Result<Option<usize>, String> {
     let Ok(parry) = Scenery::new(shapes.clone()) else { return Ok(None) };
     let Some(start) = rope_for(s, &parry) else { return Ok(None) };
     let run = common::with_array(&shapes, 4, |array| {
-        let (mut on_parry, mut on_array) = (start, start);
+        let (mut on_parry, mut on_array, mut uncached) = (start, start, start);
         let mut wraps = 0;
         for f in 1..=FRAMES {
-            let (mut ep, mut ea) = (Vec::new(), Vec::new());
+            let (mut ep, mut ea, mut eu) = (Vec::new(), Vec::new(), Vec::new());
             on_parry.step(&Exact(&parry), |e| ep.push(e));
             on_array.step(array, |e| ea.push(e));
+            uncached.step(&common::Uncached(array), |e| eu.push(e));
             if ep != ea || on_parry != on_array {
                 return Err(format!("frame {f}: parry {ep:?} vs array {ea:?}"));
+            }
+            if eu != ea || uncached != on_array {
+                return Err(format!("frame {f}: with wedges {ea:?} vs without {eu:?}"));
             }
             if let Some(e) = ea.iter().find(|e| matches!(e, Event::Refused { .. } | Event::Budget { .. })) {
                 return Err(format!("frame {f}: {e:?}"));

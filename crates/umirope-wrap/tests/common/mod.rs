@@ -60,7 +60,10 @@ pub fn check_state<const CAP: usize>(
     Ok(())
 }
 
-use umirope::wrap::{ArrayScenery, Buffers, Corner, Polyline, Rect, Shapes};
+use umirope::End;
+use umirope::wrap::{
+    ArrayScenery, Buffers, Contact, Corner, CornerId, EndCollision, Face, Polyline, Rect, SceneryQuery, Shapes,
+};
 use umirope_wrap::Shape;
 
 /// `shapes` in the order the array scenery numbers them: boxes, convex
@@ -101,4 +104,30 @@ pub fn with_array<R>(shapes: &[Shape], cell_log2: u8, f: impl FnOnce(&ArrayScene
     let buffers = Buffers { corners: &mut corners, cells: &mut cells, entries: &mut entries };
     let scenery = ArrayScenery::new(s, buffers, cell_log2).ok()?;
     Some(f(&scenery))
+}
+
+/// A scenery with no fingerprint: the wrap layer keeps no wedge for it and
+/// asks for the corners every frame. A rope stepped over it must do exactly
+/// what one stepped over the scenery itself does.
+pub struct Uncached<S>(pub S);
+
+impl<S: SceneryQuery> SceneryQuery for Uncached<S> {
+    fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+    fn for_each_corner_in<F: FnMut(CornerId, &Corner)>(&self, min: Vec2<Fx>, max: Vec2<Fx>, f: F) {
+        self.0.for_each_corner_in(min, max, f);
+    }
+    fn strictly_contains(&self, p: Vec2<Fx>) -> bool {
+        self.0.strictly_contains(p)
+    }
+    fn blocks_path(&self, pivot: Vec2<Fx>, a: Vec2<Fx>, b: Vec2<Fx>) -> bool {
+        self.0.blocks_path(pivot, a, b)
+    }
+    fn face(&self, pivot: Vec2<Fx>, a: Vec2<Fx>, b: Vec2<Fx>) -> Option<Face> {
+        self.0.face(pivot, a, b)
+    }
+    fn resolve_end(&self, mode: EndCollision, pivot: Vec2<Fx>, last: Vec2<Fx>, end: End<Fx>) -> Option<Contact> {
+        self.0.resolve_end(mode, pivot, last, end)
+    }
 }

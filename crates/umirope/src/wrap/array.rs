@@ -256,6 +256,7 @@ pub struct ArrayScenery<'a> {
     shape_start: &'a [u32],
     shape_items: &'a [u32],
     grid: Grid,
+    fingerprint: u64,
 }
 
 fn shape_error(list: &'static str, index: usize, problem: &'static str, allowed: &'static str) -> ArraySceneryError {
@@ -366,7 +367,8 @@ impl<'a> ArrayScenery<'a> {
                 before = core::mem::replace(x, before);
             }
         }
-        Ok(Self { shapes, corners, corner_start, corner_items, shape_start, shape_items, grid })
+        let fingerprint = Corner::fingerprint(corners);
+        Ok(Self { shapes, corners, corner_start, corner_items, shape_start, shape_items, grid, fingerprint })
     }
 
     /// Every convex corner; a [`CornerId`] indexes this.
@@ -547,6 +549,11 @@ impl SceneryQuery for ArrayScenery<'_> {
             && self.shapes.boxes.is_empty()
             && self.shapes.polygons.is_empty()
             && self.shapes.polylines.is_empty()
+    }
+
+    #[inline]
+    fn fingerprint(&self) -> Option<u64> {
+        Some(self.fingerprint)
     }
 
     #[inline]

@@ -55,3 +55,31 @@ impl Corner {
         blocks
     }
 }
+
+impl Corner {
+    /// A 64-bit fingerprint of a list of corners (FNV-1a over every field
+    /// of every corner, in order): what a scenery answers
+    /// [`SceneryQuery::fingerprint`](super::SceneryQuery::fingerprint)
+    /// with. Two lists with different corners collide with probability
+    /// about 2⁻⁶⁴.
+    #[must_use]
+    pub fn fingerprint(corners: &[Corner]) -> u64 {
+        const PRIME: u64 = 0x0000_0100_0000_01b3;
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        let mut eat = |w: u32| {
+            for b in w.to_le_bytes() {
+                h = (h ^ u64::from(b)).wrapping_mul(PRIME);
+            }
+        };
+        eat(corners.len() as u32);
+        for c in corners {
+            for v in [c.pos, c.rays[0], c.rays[1]] {
+                eat(v.x.to_bits() as u32);
+                eat(v.y.to_bits() as u32);
+            }
+            eat(c.shape);
+            eat(u32::from(c.solid));
+        }
+        h
+    }
+}

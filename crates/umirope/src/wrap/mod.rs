@@ -19,6 +19,8 @@
 //!   ([`collide`]).
 //! - [`orient`], [`shape`]: the exact predicates, and the per-shape tests
 //!   both sceneries answer with.
+//! - [`wedge`]: the per-end sector known to hold no corner, which lets most
+//!   frames skip the corner query (exactly: the same events either way).
 //!
 //! ```
 //! use umirope::wrap::{ArrayScenery, Event, Rect, Shapes, Storage, WrapRope};
@@ -52,9 +54,11 @@ pub mod orient;
 pub mod query;
 pub mod rope;
 pub mod shape;
+pub mod wedge;
 
 pub use array::{ArrayScenery, ArraySceneryError, Buffers, Polyline, Rect, Shapes, Sizes, Storage};
 pub use collide::{Contact, EndCollision};
 pub use corner::{Corner, CornerId};
 pub use query::{Face, SceneryQuery};
 pub use rope::{EVENT_BUDGET, Event, Winding, Wrap, WrapRope, substeps_refused};
+pub use wedge::Wedge;

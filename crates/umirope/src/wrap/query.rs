@@ -56,6 +56,17 @@ pub trait SceneryQuery {
     /// crosses; of several, the shape with the lowest index.
     fn face(&self, pivot: P, a: P, b: P) -> Option<Face>;
 
+    /// A fingerprint of the scenery's corners: equal fingerprints promise
+    /// the same corners at the same positions (for instance
+    /// [`Corner::fingerprint`] of the list, computed once when the scenery
+    /// is built). The layer then keeps, per rope end, a sector about its
+    /// pivot known to hold no corner ([`super::wedge`]) and skips the corner
+    /// query for a frame that sweeps inside it. `None` (the provided
+    /// method) turns that off: every frame asks.
+    fn fingerprint(&self) -> Option<u64> {
+        None
+    }
+
     /// The end-collision effect for an end that moved `last → end.pos` on a
     /// rope whose segment runs to `pivot`: `None` if its path is clear.
     /// The provided method is the exact one ([`collide::resolve`]); a
@@ -85,6 +96,10 @@ impl<S: SceneryQuery + ?Sized> SceneryQuery for &S {
     #[inline]
     fn face(&self, pivot: P, a: P, b: P) -> Option<Face> {
         (**self).face(pivot, a, b)
+    }
+    #[inline]
+    fn fingerprint(&self) -> Option<u64> {
+        (**self).fingerprint()
     }
     #[inline]
     fn resolve_end(&self, mode: EndCollision, pivot: P, last: P, end: End<Fx>) -> Option<Contact> {

@@ -58,10 +58,13 @@
 //! B's runs with A where it is now: the segment moves first at one end,
 //! then at the other, which sweeps the same final configuration.
 
+use core::hash::{Hash, Hasher};
+
 use super::collide::{self, EndCollision};
 use super::corner::{Corner, CornerId};
 use super::orient::{P, cross_sign, dot_sign, sign};
 use super::query::SceneryQuery;
+use super::wedge::Wedge;
 use crate::{Config, End, Error, Fx, Lut, Magnitude, Metric, Points, Recip, Rope, Side, Vec2};
 
 /// Which way the rope bends at a wrap point, traversed from end A to end
@@ -214,13 +217,39 @@ pub const EVENT_BUDGET: usize = 256;
 /// assert!(wrapped > 0); // it swung under the box and caught its corner
 /// # Ok::<(), Box<dyn core::error::Error>>(())
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug)]
 pub struct WrapRope<M = Magnitude, R = Lut<256, 1>, const CAP: usize = 16> {
     rope: Rope<Fx, M, R, CAP>,
     wraps: Points<Wrap, CAP>,
     /// Where each end was when the rope was last consistent (A, B).
     last: [P; 2],
     collision: Option<EndCollision>,
+    /// Per end (A, B), a sector about its pivot known to hold no corner: a
+    /// cache, not state (equality and hashing leave it out).
+    wedges: [Wedge; 2],
+}
+
+impl<M, R, const CAP: usize> PartialEq for WrapRope<M, R, CAP>
+where
+    Rope<Fx, M, R, CAP>: PartialEq,
+{
+    fn eq(&self, o: &Self) -> bool {
+        self.rope == o.rope && self.wraps == o.wraps && self.last == o.last && self.collision == o.collision
+    }
+}
+
+impl<M, R, const CAP: usize> Eq for WrapRope<M, R, CAP> where Rope<Fx, M, R, CAP>: Eq {}
+
+impl<M, R, const CAP: usize> Hash for WrapRope<M, R, CAP>
+where
+    Rope<Fx, M, R, CAP>: Hash,
+{
+    fn hash<H: Hasher>(&self, h: &mut H) {
+        self.rope.hash(h);
+        self.wraps.hash(h);
+        self.last.hash(h);
+        self.collision.hash(h);
+    }
 }
 
 impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
@@ -233,7 +262,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             let _ = wraps.push_back(Wrap::default());
         }
         let last = [rope.a().pos, rope.b().pos];
-        Self { rope, wraps, last, collision: None }
+        Self { rope, wraps, last, collision: None, wedges: [Wedge::EMPTY; 2] }
     }
 
     /// As [`WrapRope::new`], refusing a rope the layer cannot run.
@@ -369,6 +398,27 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         }
     }
 
+    /// `true` if the triangle `(p, p + d, p + e)` swept by `side`'s segment
+    /// holds no corner by `side`'s wedge ([`super::wedge`]). A wedge that
+    /// does not cover it is rebuilt about `e` first if its pivot stays put
+    /// (a point of the rope, or the pivot the wedge was last asked about),
+    /// its angle about sixteen frames of this motion each way. A cache
+    /// only: `false` sends the sweep to the corner query, which finds the
+    /// same corners the wedge would have ruled out.
+    #[inline]
+    fn clear<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, side: Side, p: P, fixed: bool, d: P, e: P) -> bool {
+        let Some(stamp) = scenery.fingerprint() else { return false };
+        let Some(w) = self.wedges.get_mut(side as usize) else { return false };
+        if w.covers(stamp, p, d, e) {
+            return true;
+        }
+        let i = side as usize;
+        let moved = self.rope.end(side).pos - self.last.get(i).copied().unwrap_or_default();
+        let Some(w) = self.wedges.get_mut(i) else { return false };
+        *w = rebuild(scenery, stamp, w, p, fixed, moved, e);
+        w.covers(stamp, p, d, e)
+    }
+
     /// End collision (if on), then the wrap/unwrap sweep of both ends from
     /// where they were at the last [`constrain`](Self::constrain) (or
     /// construction) to where they are now. An empty scenery costs one
@@ -439,6 +489,11 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
 
     /// Sweeps `side`'s segment as its end moves `old → new` (see the
     /// module doc). Returns `false` if the sweep had to stop early.
+    ///
+    /// Most frames end in the first test: no unwrap, and no corner to find
+    /// (the end did not turn about its pivot, or the triangle it swept lies
+    /// in its wedge, [`WrapRope::clear`]).
+    #[inline(always)]
     fn sweep<S: SceneryQuery + ?Sized>(
         &mut self,
         scenery: &S,
@@ -446,6 +501,32 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         old: P,
         new: P,
         other: P,
+        on_event: &mut impl FnMut(Event),
+    ) -> bool {
+        let (p, wrap, far) = self.pivot(side, other);
+        let (d, e) = (old - p, new - p);
+        let sigma = cross_sign(d, e);
+        let unwrap = wrap.is_some_and(|w| unwraps(side, p - far, d, e, sigma, w.winding));
+        // the triangle (p, old, new) in a sector known to hold no corner: none to find
+        let clear = sigma == 0 || self.clear(scenery, side, p, wrap.is_some(), d, e);
+        if clear && !unwrap {
+            return true;
+        }
+        self.sweep_events(scenery, side, old, new, other, clear, on_event)
+    }
+
+    /// The sweep past its first test: the sub-sweeps one event at a time
+    /// (`clear`: the first one has no corner to find).
+    #[inline(never)]
+    #[allow(clippy::too_many_arguments)]
+    fn sweep_events<S: SceneryQuery + ?Sized>(
+        &mut self,
+        scenery: &S,
+        side: Side,
+        old: P,
+        new: P,
+        other: P,
+        clear: bool,
         on_event: &mut impl FnMut(Event),
     ) -> bool {
         let mut start: Option<P> = None;
@@ -456,7 +537,11 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             let sigma = cross_sign(d, e);
             let u = p - far;
             let unwrap = wrap.is_some_and(|w| unwraps(side, u, d, e, sigma, w.winding));
-            let first = if sigma == 0 { None } else { first_corner(scenery, p, d, e, sigma, old, new) };
+            let first = if sigma == 0 || (start.is_none() && clear) {
+                None
+            } else {
+                first_corner(scenery, p, d, e, sigma, old, new)
+            };
             let pop = match first {
                 None => unwrap,
                 Some((_, v)) => unwrap && sigma * cross_sign(u, v) >= 0,
@@ -499,6 +584,21 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         on_event(Event::Budget { side });
         false
     }
+}
+
+/// A new wedge for a sweep from `p` that `w` does not cover: built about
+/// `e` if the pivot stays put (`fixed`, or the pivot `w` was asked about),
+/// else a placeholder remembering `p`. `tan α = 2⁻ˢ` is about sixteen times
+/// the angle the end turns in a frame, `|e × moved| / |e|²`.
+#[inline(never)]
+fn rebuild<S: SceneryQuery + ?Sized>(scenery: &S, stamp: u64, w: &Wedge, p: P, fixed: bool, moved: P, e: P) -> Wedge {
+    if !fixed && !w.is_about(stamp, p) {
+        return Wedge::placeholder(stamp, p);
+    }
+    let lg = |x: u64| u64::BITS - x.leading_zeros();
+    let turn = e.cross(moved).unsigned_abs();
+    let s = lg(e.length_squared()).saturating_sub(lg(turn)).saturating_sub(4).min(6);
+    Wedge::build(scenery, stamp, p, e, s)
 }
 
 /// Whether the wrap point `p` (other neighbour `far`, winding `w`) is
