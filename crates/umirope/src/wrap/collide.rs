@@ -105,20 +105,27 @@ pub fn project(r: P, edge: P) -> P {
     if edge.y == Fx::ZERO {
         return Vec2::new(r.x, Fx::ZERO);
     }
-    // scale the edge so its larger component is in [2^28, 2^29) raw: its
-    // length is then in [4096, 11586) px, and 1/|e| a precise FxInv
-    let m = edge.x.to_bits().unsigned_abs().max(edge.y.to_bits().unsigned_abs());
+    let unit = unit(edge);
+    let s = Fx::saturate_bits(r.dot(unit) >> 16);
+    unit.scale(s)
+}
+
+/// The unit vector along `v ≠ 0` in 16.16 (each component within a few
+/// ulps), by the exact square root and the reciprocal table: `v` is first
+/// scaled so its larger component is in `[2²⁸, 2²⁹)` raw, its length then
+/// in `[4096, 11586)` px and `1/|v|` a precise `FxInv`.
+#[must_use]
+pub fn unit(v: P) -> P {
+    let m = v.x.to_bits().unsigned_abs().max(v.y.to_bits().unsigned_abs());
     let lz = m.leading_zeros();
     let scale = |c: Fx| {
         let b = c.to_bits();
         Fx::from_bits(if lz >= 3 { b << (lz - 3) } else { b >> (3 - lz) })
     };
-    let e = Vec2::new(scale(edge.x), scale(edge.y));
+    let e = Vec2::new(scale(v.x), scale(v.y));
     let len = Fx::hypot(e, &mut NoOps);
     let inv = len.recip_lut::<256, 1, _>(&mut NoOps);
-    let unit = Fx::scale_frac(e, Fx::ONE, inv, &mut NoOps);
-    let s = Fx::saturate_bits(r.dot(unit) >> 16);
-    unit.scale(s)
+    Fx::scale_frac(e, Fx::ONE, inv, &mut NoOps)
 }
 
 /// Which side of `face` is in: the sign of `edge × (x − from)` there, or

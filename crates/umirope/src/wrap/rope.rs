@@ -48,15 +48,35 @@
 //!    a rope exactly straight through a corner is unwrapped: the state at
 //!    a position does not depend on which way the end arrived, so going
 //!    out and back along one path pairs every wrap with an unwrap.
-//! 4. [`Rope::constrain`]; with end collision on, a free end the solve's
-//!    rounding left strictly inside a solid is moved out by at most two
-//!    ulps; the ends' motion in it (along their segments, up to rounding)
+//! 4. [`Rope::constrain`] (with `Arc`, on a frame whose wraps moved a
+//!    pivot, the layer's own step first: "Arc and wrapping" below); with
+//!    end collision on, a free end the solve's rounding left strictly
+//!    inside a solid or carried across a wall is put back
+//!    ([`collide::settle`]); the ends' motion in it (along their segments,
+//!    up to rounding)
 //!    is swept the same way, and the end positions are remembered as the
 //!    start of next frame's sweep.
 //!
 //! End A's sweep runs with end B where it was at the start of the frame;
 //! B's runs with A where it is now: the segment moves first at one end,
 //! then at the other, which sweeps the same final configuration.
+//!
+//! # Arc and wrapping
+//!
+//! The core's [`Solve::Arc`] is the SHAKE step of a Verlet integrator:
+//! the end is pulled from its predicted position along the constraint's
+//! gradient at the start of the frame, `pivot − prev`, which keeps the
+//! swing's energy. A wrapping rope's constraint is the length of the taut
+//! rope round the corners, whose gradient at `prev` points at the pivot the
+//! end swung about *then*. When the frame's wraps or unwraps moved the
+//! pivot, the core would pull toward the new one — off that direction,
+//! ahead of the end as it wraps — with a multiplier `share/|d|` that
+//! assumes the pull runs along the segment: a pendulum on a surface of many
+//! small corners then gained a few percent over fifty periods. On those
+//! frames the layer makes the step itself (`WrapRope::arc_step`): along
+//! the start-of-frame direction, by the exact multiplier that leaves the
+//! segment the length the solve would. `tests/arc_energy.rs` (wrap crate)
+//! measures it.
 
 use core::hash::{Hash, Hasher};
 
@@ -65,7 +85,9 @@ use super::corner::{Corner, CornerId};
 use super::orient::{P, cross_sign, dot_sign, sign};
 use super::query::SceneryQuery;
 use super::wedge::Wedge;
-use crate::{Config, End, Error, Fx, Lut, Magnitude, Metric, Points, Recip, Rope, Side, Vec2};
+use crate::rope::POS_LIMIT;
+use crate::rsqrt::isqrt_round;
+use crate::{Config, End, Error, Fx, Lut, Magnitude, Metric, NoOps, Points, Recip, Rope, Side, Solve, Vec2};
 
 /// Which way the rope bends at a wrap point, traversed from end A to end
 /// B, as seen on screen (y down).
@@ -227,6 +249,10 @@ pub struct WrapRope<M = Magnitude, R = Lut<256, 1>, const CAP: usize = 16> {
     /// Per end (A, B), a sector about its pivot known to hold no corner: a
     /// cache, not state (equality and hashing leave it out).
     wedges: [Wedge; 2],
+    /// Per end, the point the `Arc` solve pulls it toward at the start of
+    /// the frame (its pivot then, or the other end's `prev`): set by
+    /// [`wrap`](Self::wrap), read by [`constrain`](Self::constrain).
+    arc_from: [P; 2],
 }
 
 impl<M, R, const CAP: usize> PartialEq for WrapRope<M, R, CAP>
@@ -262,7 +288,8 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             let _ = wraps.push_back(Wrap::default());
         }
         let last = [rope.a().pos, rope.b().pos];
-        Self { rope, wraps, last, collision: None, wedges: [Wedge::EMPTY; 2] }
+        let arc_from = [arc_pivot(&rope, Side::A), arc_pivot(&rope, Side::B)];
+        Self { rope, wraps, last, collision: None, wedges: [Wedge::EMPTY; 2], arc_from }
     }
 
     /// As [`WrapRope::new`], refusing a rope the layer cannot run.
@@ -357,6 +384,9 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             return;
         }
         let pre = [self.rope.a().pos, self.rope.b().pos];
+        if !scenery.is_empty() {
+            self.arc_step();
+        }
         self.rope.constrain();
         if self.collision.is_some() && !scenery.is_empty() {
             for side in [Side::A, Side::B] {
@@ -374,6 +404,63 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             }
         }
         self.last = [self.rope.a().pos, self.rope.b().pos];
+    }
+
+    /// The `Arc` solve on a frame whose wraps or unwraps moved an end's
+    /// pivot: the step the core's solve takes, made with the direction and
+    /// the exact multiplier it stands for (module doc, "Arc and wrapping").
+    ///
+    /// Each free end moves from its predicted position `x` along `û`, the
+    /// unit direction from its `prev` toward the point the solve pulled it
+    /// toward at the start of the frame (`arc_from`), until its segment to
+    /// its pivot `p` has the length the solve leaves it, `t = |x − p| −
+    /// share`: `x' = x + λû`, `|x − p + λû| = t`, so with `a = x − p` and
+    /// `b = a·û`, `λ = −b − √(b² − |a|² + t²)` (the near root). Exact `i64`
+    /// products and the digit-by-digit square root; no divide. An end whose
+    /// line along `û` misses that circle is left to the core's solve, which
+    /// then runs as always (and finds the other ends' share done).
+    fn arc_step(&mut self) {
+        if !matches!(self.rope.config().solve, Some(Solve::Arc)) {
+            return;
+        }
+        let now = [arc_pivot(&self.rope, Side::A), arc_pivot(&self.rope, Side::B)];
+        if now == self.arc_from {
+            // the pivots the solve pulls toward are those of the frame's start
+            return;
+        }
+        let excess = self.rope.excess();
+        if excess <= Fx::ZERO {
+            return;
+        }
+        let (a_end, b_end) = (*self.rope.a(), *self.rope.b());
+        let share = if !a_end.locked && !b_end.locked { Fx::from_bits(excess.to_bits() >> 1) } else { excess };
+        for (side, end) in [(Side::A, a_end), (Side::B, b_end)] {
+            let i = side as usize;
+            let (Some(&p), Some(&from)) = (now.get(i), self.arc_from.get(i)) else { continue };
+            let u = from - end.prev;
+            if end.locked || u == P::ZERO {
+                continue;
+            }
+            let a = end.pos - p;
+            let len = M::length(a, &mut NoOps);
+            let pos = if share >= len {
+                p
+            } else {
+                let t = i128::from((len - share).to_bits());
+                let uh = collide::unit(u);
+                // b = a·û, 16.16 in i64; b² − |a|² + t², Q32.32
+                let b = a.dot(uh) >> 16;
+                let disc = i128::from(b) * i128::from(b) - i128::from(a.length_squared()) + t * t;
+                let Ok(disc) = u64::try_from(disc) else { continue };
+                let lambda = -b - i64::try_from(isqrt_round(disc)).unwrap_or(i64::MAX);
+                if lambda < 0 {
+                    continue;
+                }
+                let step = |c: Fx| Fx::saturate_bits((i64::from(c.to_bits()) * lambda + (1 << 15)) >> 16);
+                (end.pos + Vec2::new(step(uh.x), step(uh.y))).clamp(-POS_LIMIT, POS_LIMIT)
+            };
+            let _ = self.rope.set_end(side, End { pos, ..end });
+        }
     }
 
     /// With end collision on, the solve may not carry a free end into a
@@ -438,6 +525,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         if scenery.is_empty() {
             return;
         }
+        self.arc_from = [arc_pivot(&self.rope, Side::A), arc_pivot(&self.rope, Side::B)];
         for side in [Side::A, Side::B] {
             let i = side as usize;
             let old = self.last[i];
@@ -583,6 +671,16 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         }
         on_event(Event::Budget { side });
         false
+    }
+}
+
+/// The point the core's `Arc` solve pulls `side`'s end toward: its
+/// neighbouring point, or with no points the other end's `prev`.
+fn arc_pivot<M: Metric, R: Recip, const CAP: usize>(rope: &Rope<Fx, M, R, CAP>, side: Side) -> P {
+    let pts = rope.points();
+    match side {
+        Side::A => pts.front().unwrap_or(rope.b().prev),
+        Side::B => pts.back().unwrap_or(rope.a().prev),
     }
 }
 
