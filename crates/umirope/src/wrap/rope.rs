@@ -48,21 +48,46 @@
 //!    a rope exactly straight through a corner is unwrapped: the state at
 //!    a position does not depend on which way the end arrived, so going
 //!    out and back along one path pairs every wrap with an unwrap.
-//! 4. [`Rope::constrain`]; with end collision on, a free end the solve's
-//!    rounding left strictly inside a solid is moved out by at most two
-//!    ulps; the ends' motion in it (along their segments, up to rounding)
+//! 4. [`Rope::constrain`] (with `Arc`, on a frame whose wraps moved a
+//!    pivot, the layer's own step first: "Arc and wrapping" below); with
+//!    end collision on, a free end the solve's rounding left strictly
+//!    inside a solid or carried across a wall is put back
+//!    ([`collide::settle`]); the ends' motion in it (along their segments,
+//!    up to rounding)
 //!    is swept the same way, and the end positions are remembered as the
 //!    start of next frame's sweep.
 //!
 //! End A's sweep runs with end B where it was at the start of the frame;
 //! B's runs with A where it is now: the segment moves first at one end,
 //! then at the other, which sweeps the same final configuration.
+//!
+//! # Arc and wrapping
+//!
+//! The core's [`Solve::Arc`] is the SHAKE step of a Verlet integrator:
+//! the end is pulled from its predicted position along the constraint's
+//! gradient at the start of the frame, `pivot − prev`, which keeps the
+//! swing's energy. A wrapping rope's constraint is the length of the taut
+//! rope round the corners, whose gradient at `prev` points at the pivot the
+//! end swung about *then*. When the frame's wraps or unwraps moved the
+//! pivot, the core would pull toward the new one — off that direction,
+//! ahead of the end as it wraps — with a multiplier `share/|d|` that
+//! assumes the pull runs along the segment: a pendulum on a surface of many
+//! small corners then gained a few percent over fifty periods. On those
+//! frames the layer makes the step itself (`WrapRope::arc_step`): along
+//! the start-of-frame direction, by the exact multiplier that leaves the
+//! segment the length the solve would. `tests/arc_energy.rs` (wrap crate)
+//! measures it.
 
-use super::collide::EndCollision;
+use core::hash::{Hash, Hasher};
+
+use super::collide::{self, EndCollision};
 use super::corner::{Corner, CornerId};
 use super::orient::{P, cross_sign, dot_sign, sign};
 use super::query::SceneryQuery;
-use crate::{Config, End, Error, Fx, Lut, Magnitude, Metric, Points, Recip, Rope, Side, Vec2};
+use super::wedge::Wedge;
+use crate::rope::POS_LIMIT;
+use crate::rsqrt::isqrt_round;
+use crate::{Config, End, Error, Fx, Lut, Magnitude, Metric, NoOps, Points, Recip, Rope, Side, Solve, Vec2};
 
 /// Which way the rope bends at a wrap point, traversed from end A to end
 /// B, as seen on screen (y down).
@@ -214,13 +239,43 @@ pub const EVENT_BUDGET: usize = 256;
 /// assert!(wrapped > 0); // it swung under the box and caught its corner
 /// # Ok::<(), Box<dyn core::error::Error>>(())
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug)]
 pub struct WrapRope<M = Magnitude, R = Lut<256, 1>, const CAP: usize = 16> {
     rope: Rope<Fx, M, R, CAP>,
     wraps: Points<Wrap, CAP>,
     /// Where each end was when the rope was last consistent (A, B).
     last: [P; 2],
     collision: Option<EndCollision>,
+    /// Per end (A, B), a sector about its pivot known to hold no corner: a
+    /// cache, not state (equality and hashing leave it out).
+    wedges: [Wedge; 2],
+    /// Per end, the point the `Arc` solve pulls it toward at the start of
+    /// the frame (its pivot then, or the other end's `prev`): set by
+    /// [`wrap`](Self::wrap), read by [`constrain`](Self::constrain).
+    arc_from: [P; 2],
+}
+
+impl<M, R, const CAP: usize> PartialEq for WrapRope<M, R, CAP>
+where
+    Rope<Fx, M, R, CAP>: PartialEq,
+{
+    fn eq(&self, o: &Self) -> bool {
+        self.rope == o.rope && self.wraps == o.wraps && self.last == o.last && self.collision == o.collision
+    }
+}
+
+impl<M, R, const CAP: usize> Eq for WrapRope<M, R, CAP> where Rope<Fx, M, R, CAP>: Eq {}
+
+impl<M, R, const CAP: usize> Hash for WrapRope<M, R, CAP>
+where
+    Rope<Fx, M, R, CAP>: Hash,
+{
+    fn hash<H: Hasher>(&self, h: &mut H) {
+        self.rope.hash(h);
+        self.wraps.hash(h);
+        self.last.hash(h);
+        self.collision.hash(h);
+    }
 }
 
 impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
@@ -233,7 +288,8 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             let _ = wraps.push_back(Wrap::default());
         }
         let last = [rope.a().pos, rope.b().pos];
-        Self { rope, wraps, last, collision: None }
+        let arc_from = [arc_pivot(&rope, Side::A), arc_pivot(&rope, Side::B)];
+        Self { rope, wraps, last, collision: None, wedges: [Wedge::EMPTY; 2], arc_from }
     }
 
     /// As [`WrapRope::new`], refusing a rope the layer cannot run.
@@ -328,6 +384,9 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             return;
         }
         let pre = [self.rope.a().pos, self.rope.b().pos];
+        if !scenery.is_empty() {
+            self.arc_step();
+        }
         self.rope.constrain();
         if self.collision.is_some() && !scenery.is_empty() {
             for side in [Side::A, Side::B] {
@@ -347,33 +406,104 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         self.last = [self.rope.a().pos, self.rope.b().pos];
     }
 
-    /// With end collision on, the solve may not leave a free end inside a
-    /// solid. It moves the end along its segment, which is clear of the
-    /// scenery, so only its rounding can (an end sliding along an edge, its
-    /// segment lying on that edge): the end then takes the nearest 16.16
-    /// point (of those within 2 ulps, in a fixed order) that is not strictly
-    /// inside, or failing that its position before the solve. Exact.
-    fn keep_out<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, side: Side, before: P) {
-        let end = *self.rope.end(side);
-        if end.locked || !scenery.strictly_contains(end.pos) {
+    /// The `Arc` solve on a frame whose wraps or unwraps moved an end's
+    /// pivot: the step the core's solve takes, made with the direction and
+    /// the exact multiplier it stands for (module doc, "Arc and wrapping").
+    ///
+    /// Each free end moves from its predicted position `x` along `û`, the
+    /// unit direction from its `prev` toward the point the solve pulled it
+    /// toward at the start of the frame (`arc_from`), until its segment to
+    /// its pivot `p` has the length the solve leaves it, `t = |x − p| −
+    /// share`: `x' = x + λû`, `|x − p + λû| = t`, so with `a = x − p` and
+    /// `b = a·û`, `λ = −b − √(b² − |a|² + t²)` (the near root). Exact `i64`
+    /// products and the digit-by-digit square root; no divide. An end whose
+    /// line along `û` misses that circle is left to the core's solve, which
+    /// then runs as always (and finds the other ends' share done).
+    fn arc_step(&mut self) {
+        if !matches!(self.rope.config().solve, Some(Solve::Arc)) {
             return;
         }
-        let ulp = |k: i32| Fx::from_bits(k);
-        let mut best: Option<(i32, P)> = None;
-        for dy in -2..=2 {
-            for dx in -2..=2 {
-                let q = P::new(end.pos.x.saturating_add(ulp(dx)), end.pos.y.saturating_add(ulp(dy)));
-                let dist = dx * dx + dy * dy;
-                if best.is_none_or(|(b, _)| dist < b) && !scenery.strictly_contains(q) {
-                    best = Some((dist, q));
-                }
-            }
+        let now = [arc_pivot(&self.rope, Side::A), arc_pivot(&self.rope, Side::B)];
+        if now == self.arc_from {
+            // the pivots the solve pulls toward are those of the frame's start
+            return;
         }
-        let pos = best.map_or(before, |(_, q)| q);
-        // within the domain: a neighbour of a point in it, or where it was
+        let excess = self.rope.excess();
+        if excess <= Fx::ZERO {
+            return;
+        }
+        let (a_end, b_end) = (*self.rope.a(), *self.rope.b());
+        let share = if !a_end.locked && !b_end.locked { Fx::from_bits(excess.to_bits() >> 1) } else { excess };
+        for (side, end) in [(Side::A, a_end), (Side::B, b_end)] {
+            let i = side as usize;
+            let (Some(&p), Some(&from)) = (now.get(i), self.arc_from.get(i)) else { continue };
+            let u = from - end.prev;
+            if end.locked || u == P::ZERO {
+                continue;
+            }
+            let a = end.pos - p;
+            let len = M::length(a, &mut NoOps);
+            let pos = if share >= len {
+                p
+            } else {
+                let t = i128::from((len - share).to_bits());
+                let uh = collide::unit(u);
+                // b = a·û, 16.16 in i64; b² − |a|² + t², Q32.32
+                let b = a.dot(uh) >> 16;
+                let disc = i128::from(b) * i128::from(b) - i128::from(a.length_squared()) + t * t;
+                let Ok(disc) = u64::try_from(disc) else { continue };
+                let lambda = -b - i64::try_from(isqrt_round(disc)).unwrap_or(i64::MAX);
+                if lambda < 0 {
+                    continue;
+                }
+                let step = |c: Fx| Fx::saturate_bits((i64::from(c.to_bits()) * lambda + (1 << 15)) >> 16);
+                (end.pos + Vec2::new(step(uh.x), step(uh.y))).clamp(-POS_LIMIT, POS_LIMIT)
+            };
+            let _ = self.rope.set_end(side, End { pos, ..end });
+        }
+    }
+
+    /// With end collision on, the solve may not carry a free end into a
+    /// solid or across a wall ([`collide::settle`]). Exact.
+    fn keep_out<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, side: Side, before: P) {
+        let end = *self.rope.end(side);
+        if end.locked || end.pos == before {
+            return;
+        }
+        let other = match side {
+            Side::A => self.rope.b().pos,
+            Side::B => self.rope.a().pos,
+        };
+        let pivot = self.pivot(side, other).0;
+        let pos = collide::settle(scenery, pivot, before, end.pos);
+        if pos == end.pos {
+            return;
+        }
+        // within the domain: a point of the solve's motion or a neighbour of one
         if self.rope.set_end(side, End { pos, ..end }).is_err() {
             let _ = self.rope.set_end(side, End { pos: before, ..end });
         }
+    }
+
+    /// `true` if the triangle `(p, p + d, p + e)` swept by `side`'s segment
+    /// holds no corner by `side`'s wedge ([`super::wedge`]). A wedge that
+    /// does not cover it is rebuilt about `e` first if its pivot stays put
+    /// (a point of the rope, or the pivot the wedge was last asked about),
+    /// its angle about sixteen frames of this motion each way. A cache
+    /// only: `false` sends the sweep to the corner query, which finds the
+    /// same corners the wedge would have ruled out.
+    #[inline]
+    fn clear<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, side: Side, p: P, fixed: bool, d: P, e: P) -> bool {
+        let Some(stamp) = scenery.fingerprint() else { return false };
+        let Some(w) = self.wedges.get_mut(side as usize) else { return false };
+        if w.covers(stamp, p, d, e) {
+            return true;
+        }
+        let i = side as usize;
+        let moved = self.rope.end(side).pos - self.last.get(i).copied().unwrap_or_default();
+        let Some(w) = self.wedges.get_mut(i) else { return false };
+        *w = rebuild(scenery, stamp, w, p, fixed, moved, e);
+        w.covers(stamp, p, d, e)
     }
 
     /// End collision (if on), then the wrap/unwrap sweep of both ends from
@@ -395,6 +525,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         if scenery.is_empty() {
             return;
         }
+        self.arc_from = [arc_pivot(&self.rope, Side::A), arc_pivot(&self.rope, Side::B)];
         for side in [Side::A, Side::B] {
             let i = side as usize;
             let old = self.last[i];
@@ -446,6 +577,11 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
 
     /// Sweeps `side`'s segment as its end moves `old → new` (see the
     /// module doc). Returns `false` if the sweep had to stop early.
+    ///
+    /// Most frames end in the first test: no unwrap, and no corner to find
+    /// (the end did not turn about its pivot, or the triangle it swept lies
+    /// in its wedge, [`WrapRope::clear`]).
+    #[inline(always)]
     fn sweep<S: SceneryQuery + ?Sized>(
         &mut self,
         scenery: &S,
@@ -453,6 +589,32 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         old: P,
         new: P,
         other: P,
+        on_event: &mut impl FnMut(Event),
+    ) -> bool {
+        let (p, wrap, far) = self.pivot(side, other);
+        let (d, e) = (old - p, new - p);
+        let sigma = cross_sign(d, e);
+        let unwrap = wrap.is_some_and(|w| unwraps(side, p - far, d, e, sigma, w.winding));
+        // the triangle (p, old, new) in a sector known to hold no corner: none to find
+        let clear = sigma == 0 || self.clear(scenery, side, p, wrap.is_some(), d, e);
+        if clear && !unwrap {
+            return true;
+        }
+        self.sweep_events(scenery, side, old, new, other, clear, on_event)
+    }
+
+    /// The sweep past its first test: the sub-sweeps one event at a time
+    /// (`clear`: the first one has no corner to find).
+    #[inline(never)]
+    #[allow(clippy::too_many_arguments)]
+    fn sweep_events<S: SceneryQuery + ?Sized>(
+        &mut self,
+        scenery: &S,
+        side: Side,
+        old: P,
+        new: P,
+        other: P,
+        clear: bool,
         on_event: &mut impl FnMut(Event),
     ) -> bool {
         let mut start: Option<P> = None;
@@ -463,7 +625,11 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             let sigma = cross_sign(d, e);
             let u = p - far;
             let unwrap = wrap.is_some_and(|w| unwraps(side, u, d, e, sigma, w.winding));
-            let first = if sigma == 0 { None } else { first_corner(scenery, p, d, e, sigma, old, new) };
+            let first = if sigma == 0 || (start.is_none() && clear) {
+                None
+            } else {
+                first_corner(scenery, p, d, e, sigma, old, new)
+            };
             let pop = match first {
                 None => unwrap,
                 Some((_, v)) => unwrap && sigma * cross_sign(u, v) >= 0,
@@ -506,6 +672,31 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         on_event(Event::Budget { side });
         false
     }
+}
+
+/// The point the core's `Arc` solve pulls `side`'s end toward: its
+/// neighbouring point, or with no points the other end's `prev`.
+fn arc_pivot<M: Metric, R: Recip, const CAP: usize>(rope: &Rope<Fx, M, R, CAP>, side: Side) -> P {
+    let pts = rope.points();
+    match side {
+        Side::A => pts.front().unwrap_or(rope.b().prev),
+        Side::B => pts.back().unwrap_or(rope.a().prev),
+    }
+}
+
+/// A new wedge for a sweep from `p` that `w` does not cover: built about
+/// `e` if the pivot stays put (`fixed`, or the pivot `w` was asked about),
+/// else a placeholder remembering `p`. `tan α = 2⁻ˢ` is about sixteen times
+/// the angle the end turns in a frame, `|e × moved| / |e|²`.
+#[inline(never)]
+fn rebuild<S: SceneryQuery + ?Sized>(scenery: &S, stamp: u64, w: &Wedge, p: P, fixed: bool, moved: P, e: P) -> Wedge {
+    if !fixed && !w.is_about(stamp, p) {
+        return Wedge::placeholder(stamp, p);
+    }
+    let lg = |x: u64| u64::BITS - x.leading_zeros();
+    let turn = e.cross(moved).unsigned_abs();
+    let s = lg(e.length_squared()).saturating_sub(lg(turn)).saturating_sub(4).min(6);
+    Wedge::build(scenery, stamp, p, e, s)
 }
 
 /// Whether the wrap point `p` (other neighbour `far`, winding `w`) is
