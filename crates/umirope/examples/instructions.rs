@@ -1,0 +1,142 @@
+//! Instructions per rope step, for every core variant, as callgrind counts
+//! them: the program behind `scripts/instructions.sh`.
+//!
+//! Each case (a variant in one setting) builds its rope, then runs it `N`
+//! and, from the same start, `2N` steps, each run between two calls of
+//! [`mark`]. Run under `valgrind --tool=callgrind --dump-before='*mark*'`,
+//! every run becomes one profile dump; `(I(2N) − I(N)) / N` is then the cost
+//! of a step with the set-up cancelled out, and the same figure for a call
+//! of an empty function through the same loop (the `loop` case, printed
+//! first) is the loop and call overhead that the script subtracts. A step is
+//! called through a function pointer the compiler cannot see through, as a
+//! game's frame loop would call it: its prologue and epilogue are counted.
+//!
+//! `cargo run --release -p umirope --example instructions -- --list` prints
+//! the cases in the order they run; without `--list` it runs them.
+//!
+//! The setting is `assets/scenes/pendulum_wide.ron`'s rope: a pivot locked
+//! at (160, 20), the free end 100 px away at 30° from the vertical, at
+//! rest, gravity 0.25 px/frame², no friction. `taut` swings it on its set
+//! length (the solve runs every frame); `slack` gives it the longest set
+//! length, 32767 px, which it never reaches (it falls to the domain's edge). With points, the pivot becomes the last of a zig-zag of
+//! `n` pulleys 2 px apart and end A is locked 10 px beyond the first.
+
+use std::hint::black_box;
+
+use umirope::{
+    Config, End, Fx, IntTable, LinLut, Lut, Magnitude, MagnitudeLin, MagnitudeLut, Manhattan, Metric, Octagonal,
+    Recip, Rope, Solve, Vec2, fx,
+};
+
+const CAP: usize = 16;
+const N: u32 = 200;
+
+/// Where callgrind dumps its counts (`--dump-before='*mark*'`).
+#[inline(never)]
+fn mark() {
+    black_box(());
+}
+
+/// `n` calls of `f` on `rope`.
+#[inline(never)]
+fn run<T>(rope: &mut T, f: fn(&mut T), n: u32) {
+    for _ in 0..n {
+        f(black_box(&mut *rope));
+    }
+}
+
+fn step<M: Metric, R: Recip>(r: &mut Rope<Fx, M, R, CAP>) {
+    r.step();
+}
+
+fn nothing<T>(_: &mut T) {}
+
+/// One measured case: `N` then `2N` calls from the same start.
+fn measure<T: Copy>(rope: T, f: fn(&mut T)) {
+    let f = black_box(f);
+    let (mut once, mut twice) = (rope, rope);
+    mark();
+    run(&mut once, f, N);
+    mark();
+    run(&mut twice, f, 2 * N);
+    mark();
+    black_box((once, twice));
+}
+
+/// The settings of a variant, in column order.
+const COLUMNS: [(&str, Solve<Fx>, usize, bool); 9] = [
+    ("Arc taut", Solve::Arc, 0, false),
+    ("Arc taut, 1 pt", Solve::Arc, 1, false),
+    ("Arc taut, 8 pts", Solve::Arc, 8, false),
+    ("Rigid taut", Solve::Rigid, 0, false),
+    ("Rigid taut, 1 pt", Solve::Rigid, 1, false),
+    ("Rigid taut, 8 pts", Solve::Rigid, 8, false),
+    ("slack", Solve::Arc, 0, true),
+    ("slack, 1 pt", Solve::Arc, 1, true),
+    ("slack, 8 pts", Solve::Arc, 8, true),
+];
+
+fn pendulum<M: Metric, R: Recip>(solve: Solve<Fx>, points: usize, slack: bool) -> Rope<Fx, M, R, CAP> {
+    let pivot = Vec2::new(fx!(160), fx!(20));
+    let lure = End::free(Vec2::new(fx!(210), fx!(106.6025404)));
+    let cfg = Config::default().with_gravity(Vec2::new(fx!(0), fx!(0.25))).with_solve(solve);
+    let mut rope = if points == 0 {
+        Rope::new(End::locked(pivot), lure, fx!(100), cfg)
+    } else {
+        let n = points as i32;
+        let a = End::locked(pivot - Vec2::from_ints(2 * n + 10, 0));
+        Rope::new(a, lure, fx!(100), cfg).and_then(|mut r| {
+            for i in 0..n {
+                r.push_back(pivot - Vec2::from_ints(2 * (n - 1 - i), (n - 1 - i) % 2))?;
+            }
+            r.set_length(r.measured_length())?;
+            Ok(r)
+        })
+    }
+    .expect("the pendulum builds");
+    if slack {
+        rope.set_length(umirope::rope::LENGTH_MAX).expect("in range");
+    }
+    rope
+}
+
+fn variant<M: Metric, R: Recip>(name: &str, list: bool) {
+    for (column, solve, points, slack) in COLUMNS {
+        if list {
+            println!("{name}\t{column}");
+        } else {
+            measure(pendulum::<M, R>(solve, points, slack), step::<M, R>);
+        }
+    }
+}
+
+/// Every variant of the core, by metric and reciprocal method (the
+/// benches' names). `MagnitudeLut` and `MagnitudeLin` form their own
+/// inverse; the rope's reciprocal type is the matching table for them.
+fn variants(list: bool) {
+    variant::<Magnitude, Lut<256, 1>>("magnitude exact sqrt + lut256+1", list);
+    variant::<Magnitude, IntTable<256>>("magnitude exact sqrt + int-table (source)", list);
+    variant::<MagnitudeLut<16, 0>, Lut<16, 0>>("rsqrt16+0", list);
+    variant::<MagnitudeLut<16, 1>, Lut<16, 1>>("rsqrt16+1", list);
+    variant::<MagnitudeLut<64, 1>, Lut<64, 1>>("rsqrt64+1", list);
+    variant::<MagnitudeLut<256, 0>, Lut<256, 0>>("rsqrt256+0", list);
+    variant::<MagnitudeLut<256, 1>, Lut<256, 1>>("rsqrt256+1", list);
+    variant::<MagnitudeLut<256, 2>, Lut<256, 2>>("rsqrt256+2", list);
+    variant::<MagnitudeLin<256>, LinLut<256>>("rsqrt256 folded", list);
+    variant::<Octagonal, Lut<256, 0>>("octagonal + lut256+0", list);
+    variant::<Octagonal, LinLut<256>>("octagonal + lut256 folded", list);
+    variant::<Manhattan, Lut<256, 0>>("manhattan + lut256+0", list);
+    variant::<Manhattan, LinLut<256>>("manhattan + lut256 folded", list);
+    variant::<Manhattan, IntTable<256>>("manhattan + int-table (source)", list);
+}
+
+fn main() {
+    let list = std::env::args().any(|a| a == "--list");
+    if list {
+        println!("loop\t");
+    } else {
+        let rope = pendulum::<Magnitude, Lut<256, 1>>(Solve::Arc, 0, false);
+        measure(rope, nothing);
+    }
+    variants(list);
+}

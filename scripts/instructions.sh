@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# Instructions per rope step for every core variant, counted by valgrind's
+# callgrind (instruction counts do not move with the machine's load; ns
+# do). Prints a Markdown table that the docs can include verbatim.
+#
+# The program is crates/umirope/examples/instructions.rs: each case runs N
+# and 2N steps from the same start, each run between two calls of `mark`,
+# where callgrind dumps its counts. A step costs (I(2N) - I(N)) / N, minus
+# the same figure for an empty function called through the same loop (the
+# loop and the indirect call). Needs valgrind (apt-get install -y valgrind).
+#
+# scripts/instructions.sh            the table on stdout
+# N=200 is set in the program; the figures are the mean over steps N..2N.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+if ! command -v valgrind >/dev/null 2>&1; then
+  echo "instructions: valgrind not found (apt-get install -y valgrind)" >&2
+  exit 1
+fi
+
+cargo build --release -q -p umirope --example instructions
+bin=target/release/examples/instructions
+n=200
+
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+
+"$bin" --list >"$out/cases"
+valgrind --tool=callgrind --callgrind-out-file="$out/cg.out" --dump-before='*instructions::mark*' \
+  --dump-instr=no --compress-strings=no "$bin" >/dev/null 2>"$out/valgrind.log" || {
+  cat "$out/valgrind.log" >&2
+  exit 1
+}
+
+# one total a dump, in dump order (dump 1 is the start-up)
+parts=$(ls "$out" | grep -c '^cg\.out\.[0-9]*$')
+for i in $(seq 1 "$parts"); do
+  awk '/^(summary|totals):/ { print $2; exit }' "$out/cg.out.$i"
+done >"$out/totals"
+
+commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
+rustc=$(rustc --version | cut -d' ' -f2)
+awk -F'\t' -v n="$n" -v commit="$commit" -v rustc="$rustc" '
+  FNR == NR { tot[FNR] = $1; next }
+  {
+    k = FNR - 1
+    # dumps of case k: 2 + 3k (N steps), 3 + 3k (2N steps)
+    per = (tot[3 + 3 * k] - tot[2 + 3 * k]) / n
+    if ($1 == "loop") { overhead = per; next }
+    if (!($1 in seen)) { seen[$1] = 1; rows[++nrows] = $1 }
+    if (!($2 in cseen)) { cseen[$2] = 1; cols[++ncols] = $2 }
+    cell[$1, $2] = per - overhead
+  }
+  END {
+    printf "Instructions per `Rope<Fx, M, R>::step` (callgrind, x86-64, release; mean of steps %d..%d of the 30° pendulum; loop and call overhead of %.1f subtracted). `scripts/instructions.sh`, commit %s, rustc %s.\n\n", n, 2 * n, overhead, commit, rustc
+    printf "| variant |"
+    for (c = 1; c <= ncols; c++) printf " %s |", cols[c]
+    printf "\n|---|"
+    for (c = 1; c <= ncols; c++) printf "---:|"
+    printf "\n"
+    for (r = 1; r <= nrows; r++) {
+      printf "| %s |", rows[r]
+      for (c = 1; c <= ncols; c++) printf " %.0f |", cell[rows[r], cols[c]]
+      printf "\n"
+    }
+  }' "$out/totals" "$out/cases"
