@@ -72,7 +72,7 @@ fn core<N: SimReal, M: Metric, R: Recip>(theta0: f64, solve: Solve<N>, substeps:
     let n = |x: f64| N::from_f64(x).expect("in range");
     let p = start(theta0);
     let mut cfg = Config::default().with_solve(solve).with_gravity(Vec2::new(n(0.0), n(G)));
-    cfg.substeps = substeps;
+    cfg.substeps_log2 = substeps;
     let mut r = Rope::<N, M, R, 4>::new(
         End::locked(Vec2::new(n(0.0), n(0.0))),
         End::free(Vec2::new(n(p.x), n(p.y))),

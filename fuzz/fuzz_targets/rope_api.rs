@@ -69,7 +69,7 @@ fn run<M: Metric, R: Recip>(input: &Input) {
                 c.friction = friction.map(Fx::from_bits);
                 c.solve = solve;
                 c.reel = reel.map(|(rate, min, max)| Reel { rate: Fx::from_bits(rate), min: Fx::from_bits(min), max: Fx::from_bits(max) });
-                c.substeps = substeps;
+                c.substeps_log2 = substeps;
                 r.set_config(c)
             }
             Call::Reel(x) => r.set_reel_rate(Fx::from_bits(x)),

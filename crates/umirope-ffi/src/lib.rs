@@ -662,7 +662,7 @@ pub unsafe extern "C" fn umirope_set_reel_rate(rope: *mut UmiropeRope, rate: Umi
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_set_substeps(rope: *mut UmiropeRope, log2: u8) -> UmiropeStatus {
     // SAFETY: forwarded from the caller.
-    unsafe { configure(rope, |c| Ok(Config { substeps: (log2 != 0).then_some(log2), ..c })) }
+    unsafe { configure(rope, |c| Ok(Config { substeps_log2: (log2 != 0).then_some(log2), ..c })) }
 }
 
 /// Turns off the effects whose bits are set in `mask`
@@ -695,7 +695,7 @@ pub unsafe extern "C" fn umirope_clear_effects(rope: *mut UmiropeRope, mask: u32
                 c.reel = None;
             }
             if mask & UMIROPE_EFFECT_SUBSTEPS != 0 {
-                c.substeps = None;
+                c.substeps_log2 = None;
             }
             Ok(c)
         })
@@ -721,7 +721,7 @@ pub unsafe extern "C" fn umirope_get_effects(rope: *const UmiropeRope, out: *mut
             | bit(c.friction.is_some(), UMIROPE_EFFECT_FRICTION)
             | bit(c.solve.is_some(), UMIROPE_EFFECT_SOLVE)
             | bit(c.reel.is_some(), UMIROPE_EFFECT_REEL)
-            | bit(c.substeps.is_some(), UMIROPE_EFFECT_SUBSTEPS);
+            | bit(c.substeps_log2.is_some(), UMIROPE_EFFECT_SUBSTEPS);
         // SAFETY: checked; the caller guarantees it is writable.
         unsafe { put(out, mask) };
         Ok(())

@@ -513,7 +513,7 @@ fn core_swing<N: SimReal, M: Metric, R: Recip>(theta0: f64, solve: SolveSpec, su
     let p = start(theta0);
     let Some(solve) = core_solve::<N>(solve) else { return Swing::default() };
     let mut cfg = Config::default().with_solve(solve).with_gravity(Vec2::new(n(0.0), n(G)));
-    cfg.substeps = log2_substeps(substeps);
+    cfg.substeps_log2 = log2_substeps(substeps);
     let Ok(mut r) = Rope::<N, M, R, 4>::new(
         End::locked(Vec2::new(n(0.0), n(0.0))),
         End::free(Vec2::new(n(p.x), n(p.y))),

@@ -145,7 +145,7 @@ pub fn config<N: SimReal>(scene: &Scene, i: usize) -> Result<Config<N>, BuildErr
         });
     }
     if on(Effect::Substeps) && scene.substeps > 1 {
-        c.substeps = match scene.substeps {
+        c.substeps_log2 = match scene.substeps {
             2 => Some(1),
             4 => Some(2),
             8 => Some(3),

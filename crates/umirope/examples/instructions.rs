@@ -24,8 +24,8 @@
 use std::hint::black_box;
 
 use umirope::{
-    Config, End, Fx, IntTable, LinLut, Lut, Magnitude, MagnitudeLin, MagnitudeLut, Manhattan, Metric, Octagonal,
-    Recip, Rope, Solve, Vec2, fx,
+    Config, End, Fx, IntTable, LinLut, Lut, Magnitude, MagnitudeLin, MagnitudeLut, Manhattan, Metric, Octagonal, Recip,
+    Rope, Solve, Vec2, fx,
 };
 
 const CAP: usize = 16;

@@ -27,6 +27,11 @@
 use core::fmt;
 use core::ops::{Add, AddAssign, Mul, Neg, Sub, SubAssign};
 
+// `impl Real for Fx`, `Fx::recip` and `Fx::div_lut`: the parts of `Fx`
+// that use the tables, in a child module so that the tables' modules can
+// use `Fx` without a cycle.
+mod real;
+
 /// Number of fractional bits.
 pub const FRAC_BITS: u32 = 16;
 

@@ -55,25 +55,28 @@
     clippy::alloc_instead_of_core
 )]
 
+pub mod end;
 pub mod error;
 pub mod fx;
+pub mod inv;
 pub mod metric;
 pub mod ops;
-pub mod particle;
 pub mod points;
 pub mod real;
 pub mod recip;
 pub mod rope;
 pub mod rsqrt;
+mod table;
 pub mod vec2;
 
+pub use end::End;
 pub use error::Error;
 pub use fx::Fx;
+pub use inv::FxInv;
 pub use metric::{Magnitude, MagnitudeLin, MagnitudeLut, Manhattan, Metric, Octagonal};
 pub use ops::{NoOps, Op, Ops};
-pub use particle::End;
 pub use points::Points;
-pub use real::{FxInv, Real};
+pub use real::Real;
 pub use recip::{IntTable, LinLut, Lut, Recip};
 pub use rope::{Config, FxRope, Reel, Rope, Side, Solve};
 pub use vec2::Vec2;

@@ -6,14 +6,15 @@
 //! goes through the operator traits; the composite primitives (square root,
 //! reciprocal, reciprocal square root) are methods so that each number
 //! system supplies its own: tables for 16.16, exact `sqrt` and `/` for f64.
+//! The 16.16 implementation sits with [`Fx`] (`fx/real.rs`); this module
+//! holds the trait and the vector operations written in it.
 
 use core::fmt::Debug;
 use core::ops::{Add, Mul, Neg, Sub};
 
 use crate::fx::Fx;
-use crate::ops::{Op, Ops};
+use crate::ops::Ops;
 use crate::vec2::Vec2;
-use crate::{recip, rsqrt};
 
 /// A number system for the rope.
 ///
@@ -92,99 +93,21 @@ pub trait Real:
     fn scale_frac<O: Ops>(v: Vec2<Self>, num: Self, inv: Self::Inv, ops: &mut O) -> Vec2<Self>;
 }
 
-/// The 16.16 form of an inverse: `a / x ≈ (a.bits · y) >> shift`, rounded.
-///
-/// `y` is a mantissa in Q1.31 (`2³¹` means 1.0) and `shift` is in
-/// `[15, 47]`. Plain data, so a rope that holds one stays `Copy`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
-pub struct FxInv {
-    /// The mantissa, Q1.31.
-    pub y: u32,
-    /// The right shift that puts `a.bits · y` back into 16.16.
-    pub shift: u32,
-    /// `true` when `y` has at most 16 significant bits (a table entry used
-    /// as is), so the scaling multiply is a 32×16 one.
-    pub narrow: bool,
-}
+impl<N: Real> Vec2<N> {
+    /// The zero vector.
+    pub const ZERO: Self = Self { x: N::ZERO, y: N::ZERO };
 
-impl FxInv {
-    /// The inverse that scales everything to 0 (for `1/0`).
-    pub const ZERO: Self = Self { y: 0, shift: 16, narrow: true };
-}
+    /// Both components times `k` (two multiplies).
+    #[must_use]
+    #[inline(always)]
+    pub fn scale(self, k: N) -> Self {
+        Self::new(self.x * k, self.y * k)
+    }
 
-impl Real for Fx {
-    type Inv = FxInv;
-    const ZERO: Self = Fx::ZERO;
-    const ONE: Self = Fx::ONE;
-
+    /// Component-wise clamp into `[lo, hi]`.
+    #[must_use]
     #[inline(always)]
-    fn from_fx(x: Fx) -> Self {
-        x
-    }
-    #[inline(always)]
-    fn abs(self) -> Self {
-        Fx::abs(self)
-    }
-    #[inline(always)]
-    fn min(self, other: Self) -> Self {
-        Fx::min(self, other)
-    }
-    #[inline(always)]
-    fn max(self, other: Self) -> Self {
-        Fx::max(self, other)
-    }
-    #[inline(always)]
-    fn shr(self, k: u32) -> Self {
-        Fx::shr(self, k)
-    }
-    #[inline(always)]
-    fn shr_round(self, k: u32) -> Self {
-        Fx::shr_round(self, k)
-    }
-    #[inline(always)]
-    fn shl(self, k: u32) -> Self {
-        Fx::saturating_shl(self, k)
-    }
-    #[inline(always)]
-    fn hypot<O: Ops>(v: Vec2<Self>, ops: &mut O) -> Self {
-        rsqrt::hypot_exact(v, ops)
-    }
-    #[inline(always)]
-    fn hypot_lut<const N: usize, const NR: u32, O: Ops>(v: Vec2<Self>, ops: &mut O) -> (Self, FxInv) {
-        rsqrt::hypot_lut::<N, NR, O>(v, ops)
-    }
-    #[inline(always)]
-    fn recip_lut<const N: usize, const NR: u32, O: Ops>(self, ops: &mut O) -> FxInv {
-        recip::inv_lut::<N, NR, O>(self, ops)
-    }
-    #[inline(always)]
-    fn recip_lin<const N: usize, O: Ops>(self, ops: &mut O) -> FxInv {
-        recip::inv_lin::<N, O>(self, ops)
-    }
-    #[inline(always)]
-    fn hypot_lin<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> (Self, FxInv) {
-        rsqrt::hypot_lin::<N, O>(v, ops)
-    }
-    #[inline(always)]
-    fn recip_int<const N: usize, O: Ops>(self, ops: &mut O) -> FxInv {
-        recip::inv_int::<N, O>(self, ops)
-    }
-    #[inline(always)]
-    fn mul_inv<O: Ops>(self, inv: FxInv, ops: &mut O) -> Self {
-        ops.op(if inv.narrow { Op::MulHalf } else { Op::MulFull });
-        ops.op(Op::Add);
-        ops.op(Op::Shift(inv.shift as u8));
-        recip::mul_inv(self, inv)
-    }
-    #[inline(always)]
-    fn scale_frac<O: Ops>(v: Vec2<Self>, num: Self, inv: FxInv, ops: &mut O) -> Vec2<Self> {
-        ops.op(if inv.narrow { Op::MulHalf } else { Op::MulFull });
-        ops.op(Op::Shift(inv.shift.saturating_sub(16) as u8));
-        ops.op(Op::Cmp);
-        ops.op(Op::MulFull);
-        ops.op(Op::MulFull);
-        ops.op(Op::Shift(32));
-        ops.op(Op::Shift(32));
-        recip::scale_frac(v, num, inv)
+    pub fn clamp(self, lo: N, hi: N) -> Self {
+        Self::new(self.x.max(lo).min(hi), self.y.max(lo).min(hi))
     }
 }

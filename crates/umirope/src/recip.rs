@@ -33,9 +33,10 @@
 //! `a / x = (a.bits · y) >> (46 − lz)` in 16.16, rounded, one more multiply.
 
 use crate::fx::Fx;
+use crate::inv::FxInv;
 use crate::ops::{Op, Ops};
-use crate::real::{FxInv, Real};
-use crate::vec2::Vec2;
+use crate::real::Real;
+use crate::table::{self, Fold, Folded};
 
 /// The table of `y₀ ≈ 1/f` for `f ∈ [1, 2)` in `N` equal intervals, Q0.16:
 /// entry `i` is `round(2¹⁶ · 2 / (a + b))` with `a = 1 + i/N`,
@@ -119,30 +120,10 @@ pub fn inv_lut<const N: usize, const NR: u32, O: Ops>(x: Fx, ops: &mut O) -> FxI
 /// entry `i` stores its two coefficients, `(2y₀` in Q1.31, `y₀²` in Q0.32`)`,
 /// and the step costs one multiply instead of two.
 #[must_use]
-#[allow(clippy::integer_division, clippy::integer_division_remainder_used)]
 pub const fn recip_lin_table<const N: usize>() -> [(u32, u32); N] {
-    // Const evaluation only.
     // checked at compile time, for each table size used
     const { assert!(N.is_power_of_two() && N >= 2 && N <= 4096, "table size must be a power of two in [2, 4096]") };
-    let mut t = [(0u32, 0u32); N];
-    let mut i = 0;
-    while i < N {
-        // y₀ = 2N / (2N + 2i + 1), exactly as a ratio
-        let num = 2 * N as u128;
-        let den = (2 * N + 2 * i + 1) as u128;
-        // 2y₀ in Q1.31 and y₀² in Q0.32, rounded
-        let a = ((num << 32) + den / 2) / den;
-        let b = (((num * num) << 32) + den * den / 2) / (den * den);
-        t[i] = (a as u32, b as u32);
-        i += 1;
-    }
-    t
-}
-
-struct RecipLinTable<const N: usize>;
-impl<const N: usize> RecipLinTable<N> {
-    const T: [(u32, u32); N] = recip_lin_table::<N>();
-    const LOG2: u32 = N.trailing_zeros();
+    table::folded::<N>(Fold::Recip)
 }
 
 /// `y ≈ 2³¹ / f` (Q1.31) for `m = f · 2³¹` by the folded table: one lookup
@@ -152,11 +133,11 @@ impl<const N: usize> RecipLinTable<N> {
 #[must_use]
 #[inline(always)]
 pub fn recip_mantissa_lin<const N: usize, O: Ops>(m: u32, ops: &mut O) -> u32 {
-    let idx = ((m >> (31 - RecipLinTable::<N>::LOG2)) as usize) & (N - 1);
-    ops.op(Op::Shift((31 - RecipLinTable::<N>::LOG2) as u8));
+    let idx = ((m >> (31 - Folded::<N, false>::LOG2)) as usize) & (N - 1);
+    ops.op(Op::Shift((31 - Folded::<N, false>::LOG2) as u8));
     ops.op(Op::Lookup(4));
     ops.op(Op::Lookup(4));
-    let (a, b) = RecipLinTable::<N>::T[idx];
+    let (a, b) = Folded::<N, false>::T[idx];
     // y = a − b·f: Q0.32 · Q1.31 = Q1.63, >> 32 → Q1.31
     let bf = ((b as u64) * (m as u64)) >> 32;
     ops.op(Op::MulFull);
@@ -224,76 +205,6 @@ pub fn inv_int<const N: usize, O: Ops>(x: Fx, ops: &mut O) -> FxInv {
     ops.op(Op::Cmp);
     ops.op(Op::Lookup(2));
     FxInv { y: (IntTableOf::<N>::T[n] as u32) << 15, shift: 31, narrow: true }
-}
-
-/// `a · inv` in 16.16, rounded to nearest, saturating:
-/// `(a.bits · y + 2^(shift−1)) >> shift`.
-#[must_use]
-#[inline(always)]
-pub fn mul_inv(a: Fx, inv: FxInv) -> Fx {
-    // |a.bits| ≤ 2³¹ and y < 2³², so the product fits in i64; an `FxInv`
-    // built by hand may hold any shift and y, so keep the shift in [1, 62]
-    // and let the rounding term saturate rather than overflow
-    let shift = inv.shift.clamp(1, 62);
-    let p = (a.to_bits() as i64) * (inv.y as i64);
-    Fx::saturate_bits(p.saturating_add(1i64 << (shift - 1)) >> shift)
-}
-
-/// `v · clamp(num/x, 0, 1)` for `inv = 1/x`, the ratio held in Q0.32:
-/// `k = (num.bits · y) >> (shift − 16)`, then `(v · k + 2³¹) >> 32` per
-/// component, rounded to nearest.
-#[must_use]
-#[inline(always)]
-pub fn scale_frac(v: Vec2<Fx>, num: Fx, inv: FxInv) -> Vec2<Fx> {
-    const ONE_Q32: i64 = 1 << 32;
-    let p = (num.to_bits() as i64) * (inv.y as i64);
-    let k = if inv.shift >= 16 {
-        p >> (inv.shift - 16).min(62)
-    } else if p > 0 {
-        // only for x < 2⁻¹⁵ px, where any positive ratio exceeds 1
-        ONE_Q32
-    } else {
-        0
-    };
-    let k = k.clamp(0, ONE_Q32);
-    // |v.bits| ≤ 2³¹ and k ≤ 2³², so the products fit in i64
-    let scale = |c: Fx| Fx::from_bits((((c.to_bits() as i64) * k + (1 << 31)) >> 32) as i32);
-    Vec2::new(scale(v.x), scale(v.y))
-}
-
-impl Fx {
-    /// `1/self` by a 256-entry table and one Newton–Raphson step (at most
-    /// 1 ulp from the correctly rounded result for `self ∈ [1, 256)`);
-    /// `None` for `self <= 0`. Saturates for `self < 2⁻¹⁵`.
-    ///
-    /// ```
-    /// use umirope::{Fx, fx};
-    /// assert_eq!(fx!(2).recip(), Some(fx!(0.5)));
-    /// assert_eq!(Fx::ZERO.recip(), None);
-    /// ```
-    #[must_use]
-    pub fn recip(self) -> Option<Self> {
-        if self.to_bits() <= 0 {
-            return None;
-        }
-        Some(mul_inv(Fx::ONE, inv_lut::<256, 1, _>(self, &mut crate::NoOps)))
-    }
-
-    /// `self / d` by a 256-entry reciprocal table and one Newton–Raphson
-    /// step (relative error ≤ 3.82e-6 plus ½ ulp), no divide instruction;
-    /// `None` for `d <= 0`.
-    ///
-    /// ```
-    /// use umirope::{Fx, fx};
-    /// assert_eq!(fx!(3).div_lut(fx!(4)), Some(fx!(0.75)));
-    /// ```
-    #[must_use]
-    pub fn div_lut(self, d: Self) -> Option<Self> {
-        if d.to_bits() <= 0 {
-            return None;
-        }
-        Some(self.mul_inv(d.recip_lut::<256, 1, _>(&mut crate::NoOps), &mut crate::NoOps))
-    }
 }
 
 /// How a rope turns a segment length into its inverse: a type parameter of

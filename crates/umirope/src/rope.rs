@@ -57,11 +57,11 @@
 
 use core::marker::PhantomData;
 
+use crate::end::End;
 use crate::error::Error;
 use crate::fx::Fx;
 use crate::metric::{Magnitude, Metric};
 use crate::ops::NoOps;
-use crate::particle::End;
 use crate::points::Points;
 use crate::real::Real;
 use crate::recip::{Lut, Recip};
@@ -148,13 +148,13 @@ pub struct Config<N> {
     pub reel: Option<Reel<N>>,
     /// Substeps: `2ᵏ` steps a frame for `Some(k)`, `k ∈ [1, 4]` (2 to 16
     /// steps). See [`Rope::step`] for how the per-frame figures are split.
-    pub substeps: Option<u8>,
+    pub substeps_log2: Option<u8>,
 }
 
 impl<N> Default for Config<N> {
     /// Every effect off.
     fn default() -> Self {
-        Self { gravity: None, friction: None, solve: None, reel: None, substeps: None }
+        Self { gravity: None, friction: None, solve: None, reel: None, substeps_log2: None }
     }
 }
 
@@ -188,7 +188,7 @@ impl<N> Config<N> {
     /// is given to a rope).
     #[must_use]
     pub fn with_substeps_log2(self, k: u8) -> Self {
-        Self { substeps: Some(k), ..self }
+        Self { substeps_log2: Some(k), ..self }
     }
 }
 
@@ -278,10 +278,10 @@ fn check_config<N: Real>(c: &Config<N>) -> Result<(), Error> {
         }
         Some(Solve::Rigid | Solve::Arc) | None => {}
     }
-    if let Some(k) = c.substeps
+    if let Some(k) = c.substeps_log2
         && !(1..=4).contains(&k)
     {
-        return Err(Error::OutOfRange { field: "substeps (log2)", allowed: "[1, 4] (2 to 16 steps a frame)" });
+        return Err(Error::OutOfRange { field: "substeps_log2", allowed: "[1, 4] (2 to 16 steps a frame)" });
     }
     if let Some(r) = c.reel {
         let lim = N::from_fx(REEL_RATE_LIMIT);
@@ -560,7 +560,7 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// per-frame figure below `2ᵏ` ulp (or `4ᵏ` for gravity) loses bits.
     #[inline]
     pub fn step(&mut self) {
-        let Some(k) = self.config.substeps else {
+        let Some(k) = self.config.substeps_log2 else {
             self.advance();
             self.constrain();
             return;
@@ -577,7 +577,7 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
                 other => other,
             },
             reel: frame.reel.map(|r| Reel { rate: r.rate.shr_round(k), ..r }),
-            substeps: None,
+            substeps_log2: None,
         };
         for end in [&mut self.a, &mut self.b] {
             end.prev = end.pos - end.velocity().map(|c| c.shr_round(k));

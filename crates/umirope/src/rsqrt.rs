@@ -28,8 +28,9 @@
 //! `|v| = g · y · 2^(…)` (one multiply) and `a / |v| = (a.bits · y) >> (46 − e/2)`.
 
 use crate::fx::Fx;
+use crate::inv::FxInv;
 use crate::ops::{Op, Ops};
-use crate::real::FxInv;
+use crate::table::{self, Fold, Folded};
 use crate::vec2::Vec2;
 
 /// The reciprocal-square-root table for `N` entries, Q0.16: entries
@@ -41,16 +42,11 @@ pub const fn rsqrt_table<const N: usize>() -> [u16; N] {
     // Const evaluation only: these divisions run on the build machine.
     // checked at compile time, for each table size used
     const { assert!(N.is_power_of_two() && N >= 4 && N <= 4096, "table size must be a power of two in [4, 4096]") };
-    let h = (N / 2) as u128;
     let mut t = [0u16; N];
     let mut i = 0;
     while i < N {
-        // g = num / h: [1,2) is (h + i)/h, [2,4) is 2(h + (i − h))/h = 2i/h
-        let (na, nb) =
-            if (i as u128) < h { (h + i as u128, h + i as u128 + 1) } else { (2 * i as u128, 2 * i as u128 + 2) };
-        // √(n/h) in Q.40
-        let sa = ((na << 80) / h).isqrt();
-        let sb = ((nb << 80) / h).isqrt();
+        // round(2¹⁶ · 2 / (√a + √b)), the roots in Q.40
+        let (sa, sb) = table::rsqrt_bounds_q40(i, N);
         let num = 2u128 << (16 + 40);
         let den = sa + sb;
         t[i] = ((num + den / 2) / den) as u16;
@@ -111,34 +107,10 @@ pub fn rsqrt_mantissa<const N: usize, const NR: u32, O: Ops>(m: u64, ops: &mut O
 /// a straight line in `g`; entry `i` holds `(1.5·y₀` in Q1.31,
 /// `0.5·y₀³` in Q0.32`)`, so the step costs one multiply instead of three.
 #[must_use]
-#[allow(clippy::integer_division, clippy::integer_division_remainder_used)]
 pub const fn rsqrt_lin_table<const N: usize>() -> [(u32, u32); N] {
-    // Const evaluation only.
     // checked at compile time, for each table size used
     const { assert!(N.is_power_of_two() && N >= 4 && N <= 4096, "table size must be a power of two in [4, 4096]") };
-    let h = (N / 2) as u128;
-    let mut t = [(0u32, 0u32); N];
-    let mut i = 0;
-    while i < N {
-        let (na, nb) =
-            if (i as u128) < h { (h + i as u128, h + i as u128 + 1) } else { (2 * i as u128, 2 * i as u128 + 2) };
-        // y₀ = 2 / (√a + √b) in Q.40
-        let sa = ((na << 80) / h).isqrt();
-        let sb = ((nb << 80) / h).isqrt();
-        let y0 = ((2u128 << 80) + (sa + sb) / 2) / (sa + sb);
-        // 1.5·y₀ in Q1.31; 0.5·y₀³ in Q0.32 (y₀³ is Q.120)
-        let a = (3 * y0 + (1 << 9)) >> 10;
-        let b = ((y0 * y0 * y0) + (1 << 88)) >> 89;
-        t[i] = (a as u32, b as u32);
-        i += 1;
-    }
-    t
-}
-
-struct RsqrtLinTable<const N: usize>;
-impl<const N: usize> RsqrtLinTable<N> {
-    const T: [(u32, u32); N] = rsqrt_lin_table::<N>();
-    const HALF_LOG2: u32 = N.trailing_zeros() - 1;
+    table::folded::<N>(Fold::Rsqrt)
 }
 
 /// `y ≈ 2³¹ / √g` (Q1.31) for `m = g · 2⁶²` by the folded table: one lookup
@@ -146,10 +118,10 @@ impl<const N: usize> RsqrtLinTable<N> {
 #[must_use]
 #[inline(always)]
 pub fn rsqrt_mantissa_lin<const N: usize, O: Ops>(m: u64, ops: &mut O) -> u32 {
-    let idx = octave_index(m, RsqrtLinTable::<N>::HALF_LOG2, ops);
+    let idx = octave_index(m, Folded::<N, true>::LOG2 - 1, ops);
     ops.op(Op::Lookup(4));
     ops.op(Op::Lookup(4));
-    let (a, b) = RsqrtLinTable::<N>::T[idx];
+    let (a, b) = Folded::<N, true>::T[idx];
     let g = m >> 32; // Q2.30
     // y = a − b·g: Q0.32 · Q2.30 = Q2.62, >> 31 → Q1.31
     let bg = ((b as u64) * g) >> 31;

@@ -1,9 +1,11 @@
-//! `Vec2`: a 2D vector over any [`Real`], with exact wide products for 16.16.
+//! `Vec2`: a 2D vector over any number, with exact wide products for 16.16.
+//!
+//! The operations that need a number system's own rules (`ZERO`, `scale`,
+//! `clamp`) are written in [`Real`](crate::Real), beside that trait.
 
 use core::ops::{Add, Neg, Sub};
 
 use crate::fx::Fx;
-use crate::real::Real;
 
 /// A 2D vector in px (or px/frame, px/frame²).
 ///
@@ -30,24 +32,7 @@ impl<N> Vec2<N> {
     }
 }
 
-impl<N: Real> Vec2<N> {
-    /// The zero vector.
-    pub const ZERO: Self = Self { x: N::ZERO, y: N::ZERO };
-
-    /// Both components times `k` (two multiplies).
-    #[must_use]
-    #[inline(always)]
-    pub fn scale(self, k: N) -> Self {
-        Self::new(self.x * k, self.y * k)
-    }
-
-    /// Component-wise clamp into `[lo, hi]`.
-    #[must_use]
-    #[inline(always)]
-    pub fn clamp(self, lo: N, hi: N) -> Self {
-        Self::new(self.x.max(lo).min(hi), self.y.max(lo).min(hi))
-    }
-
+impl<N> Vec2<N> {
     /// Maps both components.
     #[must_use]
     #[inline(always)]
@@ -94,7 +79,7 @@ impl Vec2<Fx> {
     }
 }
 
-impl<N: Real> Add for Vec2<N> {
+impl<N: Add<Output = N>> Add for Vec2<N> {
     type Output = Self;
     #[inline(always)]
     fn add(self, o: Self) -> Self {
@@ -102,7 +87,7 @@ impl<N: Real> Add for Vec2<N> {
     }
 }
 
-impl<N: Real> Sub for Vec2<N> {
+impl<N: Sub<Output = N>> Sub for Vec2<N> {
     type Output = Self;
     #[inline(always)]
     fn sub(self, o: Self) -> Self {
@@ -110,7 +95,7 @@ impl<N: Real> Sub for Vec2<N> {
     }
 }
 
-impl<N: Real> Neg for Vec2<N> {
+impl<N: Neg<Output = N>> Neg for Vec2<N> {
     type Output = Self;
     #[inline(always)]
     fn neg(self) -> Self {

@@ -117,7 +117,7 @@ macro_rules! apply {
                     _ => Some(Solve::Spring { stiffness: a, damping: b }),
                 };
                 let reel = reel.map(|(rate, min, max)| Reel { rate, min, max });
-                r.set_config(Config { gravity: g, friction: f, solve, reel, substeps: None })
+                r.set_config(Config { gravity: g, friction: f, solve, reel, substeps_log2: None })
             }
             Call::Reel(x) => r.set_reel_rate(x),
             Call::Lock(s, l) => {

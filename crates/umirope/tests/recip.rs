@@ -1,7 +1,8 @@
 //! The reciprocal tables against f64: every 16-bit mantissa, a dense sweep
 //! of 32-bit ones, and each documented bound checked exactly.
 
-use umirope::recip::{inv_int, inv_lut, mul_inv, recip_mantissa, recip_mantissa_lin};
+use umirope::inv::mul_inv;
+use umirope::recip::{inv_int, inv_lut, recip_mantissa, recip_mantissa_lin};
 use umirope::{Fx, NoOps};
 
 /// Max relative error of `recip_mantissa::<N, NR>` over `m = (2³¹ + k·step)`.
@@ -100,7 +101,7 @@ fn mul_inv_keeps_relative_precision() {
     for shift in [0, 1, 63, u32::MAX] {
         let _ = mul_inv(Fx::MAX, umirope::FxInv { y: u32::MAX, shift, narrow: false });
         let v = umirope::Vec2::new(Fx::MIN, Fx::MAX);
-        let _ = umirope::recip::scale_frac(v, Fx::MAX, umirope::FxInv { y: u32::MAX, shift, narrow: false });
+        let _ = umirope::inv::scale_frac(v, Fx::MAX, umirope::FxInv { y: u32::MAX, shift, narrow: false });
     }
     // saturation instead of overflow
     let tiny = inv_lut::<256, 1, _>(Fx::EPSILON, &mut NoOps);

@@ -153,7 +153,7 @@ fn hypot_lut_bound<const N: usize, const NR: u32>(rel: f64) {
         }
         if exact > 0.0 {
             // the inverse: |v| · (1/|v|) ≈ 1 (checked as 1 px / |v| px)
-            let q = umirope::recip::mul_inv(Fx::ONE, inv).to_bits() as f64;
+            let q = umirope::inv::mul_inv(Fx::ONE, inv).to_bits() as f64;
             let want = 65536.0 * 65536.0 / exact;
             if want > i32::MAX as f64 {
                 assert!(q >= (1.0 - rel) * i32::MAX as f64 - 1.0, "{v:?}: 1/len {q} saturates");
@@ -243,7 +243,7 @@ fn hypot_lin256_length_and_inverse() {
         }
         let got = len.to_bits() as f64;
         assert!((got - exact).abs() <= 1.0 + 5.69e-6 * exact, "{v:?}: {got} vs {exact}");
-        let q = umirope::recip::mul_inv(Fx::ONE, inv).to_bits() as f64;
+        let q = umirope::inv::mul_inv(Fx::ONE, inv).to_bits() as f64;
         let want = 65536.0 * 65536.0 / exact;
         if want < i32::MAX as f64 {
             assert!((q - want).abs() <= 1.0 + 5.69e-6 * want, "{v:?}: 1/len {q} vs {want}");

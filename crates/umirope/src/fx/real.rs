@@ -1,0 +1,122 @@
+//! `Fx` as a rope number system: `impl Real for Fx` (the 16.16 routines
+//! of [`crate::recip`], [`crate::rsqrt`] and [`crate::inv`] behind the
+//! trait), and division by table, `Fx::recip` and `Fx::div_lut`.
+
+use crate::fx::Fx;
+use crate::inv::{self, FxInv};
+use crate::ops::{NoOps, Op, Ops};
+use crate::real::Real;
+use crate::vec2::Vec2;
+use crate::{recip, rsqrt};
+
+impl Fx {
+    /// `1/self` by a 256-entry table and one Newton–Raphson step (at most
+    /// 1 ulp from the correctly rounded result for `self ∈ [1, 256)`);
+    /// `None` for `self <= 0`. Saturates for `self < 2⁻¹⁵`.
+    ///
+    /// ```
+    /// use umirope::{Fx, fx};
+    /// assert_eq!(fx!(2).recip(), Some(fx!(0.5)));
+    /// assert_eq!(Fx::ZERO.recip(), None);
+    /// ```
+    #[must_use]
+    pub fn recip(self) -> Option<Self> {
+        if self.to_bits() <= 0 {
+            return None;
+        }
+        Some(inv::mul_inv(Fx::ONE, recip::inv_lut::<256, 1, _>(self, &mut NoOps)))
+    }
+
+    /// `self / d` by a 256-entry reciprocal table and one Newton–Raphson
+    /// step (relative error ≤ 3.82e-6 plus ½ ulp), no divide instruction;
+    /// `None` for `d <= 0`.
+    ///
+    /// ```
+    /// use umirope::{Fx, fx};
+    /// assert_eq!(fx!(3).div_lut(fx!(4)), Some(fx!(0.75)));
+    /// ```
+    #[must_use]
+    pub fn div_lut(self, d: Self) -> Option<Self> {
+        if d.to_bits() <= 0 {
+            return None;
+        }
+        Some(self.mul_inv(d.recip_lut::<256, 1, _>(&mut NoOps), &mut NoOps))
+    }
+}
+
+impl Real for Fx {
+    type Inv = FxInv;
+    const ZERO: Self = Fx::ZERO;
+    const ONE: Self = Fx::ONE;
+
+    #[inline(always)]
+    fn from_fx(x: Fx) -> Self {
+        x
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        Fx::abs(self)
+    }
+    #[inline(always)]
+    fn min(self, other: Self) -> Self {
+        Fx::min(self, other)
+    }
+    #[inline(always)]
+    fn max(self, other: Self) -> Self {
+        Fx::max(self, other)
+    }
+    #[inline(always)]
+    fn shr(self, k: u32) -> Self {
+        Fx::shr(self, k)
+    }
+    #[inline(always)]
+    fn shr_round(self, k: u32) -> Self {
+        Fx::shr_round(self, k)
+    }
+    #[inline(always)]
+    fn shl(self, k: u32) -> Self {
+        Fx::saturating_shl(self, k)
+    }
+    #[inline(always)]
+    fn hypot<O: Ops>(v: Vec2<Self>, ops: &mut O) -> Self {
+        rsqrt::hypot_exact(v, ops)
+    }
+    #[inline(always)]
+    fn hypot_lut<const N: usize, const NR: u32, O: Ops>(v: Vec2<Self>, ops: &mut O) -> (Self, FxInv) {
+        rsqrt::hypot_lut::<N, NR, O>(v, ops)
+    }
+    #[inline(always)]
+    fn recip_lut<const N: usize, const NR: u32, O: Ops>(self, ops: &mut O) -> FxInv {
+        recip::inv_lut::<N, NR, O>(self, ops)
+    }
+    #[inline(always)]
+    fn recip_lin<const N: usize, O: Ops>(self, ops: &mut O) -> FxInv {
+        recip::inv_lin::<N, O>(self, ops)
+    }
+    #[inline(always)]
+    fn hypot_lin<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> (Self, FxInv) {
+        rsqrt::hypot_lin::<N, O>(v, ops)
+    }
+    #[inline(always)]
+    fn recip_int<const N: usize, O: Ops>(self, ops: &mut O) -> FxInv {
+        recip::inv_int::<N, O>(self, ops)
+    }
+    #[inline(always)]
+    fn mul_inv<O: Ops>(self, inv: FxInv, ops: &mut O) -> Self {
+        ops.op(if inv.narrow { Op::MulHalf } else { Op::MulFull });
+        ops.op(Op::Add);
+        ops.op(Op::Shift(inv.shift as u8));
+        inv::mul_inv(self, inv)
+    }
+    #[inline(always)]
+    fn scale_frac<O: Ops>(v: Vec2<Self>, num: Self, inv: FxInv, ops: &mut O) -> Vec2<Self> {
+        ops.op(if inv.narrow { Op::MulHalf } else { Op::MulFull });
+        ops.op(Op::Shift(inv.shift.saturating_sub(16) as u8));
+        ops.op(Op::Cmp);
+        ops.op(Op::MulFull);
+        ops.op(Op::MulFull);
+        ops.op(Op::Shift(32));
+        ops.op(Op::Shift(32));
+        inv::scale_frac(v, num, inv)
+    }
+}
