@@ -59,16 +59,18 @@ impl<N: Real> End<N> {
         self.pos - self.prev
     }
 
-    /// One Verlet step (see the module doc); `pos` is then clamped into
-    /// `[lo, hi]²`. Does nothing to a locked end.
+    /// One Verlet step (see the module doc), saturating; `pos` is then
+    /// clamped into `[lo, hi]²`. Does nothing to a locked end. `friction`
+    /// is applied only with `FRICTION` (a defined value: never an unset
+    /// `Option`'s payload).
     #[inline(always)]
-    pub(crate) fn integrate(&mut self, friction: Option<N>, push: Option<Vec2<N>>, lo: N, hi: N) {
+    pub(crate) fn integrate<const FRICTION: bool>(&mut self, friction: N, push: Option<Vec2<N>>, lo: N, hi: N) {
         if self.locked {
             return;
         }
         let mut vel = self.pos - self.prev;
-        if let Some(f) = friction {
-            vel = vel.scale(f);
+        if FRICTION {
+            vel = vel.scale(friction);
         }
         self.prev = self.pos;
         let mut pos = self.pos + vel;

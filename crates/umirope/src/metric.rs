@@ -36,6 +36,16 @@ pub trait Metric: Copy + Default + Eq + Hash + Debug + 'static {
     fn measure<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> (N, Option<N::Inv>) {
         (Self::length(d, ops), None)
     }
+    /// `true` only if `|d|` in this metric, as [`Metric::measure`]
+    /// computes it, is surely at most `limit`: a test on squares that lets
+    /// a slack rope skip the root (`false` is always correct). The metrics
+    /// with a root pass the number system a margin `2⁻ᵏ` at least 8× their
+    /// error bound, plus 2 ulp of rounding; the cheap metrics need none.
+    #[inline(always)]
+    fn surely_within<N: Real>(d: Vec2<N>, limit: N) -> bool {
+        let _ = (d, limit);
+        false
+    }
     /// `1/|d|` from a [`Metric::measure`] result: the metric's own, or `R`'s.
     #[inline(always)]
     fn inv<N: Real, R: Recip, O: Ops>(len: N, own: Option<N::Inv>, ops: &mut O) -> N::Inv {
@@ -55,6 +65,11 @@ impl Metric for Magnitude {
     const NAME: &'static str = "magnitude";
     const TABLE_BYTES: usize = 0;
     #[inline(always)]
+    fn surely_within<N: Real>(d: Vec2<N>, limit: N) -> bool {
+        // correctly rounded: 2 ulp of margin are enough
+        N::surely_within(d, limit, 31)
+    }
+    #[inline(always)]
     fn length<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> N {
         N::hypot(d, ops)
     }
@@ -69,6 +84,14 @@ pub struct MagnitudeLut<const N: usize, const NR: u32>;
 impl<const T: usize, const NR: u32> Metric for MagnitudeLut<T, NR> {
     const NAME: &'static str = "magnitude-rsqrt";
     const TABLE_BYTES: usize = 2 * T;
+    #[inline(always)]
+    fn surely_within<N: Real>(d: Vec2<N>, limit: N) -> bool {
+        // 2⁻ᵏ ≥ 8× the error of `crate::rsqrt`'s table: 0 NR ≈ 1/(2T), so
+        // k = log2(T) − 2; 1 NR or more ≈ 0.37/T², so k = 2·log2(T) − 2
+        let lg = T.trailing_zeros();
+        let k = if NR == 0 { lg.saturating_sub(2) } else { (2 * lg).saturating_sub(2) };
+        T >= 16 && k > 0 && N::surely_within(d, limit, k)
+    }
     #[inline(always)]
     fn length<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> N {
         N::hypot_lut::<T, NR, O>(d, ops).0
@@ -90,6 +113,12 @@ pub struct MagnitudeLin<const N: usize>;
 impl<const T: usize> Metric for MagnitudeLin<T> {
     const NAME: &'static str = "magnitude-rsqrt-lin";
     const TABLE_BYTES: usize = 8 * T;
+    #[inline(always)]
+    fn surely_within<N: Real>(d: Vec2<N>, limit: N) -> bool {
+        // the error of one folded step, ≈ 0.37/T² (256: 5.69e-6): 2⁻ᵏ ≥ 8× it
+        let k = (2 * T.trailing_zeros()).saturating_sub(2);
+        T >= 16 && k > 0 && N::surely_within(d, limit, k)
+    }
     #[inline(always)]
     fn length<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> N {
         N::hypot_lin::<T, O>(d, ops).0

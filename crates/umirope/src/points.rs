@@ -19,8 +19,10 @@
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Points<T, const CAP: usize> {
     buf: [T; CAP],
-    head: usize,
-    len: usize,
+    // `u16`: the capacity is at most 65535 (checked at compile time), and
+    // a rope with 16 points stays 120 + 8·16 bytes with its plan cached
+    head: u16,
+    len: u16,
 }
 
 impl<T: Copy + Default, const CAP: usize> Default for Points<T, CAP> {
@@ -47,7 +49,7 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
     #[must_use]
     #[inline(always)]
     pub const fn len(&self) -> usize {
-        self.len
+        self.len as usize
     }
 
     /// `true` if there are no points.
@@ -61,13 +63,13 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
     #[must_use]
     #[inline(always)]
     pub const fn is_full(&self) -> bool {
-        self.len >= CAP
+        self.len as usize >= CAP
     }
 
     /// `(head + i) mod CAP` for `i < 2·CAP`, without `%`.
     #[inline(always)]
     const fn slot(&self, i: usize) -> usize {
-        let j = self.head + i;
+        let j = self.head as usize + i;
         if j >= CAP { j - CAP } else { j }
     }
 
@@ -75,7 +77,7 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
     #[must_use]
     #[inline(always)]
     pub fn get(&self, i: usize) -> Option<T> {
-        if i < self.len { self.buf.get(self.slot(i)).copied() } else { None }
+        if i < self.len() { self.buf.get(self.slot(i)).copied() } else { None }
     }
 
     /// The front point (end A's neighbour).
@@ -89,7 +91,15 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
     #[must_use]
     #[inline(always)]
     pub fn back(&self) -> Option<T> {
-        if self.len == 0 { None } else { self.get(self.len - 1) }
+        if self.len == 0 { None } else { self.get(self.len() - 1) }
+    }
+
+    /// The front and back points of a deque known not to be empty (the
+    /// default value for an empty one), without the `Option`s.
+    #[inline(always)]
+    pub(crate) fn front_back(&self) -> (T, T) {
+        let at = |i: usize| self.buf.get(i).copied().unwrap_or_default();
+        (at(self.head as usize), at(self.slot(self.len().saturating_sub(1))))
     }
 
     /// Pushes on the front; gives the value back when full.
@@ -97,8 +107,9 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
         if self.is_full() {
             return Err(v);
         }
-        self.head = if self.head == 0 { CAP - 1 } else { self.head - 1 };
-        if let Some(s) = self.buf.get_mut(self.head) {
+        // CAP ≤ 65535 fits u16
+        self.head = if self.head == 0 { (CAP - 1) as u16 } else { self.head - 1 };
+        if let Some(s) = self.buf.get_mut(self.head as usize) {
             *s = v;
         }
         self.len += 1;
@@ -110,7 +121,7 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
         if self.is_full() {
             return Err(v);
         }
-        let s = self.slot(self.len);
+        let s = self.slot(self.len());
         if let Some(slot) = self.buf.get_mut(s) {
             *slot = v;
         }
@@ -121,10 +132,11 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
     /// Pops the front point.
     pub fn pop_front(&mut self) -> Option<T> {
         let v = self.front()?;
-        if let Some(s) = self.buf.get_mut(self.head) {
+        if let Some(s) = self.buf.get_mut(self.head as usize) {
             *s = T::default();
         }
-        self.head = self.slot(1);
+        // a slot is below CAP ≤ 65535
+        self.head = self.slot(1) as u16;
         self.len -= 1;
         if self.len == 0 {
             self.head = 0;
@@ -135,7 +147,7 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
     /// Pops the back point.
     pub fn pop_back(&mut self) -> Option<T> {
         let v = self.back()?;
-        let s = self.slot(self.len - 1);
+        let s = self.slot(self.len() - 1);
         if let Some(slot) = self.buf.get_mut(s) {
             *slot = T::default();
         }
@@ -148,7 +160,7 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
 
     /// Front to back.
     pub fn iter(&self) -> impl DoubleEndedIterator<Item = T> + ExactSizeIterator + '_ {
-        (0..self.len).map(move |i| self.buf.get(self.slot(i)).copied().unwrap_or_default())
+        (0..self.len()).map(move |i| self.buf.get(self.slot(i)).copied().unwrap_or_default())
     }
 
     /// Removes every point.

@@ -45,6 +45,40 @@ pub trait Real:
     /// The value of a 16.16 number in this system (exact for f64).
     fn from_fx(x: Fx) -> Self;
 
+    /// `self + o` where the caller has proved that the exact sum is in
+    /// range (a domain invariant, stated at each call). 16.16: a plain
+    /// `i32` add, so a broken invariant panics in a build with overflow
+    /// checks (the core's tests) and wraps otherwise, where `+` saturates.
+    #[inline(always)]
+    fn exact_add(self, o: Self) -> Self {
+        self + o
+    }
+    /// `self − o` under the same contract as [`Real::exact_add`].
+    #[inline(always)]
+    fn exact_sub(self, o: Self) -> Self {
+        self - o
+    }
+    /// `−self` under the same contract as [`Real::exact_add`].
+    #[inline(always)]
+    fn exact_neg(self) -> Self {
+        -self
+    }
+    /// `(self + a).max(lo).min(hi)` with the sum formed exactly (16.16: in
+    /// `i64`, then clamped): the same value as the saturating form for
+    /// every input, as the clamp range lies inside the number's range.
+    #[inline(always)]
+    fn add_clamp(self, a: Self, lo: Self, hi: Self) -> Self {
+        (self + a).max(lo).min(hi)
+    }
+    /// `(self + a + b).max(lo).min(hi)` with the sum formed exactly: the
+    /// same value as the saturating form when `|b| ≤ 2¹⁴ px` and
+    /// `|lo|, |hi| < 2¹⁴ px` (a saturated `self + a` then stays outside
+    /// `[lo, hi]` whatever `b` adds).
+    #[inline(always)]
+    fn add2_clamp(self, a: Self, b: Self, lo: Self, hi: Self) -> Self {
+        (self + a + b).max(lo).min(hi)
+    }
+
     /// `|self|`.
     fn abs(self) -> Self;
     /// The smaller of two.
@@ -58,6 +92,16 @@ pub trait Real:
     /// `self · 2ᵏ` (16.16: a saturating shift left).
     fn shl(self, k: u32) -> Self;
 
+    /// `true` only if `√(x² + y²) ≤ (limit − 2 ulp)·(1 − 2⁻ᵏ)`, decided on
+    /// squares (no root): a cheap, conservative "surely shorter than"
+    /// for metrics whose error is below `2⁻ᵏ` (see
+    /// [`Metric::surely_within`](crate::Metric::surely_within)). `false`
+    /// is always a correct answer, and is the default.
+    #[inline(always)]
+    fn surely_within(v: Vec2<Self>, limit: Self, k: u32) -> bool {
+        let _ = (v, limit, k);
+        false
+    }
     /// `√(x² + y²)`, the exact Euclidean length (16.16: correctly rounded).
     fn hypot<O: Ops>(v: Vec2<Self>, ops: &mut O) -> Self;
     /// `(√(x² + y²), 1/√(x² + y²))` by an `N`-entry reciprocal-square-root

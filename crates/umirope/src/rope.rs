@@ -223,7 +223,66 @@ pub struct Rope<N, M = Magnitude, R = Lut<256, 1>, const CAP: usize = 16> {
     /// The length the spring saw last frame.
     len_prev: N,
     config: Config<N>,
+    /// The config's gravity, or zero when it is off: a defined value to
+    /// add (an `Option`'s `None` payload is uninitialised; a float step
+    /// that computed with it and masked the result would run on whatever
+    /// bits were there).
+    gravity: Vec2<N>,
+    /// What a frame runs, chosen whenever the config, a lock or the point
+    /// count changes.
+    plan: Plan,
     kind: PhantomData<fn() -> (M, R)>,
+}
+
+/// What a frame runs, as bits: chosen whenever the rope changes (config,
+/// lock pattern, points or none), so that a frame makes one dispatch
+/// instead of a check per effect and per end. Derived from the rest of
+/// the state, so a copy of the rope carries the right one.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+struct Plan(u8);
+
+impl Plan {
+    /// End A is free.
+    const A: u8 = 1;
+    /// End B is free.
+    const B: u8 = 2;
+    /// The Arc solve (else Rigid).
+    const ARC: u8 = 4;
+    /// There are points between the ends.
+    const POINTS: u8 = 8;
+    /// Gravity is on.
+    const GRAVITY: u8 = 16;
+    /// The full frame: reel, friction, a fraction or spring solve, no
+    /// solve, or substeps (the plain frame is Rigid or Arc with gravity
+    /// at most).
+    const FULL: u8 = 32;
+    /// Full frame: friction is on.
+    const FRICTION: u8 = 64;
+    /// Full frame: reeling is on.
+    const REEL: u8 = 128;
+
+    fn of<N: Real>(c: &Config<N>, a: &End<N>, b: &End<N>, points: bool) -> Self {
+        let bit = |on: bool, b: u8| if on { b } else { 0 };
+        let plain = matches!(c.solve, Some(Solve::Rigid | Solve::Arc))
+            && c.friction.is_none()
+            && c.reel.is_none()
+            && c.substeps_log2.is_none();
+        Self(
+            bit(!a.locked, Self::A)
+                | bit(!b.locked, Self::B)
+                | bit(matches!(c.solve, Some(Solve::Arc)), Self::ARC)
+                | bit(points, Self::POINTS)
+                | bit(c.gravity.is_some(), Self::GRAVITY)
+                | bit(!plain, Self::FULL)
+                | bit(c.friction.is_some(), Self::FRICTION)
+                | bit(c.reel.is_some(), Self::REEL),
+        )
+    }
+
+    #[inline(always)]
+    const fn has(self, bit: u8) -> bool {
+        self.0 & bit != 0
+    }
 }
 
 /// The everyday rope: 16.16, exact Euclidean length, 256-entry reciprocal
@@ -321,8 +380,11 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             length,
             len_prev: N::ZERO,
             config,
+            gravity: Vec2::ZERO,
+            plan: Plan(0),
             kind: PhantomData,
         };
+        rope.replan();
         rope.check_measurable()?;
         rope.len_prev = rope.measured_length();
         Ok(rope)
@@ -364,7 +426,15 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             Side::A => self.a = end,
             Side::B => self.b = end,
         }
+        self.replan();
         self.check_measurable().inspect_err(|_| *self = before)
+    }
+
+    /// Derives the cached gravity and plan from the rest of the state:
+    /// called by every mutator that can change them.
+    fn replan(&mut self) {
+        self.gravity = self.config.gravity.unwrap_or(Vec2::ZERO);
+        self.plan = Plan::of(&self.config, &self.a, &self.b, !self.points.is_empty());
     }
 
     /// The set length `L` (px).
@@ -399,6 +469,7 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     pub fn set_config(&mut self, config: Config<N>) -> Result<(), Error> {
         check_config(&config)?;
         self.config = config;
+        self.replan();
         self.len_prev = self.measured_length();
         Ok(())
     }
@@ -520,6 +591,7 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// pulley) is not read as a stretch rate on the next frame, and a wrap
     /// point on the line changes nothing.
     fn carry_len_prev(&mut self, before: &Self) {
+        self.replan();
         self.len_prev = self.len_prev + (self.measured_length() - before.measured_length());
     }
 
@@ -529,6 +601,7 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             Side::A => self.a.locked = locked,
             Side::B => self.b.locked = locked,
         }
+        self.replan();
     }
 
     /// The rope's length now, in its metric (px).
@@ -560,11 +633,184 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// per-frame figure below `2ᵏ` ulp (or `4ᵏ` for gravity) loses bits.
     #[inline]
     pub fn step(&mut self) {
-        let Some(k) = self.config.substeps_log2 else {
-            self.advance();
-            self.constrain();
-            return;
-        };
+        let p = self.plan;
+        if p.has(Plan::FULL) {
+            return self.step_full();
+        }
+        // the plain frame, one copy per lock pattern, solve, points and
+        // gravity (bits 0–4 of the plan)
+        macro_rules! plain {
+            ($($bits:literal => $arc:literal, $a:literal, $b:literal, $pts:literal);* $(;)?) => {
+                match p.0 & (Plan::A | Plan::B | Plan::ARC | Plan::POINTS | Plan::GRAVITY) {
+                    $(
+                        $bits => self.plain::<$arc, $a, $b, $pts, false>(),
+                        // the same with gravity (bit 4)
+                        v if v == $bits | Plan::GRAVITY => self.plain::<$arc, $a, $b, $pts, true>(),
+                    )*
+                    // both ends locked, nothing reeled: nothing changes
+                    _ => {}
+                }
+            };
+        }
+        plain! {
+            1 => false, true, false, false;
+            2 => false, false, true, false;
+            3 => false, true, true, false;
+            5 => true, true, false, false;
+            6 => true, false, true, false;
+            7 => true, true, true, false;
+            9 => false, true, false, true;
+            10 => false, false, true, true;
+            11 => false, true, true, true;
+            13 => true, true, false, true;
+            14 => true, false, true, true;
+            15 => true, true, true, true;
+        }
+    }
+
+    /// Reel, spring and Verlet (steps 1–3 of the module doc). A wrapping
+    /// layer runs between this and [`constrain`](Self::constrain).
+    #[inline]
+    pub fn advance(&mut self) {
+        if self.plan.has(Plan::FULL) {
+            return self.advance_full_dispatch();
+        }
+        match self.plan.0 & (Plan::A | Plan::B | Plan::GRAVITY) {
+            1 => self.verlet::<true, false, false>(),
+            2 => self.verlet::<false, true, false>(),
+            3 => self.verlet::<true, true, false>(),
+            17 => self.verlet::<true, false, true>(),
+            18 => self.verlet::<false, true, true>(),
+            19 => self.verlet::<true, true, true>(),
+            _ => {}
+        }
+    }
+
+    /// The positional solve (step 4 of the module doc); a spring rope
+    /// does nothing here.
+    #[inline]
+    pub fn constrain(&mut self) {
+        let p = self.plan;
+        if p.has(Plan::FULL) {
+            return self.constrain_full_dispatch();
+        }
+        match p.0 & (Plan::A | Plan::B | Plan::ARC | Plan::POINTS) {
+            1 => self.solve::<false, true, false, false>(),
+            2 => self.solve::<false, false, true, false>(),
+            3 => self.solve::<false, true, true, false>(),
+            5 => self.solve::<true, true, false, false>(),
+            6 => self.solve::<true, false, true, false>(),
+            7 => self.solve::<true, true, true, false>(),
+            9 => self.solve::<false, true, false, true>(),
+            10 => self.solve::<false, false, true, true>(),
+            11 => self.solve::<false, true, true, true>(),
+            13 => self.solve::<true, true, false, true>(),
+            14 => self.solve::<true, false, true, true>(),
+            15 => self.solve::<true, true, true, true>(),
+            _ => {}
+        }
+    }
+
+    /// The plain frame: Verlet with gravity at most, then the Rigid or Arc
+    /// solve, for free ends `A`, `B` and with or without points. A function
+    /// of its own per plan, so that each saves only the registers it needs.
+    #[inline(never)]
+    fn plain<const ARC: bool, const A: bool, const B: bool, const POINTS: bool, const GRAVITY: bool>(&mut self) {
+        self.verlet::<A, B, GRAVITY>();
+        self.solve::<ARC, A, B, POINTS>();
+    }
+
+    /// Verlet for the free ends, gravity at most (the plain frame):
+    /// `pos ← clamp(pos + (pos − prev) + g)`, `prev ← pos`.
+    #[inline(always)]
+    fn verlet<const A: bool, const B: bool, const GRAVITY: bool>(&mut self) {
+        let (lo, hi) = (N::from_fx(-POS_LIMIT), N::from_fx(POS_LIMIT));
+        let g = self.gravity;
+        if A {
+            verlet_end::<N, GRAVITY>(&mut self.a, g, lo, hi);
+        }
+        if B {
+            verlet_end::<N, GRAVITY>(&mut self.b, g, lo, hi);
+        }
+    }
+
+    /// The Rigid or Arc solve (the plain frame), for free ends `A`, `B`.
+    #[inline(always)]
+    fn solve<const ARC: bool, const A: bool, const B: bool, const POINTS: bool>(&mut self) {
+        let mut ops = NoOps;
+        // every position here is in the domain, so each difference of two
+        // is exact in 16.16 (|Δ| < 2¹⁵ px)
+        let diff = |p: Vec2<N>, q: Vec2<N>| Vec2::new(p.x.exact_sub(q.x), p.y.exact_sub(q.y));
+        let (lo, hi) = (N::from_fx(-POS_LIMIT), N::from_fx(POS_LIMIT));
+        if POINTS {
+            let (p0, pn) = self.points.front_back();
+            let (da, db) = (diff(p0, self.a.pos), diff(pn, self.b.pos));
+            let (la, own_a) = M::measure(da, &mut ops);
+            let (lb, own_b) = M::measure(db, &mut ops);
+            // each length is at most 32768 px and so is the interior: the
+            // sum saturates; then total ∈ [0, 32768) px and L ∈ (0, 32767]
+            // px, so excess = total − L fits; a rope never pushes
+            let excess = (la + self.interior + lb).exact_sub(self.length);
+            if excess <= N::ZERO {
+                return;
+            }
+            let share = if A && B { excess.shr(1) } else { excess };
+            if A {
+                let inv = M::inv::<N, R, _>(la, own_a, &mut ops);
+                let dir = if ARC { Some(diff(p0, self.a.prev)) } else { None };
+                pull_plain(&mut self.a.pos, da, dir, la, inv, share, lo, hi);
+            }
+            if B {
+                let inv = M::inv::<N, R, _>(lb, own_b, &mut ops);
+                let dir = if ARC { Some(diff(pn, self.b.prev)) } else { None };
+                pull_plain(&mut self.b.pos, db, dir, lb, inv, share, lo, hi);
+            }
+        } else {
+            // one segment, A → B, measured once before either end moves
+            let d = diff(self.b.pos, self.a.pos);
+            // a slack rope is told apart on squares, before any root
+            if M::surely_within(d, self.length) {
+                return;
+            }
+            let (len, own) = M::measure(d, &mut ops);
+            // len ∈ [0, 32768) px and L ∈ (0, 32767] px: the difference
+            // fits; a rope never pushes
+            let excess = len.exact_sub(self.length);
+            if excess <= N::ZERO {
+                return;
+            }
+            let share = if A && B { excess.shr(1) } else { excess };
+            let inv = M::inv::<N, R, _>(len, own, &mut ops);
+            // the start-of-frame direction (Arc): `prev` is where each end
+            // was, and the other end is its neighbour
+            let dir_a = if ARC { Some(diff(self.b.prev, self.a.prev)) } else { None };
+            let dir_b = if ARC { Some(diff(self.a.prev, self.b.prev)) } else { None };
+            if A {
+                pull_plain(&mut self.a.pos, d, dir_a, len, inv, share, lo, hi);
+            }
+            if B {
+                // |d| < 2¹⁵ px componentwise: −d fits
+                let nd = Vec2::new(d.x.exact_neg(), d.y.exact_neg());
+                pull_plain(&mut self.b.pos, nd, dir_b, len, inv, share, lo, hi);
+            }
+        }
+    }
+
+    /// The full frame, for every config the plain one does not cover.
+    #[inline(never)]
+    fn step_full(&mut self) {
+        if self.config.substeps_log2.is_some() {
+            return self.step_substeps();
+        }
+        self.advance_full_dispatch();
+        self.constrain_full_dispatch();
+    }
+
+    /// A frame of `2ᵏ` substeps (see [`Rope::step`]).
+    #[cold]
+    #[inline(never)]
+    fn step_substeps(&mut self) {
+        let Some(k) = self.config.substeps_log2 else { return };
         let k = u32::from(k);
         let frame = self.config;
         self.config = Config {
@@ -579,49 +825,74 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             reel: frame.reel.map(|r| Reel { rate: r.rate.shr_round(k), ..r }),
             substeps_log2: None,
         };
+        // the substep's gravity; the plan's bits stay right (no effect
+        // turns on or off)
+        let gravity = self.gravity;
+        self.gravity = self.config.gravity.unwrap_or(Vec2::ZERO);
         for end in [&mut self.a, &mut self.b] {
             end.prev = end.pos - end.velocity().map(|c| c.shr_round(k));
         }
         for _ in 0..(1u32 << k) {
-            self.advance();
-            self.constrain();
+            self.advance_full_dispatch();
+            self.constrain_full_dispatch();
         }
         for end in [&mut self.a, &mut self.b] {
             end.prev = end.pos - end.velocity().map(|c| c.shl(k));
         }
         self.config = frame;
+        self.gravity = gravity;
     }
 
-    /// Reel, spring and Verlet (steps 1–3 of the module doc). A wrapping
-    /// layer runs between this and [`constrain`](Self::constrain).
-    #[inline]
-    pub fn advance(&mut self) {
+    /// The full advance, one copy per friction and reel on or off: each
+    /// copy reads those `Option`s' payloads only when they are `Some`.
+    #[inline(never)]
+    fn advance_full_dispatch(&mut self) {
+        match (self.plan.has(Plan::FRICTION), self.plan.has(Plan::REEL)) {
+            (false, false) => self.advance_full::<false, false>(),
+            (true, false) => self.advance_full::<true, false>(),
+            (false, true) => self.advance_full::<false, true>(),
+            (true, true) => self.advance_full::<true, true>(),
+        }
+    }
+
+    #[inline(always)]
+    fn advance_full<const FRICTION: bool, const REEL: bool>(&mut self) {
         let c = self.config;
-        if let Some(r) = c.reel {
+        if REEL && let Some(r) = c.reel {
             // L ← clamp(L + rate, min, max)
             self.length = (self.length + r.rate).max(r.min).min(r.max);
         }
-        let (mut push_a, mut push_b) = (c.gravity, c.gravity);
-        if let Some(Solve::Spring { stiffness, damping }) = c.solve {
-            let (acc_a, acc_b) = self.spring(stiffness, damping);
-            push_a = add_opt(push_a, acc_a);
-            push_b = add_opt(push_b, acc_b);
+        let grav = self.plan.has(Plan::GRAVITY);
+        let (mut push_a, mut push_b) = (self.gravity, self.gravity);
+        let (mut on_a, mut on_b) = (grav, grav);
+        if let Some(Solve::Spring { stiffness, damping }) = c.solve
+            && let Some((acc_a, acc_b)) = self.spring(stiffness, damping)
+        {
+            // both accelerations are defined values (zero for a locked end)
+            push_a = if grav { push_a + acc_a } else { acc_a };
+            push_b = if grav { push_b + acc_b } else { acc_b };
+            (on_a, on_b) = (!self.a.locked, !self.b.locked);
         }
+        let f = if FRICTION { c.friction.unwrap_or(N::ONE) } else { N::ONE };
         let (lo, hi) = (N::from_fx(-POS_LIMIT), N::from_fx(POS_LIMIT));
-        self.a.integrate(c.friction, push_a, lo, hi);
-        self.b.integrate(c.friction, push_b, lo, hi);
+        self.a.integrate::<FRICTION>(f, on_a.then_some(push_a), lo, hi);
+        self.b.integrate::<FRICTION>(f, on_b.then_some(push_b), lo, hi);
     }
 
-    /// The positional solve (step 4 of the module doc); a spring rope
-    /// does nothing here.
-    #[inline]
-    pub fn constrain(&mut self) {
-        let (fraction, arc) = match self.config.solve {
-            Some(Solve::Rigid) => (None, false),
-            Some(Solve::Arc) => (None, true),
-            Some(Solve::Fraction(f)) => (Some(f), false),
-            Some(Solve::Spring { .. }) | None => return,
-        };
+    /// The full positional solve, one copy per solve kind that carries a
+    /// number (a fraction) or not.
+    #[inline(never)]
+    fn constrain_full_dispatch(&mut self) {
+        match self.config.solve {
+            Some(Solve::Fraction(f)) => self.constrain_full(Some(f)),
+            Some(Solve::Rigid | Solve::Arc) => self.constrain_full(None),
+            Some(Solve::Spring { .. }) | None => {}
+        }
+    }
+
+    #[inline(always)]
+    fn constrain_full(&mut self, fraction: Option<N>) {
+        let arc = matches!(self.config.solve, Some(Solve::Arc));
         if self.a.locked && self.b.locked {
             return;
         }
@@ -638,40 +909,31 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         };
         let both = !self.a.locked && !self.b.locked;
         let share = if both { amount.shr(1) } else { amount };
-        // an inverse only where an end will move: a locked end's is never
-        // used (A's is also B's when there are no points)
-        let inv_a = (!self.a.locked || sb.is_none()).then(|| M::inv::<N, R, _>(sa.len, sa.inv, &mut ops));
-        let inv_b = match &sb {
-            _ if self.b.locked => None,
-            Some(sb) => Some(M::inv::<N, R, _>(sb.len, sb.inv, &mut ops)),
-            None => inv_a,
-        };
         // the neighbour of B is A itself when there are no points
         let (db, lb) = match &sb {
             Some(sb) => (sb.d, sb.len),
             None => (-sa.d, sa.len),
         };
-        if arc {
-            // pull along the start-of-frame directions, measured before
-            // either end moves
-            let (na, nb) = match (self.points.front(), self.points.back()) {
-                (Some(p0), Some(pn)) => (p0, pn),
-                _ => (self.b.prev, self.a.prev),
+        // pull along the start-of-frame directions (Arc), measured before
+        // either end moves
+        let (na, nb) = match (self.points.front(), self.points.back()) {
+            (Some(p0), Some(pn)) => (p0, pn),
+            _ => (self.b.prev, self.a.prev),
+        };
+        let (lo, hi) = (N::from_fx(-POS_LIMIT), N::from_fx(POS_LIMIT));
+        // an inverse only where an end moves, from defined lengths
+        if !self.a.locked {
+            let inv = M::inv::<N, R, _>(sa.len, sa.inv, &mut ops);
+            let dir = arc.then(|| na - self.a.prev);
+            pull_full(&mut self.a.pos, sa.d, dir, sa.len, inv, share, lo, hi);
+        }
+        if !self.b.locked {
+            let inv = match &sb {
+                Some(sb) => M::inv::<N, R, _>(sb.len, sb.inv, &mut ops),
+                None => M::inv::<N, R, _>(sa.len, sa.inv, &mut ops),
             };
-            let (da_prev, db_prev) = (na - self.a.prev, nb - self.b.prev);
-            if let (false, Some(inv)) = (self.a.locked, inv_a) {
-                pull_along(&mut self.a.pos, sa.d, da_prev, sa.len, inv, share);
-            }
-            if let Some(inv) = inv_b {
-                pull_along(&mut self.b.pos, db, db_prev, lb, inv, share);
-            }
-            return;
-        }
-        if let (false, Some(inv)) = (self.a.locked, inv_a) {
-            pull(&mut self.a.pos, sa.d, sa.len, inv, share);
-        }
-        if let Some(inv) = inv_b {
-            pull(&mut self.b.pos, db, lb, inv, share);
+            let dir = arc.then(|| nb - self.b.prev);
+            pull_full(&mut self.b.pos, db, dir, lb, inv, share, lo, hi);
         }
     }
 
@@ -697,71 +959,91 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         }
     }
 
-    /// The spring's accelerations on A and B (step 2 of the module doc).
+    /// The spring's accelerations on A and B (step 2 of the module doc),
+    /// zero for a locked end; `None` when the rope is slack or the tension
+    /// is not positive.
     #[inline(always)]
-    fn spring(&mut self, k: N, c: N) -> (Option<Vec2<N>>, Option<Vec2<N>>) {
+    fn spring(&mut self, k: N, c: N) -> Option<(Vec2<N>, Vec2<N>)> {
         let mut ops = NoOps;
         let (sa, sb, total) = self.measure();
         let rate = total - self.len_prev;
         self.len_prev = total;
         let excess = total - self.length;
         if excess <= N::ZERO {
-            return (None, None);
+            return None;
         }
         // T = max(0, k·excess + c·rate)
         let t = k * excess + c * rate;
         if t <= N::ZERO {
-            return (None, None);
+            return None;
         }
         let acc = |seg: &Seg<N>, d: Vec2<N>, ops: &mut NoOps| {
             let inv = M::inv::<N, R, _>(seg.len, seg.inv, ops);
             // accel = d · min(T/|d|, 1): never past the neighbour in a frame
             N::scale_frac(d, t, inv, ops)
         };
-        let acc_a = (!self.a.locked).then(|| acc(&sa, sa.d, &mut ops));
+        let acc_a = if self.a.locked { Vec2::ZERO } else { acc(&sa, sa.d, &mut ops) };
         let acc_b = if self.b.locked {
-            None
+            Vec2::ZERO
         } else {
-            Some(match &sb {
+            match &sb {
                 Some(sb) => acc(sb, sb.d, &mut ops),
                 None => acc(&sa, -sa.d, &mut ops),
-            })
+            }
         };
-        (acc_a, acc_b)
+        Some((acc_a, acc_b))
     }
 }
 
+/// One free end's plain Verlet step: `pos ← clamp(2·pos − prev + g)`.
 #[inline(always)]
-fn add_opt<N: Real>(a: Option<Vec2<N>>, b: Option<Vec2<N>>) -> Option<Vec2<N>> {
-    match (a, b) {
-        (Some(a), Some(b)) => Some(a + b),
-        (a, None) => a,
-        (None, b) => b,
-    }
-}
-
-/// The Arc solve's move: `pos += dir · (share/|d|)`, `dir` the
-/// start-of-frame direction, or onto the neighbour `pos + d` when
-/// `share ≥ |d|`.
-#[inline(always)]
-fn pull_along<N: Real>(pos: &mut Vec2<N>, d: Vec2<N>, dir: Vec2<N>, len: N, inv: N::Inv, share: N) {
-    if share >= len {
-        *pos = *pos + d;
+fn verlet_end<N: Real, const GRAVITY: bool>(e: &mut End<N>, g: Vec2<N>, lo: N, hi: N) {
+    // pos and prev are in the domain (|x|, |y| ≤ POS_LIMIT < 2¹⁴ px), so
+    // their difference fits 16.16 exactly
+    let vel = Vec2::new(e.pos.x.exact_sub(e.prev.x), e.pos.y.exact_sub(e.prev.y));
+    e.prev = e.pos;
+    // the sum formed wide and clamped: what the saturating `pos + vel + g`
+    // then clamp gives, as |g| ≤ 64 px
+    e.pos = if GRAVITY {
+        Vec2::new(e.pos.x.add2_clamp(vel.x, g.x, lo, hi), e.pos.y.add2_clamp(vel.y, g.y, lo, hi))
     } else {
+        Vec2::new(e.pos.x.add_clamp(vel.x, lo, hi), e.pos.y.add_clamp(vel.y, lo, hi))
+    };
+}
+
+/// The plain solve's move of one end toward its neighbour `pos + d`, by
+/// `share` (px, in the rope's metric): onto the neighbour when
+/// `share ≥ |d|`; else Rigid `pos += d · (share/|d|)`, Arc
+/// `pos += dir · (share/|d|)` along the start-of-frame direction `dir`.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn pull_plain<N: Real>(pos: &mut Vec2<N>, d: Vec2<N>, dir: Option<Vec2<N>>, len: N, inv: N::Inv, share: N, lo: N, hi: N) {
+    if share >= len {
+        // pos + d is the neighbour, in the domain
+        *pos = Vec2::new(pos.x.exact_add(d.x), pos.y.exact_add(d.y));
+    } else if let Some(dir) = dir {
         // `dir` is not `d`: the move can leave the convex hull of the end
-        // and its neighbour, so clamp into the domain again
-        let moved = *pos + N::scale_frac(dir, share, inv, &mut NoOps);
-        *pos = moved.clamp(N::from_fx(-POS_LIMIT), N::from_fx(POS_LIMIT));
+        // and its neighbour, so it is clamped into the domain again
+        let m = N::scale_frac(dir, share, inv, &mut NoOps);
+        *pos = Vec2::new(pos.x.add_clamp(m.x, lo, hi), pos.y.add_clamp(m.y, lo, hi));
+    } else {
+        // d·k with k ∈ [0, 1] is between 0 and d componentwise: pos + d·k
+        // lies between the end and its neighbour, in the domain
+        let m = N::scale_frac(d, share, inv, &mut NoOps);
+        *pos = Vec2::new(pos.x.exact_add(m.x), pos.y.exact_add(m.y));
     }
 }
 
-/// Moves `pos` toward its neighbour `pos + d` by `share` (px, in the
-/// rope's metric): `pos += d · (share/|d|)`, or onto the neighbour when
-/// `share ≥ |d|`.
+/// The full solve's move (saturating arithmetic throughout): as
+/// [`pull_plain`].
 #[inline(always)]
-fn pull<N: Real>(pos: &mut Vec2<N>, d: Vec2<N>, len: N, inv: N::Inv, share: N) {
+#[allow(clippy::too_many_arguments)]
+fn pull_full<N: Real>(pos: &mut Vec2<N>, d: Vec2<N>, dir: Option<Vec2<N>>, len: N, inv: N::Inv, share: N, lo: N, hi: N) {
     if share >= len {
         *pos = *pos + d;
+    } else if let Some(dir) = dir {
+        let moved = *pos + N::scale_frac(dir, share, inv, &mut NoOps);
+        *pos = moved.clamp(lo, hi);
     } else {
         *pos = *pos + N::scale_frac(d, share, inv, &mut NoOps);
     }

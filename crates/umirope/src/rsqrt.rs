@@ -138,15 +138,17 @@ pub fn rsqrt_mantissa_lin<const N: usize, O: Ops>(m: u64, ops: &mut O) -> u32 {
 pub fn hypot_lin<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> (Fx, FxInv) {
     let s = sum_sq(v, ops);
     ops.op(Op::Cmp);
-    if s == 0 {
-        return (Fx::ZERO, FxInv::ZERO);
-    }
-    let e = s.leading_zeros() & !1;
+    // the zero vector takes the same path with `s | 1` (its root rounds to
+    // 0) and its inverse is replaced at the end: no branch, no merge of
+    // two inverses
+    let e = (s | 1).leading_zeros() & !1;
     let m = s << e;
     ops.op(Op::Clz);
     ops.op(Op::Shift(e as u8));
     let y = rsqrt_mantissa_lin::<N, O>(m, ops);
-    root_and_inverse(m, e, y, false, ops)
+    let (len, inv) = root_and_inverse(m, e, y, false, ops);
+    let zero = s == 0;
+    (len, FxInv { y: if zero { 0 } else { inv.y }, shift: if zero { 16 } else { inv.shift }, narrow: zero })
 }
 
 /// `x² + y²` in Q32.32: exact (`u64` holds any `Vec2<Fx>`).

@@ -73,9 +73,10 @@ impl Vec2<Fx> {
     #[must_use]
     #[inline(always)]
     pub const fn length_squared(self) -> u64 {
-        let x = self.x.to_bits().unsigned_abs() as u64;
-        let y = self.y.to_bits().unsigned_abs() as u64;
-        x * x + y * y
+        // signed squares (no abs needed): each is at most 2⁶², so the sum
+        // is at most 2⁶³ and fits u64
+        let (x, y) = (self.x.to_bits() as i64, self.y.to_bits() as i64);
+        (x * x) as u64 + (y * y) as u64
     }
 }
 

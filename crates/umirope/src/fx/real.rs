@@ -57,6 +57,32 @@ impl Real for Fx {
     fn abs(self) -> Self {
         Fx::abs(self)
     }
+    // The unchecked operations: plain `i32` arithmetic, overflow-checked in
+    // the tests' builds, under the invariant stated at each call.
+    #[inline(always)]
+    fn exact_add(self, o: Self) -> Self {
+        Fx::from_bits(self.to_bits() + o.to_bits())
+    }
+    #[inline(always)]
+    fn exact_sub(self, o: Self) -> Self {
+        Fx::from_bits(self.to_bits() - o.to_bits())
+    }
+    #[inline(always)]
+    fn exact_neg(self) -> Self {
+        Fx::from_bits(-self.to_bits())
+    }
+    #[inline(always)]
+    fn add_clamp(self, a: Self, lo: Self, hi: Self) -> Self {
+        // |self|, |a| ≤ 2³¹: the sum fits in i64, and the clamp in i32
+        let s = self.to_bits() as i64 + a.to_bits() as i64;
+        Fx::from_bits(s.max(lo.to_bits() as i64).min(hi.to_bits() as i64) as i32)
+    }
+    #[inline(always)]
+    fn add2_clamp(self, a: Self, b: Self, lo: Self, hi: Self) -> Self {
+        // three i32 fit in i64
+        let s = self.to_bits() as i64 + a.to_bits() as i64 + b.to_bits() as i64;
+        Fx::from_bits(s.max(lo.to_bits() as i64).min(hi.to_bits() as i64) as i32)
+    }
     #[inline(always)]
     fn min(self, other: Self) -> Self {
         Fx::min(self, other)
@@ -76,6 +102,14 @@ impl Real for Fx {
     #[inline(always)]
     fn shl(self, k: u32) -> Self {
         Fx::saturating_shl(self, k)
+    }
+    #[inline(always)]
+    fn surely_within(v: Vec2<Self>, limit: Self, k: u32) -> bool {
+        // t = limit − 2 ulp − limit·2⁻ᵏ (raw); |v|² ≤ t², both exact in
+        // i64 (t < 2³¹, and |v|² ≤ 2⁶³ compared as u64)
+        let l = limit.to_bits() as i64;
+        let t = l - 2 - (l >> k.min(31));
+        t > 0 && v.length_squared() <= (t * t) as u64
     }
     #[inline(always)]
     fn hypot<O: Ops>(v: Vec2<Self>, ops: &mut O) -> Self {
