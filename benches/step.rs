@@ -11,14 +11,32 @@
 //! swing whose rope is stretched every frame (the solve always runs);
 //! `slack` is the same rope with a set length it never reaches.
 //!
+//! The honest yardstick is `plain f64`: a minimal f64 step of the same
+//! physics (Verlet with gravity, the Arc solve toward a locked pivot),
+//! written for speed, with no validation, no domain clamp and no generic
+//! code. Ratios in the docs are to it. The `ropes` group steps 1, 4, 16 and
+//! 64 independent ropes in one loop (an engine's `step_all`), per rope-step
+//! figures being the group's time / (ropes × 100).
+//!
+//! Before the timed groups, a check that would have caught the subnormal
+//! `None` payload (a float step that multiplied by an unset `Option`'s
+//! bytes and masked the result): the f64 core is timed on configs whose
+//! unset fields were planted with a subnormal payload against the same
+//! configs with a zero payload, in this process; the two must be within
+//! 15% (a subnormal operand costs a microcode assist: ≈ 2×). It prints
+//! the f64 core's time beside the plain f64 step's.
+//!
 //! `cargo bench --bench step`
 
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use glam::DVec2;
+use std::time::Instant;
+
 use umirope::{
-    Fx, IntTable, LinLut, Lut, Magnitude, MagnitudeLin, MagnitudeLut, Manhattan, Metric, Octagonal, Recip, Rope,
+    Config, Fx, IntTable, LinLut, Lut, Magnitude, MagnitudeLin, MagnitudeLut, Manhattan, Metric, Octagonal, Recip,
+    Reel, Rope, Vec2,
 };
 use umirope_harness::num::{F64, SimReal};
 use umirope_harness::reference::RefRope;
@@ -69,7 +87,64 @@ fn bench_reference(c: &mut Criterion, group: &str, s: &Scene) {
     });
 }
 
+/// The plain f64 step: one free end hanging from a locked pivot, Verlet
+/// with gravity, then the Arc solve (pull along the start-of-frame
+/// direction, onto the pivot if the excess is the whole length).
+#[derive(Clone, Copy, Debug)]
+struct PlainF64 {
+    pivot: DVec2,
+    pos: DVec2,
+    prev: DVec2,
+    gravity: DVec2,
+    length: f64,
+}
+
+impl PlainF64 {
+    fn new(s: &Scene) -> Self {
+        let r = &s.ropes[0];
+        let pos = DVec2::from(r.b.pos);
+        Self {
+            pivot: DVec2::from(r.a.pos),
+            pos,
+            prev: pos - DVec2::from(r.b.vel),
+            gravity: DVec2::from(s.gravity),
+            length: r.length,
+        }
+    }
+
+    #[inline]
+    fn step(&mut self) {
+        let vel = self.pos - self.prev;
+        self.prev = self.pos;
+        self.pos += vel + self.gravity;
+        let d = self.pivot - self.pos;
+        let len = d.length();
+        let excess = len - self.length;
+        if excess > 0.0 {
+            if excess >= len {
+                self.pos = self.pivot;
+            } else {
+                self.pos += (self.pivot - self.prev) * (excess / len);
+            }
+        }
+    }
+}
+
+fn bench_plain(c: &mut Criterion, group: &str, s: &Scene) {
+    let rope = PlainF64::new(s);
+    c.bench_function(&format!("{group}/plain f64"), |b| {
+        b.iter(|| {
+            let mut r = rope;
+            for _ in 0..STEPS {
+                r.step();
+            }
+            black_box(r)
+        })
+    });
+}
+
 fn variants(c: &mut Criterion, group: &str, s: &Scene) {
+    bench_plain(c, group, s);
     bench_reference(c, group, s);
     bench_rope::<F64, Magnitude, Lut<256, 1>>(c, group, "f64 core", s);
     bench_rope::<Fx, Magnitude, Lut<256, 1>>(c, group, "16.16 magnitude exact sqrt + lut256+1", s);
@@ -134,10 +209,113 @@ fn effects(c: &mut Criterion) {
     bench_rope::<Fx, MagnitudeLut<256, 1>, Lut<256, 1>>(c, "effects", "all + 8 substeps", &sub);
 }
 
+/// `n` copies of the pendulum, each released 1 px further out, so that no
+/// two ropes are in the same state.
+fn copies<T>(n: usize, s: &Scene, build: impl Fn(&Scene) -> T) -> Vec<T> {
+    (0..n)
+        .map(|i| {
+            let mut s = s.clone();
+            s.ropes[0].b.pos[0] += i as f64;
+            build(&s)
+        })
+        .collect()
+}
+
+fn bench_many<T: Clone>(c: &mut Criterion, name: &str, ropes: &[T], step: impl Fn(&mut T)) {
+    c.bench_function(&format!("ropes/{name} x{}", ropes.len()), |b| {
+        b.iter(|| {
+            let mut rs = ropes.to_vec();
+            for _ in 0..STEPS {
+                for r in &mut rs {
+                    step(r);
+                }
+            }
+            black_box(rs)
+        })
+    });
+}
+
+/// An engine's `step_all`: 1, 4, 16 and 64 independent ropes stepped in
+/// one loop, for the plain f64 step, the f64 core and two 16.16 variants
+/// (whether the out-of-order core overlaps independent ropes' steps).
+fn many(c: &mut Criterion) {
+    let s = pendulum(false);
+    for n in [1usize, 4, 16, 64] {
+        bench_many(c, "plain f64", &copies(n, &s, PlainF64::new), PlainF64::step);
+        bench_many(c, "f64 core", &copies(n, &s, core::<F64, Magnitude, Lut<256, 1>>), |r| r.step());
+        bench_many(c, "16.16 rsqrt256 folded", &copies(n, &s, core::<Fx, MagnitudeLin<256>, LinLut<256>>), |r| {
+            r.step()
+        });
+        bench_many(c, "16.16 manhattan + lut256+0", &copies(n, &s, core::<Fx, Manhattan, Lut<256, 0>>), |r| r.step());
+    }
+}
+
+/// The fastest of 7 runs of `frames` steps of `rope`, ns a step.
+fn ns_per_step<T: Copy>(rope: T, frames: u32, step: impl Fn(&mut T)) -> f64 {
+    (0..7)
+        .map(|_| {
+            let mut r = black_box(rope);
+            let t = Instant::now();
+            for _ in 0..frames {
+                step(&mut r);
+            }
+            black_box(r);
+            t.elapsed().as_secs_f64() * 1e9 / f64::from(frames)
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// `cfg` with every unset number field's bytes planted with `payload`: the
+/// field is set to `Some(payload)` and then back to `None`, which rewrites
+/// the tag and, in practice, leaves the payload's bytes where they were.
+fn planted(cfg: Config<F64>, payload: f64) -> Config<F64> {
+    let mut c = cfg;
+    let p = F64(payload);
+    if cfg.friction.is_none() {
+        c.friction = black_box(Some(p));
+        c.friction = black_box(None);
+    }
+    if cfg.gravity.is_none() {
+        c.gravity = black_box(Some(Vec2::new(p, p)));
+        c.gravity = black_box(None);
+    }
+    if cfg.reel.is_none() {
+        c.reel = black_box(Some(Reel { rate: p, min: p, max: p }));
+        c.reel = black_box(None);
+    }
+    c
+}
+
+/// The check described in the module doc: the f64 core on a planted
+/// subnormal payload against a zero one, on the plain frame and on the
+/// full one (reeling on, friction off), and beside the plain f64 step.
+fn subnormal_check(_: &mut Criterion) {
+    const FRAMES: u32 = 200_000;
+    let s = pendulum(false);
+    let base = core::<F64, Magnitude, Lut<256, 1>>(&s);
+    let plain = ns_per_step(PlainF64::new(&s), FRAMES, PlainF64::step);
+    let reel = Reel { rate: F64(0.0), min: F64(1.0), max: F64(32767.0) };
+    for (name, cfg) in [("plain frame", *base.config()), ("full frame", base.config().with_reel(reel))] {
+        let time = |payload: f64| {
+            let mut r = base;
+            r.set_config(planted(cfg, payload)).expect("valid");
+            ns_per_step(r, FRAMES, |r| r.step())
+        };
+        let (zero, sub) = (time(0.0), time(4.7e-310));
+        println!(
+            "subnormal check, {name}: f64 core {zero:.2} ns a step with a zero payload, {sub:.2} ns with a \
+             subnormal one ({:.2}×); plain f64 step {plain:.2} ns (core {:.2}× it)",
+            sub / zero,
+            zero / plain
+        );
+        assert!(sub < zero * 1.15, "the f64 core computes with an unset Option's payload ({name})");
+    }
+}
+
 /// The peer chain: 32 particles, 10 relaxation passes a frame.
 fn chain(c: &mut Criterion) {
     peer::bench_chain(c, &pendulum(false), STEPS);
 }
 
-criterion_group!(benches, step_taut, step_slack, points, effects, chain);
+criterion_group!(benches, subnormal_check, step_taut, step_slack, points, effects, many, chain);
 criterion_main!(benches);

@@ -227,7 +227,8 @@ const _: () = assert!(offset_of!(State, magic) == 0);
 #[cfg(target_pointer_width = "64")]
 const _: () = assert!(size_of::<FfiRope<Magnitude>>() == CORE_ROPE_BYTES);
 #[cfg(target_pointer_width = "64")]
-const _: () = assert!(size_of::<State>() == CORE_ROPE_BYTES + 16);
+// magic and tag, 4 bytes each: the core rope is 4-byte aligned
+const _: () = assert!(size_of::<State>() == CORE_ROPE_BYTES + 8);
 
 /// `size_of` a core `FxRope<16>` on a 64-bit target: 8 bytes per point
 /// plus 120 bytes (ends, cached lengths, config, deque indices).

@@ -1017,7 +1017,16 @@ fn verlet_end<N: Real, const GRAVITY: bool>(e: &mut End<N>, g: Vec2<N>, lo: N, h
 /// `pos += dir · (share/|d|)` along the start-of-frame direction `dir`.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn pull_plain<N: Real>(pos: &mut Vec2<N>, d: Vec2<N>, dir: Option<Vec2<N>>, len: N, inv: N::Inv, share: N, lo: N, hi: N) {
+fn pull_plain<N: Real>(
+    pos: &mut Vec2<N>,
+    d: Vec2<N>,
+    dir: Option<Vec2<N>>,
+    len: N,
+    inv: N::Inv,
+    share: N,
+    lo: N,
+    hi: N,
+) {
     if share >= len {
         // pos + d is the neighbour, in the domain
         *pos = Vec2::new(pos.x.exact_add(d.x), pos.y.exact_add(d.y));
@@ -1038,7 +1047,16 @@ fn pull_plain<N: Real>(pos: &mut Vec2<N>, d: Vec2<N>, dir: Option<Vec2<N>>, len:
 /// [`pull_plain`].
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn pull_full<N: Real>(pos: &mut Vec2<N>, d: Vec2<N>, dir: Option<Vec2<N>>, len: N, inv: N::Inv, share: N, lo: N, hi: N) {
+fn pull_full<N: Real>(
+    pos: &mut Vec2<N>,
+    d: Vec2<N>,
+    dir: Option<Vec2<N>>,
+    len: N,
+    inv: N::Inv,
+    share: N,
+    lo: N,
+    hi: N,
+) {
     if share >= len {
         *pos = *pos + d;
     } else if let Some(dir) = dir {

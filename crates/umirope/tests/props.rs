@@ -167,3 +167,80 @@ proptest! {
         prop_assert!(r.excess() <= Fx::from_bits(4), "{:?}", r.excess());
     }
 }
+
+/// A coordinate anywhere in the domain, the edges and zero seeded.
+fn coord() -> impl Strategy<Value = Fx> {
+    let lim = POS_LIMIT.to_bits();
+    prop_oneof![
+        (-lim..=lim).prop_map(Fx::from_bits),
+        prop::sample::select(vec![-lim, -lim + 1, -1, 0, 1, lim - 1, lim]).prop_map(Fx::from_bits),
+    ]
+}
+
+fn domain_vec() -> impl Strategy<Value = Vec2<Fx>> {
+    (coord(), coord()).prop_map(|(x, y)| Vec2::new(x, y))
+}
+
+proptest! {
+    /// The plain frame (Rigid or Arc, gravity at most) does its arithmetic
+    /// unchecked where the domain invariant proves it cannot overflow:
+    /// positions and previous positions anywhere in the domain (so
+    /// velocities up to 2¹⁵ px a frame), points at its edges, any lock
+    /// pattern, the largest gravity. This build has overflow checks on, so
+    /// a broken invariant panics here; the ends stay in the domain.
+    #[test]
+    fn plain_frame_unchecked_arithmetic_holds_at_the_domain_edges(
+        a in domain_vec(), a_prev in domain_vec(), b in domain_vec(), b_prev in domain_vec(),
+        points in prop::collection::vec(domain_vec(), 0..3),
+        len in 1i32..=32767, arc in any::<bool>(), gravity in any::<bool>(), gx in -64i32..=64, gy in -64i32..=64,
+        lock_a in any::<bool>(), lock_b in any::<bool>(), split in any::<bool>(),
+    ) {
+        let solve = if arc { Solve::Arc } else { Solve::Rigid };
+        let mut cfg = Config::default().with_solve(solve);
+        if gravity {
+            cfg = cfg.with_gravity(Vec2::new(Fx::from_int(gx), Fx::from_int(gy)));
+        }
+        let end = |p: Vec2<Fx>, prev: Vec2<Fx>, locked: bool| {
+            if locked { End::locked(p) } else { End::free(p).with_velocity(p - prev) }
+        };
+        for_each_metric(end(a, a_prev, lock_a), end(b, b_prev, lock_b), Fx::from_int(len), cfg, &points, split)?;
+    }
+}
+
+fn for_each_metric(
+    a: End<Fx>,
+    b: End<Fx>,
+    len: Fx,
+    cfg: Config<Fx>,
+    points: &[Vec2<Fx>],
+    split: bool,
+) -> Result<(), TestCaseError> {
+    fn run<M: umirope::Metric, Rc: umirope::Recip>(
+        a: End<Fx>,
+        b: End<Fx>,
+        len: Fx,
+        cfg: Config<Fx>,
+        points: &[Vec2<Fx>],
+        split: bool,
+    ) -> Result<(), TestCaseError> {
+        let Ok(mut r) = Rope::<Fx, M, Rc, 4>::new(a, b, len, cfg) else { return Ok(()) };
+        for &p in points {
+            let _ = r.push_back(p);
+        }
+        for _ in 0..40 {
+            if split {
+                r.advance();
+                r.constrain();
+            } else {
+                r.step();
+            }
+            prop_assert!(in_domain(r.a(), r.b(), ()));
+        }
+        Ok(())
+    }
+    run::<umirope::MagnitudeLin<256>, umirope::LinLut<256>>(a, b, len, cfg, points, split)?;
+    run::<umirope::Magnitude, Lut<256, 1>>(a, b, len, cfg, points, split)?;
+    run::<umirope::MagnitudeLut<16, 0>, Lut<16, 0>>(a, b, len, cfg, points, split)?;
+    run::<Manhattan, umirope::IntTable<256>>(a, b, len, cfg, points, split)?;
+    run::<umirope::Octagonal, umirope::LinLut<256>>(a, b, len, cfg, points, split)
+}
