@@ -16,13 +16,23 @@
 /// assert_eq!(d.push_back(9), Err(9)); // full: the value comes back
 /// assert_eq!(d.iter().collect::<Vec<_>>(), [0, 1]);
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Points<T, const CAP: usize> {
     buf: [T; CAP],
     // `u16`: the capacity is at most 65535 (checked at compile time), and
     // a rope with 16 points stays 120 + 8·16 bytes with its plan cached
     head: u16,
     len: u16,
+}
+
+/// Hashes the slots, then the indices as `usize` (as the deque hashed when
+/// they were `usize`, so that hashes of saved states stay put).
+impl<T: core::hash::Hash, const CAP: usize> core::hash::Hash for Points<T, CAP> {
+    fn hash<H: core::hash::Hasher>(&self, state: &mut H) {
+        self.buf.hash(state);
+        (self.head as usize).hash(state);
+        (self.len as usize).hash(state);
+    }
 }
 
 impl<T: Copy + Default, const CAP: usize> Default for Points<T, CAP> {

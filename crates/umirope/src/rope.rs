@@ -211,7 +211,7 @@ impl<N> Config<N> {
 /// assert!(rope.excess() <= fx!(0.001));
 /// # Ok::<(), umirope::Error>(())
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Rope<N, M = Magnitude, R = Lut<256, 1>, const CAP: usize = 16> {
     a: End<N>,
     b: End<N>,
@@ -232,6 +232,21 @@ pub struct Rope<N, M = Magnitude, R = Lut<256, 1>, const CAP: usize = 16> {
     /// count changes.
     plan: Plan,
     kind: PhantomData<fn() -> (M, R)>,
+}
+
+/// Hashes the state and not what is derived from it (the cached gravity and
+/// plan), in the order and form it always has: equal ropes hash equal, and
+/// pinned hashes of saved ropes stay put.
+impl<N: core::hash::Hash, M, R, const CAP: usize> core::hash::Hash for Rope<N, M, R, CAP> {
+    fn hash<H: core::hash::Hasher>(&self, state: &mut H) {
+        self.a.hash(state);
+        self.b.hash(state);
+        self.points.hash(state);
+        self.interior.hash(state);
+        self.length.hash(state);
+        self.len_prev.hash(state);
+        self.config.hash(state);
+    }
 }
 
 /// What a frame runs, as bits: chosen whenever the rope changes (config,
@@ -261,6 +276,7 @@ impl Plan {
     /// Full frame: reeling is on.
     const REEL: u8 = 128;
 
+    #[inline]
     fn of<N: Real>(c: &Config<N>, a: &End<N>, b: &End<N>, points: bool) -> Self {
         let bit = |on: bool, b: u8| if on { b } else { 0 };
         let plain = matches!(c.solve, Some(Solve::Rigid | Solve::Arc))
@@ -432,6 +448,7 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
 
     /// Derives the cached gravity and plan from the rest of the state:
     /// called by every mutator that can change them.
+    #[inline]
     fn replan(&mut self) {
         self.gravity = self.config.gravity.unwrap_or(Vec2::ZERO);
         self.plan = Plan::of(&self.config, &self.a, &self.b, !self.points.is_empty());
@@ -596,6 +613,7 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     }
 
     /// Locks or frees an end (a locked end never moves).
+    #[inline]
     pub fn set_locked(&mut self, side: Side, locked: bool) {
         match side {
             Side::A => self.a.locked = locked,
