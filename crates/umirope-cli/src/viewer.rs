@@ -166,7 +166,7 @@ fn map_config<A: Copy, B>(c: Config<A>, f: impl Fn(A) -> B + Copy) -> Config<B> 
         friction: c.friction.map(f),
         solve: c.solve.map(|s| map_solve(s, f)),
         reel: c.reel.map(|r| Reel { rate: f(r.rate), min: f(r.min), max: f(r.max) }),
-        substeps: c.substeps,
+        substeps_log2: c.substeps_log2,
     }
 }
 
@@ -883,7 +883,7 @@ mod tests {
         assert_eq!(v.wrap_counts(), Some((0, 0, 0)));
         let (cells, _) = render::layout(&v.scene().view, 1);
         let path = [[100.0, 160.0], [160.0, 160.0], [160.0, 40.0], [40.0, 40.0], [40.0, 160.0], [100.0, 160.0]];
-        let mut drag = |v: &mut Viewer, path: &[[f64; 2]]| {
+        let drag = |v: &mut Viewer, path: &[[f64; 2]]| {
             for w in path.windows(2) {
                 for k in 1..=10 {
                     let t = f64::from(k) / 10.0;

@@ -221,7 +221,7 @@ impl Header {
             metric: kind as u32,
             effects: 0,
             solve: SOLVE_OFF,
-            substeps: c.substeps.map_or(0, u32::from),
+            substeps: c.substeps_log2.map_or(0, u32::from),
             gravity: [0; 2],
             friction: 0,
             solve_params: [0; 2],
@@ -293,7 +293,7 @@ impl Header {
                 _ => None,
             },
             reel: on(UMIROPE_EFFECT_REEL).then_some(Reel { rate: fx(rate), min: fx(min), max: fx(max) }),
-            substeps: u8::try_from(self.substeps).ok().filter(|&k| k != 0),
+            substeps_log2: u8::try_from(self.substeps).ok().filter(|&k| k != 0),
         })
     }
 }

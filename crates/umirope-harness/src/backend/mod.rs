@@ -159,7 +159,7 @@ pub fn config<N: SimReal>(scene: &Scene, i: usize) -> Result<Config<N>, BuildErr
         c.solve = Some(solve(spec.solve, &format!("{p}.solve"))?);
     }
     if on(Effect::Substeps) {
-        c.substeps = match scene.substeps {
+        c.substeps_log2 = match scene.substeps {
             1 => None,
             2 => Some(1),
             4 => Some(2),

@@ -173,7 +173,7 @@ pub enum Event {
 #[must_use]
 pub const fn substeps_refused() -> Error {
     Error::OutOfRange {
-        field: "config.substeps",
+        field: "config.substeps_log2",
         allowed: "off (None) on a wrapping rope: wrapping runs one step a frame",
     }
 }
@@ -181,7 +181,7 @@ pub const fn substeps_refused() -> Error {
 /// `true` if `config` asks for substeps.
 #[inline(always)]
 fn has_substeps(config: &Config<Fx>) -> bool {
-    config.substeps.is_some()
+    config.substeps_log2.is_some()
 }
 
 /// The most wrap/unwrap events one end may have in one frame (beyond
