@@ -295,7 +295,7 @@ fn subnormal_check(_: &mut Criterion) {
     let base = core::<F64, Magnitude, Lut<256, 1>>(&s);
     let plain = ns_per_step(PlainF64::new(&s), FRAMES, PlainF64::step);
     let reel = Reel { rate: F64(0.0), min: F64(1.0), max: F64(32767.0) };
-    for (name, cfg) in [("plain frame", *base.config()), ("full frame", base.config().with_reel(reel))] {
+    for (name, cfg) in [("plain frame", base.config()), ("full frame", base.config().with_reel(reel))] {
         let time = |payload: f64| {
             let mut r = base;
             r.set_config(planted(cfg, payload)).expect("valid");

@@ -30,10 +30,10 @@ const CAP: usize = 8;
 /// 256-entry reciprocal table + one Newton–Raphson step) with its wrap state.
 type EngineRope = WrapRope<Magnitude, Lut<256, 1>, CAP>;
 
-/// RAM: the plain rope is 120 bytes plus 8 per point (64-bit targets: the
-/// deque's indices are `usize`); the wrap state adds 8 per point and 40.
-#[cfg(target_pointer_width = "64")]
-const _: () = assert!(size_of::<FxRope<CAP>>() == 120 + 8 * CAP);
+/// RAM: the plain rope is 96 bytes plus 8 per point, on every target (its
+/// layout is stated: `umirope::rope::raw`); the wrap state adds 8 per point
+/// and 40 on a 64-bit target.
+const _: () = assert!(size_of::<FxRope<CAP>>() == 96 + 8 * CAP);
 #[cfg(target_pointer_width = "64")]
 const _: () = assert!(size_of::<EngineRope>() <= size_of::<FxRope<CAP>>() + 8 * CAP + 40);
 

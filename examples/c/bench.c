@@ -1,6 +1,6 @@
 /*
  * The cost of a rope-step through the C ABI: umirope_step_all over 1, 4 and
- * 64 ropes of each metric, in ns a rope.
+ * 64 ropes of each benched variant, in ns a rope.
  *
  * Every rope is pendulum_wide.ron's: pivot A locked at (160, 20), B at 30
  * degrees from the vertical on a 100 px rope, gravity 0.25 px/frame^2, the
@@ -10,8 +10,10 @@
  * runs both.
  *
  *   bench                          the table (best of 7 runs per cell)
- *   bench count METRIC ROPES FRAMES  steps FRAMES frames and nothing else
+ *   bench count VARIANT ROPES FRAMES steps FRAMES frames and nothing else
  *                                  (for instruction counts under callgrind)
+ *   bench variants                 the benched variants' numbers
+ *   bench name VARIANT             a variant's name
  */
 #define _POSIX_C_SOURCE 199309L
 #include <stdio.h>
@@ -25,7 +27,15 @@
 
 static UmiropeRope ropes[MAX_ROPES];
 
-static const char *const metric_names[] = {"magnitude", "magnitude-rsqrt", "manhattan", "octagonal"};
+/* The benched variants: the four of the old metric values (magnitude,
+ * rsqrt256+1, octagonal+lut256+1, manhattan+lut256+1), the cheapest one
+ * under 1 px of end error (rsqrt256 folded) and the cheapest of all
+ * (manhattan+lut256+0). */
+static const uint32_t variants[] = {
+    UMIROPE_VARIANT_MAGNITUDE,       UMIROPE_VARIANT_RSQRT256_NR1, UMIROPE_VARIANT_RSQRT256_FOLDED,
+    UMIROPE_VARIANT_OCTAGONAL_NR1,   UMIROPE_VARIANT_MANHATTAN_NR1, UMIROPE_VARIANT_MANHATTAN,
+};
+#define VARIANTS (sizeof variants / sizeof variants[0])
 
 static void check(UmiropeStatus s, const char *what) {
     if (s != UMIROPE_STATUS_OK) {
@@ -34,7 +44,7 @@ static void check(UmiropeStatus s, const char *what) {
     }
 }
 
-static void setup(int n, uint32_t metric) {
+static void setup(int n, uint32_t variant) {
     int i;
     for (i = 0; i < n; i++) {
         UmiropeRopeDesc d;
@@ -46,7 +56,7 @@ static void setup(int n, uint32_t metric) {
         d.b.pos.x = UMIROPE_FX_INT(210);
         d.b.pos.y = 6986264; /* 20 + 100 cos 30 deg = 106.6025404 px */
         d.length = UMIROPE_FX_INT(100);
-        d.metric = metric;
+        d.variant = variant;
         check(umirope_rope_init(&ropes[i], &d), "init");
         g.x = 0;
         g.y = 16384; /* 0.25 px/frame^2 */
@@ -69,15 +79,15 @@ static void run(int n, long frames) {
 }
 
 /* Best of 7 runs of about 2M rope-steps each, ns a rope-step. */
-static double bench(int n, uint32_t metric) {
+static double bench(int n, uint32_t variant) {
     long frames = 2000000L / n;
     double best = 1e30;
     int rep;
-    setup(n, metric);
+    setup(n, variant);
     run(n, frames / 4);
     for (rep = 0; rep < 7; rep++) {
         double t0, dt;
-        setup(n, metric);
+        setup(n, variant);
         t0 = now_ns();
         run(n, frames);
         dt = (now_ns() - t0) / ((double)frames * n);
@@ -88,9 +98,24 @@ static double bench(int n, uint32_t metric) {
     return best;
 }
 
+/* A variant's name as one word (its spaces as '-'), for the tables. */
+static const char *word(uint32_t variant) {
+    static char buf[64];
+    const char *name = umirope_variant_name(variant);
+    size_t i;
+    if (name == NULL) {
+        return "unknown";
+    }
+    for (i = 0; name[i] != '\0' && i + 1 < sizeof buf; i++) {
+        buf[i] = name[i] == ' ' ? '-' : name[i];
+    }
+    buf[i] = '\0';
+    return buf;
+}
+
 int main(int argc, char **argv) {
     static const int counts[] = {1, 4, 64};
-    uint32_t m;
+    size_t m;
     int k;
     if (argc == 5 && strcmp(argv[1], "count") == 0) {
         int n = atoi(argv[3]);
@@ -102,10 +127,20 @@ int main(int argc, char **argv) {
         run(n, atol(argv[4]));
         return 0;
     }
-    printf("# side metric ropes ns_per_rope_step\n");
-    for (m = 0; m < 4; m++) {
+    if (argc == 2 && strcmp(argv[1], "variants") == 0) {
+        for (m = 0; m < VARIANTS; m++) {
+            printf("%u\n", (unsigned)variants[m]);
+        }
+        return 0;
+    }
+    if (argc == 3 && strcmp(argv[1], "name") == 0) {
+        printf("%s\n", word((uint32_t)atoi(argv[2])));
+        return 0;
+    }
+    printf("# side variant ropes ns_per_rope_step\n");
+    for (m = 0; m < VARIANTS; m++) {
         for (k = 0; k < 3; k++) {
-            printf("c %s %d %.2f\n", metric_names[m], counts[k], bench(counts[k], m));
+            printf("c %s %d %.2f\n", word(variants[m]), counts[k], bench(counts[k], variants[m]));
             fflush(stdout);
         }
     }

@@ -9,7 +9,7 @@
 set -euo pipefail
 : "${C_BENCH:?path of the C bench}" "${RUST_BENCH:?path of the Rust bench}"
 F=${FRAMES:-2000}
-names=(magnitude magnitude-rsqrt manhattan octagonal)
+variants=($("$C_BENCH" variants))
 
 ir() { # total instructions of one run: ir EXE METRIC ROPES FRAMES
   local out
@@ -17,12 +17,13 @@ ir() { # total instructions of one run: ir EXE METRIC ROPES FRAMES
   sed -n 's/.*Collected : \([0-9]*\).*/\1/p' <<<"$out"
 }
 
-echo "# metric ropes c_instr_per_step rust_instr_per_step ratio"
-for m in 0 1 2 3; do
+echo "# variant ropes c_instr_per_step rust_instr_per_step ratio"
+for m in "${variants[@]}"; do
+  name=$("$C_BENCH" name "$m")
   for n in 1 4 64; do
     c1=$(ir "$C_BENCH" $m $n $F); c2=$(ir "$C_BENCH" $m $n $((2 * F)))
     r1=$(ir "$RUST_BENCH" $m $n $F); r2=$(ir "$RUST_BENCH" $m $n $((2 * F)))
-    awk -v name="${names[$m]}" -v n=$n -v f=$F -v c1=$c1 -v c2=$c2 -v r1=$r1 -v r2=$r2 'BEGIN {
+    awk -v name="$name" -v n=$n -v f=$F -v c1=$c1 -v c2=$c2 -v r1=$r1 -v r2=$r2 'BEGIN {
       c = (c2 - c1) / (f * n); r = (r2 - r1) / (f * n);
       printf "%s %d %.1f %.1f %.3f\n", name, n, c, r, c / r }'
   done

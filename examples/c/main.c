@@ -32,15 +32,15 @@ static UmiropeRope ropes[ROPES];
 /* What differs between the four cells of the seed grid. */
 struct cell {
     const char *name;
-    uint32_t metric;
+    uint32_t variant;
     uint8_t a_locked;
 };
 
 static const struct cell cells[ROPES] = {
-    {"Magnitude, both free", UMIROPE_METRIC_MAGNITUDE, 0},
-    {"Manhattan, both free", UMIROPE_METRIC_MANHATTAN, 0},
-    {"Magnitude, A locked", UMIROPE_METRIC_MAGNITUDE, 1},
-    {"Manhattan, A locked", UMIROPE_METRIC_MANHATTAN, 1},
+    {"Magnitude, both free", UMIROPE_VARIANT_MAGNITUDE, 0},
+    {"Manhattan, both free", UMIROPE_VARIANT_MANHATTAN_NR1, 0},
+    {"Magnitude, A locked", UMIROPE_VARIANT_MAGNITUDE, 1},
+    {"Manhattan, A locked", UMIROPE_VARIANT_MANHATTAN_NR1, 1},
 };
 
 /* seed_grid.ron's numbers in 16.16: gravity (0, 0.3) px/frame^2 and
@@ -76,7 +76,7 @@ static void setup_pulleys(UmiropeRope *rope, const struct cell *c, int from_a) {
     d.a.locked = c->a_locked;
     d.b.pos = vec(UMIROPE_FX_INT(250), UMIROPE_FX_INT(110));
     d.length = UMIROPE_FX_INT(230);
-    d.metric = c->metric;
+    d.variant = c->variant;
     CHECK(umirope_rope_init(rope, &d));
     CHECK(umirope_set_gravity(rope, vec(0, GRAVITY_Y)));
     CHECK(umirope_set_friction(rope, FRICTION));
@@ -114,7 +114,9 @@ static void show_storage(void) {
     }
     fprintf(stderr, "canonical storage: same state, same bytes\n");
     memcpy(&damaged, &x, sizeof damaged);
-    ((unsigned char *)&damaged)[16] ^= 0x20; /* a bit of the substep count */
+    /* a bit of the substep count: the rope starts 8 bytes in, its effects'
+     * tags 184 + 32 bytes into it (umirope::rope::raw) */
+    ((unsigned char *)&damaged)[8 + 184 + 34] ^= 0x20;
     fprintf(stderr, "damaged snapshot: %s\n", umirope_status_name(umirope_step(&damaged)));
     if (umirope_step(&damaged) != UMIROPE_STATUS_CORRUPT) {
         exit(1);

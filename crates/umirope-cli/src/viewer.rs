@@ -107,7 +107,7 @@ impl<M: Metric + 'static, R: Recip + 'static> ViewOps for Typed<M, R> {
         self.rope.constrain();
     }
     fn config(&self) -> Config<N> {
-        *self.rope.config()
+        self.rope.config()
     }
     fn set_config(&mut self, c: Config<N>) -> Result<(), umirope::Error> {
         self.rope.set_config(c)
@@ -187,7 +187,7 @@ impl<M: Metric + 'static, R: Recip + 'static> ViewOps for WrapTyped<M, R> {
         SimRope::constrain(&mut self.sim);
     }
     fn config(&self) -> Config<N> {
-        map_config(*self.sim.wrap_rope().rope().config(), up)
+        map_config(self.sim.wrap_rope().rope().config(), up)
     }
     fn set_config(&mut self, c: Config<N>) -> Result<(), umirope::Error> {
         self.sim.wrap_rope_mut().rope_mut().set_config(map_config(c, |x: N| x.0))

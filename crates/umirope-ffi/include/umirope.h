@@ -24,10 +24,14 @@
 #define UMIROPE_CAPACITY 16
 
 // Size of the opaque storage in 64-bit words.
-#define UMIROPE_ROPE_WORDS 40
+#define UMIROPE_ROPE_WORDS 30
 
 // Size of a [`UmiropeRope`] in bytes (RAM cost of one rope).
 #define UMIROPE_ROPE_SIZE (UMIROPE_ROPE_WORDS * 8)
+
+// The number of variants ([`UmiropeVariant`] values are `0` to
+// `UMIROPE_VARIANT_COUNT − 1`).
+#define UMIROPE_VARIANT_COUNT 18
 
 // Gravity: added to each free end every frame.
 #define UMIROPE_EFFECT_GRAVITY 1
@@ -47,10 +51,13 @@
 // Every effect bit.
 #define UMIROPE_EFFECT_ALL 31
 
-// ROM cost of the tables the library links, bytes: the 256-entry
-// reciprocal table (every metric, 512 B) and the 256-entry
-// reciprocal-square-root table ([`UmiropeMetric::MagnitudeLut`], 512 B).
-#define UMIROPE_TABLE_BYTES 1024
+// ROM cost of the tables the library links, bytes: every variant's, each
+// table once (reciprocal tables of 16, 64 and 256 entries, 32 + 128 +
+// 512 B; reciprocal-square-root tables of the same sizes, 672 B; the
+// folded 256-entry reciprocal and reciprocal-square-root tables, 2 KiB
+// each; the 256-entry integer table, 512 B). Checked at compile time
+// against the core's `TABLE_BYTES` figures over its variant table.
+#define UMIROPE_TABLE_BYTES 5952
 
 // The result of every call. `UMIROPE_STATUS_OK` is 0; on any other value
 // nothing was changed.
@@ -92,20 +99,22 @@ typedef int32_t UmiropeStatus;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
-// How segment lengths are measured (the core's `Metric`).
+// The four metrics of earlier versions of this ABI, each the variant with
+// that metric and the 256-entry reciprocal table with one Newton–Raphson
+// step: what [`umirope_set_metric`] takes and [`umirope_get_metric`] gives.
+// New code names a [`UmiropeVariant`].
 enum UmiropeMetric
 #if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
   : uint32_t
 #endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
  {
-    // Exact Euclidean `√(x² + y²)` (integer square root, ≤ ½ ulp).
+    // [`UmiropeVariant::Magnitude`].
     UMIROPE_METRIC_MAGNITUDE = 0,
-    // Euclidean by the 256-entry reciprocal-square-root table, one
-    // Newton–Raphson step.
+    // [`UmiropeVariant::Rsqrt256Nr1`].
     UMIROPE_METRIC_MAGNITUDE_LUT = 1,
-    // `|x| + |y|`: up to +41.4% at 45°, exact on the axes, no multiply.
+    // [`UmiropeVariant::ManhattanNr1`].
     UMIROPE_METRIC_MANHATTAN = 2,
-    // `max(M, 7/8·M + 1/2·m)`: −2.98%…+0.78%, shifts and adds only.
+    // [`UmiropeVariant::OctagonalNr1`].
     UMIROPE_METRIC_OCTAGONAL = 3,
 };
 #ifndef __cplusplus
@@ -132,6 +141,69 @@ enum UmiropeSide
 typedef enum UmiropeSide UmiropeSide;
 #else
 typedef uint32_t UmiropeSide;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+// The variants: every row of the core's table (`umirope::Variant`), by
+// its number there (a stable number: a new variant is only ever
+// appended). Each names how a segment is measured and how its reciprocal
+// is taken; [`umirope_variant_name`] spells the core's name. The header's
+// list is checked against the core's table by `tests/header.rs`.
+//
+// Accuracy and cost of each: `docs/ACCURACY.md` and
+// `docs/PERFORMANCE.md` (the report's rows are these variants).
+enum UmiropeVariant
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+    // Exact Euclidean `√(x² + y²)` (integer square root, ≤ ½ ulp),
+    // reciprocal by the 256-entry table with one Newton–Raphson step.
+    UMIROPE_VARIANT_MAGNITUDE = 0,
+    // Exact square root, the source material's `1/n` integer table.
+    UMIROPE_VARIANT_MAGNITUDE_INT = 1,
+    // Euclidean by a 16-entry reciprocal-square-root table, no
+    // Newton–Raphson step (reciprocal table the same).
+    UMIROPE_VARIANT_RSQRT16_NR0 = 2,
+    // The same, one step.
+    UMIROPE_VARIANT_RSQRT16_NR1 = 3,
+    // The same, two steps.
+    UMIROPE_VARIANT_RSQRT16_NR2 = 4,
+    // 64 entries, no step.
+    UMIROPE_VARIANT_RSQRT64_NR0 = 5,
+    // 64 entries, one step.
+    UMIROPE_VARIANT_RSQRT64_NR1 = 6,
+    // 64 entries, two steps.
+    UMIROPE_VARIANT_RSQRT64_NR2 = 7,
+    // 256 entries, no step.
+    UMIROPE_VARIANT_RSQRT256_NR0 = 8,
+    // 256 entries, one step (what `UMIROPE_METRIC_MAGNITUDE_LUT` was).
+    UMIROPE_VARIANT_RSQRT256_NR1 = 9,
+    // 256 entries, two steps.
+    UMIROPE_VARIANT_RSQRT256_NR2 = 10,
+    // 256 entries with the Newton–Raphson step folded into the table (one
+    // multiply): the cheapest variant under 1 px of end error.
+    UMIROPE_VARIANT_RSQRT256_FOLDED = 11,
+    // `max(M, 7/8·M + 1/2·m)` (−2.99%…+0.78%, shifts and adds), reciprocal
+    // by the 256-entry table, no step.
+    UMIROPE_VARIANT_OCTAGONAL = 12,
+    // The same, one step (what `UMIROPE_METRIC_OCTAGONAL` was).
+    UMIROPE_VARIANT_OCTAGONAL_NR1 = 13,
+    // `|x| + |y|` (up to +41.4% at 45°, exact on the axes, no multiply),
+    // reciprocal by the 256-entry table, no step.
+    UMIROPE_VARIANT_MANHATTAN = 14,
+    // The same, one step (what `UMIROPE_METRIC_MANHATTAN` was).
+    UMIROPE_VARIANT_MANHATTAN_NR1 = 15,
+    // The same, the step folded into the table.
+    UMIROPE_VARIANT_MANHATTAN_FOLDED = 16,
+    // Manhattan, the source material's integer table.
+    UMIROPE_VARIANT_MANHATTAN_INT = 17,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum UmiropeVariant UmiropeVariant;
+#else
+typedef uint32_t UmiropeVariant;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
@@ -169,7 +241,12 @@ typedef struct UmiropeEnd {
 } UmiropeEnd;
 
 // What [`umirope_rope_init`] needs: the two ends, the set length and the
-// metric. Every effect starts off; turn effects on with the setters.
+// variant. Every effect starts off; turn effects on with the setters.
+//
+// (The last field was `metric`, a [`UmiropeMetric`], before every variant
+// was offered: its old values are not the same variants' numbers. Name a
+// variant, e.g. `UMIROPE_VARIANT_MANHATTAN_NR1` for what
+// `UMIROPE_METRIC_MANHATTAN` was; [`UmiropeMetric`] lists the four.)
 typedef struct UmiropeRopeDesc {
     // End A (the front of the point deque).
     struct UmiropeEnd a;
@@ -177,8 +254,8 @@ typedef struct UmiropeRopeDesc {
     struct UmiropeEnd b;
     // The set length `L`, px, in `(0, 32767]`.
     UmiropeFx length;
-    // A [`UmiropeMetric`] value.
-    uint32_t metric;
+    // A [`UmiropeVariant`] value.
+    uint32_t variant;
 } UmiropeRopeDesc;
 
 #ifdef __cplusplus
@@ -202,23 +279,32 @@ size_t umirope_capacity(void);
 const char *umirope_status_name(int32_t status);
 
 // Initialises a rope in `rope`'s storage from `desc`: the two ends, the set
-// length and the metric, no points, every effect off. Writes every byte of
-// the storage (whatever it held, an initialised rope included), so the
+// length and the variant, no points, every effect off. Writes every byte
+// of the storage (whatever it held, an initialised rope included), so the
 // result depends on `desc` alone.
 //
-// The rope as placed must measure at most 32767 px in its metric (for a
-// new rope, the segment A → B).
+// The rope as placed must measure at most 32767 px in its variant's
+// metric (for a new rope, the segment A → B).
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`; `OUT_OF_RANGE` for a coordinate, velocity
 // or length outside its domain, or ends further apart than 32767 px in the
-// metric; `INVALID_ENUM` for a metric or `locked` value that names
+// metric; `INVALID_ENUM` for a variant or `locked` value that names
 // nothing. On error the storage is untouched.
 //
 // # Safety
 // `rope` is null or points to [`UMIROPE_ROPE_SIZE`] writable bytes; `desc`
 // is null or points to a readable [`UmiropeRopeDesc`].
 UmiropeStatus umirope_rope_init(struct UmiropeRope *rope, const struct UmiropeRopeDesc *desc);
+
+// The number of variants, [`UMIROPE_VARIANT_COUNT`]. (A constant: it
+// returns the count, not a status.)
+uint32_t umirope_variant_count(void);
+
+// The core's short, static, NUL-terminated name of variant `variant`
+// (`"magnitude+lut256+1"`, `"rsqrt256 folded"`, …), or null for a number
+// that names no variant.
+const char *umirope_variant_name(uint32_t variant);
 
 // Turns gravity on: `g` px/frame² added to each free end every frame, each
 // component in `[-64, 64]`.
@@ -349,23 +435,47 @@ UmiropeStatus umirope_clear_effects(struct UmiropeRope *rope, uint32_t mask);
 // As [`umirope_set_gravity`]; `out` is null or writable.
 UmiropeStatus umirope_get_effects(const struct UmiropeRope *rope, uint32_t *out);
 
-// Changes the metric ([`UmiropeMetric`]), keeping the ends, the set
-// length, the points and the effects. The cached interior length is
-// re-measured in the new metric.
+// Changes the variant ([`UmiropeVariant`]), keeping the ends, the set
+// length, the points and the effects. The cached interior length and the
+// spring's last length are re-measured in the new variant's metric.
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
-// `INVALID_ENUM` for an unknown metric; `OUT_OF_RANGE` if the rope would
-// measure more than 32767 px in the new metric.
+// `INVALID_ENUM` for a number that names no variant; `OUT_OF_RANGE` if
+// the rope would measure more than 32767 px in the new metric.
+//
+// # Safety
+// As [`umirope_set_gravity`].
+UmiropeStatus umirope_set_variant(struct UmiropeRope *rope, uint32_t variant);
+
+// Writes the rope's variant ([`UmiropeVariant`] value) to `out`.
+//
+// # Errors
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
+//
+// # Safety
+// As [`umirope_get_effects`].
+UmiropeStatus umirope_get_variant(const struct UmiropeRope *rope, uint32_t *out);
+
+// [`umirope_set_variant`] by one of the four metrics of earlier versions
+// ([`UmiropeMetric`]): the variant with that metric and the 256-entry
+// reciprocal table with one Newton–Raphson step.
+//
+// # Errors
+// As [`umirope_set_variant`]; `INVALID_ENUM` for a value that names no
+// [`UmiropeMetric`].
 //
 // # Safety
 // As [`umirope_set_gravity`].
 UmiropeStatus umirope_set_metric(struct UmiropeRope *rope, uint32_t metric);
 
-// Writes the rope's metric ([`UmiropeMetric`] value) to `out`.
+// Writes the rope's metric as a [`UmiropeMetric`] value to `out`, for a
+// rope of one of the four variants those values name.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+// `OUT_OF_RANGE` for a rope of any other variant (ask
+// [`umirope_get_variant`]).
 //
 // # Safety
 // As [`umirope_get_effects`].

@@ -47,11 +47,18 @@
 //!
 //! # Variants
 //!
-//! One rope type for C: capacity [`UMIROPE_CAPACITY`] points, reciprocal by
-//! the 256-entry table with one Newton–Raphson step, and a metric chosen at
-//! run time ([`UmiropeMetric`]), kept as a tag in the storage. Each metric
-//! is its own monomorphised core rope; the dispatch is one `match` per
-//! call (per rope in [`umirope_step_all`]), not per operation.
+//! Every row of the core's variant table (`umirope::Variant`: a metric and
+//! a reciprocal method) is offered to C, by its number ([`UmiropeVariant`],
+//! `umirope::Variant::id`), chosen at run time and kept in the storage.
+//! Each is its own monomorphised core rope, reached through the core's
+//! `with_variant!` dispatch: one `match` per call (per rope in
+//! [`umirope_step_all`]), not per operation, and only in the calls that
+//! measure (the others read every variant's rope alike: one layout). The
+//! library links every variant's tables: [`UMIROPE_TABLE_BYTES`].
+//!
+//! The four `UMIROPE_METRIC_*` values of earlier versions name four of the
+//! variants ([`UmiropeMetric`]); `umirope_set_metric` and
+//! `umirope_get_metric` still take and give them.
 //!
 //! # Panics
 //!
@@ -89,11 +96,9 @@ mod storage;
 use core::ffi::c_char;
 use core::mem::{align_of, size_of};
 
-use umirope::{
-    Config, End, Error, Fx, Lut, Magnitude, MagnitudeLut, Manhattan, Metric, Octagonal, Points, Reel, Side, Solve, Vec2,
-};
+use umirope::{Config, End, Error, Fx, Metric, Points, Recip, Reel, Side, Solve, Variant, Vec2, with_variant};
 
-use storage::{FfiRope, Kind, Layout};
+use storage::{FfiRope, View};
 
 /// A 16.16 fixed-point number, raw bits: `value = bits / 65536`.
 pub type UmiropeFx = i32;
@@ -102,7 +107,7 @@ pub type UmiropeFx = i32;
 pub const UMIROPE_CAPACITY: usize = 16;
 
 /// Size of the opaque storage in 64-bit words.
-pub const UMIROPE_ROPE_WORDS: usize = 40;
+pub const UMIROPE_ROPE_WORDS: usize = 30;
 
 /// Size of a [`UmiropeRope`] in bytes (RAM cost of one rope).
 pub const UMIROPE_ROPE_SIZE: usize = UMIROPE_ROPE_WORDS * 8;
@@ -143,7 +148,12 @@ pub struct UmiropeEnd {
 }
 
 /// What [`umirope_rope_init`] needs: the two ends, the set length and the
-/// metric. Every effect starts off; turn effects on with the setters.
+/// variant. Every effect starts off; turn effects on with the setters.
+///
+/// (The last field was `metric`, a [`UmiropeMetric`], before every variant
+/// was offered: its old values are not the same variants' numbers. Name a
+/// variant, e.g. `UMIROPE_VARIANT_MANHATTAN_NR1` for what
+/// `UMIROPE_METRIC_MANHATTAN` was; [`UmiropeMetric`] lists the four.)
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct UmiropeRopeDesc {
@@ -153,8 +163,8 @@ pub struct UmiropeRopeDesc {
     pub b: UmiropeEnd,
     /// The set length `L`, px, in `(0, 32767]`.
     pub length: UmiropeFx,
-    /// A [`UmiropeMetric`] value.
-    pub metric: u32,
+    /// A [`UmiropeVariant`] value.
+    pub variant: u32,
 }
 
 /// The result of every call. `UMIROPE_STATUS_OK` is 0; on any other value
@@ -188,20 +198,86 @@ pub enum UmiropeStatus {
     Corrupt = 8,
 }
 
-/// How segment lengths are measured (the core's `Metric`).
+/// The variants: every row of the core's table (`umirope::Variant`), by
+/// its number there (a stable number: a new variant is only ever
+/// appended). Each names how a segment is measured and how its reciprocal
+/// is taken; [`umirope_variant_name`] spells the core's name. The header's
+/// list is checked against the core's table by `tests/header.rs`.
+///
+/// Accuracy and cost of each: `docs/ACCURACY.md` and
+/// `docs/PERFORMANCE.md` (the report's rows are these variants).
+#[repr(u32)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum UmiropeVariant {
+    /// Exact Euclidean `√(x² + y²)` (integer square root, ≤ ½ ulp),
+    /// reciprocal by the 256-entry table with one Newton–Raphson step.
+    Magnitude = 0,
+    /// Exact square root, the source material's `1/n` integer table.
+    MagnitudeInt = 1,
+    /// Euclidean by a 16-entry reciprocal-square-root table, no
+    /// Newton–Raphson step (reciprocal table the same).
+    Rsqrt16Nr0 = 2,
+    /// The same, one step.
+    Rsqrt16Nr1 = 3,
+    /// The same, two steps.
+    Rsqrt16Nr2 = 4,
+    /// 64 entries, no step.
+    Rsqrt64Nr0 = 5,
+    /// 64 entries, one step.
+    Rsqrt64Nr1 = 6,
+    /// 64 entries, two steps.
+    Rsqrt64Nr2 = 7,
+    /// 256 entries, no step.
+    Rsqrt256Nr0 = 8,
+    /// 256 entries, one step (what `UMIROPE_METRIC_MAGNITUDE_LUT` was).
+    Rsqrt256Nr1 = 9,
+    /// 256 entries, two steps.
+    Rsqrt256Nr2 = 10,
+    /// 256 entries with the Newton–Raphson step folded into the table (one
+    /// multiply): the cheapest variant under 1 px of end error.
+    Rsqrt256Folded = 11,
+    /// `max(M, 7/8·M + 1/2·m)` (−2.99%…+0.78%, shifts and adds), reciprocal
+    /// by the 256-entry table, no step.
+    Octagonal = 12,
+    /// The same, one step (what `UMIROPE_METRIC_OCTAGONAL` was).
+    OctagonalNr1 = 13,
+    /// `|x| + |y|` (up to +41.4% at 45°, exact on the axes, no multiply),
+    /// reciprocal by the 256-entry table, no step.
+    Manhattan = 14,
+    /// The same, one step (what `UMIROPE_METRIC_MANHATTAN` was).
+    ManhattanNr1 = 15,
+    /// The same, the step folded into the table.
+    ManhattanFolded = 16,
+    /// Manhattan, the source material's integer table.
+    ManhattanInt = 17,
+}
+
+/// The number of variants ([`UmiropeVariant`] values are `0` to
+/// `UMIROPE_VARIANT_COUNT − 1`).
+pub const UMIROPE_VARIANT_COUNT: u32 = 18;
+const _: () = assert!(UMIROPE_VARIANT_COUNT as usize == Variant::ALL.len(), "the C list is the core's table");
+const _: () = assert!(UmiropeVariant::ManhattanInt as usize + 1 == Variant::ALL.len());
+
+/// The four metrics of earlier versions of this ABI, each the variant with
+/// that metric and the 256-entry reciprocal table with one Newton–Raphson
+/// step: what [`umirope_set_metric`] takes and [`umirope_get_metric`] gives.
+/// New code names a [`UmiropeVariant`].
 #[repr(u32)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum UmiropeMetric {
-    /// Exact Euclidean `√(x² + y²)` (integer square root, ≤ ½ ulp).
+    /// [`UmiropeVariant::Magnitude`].
     Magnitude = 0,
-    /// Euclidean by the 256-entry reciprocal-square-root table, one
-    /// Newton–Raphson step.
+    /// [`UmiropeVariant::Rsqrt256Nr1`].
     MagnitudeLut = 1,
-    /// `|x| + |y|`: up to +41.4% at 45°, exact on the axes, no multiply.
+    /// [`UmiropeVariant::ManhattanNr1`].
     Manhattan = 2,
-    /// `max(M, 7/8·M + 1/2·m)`: −2.98%…+0.78%, shifts and adds only.
+    /// [`UmiropeVariant::OctagonalNr1`].
     Octagonal = 3,
 }
+
+/// The variants the four [`UmiropeMetric`] values name, by metric value.
+const METRIC_VARIANTS: [Variant; 4] =
+    [Variant::Magnitude, Variant::Rsqrt256Nr1, Variant::ManhattanNr1, Variant::OctagonalNr1];
 
 /// Which end of a rope.
 #[repr(u32)]
@@ -228,49 +304,67 @@ pub const UMIROPE_EFFECT_ALL: u32 = 31;
 
 // The storage must hold the state: checked at compile time, on every target.
 const _: () = assert!(storage::ROPE_AT + storage::ROPE_BYTES <= size_of::<UmiropeRope>());
-const _: () = assert!(align_of::<FfiRope<Magnitude>>() <= align_of::<UmiropeRope>(), "UmiropeRope is under-aligned");
-// The RAM budget of the core rope itself, on 64-bit targets (usize indices).
-#[cfg(target_pointer_width = "64")]
-const _: () = assert!(storage::ROPE_BYTES == CORE_ROPE_BYTES);
+const _: () = assert!(align_of::<View>() <= align_of::<UmiropeRope>(), "UmiropeRope is under-aligned");
+// The RAM budget of the core rope itself, on every target (its layout is
+// stated: `umirope::rope::raw`).
+const _: () = assert!(storage::ROPE_BYTES == 96 + 8 * UMIROPE_CAPACITY);
 
-/// `size_of` a core `FxRope<16>` on a 64-bit target: 8 bytes per point
-/// plus 120 bytes (ends, cached lengths, config, deque indices).
-#[cfg(target_pointer_width = "64")]
-const CORE_ROPE_BYTES: usize = 120 + 8 * UMIROPE_CAPACITY;
+/// ROM cost of the tables the library links, bytes: every variant's, each
+/// table once (reciprocal tables of 16, 64 and 256 entries, 32 + 128 +
+/// 512 B; reciprocal-square-root tables of the same sizes, 672 B; the
+/// folded 256-entry reciprocal and reciprocal-square-root tables, 2 KiB
+/// each; the 256-entry integer table, 512 B). Checked at compile time
+/// against the core's `TABLE_BYTES` figures over its variant table.
+pub const UMIROPE_TABLE_BYTES: usize = 5952;
+const _: () = assert!(UMIROPE_TABLE_BYTES == table_bytes());
 
-/// ROM cost of the tables the library links, bytes: the 256-entry
-/// reciprocal table (every metric, 512 B) and the 256-entry
-/// reciprocal-square-root table ([`UmiropeMetric::MagnitudeLut`], 512 B).
-pub const UMIROPE_TABLE_BYTES: usize = 1024;
-const _: () =
-    assert!(UMIROPE_TABLE_BYTES == <Lut<256, 1> as umirope::Recip>::TABLE_BYTES + MagnitudeLut::<256, 1>::TABLE_BYTES);
-
-/// Runs `$body` with `$m` naming the core metric type of `$kind` (a
-/// [`Kind`]): the one place the metrics are listed for dispatch.
-macro_rules! each {
-    ($kind:expr, $m:ident => $body:expr) => {
-        match $kind {
-            Kind::Magnitude => {
-                type $m = Magnitude;
-                $body
+/// The bytes of the distinct tables the variants use: a variant's metric
+/// table (keyed by kind and size) and its reciprocal table, each counted
+/// once however many variants share it.
+const fn table_bytes() -> usize {
+    use umirope::variant::{MetricId, RecipId};
+    // (kind, entries) of every table counted so far
+    let mut seen = [(0u8, 0u16); 2 * Variant::ALL.len()];
+    let (mut n, mut total, mut k) = (0, 0, 0);
+    while k < Variant::ALL.len() {
+        let v = Variant::ALL[k];
+        let (m_bytes, r_bytes) = with_variant!(v, M, R => (<M as Metric>::TABLE_BYTES, <R as Recip>::TABLE_BYTES));
+        let entries = match v.recip() {
+            RecipId::Lut { entries, .. } | RecipId::Folded { entries } | RecipId::IntTable { entries } => entries,
+        };
+        let metric = match v.metric() {
+            MetricId::MagnitudeLut => Some(1),
+            MetricId::MagnitudeLin => Some(2),
+            MetricId::Magnitude | MetricId::Manhattan | MetricId::Octagonal => None,
+        };
+        let recip = match v.recip() {
+            RecipId::Lut { .. } => 3,
+            RecipId::Folded { .. } => 4,
+            RecipId::IntTable { .. } => 5,
+        };
+        let tables = [(metric, m_bytes), (Some(recip), r_bytes)];
+        let mut t = 0;
+        while t < 2 {
+            if let (Some(kind), bytes) = tables[t] {
+                let mut j = 0;
+                while j < n && !(seen[j].0 == kind && seen[j].1 == entries) {
+                    j += 1;
+                }
+                if j == n {
+                    seen[n] = (kind, entries);
+                    n += 1;
+                    total += bytes;
+                }
             }
-            Kind::MagnitudeLut => {
-                type $m = MagnitudeLut<256, 1>;
-                $body
-            }
-            Kind::Manhattan => {
-                type $m = Manhattan;
-                $body
-            }
-            Kind::Octagonal => {
-                type $m = Octagonal;
-                $body
-            }
+            t += 1;
         }
-    };
+        k += 1;
+    }
+    total
 }
 
-/// Everything a rope is, metric aside: what a change of metric carries over.
+/// Everything a rope is, variant aside: what a change of variant carries
+/// over.
 struct Parts {
     a: End<Fx>,
     b: End<Fx>,
@@ -279,14 +373,15 @@ struct Parts {
     points: Points<Vec2<Fx>, UMIROPE_CAPACITY>,
 }
 
-fn parts<M: Metric>(r: &FfiRope<M>) -> Parts {
-    Parts { a: *r.a(), b: *r.b(), length: r.length(), config: *r.config(), points: *r.points() }
+fn parts(r: &View) -> Parts {
+    Parts { a: *r.a(), b: *r.b(), length: r.length(), config: r.config(), points: *r.points() }
 }
 
-/// A rope of metric `M` from `p`: made, its points pushed, and its config
-/// set last so the spring's previous length is measured with the points.
-fn assemble<M: Metric>(p: &Parts) -> Result<FfiRope<M>, Error> {
-    let mut r = FfiRope::<M>::new(p.a, p.b, p.length, Config::default())?;
+/// A rope of metric `M` and reciprocal `R` from `p`: made, its points
+/// pushed, and its config set last so the spring's previous length is
+/// measured with the points.
+fn assemble<M: Metric, R: Recip>(p: &Parts) -> Result<FfiRope<M, R>, Error> {
+    let mut r = FfiRope::<M, R>::new(p.a, p.b, p.length, Config::default())?;
     for q in p.points.iter() {
         r.push_back(q)?;
     }
@@ -357,17 +452,19 @@ fn checked<T>(p: *const T) -> Result<(), UmiropeStatus> {
     }
 }
 
-/// A storage with its tags checked: where it is, its metric and its header
-/// (the config and the rope are checked by [`Slot::load`] or
-/// [`storage::enter`]).
+/// A checked storage: where it is and its variant. Its header, tail and
+/// rope have been checked ([`slot`]).
 #[derive(Clone, Copy)]
 struct Slot {
     base: *mut u8,
-    kind: Kind,
-    header: storage::Header,
+    variant: Variant,
 }
 
-/// The storage behind `rope`: pointer, rope tag, header and tail checked.
+/// The storage behind `rope`, checked whole: pointer, rope tag, variant,
+/// zero tail and the rope itself (`storage::check_rope`).
+///
+/// # Errors
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 ///
 /// # Safety
 /// `rope` is null or points to `UMIROPE_ROPE_SIZE` readable bytes. The
@@ -378,68 +475,103 @@ unsafe fn slot(rope: *const UmiropeRope) -> Result<Slot, UmiropeStatus> {
     checked(rope)?;
     let base = rope.cast::<u8>().cast_mut();
     // SAFETY: non-null, aligned, and the caller guarantees the bytes.
-    let c = unsafe { storage::check_header(base) }?;
-    Ok(Slot { base, kind: c.kind, header: c.header })
-}
-
-/// Where the fields of `M`'s core rope are.
-#[inline(always)]
-fn layout<M: Metric>(kind: Kind) -> Result<Layout, UmiropeStatus> {
-    Layout::of::<M>(kind).ok_or(UmiropeStatus::Corrupt)
+    let variant = unsafe { storage::check_header(base) }?;
+    // SAFETY: the header was accepted.
+    if unsafe { storage::check_rope(base) } { Ok(Slot { base, variant }) } else { Err(UmiropeStatus::Corrupt) }
 }
 
 impl Slot {
-    /// A checked copy of the rope; `M` is the slot's metric.
+    /// The rope, read in place as the variant-free type.
     ///
     /// # Safety
-    /// As [`slot`]; `M` is the type [`each!`] names for `self.kind`.
+    /// As [`slot`]; the storage is not written while the reference lives.
     #[inline(always)]
-    unsafe fn load<M: Metric>(&self) -> Result<FfiRope<M>, UmiropeStatus> {
-        let l = layout::<M>(self.kind)?;
-        // SAFETY: a checked storage of metric M.
-        unsafe { storage::load::<M>(self.base, l, &self.header) }.ok_or(UmiropeStatus::Corrupt)
+    unsafe fn view<'a>(&self) -> &'a View {
+        // SAFETY: a checked storage.
+        unsafe { storage::view(self.base) }
     }
 
-    /// Writes `r` over the whole storage.
+    /// The rope, read in place as its own type (`M` and `R` are the
+    /// variant's).
     ///
     /// # Safety
-    /// As [`Slot::load`], and the storage is writable.
-    unsafe fn store<M: Metric>(&self, r: &FfiRope<M>) -> Result<(), UmiropeStatus> {
-        let l = layout::<M>(self.kind)?;
+    /// As [`Slot::view`].
+    #[inline(always)]
+    unsafe fn rope<'a, M: Metric, R: Recip>(&self) -> &'a FfiRope<M, R> {
+        // SAFETY: a checked storage, and every variant's rope has one
+        // layout.
+        unsafe { storage::view_as::<M, R>(self.base) }
+    }
+
+    /// Writes `r` over the whole storage, as variant `self.variant`.
+    ///
+    /// # Safety
+    /// As [`slot`], and the storage is writable.
+    #[inline(always)]
+    unsafe fn store<M: Metric, R: Recip>(&self, r: &FfiRope<M, R>) {
         // SAFETY: forwarded from the caller.
-        unsafe { storage::store(self.base, self.kind, l, r) };
-        Ok(())
+        unsafe { storage::store(self.base, self.variant, r) };
     }
 }
 
-/// Reads a value from the checked rope behind `$rope` (a copy named `$r`):
-/// `Result<T, UmiropeStatus>`. The storage is only read.
+/// Reads a value from the checked rope behind `$rope`, read in place as
+/// `$r` (a `&View`: every variant alike, for values that need no
+/// measuring): `Result<T, UmiropeStatus>`. The storage is only read.
 macro_rules! read {
     ($rope:expr, $r:ident => $value:expr) => {{
         // SAFETY: forwarded from the caller.
         let s = unsafe { slot($rope) }?;
-        each!(s.kind, M => {
-            // SAFETY: as above; `M` is the storage's metric.
-            let $r = unsafe { s.load::<M>() }?;
+        // SAFETY: checked; only read.
+        let $r = unsafe { s.view() };
+        Ok::<_, UmiropeStatus>($value)
+    }};
+}
+
+/// [`read!`] with `$r` the rope as its own variant's type (for values that
+/// measure).
+macro_rules! read_measured {
+    ($rope:expr, $r:ident => $value:expr) => {{
+        // SAFETY: forwarded from the caller.
+        let s = unsafe { slot($rope) }?;
+        with_variant!(s.variant, M, R => {
+            // SAFETY: checked; only read; `M` and `R` are its variant's.
+            let $r = unsafe { s.rope::<M, R>() };
             Ok::<_, UmiropeStatus>($value)
         })
     }};
 }
 
-/// Runs `$body` on a checked copy (`$r`, mutable) of the rope behind
-/// `$rope` and stores it back if the body gets to its end: a refused call
-/// (`?` in the body) changes no byte of the storage.
+/// Runs `$body` on a copy (`$r`, mutable, its own variant's type) of the
+/// checked rope behind `$rope` and stores it back if the body gets to its
+/// end: a refused call (`?` in the body) changes no byte of the storage.
 macro_rules! modify {
     ($rope:expr, $r:ident => $body:expr) => {{
         // SAFETY: forwarded from the caller.
         let s = unsafe { slot($rope.cast_const()) }?;
-        each!(s.kind, M => {
-            // SAFETY: as above; `M` is the storage's metric.
-            let mut $r = unsafe { s.load::<M>() }?;
+        with_variant!(s.variant, M, R => {
+            // SAFETY: checked; `M` and `R` are its variant's.
+            let mut $r = *unsafe { s.rope::<M, R>() };
             $body;
             // SAFETY: the caller guarantees the storage is writable.
-            unsafe { s.store(&$r) }
+            unsafe { s.store(&$r) };
+            Ok::<(), UmiropeStatus>(())
         })
+    }};
+}
+
+/// [`modify!`] for a body that does not measure: no dispatch, `$r` the
+/// variant-free type.
+macro_rules! modify_any {
+    ($rope:expr, $r:ident => $body:expr) => {{
+        // SAFETY: forwarded from the caller.
+        let s = unsafe { slot($rope.cast_const()) }?;
+        // SAFETY: checked.
+        let mut $r = *unsafe { s.view() };
+        $body;
+        // SAFETY: the caller guarantees the storage is writable; every
+        // variant's rope has this layout.
+        unsafe { s.store(&$r) };
+        Ok::<(), UmiropeStatus>(())
     }};
 }
 
@@ -506,17 +638,17 @@ pub extern "C" fn umirope_status_name(status: i32) -> *const c_char {
 }
 
 /// Initialises a rope in `rope`'s storage from `desc`: the two ends, the set
-/// length and the metric, no points, every effect off. Writes every byte of
-/// the storage (whatever it held, an initialised rope included), so the
+/// length and the variant, no points, every effect off. Writes every byte
+/// of the storage (whatever it held, an initialised rope included), so the
 /// result depends on `desc` alone.
 ///
-/// The rope as placed must measure at most 32767 px in its metric (for a
-/// new rope, the segment A → B).
+/// The rope as placed must measure at most 32767 px in its variant's
+/// metric (for a new rope, the segment A → B).
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`; `OUT_OF_RANGE` for a coordinate, velocity
 /// or length outside its domain, or ends further apart than 32767 px in the
-/// metric; `INVALID_ENUM` for a metric or `locked` value that names
+/// metric; `INVALID_ENUM` for a variant or `locked` value that names
 /// nothing. On error the storage is untouched.
 ///
 /// # Safety
@@ -536,17 +668,72 @@ pub unsafe extern "C" fn umirope_rope_init(rope: *mut UmiropeRope, desc: *const 
             config: Config::default(),
             points: Points::new(),
         };
-        let kind = Kind::from_tag(d.metric).ok_or(UmiropeStatus::InvalidEnum)?;
-        each!(kind, M => {
-            let r = assemble::<M>(&p)?;
-            let l = layout::<M>(kind)?;
+        let v = storage::variant(d.variant).ok_or(UmiropeStatus::InvalidEnum)?;
+        with_variant!(v, M, R => {
+            let r = assemble::<M, R>(&p)?;
             // SAFETY: checked non-null and aligned; the caller guarantees
             // UMIROPE_ROPE_SIZE writable bytes.
-            unsafe { storage::store(rope.cast::<u8>(), kind, l, &r) };
+            unsafe { storage::store(rope.cast::<u8>(), v, &r) };
         });
         Ok(())
     })
 }
+
+/// The number of variants, [`UMIROPE_VARIANT_COUNT`]. (A constant: it
+/// returns the count, not a status.)
+#[unsafe(no_mangle)]
+pub extern "C" fn umirope_variant_count() -> u32 {
+    UMIROPE_VARIANT_COUNT
+}
+
+/// The core's short, static, NUL-terminated name of variant `variant`
+/// (`"magnitude+lut256+1"`, `"rsqrt256 folded"`, …), or null for a number
+/// that names no variant.
+#[unsafe(no_mangle)]
+pub extern "C" fn umirope_variant_name(variant: u32) -> *const c_char {
+    match storage::variant(variant) {
+        Some(v) => VARIANT_NAMES.as_ptr().wrapping_add(VARIANT_NAME_AT[v.id() as usize]).cast(),
+        None => core::ptr::null(),
+    }
+}
+
+/// Every variant's name, NUL-terminated, one after the other (built at
+/// compile time from the core's table).
+const VARIANT_NAME_BYTES: usize = {
+    let mut n = 0;
+    let mut k = 0;
+    while k < Variant::ALL.len() {
+        n += Variant::ALL[k].name().len() + 1;
+        k += 1;
+    }
+    n
+};
+static VARIANT_NAMES: [u8; VARIANT_NAME_BYTES] = {
+    let mut b = [0u8; VARIANT_NAME_BYTES];
+    let (mut at, mut k) = (0, 0);
+    while k < Variant::ALL.len() {
+        let name = Variant::ALL[k].name().as_bytes();
+        let mut i = 0;
+        while i < name.len() {
+            b[at + i] = name[i];
+            i += 1;
+        }
+        at += name.len() + 1;
+        k += 1;
+    }
+    b
+};
+/// Where each variant's name starts in [`VARIANT_NAMES`].
+const VARIANT_NAME_AT: [usize; Variant::ALL.len()] = {
+    let mut o = [0; Variant::ALL.len()];
+    let (mut at, mut k) = (0, 0);
+    while k < Variant::ALL.len() {
+        o[k] = at;
+        at += Variant::ALL[k].name().len() + 1;
+        k += 1;
+    }
+    o
+};
 
 // ---------------------------------------------------------------------------
 // options
@@ -562,7 +749,7 @@ unsafe fn configure(
 ) -> UmiropeStatus {
     run(|| {
         modify!(rope, r => {
-            let c = f(*r.config())?;
+            let c = f(r.config())?;
             r.set_config(c)?;
         })
     })
@@ -770,7 +957,7 @@ pub unsafe extern "C" fn umirope_clear_effects(rope: *mut UmiropeRope, mask: u32
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_get_effects(rope: *const UmiropeRope, out: *mut u32) -> UmiropeStatus {
     run(|| {
-        let c = read!(rope, r => *r.config())?;
+        let c = read!(rope, r => r.config())?;
         checked(out)?;
         let bit = |on: bool, b: u32| if on { b } else { 0 };
         let mask = bit(c.gravity.is_some(), UMIROPE_EFFECT_GRAVITY)
@@ -784,37 +971,38 @@ pub unsafe extern "C" fn umirope_get_effects(rope: *const UmiropeRope, out: *mut
     })
 }
 
-/// Changes the metric ([`UmiropeMetric`]), keeping the ends, the set
-/// length, the points and the effects. The cached interior length is
-/// re-measured in the new metric.
+/// Changes the variant ([`UmiropeVariant`]), keeping the ends, the set
+/// length, the points and the effects. The cached interior length and the
+/// spring's last length are re-measured in the new variant's metric.
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
-/// `INVALID_ENUM` for an unknown metric; `OUT_OF_RANGE` if the rope would
-/// measure more than 32767 px in the new metric.
+/// `INVALID_ENUM` for a number that names no variant; `OUT_OF_RANGE` if
+/// the rope would measure more than 32767 px in the new metric.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn umirope_set_metric(rope: *mut UmiropeRope, metric: u32) -> UmiropeStatus {
+pub unsafe extern "C" fn umirope_set_variant(rope: *mut UmiropeRope, variant: u32) -> UmiropeStatus {
     run(|| {
-        let p = read!(rope.cast_const(), r => parts(&r))?;
-        let kind = Kind::from_tag(metric).ok_or(UmiropeStatus::InvalidEnum)?;
+        let p = read!(rope.cast_const(), r => parts(r))?;
+        let v = storage::variant(variant).ok_or(UmiropeStatus::InvalidEnum)?;
         // SAFETY: forwarded from the caller (checked just now).
         let s = unsafe { slot(rope.cast_const()) }?;
-        if s.kind == kind {
+        if s.variant == v {
             return Ok(());
         }
-        each!(kind, M => {
-            let r = assemble::<M>(&p)?;
-            // SAFETY: the caller guarantees the storage is writable; `s`
-            // now names the new metric, which `M` is.
-            unsafe { Slot { kind, ..s }.store(&r) }
-        })
+        with_variant!(v, M, R => {
+            let r = assemble::<M, R>(&p)?;
+            // SAFETY: the caller guarantees the storage is writable; the
+            // slot now names the new variant, whose types `M` and `R` are.
+            unsafe { Slot { variant: v, ..s }.store(&r) };
+        });
+        Ok(())
     })
 }
 
-/// Writes the rope's metric ([`UmiropeMetric`] value) to `out`.
+/// Writes the rope's variant ([`UmiropeVariant`] value) to `out`.
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
@@ -822,14 +1010,59 @@ pub unsafe extern "C" fn umirope_set_metric(rope: *mut UmiropeRope, metric: u32)
 /// # Safety
 /// As [`umirope_get_effects`].
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn umirope_get_metric(rope: *const UmiropeRope, out: *mut u32) -> UmiropeStatus {
+pub unsafe extern "C" fn umirope_get_variant(rope: *const UmiropeRope, out: *mut u32) -> UmiropeStatus {
     run(|| {
-        read!(rope, _r => ())?;
-        // SAFETY: forwarded from the caller (checked just now).
-        let kind = unsafe { slot(rope) }?.kind;
+        // SAFETY: forwarded from the caller.
+        let v = unsafe { slot(rope) }?.variant;
         checked(out)?;
         // SAFETY: checked; the caller guarantees it is writable.
-        unsafe { put(out, kind as u32) };
+        unsafe { put(out, v.id()) };
+        Ok(())
+    })
+}
+
+/// [`umirope_set_variant`] by one of the four metrics of earlier versions
+/// ([`UmiropeMetric`]): the variant with that metric and the 256-entry
+/// reciprocal table with one Newton–Raphson step.
+///
+/// # Errors
+/// As [`umirope_set_variant`]; `INVALID_ENUM` for a value that names no
+/// [`UmiropeMetric`].
+///
+/// # Safety
+/// As [`umirope_set_gravity`].
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umirope_set_metric(rope: *mut UmiropeRope, metric: u32) -> UmiropeStatus {
+    match METRIC_VARIANTS.get(metric as usize) {
+        // SAFETY: forwarded from the caller.
+        Some(v) => unsafe { umirope_set_variant(rope, v.id()) },
+        None => run(|| {
+            // the rope is checked first, as every call does
+            read!(rope.cast_const(), _r => ())?;
+            Err(UmiropeStatus::InvalidEnum)
+        }),
+    }
+}
+
+/// Writes the rope's metric as a [`UmiropeMetric`] value to `out`, for a
+/// rope of one of the four variants those values name.
+///
+/// # Errors
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+/// `OUT_OF_RANGE` for a rope of any other variant (ask
+/// [`umirope_get_variant`]).
+///
+/// # Safety
+/// As [`umirope_get_effects`].
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umirope_get_metric(rope: *const UmiropeRope, out: *mut u32) -> UmiropeStatus {
+    run(|| {
+        // SAFETY: forwarded from the caller.
+        let v = unsafe { slot(rope) }?.variant;
+        checked(out)?;
+        let m = METRIC_VARIANTS.iter().position(|&w| w == v).ok_or(UmiropeStatus::OutOfRange)?;
+        // SAFETY: checked; the caller guarantees it is writable.
+        unsafe { put(out, m as u32) };
         Ok(())
     })
 }
@@ -848,7 +1081,7 @@ enum Work {
 
 impl Work {
     #[inline(always)]
-    fn on<M: Metric>(self, r: &mut FfiRope<M>) {
+    fn on<M: Metric, R: Recip>(self, r: &mut FfiRope<M, R>) {
         match self {
             Self::Step => r.step(),
             Self::Advance => r.advance(),
@@ -857,8 +1090,23 @@ impl Work {
     }
 }
 
-/// Checks the rope behind `rope` and runs `w` on it in the storage itself
-/// (no copy of the rope in or out).
+/// Runs `w` on the rope of a checked storage, in place (no copy of the
+/// rope in or out), and leaves its padding zero.
+///
+/// # Safety
+/// `s` is a checked, writable storage that no one else uses during the
+/// call.
+#[inline(always)]
+unsafe fn work_on(s: Slot, w: Work) {
+    with_variant!(s.variant, M, R => {
+        // SAFETY: checked; `M` and `R` are its variant's; exclusive.
+        w.on(unsafe { storage::place::<M, R>(s.base) });
+    });
+    // SAFETY: the reference above is gone.
+    unsafe { storage::settle(s.base) };
+}
+
+/// Checks the rope behind `rope` and runs `w` on it in the storage itself.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
@@ -867,14 +1115,8 @@ unsafe fn frame(rope: *mut UmiropeRope, w: Work) -> UmiropeStatus {
     run(|| {
         // SAFETY: forwarded from the caller.
         let s = unsafe { slot(rope.cast_const()) }?;
-        each!(s.kind, M => {
-            let l = layout::<M>(s.kind)?;
-            // SAFETY: a checked, writable storage of metric M.
-            let r = unsafe { storage::enter::<M>(s.base, l, &s.header) }.ok_or(UmiropeStatus::Corrupt)?;
-            w.on(r);
-            // SAFETY: `r` is not used again.
-            unsafe { storage::leave(s.base, l) };
-        });
+        // SAFETY: checked; the caller guarantees exclusive, writable bytes.
+        unsafe { work_on(s, w) };
         Ok(())
     })
 }
@@ -897,70 +1139,6 @@ pub unsafe extern "C" fn umirope_step(rope: *mut UmiropeRope) -> UmiropeStatus {
     unsafe { frame(rope, Work::Step) }
 }
 
-/// [`storage::enter`] for the rope at `rope`, whatever its metric; the
-/// reference is dropped at once (the rope stays entered: its config bytes
-/// written) for [`step_entered`].
-///
-/// # Safety
-/// As [`umirope_set_gravity`].
-#[inline(always)]
-unsafe fn enter_any(rope: *mut UmiropeRope) -> Result<(), UmiropeStatus> {
-    // SAFETY: forwarded from the caller.
-    let s = unsafe { slot(rope.cast_const()) }?;
-    each!(s.kind, M => {
-        let l = layout::<M>(s.kind)?;
-        // SAFETY: a checked, writable storage of metric M.
-        unsafe { storage::enter::<M>(s.base, l, &s.header) }.ok_or(UmiropeStatus::Corrupt)?;
-    });
-    Ok(())
-}
-
-/// The metric of a rope [`enter_any`] accepted, and its layout.
-///
-/// # Safety
-/// `rope` was accepted by [`enter_any`] in this call.
-#[inline(always)]
-unsafe fn entered(rope: *mut UmiropeRope) -> Option<Kind> {
-    // SAFETY: the header was read and checked by `enter_any`.
-    Kind::from_tag(unsafe { rope.cast::<storage::Header>().read() }.metric)
-}
-
-/// Steps a rope [`enter_any`] accepted and leaves it at rest.
-///
-/// # Safety
-/// As [`entered`].
-#[inline(always)]
-unsafe fn step_entered(rope: *mut UmiropeRope) {
-    // SAFETY: forwarded from the caller.
-    let Some(kind) = (unsafe { entered(rope) }) else { return };
-    let base = rope.cast::<u8>();
-    each!(kind, M => {
-        let Some(l) = Layout::of::<M>(kind) else { return };
-        // SAFETY: entered: every byte with a validity rule is valid (its
-        // config was written by `enter_any`), and the caller guarantees
-        // exclusive access.
-        let r = unsafe { &mut *base.add(storage::ROPE_AT).cast::<FfiRope<M>>() };
-        r.step();
-        // SAFETY: `r` is not used again.
-        unsafe { storage::leave(base, l) };
-    });
-}
-
-/// Leaves a rope [`enter_any`] accepted at rest, unstepped.
-///
-/// # Safety
-/// As [`entered`].
-unsafe fn leave_entered(rope: *mut UmiropeRope) {
-    // SAFETY: forwarded from the caller.
-    let Some(kind) = (unsafe { entered(rope) }) else { return };
-    each!(kind, M => {
-        if let Some(l) = Layout::of::<M>(kind) {
-            // SAFETY: no reference into the rope is live.
-            unsafe { storage::leave(rope.cast::<u8>(), l) };
-        }
-    });
-}
-
 /// One frame for each of `count` ropes in the array `ropes`, in place.
 /// Every rope is checked before any is stepped.
 ///
@@ -979,18 +1157,16 @@ pub unsafe extern "C" fn umirope_step_all(ropes: *mut UmiropeRope, count: usize)
         }
         checked(ropes)?;
         for i in 0..count {
-            // SAFETY: inside the caller's array of `count` ropes.
-            if let Err(e) = unsafe { enter_any(ropes.add(i)) } {
-                for j in 0..i {
-                    // SAFETY: entered just now.
-                    unsafe { leave_entered(ropes.add(j)) };
-                }
-                return Err(e);
-            }
+            // SAFETY: inside the caller's array of `count` ropes; only read.
+            unsafe { slot(ropes.add(i).cast_const()) }?;
         }
         for i in 0..count {
-            // SAFETY: entered just now.
-            unsafe { step_entered(ropes.add(i)) };
+            let base = ropes.wrapping_add(i).cast::<u8>();
+            // SAFETY: checked just now (the header again: its variant).
+            if let Ok(variant) = unsafe { storage::check_header(base) } {
+                // SAFETY: checked; the caller guarantees exclusive access.
+                unsafe { work_on(Slot { base, variant }, Work::Step) };
+            }
         }
         Ok(())
     })
@@ -1090,7 +1266,7 @@ pub unsafe extern "C" fn umirope_set_end(rope: *mut UmiropeRope, side: u32, end:
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_set_locked(rope: *mut UmiropeRope, side: u32, locked: u8) -> UmiropeStatus {
     run(|| {
-        modify!(rope, r => {
+        modify_any!(rope, r => {
             let (side, locked) = (self::side(side)?, flag(locked)?);
             r.set_locked(side, locked);
         })
@@ -1125,7 +1301,7 @@ pub unsafe extern "C" fn umirope_get_length(rope: *const UmiropeRope, out: *mut 
 /// As [`umirope_set_gravity`].
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_set_length(rope: *mut UmiropeRope, length: UmiropeFx) -> UmiropeStatus {
-    run(|| modify!(rope, r => r.set_length(Fx::from_bits(length))?))
+    run(|| modify_any!(rope, r => r.set_length(Fx::from_bits(length))?))
 }
 
 /// Writes the measured length now (px, in the rope's metric: the whole path
@@ -1141,7 +1317,7 @@ pub unsafe extern "C" fn umirope_set_length(rope: *mut UmiropeRope, length: Umir
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_measured_length(rope: *const UmiropeRope, out: *mut UmiropeFx) -> UmiropeStatus {
     run(|| {
-        let v = read!(rope, r => r.measured_length().to_bits())?;
+        let v = read_measured!(rope, r => r.measured_length().to_bits())?;
         checked(out)?;
         // SAFETY: checked; the caller guarantees it is writable.
         unsafe { put(out, v) };

@@ -9,7 +9,7 @@
 use core::ptr;
 use std::vec::Vec;
 
-use umirope::{Config, End, Fx, Lut, Magnitude, Manhattan, Metric, Rope, Solve, Vec2, fx};
+use umirope::{Config, End, Fx, Lut, Magnitude, Manhattan, Metric, Recip, Rope, Solve, Variant, Vec2, fx};
 
 use super::*;
 use UmiropeStatus as S;
@@ -21,6 +21,11 @@ fn v(x: Fx, y: Fx) -> UmiropeVec2 {
     UmiropeVec2 { x: x.to_bits(), y: y.to_bits() }
 }
 
+/// [`v`], where a `v` is in scope.
+fn v2(x: Fx, y: Fx) -> UmiropeVec2 {
+    v(x, y)
+}
+
 fn empty() -> UmiropeRope {
     UmiropeRope { opaque: [0; UMIROPE_ROPE_WORDS] }
 }
@@ -29,13 +34,19 @@ fn filled() -> UmiropeRope {
     UmiropeRope { opaque: [0xABAB_ABAB_ABAB_ABAB; UMIROPE_ROPE_WORDS] }
 }
 
-/// The seed's first rope: A (60, 130) → (120, 60) → (200, 60) → B (250, 110).
+/// The seed's first rope: A (60, 130) → (120, 60) → (200, 60) → B (250, 110),
+/// of the variant an old metric value names.
 fn seed_desc(metric: UmiropeMetric, a_locked: bool) -> UmiropeRopeDesc {
+    variant_desc(METRIC_VARIANTS[metric as usize], a_locked)
+}
+
+/// The seed's first rope, of variant `v`.
+fn variant_desc(variant: Variant, a_locked: bool) -> UmiropeRopeDesc {
     UmiropeRopeDesc {
         a: UmiropeEnd { pos: v(fx!(60), fx!(130)), vel: UmiropeVec2::default(), locked: u8::from(a_locked) },
         b: UmiropeEnd { pos: v(fx!(250), fx!(110)), vel: UmiropeVec2::default(), locked: 0 },
         length: fx!(230).to_bits(),
-        metric: metric as u32,
+        variant: variant.id(),
     }
 }
 
@@ -53,6 +64,10 @@ fn seed_rope(metric: UmiropeMetric) -> UmiropeRope {
 }
 
 fn core_seed<M: umirope::Metric>() -> Rope<Fx, M, Lut<256, 1>, UMIROPE_CAPACITY> {
+    core_seed_of::<M, Lut<256, 1>>()
+}
+
+fn core_seed_of<M: Metric, R: Recip>() -> Rope<Fx, M, R, UMIROPE_CAPACITY> {
     let cfg = Config::rigid().with_gravity(Vec2::new(fx!(0), fx!(0.3))).with_friction(fx!(0.99));
     let a = End::free(Vec2::new(fx!(60), fx!(130)));
     let b = End::free(Vec2::new(fx!(250), fx!(110)));
@@ -62,14 +77,20 @@ fn core_seed<M: umirope::Metric>() -> Rope<Fx, M, Lut<256, 1>, UMIROPE_CAPACITY>
     r
 }
 
-/// The core rope in `r`'s storage, which must be of metric `M`.
-fn core_of<M: Metric>(r: &UmiropeRope) -> FfiRope<M> {
-    let mut tag = 9;
-    assert_eq!(unsafe { umirope_get_metric(r, &mut tag) }, S::Ok);
+/// The core rope in `r`'s storage, which must be of metric `M` and the
+/// 256-entry reciprocal table with one step.
+fn core_of<M: Metric>(r: &UmiropeRope) -> FfiRope<M, Lut<256, 1>> {
+    core_of_variant::<M, Lut<256, 1>>(r)
+}
+
+/// The core rope in `r`'s storage, which must be of metric `M` and
+/// reciprocal `R`.
+fn core_of_variant<M: Metric, R: Recip>(r: &UmiropeRope) -> FfiRope<M, R> {
+    use core::any::TypeId;
     let s = unsafe { slot(r) }.unwrap();
-    let want = each!(s.kind, K => core::any::TypeId::of::<K>());
-    assert_eq!(want, core::any::TypeId::of::<M>(), "the rope is not of this metric");
-    unsafe { s.load::<M>() }.unwrap()
+    let want = with_variant!(s.variant, K, Q => (TypeId::of::<K>(), TypeId::of::<Q>()));
+    assert_eq!(want, (TypeId::of::<M>(), TypeId::of::<R>()), "the rope is not of this variant");
+    *unsafe { s.rope::<M, R>() }
 }
 
 fn end_of(r: &UmiropeRope, side: u32) -> UmiropeEnd {
@@ -81,12 +102,11 @@ fn end_of(r: &UmiropeRope, side: u32) -> UmiropeEnd {
 #[test]
 fn sizes_are_the_constants_and_the_state_fits() {
     assert_eq!(umirope_rope_size(), UMIROPE_ROPE_SIZE);
-    assert_eq!(umirope_rope_size(), 320);
+    assert_eq!(umirope_rope_size(), 240);
     assert_eq!(umirope_rope_align(), align_of::<u64>());
     assert_eq!(umirope_capacity(), 16);
-    assert_eq!(storage::ROPE_AT, 56);
-    #[cfg(target_pointer_width = "64")]
-    assert_eq!(size_of::<umirope::FxRope<16>>(), 248);
+    assert_eq!(storage::ROPE_AT, 8);
+    assert_eq!(size_of::<umirope::FxRope<16>>(), 224);
 }
 
 #[test]
@@ -130,6 +150,80 @@ fn a_stepped_ffi_rope_is_bit_for_bit_the_core_rope() {
     assert_eq!(core_of::<Magnitude>(&r), core);
 }
 
+/// Every row of the core's table, set from C, steps bit for bit as the
+/// core rope of that variant; and a change of variant lands on the same
+/// rope as one built so.
+#[test]
+fn every_variant_from_c_is_the_core_rope_of_that_variant() {
+    for v in Variant::ALL {
+        let mut r = empty();
+        unsafe {
+            assert_eq!(umirope_rope_init(&mut r, &variant_desc(v, false)), S::Ok, "{v}");
+            assert_eq!(umirope_set_gravity(&mut r, v2(fx!(0), fx!(0.3))), S::Ok);
+            assert_eq!(umirope_set_friction(&mut r, fx!(0.99).to_bits()), S::Ok);
+            assert_eq!(umirope_set_solve_rigid(&mut r), S::Ok);
+            assert_eq!(umirope_push_point(&mut r, B, v2(fx!(120), fx!(60))), S::Ok);
+            assert_eq!(umirope_push_point(&mut r, B, v2(fx!(200), fx!(60))), S::Ok);
+        }
+        let mut id = u32::MAX;
+        assert_eq!(unsafe { umirope_get_variant(&r, &mut id) }, S::Ok);
+        assert_eq!(id, v.id());
+        // to another variant and back: the same bytes (a change of variant
+        // re-measures the spring's last length, so before any step)
+        let mut w = r_copy(&r);
+        let other = Variant::ALL[(v.id() as usize + 5) % Variant::ALL.len()];
+        unsafe {
+            assert_eq!(umirope_set_variant(&mut w, other.id()), S::Ok);
+            assert_eq!(umirope_get_variant(&w, &mut id), S::Ok);
+            assert_eq!(id, other.id());
+            assert_eq!(umirope_set_variant(&mut w, v.id()), S::Ok);
+        }
+        assert!(same(&w, &r), "{v} → {other} → {v}");
+        with_variant!(v, M, R => {
+            let mut core = core_seed_of::<M, R>();
+            assert_eq!(core_of_variant::<M, R>(&r), core, "{v}");
+            for _ in 0..300 {
+                assert_eq!(unsafe { umirope_step(&mut r) }, S::Ok);
+                core.step();
+            }
+            assert_eq!(core_of_variant::<M, R>(&r), core, "{v}");
+        });
+    }
+}
+
+#[test]
+fn variant_names_are_the_core_table_s() {
+    assert_eq!(umirope_variant_count() as usize, Variant::ALL.len());
+    for v in Variant::ALL {
+        let p = umirope_variant_name(v.id());
+        assert!(!p.is_null());
+        let name = unsafe { core::ffi::CStr::from_ptr(p) };
+        assert_eq!(name.to_str(), Ok(v.name()));
+    }
+    assert!(umirope_variant_name(UMIROPE_VARIANT_COUNT).is_null());
+    assert!(umirope_variant_name(u32::MAX).is_null());
+    // the four old metric values are aliases of four variants
+    for (m, want) in
+        [(0, Variant::Magnitude), (1, Variant::Rsqrt256Nr1), (2, Variant::ManhattanNr1), (3, Variant::OctagonalNr1)]
+    {
+        let mut r = seed_rope(UmiropeMetric::Magnitude);
+        let (mut id, mut back) = (u32::MAX, u32::MAX);
+        unsafe {
+            assert_eq!(umirope_set_metric(&mut r, m), S::Ok);
+            assert_eq!(umirope_get_variant(&r, &mut id), S::Ok);
+            assert_eq!(umirope_get_metric(&r, &mut back), S::Ok);
+        }
+        assert_eq!((id, back), (want.id(), m));
+    }
+    let mut r = seed_rope(UmiropeMetric::Magnitude);
+    let mut m = 7;
+    unsafe {
+        assert_eq!(umirope_set_variant(&mut r, UmiropeVariant::Rsqrt256Folded as u32), S::Ok);
+        assert_eq!(umirope_get_metric(&r, &mut m), S::OutOfRange, "not one of the four");
+    }
+    assert_eq!(m, 7);
+}
+
 #[test]
 fn changing_the_metric_keeps_everything_else_and_remeasures() {
     let mut r = seed_rope(UmiropeMetric::Magnitude);
@@ -137,7 +231,7 @@ fn changing_the_metric_keeps_everything_else_and_remeasures() {
     let inner = core_of::<Manhattan>(&r);
     let mut want = core_seed::<Manhattan>();
     // the FFI re-sets the config after the points (len_prev measured with them)
-    want.set_config(*want.config()).unwrap();
+    want.set_config(want.config()).unwrap();
     assert_eq!(inner, want);
     assert_eq!(inner.interior_length(), fx!(80));
     // and back
@@ -237,10 +331,10 @@ fn storage_never_initialised_is_refused_and_untouched() {
         assert_eq!(r.opaque, before);
         assert_eq!(out, 7);
     }
-    // the magic alone is not enough: the metric tag is checked too, and a
-    // rope tag over a bad metric is a damaged rope
+    // the magic alone is not enough: the variant is checked too, and a
+    // rope tag over a number that names no variant is a damaged rope
     let mut r = seed_rope(UmiropeMetric::Magnitude);
-    unsafe { r.opaque.as_mut_ptr().cast::<u8>().add(4).cast::<u32>().write(4) };
+    unsafe { r.opaque.as_mut_ptr().cast::<u8>().add(4).cast::<u32>().write(UMIROPE_VARIANT_COUNT) };
     let before = r.opaque;
     assert_eq!(unsafe { umirope_step(&mut r) }, S::Corrupt);
     assert_eq!(r.opaque, before);
@@ -313,11 +407,13 @@ fn enum_values_that_name_nothing_are_refused() {
     let d = seed_desc(UmiropeMetric::Magnitude, false);
     let mut locked2 = d;
     locked2.a.locked = 2;
-    let mut metric4 = d;
-    metric4.metric = 4;
+    let mut variant18 = d;
+    variant18.variant = UMIROPE_VARIANT_COUNT;
     let mut out = UmiropeEnd::default();
     unsafe {
-        refused(e, |r| umirope_rope_init(r, &metric4));
+        refused(e, |r| umirope_rope_init(r, &variant18));
+        refused(e, |r| umirope_set_variant(r, UMIROPE_VARIANT_COUNT));
+        refused(e, |r| umirope_set_variant(r, u32::MAX));
         refused(e, |r| umirope_rope_init(r, &locked2));
         refused(e, |r| umirope_set_metric(r, 4));
         refused(e, |r| umirope_set_metric(r, u32::MAX));
@@ -378,10 +474,10 @@ fn options_turn_effects_on_and_off() {
         assert_eq!(umirope_get_effects(&r, &mut mask), S::Ok);
         assert_eq!(mask, UMIROPE_EFFECT_FRICTION | UMIROPE_EFFECT_SOLVE);
         assert_eq!(umirope_set_solve_spring(&mut r, fx!(0.5).to_bits(), fx!(0.1).to_bits()), S::Ok);
-        let c = *core_of::<Magnitude>(&r).config();
+        let c = core_of::<Magnitude>(&r).config();
         assert_eq!(c.solve, Some(Solve::Spring { stiffness: fx!(0.5), damping: fx!(0.1) }));
         assert_eq!(umirope_set_solve_arc(&mut r), S::Ok);
-        let c = *core_of::<Magnitude>(&r).config();
+        let c = core_of::<Magnitude>(&r).config();
         assert_eq!(c.solve, Some(Solve::Arc));
         assert_eq!(umirope_set_solve_fraction(&mut r, fx!(0.2).to_bits()), S::Ok);
         assert_eq!(umirope_set_reel(&mut r, fx!(-8).to_bits(), fx!(20).to_bits(), fx!(230).to_bits()), S::Ok);
@@ -610,6 +706,15 @@ fn damage_ropes() -> Vec<(&'static str, UmiropeRope)> {
             assert_eq!(umirope_push_point(r, side, v(Fx::from_int(100 + 10 * k), Fx::from_int(50 - k))), S::Ok);
         }
     });
+    add("rsqrt256 folded arc, 3 points pushed front, friction", UmiropeMetric::Magnitude, true, &|r| unsafe {
+        assert_eq!(umirope_set_variant(r, UmiropeVariant::Rsqrt256Folded as u32), S::Ok);
+        assert_eq!(umirope_set_gravity(r, g), S::Ok);
+        assert_eq!(umirope_set_friction(r, fx!(0.98).to_bits()), S::Ok);
+        assert_eq!(umirope_set_solve_arc(r), S::Ok);
+        for k in 0..3 {
+            assert_eq!(umirope_push_point(r, A, v(Fx::from_int(120 - 20 * k), fx!(60))), S::Ok);
+        }
+    });
     add("magnitude, no effects, B locked", UmiropeMetric::Magnitude, false, &|r| unsafe {
         assert_eq!(umirope_set_locked(r, B, 1), S::Ok);
     });
@@ -626,7 +731,7 @@ fn verdict(r: &UmiropeRope) -> UmiropeStatus {
             umirope_get_end(r, B, &mut e),
             umirope_point_count(r, &mut n),
             umirope_get_effects(r, &mut m),
-            umirope_get_metric(r, &mut m),
+            umirope_get_variant(r, &mut m),
             umirope_get_point(r, 0, &mut p),
         ]
     };
@@ -660,12 +765,10 @@ fn assert_valid(r: &UmiropeRope) {
         assert!(dom(p), "{p:?}");
     }
     let s = unsafe { slot(r) }.unwrap();
-    each!(s.kind, M => {
-        let rope = unsafe { s.load::<M>() }.unwrap();
-        let mut again = filled();
-        unsafe { storage::store(again.opaque.as_mut_ptr().cast(), s.kind, layout::<M>(s.kind).unwrap(), &rope) };
-        assert!(same(&again, r), "an accepted storage is not canonical");
-    });
+    let rope = *unsafe { s.view() };
+    let mut again = filled();
+    unsafe { storage::store(again.opaque.as_mut_ptr().cast(), s.variant, &rope) };
+    assert!(same(&again, r), "an accepted storage is not canonical");
     let mut x = r_copy(r);
     for _ in 0..3 {
         assert_eq!(unsafe { umirope_step(&mut x) }, S::Ok);
@@ -728,56 +831,21 @@ fn every_single_bit_flip_is_refused_or_a_valid_rope() {
 fn a_substep_count_past_four_is_refused_not_run() {
     let mut r = seed_rope(UmiropeMetric::Magnitude);
     assert_eq!(unsafe { umirope_set_substeps(&mut r, 4) }, S::Ok);
-    for k in [5u32, 31, 255, u32::MAX] {
+    // the effects' substeps byte (`umirope::rope::raw`)
+    let at = storage::ROPE_AT + View::LAYOUT.effects + 34;
+    assert_eq!(unsafe { r.opaque.as_ptr().cast::<u8>().add(at).read() }, 4, "the substeps byte");
+    for k in [5u8, 31, 255] {
         let mut x = r_copy(&r);
-        unsafe { x.opaque.as_mut_ptr().cast::<u8>().add(16).cast::<u32>().write(k) };
+        unsafe { x.opaque.as_mut_ptr().cast::<u8>().add(at).write(k) };
         let before = x.opaque;
         assert_eq!(unsafe { umirope_step(&mut x) }, S::Corrupt);
         assert_eq!(x.opaque, before);
     }
 }
 
-/// The header stores a config exactly when the core takes it: the two
-/// range checks are one rule.
-#[test]
-fn the_header_accepts_exactly_the_configs_the_core_accepts() {
-    use umirope::Reel;
-    use umirope::rope::{GRAVITY_LIMIT, LENGTH_MAX, REEL_RATE_LIMIT};
-    let f = Fx::from_bits;
-    let (one, g, rl, lm) =
-        (Fx::ONE.to_bits(), GRAVITY_LIMIT.to_bits(), REEL_RATE_LIMIT.to_bits(), LENGTH_MAX.to_bits());
-    let mut cfgs: Vec<Config<Fx>> = std::vec![Config::default()];
-    for x in [-g - 1, -g, 0, g, g + 1] {
-        cfgs.push(Config::default().with_gravity(Vec2::new(f(x), f(0))));
-        cfgs.push(Config::default().with_gravity(Vec2::new(f(0), f(x))));
-    }
-    for x in [-1, 0, 1, one, one + 1] {
-        cfgs.push(Config::default().with_friction(f(x)));
-        cfgs.push(Config::default().with_solve(Solve::Fraction(f(x))));
-        for k in [0, 1, one, one + 1] {
-            cfgs.push(Config::default().with_solve(Solve::Spring { stiffness: f(k), damping: f(x) }));
-        }
-    }
-    cfgs.push(Config::rigid());
-    cfgs.push(Config::default().with_solve(Solve::Arc));
-    for rate in [-rl - 1, -rl, 0, rl, rl + 1] {
-        for (min, max) in [(0, 1), (1, 1), (1, lm), (2, 1), (lm, lm), (1, lm + 1), (-1, 5)] {
-            cfgs.push(Config::default().with_reel(Reel { rate: f(rate), min: f(min), max: f(max) }));
-        }
-    }
-    for k in 0..=6 {
-        cfgs.push(Config::default().with_substeps_log2(k));
-    }
-    let base = core_seed::<Magnitude>();
-    let mut both = 0;
-    for c in &cfgs {
-        let core = base.clone().set_config(*c).is_ok();
-        let header = storage::Header::new(storage::Kind::Magnitude, c).config() == Some(*c);
-        assert_eq!(core, header, "{c:?}");
-        both += usize::from(core);
-    }
-    assert!(both > 20 && both < cfgs.len(), "{both} of {} accepted", cfgs.len());
-}
+// (That the storage accepts exactly the configs the core takes is one
+// rule, `Rope::is_sound`: the core's `rope::raw` tests hold it to
+// `set_config`.)
 
 /// The domain's edge, as the header says: a free end that would cross it
 /// stops on it, its velocity on that axis cut to what was left to the

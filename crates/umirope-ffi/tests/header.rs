@@ -31,3 +31,37 @@ fn committed_header_is_current() {
         );
     }
 }
+
+/// The header's `UMIROPE_VARIANT_*` list is the core's variant table: one
+/// entry per row, in table order, each named after the row
+/// (`Rsqrt256Folded` is `UMIROPE_VARIANT_RSQRT256_FOLDED`) and numbered by
+/// its place.
+#[test]
+fn header_lists_every_variant_of_the_core_table() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let header = std::fs::read_to_string(dir.join("include/umirope.h")).expect("the header");
+    let listed: Vec<(String, u32)> = header
+        .lines()
+        .filter_map(|l| {
+            let (name, value) = l.trim().strip_suffix(',')?.split_once(" = ")?;
+            let name = name.strip_prefix("UMIROPE_VARIANT_")?;
+            Some((name.to_string(), value.parse().ok()?))
+        })
+        .collect();
+    let want: Vec<(String, u32)> = umirope::Variant::ALL
+        .iter()
+        .map(|v| {
+            // CamelCase → SCREAMING_SNAKE_CASE, as cbindgen renames
+            let mut s = String::new();
+            for (i, c) in format!("{v:?}").chars().enumerate() {
+                if c.is_ascii_uppercase() && i > 0 {
+                    s.push('_');
+                }
+                s.push(c.to_ascii_uppercase());
+            }
+            (s, v.id())
+        })
+        .collect();
+    assert_eq!(listed, want, "the header's variants are not the core's table");
+    assert!(header.contains(&format!("#define UMIROPE_VARIANT_COUNT {}", want.len())));
+}

@@ -23,6 +23,9 @@ use crate::vec2::Vec2;
 /// assert_eq!(lure.velocity(), Vec2::new(fx!(2), fx!(0)));
 /// assert!(hook.locked);
 /// ```
+/// `#[repr(C)]`: `pos`, `prev`, `locked`, then the padding to `N`'s
+/// alignment (a stated layout: see [`rope::raw`](crate::rope::raw)).
+#[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct End<N> {
     /// Position this frame (px).

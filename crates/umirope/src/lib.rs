@@ -63,6 +63,7 @@
     clippy::alloc_instead_of_core
 )]
 
+mod effects;
 pub mod end;
 pub mod error;
 pub mod fx;

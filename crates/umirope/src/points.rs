@@ -16,11 +16,15 @@
 /// assert_eq!(d.push_back(9), Err(9)); // full: the value comes back
 /// assert_eq!(d.iter().collect::<Vec<_>>(), [0, 1]);
 /// ```
+///
+/// `#[repr(C)]`: the `CAP` slots, then the ring's head and length as `u16`s
+/// (a stated layout: see [`rope::raw`](crate::rope::raw)).
+#[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Points<T, const CAP: usize> {
     buf: [T; CAP],
     // `u16`: the capacity is at most 65535 (checked at compile time), and
-    // a rope with 16 points stays 120 + 8·16 bytes with its plan cached
+    // the deque is 8·CAP + 4 bytes with no padding on every target
     head: u16,
     len: u16,
 }
@@ -33,6 +37,14 @@ impl<T: core::hash::Hash, const CAP: usize> core::hash::Hash for Points<T, CAP> 
         (self.head as usize).hash(state);
         (self.len as usize).hash(state);
     }
+}
+
+impl<T, const CAP: usize> Points<T, CAP> {
+    /// Where the ring's head index is, bytes from the deque's start (for
+    /// [`rope::raw`](crate::rope::raw)'s layout).
+    pub(crate) const HEAD_AT: usize = core::mem::offset_of!(Self, head);
+    /// Where the ring's length is, bytes from the deque's start.
+    pub(crate) const LEN_AT: usize = core::mem::offset_of!(Self, len);
 }
 
 impl<T: Copy + Default, const CAP: usize> Default for Points<T, CAP> {
@@ -166,6 +178,49 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
             self.head = 0;
         }
         Some(v)
+    }
+
+    /// The ring starts at slot 0: what a deque only ever pushed on the back
+    /// has, whatever its contents (`push_front` moves the start).
+    #[must_use]
+    #[inline(always)]
+    pub const fn is_compact(&self) -> bool {
+        self.head == 0
+    }
+
+    /// Rotates the ring to start at slot 0 ([`Points::is_compact`]): the
+    /// same points in the same order, and the same bytes as a deque that
+    /// was only ever pushed on the back.
+    pub fn compact(&mut self) {
+        if self.head != 0 {
+            let mut c = Self::new();
+            for v in self.iter() {
+                let _ = c.push_back(v); // at most CAP points: never full
+            }
+            *self = c;
+        }
+    }
+
+    /// The deque's invariants, for a deque read from bytes: `head < CAP`
+    /// (0 when empty), `len ≤ CAP`, every slot in use accepted by `ok`,
+    /// every other slot `T::default()`.
+    #[inline(always)]
+    pub(crate) fn is_sound(&self, ok: impl Fn(T) -> bool) -> bool
+    where
+        T: PartialEq,
+    {
+        let (head, len) = (self.head as usize, self.len as usize);
+        if len == 0 {
+            // the common case (no points): every slot unused
+            return (head == 0) & self.buf.iter().fold(true, |acc, &v| acc & (v == T::default()));
+        }
+        let mut good = (head < CAP) & (len <= CAP);
+        for (i, &v) in self.buf.iter().enumerate() {
+            // the slot's place from the front, (i − head) mod CAP
+            let d = if i >= head { i - head } else { (i + CAP).wrapping_sub(head) };
+            good &= if d < len { ok(v) } else { v == T::default() };
+        }
+        good
     }
 
     /// Front to back.

@@ -57,6 +57,7 @@
 
 use core::marker::PhantomData;
 
+use crate::effects::{self, Effects};
 use crate::end::End;
 use crate::error::Error;
 use crate::fx::Fx;
@@ -66,6 +67,8 @@ use crate::points::Points;
 use crate::real::Real;
 use crate::recip::{Lut, Recip};
 use crate::vec2::Vec2;
+
+pub mod raw;
 
 /// The largest coordinate magnitude, `2¹⁴ − 2⁻¹⁶` px: any difference of two
 /// positions then fits 16.16 exactly.
@@ -211,6 +214,7 @@ impl<N> Config<N> {
 /// assert!(rope.excess() <= fx!(0.001));
 /// # Ok::<(), umirope::Error>(())
 /// ```
+#[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Rope<N, M = Magnitude, R = Lut<256, 1>, const CAP: usize = 16> {
     a: End<N>,
@@ -222,22 +226,24 @@ pub struct Rope<N, M = Magnitude, R = Lut<256, 1>, const CAP: usize = 16> {
     length: N,
     /// The length the spring saw last frame.
     len_prev: N,
-    config: Config<N>,
-    /// The config's gravity, or zero when it is off: a defined value to
-    /// add (an `Option`'s `None` payload is uninitialised; a float step
-    /// that computed with it and masked the result would run on whatever
-    /// bits were there).
-    gravity: Vec2<N>,
+    /// The config, as plain numbers: every field a defined value, zero
+    /// where an effect is off (gravity is added as it is: an `Option`'s
+    /// `None` payload is uninitialised, and a float step that computed with
+    /// it and masked the result would run on whatever bits were there).
+    effects: Effects<N>,
     /// What a frame runs, chosen whenever the config, a lock or the point
     /// count changes.
     plan: Plan,
+    /// Always zero: with it the rope has no padding of its own, so its
+    /// last bytes are a function of its state too (see [`raw`]).
+    zero: [u8; 3],
     kind: PhantomData<fn() -> (M, R)>,
 }
 
 /// Hashes the state and not what is derived from it (the cached gravity and
 /// plan), in the order and form it always has: equal ropes hash equal, and
 /// pinned hashes of saved ropes stay put.
-impl<N: core::hash::Hash, M, R, const CAP: usize> core::hash::Hash for Rope<N, M, R, CAP> {
+impl<N: Copy + core::hash::Hash, M, R, const CAP: usize> core::hash::Hash for Rope<N, M, R, CAP> {
     fn hash<H: core::hash::Hasher>(&self, state: &mut H) {
         self.a.hash(state);
         self.b.hash(state);
@@ -245,7 +251,7 @@ impl<N: core::hash::Hash, M, R, const CAP: usize> core::hash::Hash for Rope<N, M
         self.interior.hash(state);
         self.length.hash(state);
         self.len_prev.hash(state);
-        self.config.hash(state);
+        self.effects.config().hash(state);
     }
 }
 
@@ -253,6 +259,7 @@ impl<N: core::hash::Hash, M, R, const CAP: usize> core::hash::Hash for Rope<N, M
 /// lock pattern, points or none), so that a frame makes one dispatch
 /// instead of a check per effect and per end. Derived from the rest of
 /// the state, so a copy of the rope carries the right one.
+#[repr(transparent)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 struct Plan(u8);
 
@@ -277,21 +284,20 @@ impl Plan {
     const REEL: u8 = 128;
 
     #[inline]
-    fn of<N: Real>(c: &Config<N>, a: &End<N>, b: &End<N>, points: bool) -> Self {
+    fn of<N>(e: &Effects<N>, a: &End<N>, b: &End<N>, points: bool) -> Self {
         let bit = |on: bool, b: u8| if on { b } else { 0 };
-        let plain = matches!(c.solve, Some(Solve::Rigid | Solve::Arc))
-            && c.friction.is_none()
-            && c.reel.is_none()
-            && c.substeps_log2.is_none();
+        let plain = matches!(e.solve, effects::SOLVE_RIGID | effects::SOLVE_ARC)
+            & (e.on & (effects::FRICTION | effects::REEL) == 0)
+            & (e.substeps_log2 == 0);
         Self(
             bit(!a.locked, Self::A)
                 | bit(!b.locked, Self::B)
-                | bit(matches!(c.solve, Some(Solve::Arc)), Self::ARC)
+                | bit(e.solve == effects::SOLVE_ARC, Self::ARC)
                 | bit(points, Self::POINTS)
-                | bit(c.gravity.is_some(), Self::GRAVITY)
+                | bit(e.on & effects::GRAVITY != 0, Self::GRAVITY)
                 | bit(!plain, Self::FULL)
-                | bit(c.friction.is_some(), Self::FRICTION)
-                | bit(c.reel.is_some(), Self::REEL),
+                | bit(e.on & effects::FRICTION != 0, Self::FRICTION)
+                | bit(e.on & effects::REEL != 0, Self::REEL),
         )
     }
 
@@ -395,9 +401,9 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             interior: N::ZERO,
             length,
             len_prev: N::ZERO,
-            config,
-            gravity: Vec2::ZERO,
+            effects: Effects::of(&config),
             plan: Plan(0),
+            zero: [0; 3],
             kind: PhantomData,
         };
         rope.replan();
@@ -446,12 +452,11 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         self.check_measurable().inspect_err(|_| *self = before)
     }
 
-    /// Derives the cached gravity and plan from the rest of the state:
-    /// called by every mutator that can change them.
+    /// Derives the plan from the rest of the state: called by every
+    /// mutator that can change it.
     #[inline]
     fn replan(&mut self) {
-        self.gravity = self.config.gravity.unwrap_or(Vec2::ZERO);
-        self.plan = Plan::of(&self.config, &self.a, &self.b, !self.points.is_empty());
+        self.plan = Plan::of(&self.effects, &self.a, &self.b, !self.points.is_empty());
     }
 
     /// The set length `L` (px).
@@ -471,11 +476,20 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         Ok(())
     }
 
-    /// The effects in force.
+    /// The effects in force (rebuilt from the plain numbers the rope keeps
+    /// them as: see [`raw`]).
     #[must_use]
     #[inline]
-    pub fn config(&self) -> &Config<N> {
-        &self.config
+    pub fn config(&self) -> Config<N> {
+        self.effects.config()
+    }
+
+    /// log2 of the substeps a frame, if substeps are on (the one field of
+    /// [`Rope::config`] a frame loop asks for).
+    #[must_use]
+    #[inline]
+    pub fn substeps_log2(&self) -> Option<u8> {
+        self.effects.substeps()
     }
 
     /// Replaces the effects.
@@ -485,7 +499,7 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// is unchanged.
     pub fn set_config(&mut self, config: Config<N>) -> Result<(), Error> {
         check_config(&config)?;
-        self.config = config;
+        self.effects = Effects::of(&config);
         self.replan();
         self.len_prev = self.measured_length();
         Ok(())
@@ -497,11 +511,11 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// # Errors
     /// [`Error::OutOfRange`] outside `[-256, 256]`; the rope is unchanged.
     pub fn set_reel_rate(&mut self, rate: N) -> Result<(), Error> {
-        let reel = match self.config.reel {
+        let reel = match self.effects.reel() {
             Some(r) => Reel { rate, ..r },
             None => Reel { rate, min: N::from_fx(Fx::EPSILON), max: N::from_fx(LENGTH_MAX) },
         };
-        self.set_config(Config { reel: Some(reel), ..self.config })
+        self.set_config(Config { reel: Some(reel), ..self.config() })
     }
 
     /// The points between the ends, front (A's side) to back.
@@ -743,7 +757,7 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     #[inline(always)]
     fn verlet<const A: bool, const B: bool, const GRAVITY: bool>(&mut self) {
         let (lo, hi) = (N::from_fx(-POS_LIMIT), N::from_fx(POS_LIMIT));
-        let g = self.gravity;
+        let g = self.effects.gravity;
         if A {
             verlet_end::<N, GRAVITY>(&mut self.a, g, lo, hi);
         }
@@ -817,7 +831,7 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// The full frame, for every config the plain one does not cover.
     #[inline(never)]
     fn step_full(&mut self) {
-        if self.config.substeps_log2.is_some() {
+        if self.effects.substeps_log2 != 0 {
             return self.step_substeps();
         }
         self.advance_full_dispatch();
@@ -828,25 +842,23 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     #[cold]
     #[inline(never)]
     fn step_substeps(&mut self) {
-        let Some(k) = self.config.substeps_log2 else { return };
+        let Some(k) = self.effects.substeps() else { return };
         let k = u32::from(k);
-        let frame = self.config;
-        self.config = Config {
-            gravity: frame.gravity.map(|g| Vec2::new(g.x.shr_round(2 * k), g.y.shr_round(2 * k))),
-            friction: frame.friction.map(|f| N::ONE - (N::ONE - f).shr_round(k)),
-            solve: match frame.solve {
-                Some(Solve::Spring { stiffness, damping }) => {
-                    Some(Solve::Spring { stiffness: stiffness.shr_round(2 * k), damping: damping.shr_round(k) })
-                }
-                other => other,
-            },
-            reel: frame.reel.map(|r| Reel { rate: r.rate.shr_round(k), ..r }),
-            substeps_log2: None,
-        };
-        // the substep's gravity; the plan's bits stay right (no effect
+        let frame = self.effects;
+        // the substep's figures (a field of an effect that is off is zero,
+        // and stays zero shifted); the plan's bits stay right (no effect
         // turns on or off)
-        let gravity = self.gravity;
-        self.gravity = self.config.gravity.unwrap_or(Vec2::ZERO);
+        let mut sub = frame;
+        sub.gravity = Vec2::new(frame.gravity.x.shr_round(2 * k), frame.gravity.y.shr_round(2 * k));
+        if frame.has(effects::FRICTION) {
+            sub.friction = N::ONE - (N::ONE - frame.friction).shr_round(k);
+        }
+        if frame.solve == effects::SOLVE_SPRING {
+            (sub.solve_p, sub.solve_q) = (frame.solve_p.shr_round(2 * k), frame.solve_q.shr_round(k));
+        }
+        sub.reel[0] = frame.reel[0].shr_round(k);
+        sub.substeps_log2 = 0;
+        self.effects = sub;
         for end in [&mut self.a, &mut self.b] {
             end.prev = end.pos - end.velocity().map(|c| c.shr_round(k));
         }
@@ -854,11 +866,15 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             self.advance_full_dispatch();
             self.constrain_full_dispatch();
         }
+        // back to the frame's velocity, `prev` kept in the domain like
+        // every position (a velocity that would put it outside is cut
+        // there, as the domain's edge cuts a position): the plain frame's
+        // exact `pos − prev` relies on it
+        let (lo, hi) = (N::from_fx(-POS_LIMIT), N::from_fx(POS_LIMIT));
         for end in [&mut self.a, &mut self.b] {
-            end.prev = end.pos - end.velocity().map(|c| c.shl(k));
+            end.prev = (end.pos - end.velocity().map(|c| c.shl(k))).clamp(lo, hi);
         }
-        self.config = frame;
-        self.gravity = gravity;
+        self.effects = frame;
     }
 
     /// The full advance, one copy per friction and reel on or off: each
@@ -875,23 +891,23 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
 
     #[inline(always)]
     fn advance_full<const FRICTION: bool, const REEL: bool>(&mut self) {
-        let c = self.config;
-        if REEL && let Some(r) = c.reel {
+        let e = self.effects;
+        if REEL && let Some(r) = e.reel() {
             // L ← clamp(L + rate, min, max)
             self.length = (self.length + r.rate).max(r.min).min(r.max);
         }
         let grav = self.plan.has(Plan::GRAVITY);
-        let (mut push_a, mut push_b) = (self.gravity, self.gravity);
+        let (mut push_a, mut push_b) = (e.gravity, e.gravity);
         let (mut on_a, mut on_b) = (grav, grav);
-        if let Some(Solve::Spring { stiffness, damping }) = c.solve
-            && let Some((acc_a, acc_b)) = self.spring(stiffness, damping)
+        if e.solve == effects::SOLVE_SPRING
+            && let Some((acc_a, acc_b)) = self.spring(e.solve_p, e.solve_q)
         {
             // both accelerations are defined values (zero for a locked end)
             push_a = if grav { push_a + acc_a } else { acc_a };
             push_b = if grav { push_b + acc_b } else { acc_b };
             (on_a, on_b) = (!self.a.locked, !self.b.locked);
         }
-        let f = if FRICTION { c.friction.unwrap_or(N::ONE) } else { N::ONE };
+        let f = if FRICTION { e.friction } else { N::ONE };
         let (lo, hi) = (N::from_fx(-POS_LIMIT), N::from_fx(POS_LIMIT));
         self.a.integrate::<FRICTION>(f, on_a.then_some(push_a), lo, hi);
         self.b.integrate::<FRICTION>(f, on_b.then_some(push_b), lo, hi);
@@ -901,16 +917,16 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// number (a fraction) or not.
     #[inline(never)]
     fn constrain_full_dispatch(&mut self) {
-        match self.config.solve {
-            Some(Solve::Fraction(f)) => self.constrain_full(Some(f)),
-            Some(Solve::Rigid | Solve::Arc) => self.constrain_full(None),
-            Some(Solve::Spring { .. }) | None => {}
+        match self.effects.solve {
+            effects::SOLVE_FRACTION => self.constrain_full(Some(self.effects.solve_p)),
+            effects::SOLVE_RIGID | effects::SOLVE_ARC => self.constrain_full(None),
+            _ => {}
         }
     }
 
     #[inline(always)]
     fn constrain_full(&mut self, fraction: Option<N>) {
-        let arc = matches!(self.config.solve, Some(Solve::Arc));
+        let arc = self.effects.solve == effects::SOLVE_ARC;
         if self.a.locked && self.b.locked {
             return;
         }

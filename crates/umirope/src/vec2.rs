@@ -15,6 +15,8 @@ use crate::fx::Fx;
 /// assert_eq!(a.length_squared(), 25u64 << 32); // Q32.32, exact
 /// assert_eq!(a.dot(a), 25i64 << 32);
 /// ```
+/// `#[repr(C)]`: `x` then `y` (a stated layout: see [`rope::raw`](crate::rope::raw)).
+#[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct Vec2<N> {
     /// x (px, +right).

@@ -129,6 +129,8 @@ macro_rules! apply {
             prop_assert_eq!(*r, before, "a rejected call changed the rope");
         }
         prop_assert!(in_domain(r.a(), r.b(), *r));
+        // every rope the API makes is one a snapshot check accepts
+        prop_assert!(r.is_sound(), "the API made a rope that is not sound: {:?}", r);
     }};
 }
 

@@ -62,7 +62,7 @@ use super::collide::EndCollision;
 use super::corner::{Corner, CornerId};
 use super::orient::{P, cross_sign, dot_sign, sign};
 use super::query::SceneryQuery;
-use crate::{Config, End, Error, Fx, Lut, Magnitude, Metric, Points, Recip, Rope, Side, Vec2};
+use crate::{End, Error, Fx, Lut, Magnitude, Metric, Points, Recip, Rope, Side, Vec2};
 
 /// Which way the rope bends at a wrap point, traversed from end A to end
 /// B, as seen on screen (y down).
@@ -178,12 +178,6 @@ pub const fn substeps_refused() -> Error {
     }
 }
 
-/// `true` if `config` asks for substeps.
-#[inline(always)]
-fn has_substeps(config: &Config<Fx>) -> bool {
-    config.substeps_log2.is_some()
-}
-
 /// The most wrap/unwrap events one end may have in one frame (beyond
 /// it, [`Event::Budget`]).
 pub const EVENT_BUDGET: usize = 256;
@@ -241,7 +235,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// # Errors
     /// [`substeps_refused`] if the rope's config asks for substeps.
     pub fn try_new(rope: Rope<Fx, M, R, CAP>) -> Result<Self, Error> {
-        if has_substeps(rope.config()) {
+        if rope.substeps_log2().is_some() {
             return Err(substeps_refused());
         }
         Ok(Self::new(rope))
@@ -295,7 +289,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// A rope whose config asks for substeps does not move:
     /// [`Event::Unsupported`] (see [`substeps_refused`]).
     pub fn step<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, mut on_event: impl FnMut(Event)) {
-        if has_substeps(self.rope.config()) {
+        if self.rope.substeps_log2().is_some() {
             on_event(Event::Unsupported { error: substeps_refused() });
             return;
         }
@@ -307,7 +301,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// The core's reel, spring and Verlet step.
     /// With substeps asked for, it does nothing (see [`WrapRope::step`]).
     pub fn advance(&mut self) {
-        if has_substeps(self.rope.config()) {
+        if self.rope.substeps_log2().is_some() {
             return;
         }
         self.rope.advance();
@@ -324,7 +318,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     ///
     /// With substeps asked for, it does nothing (see [`WrapRope::step`]).
     pub fn constrain<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, on_event: &mut impl FnMut(Event)) {
-        if has_substeps(self.rope.config()) {
+        if self.rope.substeps_log2().is_some() {
             return;
         }
         let pre = [self.rope.a().pos, self.rope.b().pos];
@@ -384,7 +378,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// With substeps asked for, it reports [`Event::Unsupported`] and does
     /// nothing (see [`WrapRope::step`]).
     pub fn wrap<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, on_event: &mut impl FnMut(Event)) {
-        if has_substeps(self.rope.config()) {
+        if self.rope.substeps_log2().is_some() {
             on_event(Event::Unsupported { error: substeps_refused() });
             return;
         }
