@@ -215,7 +215,7 @@ fn substeps_and_wrapping_are_refused() {
     r.step(&scenery, |e| ev.push(e));
     assert_eq!(ev, [Event::Unsupported { error: substeps_refused() }]);
     assert_eq!(*r.rope(), rope);
-    assert!(substeps_refused().to_string().contains("config.substeps"));
+    assert!(substeps_refused().to_string().contains("config.substeps_log2"));
 }
 
 #[test]

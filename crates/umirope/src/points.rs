@@ -16,11 +16,35 @@
 /// assert_eq!(d.push_back(9), Err(9)); // full: the value comes back
 /// assert_eq!(d.iter().collect::<Vec<_>>(), [0, 1]);
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+///
+/// `#[repr(C)]`: the `CAP` slots, then the ring's head and length as `u16`s
+/// (a stated layout: see [`rope::raw`](crate::rope::raw)).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Points<T, const CAP: usize> {
     buf: [T; CAP],
-    head: usize,
-    len: usize,
+    // `u16`: the capacity is at most 65535 (checked at compile time), and
+    // the deque is 8·CAP + 4 bytes with no padding on every target
+    head: u16,
+    len: u16,
+}
+
+/// Hashes the slots, then the indices as `usize` (as the deque hashed when
+/// they were `usize`, so that hashes of saved states stay put).
+impl<T: core::hash::Hash, const CAP: usize> core::hash::Hash for Points<T, CAP> {
+    fn hash<H: core::hash::Hasher>(&self, state: &mut H) {
+        self.buf.hash(state);
+        (self.head as usize).hash(state);
+        (self.len as usize).hash(state);
+    }
+}
+
+impl<T, const CAP: usize> Points<T, CAP> {
+    /// Where the ring's head index is, bytes from the deque's start (for
+    /// [`rope::raw`](crate::rope::raw)'s layout).
+    pub(crate) const HEAD_AT: usize = core::mem::offset_of!(Self, head);
+    /// Where the ring's length is, bytes from the deque's start.
+    pub(crate) const LEN_AT: usize = core::mem::offset_of!(Self, len);
 }
 
 impl<T: Copy + Default, const CAP: usize> Default for Points<T, CAP> {
@@ -47,7 +71,7 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
     #[must_use]
     #[inline(always)]
     pub const fn len(&self) -> usize {
-        self.len
+        self.len as usize
     }
 
     /// `true` if there are no points.
@@ -61,13 +85,13 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
     #[must_use]
     #[inline(always)]
     pub const fn is_full(&self) -> bool {
-        self.len >= CAP
+        self.len as usize >= CAP
     }
 
     /// `(head + i) mod CAP` for `i < 2·CAP`, without `%`.
     #[inline(always)]
     const fn slot(&self, i: usize) -> usize {
-        let j = self.head + i;
+        let j = self.head as usize + i;
         if j >= CAP { j - CAP } else { j }
     }
 
@@ -75,7 +99,7 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
     #[must_use]
     #[inline(always)]
     pub fn get(&self, i: usize) -> Option<T> {
-        if i < self.len { self.buf.get(self.slot(i)).copied() } else { None }
+        if i < self.len() { self.buf.get(self.slot(i)).copied() } else { None }
     }
 
     /// The front point (end A's neighbour).
@@ -89,7 +113,15 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
     #[must_use]
     #[inline(always)]
     pub fn back(&self) -> Option<T> {
-        if self.len == 0 { None } else { self.get(self.len - 1) }
+        if self.len == 0 { None } else { self.get(self.len() - 1) }
+    }
+
+    /// The front and back points of a deque known not to be empty (the
+    /// default value for an empty one), without the `Option`s.
+    #[inline(always)]
+    pub(crate) fn front_back(&self) -> (T, T) {
+        let at = |i: usize| self.buf.get(i).copied().unwrap_or_default();
+        (at(self.head as usize), at(self.slot(self.len().saturating_sub(1))))
     }
 
     /// Pushes on the front; gives the value back when full.
@@ -97,8 +129,9 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
         if self.is_full() {
             return Err(v);
         }
-        self.head = if self.head == 0 { CAP - 1 } else { self.head - 1 };
-        if let Some(s) = self.buf.get_mut(self.head) {
+        // CAP ≤ 65535 fits u16
+        self.head = if self.head == 0 { (CAP - 1) as u16 } else { self.head - 1 };
+        if let Some(s) = self.buf.get_mut(self.head as usize) {
             *s = v;
         }
         self.len += 1;
@@ -110,7 +143,7 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
         if self.is_full() {
             return Err(v);
         }
-        let s = self.slot(self.len);
+        let s = self.slot(self.len());
         if let Some(slot) = self.buf.get_mut(s) {
             *slot = v;
         }
@@ -121,10 +154,11 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
     /// Pops the front point.
     pub fn pop_front(&mut self) -> Option<T> {
         let v = self.front()?;
-        if let Some(s) = self.buf.get_mut(self.head) {
+        if let Some(s) = self.buf.get_mut(self.head as usize) {
             *s = T::default();
         }
-        self.head = self.slot(1);
+        // a slot is below CAP ≤ 65535
+        self.head = self.slot(1) as u16;
         self.len -= 1;
         if self.len == 0 {
             self.head = 0;
@@ -135,7 +169,7 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
     /// Pops the back point.
     pub fn pop_back(&mut self) -> Option<T> {
         let v = self.back()?;
-        let s = self.slot(self.len - 1);
+        let s = self.slot(self.len() - 1);
         if let Some(slot) = self.buf.get_mut(s) {
             *slot = T::default();
         }
@@ -146,9 +180,52 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
         Some(v)
     }
 
+    /// The ring starts at slot 0: what a deque only ever pushed on the back
+    /// has, whatever its contents (`push_front` moves the start).
+    #[must_use]
+    #[inline(always)]
+    pub const fn is_compact(&self) -> bool {
+        self.head == 0
+    }
+
+    /// Rotates the ring to start at slot 0 ([`Points::is_compact`]): the
+    /// same points in the same order, and the same bytes as a deque that
+    /// was only ever pushed on the back.
+    pub fn compact(&mut self) {
+        if self.head != 0 {
+            let mut c = Self::new();
+            for v in self.iter() {
+                let _ = c.push_back(v); // at most CAP points: never full
+            }
+            *self = c;
+        }
+    }
+
+    /// The deque's invariants, for a deque read from bytes: `head < CAP`
+    /// (0 when empty), `len ≤ CAP`, every slot in use accepted by `ok`,
+    /// every other slot `T::default()`.
+    #[inline(always)]
+    pub(crate) fn is_sound(&self, ok: impl Fn(T) -> bool) -> bool
+    where
+        T: PartialEq,
+    {
+        let (head, len) = (self.head as usize, self.len as usize);
+        if len == 0 {
+            // the common case (no points): every slot unused
+            return (head == 0) & self.buf.iter().fold(true, |acc, &v| acc & (v == T::default()));
+        }
+        let mut good = (head < CAP) & (len <= CAP);
+        for (i, &v) in self.buf.iter().enumerate() {
+            // the slot's place from the front, (i − head) mod CAP
+            let d = if i >= head { i - head } else { (i + CAP).wrapping_sub(head) };
+            good &= if d < len { ok(v) } else { v == T::default() };
+        }
+        good
+    }
+
     /// Front to back.
     pub fn iter(&self) -> impl DoubleEndedIterator<Item = T> + ExactSizeIterator + '_ {
-        (0..self.len).map(move |i| self.buf.get(self.slot(i)).copied().unwrap_or_default())
+        (0..self.len()).map(move |i| self.buf.get(self.slot(i)).copied().unwrap_or_default())
     }
 
     /// Removes every point.

@@ -1,9 +1,11 @@
-//! `Vec2`: a 2D vector over any [`Real`], with exact wide products for 16.16.
+//! `Vec2`: a 2D vector over any number, with exact wide products for 16.16.
+//!
+//! The operations that need a number system's own rules (`ZERO`, `scale`,
+//! `clamp`) are written in [`Real`](crate::Real), beside that trait.
 
 use core::ops::{Add, Neg, Sub};
 
 use crate::fx::Fx;
-use crate::real::Real;
 
 /// A 2D vector in px (or px/frame, px/frame²).
 ///
@@ -13,6 +15,8 @@ use crate::real::Real;
 /// assert_eq!(a.length_squared(), 25u64 << 32); // Q32.32, exact
 /// assert_eq!(a.dot(a), 25i64 << 32);
 /// ```
+/// `#[repr(C)]`: `x` then `y` (a stated layout: see [`rope::raw`](crate::rope::raw)).
+#[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct Vec2<N> {
     /// x (px, +right).
@@ -30,24 +34,7 @@ impl<N> Vec2<N> {
     }
 }
 
-impl<N: Real> Vec2<N> {
-    /// The zero vector.
-    pub const ZERO: Self = Self { x: N::ZERO, y: N::ZERO };
-
-    /// Both components times `k` (two multiplies).
-    #[must_use]
-    #[inline(always)]
-    pub fn scale(self, k: N) -> Self {
-        Self::new(self.x * k, self.y * k)
-    }
-
-    /// Component-wise clamp into `[lo, hi]`.
-    #[must_use]
-    #[inline(always)]
-    pub fn clamp(self, lo: N, hi: N) -> Self {
-        Self::new(self.x.max(lo).min(hi), self.y.max(lo).min(hi))
-    }
-
+impl<N> Vec2<N> {
     /// Maps both components.
     #[must_use]
     #[inline(always)]
@@ -88,13 +75,14 @@ impl Vec2<Fx> {
     #[must_use]
     #[inline(always)]
     pub const fn length_squared(self) -> u64 {
-        let x = self.x.to_bits().unsigned_abs() as u64;
-        let y = self.y.to_bits().unsigned_abs() as u64;
-        x * x + y * y
+        // signed squares (no abs needed): each is at most 2⁶², so the sum
+        // is at most 2⁶³ and fits u64
+        let (x, y) = (self.x.to_bits() as i64, self.y.to_bits() as i64);
+        (x * x) as u64 + (y * y) as u64
     }
 }
 
-impl<N: Real> Add for Vec2<N> {
+impl<N: Add<Output = N>> Add for Vec2<N> {
     type Output = Self;
     #[inline(always)]
     fn add(self, o: Self) -> Self {
@@ -102,7 +90,7 @@ impl<N: Real> Add for Vec2<N> {
     }
 }
 
-impl<N: Real> Sub for Vec2<N> {
+impl<N: Sub<Output = N>> Sub for Vec2<N> {
     type Output = Self;
     #[inline(always)]
     fn sub(self, o: Self) -> Self {
@@ -110,7 +98,7 @@ impl<N: Real> Sub for Vec2<N> {
     }
 }
 
-impl<N: Real> Neg for Vec2<N> {
+impl<N: Neg<Output = N>> Neg for Vec2<N> {
     type Output = Self;
     #[inline(always)]
     fn neg(self) -> Self {

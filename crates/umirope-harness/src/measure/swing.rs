@@ -153,7 +153,7 @@ impl Pendulum {
             return Swing::default();
         };
         let mut cfg = Config::default().with_solve(solve).with_gravity(Vec2::new(zero, g));
-        cfg.substeps = substeps_log2;
+        cfg.substeps_log2 = substeps_log2;
         let Ok(mut r) = Rope::<N, M, R, 4>::new(End::locked(Vec2::new(zero, zero)), End::free(Vec2::new(x, y)), l, cfg)
         else {
             return Swing::default();

@@ -87,7 +87,7 @@ use super::query::SceneryQuery;
 use super::wedge::Wedge;
 use crate::rope::POS_LIMIT;
 use crate::rsqrt::isqrt_round;
-use crate::{Config, End, Error, Fx, Lut, Magnitude, Metric, NoOps, Points, Recip, Rope, Side, Solve, Vec2};
+use crate::{End, Error, Fx, Lut, Magnitude, Metric, NoOps, Points, Recip, Rope, Side, Solve, Vec2};
 
 /// Which way the rope bends at a wrap point, traversed from end A to end
 /// B, as seen on screen (y down).
@@ -198,15 +198,9 @@ pub enum Event {
 #[must_use]
 pub const fn substeps_refused() -> Error {
     Error::OutOfRange {
-        field: "config.substeps",
+        field: "config.substeps_log2",
         allowed: "off (None) on a wrapping rope: wrapping runs one step a frame",
     }
-}
-
-/// `true` if `config` asks for substeps.
-#[inline(always)]
-fn has_substeps(config: &Config<Fx>) -> bool {
-    config.substeps.is_some()
 }
 
 /// The most wrap/unwrap events one end may have in one frame (beyond
@@ -297,7 +291,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// # Errors
     /// [`substeps_refused`] if the rope's config asks for substeps.
     pub fn try_new(rope: Rope<Fx, M, R, CAP>) -> Result<Self, Error> {
-        if has_substeps(rope.config()) {
+        if rope.substeps_log2().is_some() {
             return Err(substeps_refused());
         }
         Ok(Self::new(rope))
@@ -351,7 +345,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// A rope whose config asks for substeps does not move:
     /// [`Event::Unsupported`] (see [`substeps_refused`]).
     pub fn step<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, mut on_event: impl FnMut(Event)) {
-        if has_substeps(self.rope.config()) {
+        if self.rope.substeps_log2().is_some() {
             on_event(Event::Unsupported { error: substeps_refused() });
             return;
         }
@@ -363,7 +357,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// The core's reel, spring and Verlet step.
     /// With substeps asked for, it does nothing (see [`WrapRope::step`]).
     pub fn advance(&mut self) {
-        if has_substeps(self.rope.config()) {
+        if self.rope.substeps_log2().is_some() {
             return;
         }
         self.rope.advance();
@@ -380,7 +374,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     ///
     /// With substeps asked for, it does nothing (see [`WrapRope::step`]).
     pub fn constrain<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, on_event: &mut impl FnMut(Event)) {
-        if has_substeps(self.rope.config()) {
+        if self.rope.substeps_log2().is_some() {
             return;
         }
         let pre = [self.rope.a().pos, self.rope.b().pos];
@@ -514,7 +508,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// With substeps asked for, it reports [`Event::Unsupported`] and does
     /// nothing (see [`WrapRope::step`]).
     pub fn wrap<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, on_event: &mut impl FnMut(Event)) {
-        if has_substeps(self.rope.config()) {
+        if self.rope.substeps_log2().is_some() {
             on_event(Event::Unsupported { error: substeps_refused() });
             return;
         }
