@@ -19,7 +19,7 @@ const GOLDEN: &[(&str, u64)] = &[
     ("pendulum_wide.ron", 0x8df5b5b5fe08ea44),
     ("seed_grid.ron", 0x083e904a7d08eaf0),
     ("seed_grid_bouncy.ron", 0x9228da8e08b1f085),
-    ("umihara.ron", 0x002e98e81367aa7a),
+    ("umihara.ron", 0x92f6fe09572d1a2b),
     ("wrap_cave.ron", 0x024f89b34ecc1337),
     ("wrap_hook_box.ron", 0x2011a6cf5d979a8b),
     ("wrap_peg.ron", 0xd68b80ac63c68c55),

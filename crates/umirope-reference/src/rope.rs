@@ -253,21 +253,19 @@ impl RefRope {
     }
 
     /// Sets `len_prev` to the measured length now, as the core does when
-    /// its config is replaced.
+    /// a new config turns its spring on.
     pub fn sync_len_prev(&mut self) {
         self.len_prev = self.measured_length();
     }
 
     /// Sets the reel rate (px/frame), turning reeling on with limits
-    /// `[LENGTH_MIN, LENGTH_MAX]` if it was off. Like the core (which goes
-    /// through its `set_config`), this also resets `len_prev` to the
-    /// measured length.
+    /// `[LENGTH_MIN, LENGTH_MAX]` if it was off. Like the core, it leaves
+    /// the spring's `len_prev` alone: the length has not changed.
     pub fn set_reel_rate(&mut self, rate: f64) {
         self.reel = Some(match self.reel {
             Some(r) => RefReel { rate, ..r },
             None => RefReel { rate, min: LENGTH_MIN, max: LENGTH_MAX },
         });
-        self.sync_len_prev();
     }
 
     /// Pushes a point on the front (A's side).
@@ -340,14 +338,15 @@ impl RefRope {
             self.solve = Some(RefSolve::Spring { stiffness: stiffness / (n * n), damping: damping / n });
         }
         self.reel = frame.3.map(|r| RefReel { rate: r.rate / n, ..r });
-        for end in [&mut self.a, &mut self.b] {
+        // a locked end never moves: its `prev` is left as it is
+        for end in [&mut self.a, &mut self.b].into_iter().filter(|e| !e.locked) {
             end.prev = end.pos - end.velocity() / n;
         }
         for _ in 0..self.substeps {
             self.advance();
             self.constrain();
         }
-        for end in [&mut self.a, &mut self.b] {
+        for end in [&mut self.a, &mut self.b].into_iter().filter(|e| !e.locked) {
             end.prev = end.pos - end.velocity() * n;
         }
         (self.gravity, self.friction, self.solve, self.reel) = frame;

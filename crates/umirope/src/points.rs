@@ -4,7 +4,8 @@
 //! `heapless::Deque` because the rope must be plain `Copy` data with a
 //! stable hash (rollback netcode snapshots it by copying), and heapless'
 //! `MaybeUninit` storage is neither `Copy` nor hashable by value. Unused
-//! slots hold `T::default()`, so equal deques are equal arrays.
+//! slots hold `T::default()`; equality and the hash are by contents, not
+//! by where in the ring they sit.
 
 /// A deque of at most `CAP` points, front = end A's side.
 ///
@@ -16,7 +17,7 @@
 /// assert_eq!(d.push_back(9), Err(9)); // full: the value comes back
 /// assert_eq!(d.iter().collect::<Vec<_>>(), [0, 1]);
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug)]
 pub struct Points<T, const CAP: usize> {
     buf: [T; CAP],
     // `u16`: the capacity is at most 65535 (checked at compile time), and
@@ -25,12 +26,41 @@ pub struct Points<T, const CAP: usize> {
     len: u16,
 }
 
-/// Hashes the slots, then the indices as `usize` (as the deque hashed when
-/// they were `usize`, so that hashes of saved states stay put).
-impl<T: core::hash::Hash, const CAP: usize> core::hash::Hash for Points<T, CAP> {
+/// Equal by contents: the same points in the same order, wherever the
+/// ring happens to start (`push_back(p)` on an empty deque and
+/// `push_front(p)` give equal deques).
+impl<T: PartialEq, const CAP: usize> PartialEq for Points<T, CAP> {
+    fn eq(&self, other: &Self) -> bool {
+        self.len == other.len && (0..self.len as usize).all(|i| self.at(i) == other.at(i))
+    }
+}
+
+impl<T: Eq, const CAP: usize> Eq for Points<T, CAP> {}
+
+impl<T, const CAP: usize> Points<T, CAP> {
+    /// The `i`-th slot from the front, `i < len` (`None` past the buffer,
+    /// which a valid deque never reaches).
+    #[inline(always)]
+    fn at(&self, i: usize) -> Option<&T> {
+        let j = self.head as usize + i;
+        self.buf.get(if j >= CAP { j - CAP } else { j })
+    }
+}
+
+/// Hashes the contents, as the ring laid out from slot 0 would hash: the
+/// slots (the points front to back, then `T::default()` in the unused
+/// ones), then the indices as `usize` (head 0 and the count). Equal deques
+/// hash equal, and a deque that starts at slot 0 — the only layout a deque
+/// filled from the back has — hashes as it always did, so that pinned
+/// hashes of such states stay put.
+impl<T: core::hash::Hash + Copy + Default, const CAP: usize> core::hash::Hash for Points<T, CAP> {
     fn hash<H: core::hash::Hasher>(&self, state: &mut H) {
-        self.buf.hash(state);
-        (self.head as usize).hash(state);
+        let mut slots = [T::default(); CAP];
+        for (slot, p) in slots.iter_mut().zip(self.iter()) {
+            *slot = p;
+        }
+        slots.hash(state);
+        0usize.hash(state);
         (self.len as usize).hash(state);
     }
 }

@@ -76,6 +76,10 @@ const POS_ALLOWED: &str = "[-16384, 16384) px";
 pub const LENGTH_MAX: Fx = Fx::from_int(32767);
 const LENGTH_ALLOWED: &str = "(0, 32767] px";
 
+/// A path that measures 32768 px or more (beyond 16.16) is solved with
+/// its lengths shifted right by this: at an eighth of their size.
+const WIDE_SHIFT: u32 = 3;
+
 /// The largest gravity component, 64 px/frame².
 pub const GRAVITY_LIMIT: Fx = Fx::from_int(64);
 /// The largest reel rate, 256 px/frame.
@@ -235,9 +239,9 @@ pub struct Rope<N, M = Magnitude, R = Lut<256, 1>, const CAP: usize = 16> {
 }
 
 /// Hashes the state and not what is derived from it (the cached gravity and
-/// plan), in the order and form it always has: equal ropes hash equal, and
-/// pinned hashes of saved ropes stay put.
-impl<N: core::hash::Hash, M, R, const CAP: usize> core::hash::Hash for Rope<N, M, R, CAP> {
+/// plan), in the order and form it always has, the points by contents
+/// ([`Points`]' hash): equal ropes hash equal, whatever history built them.
+impl<N: core::hash::Hash + Copy + Default, M, R, const CAP: usize> core::hash::Hash for Rope<N, M, R, CAP> {
     fn hash<H: core::hash::Hasher>(&self, state: &mut H) {
         self.a.hash(state);
         self.b.hash(state);
@@ -333,6 +337,15 @@ fn check_length<N: Real>(l: N, field: &'static str) -> Result<(), Error> {
     check(l, N::from_fx(Fx::EPSILON), N::from_fx(LENGTH_MAX), field, LENGTH_ALLOWED)
 }
 
+/// With reeling on, the set length must lie in the reel's `[min, max]`
+/// (else the first frame would snap it there): refused, not clamped.
+fn check_in_reel<N: Real>(l: N, c: &Config<N>) -> Result<(), Error> {
+    match c.reel {
+        Some(r) => check(l, r.min, r.max, "length", "[reel.min, reel.max] px (the reel's limits)"),
+        None => Ok(()),
+    }
+}
+
 /// Validates every field of a [`Config`].
 fn check_config<N: Real>(c: &Config<N>) -> Result<(), Error> {
     if let Some(g) = c.gravity {
@@ -381,13 +394,18 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// # Errors
     /// [`Error::OutOfRange`] naming the field: a position (or `pos −
     /// velocity`) outside `[-16384, 16384)` px, a length outside
-    /// `(0, 32767]` px, a config value outside its range, or ends so far
-    /// apart that the rope would measure more than 32767 px.
+    /// `(0, 32767]` px or, with reeling on, outside the reel's
+    /// `[min, max]`, or a config value outside its range.
+    ///
+    /// Ends anywhere in the domain are accepted, however far apart: a
+    /// path longer than 16.16 can measure (32768 px; ends at opposite
+    /// corners are 46341 px apart) is solved at an eighth of its size.
     pub fn new(a: End<N>, b: End<N>, length: N, config: Config<N>) -> Result<Self, Error> {
         check_end(&a, Side::A)?;
         check_end(&b, Side::B)?;
         check_length(length, "length")?;
         check_config(&config)?;
+        check_in_reel(length, &config)?;
         let mut rope = Self {
             a,
             b,
@@ -401,7 +419,6 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             kind: PhantomData,
         };
         rope.replan();
-        rope.check_measurable()?;
         rope.len_prev = rope.measured_length();
         Ok(rope)
     }
@@ -433,17 +450,17 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// Replaces one end (position, previous position, locked).
     ///
     /// # Errors
-    /// [`Error::OutOfRange`] if a coordinate is outside the domain or the
-    /// rope would measure more than 32767 px; the rope is unchanged.
+    /// [`Error::OutOfRange`] if a coordinate (of `pos` or `prev`) is
+    /// outside the domain; the rope is unchanged. An end read from the
+    /// rope ([`Rope::end`]) is always accepted back and changes nothing.
     pub fn set_end(&mut self, side: Side, end: End<N>) -> Result<(), Error> {
         check_end(&end, side)?;
-        let before = *self;
         match side {
             Side::A => self.a = end,
             Side::B => self.b = end,
         }
         self.replan();
-        self.check_measurable().inspect_err(|_| *self = before)
+        Ok(())
     }
 
     /// Derives the cached gravity and plan from the rest of the state:
@@ -464,9 +481,11 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// Sets `L`.
     ///
     /// # Errors
-    /// [`Error::OutOfRange`] outside `(0, 32767]` px; the rope is unchanged.
+    /// [`Error::OutOfRange`] outside `(0, 32767]` px or, with reeling on,
+    /// outside the reel's `[min, max]`; the rope is unchanged.
     pub fn set_length(&mut self, length: N) -> Result<(), Error> {
         check_length(length, "length")?;
+        check_in_reel(length, &self.config)?;
         self.length = length;
         Ok(())
     }
@@ -481,13 +500,41 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// Replaces the effects.
     ///
     /// # Errors
-    /// [`Error::OutOfRange`] naming the first field out of range; the rope
-    /// is unchanged.
+    /// [`Error::OutOfRange`] naming the first field out of range, or
+    /// `reel.min` / `reel.max` when the reel's limits would leave out the
+    /// set length; the rope is unchanged.
+    ///
+    /// The spring's memory (the length it saw last frame, which its
+    /// damping reads a stretch rate from) is kept, except when this call
+    /// turns the spring on: then it starts from the length now, so that a
+    /// stale length is not read as a stretch. Re-applying the same config,
+    /// or changing gravity, friction, reeling or the spring's constants,
+    /// leaves the trajectory exactly as it was.
     pub fn set_config(&mut self, config: Config<N>) -> Result<(), Error> {
         check_config(&config)?;
+        if let Some(r) = config.reel {
+            check(
+                r.min,
+                N::from_fx(Fx::EPSILON),
+                self.length,
+                "reel.min",
+                "(0, length] px: the set length must stay in [reel.min, reel.max]",
+            )?;
+            check(
+                r.max,
+                self.length,
+                N::from_fx(LENGTH_MAX),
+                "reel.max",
+                "[length, 32767] px: the set length must stay in [reel.min, reel.max]",
+            )?;
+        }
+        let spring = |c: &Config<N>| matches!(c.solve, Some(Solve::Spring { .. }));
+        let spring_on = spring(&config) && !spring(&self.config);
         self.config = config;
         self.replan();
-        self.len_prev = self.measured_length();
+        if spring_on {
+            self.len_prev = self.measured_length();
+        }
         Ok(())
     }
 
@@ -518,14 +565,6 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         self.interior
     }
 
-    /// The rope as placed must measure at most [`LENGTH_MAX`]: a longer one
-    /// would saturate its measured length, and the solve would see the
-    /// wrong excess.
-    fn check_measurable(&self) -> Result<(), Error> {
-        let max = N::from_fx(LENGTH_MAX);
-        check(self.measured_length(), N::ZERO, max, "measured length", "the rope as placed must measure ≤ 32767 px")
-    }
-
     /// Validates a point to push and returns the interior length with the
     /// new segment `seg` (if there is a neighbouring point) added.
     fn grown_interior(&self, p: Vec2<N>, seg: Option<Vec2<N>>) -> Result<N, Error> {
@@ -544,14 +583,14 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     ///
     /// # Errors
     /// [`Error::Full`] at capacity; [`Error::OutOfRange`] outside the
-    /// domain, or if the interior length (or the whole rope) would measure
-    /// more than 32767 px. On error the rope is unchanged.
+    /// domain, or if the interior length (between the first and last
+    /// point) would measure more than 32767 px. On error the rope is
+    /// unchanged.
     pub fn push_front(&mut self, p: Vec2<N>) -> Result<(), Error> {
         let interior = self.grown_interior(p, self.points.front().map(|q| q - p))?;
         let before = *self;
         self.points.push_front(p).map_err(|_| Error::Full { capacity: CAP })?;
         self.interior = interior;
-        self.check_measurable().inspect_err(|_| *self = before)?;
         self.carry_len_prev(&before);
         Ok(())
     }
@@ -560,14 +599,14 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     ///
     /// # Errors
     /// [`Error::Full`] at capacity; [`Error::OutOfRange`] outside the
-    /// domain, or if the interior length (or the whole rope) would measure
-    /// more than 32767 px. On error the rope is unchanged.
+    /// domain, or if the interior length (between the first and last
+    /// point) would measure more than 32767 px. On error the rope is
+    /// unchanged.
     pub fn push_back(&mut self, p: Vec2<N>) -> Result<(), Error> {
         let interior = self.grown_interior(p, self.points.back().map(|q| p - q))?;
         let before = *self;
         self.points.push_back(p).map_err(|_| Error::Full { capacity: CAP })?;
         self.interior = interior;
-        self.check_measurable().inspect_err(|_| *self = before)?;
         self.carry_len_prev(&before);
         Ok(())
     }
@@ -649,6 +688,13 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// damping `>> k` and friction `1 − (1 − f) >> k` (the first-order
     /// split of `f` per frame). Those shifts round to the 16.16 grid: a
     /// per-frame figure below `2ᵏ` ulp (or `4ᵏ` for gravity) loses bits.
+    ///
+    /// After a substepped frame an end's velocity `pos − prev` is its
+    /// velocity at the end of the frame (the last substep's, times `2ᵏ`),
+    /// which is what the next frame continues from, not the frame's mean
+    /// displacement: `prev` is then `pos − 2ᵏ·u`, clamped into the domain
+    /// (an end moving fast away from the domain's edge keeps the part of
+    /// its velocity that fits). A locked end's `prev` is left alone.
     #[inline]
     pub fn step(&mut self) {
         let p = self.plan;
@@ -765,10 +811,15 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             let (da, db) = (diff(p0, self.a.pos), diff(pn, self.b.pos));
             let (la, own_a) = M::measure(da, &mut ops);
             let (lb, own_b) = M::measure(db, &mut ops);
-            // each length is at most 32768 px and so is the interior: the
-            // sum saturates; then total ∈ [0, 32768) px and L ∈ (0, 32767]
-            // px, so excess = total − L fits; a rope never pushes
-            let excess = (la + self.interior + lb).exact_sub(self.length);
+            // each length saturates at 32768 px and so does the sum: a
+            // saturated total is solved at an eighth of the size
+            let total = la + self.interior + lb;
+            if total >= N::from_fx(Fx::MAX) {
+                return self.solve_wide(None);
+            }
+            // total ∈ [0, 32768) px and L ∈ (0, 32767] px, so excess =
+            // total − L fits; a rope never pushes
+            let excess = total.exact_sub(self.length);
             if excess <= N::ZERO {
                 return;
             }
@@ -791,6 +842,11 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
                 return;
             }
             let (len, own) = M::measure(d, &mut ops);
+            // a length that saturates (ends 32768 px apart or more, which
+            // only ends flung apart reach) is solved at an eighth of the size
+            if len >= N::from_fx(Fx::MAX) {
+                return self.solve_wide(None);
+            }
             // len ∈ [0, 32768) px and L ∈ (0, 32767] px: the difference
             // fits; a rope never pushes
             let excess = len.exact_sub(self.length);
@@ -847,15 +903,25 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         // turns on or off)
         let gravity = self.gravity;
         self.gravity = self.config.gravity.unwrap_or(Vec2::ZERO);
+        // a locked end keeps its `prev` as it is (it never moves)
         for end in [&mut self.a, &mut self.b] {
-            end.prev = end.pos - end.velocity().map(|c| c.shr_round(k));
+            if !end.locked {
+                end.prev = end.pos - end.velocity().map(|c| c.shr_round(k));
+            }
         }
         for _ in 0..(1u32 << k) {
             self.advance_full_dispatch();
             self.constrain_full_dispatch();
         }
+        // back to frame scale: `prev = pos − 2ᵏ·u`, u the last substep's
+        // velocity, which the next frame continues from (the frame's mean
+        // velocity would lose half of each frame's gravity); kept in the
+        // domain like every position, so an end read back is accepted
+        let (lo, hi) = (N::from_fx(-POS_LIMIT), N::from_fx(POS_LIMIT));
         for end in [&mut self.a, &mut self.b] {
-            end.prev = end.pos - end.velocity().map(|c| c.shl(k));
+            if !end.locked {
+                end.prev = (end.pos - end.velocity().map(|c| c.shl(k))).clamp(lo, hi);
+            }
         }
         self.config = frame;
         self.gravity = gravity;
@@ -916,6 +982,9 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         }
         let mut ops = NoOps;
         let (sa, sb, total) = self.measure();
+        if total >= N::from_fx(Fx::MAX) {
+            return self.solve_wide(fraction);
+        }
         // excess = len − L; a rope never pushes
         let excess = total - self.length;
         if excess <= N::ZERO {
@@ -977,16 +1046,109 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         }
     }
 
+    /// As [`Rope::measure`] with every length (and the total) taken at an
+    /// eighth of its size, `|d/8|`: the form of a path too long for the
+    /// number system (16.16 holds less than 32768 px). The end segments'
+    /// `d` stay whole; their `len` and inverse are of `d/8`. Each end
+    /// segment is below 2¹⁶ px in every metric (Manhattan's worst: both
+    /// components below 2¹⁵ px) and the interior at most 32767 px, so the
+    /// eighth total is below 20480 px and fits.
+    #[inline(always)]
+    fn measure_eighth(&self) -> (Seg<N>, Option<Seg<N>>, N) {
+        let mut ops = NoOps;
+        let eighth = |d: Vec2<N>| Vec2::new(d.x.shr(WIDE_SHIFT), d.y.shr(WIDE_SHIFT));
+        match (self.points.front(), self.points.back()) {
+            (Some(p0), Some(pn)) => {
+                let da = p0 - self.a.pos;
+                let db = pn - self.b.pos;
+                let (la, ia) = M::measure(eighth(da), &mut ops);
+                let (lb, ib) = M::measure(eighth(db), &mut ops);
+                let total = la + self.interior.shr(WIDE_SHIFT) + lb;
+                (Seg { d: da, len: la, inv: ia }, Some(Seg { d: db, len: lb, inv: ib }), total)
+            }
+            _ => {
+                let d = self.b.pos - self.a.pos;
+                let (len, inv) = M::measure(eighth(d), &mut ops);
+                (Seg { d, len, inv }, None, len)
+            }
+        }
+    }
+
+    /// The positional solve of a path whose length saturates the number
+    /// system (32768 px or more; only ends flung apart get there): the
+    /// same solve as the rest of the module, every length at an eighth of
+    /// its size. The move `d · (share/|d|)` depends only on the ratio,
+    /// which is the same at any scale: `excess/8 = len/8 + interior/8 −
+    /// L/8`, `share/8` from it, and each end moves by `d · (share/8) /
+    /// |d/8|` (Arc: `d_prev · …`), onto its neighbour when `share/8 ≥
+    /// |d/8|`. The scale costs 3 bits of resolution (2⁻¹³ px) on a rope
+    /// this long. Cold: an in-range rope never comes here.
+    #[cold]
+    #[inline(never)]
+    fn solve_wide(&mut self, fraction: Option<N>) {
+        let mut ops = NoOps;
+        if self.a.locked && self.b.locked {
+            return;
+        }
+        let arc = matches!(self.config.solve, Some(Solve::Arc));
+        let (sa, sb, total) = self.measure_eighth();
+        // excess/8 = len/8 − L/8; a rope never pushes
+        let excess = total - self.length.shr(WIDE_SHIFT);
+        if excess <= N::ZERO {
+            return;
+        }
+        let amount = match fraction {
+            Some(f) => excess * f,
+            None => excess,
+        };
+        let share = if !self.a.locked && !self.b.locked { amount.shr(1) } else { amount };
+        let (db, lb) = match &sb {
+            Some(sb) => (sb.d, sb.len),
+            None => (-sa.d, sa.len),
+        };
+        let (na, nb) = match (self.points.front(), self.points.back()) {
+            (Some(p0), Some(pn)) => (p0, pn),
+            _ => (self.b.prev, self.a.prev),
+        };
+        let (lo, hi) = (N::from_fx(-POS_LIMIT), N::from_fx(POS_LIMIT));
+        if !self.a.locked {
+            let inv = M::inv::<N, R, _>(sa.len, sa.inv, &mut ops);
+            let dir = arc.then(|| na - self.a.prev);
+            pull_full(&mut self.a.pos, sa.d, dir, sa.len, inv, share, lo, hi);
+        }
+        if !self.b.locked {
+            let inv = match &sb {
+                Some(sb) => M::inv::<N, R, _>(sb.len, sb.inv, &mut ops),
+                None => M::inv::<N, R, _>(sa.len, sa.inv, &mut ops),
+            };
+            let dir = arc.then(|| nb - self.b.prev);
+            pull_full(&mut self.b.pos, db, dir, lb, inv, share, lo, hi);
+        }
+    }
+
     /// The spring's accelerations on A and B (step 2 of the module doc),
     /// zero for a locked end; `None` when the rope is slack or the tension
     /// is not positive.
     #[inline(always)]
     fn spring(&mut self, k: N, c: N) -> Option<(Vec2<N>, Vec2<N>)> {
         let mut ops = NoOps;
-        let (sa, sb, total) = self.measure();
-        let rate = total - self.len_prev;
+        let (mut sa, mut sb, total) = self.measure();
+        let (excess, rate);
+        if total >= N::from_fx(Fx::MAX) {
+            // a path too long for the number system: lengths, excess, rate
+            // and tension at an eighth of their size (see `solve_wide`);
+            // `T/|d|` is the same at any scale. `len_prev` holds at most
+            // 32768 px: after a frame that long the rate is not known, and
+            // the damping term is left out until the rope is back in range
+            let (qa, qb, qt) = self.measure_eighth();
+            rate = if self.len_prev >= N::from_fx(Fx::MAX) { N::ZERO } else { qt - self.len_prev.shr(WIDE_SHIFT) };
+            excess = qt - self.length.shr(WIDE_SHIFT);
+            (sa, sb) = (qa, qb);
+        } else {
+            rate = total - self.len_prev;
+            excess = total - self.length;
+        }
         self.len_prev = total;
-        let excess = total - self.length;
         if excess <= N::ZERO {
             return None;
         }

@@ -180,24 +180,18 @@ fn bad_values_name_their_field_and_change_nothing() {
     let before = r;
     assert_eq!(field(r.push_back(v(16000.0, 1000.0)).unwrap_err()), "point (interior length)");
     assert_eq!(r, before);
-    // nor the whole rope: ends 16000 px from their pulley (the single
-    // segment is fine, the total is not)
+    // the whole rope may be longer than 16.16 measures (it is solved at a
+    // eighth of its size): ends 16000 px from their pulley, ends at
+    // opposite corners
     let mut r =
         FxRope::<4>::new(End::free(v(-8000.0, 0.0)), End::free(v(8000.0, 0.0)), fx!(10), Config::rigid()).unwrap();
-    r.push_back(v(0.0, 16000.0)).unwrap_err();
-    let before = r;
-    assert_eq!(field(r.push_back(v(0.0, 16000.0)).unwrap_err()), "measured length");
-    assert_eq!(r, before);
+    r.push_back(v(0.0, 16000.0)).unwrap();
     let mut r =
         FxRope::<4>::new(End::free(v(-16000.0, -16000.0)), End::free(v(-16000.0, -15000.0)), fx!(10), Config::rigid())
             .unwrap();
-    let before = r;
-    assert_eq!(field(r.set_end(Side::B, End::free(v(16000.0, 16000.0))).unwrap_err()), "measured length");
-    assert_eq!(r, before);
-    let e =
-        FxRope::<4>::new(End::free(v(-16000.0, -16000.0)), End::free(v(16000.0, 16000.0)), fx!(10), Config::rigid())
-            .unwrap_err();
-    assert_eq!(field(e), "measured length");
+    r.set_end(Side::B, End::free(v(16000.0, 16000.0))).unwrap();
+    FxRope::<4>::new(End::free(v(-16000.0, -16000.0)), End::free(v(16000.0, 16000.0)), fx!(10), Config::rigid())
+        .unwrap();
 }
 
 /// Degenerate geometry is handled, not divided by.
