@@ -5,8 +5,25 @@
 //! | [`Magnitude`] | ≤ ½ ulp (correctly rounded) | 2 + a square-root loop |
 //! | [`MagnitudeLut<N, NR>`] | see [`crate::rsqrt`] (256 + 1 NR: 5.72e-6 + 1 ulp) | 2 + 3·NR + 1 |
 //! | [`MagnitudeLin<N>`] | 256: 5.69e-6 + 1 ulp (the folded step) | 2 + 1 + 1 |
-//! | [`Manhattan`] | +41.43% (`√2 − 1`, at 45°; exact on axes) | 0 |
-//! | [`Octagonal`] | −2.984%…+0.779% + 2 ulp (`max(M, 7/8·M + 1/2·m)`) | 0 |
+//! | [`Manhattan`] | 0…+41.421% (`√2 − 1`, at 45°; exact on axes) | 0 |
+//! | [`Octagonal`] | −2.9857%…+0.7782% + 2 ulp (`4/√17 − 1` at `m = M/4`, `√65/8 − 1` at `m = 4M/7`) | 0 |
+//!
+//! # The cheap metrics' bounds, derived
+//!
+//! Both are homogeneous, so only the direction matters: with
+//! `M = max(|x|, |y|)`, `m = min(|x|, |y|)` and `t = m/M ∈ [0, 1]`, the
+//! relative error is `f(t)/√(1 + t²) − 1`.
+//!
+//! - **Manhattan**, `f = 1 + t`: the derivative of `(1 + t)/√(1 + t²)` is
+//!   `(1 − t)/(1 + t²)^{3/2} ≥ 0`, so the error rises from 0 at `t = 0`
+//!   (the axes) to `√2 − 1 = +41.421%` at `t = 1` (45°).
+//! - **Octagonal**, `f = max(1, 7/8 + t/2)`: below `t = 1/4` it is `1`,
+//!   and `1/√(1 + t²) − 1` falls to `4/√17 − 1 = −2.9857%` at `t = 1/4`.
+//!   Above, `g(t) = (7/8 + t/2)/√(1 + t²)` has `g' ∝ 1/2 − 7t/8`: a
+//!   maximum `√65/8 − 1 = +0.7782%` at `t = 4/7`, then it falls to
+//!   `11/(8√2) − 1 = −2.773%` at `t = 1`, above the minimum. So the range
+//!   is `[4/√17 − 1, √65/8 − 1]`, attained at `y = x/4` and `y = 4x/7`
+//!   (where the shifts are exact, the 16.16 form attains it too).
 //!
 //! Every metric is a norm (or, for the shift-only one, homogeneous up to
 //! rounding), so moving an end toward its neighbour by `t · d / |d|` shortens
@@ -35,6 +52,16 @@ pub trait Metric: Copy + Default + Eq + Hash + Debug + 'static {
     #[inline(always)]
     fn measure<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> (N, Option<N::Inv>) {
         (Self::length(d, ops), None)
+    }
+    /// [`Metric::measure`], or `None` when the length is `Fx::MAX`
+    /// (32768 − 2⁻¹⁶ px) or more, beyond what 16.16 holds (only a path
+    /// between ends flung far apart gets there): then the rope solves at
+    /// a smaller scale. The root metrics branch where they would
+    /// saturate, so the in-range path pays nothing for the check.
+    #[inline(always)]
+    fn measure_fit<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> Option<(N, Option<N::Inv>)> {
+        let (len, inv) = Self::measure(d, ops);
+        if len < N::from_fx(crate::Fx::MAX) { Some((len, inv)) } else { None }
     }
     /// `true` only if `|d|` in this metric, as [`Metric::measure`]
     /// computes it, is surely at most `limit`: a test on squares that lets
@@ -73,6 +100,10 @@ impl Metric for Magnitude {
     fn length<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> N {
         N::hypot(d, ops)
     }
+    #[inline(always)]
+    fn measure_fit<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> Option<(N, Option<N::Inv>)> {
+        N::hypot_fit(d, ops).map(|len| (len, None))
+    }
 }
 
 /// Euclidean length by an `N`-entry reciprocal-square-root table and `NR`
@@ -101,6 +132,10 @@ impl<const T: usize, const NR: u32> Metric for MagnitudeLut<T, NR> {
         let (len, inv) = N::hypot_lut::<T, NR, O>(d, ops);
         (len, Some(inv))
     }
+    #[inline(always)]
+    fn measure_fit<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> Option<(N, Option<N::Inv>)> {
+        N::hypot_lut_fit::<T, NR, O>(d, ops).map(|(len, inv)| (len, Some(inv)))
+    }
 }
 
 /// Euclidean length by the folded `N`-entry reciprocal-square-root table
@@ -128,10 +163,14 @@ impl<const T: usize> Metric for MagnitudeLin<T> {
         let (len, inv) = N::hypot_lin::<T, O>(d, ops);
         (len, Some(inv))
     }
+    #[inline(always)]
+    fn measure_fit<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> Option<(N, Option<N::Inv>)> {
+        N::hypot_lin_fit::<T, O>(d, ops).map(|(len, inv)| (len, Some(inv)))
+    }
 }
 
-/// Manhattan length `|x| + |y|`: +41.43% at most (`√2 − 1`, at 45°), exact
-/// on the axes.
+/// Manhattan length `|x| + |y|`: 0…+41.421% (`√2 − 1`, at 45°; exact on
+/// the axes; derived in the module doc).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Manhattan;
 
@@ -145,11 +184,19 @@ impl Metric for Manhattan {
         ops.op(Op::Add);
         d.x.abs() + d.y.abs()
     }
+    #[inline(always)]
+    fn measure_fit<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> Option<(N, Option<N::Inv>)> {
+        ops.op(Op::Cmp);
+        ops.op(Op::Cmp);
+        ops.op(Op::Add);
+        d.x.abs().add_fit(d.y.abs()).map(|len| (len, None))
+    }
 }
 
 /// Octagonal length `max(M, M − M/8 + m/2)`, `M = max(|x|,|y|)`,
-/// `m = min(|x|,|y|)`: −2.984%…+0.779% of `√(x²+y²)`, plus at most 2 ulp of
-/// shift truncation; shifts and adds only.
+/// `m = min(|x|,|y|)`: −2.9857%…+0.7782% of `√(x²+y²)` (`4/√17 − 1` at
+/// `m = M/4`, `√65/8 − 1` at `m = 4M/7`; derived in the module doc), plus
+/// at most 2 ulp of shift truncation; shifts and adds only.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Octagonal;
 
@@ -172,5 +219,21 @@ impl Metric for Octagonal {
         ops.op(Op::Add);
         ops.op(Op::Add);
         big.max(oct)
+    }
+    #[inline(always)]
+    fn measure_fit<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> Option<(N, Option<N::Inv>)> {
+        let ax = d.x.abs();
+        let ay = d.y.abs();
+        let big = ax.max(ay);
+        let small = ax.min(ay);
+        for _ in 0..5 {
+            ops.op(Op::Cmp);
+        }
+        ops.op(Op::Shift(3));
+        ops.op(Op::Shift(1));
+        ops.op(Op::Add);
+        ops.op(Op::Add);
+        // M − M/8 never overflows (M ≥ 0); the sum with m/2 may
+        (big - big.shr(3)).add_fit(small.shr(1)).map(|oct| (big.max(oct), None))
     }
 }

@@ -79,6 +79,17 @@ pub trait Real:
         (self + a + b).max(lo).min(hi)
     }
 
+    /// `self + o` for two lengths, or `None` when the sum is past what
+    /// 16.16 holds (`Fx::MAX`; a system that does not overflow may say
+    /// `None` at `Fx::MAX` itself): a 16.16 system branches on the
+    /// overflow where `+` would saturate. The rope solves such a path at
+    /// a smaller scale.
+    #[inline(always)]
+    fn add_fit(self, o: Self) -> Option<Self> {
+        let s = self + o;
+        if s < Self::from_fx(Fx::MAX) { Some(s) } else { None }
+    }
+
     /// `|self|`.
     fn abs(self) -> Self;
     /// The smaller of two.
@@ -123,6 +134,26 @@ pub trait Real:
     #[inline(always)]
     fn hypot_lin<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> (Self, Self::Inv) {
         Self::hypot_lut::<N, 1, O>(v, ops)
+    }
+    /// [`Real::hypot`], or `None` when the length is `Fx::MAX` (32768 −
+    /// 2⁻¹⁶ px) or more: a length the rope solves at a smaller scale. A
+    /// 16.16 system branches where it would saturate; the default compares.
+    #[inline(always)]
+    fn hypot_fit<O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<Self> {
+        let len = Self::hypot(v, ops);
+        if len < Self::from_fx(Fx::MAX) { Some(len) } else { None }
+    }
+    /// [`Real::hypot_lut`], or `None` as for [`Real::hypot_fit`].
+    #[inline(always)]
+    fn hypot_lut_fit<const N: usize, const NR: u32, O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<(Self, Self::Inv)> {
+        let (len, inv) = Self::hypot_lut::<N, NR, O>(v, ops);
+        if len < Self::from_fx(Fx::MAX) { Some((len, inv)) } else { None }
+    }
+    /// [`Real::hypot_lin`], or `None` as for [`Real::hypot_fit`].
+    #[inline(always)]
+    fn hypot_lin_fit<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<(Self, Self::Inv)> {
+        let (len, inv) = Self::hypot_lin::<N, O>(v, ops);
+        if len < Self::from_fx(Fx::MAX) { Some((len, inv)) } else { None }
     }
     /// `1/self` from the source material's table of `1/n`, indexed by the
     /// length rounded to a whole px, with `N` entries.

@@ -809,14 +809,14 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         if POINTS {
             let (p0, pn) = self.points.front_back();
             let (da, db) = (diff(p0, self.a.pos), diff(pn, self.b.pos));
-            let (la, own_a) = M::measure(da, &mut ops);
-            let (lb, own_b) = M::measure(db, &mut ops);
-            // each length saturates at 32768 px and so does the sum: a
-            // saturated total is solved at an eighth of the size
-            let total = la + self.interior + lb;
-            if total >= N::from_fx(Fx::MAX) {
+            // a length or a sum past 32768 px (only ends flung apart get
+            // there) is solved at an eighth of the size: the metric and
+            // the sums branch where they would saturate
+            let Some((la, own_a)) = M::measure_fit(da, &mut ops) else { return self.solve_wide(None) };
+            let Some((lb, own_b)) = M::measure_fit(db, &mut ops) else { return self.solve_wide(None) };
+            let Some(total) = la.add_fit(self.interior).and_then(|t| t.add_fit(lb)) else {
                 return self.solve_wide(None);
-            }
+            };
             // total ∈ [0, 32768) px and L ∈ (0, 32767] px, so excess =
             // total − L fits; a rope never pushes
             let excess = total.exact_sub(self.length);
@@ -841,12 +841,12 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             if M::surely_within(d, self.length) {
                 return;
             }
-            let (len, own) = M::measure(d, &mut ops);
             // a length that saturates (ends 32768 px apart or more, which
-            // only ends flung apart reach) is solved at an eighth of the size
-            if len >= N::from_fx(Fx::MAX) {
+            // only ends flung apart reach) is solved at an eighth of the
+            // size: the metric branches where it would saturate
+            let Some((len, own)) = M::measure_fit(d, &mut ops) else {
                 return self.solve_wide(None);
-            }
+            };
             // len ∈ [0, 32768) px and L ∈ (0, 32767] px: the difference
             // fits; a rope never pushes
             let excess = len.exact_sub(self.length);

@@ -136,6 +136,23 @@ pub fn rsqrt_mantissa_lin<const N: usize, O: Ops>(m: u64, ops: &mut O) -> u32 {
 #[must_use]
 #[inline(always)]
 pub fn hypot_lin<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> (Fx, FxInv) {
+    let (len, inv) = hypot_lin_raw::<N, O>(v, ops);
+    (saturate(len), inv)
+}
+
+/// [`hypot_lin`], or `None` when `|v|` rounds to 32768 − 2⁻¹⁶ px or more
+/// (the lengths 16.16 cannot hold, and its largest): the branch a caller
+/// takes instead of the saturation.
+#[must_use]
+#[inline(always)]
+pub fn hypot_lin_fit<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> Option<(Fx, FxInv)> {
+    let (len, inv) = hypot_lin_raw::<N, O>(v, ops);
+    fit(len).map(|len| (len, inv))
+}
+
+/// The raw 16.16 bits of `|v|` (any `u64`: not yet saturated) and `1/|v|`.
+#[inline(always)]
+fn hypot_lin_raw<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> (u64, FxInv) {
     let s = sum_sq(v, ops);
     ops.op(Op::Cmp);
     // the zero vector takes the same path with `s | 1` (its root rounds to
@@ -166,10 +183,25 @@ fn sum_sq<O: Ops>(v: Vec2<Fx>, ops: &mut O) -> u64 {
 #[must_use]
 #[inline(always)]
 pub fn hypot_lut<const N: usize, const NR: u32, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> (Fx, FxInv) {
+    let (len, inv) = hypot_lut_raw::<N, NR, O>(v, ops);
+    (saturate(len), inv)
+}
+
+/// [`hypot_lut`], or `None` when `|v|` rounds to 32768 − 2⁻¹⁶ px or more.
+#[must_use]
+#[inline(always)]
+pub fn hypot_lut_fit<const N: usize, const NR: u32, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> Option<(Fx, FxInv)> {
+    let (len, inv) = hypot_lut_raw::<N, NR, O>(v, ops);
+    fit(len).map(|len| (len, inv))
+}
+
+/// The raw 16.16 bits of `|v|` (not yet saturated) and `1/|v|`.
+#[inline(always)]
+fn hypot_lut_raw<const N: usize, const NR: u32, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> (u64, FxInv) {
     let s = sum_sq(v, ops);
     ops.op(Op::Cmp);
     if s == 0 {
-        return (Fx::ZERO, FxInv::ZERO);
+        return (0, FxInv::ZERO);
     }
     let e = s.leading_zeros() & !1; // even, in [0, 62]
     let m = s << e;
@@ -182,7 +214,7 @@ pub fn hypot_lut<const N: usize, const NR: u32, O: Ops>(v: Vec2<Fx>, ops: &mut O
 /// `|v| = g·y · 2^(…)` and the inverse `y` with its shift, from the
 /// normalised `m = s << e` and `y ≈ 1/√g` (`narrow`: `y` has 16 bits).
 #[inline(always)]
-fn root_and_inverse<O: Ops>(m: u64, e: u32, y: u32, narrow: bool, ops: &mut O) -> (Fx, FxInv) {
+fn root_and_inverse<O: Ops>(m: u64, e: u32, y: u32, narrow: bool, ops: &mut O) -> (u64, FxInv) {
     let half_e = e >> 1;
     // |v| = √g · 2^(31 − e/2) raw, √g = g·y: Q2.30 · Q1.31 = Q3.61
     let g = m >> 32;
@@ -191,8 +223,20 @@ fn root_and_inverse<O: Ops>(m: u64, e: u32, y: u32, narrow: bool, ops: &mut O) -
     ops.op(if narrow { Op::MulHalf } else { Op::MulFull });
     ops.op(Op::Add);
     ops.op(Op::Shift(sh as u8));
-    let len = if len > i32::MAX as u64 { Fx::MAX } else { Fx::from_bits(len as i32) };
     (len, FxInv { y, shift: 46 - half_e, narrow })
+}
+
+/// Raw 16.16 bits as [`Fx`], saturating at [`Fx::MAX`].
+#[inline(always)]
+fn saturate(raw: u64) -> Fx {
+    if raw > i32::MAX as u64 { Fx::MAX } else { Fx::from_bits(raw as i32) }
+}
+
+/// Raw 16.16 bits as [`Fx`] when below [`Fx::MAX`] (a length that
+/// saturates, or is the largest 16.16 holds, is `None`).
+#[inline(always)]
+fn fit(raw: u64) -> Option<Fx> {
+    if raw < i32::MAX as u64 { Some(Fx::from_bits(raw as i32)) } else { None }
 }
 
 /// `|v|` exactly: the integer square root of the Q32.32 `x² + y²`,
@@ -202,8 +246,16 @@ fn root_and_inverse<O: Ops>(m: u64, e: u32, y: u32, narrow: bool, ops: &mut O) -
 pub fn hypot_exact<O: Ops>(v: Vec2<Fx>, ops: &mut O) -> Fx {
     let s = sum_sq(v, ops);
     ops.op(Op::SqrtLoop);
-    let r = isqrt_round(s);
-    if r > i32::MAX as u64 { Fx::MAX } else { Fx::from_bits(r as i32) }
+    saturate(isqrt_round(s))
+}
+
+/// [`hypot_exact`], or `None` when `|v|` rounds to 32768 − 2⁻¹⁶ px or more.
+#[must_use]
+#[inline(always)]
+pub fn hypot_exact_fit<O: Ops>(v: Vec2<Fx>, ops: &mut O) -> Option<Fx> {
+    let s = sum_sq(v, ops);
+    ops.op(Op::SqrtLoop);
+    fit(isqrt_round(s))
 }
 
 /// `round(√s)` for any `u64` (ties cannot occur: `√s` is never `k + ½`),

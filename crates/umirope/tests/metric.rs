@@ -32,22 +32,72 @@ fn magnitude_exact_is_within_half_ulp() {
     assert_eq!((lo, hi), (0.0, 0.0));
 }
 
+/// The documented bounds, in the closed forms derived in `metric.rs`.
+const MANHATTAN_MAX: f64 = std::f64::consts::SQRT_2 - 1.0;
+fn octagonal_min() -> f64 {
+    4.0 / 17f64.sqrt() - 1.0
+}
+fn octagonal_max() -> f64 {
+    65f64.sqrt() / 8.0 - 1.0
+}
+
+/// The relative error of a metric at `(x, y)` px, no rounding allowance
+/// (the worst directions are chosen so that the shifts are exact).
+fn error_at<M: Metric>(x: i32, y: i32) -> f64 {
+    let v = Vec2::from_ints(x, y);
+    let got = f64::from(M::length(v, &mut NoOps).to_bits()) / 65536.0;
+    got / f64::from(x).hypot(f64::from(y)) - 1.0
+}
+
+#[test]
+fn documented_cheap_metric_bounds_are_the_closed_forms() {
+    // the figures in the docs, to the digits they give
+    assert_eq!(format!("{:.3}", MANHATTAN_MAX * 100.0), "41.421");
+    assert_eq!(format!("{:.4}", octagonal_min() * 100.0), "-2.9857");
+    assert_eq!(format!("{:.4}", octagonal_max() * 100.0), "0.7782");
+}
+
 #[test]
 fn manhattan_is_at_most_sqrt2_minus_1_long() {
     let (lo, hi) = error_range::<Manhattan>(0.0);
-    let bound = std::f64::consts::SQRT_2 - 1.0;
     println!("manhattan: {lo:e} .. {hi:e}");
-    // never short (exact on the axes), at most √2 − 1 long, attained at 45°
+    // never short (exact on the axes), never past √2 − 1 long
     assert!(lo >= 0.0);
-    assert!(hi <= bound + 1e-9 && hi >= bound - 1e-6, "{hi}");
+    assert!(hi <= MANHATTAN_MAX + 1e-12, "{hi}");
+    // attained exactly at 45°, and 0 on the axes
+    for k in [1, 7, 1000, 11585] {
+        assert!((error_at::<Manhattan>(k, k) - MANHATTAN_MAX).abs() < 1e-12);
+        assert!((error_at::<Manhattan>(-k, k) - MANHATTAN_MAX).abs() < 1e-12);
+        assert_eq!(error_at::<Manhattan>(k, 0), 0.0);
+    }
+}
+
+/// The octagonal bound was once fitted to a sweep that missed the worst
+/// angle (−2.984% documented, −2.9857% true, at y = x/4).
+#[test]
+fn octagonal_bound_is_attained_at_y_equals_x_over_4() {
+    // the worst directions, where M/8 and m/2 are exact in 16.16
+    for k in [8, 64, 1000, 4000] {
+        for (sx, sy) in [(1, 1), (-1, 1), (1, -1), (-1, -1)] {
+            let lo = error_at::<Octagonal>(sx * 4 * k, sy * k);
+            assert!((lo - octagonal_min()).abs() < 1e-12, "{lo}");
+            let lo = error_at::<Octagonal>(sx * k, sy * 4 * k);
+            assert!((lo - octagonal_min()).abs() < 1e-12, "{lo}");
+            let hi = error_at::<Octagonal>(sx * 7 * k / 2, sy * 4 * k / 2);
+            assert!((hi - octagonal_max()).abs() < 1e-12, "{hi}");
+        }
+    }
 }
 
 #[test]
 fn octagonal_is_within_its_documented_range() {
     let (lo, hi) = error_range::<Octagonal>(2.0);
     println!("octagonal: {lo:e} .. {hi:e}");
-    assert!((-0.02984..=-0.02983).contains(&lo), "{lo}");
-    assert!((0.00777..=0.00779).contains(&hi), "{hi}");
+    // never past the closed-form bounds (the sweep need not hit them)
+    assert!(lo >= octagonal_min() - 1e-12, "{lo}");
+    assert!(hi <= octagonal_max() + 1e-12, "{hi}");
+    // (that they are attained, so not loose, is checked at the worst
+    // directions themselves: a sweep can step over them)
 }
 
 #[test]

@@ -72,6 +72,10 @@ impl Real for Fx {
         Fx::from_bits(-self.to_bits())
     }
     #[inline(always)]
+    fn add_fit(self, o: Self) -> Option<Self> {
+        self.checked_add(o)
+    }
+    #[inline(always)]
     fn add_clamp(self, a: Self, lo: Self, hi: Self) -> Self {
         // |self|, |a| ≤ 2³¹: the sum fits in i64, and the clamp in i32
         let s = self.to_bits() as i64 + a.to_bits() as i64;
@@ -130,6 +134,18 @@ impl Real for Fx {
     #[inline(always)]
     fn hypot_lin<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> (Self, FxInv) {
         rsqrt::hypot_lin::<N, O>(v, ops)
+    }
+    #[inline(always)]
+    fn hypot_fit<O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<Self> {
+        rsqrt::hypot_exact_fit(v, ops)
+    }
+    #[inline(always)]
+    fn hypot_lut_fit<const N: usize, const NR: u32, O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<(Self, FxInv)> {
+        rsqrt::hypot_lut_fit::<N, NR, O>(v, ops)
+    }
+    #[inline(always)]
+    fn hypot_lin_fit<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<(Self, FxInv)> {
+        rsqrt::hypot_lin_fit::<N, O>(v, ops)
     }
     #[inline(always)]
     fn recip_int<const N: usize, O: Ops>(self, ops: &mut O) -> FxInv {
