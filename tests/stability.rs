@@ -25,17 +25,32 @@ fn coord() -> impl Strategy<Value = f64> {
     ]
 }
 
+/// A corner of the domain: ends at opposite corners are ~46,300 px apart,
+/// past what 16.16 measures (32768 px).
+fn corner() -> impl Strategy<Value = [f64; 2]> {
+    (any::<bool>(), any::<bool>()).prop_map(|(sx, sy)| [if sx { EDGE } else { -EDGE }, if sy { EDGE } else { -EDGE }])
+}
+
 fn point() -> impl Strategy<Value = [f64; 2]> {
     prop_oneof![
         4 => (coord(), coord()).prop_map(|(x, y)| [x, y]),
         // exact 45°
         1 => coord().prop_map(|x| [x, x]),
         1 => Just([100.0, 100.0]),
+        1 => corner(),
     ]
 }
 
 fn velocity() -> impl Strategy<Value = [f64; 2]> {
-    prop_oneof![Just([0.0, 0.0]), (-5.0..5.0f64, -5.0..5.0f64).prop_map(|(x, y)| [x, y]), Just([200.0, -200.0])]
+    prop_oneof![
+        Just([0.0, 0.0]),
+        (-5.0..5.0f64, -5.0..5.0f64).prop_map(|(x, y)| [x, y]),
+        Just([200.0, -200.0]),
+        // the largest there are (a scene whose `pos − vel` leaves the
+        // domain is refused, naming the field)
+        corner().prop_map(|[x, y]| [x * 1.99, y * 1.99]),
+        corner(),
+    ]
 }
 
 fn end() -> impl Strategy<Value = EndSpec> {
@@ -221,6 +236,92 @@ proptest! {
             }
             prev = rope.snapshot();
         }
+    }
+}
+
+/// The variants of the core's table, as scene fields.
+fn variant_kinds() -> Vec<(MetricKind, RecipKind)> {
+    use umirope::{MetricId, RecipId};
+    umirope::Variant::ALL
+        .iter()
+        .map(|v| {
+            let m = match v.metric() {
+                MetricId::Magnitude => MetricKind::Magnitude,
+                MetricId::MagnitudeLut => MetricKind::MagnitudeLut,
+                MetricId::MagnitudeLin => MetricKind::MagnitudeLin,
+                MetricId::Manhattan => MetricKind::Manhattan,
+                MetricId::Octagonal => MetricKind::Octagonal,
+            };
+            let r = match v.recip() {
+                RecipId::Lut { entries, nr } => RecipKind::Lut { entries: entries.into(), nr: nr.into() },
+                RecipId::Folded { entries } => RecipKind::Folded { entries: entries.into() },
+                RecipId::IntTable { .. } => RecipKind::IntTable,
+            };
+            (m, r)
+        })
+        .collect()
+}
+
+/// The path A → points → B in the metric, f64 px, from a snapshot.
+fn path_length(m: MetricKind, a: [f64; 2], points: &[[f64; 2]], b: [f64; 2]) -> f64 {
+    let seg = |p: [f64; 2], q: [f64; 2]| {
+        let (x, y) = ((q[0] - p[0]).abs(), (q[1] - p[1]).abs());
+        match m {
+            MetricKind::Manhattan => x + y,
+            MetricKind::Octagonal => x.max(y).max(x.max(y) * 7.0 / 8.0 + x.min(y) / 2.0),
+            _ => x.hypot(y),
+        }
+    };
+    let mut at = a;
+    let mut len = 0.0;
+    for &p in points.iter().chain([&b]) {
+        len += seg(at, p);
+        at = p;
+    }
+    len
+}
+
+proptest! {
+    /// A long rope: ends flung to opposite corners of the domain at the
+    /// largest velocities (the path ~46,300 px, past what 16.16 measures),
+    /// on every variant and solve, over a pulley or not. Damped and
+    /// undriven, the rope comes back to its length; it used to contract
+    /// about 1 px a frame (Rigid: still 35% too long after 600 frames).
+    #[test]
+    fn long_ropes_flung_to_opposite_corners_come_back(
+        sx in any::<bool>(), sy in any::<bool>(), variant in 0usize..umirope::Variant::ALL.len(),
+        solve in prop_oneof![Just(SolveSpec::Rigid), Just(SolveSpec::Arc), Just(SolveSpec::Fraction(0.5))],
+        both_free in any::<bool>(), pulley in any::<bool>(), len in 1.0..2000.0f64,
+    ) {
+        let (metric, recip) = variant_kinds()[variant];
+        let c = |s: bool| if s { EDGE } else { -EDGE };
+        let far = [c(sx), c(sy)];
+        let near = [-far[0], -far[1]];
+        // B in the middle, moving at the largest velocity toward `far`
+        let b = EndSpec { pos: [0.0, 0.0], vel: far, locked: false };
+        let a = EndSpec { pos: near, vel: [0.0, 0.0], locked: !both_free };
+        let points = if pulley { vec![[near[0], 0.0]] } else { vec![] };
+        let fixed = if pulley { EDGE } else { 0.0 };
+        let r = RopeSpec {
+            name: String::new(), a, b, length: fixed + len, points: points.clone(), metric, recip,
+            solve, reel: None, collision: None, drive: None,
+        };
+        let s = scene(r, false, 0.9);
+        let mut rope = build::<Fx>(&s, 0).expect("in range");
+        rope.step();
+        for _ in 0..300 {
+            rope.step();
+            prop_assert!(in_domain(rope.as_ref()));
+        }
+        // the source material's whole-px table is unbounded past its 256
+        // entries (docs/ACCURACY.md): its ratio clamps to 1, so two free
+        // ends of a long rope trade places each frame, in range or not
+        if recip == RecipKind::IntTable {
+            return Ok(());
+        }
+        let snap = rope.snapshot();
+        let got = path_length(metric, snap.a, &points, snap.b);
+        prop_assert!(got <= (fixed + len) * 1.001 + 1.0, "{:?} {:?} {:?}: {} px for {}", metric, recip, solve, got, fixed + len);
     }
 }
 

@@ -53,6 +53,18 @@
 //! The division `share / |d|` is `share · inv` with `inv` from the rope's
 //! reciprocal method `R` (or from the metric itself for [`MagnitudeLut`]).
 //!
+//! **A path past 16.16's range.** Ends may be anywhere in the domain, so a
+//! path can measure up to ~46,300 px (ends at opposite corners), or more
+//! over points, where 16.16 holds less than 32768 px. Such a path (only
+//! ends flung apart get there: a frame starts it, the solve brings it
+//! back) is solved at an eighth of its size: `len/8`, `excess/8`,
+//! `share/8` and `|d/8|`, whose ratio `share/|d|` is the one the move
+//! needs (the spring likewise, `T/8`). The check costs the in-range path
+//! nothing: it is the branch the metric and the sums take where they
+//! would saturate ([`Metric::measure_fit`], [`Real::add_fit`]). The
+//! public [`Rope::measured_length`] and [`Rope::excess`] still saturate at
+//! 32768 px.
+//!
 //! [`MagnitudeLut`]: crate::MagnitudeLut
 
 use core::marker::PhantomData;
@@ -661,7 +673,9 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         self.replan();
     }
 
-    /// The rope's length now, in its metric (px).
+    /// The rope's length now, in its metric (px), saturating at 32768 px
+    /// (a longer path, which only ends flung apart reach, is solved right
+    /// all the same: see the module doc).
     #[must_use]
     pub fn measured_length(&self) -> N {
         let mut ops = NoOps;
