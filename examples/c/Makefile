@@ -4,6 +4,7 @@
 #   make -C examples/c bench          # ns a rope-step, C ABI beside the Rust API
 #   make -C examples/c instructions   # the same, in instructions (callgrind)
 # The library is the C build: no std, its own panic handler, panic = "abort",
+# one codegen unit (one copy of each table: several units each keep their own),
 # in its own target directory (target/ffi-c) so it never clobbers the
 # workspace build.
 
@@ -24,7 +25,8 @@ all: $(EXE)
 
 lib:
 	cd $(ROOT) && CARGO_TARGET_DIR=$(TARGET_DIR) $(CARGO) build -p umirope-ffi --release \
-		--features panic-handler --config 'profile.release.panic="abort"'
+		--features panic-handler --config 'profile.release.panic="abort"' \
+		--config profile.release.codegen-units=1
 
 $(EXE): main.c $(INCLUDE)/umirope.h lib
 	$(CC) $(CFLAGS) -I$(INCLUDE) main.c $(LIB) -o $@

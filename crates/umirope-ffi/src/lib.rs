@@ -1162,8 +1162,10 @@ pub unsafe extern "C" fn umirope_step_all(ropes: *mut UmiropeRope, count: usize)
         }
         for i in 0..count {
             let base = ropes.wrapping_add(i).cast::<u8>();
-            // SAFETY: checked just now (the header again: its variant).
-            if let Ok(variant) = unsafe { storage::check_header(base) } {
+            // SAFETY: checked just now (stepping one rope writes no other);
+            // the variant's number is read again, not trusted.
+            let id = unsafe { base.cast::<storage::Header>().read() }.variant;
+            if let Some(variant) = storage::variant(id) {
                 // SAFETY: checked; the caller guarantees exclusive access.
                 unsafe { work_on(Slot { base, variant }, Work::Step) };
             }

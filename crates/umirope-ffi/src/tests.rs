@@ -171,7 +171,7 @@ fn every_variant_from_c_is_the_core_rope_of_that_variant() {
         // to another variant and back: the same bytes (a change of variant
         // re-measures the spring's last length, so before any step)
         let mut w = r_copy(&r);
-        let other = Variant::ALL[(v.id() as usize + 5) % Variant::ALL.len()];
+        let other = Variant::ALL.iter().cycle().nth(v.id() as usize + 5).copied().unwrap();
         unsafe {
             assert_eq!(umirope_set_variant(&mut w, other.id()), S::Ok);
             assert_eq!(umirope_get_variant(&w, &mut id), S::Ok);

@@ -32,7 +32,9 @@
 //!   `const fn` at compile time (the only divisions, marked where they are).
 //! - No input panics: arithmetic saturates (see [`fx`](mod@fx)), constructors and
 //!   mutators validate and return [`Error`], leaving the rope unchanged.
-//! - A [`Rope`] is plain `Copy` data with a stable `Hash`.
+//! - A [`Rope`] is plain `Copy` data with a stable `Hash`, and a stated
+//!   `#[repr(C)]` layout: [`rope::raw`] says which bytes are a rope, and
+//!   [`Rope::is_sound`] checks bytes read back as one.
 //!
 //! # Wrapping
 //!
