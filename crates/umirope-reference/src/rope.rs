@@ -747,12 +747,13 @@ mod tests {
         }
         assert_eq!(lengths, [90.0, 60.0, 50.0, 50.0]);
 
-        // off → on with the core's limits, and len_prev resynced
+        // off → on with the core's limits; len_prev is left alone (a reel
+        // rate changes nothing about the length, as in the core)
         let mut rope = RefRope::new(RefEnd::locked(v(0.0, 0.0)), RefEnd::free(v(0.0, 5.0)), 3.0, RefMetric::Magnitude);
         rope.b.pos = v(0.0, 7.0);
         rope.set_reel_rate(-2.0);
         assert_eq!(rope.reel, Some(RefReel { rate: -2.0, min: LENGTH_MIN, max: LENGTH_MAX }));
-        assert_eq!(rope.len_prev(), 7.0);
+        assert_eq!(rope.len_prev(), 5.0);
         rope.step();
         assert_eq!(rope.length, 1.0);
         rope.step();
