@@ -735,8 +735,12 @@ fn verdict(r: &UmiropeRope) -> UmiropeStatus {
             umirope_get_point(r, 0, &mut p),
         ]
     };
+    // set the length it has (any other may lie outside a reel's limits,
+    // which is a refusal of the value, not of the storage)
     let mut y = r_copy(r);
-    let length = unsafe { umirope_set_length(&mut y, fx!(100).to_bits()) };
+    let mut now = 0;
+    let got = unsafe { umirope_get_length(r, &mut now) };
+    let length = if got == S::Ok { unsafe { umirope_set_length(&mut y, now) } } else { got };
     for s in reads.iter().take(4).chain([&length]) {
         assert_eq!(*s, stepped, "calls disagree about one storage");
     }

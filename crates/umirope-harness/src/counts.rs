@@ -6,17 +6,17 @@
 //! | operation | cycles | why |
 //! |---|---|---|
 //! | 8×8 hardware multiply | 8 | the 5A22's multiplier, wait included |
-//! | 16×16 → 32 multiply ([`Op::MulNarrow`](umirope::Op::MulNarrow)) | 91 | four 8×8 products and their adds |
-//! | 32×16 multiply ([`Op::MulHalf`](umirope::Op::MulHalf)) | 182 | two 16×16 |
-//! | 16.16 × 16.16 multiply ([`Op::MulFull`](umirope::Op::MulFull)) | 364 | four 16×16 |
+//! | 16×16 → 32 multiply ([`Op::MulNarrow`]) | 91 | four 8×8 products and their adds |
+//! | 32×16 multiply ([`Op::MulHalf`]) | 182 | two 16×16 |
+//! | 16.16 × 16.16 multiply ([`Op::MulFull`]) | 364 | four 16×16 |
 //! | 16/8 hardware divide | 16 | the 5A22's divider |
-//! | 32-bit divide ([`Op::Div`](umirope::Op::Div)) | 600 | restoring division, 32 steps of ~18 cycles; the core never emits one |
-//! | 32-bit add/subtract ([`Op::Add`](umirope::Op::Add)) | 7 | two 16-bit adds (3–4 each) |
-//! | 32-bit compare/abs/min/max ([`Op::Cmp`](umirope::Op::Cmp)) | 8 | two 16-bit compares and a branch |
-//! | shift by `k` bits ([`Op::Shift`](umirope::Op::Shift)) | `6·(k/16) + 4·(k mod 16)` | whole words move, then 2 cycles a bit per 16-bit half |
-//! | leading-zero count ([`Op::Clz`](umirope::Op::Clz)) | 40 | a byte table and a word test |
-//! | indexed table load ([`Op::Lookup`](umirope::Op::Lookup)) | 6 | `lda table,x` (5–6) |
-//! | square-root loop ([`Op::SqrtLoop`](umirope::Op::SqrtLoop)) | 1,280 | bit-by-bit, 32 iterations of ~40 cycles on a 64-bit radicand |
+//! | 32-bit divide ([`Op::Div`]) | 600 | restoring division, 32 steps of ~18 cycles; the core never emits one |
+//! | 32-bit add/subtract ([`Op::Add`]) | 7 | two 16-bit adds (3–4 each) |
+//! | 32-bit compare/abs/min/max ([`Op::Cmp`]) | 8 | two 16-bit compares and a branch |
+//! | shift by `k` bits ([`Op::Shift`]) | `6·(k/16) + 4·(k mod 16)` | whole words move, then 2 cycles a bit per 16-bit half |
+//! | leading-zero count ([`Op::Clz`]) | 40 | a byte table and a word test |
+//! | indexed table load ([`Op::Lookup`]) | 6 | `lda table,x` (5–6) |
+//! | square-root loop ([`Op::SqrtLoop`]) | 1,280 | bit-by-bit, 32 iterations of ~40 cycles on a 64-bit radicand |
 //!
 //! A 60 Hz frame is about 59,600 CPU cycles ([`FRAME_CYCLES`]).
 

@@ -46,7 +46,8 @@ fn run<M: umirope::Metric, R: umirope::Recip>(r: &mut Rope<umirope::Fx, M, R, 4>
 pub extern "C" fn umirope_nostd_wrap_check(frames: u32) -> i32 {
     use umirope::wrap::{ArrayScenery, EndCollision, Event, Polyline, Rect, Shapes, Storage, WrapRope};
     static BOXES: [Rect; 1] = [Rect::from_ints(90, 60, 110, 80)];
-    static SLOPE: [Vec2<umirope::Fx>; 3] = [Vec2::from_ints(120, 140), Vec2::from_ints(200, 100), Vec2::from_ints(200, 140)];
+    static SLOPE: [Vec2<umirope::Fx>; 3] =
+        [Vec2::from_ints(120, 140), Vec2::from_ints(200, 100), Vec2::from_ints(200, 140)];
     static POLYGONS: [&[Vec2<umirope::Fx>]; 1] = [&SLOPE];
     static WALL: [Vec2<umirope::Fx>; 3] = [Vec2::from_ints(0, 120), Vec2::from_ints(40, 150), Vec2::from_ints(40, 200)];
     static POLYLINES: [Polyline<'static>; 1] = [Polyline { points: &WALL, closed: false }];

@@ -1,7 +1,7 @@
 //! Simulation backends: what a running rope is to the harness
 //! ([`SimRope`]), what it reads back ([`Snapshot`], [`WrapLog`]), and the
 //! three kinds behind it — the plain core rope (here), the wrapping core
-//! rope ([`wrapping`]) and the f64 reference ([`reference`]).
+//! rope ([`wrapping`]) and the f64 reference ([`reference`](mod@reference)).
 
 pub mod reference;
 pub mod wrapping;

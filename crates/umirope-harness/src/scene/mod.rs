@@ -8,7 +8,7 @@
 //! 1. **Syntax and shape** ([`ron`] into [`Scene`]): malformed RON, an
 //!    unknown or missing field, a value of the wrong type.
 //! 2. **Range** ([`validate`]): every rope is built as a 16.16 core rope
-//!    *and* as an f64 core rope with [`variant::build_all`], so a value is
+//!    *and* as an f64 core rope with [`variant::build_all`](crate::variant::build_all), so a value is
 //!    accepted exactly when the core accepts it (the core's own ranges, not
 //!    a second copy of them here); then the frame count, the reel program's
 //!    rope indices and rates, and the view.

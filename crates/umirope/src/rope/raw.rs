@@ -156,6 +156,11 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         if self.plan != Plan::of(e, &self.a, &self.b, !self.points.is_empty()) {
             return false;
         }
+        // with reeling on, the set length lies in the reel's limits (what
+        // `new`, `set_length` and `set_config` keep)
+        if (e.on & REEL != 0) & !within(self.length, e.reel[1], e.reel[2]) {
+            return false;
+        }
         // Each effect's numbers in the ranges `set_config` takes, and zero
         // where the effect is off.
         let g = N::from_fx(GRAVITY_LIMIT);

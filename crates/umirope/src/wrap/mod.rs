@@ -8,7 +8,7 @@
 //!   the core's `advance` and `constrain`, each end's segment sweeps a
 //!   triangle, corners inside it are wrapped and wrap points the rope
 //!   straightens past are unwrapped — several per frame, at both ends
-//!   ([`rope`](self::rope) has the rule). What happened comes out as
+//!   ([`rope`] has the rule). What happened comes out as
 //!   [`Event`]s through a callback.
 //! - [`SceneryQuery`]: what the layer asks a scenery — corners that may
 //!   lie in a box, whether a path enters a solid, which face it meets. A

@@ -33,7 +33,7 @@
 //!
 //! The scenery is trusted to be the one the wedge was built on when the
 //! fingerprints are equal; a scenery that gives none
-//! ([`SceneryQuery::fingerprint`](super::SceneryQuery::fingerprint)
+//! ([`SceneryQuery::fingerprint`]
 //! returns `None`) is never cached. All-zero bytes are an empty wedge.
 
 use super::orient::P;
