@@ -35,8 +35,8 @@ use glam::DVec2;
 use std::time::Instant;
 
 use umirope::{
-    Config, Fx, IntTable, LinLut, Lut, Magnitude, MagnitudeLin, MagnitudeLut, Manhattan, Metric, Octagonal, Recip,
-    Reel, Rope, Vec2,
+    Config, Fx, LinLut, Lut, Magnitude, MagnitudeLin, MagnitudeLut, Manhattan, Metric, Recip, Reel, Rope, Variant,
+    Vec2, with_variant,
 };
 use umirope_harness::backend::{CAPACITY, build_rope};
 use umirope_harness::num::{F64, SimReal};
@@ -147,22 +147,10 @@ fn variants(c: &mut Criterion, group: &str, s: &Scene) {
     bench_plain(c, group, s);
     bench_reference(c, group, s);
     bench_rope::<F64, Magnitude, Lut<256, 1>>(c, group, "f64 core", s);
-    bench_rope::<Fx, Magnitude, Lut<256, 1>>(c, group, "16.16 magnitude exact sqrt + lut256+1", s);
-    bench_rope::<Fx, Magnitude, IntTable<256>>(c, group, "16.16 magnitude exact sqrt + int-table (source)", s);
-    bench_rope::<Fx, MagnitudeLut<16, 0>, Lut<16, 0>>(c, group, "16.16 rsqrt16+0", s);
-    bench_rope::<Fx, MagnitudeLut<16, 1>, Lut<16, 1>>(c, group, "16.16 rsqrt16+1", s);
-    bench_rope::<Fx, MagnitudeLut<16, 2>, Lut<16, 2>>(c, group, "16.16 rsqrt16+2", s);
-    bench_rope::<Fx, MagnitudeLut<64, 0>, Lut<64, 0>>(c, group, "16.16 rsqrt64+0", s);
-    bench_rope::<Fx, MagnitudeLut<64, 1>, Lut<64, 1>>(c, group, "16.16 rsqrt64+1", s);
-    bench_rope::<Fx, MagnitudeLut<64, 2>, Lut<64, 2>>(c, group, "16.16 rsqrt64+2", s);
-    bench_rope::<Fx, MagnitudeLut<256, 0>, Lut<256, 0>>(c, group, "16.16 rsqrt256+0", s);
-    bench_rope::<Fx, MagnitudeLut<256, 1>, Lut<256, 1>>(c, group, "16.16 rsqrt256+1", s);
-    bench_rope::<Fx, MagnitudeLut<256, 2>, Lut<256, 2>>(c, group, "16.16 rsqrt256+2", s);
-    bench_rope::<Fx, MagnitudeLin<256>, LinLut<256>>(c, group, "16.16 rsqrt256 folded", s);
-    bench_rope::<Fx, Octagonal, Lut<256, 0>>(c, group, "16.16 octagonal + lut256+0", s);
-    bench_rope::<Fx, Manhattan, Lut<256, 0>>(c, group, "16.16 manhattan + lut256+0", s);
-    bench_rope::<Fx, Manhattan, LinLut<256>>(c, group, "16.16 manhattan + lut256 folded", s);
-    bench_rope::<Fx, Manhattan, IntTable<256>>(c, group, "16.16 manhattan + int-table (source)", s);
+    // every row of the core's variant table, by its name
+    for v in Variant::ALL {
+        with_variant!(v, M, R => bench_rope::<Fx, M, R>(c, group, &format!("16.16 {v}"), s));
+    }
     bench_rope::<peer::FixedI16F16, Magnitude, Lut<256, 1>>(c, group, "fixed::I16F16 (its sqrt and /)", s);
 }
 
