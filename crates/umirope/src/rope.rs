@@ -999,30 +999,14 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         }
     }
 
+    /// Moves each free end toward its neighbour by `share` (step 4 of the
+    /// module doc): along its segment `sa`/`sb`, or for Arc along its
+    /// start-of-frame direction. Shared by the full solve and the wide
+    /// one, which differ only in the scale of `share` and the segments.
     #[inline(always)]
-    fn constrain_full(&mut self, fraction: Option<N>) {
-        let arc = self.effects.solve == effects::SOLVE_ARC;
-        if self.a.locked && self.b.locked {
-            return;
-        }
+    fn pull_ends(&mut self, sa: &Seg<N>, sb: Option<&Seg<N>>, share: N, arc: bool) {
         let mut ops = NoOps;
-        let (sa, sb, total) = self.measure();
-        if total >= N::from_fx(Fx::MAX) {
-            return self.solve_wide(fraction);
-        }
-        // excess = len − L; a rope never pushes
-        let excess = total - self.length;
-        if excess <= N::ZERO {
-            return;
-        }
-        let amount = match fraction {
-            Some(f) => excess * f,
-            None => excess,
-        };
-        let both = !self.a.locked && !self.b.locked;
-        let share = if both { amount.shr(1) } else { amount };
-        // the neighbour of B is A itself when there are no points
-        let (db, lb) = match &sb {
+        let (db, lb) = match sb {
             Some(sb) => (sb.d, sb.len),
             None => (-sa.d, sa.len),
         };
@@ -1040,13 +1024,38 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             pull_full(&mut self.a.pos, sa.d, dir, sa.len, inv, share, lo, hi);
         }
         if !self.b.locked {
-            let inv = match &sb {
+            let inv = match sb {
                 Some(sb) => M::inv::<N, R, _>(sb.len, sb.inv, &mut ops),
                 None => M::inv::<N, R, _>(sa.len, sa.inv, &mut ops),
             };
             let dir = arc.then(|| nb - self.b.prev);
             pull_full(&mut self.b.pos, db, dir, lb, inv, share, lo, hi);
         }
+    }
+
+    #[inline(always)]
+    fn constrain_full(&mut self, fraction: Option<N>) {
+        let arc = self.effects.solve == effects::SOLVE_ARC;
+        if self.a.locked && self.b.locked {
+            return;
+        }
+        let (sa, sb, total) = self.measure();
+        if total >= N::from_fx(Fx::MAX) {
+            return self.solve_wide(fraction);
+        }
+        // excess = len − L; a rope never pushes
+        let excess = total - self.length;
+        if excess <= N::ZERO {
+            return;
+        }
+        let amount = match fraction {
+            Some(f) => excess * f,
+            None => excess,
+        };
+        let both = !self.a.locked && !self.b.locked;
+        let share = if both { amount.shr(1) } else { amount };
+        // the neighbour of B is A itself when there are no points
+        self.pull_ends(&sa, sb.as_ref(), share, arc);
     }
 
     /// End segments before anything moves: A's, B's (`None` when there are
@@ -1111,7 +1120,6 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     #[cold]
     #[inline(never)]
     fn solve_wide(&mut self, fraction: Option<N>) {
-        let mut ops = NoOps;
         if self.a.locked && self.b.locked {
             return;
         }
@@ -1127,28 +1135,7 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             None => excess,
         };
         let share = if !self.a.locked && !self.b.locked { amount.shr(1) } else { amount };
-        let (db, lb) = match &sb {
-            Some(sb) => (sb.d, sb.len),
-            None => (-sa.d, sa.len),
-        };
-        let (na, nb) = match (self.points.front(), self.points.back()) {
-            (Some(p0), Some(pn)) => (p0, pn),
-            _ => (self.b.prev, self.a.prev),
-        };
-        let (lo, hi) = (N::from_fx(-POS_LIMIT), N::from_fx(POS_LIMIT));
-        if !self.a.locked {
-            let inv = M::inv::<N, R, _>(sa.len, sa.inv, &mut ops);
-            let dir = arc.then(|| na - self.a.prev);
-            pull_full(&mut self.a.pos, sa.d, dir, sa.len, inv, share, lo, hi);
-        }
-        if !self.b.locked {
-            let inv = match &sb {
-                Some(sb) => M::inv::<N, R, _>(sb.len, sb.inv, &mut ops),
-                None => M::inv::<N, R, _>(sa.len, sa.inv, &mut ops),
-            };
-            let dir = arc.then(|| nb - self.b.prev);
-            pull_full(&mut self.b.pos, db, dir, lb, inv, share, lo, hi);
-        }
+        self.pull_ends(&sa, sb.as_ref(), share, arc);
     }
 
     /// The spring's accelerations on A and B (step 2 of the module doc),
