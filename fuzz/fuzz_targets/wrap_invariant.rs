@@ -12,6 +12,12 @@
 //! collision Stop, Slide or Stick. A refused wrap (a full deque) lets a
 //! rope cross a corner by design: after one, the run goes on and keeps the
 //! bookkeeping checks, not the crossing check.
+//!
+//! Slide slides: the input's first box, alone, with a lure thrown at its
+//! top or left face (whole-pixel or off the grid, from any height and at
+//! any angle, no gravity, a slack line): on every frame it stays on the
+//! face, its motion along the face is exactly its velocity along it, and
+//! across it it rests within 2 ulps of the face.
 #![no_main]
 
 use arbitrary::Arbitrary;
@@ -226,4 +232,75 @@ fuzz_target!(|input: Input| {
     let buffers = Buffers { corners: &mut corners, cells: &mut cells, entries: &mut entries };
     let Ok(array) = ArrayScenery::new(s, buffers, cell_log2) else { return };
     run(&input, &array, rope);
+
+    slide(&input);
 });
+
+/// A lure thrown at one face of a lone box slides along it (module doc).
+fn slide(input: &Input) {
+    let Some(&ShapeIn::Box(x, y, w, h)) = input.shapes.iter().find(|s| matches!(s, ShapeIn::Box(..))) else { return };
+    let Shape::Box { min, max } = shape(ShapeIn::Box(x, y, w, h), i32::from(input.shape_frac)) else { return };
+    // the face: the top (`left` false) or the left side, in (along, across)
+    // coordinates with `across` growing into the box
+    let left = input.bouncy;
+    let swap = |v: Vec2<Fx>| if left { Vec2::new(v.y, v.x) } else { v };
+    let (lo, hi) = (swap(min), swap(max));
+    if hi.x - lo.x < Fx::from_int(2) {
+        return;
+    }
+    // the start: above the face by up to 8 px, over its first half; the
+    // velocity: up to ±4 px/frame along, 1/256 to 4 px/frame in
+    let along = Fx::from_bits(((hi.x - lo.x).to_bits() >> 1).saturating_mul(i32::from(input.bob.0)) >> 8);
+    let start = Vec2::new(lo.x + along, lo.y - Fx::from_bits((i32::from(input.bob.1) + 1) << 11) - Fx::from_bits(i32::from(input.frac.0)));
+    let vel = Vec2::new(Fx::from_bits((i32::from(input.hook.0) - 128) << 11), Fx::from_bits((i32::from(input.hook.1) + 1) << 10));
+    let hook = swap(Vec2::new(start.x - Fx::from_int(300), lo.y - Fx::from_int(300)));
+    let cfg = Config::rigid().with_gravity(Vec2::ZERO);
+    let Ok(core) = FxRope::<32>::new(End::locked(hook), End::free(swap(start)).with_velocity(swap(vel)), Fx::from_int(2000), cfg) else {
+        return;
+    };
+    let Ok(rope) = WrapRope::try_new(core) else { return };
+    let rope: Rope = rope.with_end_collision(Some(EndCollision::Slide));
+    let shapes = [Shape::Box { min, max }];
+    let Ok(parry) = Scenery::new(shapes.to_vec()) else { return };
+    let boxes = [Rect { min, max }];
+    let s = Shapes { boxes: &boxes, polygons: &[], polylines: &[] };
+    let Ok(sizes) = ArrayScenery::sizes(&s, 5) else { return };
+    let mut corners = vec![Corner::default(); sizes.corners];
+    let mut cells = vec![0u32; sizes.cells];
+    let mut entries = vec![0u32; sizes.entries];
+    let buffers = Buffers { corners: &mut corners, cells: &mut cells, entries: &mut entries };
+    let Ok(array) = ArrayScenery::new(s, buffers, 5) else { return };
+    let on_array = slide_run(&array, rope, start, vel, lo, hi, swap);
+    let on_parry = slide_run(&umirope_wrap::Exact(&parry), rope, start, vel, lo, hi, swap);
+    assert_eq!(on_array, on_parry, "both sceneries slide alike");
+}
+
+/// Runs the lure of [`slide`] while it is over the face, checking each
+/// frame; returns the final state.
+fn slide_run(
+    scenery: &impl SceneryQuery,
+    mut rope: Rope,
+    start: Vec2<Fx>,
+    vel: Vec2<Fx>,
+    lo: Vec2<Fx>,
+    hi: Vec2<Fx>,
+    swap: impl Fn(Vec2<Fx>) -> Vec2<Fx>,
+) -> Rope {
+    let ulp2 = Fx::from_bits(2);
+    for k in 1..200i32 {
+        rope.step(scenery, |_| {});
+        let at = swap(rope.rope().b().pos);
+        // where it would be with no box, exactly (no gravity, no friction)
+        let free = start + Vec2::new(Fx::from_bits(vel.x.to_bits() * k), Fx::from_bits(vel.y.to_bits() * k));
+        if free.x <= lo.x || free.x >= hi.x {
+            break; // off the face's end
+        }
+        assert_eq!(at.x, free.x, "frame {k}: the motion along the face is its velocity along it");
+        if free.y < lo.y - ulp2 {
+            assert_eq!(at.y, free.y, "frame {k}: in free flight before the face");
+        } else {
+            assert!(at.y <= lo.y && at.y >= lo.y - ulp2, "frame {k}: on the face, {at:?} (face at {:?})", lo.y);
+        }
+    }
+    rope
+}

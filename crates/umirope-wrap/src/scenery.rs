@@ -514,6 +514,10 @@ impl SceneryQuery for Scenery {
         self.enters_solid(p, p)
     }
 
+    fn crosses_segment(&self, a: P, b: P) -> bool {
+        self.intersects_segment_exact(a, b)
+    }
+
     fn blocks_path(&self, pivot: P, a: P, b: P) -> bool {
         let (lo, hi) = bounds(a, b);
         self.solids_near(lo, hi).any(|(_, s)| match s {
@@ -577,6 +581,9 @@ impl SceneryQuery for Exact<'_> {
     }
     fn blocks_path(&self, pivot: P, a: P, b: P) -> bool {
         self.0.blocks_path(pivot, a, b)
+    }
+    fn crosses_segment(&self, a: P, b: P) -> bool {
+        self.0.crosses_segment(a, b)
     }
     fn face(&self, pivot: P, a: P, b: P) -> Option<Face> {
         self.0.face(pivot, a, b)

@@ -251,3 +251,67 @@ fn the_grid_visits_only_the_corners_near_the_query() {
     })
     .unwrap();
 }
+
+#[test]
+fn regression_fuzz_both_ends_free_on_a_wall() {
+    // the wrap_invariant fuzz finding: a 1 × 64 px box at the origin and a
+    // wall along its top, y = 0 from (112, 0) to (0, 0); both ends free and
+    // bouncy, starting on the wall. The rope falls under the wall onto the
+    // box, wrapping both of its top corners; end A swings up round the
+    // left one and, on frame 8, over the wall: its leg and B's then lie on
+    // opposite sides of the wall and meet at the pivot (1, 0), which is on
+    // it. Unwrapping that pivot joined them in a segment through the wall;
+    // the unwrap is refused instead (module doc of `WrapRope`, "A pivot on
+    // a wall")
+    type R = WrapRope<umirope::Magnitude, umirope::Lut<256, 1>, 32>;
+    let shapes = vec![Shape::rect(0, 0, 1, 64), Shape::polyline(&[(112, 0), (0, 0)], false)];
+    let scenery = Scenery::new(shapes.clone()).unwrap();
+    let cfg = Config::rigid()
+        .with_gravity(Vec2::new(Fx::ZERO, Fx::from_bits(1 << 14)))
+        .with_solve(Solve::Fraction(Fx::from_bits(1 << 14)));
+    let rope = FxRope::<32>::new(End::free(p(0, 0)), End::free(p(8, 0)), fx!(8), cfg).unwrap();
+    let start: R = WrapRope::try_new(rope).unwrap().with_end_collision(Some(EndCollision::Stop));
+    let kick = |r: &mut R, side: Side, x: i32, y: i32| {
+        let end = *r.rope().end(side);
+        let k = Vec2::new(Fx::from_bits(x << 12), Fx::from_bits(y << 12));
+        r.set_end(side, End { prev: end.prev - k, ..end }).unwrap();
+    };
+    let run = |scenery: &dyn Fn(&mut R) -> Vec<Event>| {
+        let mut r = start;
+        for frame in 0..40 {
+            match frame {
+                5 => kick(&mut r, Side::A, -1, -1),
+                6 => kick(&mut r, Side::B, 108, 108),
+                _ => {}
+            }
+            scenery(&mut r);
+            common::check(&Scenery::new(shapes.clone()).unwrap(), &r).unwrap_or_else(|e| panic!("frame {frame}: {e}"));
+            if frame == 8 {
+                let a = r.rope().a().pos;
+                assert!(a.y < Fx::ZERO, "end A is over the wall: {a:?}");
+                assert_eq!(r.rope().points().iter().collect::<Vec<_>>(), [p(1, 0)], "the pivot on the wall holds");
+            }
+        }
+        r
+    };
+    // the parry scenery as it is (its own collision answer), and exactly
+    run(&|r: &mut R| {
+        let mut ev = Vec::new();
+        r.step(&scenery, |e| ev.push(e));
+        ev
+    });
+    let on_parry = run(&|r: &mut R| {
+        let mut ev = Vec::new();
+        r.step(&Exact(&scenery), |e| ev.push(e));
+        ev
+    });
+    common::with_array(&shapes, 4, |array| {
+        let on_array = run(&|r: &mut R| {
+            let mut ev = Vec::new();
+            r.step(array, |e| ev.push(e));
+            ev
+        });
+        assert_eq!(on_array, on_parry, "both sceneries alike");
+    })
+    .unwrap();
+}

@@ -31,6 +31,9 @@ impl<S: SceneryQuery> SceneryQuery for Counting<'_, S> {
     fn blocks_path(&self, pivot: Vec2<Fx>, a: Vec2<Fx>, b: Vec2<Fx>) -> bool {
         self.inner.blocks_path(pivot, a, b)
     }
+    fn crosses_segment(&self, a: Vec2<Fx>, b: Vec2<Fx>) -> bool {
+        self.inner.crosses_segment(a, b)
+    }
     fn face(&self, pivot: Vec2<Fx>, a: Vec2<Fx>, b: Vec2<Fx>) -> Option<Face> {
         self.inner.face(pivot, a, b)
     }

@@ -124,6 +124,9 @@ impl<S: SceneryQuery> SceneryQuery for Uncached<S> {
     fn blocks_path(&self, pivot: Vec2<Fx>, a: Vec2<Fx>, b: Vec2<Fx>) -> bool {
         self.0.blocks_path(pivot, a, b)
     }
+    fn crosses_segment(&self, a: Vec2<Fx>, b: Vec2<Fx>) -> bool {
+        self.0.crosses_segment(a, b)
+    }
     fn face(&self, pivot: Vec2<Fx>, a: Vec2<Fx>, b: Vec2<Fx>) -> Option<Face> {
         self.0.face(pivot, a, b)
     }

@@ -583,6 +583,10 @@ impl SceneryQuery for ArrayScenery<'_> {
         })
     }
 
+    fn crosses_segment(&self, a: P, b: P) -> bool {
+        self.intersects_segment_exact(a, b)
+    }
+
     fn blocks_path(&self, pivot: P, a: P, b: P) -> bool {
         let (lo, hi) = bounds(a, b);
         self.any_shape_in(lo, hi, |s| match self.shape(s) {

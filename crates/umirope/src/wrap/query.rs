@@ -51,6 +51,13 @@ pub trait SceneryQuery {
     /// ([`Wall::blocking_segment`](super::shape::Wall::blocking_segment)).
     fn blocks_path(&self, pivot: P, a: P, b: P) -> bool;
 
+    /// `true` if the segment `[a, b]` meets the open inside of a solid or
+    /// crosses a wall ([`Wall::crosses`](super::shape::Wall::crosses)):
+    /// what no segment of a rope may do. Touching, lying along an edge or
+    /// ending on a wall does not count. The layer asks it only before an
+    /// unwrap (see [`super::WrapRope`], "A pivot on a wall").
+    fn crosses_segment(&self, a: P, b: P) -> bool;
+
     /// The surface a short blocked motion `a → b` (`a` clear) meets: the
     /// entry face of a solid it enters, or the wall segment it lands on or
     /// crosses; of several, the shape with the lowest index.
@@ -92,6 +99,10 @@ impl<S: SceneryQuery + ?Sized> SceneryQuery for &S {
     #[inline]
     fn blocks_path(&self, pivot: P, a: P, b: P) -> bool {
         (**self).blocks_path(pivot, a, b)
+    }
+    #[inline]
+    fn crosses_segment(&self, a: P, b: P) -> bool {
+        (**self).crosses_segment(a, b)
     }
     #[inline]
     fn face(&self, pivot: P, a: P, b: P) -> Option<Face> {

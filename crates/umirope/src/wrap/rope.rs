@@ -61,6 +61,26 @@
 //! B's runs with A where it is now: the segment moves first at one end,
 //! then at the other, which sweeps the same final configuration.
 //!
+//! # A pivot on a wall
+//!
+//! A wrap point can lie on a wall: a box's corner on a wall drawn along
+//! the box's top, say. The rope then meets the wall at its pivot, and a
+//! segment lying exactly along the wall keeps no record of which side of
+//! the wall it lies on. When its end rises off the wall on the side away
+//! from the rope's other leg, the two legs are on opposite sides of the
+//! wall and meet on it; the turn at the pivot reverses, and unwrapping
+//! would join them in one straight segment through the wall, with no
+//! corner for the sweep from the far neighbour to catch. So before an
+//! unwrap the layer asks whether the straightened segment crosses
+//! anything ([`SceneryQuery::crosses_segment`], exact) and, if it does,
+//! whether the sweep that follows the unwrap finds a corner; if it finds
+//! none the unwrap is refused, and the rope keeps its two clear legs until
+//! the end comes back. Elsewhere a straightened segment that crosses a
+//! shape always leaves one of its corners in that sweep (the shape cannot
+//! enter through the rope's clear legs), which is wrapped next as before,
+//! so the rule changes nothing there (found by the `wrap_invariant` fuzz
+//! target; `regression_fuzz_both_ends_free_on_a_wall`).
+//!
 //! # Arc and wrapping
 //!
 //! The core's [`Solve::Arc`] is the SHAKE step of a Verlet integrator:
@@ -628,6 +648,9 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
                 None => unwrap,
                 Some((_, v)) => unwrap && sigma * cross_sign(u, v) >= 0,
             };
+            // a pivot on a wall: the straightened segment must not cross
+            // it with no corner to catch it (module doc, "A pivot on a wall")
+            let pop = pop && !through_pivot(scenery, far, u, new - far, old, new);
             if pop {
                 let w = wrap.unwrap_or_default();
                 let popped = match side {
@@ -730,6 +753,21 @@ fn unwraps(side: Side, u: P, d: P, e: P, sigma: i32, w: Winding) -> bool {
     let from = sigma * cross_sign(d, u);
     let to = sigma * cross_sign(u, e);
     (from > 0 || (from == 0 && sign(d.dot(u)) > 0)) && (to > 0 || straight(e))
+}
+
+/// Whether unwrapping a pivot would join its two legs in a segment
+/// `far → new` through the scenery that the sweep from `far` (start
+/// direction `u`, to `e = new − far`) cannot catch on a corner: the
+/// scenery then enters that sweep's triangle through the pivot itself, a
+/// wrap point lying on a wall (module doc, "A pivot on a wall"). Asked
+/// only on an unwrap. Exact.
+#[cold]
+fn through_pivot<S: SceneryQuery + ?Sized>(scenery: &S, far: P, u: P, e: P, old: P, new: P) -> bool {
+    if !scenery.crosses_segment(far, new) {
+        return false;
+    }
+    let sigma = cross_sign(u, e);
+    sigma == 0 || first_corner(scenery, far, u, e, sigma, old, new).is_none()
 }
 
 /// The first corner the sub-sweep from `p` reaches (module doc), as its id
