@@ -6,6 +6,7 @@
 # - report.md, run-*.json, pareto-*.svg, amplitude.svg: `umirope report`
 # - ops.md: `cargo bench --bench ops` (operations counted by running the code)
 # - instructions.md: `scripts/instructions.sh` (callgrind, load-proof)
+# - wrap-instructions.md: `scripts/wrap-instructions.sh` (callgrind, the wrap bench's cases)
 # - criterion.md: `cargo bench --bench step --bench wrap`, summarised
 #
 # Nothing in docs/ is typed by hand: rerun this and commit what it writes.
@@ -17,6 +18,7 @@ rm -f "$out"/run-*.json
 cargo run --release -- report --out "$out"
 cargo bench --bench ops > "$out/ops.md"
 bash scripts/instructions.sh > "$out/instructions.md"
+bash scripts/wrap-instructions.sh > "$out/wrap-instructions.md"
 cargo bench --bench step --bench wrap -- --warm-up-time 1 --measurement-time 3
 python3 scripts/criterion-summary.py target/criterion > "$out/criterion.md"
 echo "docs-figures: wrote $out"
