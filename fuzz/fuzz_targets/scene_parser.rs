@@ -59,7 +59,8 @@ fn pictures(s: &umirope_harness::spec::Scene, snaps: &[umirope_harness::backend:
     let canvas = render::draw(s, snaps, &[], s.frames);
     let mut png = Vec::new();
     render::encode_png(&mut png, &canvas).expect("a drawn canvas encodes");
-    let mut gif = render::GifStream::new(Vec::new(), canvas.width, canvas.height, 5).expect("a drawn canvas fits a GIF");
+    let mut gif =
+        render::GifStream::new(Vec::new(), canvas.width, canvas.height, 5).expect("a drawn canvas fits a GIF");
     gif.push(&canvas).expect("one frame");
     gif.push(&canvas).expect("two frames");
     assert!(!gif.finish().expect("the trailer").is_empty());

@@ -171,7 +171,8 @@ fn run(input: &Input, scenery: &impl Check, rope: Rope) {
                     let step = Vec2::new(Fx::from_bits(i32::from(x) << 14), Fx::from_bits(i32::from(y) << 14));
                     let to = end.pos + step;
                     let pivot = rope.rope().points().iter().last().unwrap_or(rope.rope().a().pos);
-                    let clear = !scenery.crosses(end.pos, to) && !scenery.blocks_path(pivot, end.pos, to) && to != pivot;
+                    let clear =
+                        !scenery.crosses(end.pos, to) && !scenery.blocks_path(pivot, end.pos, to) && to != pivot;
                     if clear {
                         let _ = rope.set_end(Side::B, End::locked(to));
                     }
@@ -215,13 +216,17 @@ fuzz_target!(|input: Input| {
 
     // the same shapes on the core's array scenery, in its order (boxes,
     // polygons, walls)
-    let boxes: Vec<Rect> =
-        shapes.iter().filter_map(|s| if let Shape::Box { min, max } = s { Some(Rect { min: *min, max: *max }) } else { None }).collect();
+    let boxes: Vec<Rect> = shapes
+        .iter()
+        .filter_map(|s| if let Shape::Box { min, max } = s { Some(Rect { min: *min, max: *max }) } else { None })
+        .collect();
     let polys: Vec<&[Vec2<Fx>]> =
         shapes.iter().filter_map(|s| if let Shape::Convex(p) = s { Some(p.as_slice()) } else { None }).collect();
     let lines: Vec<Polyline<'_>> = shapes
         .iter()
-        .filter_map(|s| if let Shape::Polyline { points, closed } = s { Some(Polyline { points, closed: *closed }) } else { None })
+        .filter_map(|s| {
+            if let Shape::Polyline { points, closed } = s { Some(Polyline { points, closed: *closed }) } else { None }
+        })
         .collect();
     let s = Shapes { boxes: &boxes, polygons: &polys, polylines: &lines };
     let cell_log2 = 5;
@@ -251,11 +256,19 @@ fn slide(input: &Input) {
     // the start: above the face by up to 8 px, over its first half; the
     // velocity: up to ±4 px/frame along, 1/256 to 4 px/frame in
     let along = Fx::from_bits(((hi.x - lo.x).to_bits() >> 1).saturating_mul(i32::from(input.bob.0)) >> 8);
-    let start = Vec2::new(lo.x + along, lo.y - Fx::from_bits((i32::from(input.bob.1) + 1) << 11) - Fx::from_bits(i32::from(input.frac.0)));
-    let vel = Vec2::new(Fx::from_bits((i32::from(input.hook.0) - 128) << 11), Fx::from_bits((i32::from(input.hook.1) + 1) << 10));
+    let start = Vec2::new(
+        lo.x + along,
+        lo.y - Fx::from_bits((i32::from(input.bob.1) + 1) << 11) - Fx::from_bits(i32::from(input.frac.0)),
+    );
+    let vel = Vec2::new(
+        Fx::from_bits((i32::from(input.hook.0) - 128) << 11),
+        Fx::from_bits((i32::from(input.hook.1) + 1) << 10),
+    );
     let hook = swap(Vec2::new(start.x - Fx::from_int(300), lo.y - Fx::from_int(300)));
     let cfg = Config::rigid().with_gravity(Vec2::ZERO);
-    let Ok(core) = FxRope::<32>::new(End::locked(hook), End::free(swap(start)).with_velocity(swap(vel)), Fx::from_int(2000), cfg) else {
+    let Ok(core) =
+        FxRope::<32>::new(End::locked(hook), End::free(swap(start)).with_velocity(swap(vel)), Fx::from_int(2000), cfg)
+    else {
         return;
     };
     let Ok(rope) = WrapRope::try_new(core) else { return };
