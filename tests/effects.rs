@@ -61,3 +61,38 @@ fn nothing_listed_and_nothing_free_costs_nothing() {
     let ops = frame_ops(&scene, 2, &[]);
     assert_eq!(ops, OpCounts::default());
 }
+
+/// The play verbs are opt-in like the effects: a frame after a push counts
+/// exactly what the same frame counts without one (the push lives in the
+/// end's `prev`, which the frame reads anyway), and the push itself is two
+/// subtracts and its range checks — no multiply, no divide. A
+/// pump adds the end segment's measure and inverse and a scaled tangent,
+/// still with no divide.
+#[test]
+fn a_push_costs_the_frame_nothing_and_a_pump_divides_nothing() {
+    use umirope::{Config, End, Lut, Magnitude, Rope, Side, Solve, Vec2};
+    use umirope_harness::num::SimReal;
+    let c = |x: f64| Counted(Fx::from_f64(x).expect("16.16"));
+    let hook = End::locked(Vec2::new(c(160.0), c(20.0)));
+    let lure = End::free(Vec2::new(c(200.0), c(90.0))).with_velocity(Vec2::new(c(1.0), c(0.0)));
+    let cfg = Config::default().with_solve(Solve::Arc).with_gravity(Vec2::new(c(0.0), c(0.28125)));
+    let mut plain = Rope::<Counted<Fx>, Magnitude, Lut<256, 1>, 4>::new(hook, lure, c(80.0), cfg).expect("builds");
+    for _ in 0..10 {
+        plain.step();
+    }
+    let mut pushed = plain;
+    let (r, push) = count(|| pushed.push(Side::B, Vec2::new(c(0.125), c(-0.25))));
+    r.expect("in range");
+    // prev − a (two subtracts); the end's domain check negates its limit
+    // for each coordinate of pos and prev (four more); compares for the
+    // range checks
+    assert_eq!(push, OpCounts { add: 6, cmp: push.cmp, ..OpCounts::default() }, "{push:?}");
+    let frame = count(|| plain.step()).1;
+    let frame_pushed = count(|| pushed.step()).1;
+    assert!(plain.excess() > c(-0.01) && pushed.excess() > c(-0.01), "both taut: the same branches");
+    assert_eq!(frame, frame_pushed);
+    let (r, pump) = count(|| pushed.pump(Side::B, 1, c(0.0625)));
+    r.expect("in range");
+    assert_eq!(pump.div, 0);
+    assert!(pump.muls() > 0, "{pump:?}");
+}

@@ -36,6 +36,14 @@
 //!   `#[repr(C)]` layout: [`rope::raw`] says which bytes are a rope, and
 //!   [`Rope::is_sound`] checks bytes read back as one.
 //!
+//! # Play
+//!
+//! [`play`]: the verbs a game drives a rope with — [`Rope::push`] an end
+//! for one frame, [`Rope::pump`] a swing along its tangent,
+//! [`Rope::release`] an end, [`Rope::throw`] one — and, with the scenery,
+//! [`WrapRope::throw`]: a lure that hooks on where it lands or is pulled
+//! back when the line runs out.
+//!
 //! # Wrapping
 //!
 //! [`wrap`]: the wrap decision (sweep, unwrap rule, exact predicates, the
@@ -72,6 +80,7 @@ pub mod fx;
 pub mod inv;
 pub mod metric;
 pub mod ops;
+pub mod play;
 pub mod points;
 pub mod real;
 pub mod recip;
@@ -88,6 +97,7 @@ pub use fx::Fx;
 pub use inv::FxInv;
 pub use metric::{Magnitude, MagnitudeLin, MagnitudeLut, Manhattan, Metric, Octagonal};
 pub use ops::{NoOps, Op, Ops};
+pub use play::Released;
 pub use points::Points;
 pub use real::Real;
 pub use recip::{IntTable, LinLut, Lut, Recip};

@@ -17,6 +17,8 @@
 //!   grid (the wrap crate's parry scenery is the other one).
 //! - [`EndCollision`]: the optional end-collision effect, exact
 //!   ([`collide`]).
+//! - [`play`]: a thrown end that hooks on where it lands or is pulled
+//!   back when the line runs out, and a line let go of and stowed.
 //! - [`orient`], [`shape`]: the exact predicates, and the per-shape tests
 //!   both sceneries answer with.
 //! - [`wedge`]: the per-end sector known to hold no corner, which lets most
@@ -51,6 +53,7 @@ pub mod array;
 pub mod collide;
 pub mod corner;
 pub mod orient;
+pub mod play;
 pub mod query;
 pub mod rope;
 pub mod shape;
@@ -59,6 +62,7 @@ pub mod wedge;
 pub use array::{ArrayScenery, ArraySceneryError, Buffers, Polyline, Rect, Shapes, Sizes, Storage};
 pub use collide::{Contact, EndCollision};
 pub use corner::{Corner, CornerId};
+pub use play::PlayState;
 pub use query::{Face, SceneryQuery};
 pub use rope::{EVENT_BUDGET, Event, Winding, Wrap, WrapRope, substeps_refused};
 pub use wedge::Wedge;

@@ -179,6 +179,15 @@ pub enum Event {
         /// Where it holds (px).
         at: P,
     },
+    /// A thrown end ([`WrapRope::throw`]) pulled its line taut before it
+    /// hooked on: the line ran out, and the end was pulled back to the hand
+    /// (the line is stowed, the rope limp).
+    PulledBack {
+        /// Which end was thrown.
+        side: Side,
+        /// Where it was when the line ran out (px).
+        at: P,
+    },
     /// The frame did not run: the rope asks for something the wrapping
     /// layer does not do. Today that is substeps ([`substeps_refused`]):
     /// nothing moved.
@@ -247,6 +256,9 @@ pub struct WrapRope<M = Magnitude, R = Lut<256, 1>, const CAP: usize = 16> {
     /// the frame (its pivot then, or the other end's `prev`): set by
     /// [`wrap`](Self::wrap), read by [`constrain`](Self::constrain).
     arc_from: [P; 2],
+    /// A throw in flight, a stowed line ([`super::play`]); all `None` for
+    /// a rope no play verb touched.
+    pub(super) play: super::play::PlayState,
 }
 
 impl<M, R, const CAP: usize> PartialEq for WrapRope<M, R, CAP>
@@ -254,7 +266,11 @@ where
     Rope<Fx, M, R, CAP>: PartialEq,
 {
     fn eq(&self, o: &Self) -> bool {
-        self.rope == o.rope && self.wraps == o.wraps && self.last == o.last && self.collision == o.collision
+        self.rope == o.rope
+            && self.wraps == o.wraps
+            && self.last == o.last
+            && self.collision == o.collision
+            && self.play == o.play
     }
 }
 
@@ -269,6 +285,10 @@ where
         self.wraps.hash(h);
         self.last.hash(h);
         self.collision.hash(h);
+        // a rope no play verb touched hashes as it always did
+        if self.play != super::play::PlayState::default() {
+            self.play.hash(h);
+        }
     }
 }
 
@@ -283,7 +303,15 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         }
         let last = [rope.a().pos, rope.b().pos];
         let arc_from = [arc_pivot(&rope, Side::A), arc_pivot(&rope, Side::B)];
-        Self { rope, wraps, last, collision: None, wedges: [Wedge::EMPTY; 2], arc_from }
+        Self {
+            rope,
+            wraps,
+            last,
+            collision: None,
+            wedges: [Wedge::EMPTY; 2],
+            arc_from,
+            play: super::play::PlayState::default(),
+        }
     }
 
     /// As [`WrapRope::new`], refusing a rope the layer cannot run.
@@ -377,14 +405,17 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         if self.rope.substeps_log2().is_some() {
             return;
         }
+        self.play_rules(on_event);
         let pre = [self.rope.a().pos, self.rope.b().pos];
         if !scenery.is_empty() {
             self.arc_step();
         }
         self.rope.constrain();
-        if self.collision.is_some() && !scenery.is_empty() {
+        if !scenery.is_empty() {
             for side in [Side::A, Side::B] {
-                self.keep_out(scenery, side, pre[side as usize]);
+                if self.collision_of(side).is_some() {
+                    self.keep_out(scenery, side, pre[side as usize]);
+                }
             }
         }
         if !scenery.is_empty() && self.wraps.len() == self.rope.points().len() {
@@ -398,6 +429,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             }
         }
         self.last = [self.rope.a().pos, self.rope.b().pos];
+        self.follow_hand();
     }
 
     /// The `Arc` solve on a frame whose wraps or unwraps moved an end's
@@ -514,7 +546,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         }
         if self.wraps.len() != self.rope.points().len() {
             // points were pushed or popped behind our back: pin them all
-            *self = Self { collision: self.collision, last: self.last, ..Self::new(self.rope) };
+            *self = Self { collision: self.collision, last: self.last, play: self.play, ..Self::new(self.rope) };
         }
         if scenery.is_empty() {
             return;
@@ -532,7 +564,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             let mut legs = [old, end.pos, end.pos];
             let mut n = 2;
             let mut hooked = None;
-            if let Some(mode) = self.collision.filter(|_| !end.locked) {
+            if let Some(mode) = self.collision_of(side).filter(|_| !end.locked) {
                 let pivot = self.pivot(side, other).0;
                 if let Some(hit) = scenery.resolve_end(mode, pivot, old, end) {
                     legs = [old, hit.via, hit.end.pos];
@@ -543,7 +575,9 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
                     }
                 }
             }
-            for k in 1..n {
+            // a stowed line wraps nothing: its ends are together
+            let sweeps = if self.play.stowed.is_some() { 1 } else { n };
+            for k in 1..sweeps {
                 if !self.sweep(scenery, side, legs[k - 1], legs[k], other, on_event) {
                     break;
                 }
