@@ -1,5 +1,6 @@
 //! Bit-exact determinism: a golden hash of the 16.16 trace of every asset
-//! scene, pinned here. Fixed point makes this meaningful: the same inputs
+//! scene, pinned here — a scene's input track included, so a recorded play
+//! session (`play_gap.ron`) is a regression test too. Fixed point makes this meaningful: the same inputs
 //! give the same bits on any machine, in debug and in release (CI runs this
 //! file in both profiles).
 //!
@@ -17,6 +18,9 @@ const GOLDEN: &[(&str, u64)] = &[
     ("lure_throw.ron", 0xcb851cfd6807b95e),
     ("pendulum_small.ron", 0x64ab10c4407f1989),
     ("pendulum_wide.ron", 0x8df5b5b5fe08ea44),
+    // a play session: the scene's input track (throw, reel, pump, release,
+    // throw) replayed; pinned when the input track was added
+    ("play_gap.ron", 0xe0e7dd0c4766c510),
     ("seed_grid.ron", 0x083e904a7d08eaf0),
     ("seed_grid_bouncy.ron", 0x9228da8e08b1f085),
     ("umihara.ron", 0x92f6fe09572d1a2b),

@@ -122,6 +122,7 @@ fn scene(r: RopeSpec, gravity: bool, friction: f64) -> Scene {
         friction,
         substeps: 1,
         reel_program: vec![],
+        input: vec![],
         view: View::default(),
         scenery: vec![],
         ropes: vec![r],

@@ -398,6 +398,7 @@ pub fn event_row(rope: usize, e: &WrapLog) -> String {
         WrapKind::Refused => "refused",
         WrapKind::Budget => "budget",
         WrapKind::Hooked => "hooked",
+        WrapKind::PulledBack => "pulled back",
     };
     let c = |x: f64| if x.is_finite() { x.to_string() } else { String::new() };
     format!("{},{rope},{side},{kind},{},{}", e.frame, c(e.corner[0]), c(e.corner[1]))

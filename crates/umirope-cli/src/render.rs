@@ -820,6 +820,7 @@ mod tests {
             friction: 1.0,
             substeps: 1,
             reel_program: vec![],
+            input: vec![],
             view: View { width: 640, height: 480, columns: 2, origin: [0.0, 0.0], extent: [320.0, 240.0] },
             scenery: vec![],
             ropes: vec![

@@ -5,7 +5,8 @@
 //!
 //! - [`spec`]: the scene format (plain serde data); [`scene`]: loading RON
 //!   with file/line/field errors, validation, quantisation; [`drive`]: a
-//!   scripted end; [`hash`]: the golden hashes' FNV-1a.
+//!   scripted end; [`hash`]: the golden hashes' FNV-1a; [`play`]: a play
+//!   session, keys turned into play verbs and recorded as an input track.
 //! - [`num`]: the core's algorithm run as f64 ([`num::F64`]) and counted
 //!   ([`num::Counted`]); [`counts`]: the counts and their SNES cost.
 //! - [`backend`]: a running rope behind one trait ([`backend::SimRope`]) —
@@ -33,6 +34,7 @@ pub mod error;
 pub mod hash;
 pub mod measure;
 pub mod num;
+pub mod play;
 pub mod scene;
 pub mod sim;
 pub mod spec;

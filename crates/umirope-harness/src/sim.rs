@@ -6,7 +6,8 @@
 //!
 //! State `0` is the scene as written; frame `f` (0-based) is the step from
 //! state `f` to state `f + 1`, and the reel cues whose `frame` is `f` are
-//! applied just before it. A run of `n` frames therefore has `n + 1`
+//! applied just before it, then the input track's entries in force at
+//! `f` (play verbs: [`crate::spec::InputSpec`]). A run of `n` frames therefore has `n + 1`
 //! states, and [`run`] returns all of them: `run(scene, n)[f][i]` is rope
 //! `i` in state `f`.
 //!
@@ -29,13 +30,14 @@ use crate::backend::reference::{ref_scenery, ref_wrap_rope};
 use crate::backend::{SimRope, Snapshot, wrapping};
 use crate::error::BuildError;
 use crate::num::SimReal;
-use crate::spec::{ReelSchedule, Scene};
+use crate::spec::{InputSchedule, InputSpec, ReelSchedule, Scene};
 use crate::variant;
 
 /// A scene running on core ropes.
 pub struct Sim<'s> {
     scene: &'s Scene,
     reel: ReelSchedule,
+    input: InputSchedule,
     ropes: Vec<Box<dyn SimRope>>,
     frame: u32,
 }
@@ -46,7 +48,13 @@ impl<'s> Sim<'s> {
     /// # Errors
     /// The first value the core rejects (none in a loaded scene).
     pub fn new<N: SimReal>(scene: &'s Scene) -> Result<Self, BuildError> {
-        Ok(Self { scene, reel: ReelSchedule::new(scene), ropes: variant::build_all::<N>(scene)?, frame: 0 })
+        Ok(Self {
+            scene,
+            reel: ReelSchedule::new(scene),
+            input: InputSchedule::new(scene),
+            ropes: variant::build_all::<N>(scene)?,
+            frame: 0,
+        })
     }
 
     /// The state number (frames stepped so far).
@@ -61,12 +69,20 @@ impl<'s> Sim<'s> {
         &self.ropes
     }
 
-    /// One frame: this frame's reel cues, then every rope's step.
+    /// The ropes, to change (the viewer's play mode applies its verbs
+    /// through [`apply_input`]).
+    pub fn ropes_mut(&mut self) -> &mut [Box<dyn SimRope>] {
+        &mut self.ropes
+    }
+
+    /// One frame: this frame's reel cues and input, then every rope's step.
     ///
     /// # Errors
     /// A reel rate the core rejects (none in a loaded scene).
     pub fn step(&mut self) -> Result<(), BuildError> {
         apply_reel_program(self.scene, &self.reel, self.frame, &mut self.ropes)?;
+        let input: Vec<&InputSpec> = self.input.at(self.scene, self.frame).collect();
+        apply_input(self.scene, input, &mut self.ropes)?;
         for rope in &mut self.ropes {
             rope.step();
         }
@@ -115,6 +131,29 @@ pub fn apply_reel_program(
         }
     }
     Ok(())
+}
+
+/// Applies input entries (in order) to core ropes; call it before the
+/// frame's step, after the reel program. A verb the core refuses in the
+/// state it finds (a push on a locked end, a pump on a locked end) does
+/// nothing, as a game ignores a button that does not apply; the count of
+/// those is returned.
+///
+/// # Errors
+/// A value the number system cannot hold (none in a loaded scene).
+pub fn apply_input<'a>(
+    scene: &Scene,
+    input: impl IntoIterator<Item = &'a InputSpec>,
+    ropes: &mut [Box<dyn SimRope>],
+) -> Result<u32, BuildError> {
+    let mut refused = 0u32;
+    for e in input {
+        let (Some(rope), Some(spec)) = (ropes.get_mut(e.rope), scene.ropes.get(e.rope)) else { continue };
+        if !rope.play(wrapping::side(e.side), &e.verb, spec.solve)? {
+            refused = refused.saturating_add(1);
+        }
+    }
+    Ok(refused)
 }
 
 /// A scene running on the f64 reference — with the reference's own f64

@@ -34,6 +34,10 @@ pub struct Scene {
     /// Timed changes of the reel rate. Used only with `Effect::Reel`.
     #[serde(default)]
     pub reel_program: Vec<ReelCue>,
+    /// The input track: per-frame play verbs (push, pump, reel, release,
+    /// throw) on the ropes' ends, so that a play session is a replay.
+    #[serde(default)]
+    pub input: Vec<InputSpec>,
     /// Picture size and layout.
     #[serde(default)]
     pub view: View,
@@ -148,6 +152,100 @@ pub struct ReelCue {
     pub rope: Option<usize>,
     /// px/frame, positive pays line out.
     pub rate: f64,
+}
+
+/// One entry of the input track: for `frames` frames from `frame`
+/// (0-based, applied just before each of those frames' steps, after the
+/// reel program), `verb` on end `side` of rope `rope`. Entries of the
+/// same frame apply in file order.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InputSpec {
+    /// The first frame.
+    pub frame: u32,
+    /// How many frames it is held, `[1, 1000000]` (default 1).
+    #[serde(default = "one_frame")]
+    pub frames: u32,
+    /// Which rope (index into `ropes`, default 0).
+    #[serde(default)]
+    pub rope: usize,
+    /// Which end acts (default B: the player); for `Throw`, the end thrown.
+    #[serde(default = "side_b")]
+    pub side: SideSpec,
+    /// What it does.
+    pub verb: VerbSpec,
+}
+
+fn one_frame() -> u32 {
+    1
+}
+
+fn side_b() -> SideSpec {
+    SideSpec::B
+}
+
+/// A play verb ([`umirope::play`]).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum VerbSpec {
+    /// An acceleration on the end for the frame, px/frame², each in
+    /// `[-64, 64]`.
+    Push([f64; 2]),
+    /// A push along the rope's tangent at the end: `input` −1, 0 or 1
+    /// (+1: counter-clockwise on screen about its neighbour), `strength`
+    /// in `[0, 32]` px/frame².
+    Pump {
+        /// −1, 0 or 1.
+        input: i8,
+        /// px/frame².
+        strength: f64,
+    },
+    /// Set the rope's reel rate, px/frame in `[-256, 256]` (+ pays out).
+    Reel(f64),
+    /// The rope lets go of the end: it flies on with its velocity.
+    Release,
+    /// Throw the end from the other one at `vel` px/frame (each in
+    /// `[-256, 256]`) on a line of set length `length` px, `(0, 32767]`,
+    /// with the rope's `solve`; in a scene that wraps it hooks on where it
+    /// lands or is pulled back when the line runs out.
+    Throw {
+        /// px/frame.
+        vel: [f64; 2],
+        /// px.
+        length: f64,
+    },
+}
+
+/// A scene's input track expanded once into `(frame, entry index)` pairs,
+/// sorted by frame (file order kept within a frame): a frame's verbs are
+/// found by a binary search.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct InputSchedule {
+    order: Vec<(u32, usize)>,
+}
+
+impl InputSchedule {
+    /// The schedule of `scene`'s input track (at most
+    /// [`crate::scene::MAX_INPUT_FRAMES`] entries once each is expanded to
+    /// the frames it is held: a loaded scene is within that).
+    #[must_use]
+    pub fn new(scene: &Scene) -> Self {
+        let mut order = Vec::new();
+        let mut budget = crate::scene::MAX_INPUT_FRAMES;
+        for (k, e) in scene.input.iter().enumerate() {
+            let n = e.frames.min(budget);
+            budget -= n;
+            order.extend((0..n).map(|j| (e.frame.saturating_add(j), k)));
+        }
+        order.sort_by_key(|&(f, k)| (f, k));
+        Self { order }
+    }
+
+    /// The entries in force before frame `frame`, in file order.
+    pub fn at<'a>(&'a self, scene: &'a Scene, frame: u32) -> impl Iterator<Item = &'a InputSpec> + 'a {
+        let start = self.order.partition_point(|&(f, _)| f < frame);
+        let end = self.order.partition_point(|&(f, _)| f <= frame);
+        self.order[start..end].iter().filter_map(move |&(_, k)| scene.input.get(k))
+    }
 }
 
 /// The picture: world rectangle shown and grid layout.

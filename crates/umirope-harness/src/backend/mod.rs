@@ -11,7 +11,7 @@ use umirope::{Config, End, Metric, Recip, Reel, Rope, Side, Solve, Vec2};
 use crate::error::BuildError;
 use crate::hash::Fnv;
 use crate::num::SimReal;
-use crate::spec::{Effect, EndSpec, Scene, SolveSpec};
+use crate::spec::{Effect, EndSpec, Scene, SolveSpec, VerbSpec};
 
 /// Points a harness rope can hold between its ends.
 pub const CAPACITY: usize = 64;
@@ -53,6 +53,9 @@ pub enum WrapKind {
     /// A free end hit a surface and locked there (end collision `Stick`);
     /// the "corner" is where it holds.
     Hooked,
+    /// A thrown end's line ran out before it hooked on, and it was pulled
+    /// back to the hand; the "corner" is where it was.
+    PulledBack,
 }
 
 /// One wrap event of a run.
@@ -91,6 +94,45 @@ pub trait SimRope {
     fn wrap_log(&self) -> &[WrapLog] {
         &[]
     }
+    /// A play verb on end `side` ([`VerbSpec`]; a throw turns on `solve`,
+    /// the rope's). `Ok(false)`: the core refused it in the state it found
+    /// (a push on a locked end) and nothing changed.
+    ///
+    /// # Errors
+    /// A value outside the number system's domain (none in a loaded scene).
+    fn play(&mut self, side: Side, verb: &VerbSpec, solve: SolveSpec) -> Result<bool, BuildError>;
+    /// The end's velocity now, `pos − prev` (px/frame).
+    fn velocity(&self, side: Side) -> [f64; 2];
+    /// `true` if the rope has no length solve (released, or a throw pulled
+    /// back): its line is not drawn taut.
+    fn is_limp(&self) -> bool;
+}
+
+/// The core rope's verbs for [`SimRope::play`].
+fn play_rope<N: SimReal, M: Metric, R: Recip, const CAP: usize>(
+    r: &mut Rope<N, M, R, CAP>,
+    side: Side,
+    verb: &VerbSpec,
+    solve: SolveSpec,
+) -> Result<bool, BuildError> {
+    let done = match *verb {
+        VerbSpec::Push(a) => r.push(side, vec(a, "input.verb.Push")?),
+        VerbSpec::Pump { input, strength } => {
+            r.pump(side, input, num(strength, || "input.verb.Pump.strength".into())?).map(|_| ())
+        }
+        VerbSpec::Reel(rate) => r.set_reel_rate(num(rate, || "input.verb.Reel".into())?),
+        VerbSpec::Release => {
+            r.release(side);
+            Ok(())
+        }
+        VerbSpec::Throw { vel, length } => r.throw(
+            side,
+            vec(vel, "input.verb.Throw.vel")?,
+            positive(length, "(0, 32767] px", || "input.verb.Throw.length".into())?,
+            self::solve(solve, "solve")?,
+        ),
+    };
+    Ok(done.is_ok())
 }
 
 fn num<N: SimReal>(x: f64, field: impl FnOnce() -> String) -> Result<N, BuildError> {
@@ -243,6 +285,15 @@ impl<N: SimReal, M: Metric, R: Recip> SimRope for Rope<N, M, R, CAPACITY> {
             measured_bits: measured.bits(),
             points: self.points().iter().map(pair).collect(),
         }
+    }
+    fn play(&mut self, side: Side, verb: &VerbSpec, solve: SolveSpec) -> Result<bool, BuildError> {
+        play_rope(self, side, verb, solve)
+    }
+    fn velocity(&self, side: Side) -> [f64; 2] {
+        pair(self.end(side).velocity())
+    }
+    fn is_limp(&self) -> bool {
+        Rope::is_limp(self)
     }
     fn state_hash(&self) -> u64 {
         // FNV-1a over the exact state as read back: stable across runs,

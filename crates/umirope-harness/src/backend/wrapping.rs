@@ -29,7 +29,7 @@ use crate::num::SimReal;
 use super::{CAPACITY, SimRope, Snapshot, WrapKind, WrapLog};
 use crate::drive::Drive;
 use crate::error::BuildError;
-use crate::spec::{CollisionSpec, Effect, Scene, ShapeSpec, SideSpec};
+use crate::spec::{CollisionSpec, Effect, Scene, ShapeSpec, SideSpec, SolveSpec, VerbSpec};
 
 /// `true` if `scene` wraps: it lists [`Effect::Wrap`] and has scenery.
 #[must_use]
@@ -273,6 +273,7 @@ impl<M: Metric, R: Recip> WrapSim<M, R> {
             Event::Refused { side, corner, .. } => (side, WrapKind::Refused, at(corner)),
             Event::Budget { side } => (side, WrapKind::Budget, [f64::NAN; 2]),
             Event::Hooked { side, at } => (side, WrapKind::Hooked, [at.x.to_f64(), at.y.to_f64()]),
+            Event::PulledBack { side, at } => (side, WrapKind::PulledBack, [at.x.to_f64(), at.y.to_f64()]),
             _ => return,
         };
         log.push(WrapLog { frame, side, kind, corner });
@@ -308,5 +309,33 @@ impl<M: Metric, R: Recip> SimRope for WrapSim<M, R> {
     }
     fn wrap_log(&self) -> &[WrapLog] {
         &self.log
+    }
+    /// The wrap layer's verbs: a release stows the line at the released
+    /// end, a throw hooks on or is pulled back ([`umirope::wrap::play`]).
+    fn play(&mut self, side: Side, verb: &VerbSpec, solve: SolveSpec) -> Result<bool, BuildError> {
+        let done = match *verb {
+            VerbSpec::Release => {
+                self.rope.release(side);
+                Ok(())
+            }
+            VerbSpec::Throw { vel, length } => {
+                let v = point(vel, "input.verb.Throw.vel")?;
+                let l = Fx::from_f64(length).ok_or_else(|| BuildError {
+                    field: "input.verb.Throw.length".into(),
+                    allowed: "(0, 32767] px".into(),
+                })?;
+                self.rope.throw(side, v, l, super::solve::<Fx>(solve, "solve")?)
+            }
+            VerbSpec::Push(_) | VerbSpec::Pump { .. } | VerbSpec::Reel(_) => {
+                return SimRope::play(self.rope.rope_mut(), side, verb, solve);
+            }
+        };
+        Ok(done.is_ok())
+    }
+    fn velocity(&self, side: Side) -> [f64; 2] {
+        SimRope::velocity(self.rope.rope(), side)
+    }
+    fn is_limp(&self) -> bool {
+        self.rope.rope().is_limp()
     }
 }

@@ -107,8 +107,16 @@ pub struct Comparison {
 /// references, and measures the differences (see the module doc).
 ///
 /// # Errors
-/// The first value the core rejects (none in a loaded scene).
+/// The first value the core rejects (none in a loaded scene); a scene with
+/// an input track (the f64 reference has no play verbs, so the two would
+/// part at the first one).
 pub fn compare<N: SimReal>(scene: &Scene, frames: u32) -> Result<Comparison, BuildError> {
+    if !scene.input.is_empty() {
+        return Err(BuildError {
+            field: "input".into(),
+            allowed: "no input track: the f64 reference does not play (run the scene with `umirope run`)".into(),
+        });
+    }
     let q = quantised(scene);
     let mut core = Sim::new::<N>(scene)?;
     let mut exact = RefSim::new(scene);

@@ -37,7 +37,9 @@ mod validate;
 
 use locate::{Walk, line_col, offset_of};
 pub use quantise::{quantise_shape, quantised};
-pub use validate::{MAX_CUES, MAX_ROPES, MAX_SHAPES, MAX_VERTICES, MAX_WAYPOINTS, validate};
+pub use validate::{
+    MAX_CUES, MAX_INPUT_FRAMES, MAX_INPUTS, MAX_ROPES, MAX_SHAPES, MAX_VERTICES, MAX_WAYPOINTS, validate,
+};
 
 /// The most frames a scene (or `--frames`) may ask for.
 pub const MAX_FRAMES: u32 = 1_000_000;
@@ -585,8 +587,74 @@ mod tests {
         assert!(allowed.contains("32767"), "{e}");
     }
 
+    /// `OK` with an input track.
+    fn with_input(track: &str) -> String {
+        OK.replace("reel_program:", &format!("input: [{track}], reel_program:"))
+    }
+
+    #[test]
+    fn an_input_track_parses_with_its_defaults() {
+        let s = parse(
+            p(),
+            &with_input(
+                "(frame: 3, verb: Push((0.5, -1.0))), (frame: 4, frames: 10, rope: 0, side: A, \
+                 verb: Pump(input: -1, strength: 0.0625)), (frame: 5, verb: Reel(-8.0)), (frame: 6, verb: Release), \
+                 (frame: 7, side: A, verb: Throw(vel: (3.0, -9.0), length: 60.0))",
+            ),
+        )
+        .unwrap();
+        assert_eq!(s.input.len(), 5);
+        assert_eq!((s.input[0].frames, s.input[0].rope, s.input[0].side), (1, 0, crate::spec::SideSpec::B));
+        assert_eq!(s.input[1].verb, crate::spec::VerbSpec::Pump { input: -1, strength: 0.0625 });
+        // the schedule holds each entry on every frame it is held, in file order
+        let sched = crate::spec::InputSchedule::new(&s);
+        let at = |f| sched.at(&s, f).map(|e| e.frame).collect::<Vec<_>>();
+        assert_eq!((at(3), at(5), at(13), at(14)), (vec![3], vec![4, 5], vec![4], vec![]));
+    }
+
+    #[test]
+    fn input_values_are_named_with_their_range() {
+        let cases = [
+            ("(frame: 1, rope: 1, verb: Release)", "input[0].rope", "0..=0"),
+            ("(frame: 1, frames: 0, verb: Release)", "input[0].frames", "[1, 1000000]"),
+            ("(frame: 1000000, verb: Release)", "input[0].frame", "[0, 1000000)"),
+            ("(frame: 1, verb: Push((65.0, 0.0)))", "input[0].verb.Push[0]", "[-64, 64]"),
+            ("(frame: 1, verb: Pump(input: 2, strength: 0.1))", "input[0].verb.Pump.input", "-1, 0 or 1"),
+            ("(frame: 1, verb: Pump(input: 1, strength: 33.0))", "input[0].verb.Pump.strength", "[0, 32]"),
+            ("(frame: 1, verb: Reel(300.0))", "input[0].verb.Reel", "[-256, 256]"),
+            ("(frame: 1, verb: Throw(vel: (0.0, -300.0), length: 50.0))", "input[0].verb.Throw.vel[1]", "[-256, 256]"),
+            ("(frame: 1, verb: Throw(vel: (0.0, -3.0), length: 90.0))", "input[0].verb.Throw.length", "[10, 80]"),
+            ("(frame: 1, verb: Release), (frame: 2, verb: Push((0.0, 1e400)))", "input[1].verb.Push[1]", "[-64, 64]"),
+        ];
+        for (track, field, allowed) in cases {
+            let e = parse(p(), &with_input(track)).unwrap_err();
+            let SceneError::OutOfRange { field: f, allowed: a, .. } = &e else { panic!("{track}: {e:?}") };
+            assert_eq!(f, field, "{e}");
+            assert!(a.contains(allowed), "{e}");
+        }
+        // a verb that needs an effect the scene does not list
+        let no_reel = with_input("(frame: 1, verb: Reel(1.0))").replace("Constraint, Reel]", "Constraint]");
+        let e = parse(p(), &no_reel).unwrap_err();
+        assert!(e.to_string().contains("Reel in `effects`"), "{e}");
+        let no_solve =
+            with_input("(frame: 1, verb: Throw(vel: (1.0, 1.0), length: 50.0))").replace("Constraint, Reel]", "Reel]");
+        let e = parse(p(), &no_solve).unwrap_err();
+        assert!(e.to_string().contains("Constraint"), "{e}");
+        // an unknown verb is a syntax error naming the field
+        let e = parse(p(), &with_input("(frame: 1, verb: Jump)")).unwrap_err();
+        assert!(e.to_string().contains("input"), "{e}");
+    }
+
     #[test]
     fn counts_past_the_limits_are_refused_naming_the_limit() {
+        let entry = "(frame: 1, verb: Release), ";
+        let e = parse(p(), &with_input(&entry.repeat(MAX_INPUTS + 1))).unwrap_err();
+        assert_eq!(e.field(), Some("input"), "{e}");
+        assert!(e.to_string().contains(&format!("at most {MAX_INPUTS}")), "{e}");
+        let held = format!("(frame: 1, frames: {MAX_FRAMES}, verb: Release), (frame: 2, verb: Release)");
+        let e = parse(p(), &with_input(&held)).unwrap_err();
+        assert_eq!(e.field(), Some("input"), "{e}");
+        assert!(e.to_string().contains(&format!("{MAX_INPUT_FRAMES} frames held")), "{e}");
         let cue = "(frame: 1, rate: 0.5), ";
         let src = OK.replace("reel_program: [", &format!("reel_program: [{}", cue.repeat(MAX_CUES)));
         let e = parse(p(), &src).unwrap_err();

@@ -6,7 +6,7 @@ use super::{MAX_FRAMES, MAX_PICTURE};
 use crate::backend::wrapping;
 use crate::error::BuildError;
 use crate::num::F64;
-use crate::spec::{Scene, ShapeSpec};
+use crate::spec::{Effect, Scene, ShapeSpec, VerbSpec};
 use crate::variant;
 
 /// The most ropes a scene may have.
@@ -19,6 +19,11 @@ pub const MAX_VERTICES: usize = 65_536;
 pub const MAX_CUES: usize = 65_536;
 /// The most waypoints of one drive.
 pub const MAX_WAYPOINTS: usize = 4_096;
+/// The most entries of the input track.
+pub const MAX_INPUTS: usize = 65_536;
+/// The most frames the input track's entries are held, all together (a
+/// long play session is a million frames: over four and a half hours).
+pub const MAX_INPUT_FRAMES: u32 = 1_000_000;
 
 /// Checks the counts a scene may hold (so that a level loads in well under
 /// a second, and a hostile file cannot ask for unbounded work).
@@ -46,6 +51,16 @@ fn validate_counts(scene: &Scene) -> Result<(), BuildError> {
     }
     if scene.reel_program.len() > MAX_CUES {
         return over("reel_program".into(), MAX_CUES, scene.reel_program.len());
+    }
+    if scene.input.len() > MAX_INPUTS {
+        return over("input".into(), MAX_INPUTS, scene.input.len());
+    }
+    let held: u64 = scene.input.iter().map(|e| u64::from(e.frames)).sum();
+    if held > u64::from(MAX_INPUT_FRAMES) {
+        return Err(BuildError {
+            field: "input".into(),
+            allowed: format!("at most {MAX_INPUT_FRAMES} frames held, all entries together (the track holds {held})"),
+        });
     }
     for (i, r) in scene.ropes.iter().enumerate() {
         if let Some(d) = &r.drive
@@ -106,7 +121,78 @@ pub fn validate(scene: &Scene) -> Result<(), BuildError> {
             }
         }
     }
+    validate_input(scene)?;
     validate_view(scene)
+}
+
+/// Checks every entry of the input track: its frames, its rope, and its
+/// verb's values against the core's ranges ([`umirope::play`]). Whether a
+/// verb applies in the state it finds (a push on a locked end) is the
+/// run's to say: there it does nothing.
+fn validate_input(scene: &Scene) -> Result<(), BuildError> {
+    let n = scene.ropes.len();
+    for (k, e) in scene.input.iter().enumerate() {
+        let f = format!("input[{k}]");
+        let bad = |field: &str, allowed: String| Err(BuildError { field: format!("{f}.{field}"), allowed });
+        if e.frame >= MAX_FRAMES {
+            return bad("frame", format!("[0, {MAX_FRAMES})"));
+        }
+        if !(1..=MAX_FRAMES).contains(&e.frames) {
+            return bad("frames", format!("[1, {MAX_FRAMES}]"));
+        }
+        if e.rope >= n {
+            return bad("rope", format!("a rope index 0..={}", n - 1));
+        }
+        let within = |x: f64, lim: f64| x.is_finite() && (-lim..=lim).contains(&x);
+        match e.verb {
+            VerbSpec::Push(a) => {
+                for (c, x) in a.iter().enumerate() {
+                    if !within(*x, 64.0) {
+                        return bad(&format!("verb.Push[{c}]"), "[-64, 64] px/frame²".into());
+                    }
+                }
+            }
+            VerbSpec::Pump { input, strength } => {
+                if !(-1..=1).contains(&input) {
+                    return bad("verb.Pump.input", "-1, 0 or 1".into());
+                }
+                if !(strength.is_finite() && (0.0..=32.0).contains(&strength)) {
+                    return bad("verb.Pump.strength", "[0, 32] px/frame²".into());
+                }
+            }
+            VerbSpec::Reel(rate) => {
+                if !within(rate, 256.0) {
+                    return bad("verb.Reel", "[-256, 256] px/frame".into());
+                }
+                if !scene.effects.contains(&Effect::Reel) {
+                    return bad("verb.Reel", "a scene that lists Reel in `effects`".into());
+                }
+            }
+            VerbSpec::Release => {}
+            VerbSpec::Throw { vel, length } => {
+                for (c, x) in vel.iter().enumerate() {
+                    if !within(*x, 256.0) {
+                        return bad(&format!("verb.Throw.vel[{c}]"), "[-256, 256] px/frame".into());
+                    }
+                }
+                let reel = scene.ropes[e.rope].reel.filter(|_| scene.effects.contains(&Effect::Reel));
+                let (lo, hi) = reel.map_or((0.0, 32767.0), |r| (r.min, r.max));
+                if !(length.is_finite() && length > 0.0 && lo <= length && length <= hi) {
+                    return bad("verb.Throw.length", format!("(0, 32767] px, within the rope's reel [{lo}, {hi}]"));
+                }
+                if crate::num::fx_from_f64(length) == Some(umirope::Fx::ZERO) {
+                    return bad("verb.Throw.length", "(0, 32767] px; it rounds to 0 in 16.16".into());
+                }
+                if !scene.effects.contains(&Effect::Constraint) {
+                    return bad(
+                        "verb",
+                        "Throw in a scene that lists Constraint in `effects` (the line's solve)".into(),
+                    );
+                }
+            }
+        }
+    }
+    Ok(())
 }
 
 fn validate_view(scene: &Scene) -> Result<(), BuildError> {

@@ -17,6 +17,9 @@
 //!   (within the reel's limits), so the rope is taut from the frame it
 //!   hooks. A thrown end still free on a line that has gone taut
 //!   (`measured > L`) missed: [`Event::PulledBack`], and the line is stowed.
+//!   The miss is checked again after the solve, so that a spring line
+//!   that went taut during the frame is stowed before its tension pulls
+//!   the thrower on the next.
 //!
 //! # A stowed line
 //!

@@ -429,6 +429,9 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             }
         }
         self.last = [self.rope.a().pos, self.rope.b().pos];
+        // a line that went taut in the solve's frame is a miss before the
+        // next frame's spring can pull the thrower
+        self.play_rules(on_event);
         self.follow_hand();
     }
 
