@@ -3,13 +3,16 @@
 //! The `umirope` command over the harness: [`cli`] (argument parsing and
 //! the subcommands `run`, `compare`, `report`, `view`), [`report`] (the
 //! accuracy / ops / time report as JSON, Markdown and plots), [`render`]
-//! (PNG and GIF pictures of a run) and [`viewer`] (the desktop viewer).
+//! (PNG and GIF pictures of a run), [`viewer`] (the desktop viewer) and
+//! [`play`] (its play mode, `view --play`).
 //! Everything it shows is computed by `umirope-harness`; nothing here
 //! simulates.
 
 pub mod cli;
 pub mod error;
 pub mod output;
+#[cfg(feature = "viewer")]
+pub mod play;
 pub mod render;
 pub mod report;
 #[cfg(feature = "viewer")]

@@ -636,6 +636,13 @@ pub struct ViewArgs {
     /// Quit by itself after this many frames (for scripts).
     #[arg(long, value_name = "FRAMES")]
     pub quit_after: Option<u32>,
+    /// Play mode: rope 0's end B is the player (default scene:
+    /// assets/scenes/play_gap.ron); see docs/PLAY.md.
+    #[arg(long)]
+    pub play: bool,
+    /// Pause by itself at this frame (for screenshots).
+    #[arg(long, value_name = "FRAME")]
+    pub pause_at: Option<u32>,
 }
 
 /// Runs `umirope view`: opens the window and loops until ESC, the window is
@@ -653,6 +660,10 @@ pub fn main(args: &ViewArgs, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
 
 fn run(args: &ViewArgs, out: &mut dyn Write) -> Result<(), String> {
     use minifb::{Key, KeyRepeat, MouseButton, MouseMode, Window, WindowOptions};
+
+    if args.play {
+        return crate::play::run(args.scene.as_deref(), args.paused, args.pause_at, args.quit_after, out);
+    }
 
     let path = args.scene.clone().unwrap_or_else(|| scene::scenes_dir().join("seed_grid.ron"));
     let s = scene::load(&path).map_err(|e| e.to_string())?;
@@ -694,6 +705,9 @@ fn run(args: &ViewArgs, out: &mut dyn Write) -> Result<(), String> {
             v.tick();
             due += STEP;
             steps += 1;
+            if args.pause_at.is_some_and(|n| v.frame() >= n) {
+                v.paused = true;
+            }
         }
         if Instant::now() >= due {
             due = Instant::now() + STEP; // too far behind: drop time, not frames

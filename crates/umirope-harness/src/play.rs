@@ -253,8 +253,25 @@ impl PlaySession {
     /// # Errors
     /// A value the core rejects (none from keys).
     pub fn step(&mut self, keys: &Keys) -> Result<(), BuildError> {
-        let mut verbs = self.verbs(keys);
+        let verbs = self.verbs(keys);
+        self.step_verbs(verbs)
+    }
+
+    /// One frame with these verbs (each taken as this frame's, whatever
+    /// `frame` it says), recorded: how a recorded track is played back
+    /// ([`PlaySession::step`] is this with the keys' verbs).
+    ///
+    /// # Errors
+    /// A value the core rejects (none from keys or a loaded scene).
+    pub fn step_verbs(&mut self, verbs: Vec<InputSpec>) -> Result<(), BuildError> {
+        let mut verbs = verbs;
         verbs.truncate(MAX_INPUTS.saturating_sub(self.track.len()));
+        for v in &mut verbs {
+            (v.frame, v.frames) = (self.frame, 1);
+            if let (0, VerbSpec::Reel(rate)) = (v.rope, v.verb) {
+                self.reel = rate;
+            }
+        }
         sim::apply_reel_program(&self.scene, &self.reel_schedule, self.frame, &mut self.ropes)?;
         sim::apply_input(&self.scene, &verbs, &mut self.ropes)?;
         self.track.extend(verbs);

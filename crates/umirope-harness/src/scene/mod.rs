@@ -293,6 +293,15 @@ fn scene_field(e: BuildError) -> BuildError {
     }
 }
 
+/// `scene` as RON text that [`parse`] reads back as the same scene (a
+/// recorded play session written out, say).
+///
+/// # Errors
+/// The serializer's, which a scene of plain numbers does not give.
+pub fn to_ron(scene: &Scene) -> Result<String, ron::Error> {
+    ron::ser::to_string_pretty(scene, ron::ser::PrettyConfig::default())
+}
+
 /// `text` as it can go to a terminal or into a table: control characters
 /// (newlines, escapes, tabs) written as Rust escapes, everything else as it is.
 #[must_use]
