@@ -10,6 +10,13 @@
 # is a paused frame of the labelled 2×2 grid with the status strip saying
 # PAUSED. ESC then closes the viewer, which must exit with status 0.
 #
+# With VIEW_ARGS set, those arguments go to `umirope view` and no keys are
+# sent: the viewer is left to run until it pauses itself (`--pause-at N`),
+# and the window is saved after PAUSE_WAIT seconds (default 6), e.g. the
+# play mode's swing:
+#
+#   VIEW_ARGS="--play --pause-at 170" scripts/viewer-screenshot.sh docs/play.png assets/scenes/play_gap.ron
+#
 # Needs Xvfb, xdotool and ImageMagick's `import`; when run as root with
 # apt-get available and they are missing, it installs them
 # (xvfb xdotool imagemagick). Exits 0 with the PNG written, non-zero if the
@@ -55,7 +62,9 @@ Xvfb "$DISPLAY" -screen 0 1024x768x24 -nolisten tcp >/dev/null 2>&1 &
 xvfb_pid=$!
 for _ in $(seq 50); do xdpyinfo >/dev/null 2>&1 && break; xdotool getmouselocation >/dev/null 2>&1 && break; sleep 0.1; done
 
-if [ -n "$scene" ]; then "$bin" view "$scene" & else "$bin" view & fi
+view_args=()
+if [ -n "${VIEW_ARGS:-}" ]; then read -r -a view_args <<<"$VIEW_ARGS"; fi
+if [ -n "$scene" ]; then "$bin" view "${view_args[@]}" "$scene" & else "$bin" view "${view_args[@]}" & fi
 viewer_pid=$!
 
 wid=""
@@ -68,13 +77,17 @@ done
 [ -n "$wid" ] || { echo "viewer-screenshot: no viewer window appeared" >&2; exit 1; }
 
 xdotool windowfocus --sync "$wid" 2>/dev/null || true
-sleep 1.5 # about 90 frames at 60 Hz: the ropes have snapped taut and swing
 key() { xdotool key --clearmodifiers "$@"; sleep 0.15; }
-for _ in $(seq 18); do key m; done
-key b; key b
-key space
-key period
-sleep 0.5
+if [ -n "${VIEW_ARGS:-}" ]; then
+  sleep "${PAUSE_WAIT:-6}"
+else
+  sleep 1.5 # about 90 frames at 60 Hz: the ropes have snapped taut and swing
+  for _ in $(seq 18); do key m; done
+  key b; key b
+  key space
+  key period
+  sleep 0.5
+fi
 
 mkdir -p "$(dirname "$out")"
 /usr/bin/import -display "$DISPLAY" -window "$wid" "$out"

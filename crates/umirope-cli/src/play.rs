@@ -171,13 +171,10 @@ impl PlayViewer {
         } else {
             "demo"
         };
+        // the frame is in the picture's top right corner
         format!(
-            "frame {}  {mode}  line {:.1} px  stretch {:+.2} px  speed {:.2} px/f  wraps {}  {state}",
-            self.session.frame(),
-            s.length,
-            s.stretch,
-            s.speed,
-            s.wraps
+            "{mode}  line {:.1} px  stretch {:+.2} px  speed {:.2} px/f  wraps {}  {state}",
+            s.length, s.stretch, s.speed, s.wraps
         )
     }
 
