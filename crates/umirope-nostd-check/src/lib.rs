@@ -1,6 +1,6 @@
 //! Links the umirope core — the rope and the wrap layer over the array
 //! scenery — into a `#![no_std]` static library with its own panic
-//! handler. If anything in the core's dependency graph pulled in `std`,
+//! handler (the play verbs too). If anything in the core's dependency graph pulled in `std`,
 //! the two panic handlers would clash and this would not build.
 
 #![no_std]
@@ -75,6 +75,45 @@ pub extern "C" fn umirope_nostd_wrap_check(frames: u32) -> i32 {
         sum = sum.wrapping_add(rope.rope().b().pos.x.to_bits() ^ rope.rope().b().pos.y.to_bits());
     }
     sum
+}
+
+/// Plays a rope with every play verb — a throw that hooks on the box's
+/// underside, pumps, a push, a release — over the array scenery, and
+/// returns a checksum of end B, so the play verbs (core and wrap layer) are
+/// compiled to machine code.
+#[unsafe(no_mangle)]
+pub extern "C" fn umirope_nostd_play_check(frames: u32) -> i32 {
+    use umirope::wrap::{ArrayScenery, EndCollision, Rect, Shapes, Storage, WrapRope};
+    use umirope::{Side, Solve};
+    static CEILING: [Rect; 1] = [Rect::from_ints(0, 0, 200, 20)];
+    let mut storage = Storage::<4, 64, 64>::new();
+    let Ok(scenery) = ArrayScenery::new(Shapes { boxes: &CEILING, ..Shapes::default() }, storage.buffers(), 5)
+    else {
+        return -1;
+    };
+    let hand = Vec2::new(fx!(100), fx!(90));
+    let cfg = Config::default().with_gravity(Vec2::new(fx!(0), fx!(0.28125)));
+    let Ok(rope) = FxRope::<8>::new(End::free(hand), End::free(hand), fx!(1), cfg) else { return -2 };
+    let Ok(rope) = WrapRope::try_new(rope) else { return -3 };
+    let mut rope = rope.with_end_collision(Some(EndCollision::Slide));
+    if rope.throw(Side::A, Vec2::new(fx!(2), fx!(-9)), fx!(104), Solve::Arc).is_err() {
+        return -4;
+    }
+    let mut sum = 0i32;
+    for f in 0..frames {
+        let input = if (f / 50) % 2 == 0 { 1 } else { -1 };
+        if let Ok(a) = rope.pump(Side::B, input, fx!(0.0625)) {
+            sum = sum.wrapping_add(a.x.to_bits());
+        }
+        if f == frames / 2 {
+            let _ = rope.push(Side::B, Vec2::new(fx!(0.5), fx!(-0.5)));
+        }
+        if f + 1 == frames {
+            sum = sum.wrapping_add(rope.release(Side::B).velocity.x.to_bits());
+        }
+        rope.step(&scenery, |_| sum = sum.wrapping_add(1));
+    }
+    sum.wrapping_add(rope.rope().b().pos.x.to_bits())
 }
 
 #[panic_handler]
