@@ -151,6 +151,7 @@ fn pumping_with_the_swing_raises_it_swing_after_swing() {
     let hook_x = swung[40].a[0];
     let a_still = amplitudes(&still[30..], hook_x);
     let a_swung = amplitudes(&swung[30..], hook_x);
+    println!("half-swing amplitudes: pumped {a_swung:?}, not pumped {a_still:?}");
     // (the third half swing reaches the post, which cuts it short)
     assert!(a_swung.len() >= 2 && a_still.len() >= 2, "{a_swung:?} {a_still:?}");
     assert!(a_swung[1] > a_swung[0] * 1.1, "pumped amplitudes {a_swung:?}");
@@ -165,6 +166,7 @@ fn pumping_with_the_swing_raises_it_swing_after_swing() {
     };
     let e: Vec<f64> = swung[30..150].windows(2).map(energy).collect();
     let rising = e.windows(2).filter(|w| w[1] > w[0]).count();
+    println!("energy rose on {rising} of {} pumped frames, {} → {}", e.len(), e[0], e.last().expect("frames"));
     assert!(rising * 10 >= e.len() * 7, "{rising} of {} frames", e.len());
     assert!(e.last().expect("frames") - e[0] > 10.0, "{} → {}", e[0], e.last().expect("frames"));
 }
@@ -185,6 +187,7 @@ fn a_released_player_flies_on_with_the_velocity_of_the_frame_before() {
     let d = [s.a[0] - s.b[0], s.a[1] - s.b[1]];
     let speed = before[0].hypot(before[1]);
     let cos = (before[0] * d[0] + before[1] * d[1]) / (speed * d[0].hypot(d[1]));
+    println!("released at {speed} px/frame, cos with the line {cos}");
     assert!(speed > 6.0 && cos.abs() < 0.15, "speed {speed}, cos {cos}");
     // then a free parabola, bit for bit, until it meets the far wall
     for n in 279..=285 {
