@@ -341,3 +341,54 @@ fn a_release_stows_the_line_and_the_player_flies_on() {
     assert_eq!(r.rope().a().pos, r.rope().b().pos);
     assert_eq!(r.play_state().thrown, Some(Side::A));
 }
+
+proptest! {
+    /// Random play on the wrap layer — throws of any velocity and length,
+    /// pumps, pushes, releases, frames — never panics; a refused verb
+    /// changes nothing; the wrap state stays in lock-step with the points; a
+    /// stowed line rides at the hand; a throw ends hooked or pulled back,
+    /// never both.
+    #[test]
+    fn random_play_keeps_the_wrap_layer_consistent(
+        calls in prop::collection::vec((0u8..6, -300i32..300, -300i32..300, 0i32..200, -1i8..=1), 1..80)
+    ) {
+        let mut storage = Storage::new();
+        let scenery = level(&mut storage);
+        let mut r = player_rope();
+        let cfg = r.rope().config();
+        r.rope_mut().set_config(Config { solve: Some(Solve::Spring { stiffness: fx!(0.125), damping: fx!(0.25) }), ..cfg }).unwrap();
+        let mut r = r.with_end_collision(Some(umirope::EndCollision::Slide));
+        for (kind, x, y, len, input) in calls {
+            let before = r;
+            let vel = Vec2::new(Fx::from_bits(x << 14), Fx::from_bits(y << 14));
+            let res = match kind {
+                0 => r.throw(Side::A, vel, Fx::from_int(len), Solve::Arc).map(|_| ()),
+                1 => r.pump(Side::B, input, Fx::from_bits(x.unsigned_abs() as i32 * 64)).map(|_| ()),
+                2 => r.push(Side::B, Vec2::new(Fx::from_bits(x << 8), Fx::from_bits(y << 8))),
+                3 => { r.release(Side::B); Ok(()) }
+                _ => {
+                    let mut events = Vec::new();
+                    for _ in 0..len.min(60) {
+                        r.step(&scenery, |e| events.push(e));
+                    }
+                    let hooked = events.iter().any(|e| matches!(e, Event::Hooked { side: Side::A, .. }));
+                    let back = events.iter().any(|e| matches!(e, Event::PulledBack { side: Side::A, .. }));
+                    // one throw at most in flight: it hooks on or is pulled back
+                    prop_assert!(!(hooked && back), "{events:?}");
+                    Ok(())
+                }
+            };
+            if res.is_err() {
+                prop_assert_eq!(r, before, "a refused verb changed the rope");
+            }
+            prop_assert_eq!(r.wraps().len(), r.rope().points().len());
+            let s = r.play_state();
+            if s.stowed == Some(Side::A) && kind >= 4 {
+                prop_assert_eq!(r.rope().a().pos, r.rope().b().pos, "the stowed line rides at the hand");
+                prop_assert!(r.rope().is_limp());
+            }
+            prop_assert!(!(s.thrown.is_some() && s.stowed.is_some()));
+            prop_assert!(r.rope().is_sound());
+        }
+    }
+}

@@ -1,4 +1,4 @@
-//! Random sequences of rope API calls, mixed with hand-picked hard values:
+//! Random sequences of rope API calls (the play verbs too), mixed with hand-picked hard values:
 //! nothing panics, positions stay in the domain, and a rejected call leaves
 //! the rope exactly as it was. `PROPTEST_CASES` sets the number of cases.
 
@@ -52,6 +52,10 @@ enum Call {
     SetConfig(Option<Vec2<Fx>>, Option<Fx>, u8, Fx, Fx, Option<(Fx, Fx, Fx)>),
     Reel(Fx),
     Lock(bool, bool),
+    Push(bool, Vec2<Fx>),
+    Pump(bool, i8, Fx),
+    Release(bool),
+    Throw(bool, Vec2<Fx>, Fx, u8, Fx),
 }
 
 fn call() -> impl Strategy<Value = Call> {
@@ -76,6 +80,10 @@ fn call() -> impl Strategy<Value = Call> {
             .prop_map(|(g, f, s, a, b, r)| Call::SetConfig(g, f, s, a, b, r)),
         1 => fx().prop_map(Call::Reel),
         1 => (any::<bool>(), any::<bool>()).prop_map(|(s, l)| Call::Lock(s, l)),
+        1 => (any::<bool>(), vec2()).prop_map(|(s, a)| Call::Push(s, a)),
+        1 => (any::<bool>(), -2i8..=2, small()).prop_map(|(s, i, k)| Call::Pump(s, i, k)),
+        1 => any::<bool>().prop_map(Call::Release),
+        1 => (any::<bool>(), vec2(), fx(), 0u8..4, small()).prop_map(|(s, v, l, k, f)| Call::Throw(s, v, l, k, f)),
     ]
 }
 
@@ -123,6 +131,21 @@ macro_rules! apply {
             Call::Lock(s, l) => {
                 r.set_locked(if s { Side::A } else { Side::B }, l);
                 Ok(())
+            }
+            Call::Push(s, a) => r.push(if s { Side::A } else { Side::B }, a),
+            Call::Pump(s, i, k) => r.pump(if s { Side::A } else { Side::B }, i, k).map(|_| ()),
+            Call::Release(s) => {
+                r.release(if s { Side::A } else { Side::B });
+                Ok(())
+            }
+            Call::Throw(s, v, l, k, f) => {
+                let solve = match k {
+                    0 => Solve::Rigid,
+                    1 => Solve::Arc,
+                    2 => Solve::Fraction(f),
+                    _ => Solve::Spring { stiffness: f, damping: f },
+                };
+                r.throw(if s { Side::A } else { Side::B }, v, l, solve)
             }
         };
         if res.is_err() {
