@@ -383,6 +383,22 @@ mod tests {
         let _ = std::fs::remove_dir_all(&dir);
     }
 
+    /// The event listing in docs/PLAY.md is what `umirope run play_gap.ron
+    /// --events -` prints.
+    #[test]
+    fn the_documented_events_are_the_runs() {
+        let scene = scene::load(default_level()).expect("loads");
+        let mut sim = umirope_harness::sim::Sim::new::<umirope::Fx>(&scene).expect("builds");
+        for _ in 0..scene.frames {
+            sim.step().expect("steps");
+        }
+        let mut rows = vec![crate::cli::EVENTS_HEADER.to_string()];
+        rows.extend(sim.ropes()[0].wrap_log().iter().map(|e| crate::cli::event_row(0, e)));
+        let doc = std::fs::read_to_string(scene::workspace_root().join("docs/PLAY.md")).expect("docs/PLAY.md");
+        let block = doc.split("```text\n").nth(1).and_then(|b| b.split("```").next()).expect("a text block");
+        assert_eq!(block.lines().collect::<Vec<_>>(), rows);
+    }
+
     #[test]
     fn the_pointer_maps_into_the_level() {
         let v = level();
