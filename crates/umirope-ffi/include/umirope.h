@@ -24,7 +24,7 @@
 #define UMIROPE_CAPACITY 16
 
 // Size of the opaque storage in 64-bit words.
-#define UMIROPE_ROPE_WORDS 30
+#define UMIROPE_ROPE_WORDS 44
 
 // Size of a [`UmiropeRope`] in bytes (RAM cost of one rope).
 #define UMIROPE_ROPE_SIZE (UMIROPE_ROPE_WORDS * 8)
@@ -59,6 +59,9 @@
 // against the core's `TABLE_BYTES` figures over its variant table.
 #define UMIROPE_TABLE_BYTES 5952
 
+// Size of a [`UmiropeScenery`] in 64-bit words.
+#define UMIROPE_SCENERY_WORDS 24
+
 // The result of every call. `UMIROPE_STATUS_OK` is 0; on any other value
 // nothing was changed.
 enum UmiropeStatus
@@ -90,12 +93,80 @@ enum UmiropeStatus
     // a position outside the domain, a length out of range, a byte that
     // should be zero). Every call refuses it and leaves it as it is.
     UMIROPE_STATUS_CORRUPT = 8,
+    // A scenery shape is invalid (a box with `min` not below `max`, a
+    // polygon that is not strictly convex, a polyline that folds back, a
+    // vertex outside the domain, …): [`umirope_scenery_check`] names the
+    // shape and the problem.
+    UMIROPE_STATUS_INVALID_SHAPE = 9,
+    // A caller buffer is shorter than the call needs (the scenery's
+    // memory: [`umirope_scenery_sizes`]).
+    UMIROPE_STATUS_BUFFER_TOO_SMALL = 10,
+    // The rope asks for something the wrapping layer does not do:
+    // substeps (`umirope_set_substeps`) on a wrapping call. Wrapping runs
+    // one step a frame.
+    UMIROPE_STATUS_UNSUPPORTED = 11,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
 typedef enum UmiropeStatus UmiropeStatus;
 #else
 typedef int32_t UmiropeStatus;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+// The end collision of a wrapping rope ([`umirope_set_end_collision`]):
+// what a free end does when its path meets a surface.
+enum UmiropeEndCollision
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+    // Off: the end passes through the scenery.
+    UMIROPE_END_COLLISION_OFF = 0,
+    // It stops at the surface and loses its velocity.
+    UMIROPE_END_COLLISION_STOP = 1,
+    // It stops at the surface and keeps moving along it.
+    UMIROPE_END_COLLISION_SLIDE = 2,
+    // It stops at the surface and locks there (the lure hooks on):
+    // a `HOOKED` event.
+    UMIROPE_END_COLLISION_STICK = 3,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum UmiropeEndCollision UmiropeEndCollision;
+#else
+typedef uint32_t UmiropeEndCollision;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+// What a wrap event says happened ([`UmiropeEvent::kind`]).
+enum UmiropeEventKind
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+    // An event of a later version of the core this header does not name.
+    UMIROPE_EVENT_KIND_OTHER = 0,
+    // A corner was pushed on `side`'s end of the deque.
+    UMIROPE_EVENT_KIND_WRAPPED = 1,
+    // A wrap point was popped from `side`'s end of the deque.
+    UMIROPE_EVENT_KIND_UNWRAPPED = 2,
+    // A corner should have been wrapped but the rope refused the point
+    // (`status`: `FULL`, or `OUT_OF_RANGE` if the rope would be too
+    // long); that end's sweep stopped for the frame.
+    UMIROPE_EVENT_KIND_REFUSED = 3,
+    // An end had more wrap events in one frame than the core's budget
+    // (256); its sweep stopped there.
+    UMIROPE_EVENT_KIND_BUDGET = 4,
+    // A free end hit a surface with `UMIROPE_END_COLLISION_STICK` and
+    // locked there, at `at`.
+    UMIROPE_EVENT_KIND_HOOKED = 5,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum UmiropeEventKind UmiropeEventKind;
+#else
+typedef uint32_t UmiropeEventKind;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
@@ -122,6 +193,74 @@ enum UmiropeMetric
 typedef enum UmiropeMetric UmiropeMetric;
 #else
 typedef uint32_t UmiropeMetric;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+// Which list of a [`UmiropeSceneryDesc`] a report names.
+enum UmiropeShapeList
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+    // None (the problem is not a shape's).
+    UMIROPE_SHAPE_LIST_NONE = 0,
+    // `boxes`.
+    UMIROPE_SHAPE_LIST_BOXES = 1,
+    // `polygons`.
+    UMIROPE_SHAPE_LIST_POLYGONS = 2,
+    // `polylines`.
+    UMIROPE_SHAPE_LIST_POLYLINES = 3,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum UmiropeShapeList UmiropeShapeList;
+#else
+typedef uint32_t UmiropeShapeList;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+// What is wrong with a scenery ([`umirope_scenery_check`]).
+enum UmiropeShapeProblem
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+    // Nothing: the scenery is valid.
+    UMIROPE_SHAPE_PROBLEM_NONE = 0,
+    // A vertex outside the domain, `[-16384, 16384)` px.
+    UMIROPE_SHAPE_PROBLEM_OUTSIDE_DOMAIN = 1,
+    // A box whose `min` is not below its `max` in x and y.
+    UMIROPE_SHAPE_PROBLEM_MIN_NOT_BELOW_MAX = 2,
+    // A polygon with fewer than 3 vertices, or a polyline with fewer than
+    // 2 points (3 if closed).
+    UMIROPE_SHAPE_PROBLEM_TOO_FEW_POINTS = 3,
+    // A polygon that is not strictly convex.
+    UMIROPE_SHAPE_PROBLEM_NOT_CONVEX = 4,
+    // A polyline with two equal consecutive points.
+    UMIROPE_SHAPE_PROBLEM_ZERO_LENGTH_SEGMENT = 5,
+    // A polyline that folds back on itself.
+    UMIROPE_SHAPE_PROBLEM_FOLDS_BACK = 6,
+    // `cell_log2` outside `[2, 12]`.
+    UMIROPE_SHAPE_PROBLEM_CELL_LOG2 = 7,
+    // More shapes, corners or grid entries than a 32-bit index holds.
+    UMIROPE_SHAPE_PROBLEM_TOO_LARGE = 8,
+    // The memory buffer is shorter than [`umirope_scenery_sizes`] says
+    // (`needed` and `given` in words).
+    UMIROPE_SHAPE_PROBLEM_BUFFER_TOO_SMALL = 9,
+    // A null array or points pointer with a non-zero count.
+    UMIROPE_SHAPE_PROBLEM_NULL_POINTER = 10,
+    // An array or points pointer not aligned for its type.
+    UMIROPE_SHAPE_PROBLEM_MISALIGNED = 11,
+    // A polyline's `closed` that is neither 0 nor 1.
+    UMIROPE_SHAPE_PROBLEM_INVALID_FLAG = 12,
+    // A count too large to be an array in memory.
+    UMIROPE_SHAPE_PROBLEM_COUNT_TOO_LARGE = 13,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum UmiropeShapeProblem UmiropeShapeProblem;
+#else
+typedef uint32_t UmiropeShapeProblem;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
@@ -257,6 +396,155 @@ typedef struct UmiropeRopeDesc {
     // A [`UmiropeVariant`] value.
     uint32_t variant;
 } UmiropeRopeDesc;
+
+// A solid axis-aligned box, `min` to `max` (raw 16.16 px, y down; each
+// component of `min` strictly below `max`'s, both in the domain).
+typedef struct UmiropeBox {
+    // Top-left corner.
+    struct UmiropeVec2 min;
+    // Bottom-right corner.
+    struct UmiropeVec2 max;
+} UmiropeBox;
+
+// A solid strictly convex polygon: `count` (at least 3) vertices at
+// `points`, in either winding.
+typedef struct UmiropePolygon {
+    // The vertices, in order.
+    const struct UmiropeVec2 *points;
+    // How many.
+    size_t count;
+} UmiropePolygon;
+
+// A zero-thickness wall through `count` points (at least 2, or 3 if
+// closed; no zero-length segment, no fold back), closed back to the first
+// if `closed` is 1.
+typedef struct UmiropePolyline {
+    // The points, in order.
+    const struct UmiropeVec2 *points;
+    // How many.
+    size_t count;
+    // 1 if the last point joins the first, 0 if not.
+    uint8_t closed;
+} UmiropePolyline;
+
+// The engine's scenery: three arrays (each may be null with a count of
+// 0) and the grid's cell size.
+//
+// Corner ids, which wrap events carry, run in order through every box's
+// four corners (from `min`, clockwise on screen), then each polygon's,
+// then each polyline's convex corners; [`umirope_scenery_corner`] says
+// where each one is.
+typedef struct UmiropeSceneryDesc {
+    // Solid boxes.
+    const struct UmiropeBox *boxes;
+    // How many.
+    size_t box_count;
+    // Solid convex polygons.
+    const struct UmiropePolygon *polygons;
+    // How many.
+    size_t polygon_count;
+    // Walls.
+    const struct UmiropePolyline *polylines;
+    // How many.
+    size_t polyline_count;
+    // The grid's cells are `2^cell_log2` px square, `cell_log2` in
+    // `[2, 12]`: about a frame's sweep, 16 to 64 px for ropes of 100 px.
+    uint8_t cell_log2;
+} UmiropeSceneryDesc;
+
+// What a scenery needs ([`umirope_scenery_sizes`]).
+typedef struct UmiropeScenerySizes {
+    // The 64-bit words of memory [`umirope_scenery_init`] needs.
+    size_t words;
+    // Of which: the convex corners (a wrap event's corner id is below
+    // this).
+    size_t corners;
+    // The grid's cell starts (two rows of cells + 1).
+    size_t cells;
+    // The grid's entries (one per corner, one per shape and cell its box
+    // overlaps).
+    size_t entries;
+} UmiropeScenerySizes;
+
+// The verdict on a scenery ([`umirope_scenery_check`]): the status
+// [`umirope_scenery_init`] would return and, if it is not `OK`, what is
+// wrong and where.
+typedef struct UmiropeSceneryReport {
+    // What [`umirope_scenery_init`] would return.
+    UmiropeStatus status;
+    // The problem ([`UmiropeShapeProblem`] value).
+    uint32_t problem;
+    // The list of the shape at fault ([`UmiropeShapeList`] value).
+    uint32_t list;
+    // Its index in that list.
+    size_t index;
+    // For `BUFFER_TOO_SMALL`, the words needed; for `CELL_LOG2`, the
+    // largest allowed (12); else 0.
+    size_t needed;
+    // For `BUFFER_TOO_SMALL`, the words given; for `CELL_LOG2`, the value
+    // given; else 0.
+    size_t given;
+} UmiropeSceneryReport;
+
+// A scenery: opaque to C, [`UMIROPE_SCENERY_WORDS`] words; declare it
+// anywhere and call [`umirope_scenery_init`]. It refers to the engine's
+// arrays and its memory buffer (module doc): it is not a snapshot.
+typedef struct UmiropeScenery {
+    uint64_t opaque[UMIROPE_SCENERY_WORDS];
+} UmiropeScenery;
+
+// Where a scenery corner is ([`umirope_scenery_corner`]).
+typedef struct UmiropeCorner {
+    // Its position, raw 16.16 px.
+    struct UmiropeVec2 pos;
+    // Its shape's index, counting through boxes, polygons, then polylines.
+    uint32_t shape;
+    // 1 for a solid's corner (box or polygon), 0 for a wall's.
+    uint8_t solid;
+} UmiropeCorner;
+
+// A point's wrap ([`umirope_get_wrap`]).
+typedef struct UmiropeWrap {
+    // The scenery corner it sits on, or `UINT32_MAX` for a point the
+    // engine pushed (a pulley: never unwrapped).
+    uint32_t corner;
+    // Which way the rope bends there, traversed from A to B, on screen:
+    // 1 clockwise, -1 counter-clockwise, 0 pinned.
+    int32_t winding;
+} UmiropeWrap;
+
+// One wrap event.
+typedef struct UmiropeEvent {
+    // A [`UmiropeEventKind`] value.
+    uint32_t kind;
+    // The end whose segment it happened to ([`crate::UmiropeSide`] value).
+    uint32_t side;
+    // The corner (`WRAPPED`, `UNWRAPPED`, `REFUSED`), or `UINT32_MAX`.
+    uint32_t corner;
+    // `WRAPPED`: the bend it holds (1 clockwise, -1 counter-clockwise);
+    // else 0.
+    int32_t winding;
+    // The corner's position (`WRAPPED`, `UNWRAPPED`, `REFUSED`), or where
+    // the end holds (`HOOKED`), raw 16.16 px; else (0, 0).
+    struct UmiropeVec2 at;
+    // `REFUSED`: why (`FULL` or `OUT_OF_RANGE`); else `OK`.
+    UmiropeStatus status;
+} UmiropeEvent;
+
+// Where a wrapping call writes its events: `capacity` slots at `events`,
+// of which the first `count` are taken. A call appends from `count` on
+// and adds to `count` (never past `capacity`) and to `dropped` (the
+// events that did not fit); the engine resets both when it has read them.
+typedef struct UmiropeEvents {
+    // The caller's array (may be null with `capacity` 0).
+    struct UmiropeEvent *events;
+    // Its length.
+    size_t capacity;
+    // How many are taken (at most `capacity`).
+    size_t count;
+    // How many events did not fit, in all the calls since it was reset.
+    size_t dropped;
+} UmiropeEvents;
 
 #ifdef __cplusplus
 extern "C" {
@@ -636,6 +924,180 @@ UmiropeStatus umirope_push_point(struct UmiropeRope *rope, uint32_t side, struct
 // # Safety
 // As [`umirope_set_gravity`]; `out` is null or writable.
 UmiropeStatus umirope_pop_point(struct UmiropeRope *rope, uint32_t side, struct UmiropeVec2 *out);
+
+// Checks the scenery `desc` describes and writes what it needs to `out`:
+// the words of memory [`umirope_scenery_init`] takes, and the counts the
+// core derives. Ask once (at start-up, or while making the level) and
+// declare the memory statically.
+//
+// # Errors
+// `NULL_POINTER`, `MISALIGNED` (for `desc`, `out`, or an array of the
+// description); `INVALID_SHAPE` for an invalid shape, `INVALID_ENUM` for a
+// polyline's `closed` that is neither 0 nor 1, `OUT_OF_RANGE` for
+// `cell_log2` outside `[2, 12]` or a scenery too large to index
+// ([`umirope_scenery_check`] says which shape and what).
+//
+// # Safety
+// `desc` is null or points to a readable description whose arrays (and
+// each shape's points) are null or readable for their counts; `out` is
+// null or writable.
+UmiropeStatus umirope_scenery_sizes(const struct UmiropeSceneryDesc *desc, struct UmiropeScenerySizes *out);
+
+// Says what [`umirope_scenery_init`] would make of `desc` with `words`
+// words of memory: writes the status it would return to `out->status`
+// and, if that is not `OK`, the problem, the shape at fault (its list and
+// index) and, for a short buffer, the words needed and given.
+//
+// Returns `OK` when it wrote the report (whatever the verdict).
+//
+// # Errors
+// `NULL_POINTER` or `MISALIGNED` for `out`; then nothing is written.
+//
+// # Safety
+// As [`umirope_scenery_sizes`].
+UmiropeStatus umirope_scenery_check(const struct UmiropeSceneryDesc *desc,
+                                    size_t words,
+                                    struct UmiropeSceneryReport *out);
+
+// Builds the scenery `desc` describes into `scenery`, over `words` words
+// of memory at `memory` (at least [`umirope_scenery_sizes`]'s `words`):
+// validates every shape, then lays out the core's views of the shapes,
+// its convex corners and its grid in `memory`. The shape arrays are read
+// in place from then on.
+//
+// While the scenery is used, the shape arrays, their points and `memory`
+// must stay where they are and must not change (call it again after
+// changing the level).
+//
+// # Errors
+// As [`umirope_scenery_sizes`], for `scenery` too; `BUFFER_TOO_SMALL` if
+// `words` is short; `NULL_POINTER`/`MISALIGNED` for `memory`. On error
+// neither `scenery` nor `memory` is changed.
+//
+// # Safety
+// As [`umirope_scenery_sizes`]; `scenery` is null or points to a writable
+// [`UmiropeScenery`]; `memory` is null or points to `words` writable
+// words, used by nothing else while the scenery is.
+UmiropeStatus umirope_scenery_init(struct UmiropeScenery *scenery,
+                                   const struct UmiropeSceneryDesc *desc,
+                                   uint64_t *memory,
+                                   size_t words);
+
+// Writes the number of convex corners of the scenery to `out` (a wrap
+// event's corner id is below it).
+//
+// # Errors
+// `NULL_POINTER`, `MISALIGNED`; `NOT_INITIALIZED` for a scenery
+// [`umirope_scenery_init`] did not make.
+//
+// # Safety
+// `scenery` is null or a scenery as [`umirope_scenery_init`] requires;
+// `out` is null or writable.
+UmiropeStatus umirope_scenery_corner_count(const struct UmiropeScenery *scenery, size_t *out);
+
+// Writes corner `id` of the scenery (a wrap event's `corner`) to `out`.
+//
+// # Errors
+// As [`umirope_scenery_corner_count`]; `OUT_OF_RANGE` for an id that
+// names no corner.
+//
+// # Safety
+// As [`umirope_scenery_corner_count`].
+UmiropeStatus umirope_scenery_corner(const struct UmiropeScenery *scenery, uint32_t id, struct UmiropeCorner *out);
+
+// Sets the end collision of a wrapping rope (an [`UmiropeEndCollision`]
+// value): what its free ends do when their path meets the scenery in a
+// wrapping call. Off at [`crate::umirope_rope_init`].
+//
+// # Errors
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+// `INVALID_ENUM` for a value that names none.
+//
+// # Safety
+// As [`crate::umirope_set_gravity`].
+UmiropeStatus umirope_set_end_collision(struct UmiropeRope *rope, uint32_t mode);
+
+// Writes the rope's end collision ([`UmiropeEndCollision`] value) to `out`.
+//
+// # Errors
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
+//
+// # Safety
+// As [`crate::umirope_get_effects`].
+UmiropeStatus umirope_get_end_collision(const struct UmiropeRope *rope, uint32_t *out);
+
+// Writes the wrap of point `index` (0 = end A's neighbour) to `out`: the
+// corner it sits on and the rope's bend there, or a pinned point.
+//
+// # Errors
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+// `OUT_OF_RANGE` if `index` is not below the point count.
+//
+// # Safety
+// As [`crate::umirope_get_effects`].
+UmiropeStatus umirope_get_wrap(const struct UmiropeRope *rope, size_t index, struct UmiropeWrap *out);
+
+// One wrapping frame: reel, spring and Verlet; end collision (if on);
+// the wrap and unwrap sweep of both ends round `scenery`; the length
+// solve — the core's `WrapRope::step`, bit for bit. Events go to
+// `events` (null: discarded), A's before B's, in the order they happen.
+//
+// # Errors
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED` (rope or scenery),
+// `CORRUPT`; `OUT_OF_RANGE` for an `events` whose `count` is past its
+// `capacity`; `UNSUPPORTED` for a rope with substeps. Then nothing is
+// changed: neither the rope nor `events`.
+//
+// # Safety
+// As [`crate::umirope_set_gravity`]; `scenery` is null or a scenery as
+// [`umirope_scenery_init`] requires; `events` is null or points to a
+// writable [`UmiropeEvents`] whose `events` is null or points to
+// `capacity` writable [`UmiropeEvent`]s.
+UmiropeStatus umirope_wrap_step(struct UmiropeRope *rope,
+                                const struct UmiropeScenery *scenery,
+                                struct UmiropeEvents *events);
+
+// The first part of a wrapping frame split for an engine's own code:
+// reel, spring and Verlet ([`crate::umirope_advance`]), refusing a rope
+// with substeps as the wrapping calls do. Then [`umirope_wrap`], then
+// [`umirope_wrap_constrain`]: the three are [`umirope_wrap_step`].
+//
+// # Errors
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+// `UNSUPPORTED` for a rope with substeps.
+//
+// # Safety
+// As [`crate::umirope_set_gravity`].
+UmiropeStatus umirope_wrap_advance(struct UmiropeRope *rope);
+
+// The middle of a split wrapping frame: end collision (if on), then the
+// wrap and unwrap sweep of both ends from where they were at the last
+// constrain to where they are now (`WrapRope::wrap`). The rope keeps what
+// the following [`umirope_wrap_constrain`] needs in its storage (a
+// snapshot taken between the two restores the frame midway).
+//
+// # Errors
+// As [`umirope_wrap_step`].
+//
+// # Safety
+// As [`umirope_wrap_step`].
+UmiropeStatus umirope_wrap(struct UmiropeRope *rope,
+                           const struct UmiropeScenery *scenery,
+                           struct UmiropeEvents *events);
+
+// The end of a split wrapping frame: the length solve (with the `Arc`
+// solve, along the pull directions [`umirope_wrap`] kept), the end
+// collision's check of the solve's motion, its sweep, and the sweep's
+// start set to where the ends are (`WrapRope::constrain`).
+//
+// # Errors
+// As [`umirope_wrap_step`].
+//
+// # Safety
+// As [`umirope_wrap_step`].
+UmiropeStatus umirope_wrap_constrain(struct UmiropeRope *rope,
+                                     const struct UmiropeScenery *scenery,
+                                     struct UmiropeEvents *events);
 
 #ifdef __cplusplus
 }  // extern "C"

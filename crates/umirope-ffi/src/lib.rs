@@ -92,6 +92,9 @@
 extern crate std;
 
 mod storage;
+mod wrap;
+
+pub use wrap::*;
 
 use core::ffi::c_char;
 use core::mem::{align_of, size_of};
@@ -107,7 +110,7 @@ pub type UmiropeFx = i32;
 pub const UMIROPE_CAPACITY: usize = 16;
 
 /// Size of the opaque storage in 64-bit words.
-pub const UMIROPE_ROPE_WORDS: usize = 30;
+pub const UMIROPE_ROPE_WORDS: usize = 44;
 
 /// Size of a [`UmiropeRope`] in bytes (RAM cost of one rope).
 pub const UMIROPE_ROPE_SIZE: usize = UMIROPE_ROPE_WORDS * 8;
@@ -196,6 +199,18 @@ pub enum UmiropeStatus {
     /// a position outside the domain, a length out of range, a byte that
     /// should be zero). Every call refuses it and leaves it as it is.
     Corrupt = 8,
+    /// A scenery shape is invalid (a box with `min` not below `max`, a
+    /// polygon that is not strictly convex, a polyline that folds back, a
+    /// vertex outside the domain, …): [`umirope_scenery_check`] names the
+    /// shape and the problem.
+    InvalidShape = 9,
+    /// A caller buffer is shorter than the call needs (the scenery's
+    /// memory: [`umirope_scenery_sizes`]).
+    BufferTooSmall = 10,
+    /// The rope asks for something the wrapping layer does not do:
+    /// substeps (`umirope_set_substeps`) on a wrapping call. Wrapping runs
+    /// one step a frame.
+    Unsupported = 11,
 }
 
 /// The variants: every row of the core's table (`umirope::Variant`), by
@@ -632,6 +647,9 @@ pub extern "C" fn umirope_status_name(status: i32) -> *const c_char {
         6 => c"point deque full",
         7 => c"point deque empty",
         8 => c"rope storage corrupt",
+        9 => c"invalid scenery shape",
+        10 => c"buffer too small",
+        11 => c"unsupported by wrapping",
         _ => c"unknown status",
     };
     s.as_ptr()
@@ -673,7 +691,10 @@ pub unsafe extern "C" fn umirope_rope_init(rope: *mut UmiropeRope, desc: *const 
             let r = assemble::<M, R>(&p)?;
             // SAFETY: checked non-null and aligned; the caller guarantees
             // UMIROPE_ROPE_SIZE writable bytes.
-            unsafe { storage::store(rope.cast::<u8>(), v, &r) };
+            unsafe {
+                storage::store(rope.cast::<u8>(), v, &r);
+                storage::store_wrap(rope.cast::<u8>(), &storage::WrapBlock::fresh(p.a.pos, p.b.pos));
+            }
         });
         Ok(())
     })
@@ -1104,6 +1125,10 @@ unsafe fn work_on(s: Slot, w: Work) {
     });
     // SAFETY: the reference above is gone.
     unsafe { storage::settle(s.base) };
+    if !matches!(w, Work::Advance) {
+        // SAFETY: as above.
+        unsafe { storage::rest_wrap(s.base) };
+    }
 }
 
 /// Checks the rope behind `rope` and runs `w` on it in the storage itself.
@@ -1387,10 +1412,20 @@ pub unsafe extern "C" fn umirope_get_point(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_push_point(rope: *mut UmiropeRope, side: u32, p: UmiropeVec2) -> UmiropeStatus {
     run(|| {
-        modify!(rope, r => match self::side(side)? {
-            Side::A => r.push_front(fx(p))?,
-            Side::B => r.push_back(fx(p))?,
-        })
+        let (front, n);
+        modify!(rope, r => {
+            let side = self::side(side)?;
+            (front, n) = (side == Side::A, r.points().len());
+            match side {
+                Side::A => r.push_front(fx(p))?,
+                Side::B => r.push_back(fx(p))?,
+            }
+        })?;
+        // the wrap deque in lock-step: a pushed point is pinned
+        // SAFETY: a checked storage (just written); the caller guarantees
+        // it is writable.
+        unsafe { storage::edit_wrap(rope.cast(), |w| w.push(front, n)) };
+        Ok(())
     })
 }
 
@@ -1407,16 +1442,20 @@ pub unsafe extern "C" fn umirope_push_point(rope: *mut UmiropeRope, side: u32, p
 pub unsafe extern "C" fn umirope_pop_point(rope: *mut UmiropeRope, side: u32, out: *mut UmiropeVec2) -> UmiropeStatus {
     run(|| {
         let popped: Vec2<Fx>;
+        let (front, n);
         modify!(rope, r => {
             let side = self::side(side)?;
             if !out.is_null() {
                 checked(out)?;
             }
+            (front, n) = (side == Side::A, r.points().len());
             popped = match side {
                 Side::A => r.pop_front()?,
                 Side::B => r.pop_back()?,
             };
         })?;
+        // SAFETY: as in `umirope_push_point`.
+        unsafe { storage::edit_wrap(rope.cast(), |w| w.pop(front, n)) };
         if !out.is_null() {
             // SAFETY: checked; the caller guarantees it is writable.
             unsafe { put(out, c_vec(popped)) };
@@ -1434,6 +1473,16 @@ fn panic(_: &core::panic::PanicInfo) -> ! {
         core::hint::spin_loop();
     }
 }
+
+/// The unwinder's personality routine, which nothing calls: the C build
+/// aborts on a panic (and no exported function reaches one), but the
+/// precompiled `core` refers to the routine from the objects that hold its
+/// formatting code, and the wrap layer's objects (which hold the `Display`
+/// impls of its errors beside the code the C ABI calls) bring those in.
+/// With `std` linked, `std` defines it.
+#[cfg(all(feature = "panic-handler", not(test)))]
+#[unsafe(no_mangle)]
+pub extern "C" fn rust_eh_personality() {}
 
 #[cfg(test)]
 mod tests;

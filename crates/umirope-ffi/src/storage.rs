@@ -5,10 +5,33 @@
 //!
 //! | bytes | what |
 //! |---|---|
-//! | 0–3 | the rope tag [`MAGIC`] ("UMR", layout version 3) |
+//! | 0–3 | the rope tag [`MAGIC`] ("UMR", layout version 4) |
 //! | 4–7 | the variant: its number in the core's table (`umirope::Variant::id`) |
 //! | 8–231 | the core rope `Rope<Fx, M, R, 16>` of that variant, in its stated layout (`umirope::rope::raw`) |
-//! | 232–239 | zero |
+//! | 232–351 | the wrap state ([`WrapBlock`]): the wrap deque, the sweep's start, the end collision |
+//!
+//! # The wrap state
+//!
+//! Every rope carries the state of the core's wrapping layer
+//! (`umirope::wrap::WrapState`), so a `memcpy` of the storage snapshots a
+//! wrapping rope whole. It is kept in plain integers ([`WrapBlock`]):
+//!
+//! | bytes | what |
+//! |---|---|
+//! | 232–295 | the corner id of each point's wrap, front to back (`u32`; `u32::MAX` for a pinned point; 0 past the last point) |
+//! | 296–311 | the winding of each point's wrap (`u8`: 0 pinned, 1 clockwise, 2 counter-clockwise; 0 past the last point) |
+//! | 312–327 | where ends A and B were when the rope was last consistent (the next sweep's start), four 16.16 `i32`s |
+//! | 328–343 | between `umirope_wrap` and the constrain that ends the frame: the points the `Arc` solve pulls the ends toward; zero otherwise |
+//! | 344 | the end collision (0 off, 1 stop, 2 slide, 3 stick) |
+//! | 345 | the frame's phase: 1 between `umirope_wrap` and the constrain, 0 otherwise |
+//! | 346–351 | zero |
+//!
+//! The wrap deque is in lock-step with the rope's points: a point the
+//! engine pushes is pinned (a pulley), a pop removes its wrap too. The
+//! per-end wedges of the core's `WrapRope` are a cache of the scenery, not
+//! state: they are not stored (a wrapping call starts with none and finds
+//! the same events). A plain step or constrain is the wrapping layer's
+//! with no scenery: it moves the sweep's start to where the ends are.
 //!
 //! # Why the core rope itself, in the core's stated layout
 //!
@@ -50,7 +73,9 @@
 //!   push history): [`store`] rotates a ring that does not
 //!   (`Rope::compact_points`);
 //! - the core keeps its effects with every unused number zero, its unused
-//!   ring slots zero and its own last three bytes zero.
+//!   ring slots zero and its own last three bytes zero;
+//! - the wrap deque starts at slot 0 too, with every unused slot zero, and
+//!   the `Arc` pull points are zero outside the middle of a frame.
 //!
 //! A storage that breaks any of these is refused as corrupt, so an
 //! accepted storage is always the bytes [`store`] would write for its rope.
@@ -69,7 +94,9 @@
 
 use core::mem::{align_of, offset_of, size_of};
 
-use umirope::{End, Fx, Lut, Magnitude, Metric, Recip, Rope, Variant, with_variant};
+use umirope::rope::POS_LIMIT;
+use umirope::wrap::{CornerId, EndCollision, Winding, Wrap, WrapRope, WrapState};
+use umirope::{End, Fx, Lut, Magnitude, Metric, Points, Recip, Rope, Variant, Vec2, with_variant};
 
 use crate::{UMIROPE_CAPACITY, UMIROPE_ROPE_SIZE, UmiropeStatus};
 
@@ -80,16 +107,15 @@ pub(crate) type FfiRope<M, R> = Rope<Fx, M, R, UMIROPE_CAPACITY>;
 /// measure.
 pub(crate) type View = FfiRope<Magnitude, Lut<256, 1>>;
 
-/// The tag that marks an initialised rope: "UMR" and layout version 3.
-pub(crate) const MAGIC: u32 = 0x554D_5203;
+/// The tag that marks an initialised rope: "UMR" and layout version 4.
+pub(crate) const MAGIC: u32 = 0x554D_5204;
 
 /// Where the core rope starts in the storage, bytes.
 pub(crate) const ROPE_AT: usize = size_of::<Header>();
 /// The core rope's size, bytes (the same for every variant).
 pub(crate) const ROPE_BYTES: usize = View::LAYOUT.size;
-/// The zero bytes after the core rope.
-const TAIL_AT: usize = ROPE_AT + ROPE_BYTES;
-const TAIL_BYTES: usize = UMIROPE_ROPE_SIZE - TAIL_AT;
+/// Where the wrap state starts: right after the core rope.
+pub(crate) const WRAP_AT: usize = ROPE_AT + ROPE_BYTES;
 
 /// Where `locked` is in an end, and the padding after it.
 const LOCKED_AT: usize = offset_of!(End<Fx>, locked);
@@ -136,8 +162,10 @@ const fn same_layout_for_every_variant() -> bool {
 const _: () = {
     assert!(size_of::<Header>() == 8 && ROPE_AT.is_multiple_of(align_of::<View>()));
     assert!(same_layout_for_every_variant(), "a variant's rope is laid out differently");
-    assert!(TAIL_AT <= UMIROPE_ROPE_SIZE, "UMIROPE_ROPE_WORDS is too small");
-    assert!(TAIL_AT.is_multiple_of(8) && TAIL_BYTES == 8, "the tail is one zero word");
+    assert!(WRAP_AT + size_of::<WrapBlock>() == UMIROPE_ROPE_SIZE, "UMIROPE_ROPE_WORDS is not the layout");
+    assert!(WRAP_AT.is_multiple_of(align_of::<WrapBlock>()) && align_of::<WrapBlock>() == 4);
+    assert!(size_of::<WrapBlock>() == 120 && offset_of!(WrapBlock, collision) == 112);
+    assert!(size_of::<Vec2<Fx>>() == 8 && align_of::<Vec2<Fx>>() == 4);
     assert!(END_BYTES == LOCKED_AT + 4 && size_of::<bool>() == 1, "locked, then 3 bytes of padding");
     assert!(align_of::<View>() <= 8 && align_of::<End<Fx>>() == 4);
 };
@@ -148,12 +176,12 @@ pub(crate) fn variant(id: u32) -> Option<Variant> {
     Variant::ALL.get(id as usize).copied()
 }
 
-/// Reads the header of the storage at `base` and checks the rope tag, the
-/// variant and the zero tail.
+/// Reads the header of the storage at `base` and checks the rope tag and
+/// the variant.
 ///
 /// # Errors
 /// `NOT_INITIALIZED` if the tag is not there; `CORRUPT` for an unknown
-/// variant or a tail that is not zero.
+/// variant.
 ///
 /// # Safety
 /// `base` is non-null, 8-aligned and points to [`UMIROPE_ROPE_SIZE`]
@@ -161,15 +189,12 @@ pub(crate) fn variant(id: u32) -> Option<Variant> {
 #[inline(always)]
 pub(crate) unsafe fn check_header(base: *const u8) -> Result<Variant, UmiropeStatus> {
     // SAFETY: the header is 8 plain-integer bytes at the start of the
-    // storage, and the tail one aligned word at its end.
-    let (h, tail) = unsafe { (base.cast::<Header>().read(), base.add(TAIL_AT).cast::<u64>().read()) };
+    // storage.
+    let h = unsafe { base.cast::<Header>().read() };
     if h.magic != MAGIC {
         return Err(UmiropeStatus::NotInitialized);
     }
-    match variant(h.variant) {
-        Some(v) if tail == 0 => Ok(v),
-        _ => Err(UmiropeStatus::Corrupt),
-    }
+    variant(h.variant).ok_or(UmiropeStatus::Corrupt)
 }
 
 /// The core rope in the storage at `base` is a sound rope at rest: its
@@ -193,7 +218,11 @@ pub(crate) unsafe fn check_rope(base: *const u8) -> bool {
     // stated layout); aligned, as the storage is 8-aligned and the rope
     // at a multiple of its alignment; only read while the reference lives.
     let r = unsafe { &*p.cast::<View>() };
-    r.points().is_compact() & r.is_sound()
+    if !(r.points().is_compact() & r.is_sound()) {
+        return false;
+    }
+    // SAFETY: the header was accepted, so the storage is a rope's.
+    unsafe { wrap_block(base) }.is_sound(r.points().len())
 }
 
 /// The rope in a checked storage, as the variant-free type (every variant
@@ -245,8 +274,8 @@ pub(crate) unsafe fn settle(base: *mut u8) {
     }
 }
 
-/// Writes rope `r` of variant `v` to the storage at `base`, every byte of
-/// it: header, rope (ring at slot 0, padding zero) and the zero tail.
+/// Writes rope `r` of variant `v` to the storage at `base`: header and
+/// rope (ring at slot 0, padding zero). The wrap state is left as it is.
 ///
 /// # Safety
 /// `base` is non-null, 8-aligned and points to [`UMIROPE_ROPE_SIZE`]
@@ -262,6 +291,260 @@ pub(crate) unsafe fn store<M: Metric, R: Recip>(base: *mut u8, v: Variant, r: &F
         base.cast::<Header>().write(Header { magic: MAGIC, variant: v.id() });
         base.add(ROPE_AT).cast::<FfiRope<M, R>>().write(r);
         settle(base);
-        base.add(TAIL_AT).cast::<u64>().write(0);
+    }
+}
+
+/// Writes the wrap state `w` to the storage at `base`.
+///
+/// # Safety
+/// As [`store`].
+#[inline(always)]
+pub(crate) unsafe fn store_wrap(base: *mut u8, w: &WrapBlock) {
+    // SAFETY: the wrap state's bytes are inside the storage, aligned for it.
+    unsafe { base.add(WRAP_AT).cast::<WrapBlock>().write(*w) };
+}
+
+/// Changes the wrap state in the storage at `base` by `f`.
+///
+/// # Safety
+/// As [`store`].
+#[inline(always)]
+pub(crate) unsafe fn edit_wrap(base: *mut u8, f: impl FnOnce(&mut WrapBlock)) {
+    // SAFETY: forwarded from the caller.
+    let mut w = *unsafe { wrap_block(base) };
+    f(&mut w);
+    // SAFETY: forwarded from the caller.
+    unsafe { store_wrap(base, &w) };
+}
+
+/// The wrap state in the storage at `base`, read in place.
+///
+/// # Safety
+/// `base` is non-null, 8-aligned and points to [`UMIROPE_ROPE_SIZE`]
+/// readable bytes, not written while the reference lives.
+#[inline(always)]
+pub(crate) unsafe fn wrap_block<'a>(base: *const u8) -> &'a WrapBlock {
+    // SAFETY: every byte of a `WrapBlock` is a plain integer (any bits are
+    // a value); inside the storage and aligned for it.
+    unsafe { &*base.add(WRAP_AT).cast::<WrapBlock>() }
+}
+
+/// What a plain step or constrain leaves of the wrap state: the sweep's
+/// start where the ends are now, the frame over (the wrapping layer's
+/// constrain with no scenery).
+///
+/// # Safety
+/// `base` is a checked, writable storage with no reference into it live.
+#[inline(always)]
+pub(crate) unsafe fn rest_wrap(base: *mut u8) {
+    // SAFETY: the ends and the wrap state are plain integers inside the
+    // storage; the ends are read, then the wrap state written.
+    unsafe {
+        let r = &*base.add(ROPE_AT).cast::<View>();
+        let last = [r.a().pos, r.b().pos];
+        let w = base.add(WRAP_AT).cast::<WrapBlock>();
+        (*w).last = last;
+        (*w).arc_from = [ZERO; 2];
+        (*w).phase = 0;
+    }
+}
+
+/// The origin.
+const ZERO: Vec2<Fx> = Vec2::new(Fx::ZERO, Fx::ZERO);
+
+/// The frame's phase in [`WrapBlock::phase`]: 0 outside a frame.
+pub(crate) const PHASE_REST: u8 = 0;
+/// Between `umirope_wrap` and the constrain that ends the frame.
+pub(crate) const PHASE_WRAPPED: u8 = 1;
+
+/// The wrap state of a rope in plain integers (the module doc's table):
+/// every bit pattern is a value, so it is read from any bytes and then
+/// checked ([`WrapBlock::is_sound`]).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct WrapBlock {
+    /// The corner of each point's wrap, front to back; 0 past the last.
+    pub(crate) corners: [u32; UMIROPE_CAPACITY],
+    /// The winding of each point's wrap (0 pinned, 1 clockwise, 2
+    /// counter-clockwise); 0 past the last.
+    pub(crate) windings: [u8; UMIROPE_CAPACITY],
+    /// Where each end was when the rope was last consistent.
+    pub(crate) last: [Vec2<Fx>; 2],
+    /// The `Arc` solve's pull points, in phase [`PHASE_WRAPPED`]; zero
+    /// otherwise.
+    pub(crate) arc_from: [Vec2<Fx>; 2],
+    /// 0 off, 1 stop, 2 slide, 3 stick.
+    pub(crate) collision: u8,
+    /// [`PHASE_REST`] or [`PHASE_WRAPPED`].
+    pub(crate) phase: u8,
+    /// Zero.
+    pub(crate) zero: [u8; 6],
+}
+
+/// `(x, y)` in the rope's domain, `|x|, |y| ≤ POS_LIMIT`: one unsigned
+/// compare per coordinate.
+#[inline(always)]
+fn in_domain(p: Vec2<Fx>) -> bool {
+    let lim = POS_LIMIT.to_bits();
+    let ok = |v: i32| v.wrapping_add(lim).cast_unsigned() <= lim.cast_unsigned().wrapping_mul(2);
+    ok(p.x.to_bits()) & ok(p.y.to_bits())
+}
+
+/// A winding's byte.
+pub(crate) const fn winding_code(w: Winding) -> u8 {
+    match w {
+        Winding::Pinned => 0,
+        Winding::Clockwise => 1,
+        Winding::CounterClockwise => 2,
+    }
+}
+
+/// The winding of a byte that [`WrapBlock::is_sound`] accepted.
+const fn winding_of(code: u8) -> Winding {
+    match code {
+        1 => Winding::Clockwise,
+        2 => Winding::CounterClockwise,
+        _ => Winding::Pinned,
+    }
+}
+
+/// An end collision's byte.
+pub(crate) const fn collision_code(c: Option<EndCollision>) -> u8 {
+    match c {
+        None => 0,
+        Some(EndCollision::Stop) => 1,
+        Some(EndCollision::Slide) => 2,
+        Some(EndCollision::Stick) => 3,
+    }
+}
+
+/// The end collision of a byte, `None` for a byte that names none.
+pub(crate) const fn collision_of(code: u8) -> Option<Option<EndCollision>> {
+    match code {
+        0 => Some(None),
+        1 => Some(Some(EndCollision::Stop)),
+        2 => Some(Some(EndCollision::Slide)),
+        3 => Some(Some(EndCollision::Stick)),
+        _ => None,
+    }
+}
+
+impl WrapBlock {
+    /// The wrap state of a new rope with ends at `a` and `b`: no points,
+    /// the sweep starting where the ends are, no end collision.
+    pub(crate) const fn fresh(a: Vec2<Fx>, b: Vec2<Fx>) -> Self {
+        Self {
+            corners: [0; UMIROPE_CAPACITY],
+            windings: [0; UMIROPE_CAPACITY],
+            last: [a, b],
+            arc_from: [ZERO; 2],
+            collision: 0,
+            phase: PHASE_REST,
+            zero: [0; 6],
+        }
+    }
+
+    /// `true` if these bytes are the wrap state of a rope with `n` points:
+    /// a winding code for each point and zero past them, the sweep's start
+    /// in the domain, the `Arc` pull points in the domain mid-frame and
+    /// zero otherwise, a known end collision and phase, the zero bytes
+    /// zero. Branch-free over the deque.
+    #[inline(always)]
+    pub(crate) fn is_sound(&self, n: usize) -> bool {
+        let mut bad = 0u32;
+        for i in 0..UMIROPE_CAPACITY {
+            let (c, w) = (self.corners[i], u32::from(self.windings[i]));
+            // all ones past the last point
+            let past = 0u32.wrapping_sub(u32::from(i >= n));
+            bad |= (c & past) | (w & past) | u32::from(w > 2);
+        }
+        let mid = self.phase == PHASE_WRAPPED;
+        let arc =
+            if mid { in_domain(self.arc_from[0]) & in_domain(self.arc_from[1]) } else { self.arc_from == [ZERO; 2] };
+        (bad == 0)
+            & in_domain(self.last[0])
+            & in_domain(self.last[1])
+            & arc
+            & (self.collision <= 3)
+            & (self.phase <= PHASE_WRAPPED)
+            & (self.zero == [0; 6])
+    }
+
+    /// The core's wrap state of `rope` held here (a block [`is_sound`]
+    /// accepted for it): the wraps of its points, the sweep's start, the
+    /// end collision, and the `Arc` pull points — the stored ones mid-frame,
+    /// else those the layer would take for the rope as it is.
+    ///
+    /// [`is_sound`]: Self::is_sound
+    pub(crate) fn state<M: Metric, R: Recip>(&self, rope: &FfiRope<M, R>) -> WrapState<UMIROPE_CAPACITY> {
+        let mut s = WrapRope::new(*rope).state();
+        let mut wraps = Points::new();
+        for (&c, &w) in self.corners.iter().zip(&self.windings).take(rope.points().len()) {
+            let _ = wraps.push_back(Wrap { corner: CornerId(c), winding: winding_of(w) });
+        }
+        s.wraps = wraps;
+        s.last = self.last;
+        s.collision = collision_of(self.collision).unwrap_or(None);
+        if self.phase == PHASE_WRAPPED {
+            s.arc_from = self.arc_from;
+        }
+        s
+    }
+
+    /// The block holding wrap state `s` in phase `phase` (the `Arc` pull
+    /// points kept only in [`PHASE_WRAPPED`]).
+    pub(crate) fn of(s: &WrapState<UMIROPE_CAPACITY>, phase: u8) -> Self {
+        let mut b = Self::fresh(s.last[0], s.last[1]);
+        for ((c, w), x) in b.corners.iter_mut().zip(b.windings.iter_mut()).zip(s.wraps.iter()) {
+            *c = x.corner.0;
+            *w = winding_code(x.winding);
+        }
+        b.collision = collision_code(s.collision);
+        if phase == PHASE_WRAPPED {
+            b.arc_from = s.arc_from;
+            b.phase = PHASE_WRAPPED;
+        }
+        b
+    }
+
+    /// The wraps of the points, front to back.
+    pub(crate) fn wrap(&self, i: usize) -> Option<Wrap> {
+        let (&c, &w) = (self.corners.get(i)?, self.windings.get(i)?);
+        Some(Wrap { corner: CornerId(c), winding: winding_of(w) })
+    }
+
+    /// A pinned point pushed on the front (`front`) or the back of a deque
+    /// of `n` wraps (`n < CAP`).
+    pub(crate) fn push(&mut self, front: bool, n: usize) {
+        let (c, w) = (self.corners, self.windings);
+        // slot i takes slot i − 1's wrap (front), or the new one at n (back)
+        let from = |i: usize| {
+            if front {
+                i.wrapping_sub(1)
+            } else if i == n {
+                usize::MAX
+            } else {
+                i
+            }
+        };
+        self.corners = core::array::from_fn(|i| c.get(from(i)).copied().unwrap_or(CornerId::NONE.0));
+        self.windings = core::array::from_fn(|i| w.get(from(i)).copied().unwrap_or(0));
+    }
+
+    /// The front (`front`) or back wrap of a deque of `n ≥ 1` popped.
+    pub(crate) fn pop(&mut self, front: bool, n: usize) {
+        let (c, w) = (self.corners, self.windings);
+        // slot i takes slot i + 1's wrap (front), or is cleared at n − 1 (back)
+        let from = |i: usize| {
+            if front {
+                i + 1
+            } else if i + 1 == n {
+                usize::MAX
+            } else {
+                i
+            }
+        };
+        self.corners = core::array::from_fn(|i| c.get(from(i)).copied().unwrap_or(0));
+        self.windings = core::array::from_fn(|i| w.get(from(i)).copied().unwrap_or(0));
     }
 }

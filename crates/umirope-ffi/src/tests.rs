@@ -102,7 +102,8 @@ fn end_of(r: &UmiropeRope, side: u32) -> UmiropeEnd {
 #[test]
 fn sizes_are_the_constants_and_the_state_fits() {
     assert_eq!(umirope_rope_size(), UMIROPE_ROPE_SIZE);
-    assert_eq!(umirope_rope_size(), 240);
+    assert_eq!(umirope_rope_size(), 352);
+    assert_eq!(storage::WRAP_AT, 232);
     assert_eq!(umirope_rope_align(), align_of::<u64>());
     assert_eq!(umirope_capacity(), 16);
     assert_eq!(storage::ROPE_AT, 8);
@@ -552,6 +553,9 @@ fn every_status_has_a_name() {
         S::Full,
         S::Empty,
         S::Corrupt,
+        S::InvalidShape,
+        S::BufferTooSmall,
+        S::Unsupported,
     ];
     let names: Vec<&str> = all.iter().map(|&s| name(s as i32)).collect();
     assert_eq!(names[0], "ok");
@@ -560,7 +564,7 @@ fn every_status_has_a_name() {
     dedup.sort_unstable();
     dedup.dedup();
     assert_eq!(dedup.len(), all.len(), "names are distinct");
-    assert_eq!(name(9), "unknown status");
+    assert_eq!(name(12), "unknown status");
     assert_eq!(name(-1), "unknown status");
 }
 
@@ -730,8 +734,8 @@ fn verdict(r: &UmiropeRope) -> UmiropeStatus {
         [
             umirope_get_end(r, B, &mut e),
             umirope_point_count(r, &mut n),
-            umirope_get_effects(r, &mut m),
             umirope_get_variant(r, &mut m),
+            umirope_get_effects(r, &mut m),
             umirope_get_point(r, 0, &mut p),
         ]
     };
@@ -744,9 +748,21 @@ fn verdict(r: &UmiropeRope) -> UmiropeStatus {
     for s in reads.iter().take(4).chain([&length]) {
         assert_eq!(*s, stepped, "calls disagree about one storage");
     }
-    if stepped != S::Ok {
+    // the wrapping step says the same (a rope with substeps it does not run)
+    let sc = wrapping::scenery();
+    let mut z = r_copy(r);
+    let wrapped = unsafe { umirope_wrap_step(&mut z, &*sc.scenery, ptr::null_mut()) };
+    let substeps = m & UMIROPE_EFFECT_SUBSTEPS != 0;
+    let mut collision = 0;
+    let got = unsafe { umirope_get_end_collision(r, &mut collision) };
+    assert_eq!(got, stepped, "calls disagree about one storage");
+    if stepped == S::Ok {
+        assert_eq!(wrapped, if substeps { S::Unsupported } else { S::Ok });
+    } else {
+        assert_eq!(wrapped, stepped, "calls disagree about one storage");
         assert_eq!(x.opaque, r.opaque, "a refused step changed the storage");
         assert_eq!(y.opaque, r.opaque, "a refused set_length changed the storage");
+        assert_eq!(z.opaque, r.opaque, "a refused wrapping step changed the storage");
     }
     stepped
 }
@@ -770,12 +786,25 @@ fn assert_valid(r: &UmiropeRope) {
     }
     let s = unsafe { slot(r) }.unwrap();
     let rope = *unsafe { s.view() };
+    let block = *unsafe { storage::wrap_block(s.base) };
     let mut again = filled();
-    unsafe { storage::store(again.opaque.as_mut_ptr().cast(), s.variant, &rope) };
+    unsafe {
+        storage::store(again.opaque.as_mut_ptr().cast(), s.variant, &rope);
+        let w = storage::WrapBlock::of(&block.state(&rope), block.phase);
+        storage::store_wrap(again.opaque.as_mut_ptr().cast(), &w);
+    }
     assert!(same(&again, r), "an accepted storage is not canonical");
     let mut x = r_copy(r);
     for _ in 0..3 {
         assert_eq!(unsafe { umirope_step(&mut x) }, S::Ok);
+    }
+    // and it wraps
+    let sc = wrapping::scenery();
+    let mut x = r_copy(r);
+    let substeps = rope.substeps_log2().is_some();
+    for _ in 0..3 {
+        let st = unsafe { umirope_wrap_step(&mut x, &*sc.scenery, ptr::null_mut()) };
+        assert_eq!(st, if substeps { S::Unsupported } else { S::Ok });
     }
 }
 
@@ -788,7 +817,8 @@ fn assert_valid(r: &UmiropeRope) {
 fn every_single_bit_flip_is_refused_or_a_valid_rope() {
     let bits = UMIROPE_ROPE_SIZE * 8;
     let (mut corrupt, mut not_init, mut accepted) = (0, 0, 0);
-    let ropes = damage_ropes();
+    let mut ropes = damage_ropes();
+    ropes.extend(wrapping::damage_ropes());
     for (name, rope) in &ropes {
         assert_eq!(verdict(rope), S::Ok, "{name}");
         assert_valid(rope);
@@ -876,3 +906,5 @@ fn an_end_reaching_the_domain_edge_is_clamped_and_stops() {
     assert_eq!(unsafe { umirope_set_end(&mut r, A, &out) }, S::OutOfRange);
     assert_eq!(r.opaque, before);
 }
+
+mod wrapping;

@@ -60,5 +60,5 @@ pub use array::{ArrayScenery, ArraySceneryError, Buffers, Polyline, Rect, Shapes
 pub use collide::{Contact, EndCollision};
 pub use corner::{Corner, CornerId};
 pub use query::{Face, SceneryQuery};
-pub use rope::{EVENT_BUDGET, Event, Winding, Wrap, WrapRope, substeps_refused};
+pub use rope::{EVENT_BUDGET, Event, Winding, Wrap, WrapRope, WrapState, substeps_refused};
 pub use wedge::Wedge;

@@ -272,6 +272,42 @@ where
     }
 }
 
+/// The wrap state of a [`WrapRope`] apart from its rope: what a snapshot
+/// must keep besides [`WrapRope::rope`] to restore the wrapping rope
+/// exactly ([`WrapRope::state`], [`WrapRope::from_state`]). The per-end
+/// wedges are a cache and are not part of it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct WrapState<const CAP: usize> {
+    /// The wrap of each point, front (A's side) to back ([`WrapRope::wraps`]).
+    pub wraps: Points<Wrap, CAP>,
+    /// Where each end (A, B) was when the rope was last consistent: where
+    /// the next sweep starts.
+    pub last: [P; 2],
+    /// Per end, the point the `Arc` solve pulls it toward, as
+    /// [`WrapRope::wrap`] set it for the next [`WrapRope::constrain`].
+    pub arc_from: [P; 2],
+    /// The end-collision effect in force.
+    pub collision: Option<EndCollision>,
+}
+
+impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
+    /// The wrap state apart from the rope ([`WrapState`]).
+    #[must_use]
+    pub fn state(&self) -> WrapState<CAP> {
+        WrapState { wraps: self.wraps, last: self.last, arc_from: self.arc_from, collision: self.collision }
+    }
+
+    /// A wrapping rope from a rope and the wrap state [`state`](Self::state)
+    /// gave: the same rope, wedges empty (a cache: the same events
+    /// follow). A `wraps` deque not in lock-step with the rope's points is
+    /// handled as [`wrap`](Self::wrap) handles it: every point pinned.
+    #[must_use]
+    pub fn from_state(rope: Rope<Fx, M, R, CAP>, state: WrapState<CAP>) -> Self {
+        let WrapState { wraps, last, arc_from, collision } = state;
+        Self { rope, wraps, last, collision, wedges: [Wedge::EMPTY; 2], arc_from }
+    }
+}
+
 impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// Wraps a rope. Points it already has (pulleys) are pinned: they are
     /// never unwrapped.
