@@ -1,6 +1,7 @@
 # Builds the C engine against the umirope static library and runs it.
 #   make -C examples/c run            # 600 frames of the seed grid
 #   make -C examples/c run FRAMES=60
+#   make -C examples/c wrap           # three ropes wrapping round a level
 #   make -C examples/c bench          # ns a rope-step, C ABI beside the Rust API
 #   make -C examples/c instructions   # the same, in instructions (callgrind)
 # The library is the C build: no std, its own panic handler, panic = "abort",
@@ -16,12 +17,13 @@ FRAMES ?= 600
 TARGET_DIR ?= $(ROOT)/target/ffi-c
 LIB := $(TARGET_DIR)/release/libumirope_ffi.a
 EXE := $(TARGET_DIR)/c-engine
+WRAP_EXE := $(TARGET_DIR)/c-wrap
 BENCH := $(TARGET_DIR)/c-bench
 INCLUDE := $(ROOT)/crates/umirope-ffi/include
 
-.PHONY: all run lib bench bench-exe rust-bench instructions clean
+.PHONY: all run wrap lib bench bench-exe rust-bench instructions clean
 
-all: $(EXE)
+all: $(EXE) $(WRAP_EXE)
 
 lib:
 	cd $(ROOT) && CARGO_TARGET_DIR=$(TARGET_DIR) $(CARGO) build -p umirope-ffi --release \
@@ -33,6 +35,12 @@ $(EXE): main.c $(INCLUDE)/umirope.h lib
 
 run: $(EXE)
 	$(EXE) $(FRAMES)
+
+$(WRAP_EXE): wrap.c $(INCLUDE)/umirope.h lib
+	$(CC) $(CFLAGS) -I$(INCLUDE) wrap.c $(LIB) -o $@
+
+wrap: $(WRAP_EXE)
+	$(WRAP_EXE) $(FRAMES)
 
 bench-exe: lib
 	$(CC) $(CFLAGS) -I$(INCLUDE) bench.c $(LIB) -o $(BENCH)
@@ -50,4 +58,4 @@ instructions: bench-exe rust-bench
 	C_BENCH=$(BENCH) RUST_BENCH=$(TARGET_DIR)/release/examples/step_bench ./instructions.sh
 
 clean:
-	rm -f $(EXE) $(BENCH)
+	rm -f $(EXE) $(WRAP_EXE) $(BENCH)

@@ -76,23 +76,30 @@ fn trace(mut ropes: Vec<Box<dyn Traced>>, frames: u32) -> String {
     s
 }
 
-#[test]
-fn c_engine_trace_is_bit_for_bit_the_core_trace() {
+/// `examples/c/<name>.c` compiled with the system C compiler against the
+/// C build of the library, strict warnings as errors.
+fn compile(name: &str) -> std::path::PathBuf {
     let lib = common::staticlib();
     let ws = common::workspace();
-    let exe = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("umirope-c-engine");
+    let exe = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("umirope-c-{name}"));
     let cc = std::env::var_os("CC").unwrap_or_else(|| "cc".into());
     let out = Command::new(&cc)
         .args(["-std=c11", "-O2", "-Wall", "-Wextra", "-Wpedantic", "-Werror"])
         .arg("-I")
         .arg(ws.join("crates/umirope-ffi/include"))
-        .arg(ws.join("examples/c/main.c"))
+        .arg(ws.join(format!("examples/c/{name}.c")))
         .arg(&lib)
         .arg("-o")
         .arg(&exe)
         .output()
         .unwrap_or_else(|e| panic!("could not run the C compiler {cc:?}: {e}"));
-    assert!(out.status.success(), "compiling main.c failed:\n{}", String::from_utf8_lossy(&out.stderr));
+    assert!(out.status.success(), "compiling {name}.c failed:\n{}", String::from_utf8_lossy(&out.stderr));
+    exe
+}
+
+#[test]
+fn c_engine_trace_is_bit_for_bit_the_core_trace() {
+    let exe = compile("main");
 
     let run = Command::new(&exe).arg(FRAMES.to_string()).output().expect("run the C engine");
     assert!(run.status.success(), "the C engine failed:\n{}", String::from_utf8_lossy(&run.stderr));
@@ -152,4 +159,153 @@ fn literal_seed_ropes_are_the_seed_grid_scene() {
         }
     }
     assert_eq!(trace(from_scene, FRAMES), trace(seed_ropes(), FRAMES));
+}
+
+// ---------------------------------------------------------------------------
+// the wrapping engine, examples/c/wrap.c
+// ---------------------------------------------------------------------------
+
+mod wrap_run {
+    use std::fmt::Write as _;
+
+    use umirope::wrap::{
+        ArrayScenery, Buffers, Corner, CornerId, EndCollision, Event, Polyline, Rect, Shapes, WrapRope,
+    };
+    use umirope::{
+        Config, End, Fx, LinLut, Lut, Magnitude, MagnitudeLin, Manhattan, Metric, Recip, Rope, Solve, Vec2, fx,
+    };
+
+    /// `wrap.c`'s frames.
+    pub const FRAMES: u32 = 600;
+
+    fn p(x: i32, y: i32) -> Vec2<Fx> {
+        Vec2::from_ints(x, y)
+    }
+
+    /// A wrapping rope that can print `wrap.c`'s lines.
+    pub trait Traced {
+        fn step(&mut self, scenery: &ArrayScenery<'_>, events: &mut Vec<Event>);
+        fn line(&self, frame: u32, rope: usize) -> String;
+    }
+
+    impl<M: Metric, R: Recip> Traced for WrapRope<M, R, 16> {
+        fn step(&mut self, scenery: &ArrayScenery<'_>, events: &mut Vec<Event>) {
+            WrapRope::step(self, scenery, |e| events.push(e));
+        }
+        fn line(&self, frame: u32, rope: usize) -> String {
+            let r = self.rope();
+            let (a, b) = (r.a(), r.b());
+            format!(
+                "s {frame} {rope} {} {} {} {} {} {} {}",
+                a.pos.x.to_bits(),
+                a.pos.y.to_bits(),
+                b.pos.x.to_bits(),
+                b.pos.y.to_bits(),
+                r.measured_length().to_bits(),
+                r.points().len(),
+                u8::from(b.locked)
+            )
+        }
+    }
+
+    /// One of `wrap.c`'s ropes, from its literal numbers.
+    fn rope<M: Metric, R: Recip>(
+        arc: bool,
+        collision: Option<EndCollision>,
+        lure: (i32, i32),
+        thrown: (i32, i32),
+    ) -> WrapRope<M, R, 16> {
+        let cfg = if arc { Config::default().with_solve(Solve::Arc) } else { Config::rigid() };
+        let cfg = cfg.with_gravity(Vec2::new(fx!(0), fx!(0.25)));
+        let a = End::locked(p(100, 0));
+        let b = End::free(p(lure.0, lure.1)).with_velocity(p(thrown.0, thrown.1));
+        let r = Rope::new(a, b, fx!(128), cfg).expect("a wrap.c rope");
+        WrapRope::try_new(r).expect("no substeps").with_end_collision(collision)
+    }
+
+    pub fn ropes() -> Vec<Box<dyn Traced>> {
+        vec![
+            Box::new(rope::<Magnitude, Lut<256, 1>>(false, None, (20, 100), (2, 0))),
+            Box::new(rope::<MagnitudeLin<256>, LinLut<256>>(true, Some(EndCollision::Slide), (190, 60), (2, 0))),
+            Box::new(rope::<Manhattan, Lut<256, 1>>(true, Some(EndCollision::Stick), (60, 40), (-3, -2))),
+        ]
+    }
+
+    /// `wrap.c`'s level, built by the core directly, and the trace its
+    /// ropes make on it.
+    pub fn trace(frames: u32) -> String {
+        let boxes = [Rect::from_ints(110, 60, 140, 80)];
+        let triangle = [p(40, 120), p(70, 150), p(20, 150)];
+        let polygons: [&[Vec2<Fx>]; 1] = [&triangle];
+        let wall = [p(160, 100), p(190, 120), p(195, 170)];
+        let polylines = [Polyline { points: &wall, closed: false }];
+        let shapes = Shapes { boxes: &boxes, polygons: &polygons, polylines: &polylines };
+        let sizes = ArrayScenery::sizes(&shapes, 5).expect("wrap.c's level");
+        let (mut corners, mut cells, mut entries) =
+            (vec![Corner::default(); sizes.corners], vec![0; sizes.cells], vec![0; sizes.entries]);
+        let buffers = Buffers { corners: &mut corners, cells: &mut cells, entries: &mut entries };
+        let scenery = ArrayScenery::new(shapes, buffers, 5).expect("wrap.c's level");
+        let at = |c: CornerId| scenery.corner(c).map_or((0, 0), |c| (c.pos.x.to_bits(), c.pos.y.to_bits()));
+        let mut ropes = ropes();
+        let mut s = String::from(
+            "# s frame rope a.x a.y b.x b.y measured points b.locked\n\
+             # e frame rope kind side corner winding at.x at.y status\n",
+        );
+        for (i, r) in ropes.iter().enumerate() {
+            writeln!(s, "{}", r.line(0, i)).unwrap();
+        }
+        for f in 1..=frames {
+            for (i, r) in ropes.iter_mut().enumerate() {
+                let mut events = Vec::new();
+                r.step(&scenery, &mut events);
+                writeln!(s, "{}", r.line(f, i)).unwrap();
+                for e in events {
+                    // kind side corner winding at status, as the header numbers them
+                    let (kind, side, corner, winding, (x, y), status) = match e {
+                        Event::Wrapped { side, corner, winding } => (1, side, corner.0, winding.sign(), at(corner), 0),
+                        Event::Unwrapped { side, corner } => (2, side, corner.0, 0, at(corner), 0),
+                        Event::Refused { side, corner, error } => {
+                            let st = if matches!(error, umirope::Error::Full { .. }) { 6 } else { 4 };
+                            (3, side, corner.0, 0, at(corner), st)
+                        }
+                        Event::Budget { side } => (4, side, u32::MAX, 0, (0, 0), 0),
+                        Event::Hooked { side, at } => (5, side, u32::MAX, 0, (at.x.to_bits(), at.y.to_bits()), 0),
+                        other => panic!("wrap.c's ropes have no {other:?}"),
+                    };
+                    writeln!(s, "e {f} {i} {kind} {} {corner} {winding} {x} {y} {status}", side as u32).unwrap();
+                }
+            }
+        }
+        s
+    }
+}
+
+/// `examples/c/wrap.c` swings three ropes round its level through the
+/// wrapping calls (the one-call step and the split, with each end
+/// collision): its trace — every end, the measured length, the points and
+/// every wrap event, each frame — is bit for bit the core's `WrapRope` on
+/// the core's `ArrayScenery` over the same numbers.
+#[test]
+fn c_wrap_trace_is_bit_for_bit_the_rust_wrap_run() {
+    let exe = compile("wrap");
+    let run = Command::new(&exe).arg(wrap_run::FRAMES.to_string()).output().expect("run the C engine");
+    assert!(run.status.success(), "the C engine failed:\n{}", String::from_utf8_lossy(&run.stderr));
+    let c = String::from_utf8(run.stdout).expect("utf-8 trace");
+    let rust = wrap_run::trace(wrap_run::FRAMES);
+    let (cl, rl): (Vec<&str>, Vec<&str>) = (c.lines().collect(), rust.lines().collect());
+    for (k, (a, b)) in cl.iter().zip(&rl).enumerate() {
+        assert_eq!(a, b, "line {} differs (C left, Rust right)", k + 1);
+    }
+    assert_eq!(cl.len(), rl.len(), "trace lengths differ");
+    let count = |kind: &str| rl.iter().filter(|l| l.starts_with("e ") && l.split(' ').nth(3) == Some(kind)).count();
+    let (wraps, unwraps, hooks) = (count("1"), count("2"), count("5"));
+    assert!(wraps > 5 && unwraps > 2 && hooks == 1, "the ropes wrap, unwrap and hook: {wraps} {unwraps} {hooks}");
+    eprintln!(
+        "C wrap trace == Rust wrap trace: {} lines, {} frames × 3 ropes, {wraps} wraps, {unwraps} unwraps, {hooks} hook",
+        rl.len() - 2,
+        wrap_run::FRAMES
+    );
+    let err = String::from_utf8_lossy(&run.stderr);
+    assert!(err.contains("bad level: invalid scenery shape, list 1 index 1 problem 2"), "{err}");
+    assert!(err.contains("mid-frame snapshot: same bytes"), "{err}");
 }
