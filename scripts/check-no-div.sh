@@ -5,7 +5,10 @@
 # symbol -- and so everything they inline -- must contain no divide
 # (div, idiv), no floating-point instruction (x87, SSE/AVX scalar or packed
 # float arithmetic, conversions, compares), no path to a panic, and no call
-# out of the library but memcpy/memmove/memset/memcmp/bcmp.
+# out of the library but memcpy/memmove/memset/memcmp/bcmp. Every function
+# the header declares is among those scanned: the rope calls, the scenery's
+# (umirope_scenery_*) and the wrapping calls (umirope_wrap_step,
+# umirope_wrap_advance, umirope_wrap, umirope_wrap_constrain, ...).
 #
 # The check itself is the Rust test crates/umirope-ffi/tests/machine_code.rs
 # (so `cargo test --workspace` runs it too); this script runs it on its own

@@ -195,6 +195,27 @@ fn exported_functions_have_no_divide_no_float_and_no_panic() {
     // every function reachable from an exported symbol, with how it was reached
     let roots: Vec<&String> = funcs.keys().filter(|n| n.starts_with("umirope_")).collect();
     assert!(roots.len() >= 30, "only {} umirope_* symbols: {roots:?}", roots.len());
+    // every function the header declares is scanned (the wrapping calls
+    // and the scenery's among them)
+    let header =
+        std::fs::read_to_string(common::workspace().join("crates/umirope-ffi/include/umirope.h")).expect("the header");
+    // `umirope_name(` anywhere: a declaration (or a call in a comment, of a
+    // declared function)
+    let declared: BTreeSet<&str> = header
+        .match_indices("umirope_")
+        .filter_map(|(at, _)| {
+            let rest = &header[at..];
+            let end = rest.find(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))?;
+            let before = header[..at].chars().next_back();
+            let starts = !before.is_some_and(|c| c.is_ascii_alphanumeric() || c == '_');
+            (starts && rest[end..].starts_with('(')).then(|| &rest[..end])
+        })
+        .collect();
+    let missing: Vec<&&str> = declared.iter().filter(|d| !roots.iter().any(|r| r.as_str() == **d)).collect();
+    assert!(missing.is_empty(), "declared in the header, not in the library's exports: {missing:?}");
+    for f in ["umirope_scenery_init", "umirope_wrap_step", "umirope_wrap", "umirope_wrap_constrain"] {
+        assert!(declared.contains(f), "{f} is not declared in the header");
+    }
     let mut parent: BTreeMap<&str, &str> = BTreeMap::new();
     let mut queue: VecDeque<&str> = roots.iter().map(|s| s.as_str()).collect();
     let mut seen: BTreeSet<&str> = queue.iter().copied().collect();
@@ -237,10 +258,11 @@ fn exported_functions_have_no_divide_no_float_and_no_panic() {
         }
     }
     eprintln!(
-        "machine code of {}: {} exported umirope_* functions, {} functions reachable, {} instructions \
-         scanned, {} integer multiplies, external calls {:?}; {} findings",
+        "machine code of {}: {} exported umirope_* functions ({} declared in the header), {} functions \
+         reachable, {} instructions scanned, {} integer multiplies, external calls {:?}; {} findings",
         lib.display(),
         roots.len(),
+        declared.len(),
         seen.len(),
         insns,
         muls,
