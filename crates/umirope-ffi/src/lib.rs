@@ -45,6 +45,19 @@
 //! [`UmiropeStatus::Corrupt`], and is not changed. Nothing in a damaged
 //! snapshot can crash or hang the library.
 //!
+//! # Wrapping
+//!
+//! Every rope carries the state of the core's wrapping layer in its
+//! storage (the `storage` module's table), so a snapshot of a wrapping rope
+//! is still a `memcpy`. [`umirope_scenery_init`] builds the core's
+//! `ArrayScenery` over the engine's own arrays of boxes, convex polygons
+//! and polylines, with the memory it derives in a caller buffer
+//! ([`umirope_scenery_sizes`]); [`umirope_wrap_step`] (or
+//! [`umirope_wrap_advance`], [`umirope_wrap`], [`umirope_wrap_constrain`])
+//! runs the core's `WrapRope` frame on it, with the end collision of
+//! [`umirope_set_end_collision`], writing events into a caller buffer
+//! ([`UmiropeEvents`]).
+//!
 //! # Variants
 //!
 //! Every row of the core's variant table (`umirope::Variant`: a metric and
