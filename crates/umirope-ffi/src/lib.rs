@@ -1194,9 +1194,29 @@ pub unsafe extern "C" fn umirope_step_all(ropes: *mut UmiropeRope, count: usize)
             return Ok(());
         }
         checked(ropes)?;
-        for i in 0..count {
+        // SAFETY: the first of the caller's `count` ropes; only read.
+        let first = unsafe { slot(ropes.cast_const()) }?.variant;
+        let mut one_variant = true;
+        for i in 1..count {
             // SAFETY: inside the caller's array of `count` ropes; only read.
-            unsafe { slot(ropes.add(i).cast_const()) }?;
+            one_variant &= unsafe { slot(ropes.add(i).cast_const()) }?.variant == first;
+        }
+        if one_variant {
+            // the engine's usual batch: one dispatch for all of it
+            with_variant!(first, M, R => {
+                for i in 0..count {
+                    let base = ropes.wrapping_add(i).cast::<u8>();
+                    // SAFETY: checked just now, of this variant (stepping
+                    // one rope writes no other); the caller guarantees
+                    // exclusive access.
+                    unsafe {
+                        storage::place::<M, R>(base).step();
+                        storage::settle(base);
+                        storage::rest_wrap(base);
+                    }
+                }
+            });
+            return Ok(());
         }
         for i in 0..count {
             let base = ropes.wrapping_add(i).cast::<u8>();

@@ -381,6 +381,29 @@ pub(crate) struct WrapBlock {
     pub(crate) zero: [u8; 6],
 }
 
+/// Sixteen zero words, then sixteen all-ones: `PAST_U32[16 − n..32 − n]`
+/// masks the slots at or past `n` (128 bytes of ROM).
+static PAST_U32: [u32; 2 * UMIROPE_CAPACITY] = {
+    let mut w = [0; 2 * UMIROPE_CAPACITY];
+    let mut i = UMIROPE_CAPACITY;
+    while i < 2 * UMIROPE_CAPACITY {
+        w[i] = u32::MAX;
+        i += 1;
+    }
+    w
+};
+
+/// [`PAST_U32`] in bytes (32 bytes of ROM).
+static PAST_U8: [u8; 2 * UMIROPE_CAPACITY] = {
+    let mut w = [0; 2 * UMIROPE_CAPACITY];
+    let mut i = UMIROPE_CAPACITY;
+    while i < 2 * UMIROPE_CAPACITY {
+        w[i] = u8::MAX;
+        i += 1;
+    }
+    w
+};
+
 /// `(x, y)` in the rope's domain, `|x|, |y| ≤ POS_LIMIT`: one unsigned
 /// compare per coordinate.
 #[inline(always)]
@@ -444,30 +467,59 @@ impl WrapBlock {
         }
     }
 
-    /// `true` if these bytes are the wrap state of a rope with `n` points:
-    /// a winding code for each point and zero past them, the sweep's start
-    /// in the domain, the `Arc` pull points in the domain mid-frame and
-    /// zero otherwise, a known end collision and phase, the zero bytes
-    /// zero. Branch-free over the deque.
+    /// `true` if these bytes are the wrap state of a rope with `n ≤ CAP`
+    /// points: a winding code for each point and zero past them, the
+    /// sweep's start in the domain, the `Arc` pull points in the domain
+    /// mid-frame and zero otherwise, a known end collision and phase, the
+    /// zero bytes zero.
+    ///
+    /// Written for the machine code, as it runs on every call: no branch,
+    /// whole words at a time (the 16 windings as one `u128`, the tail's
+    /// eight bytes as one `u64`, the corners masked by a window of
+    /// [`PAST_U32`] in four vector ands).
     #[inline(always)]
     pub(crate) fn is_sound(&self, n: usize) -> bool {
-        let mut bad = 0u32;
-        for i in 0..UMIROPE_CAPACITY {
-            let (c, w) = (self.corners[i], u32::from(self.windings[i]));
-            // all ones past the last point
-            let past = 0u32.wrapping_sub(u32::from(i >= n));
-            bad |= (c & past) | (w & past) | u32::from(w > 2);
-        }
+        // the masks of the slots at or past n: a window into a row of
+        // sixteen zeros then sixteen ones, at 16 − n (n ≤ 16)
+        // the masks of the slots at or past n: a window into a row of
+        // sixteen zeros then sixteen ones, at 16 − n (n ≤ 16)
+        let k = UMIROPE_CAPACITY.saturating_sub(n);
+        let corners = if n == 0 {
+            // the common case (no points): every slot unused, one vector OR
+            self.corners.iter().fold(0, |acc, &c| acc | c)
+        } else {
+            let corner_past = PAST_U32.get(k..k + UMIROPE_CAPACITY).unwrap_or(&[0; UMIROPE_CAPACITY]);
+            self.corners.iter().zip(corner_past).fold(0, |acc, (&c, &m)| acc | (c & m))
+        };
+        let past = PAST_U8.get(k..k + UMIROPE_CAPACITY).and_then(|m| <[u8; UMIROPE_CAPACITY]>::try_from(m).ok());
+        let past = u128::from_le_bytes(past.unwrap_or([0; UMIROPE_CAPACITY]));
+        let w = u128::from_le_bytes(self.windings);
+        // a winding byte is 0, 1 or 2: its top six bits clear, and not 3
+        let high = u128::from_le_bytes([0xFC; UMIROPE_CAPACITY]);
+        let low = u128::from_le_bytes([0x01; UMIROPE_CAPACITY]);
+        let threes = w & (w >> 1) & low;
+        let windings = (w & high) | threes | (w & past);
+        // the tail: collision ≤ 3, phase ≤ 1, six zero bytes
+        let tail = u64::from_le_bytes([
+            self.collision,
+            self.phase,
+            self.zero[0],
+            self.zero[1],
+            self.zero[2],
+            self.zero[3],
+            self.zero[4],
+            self.zero[5],
+        ]);
         let mid = self.phase == PHASE_WRAPPED;
-        let arc =
-            if mid { in_domain(self.arc_from[0]) & in_domain(self.arc_from[1]) } else { self.arc_from == [ZERO; 2] };
-        (bad == 0)
+        let [p, q] = self.arc_from;
+        let arc_zero = (p.x.to_bits() | p.y.to_bits() | q.x.to_bits() | q.y.to_bits()) == 0;
+        let arc = if mid { in_domain(p) & in_domain(q) } else { arc_zero };
+        (windings == 0)
+            & (corners == 0)
+            & (tail & !0x0103 == 0)
             & in_domain(self.last[0])
             & in_domain(self.last[1])
             & arc
-            & (self.collision <= 3)
-            & (self.phase <= PHASE_WRAPPED)
-            & (self.zero == [0; 6])
     }
 
     /// The core's wrap state of `rope` held here (a block [`is_sound`]
