@@ -4,6 +4,8 @@
 #   make -C examples/c wrap           # three ropes wrapping round a level
 #   make -C examples/c bench          # ns a rope-step, C ABI beside the Rust API
 #   make -C examples/c instructions   # the same, in instructions (callgrind)
+#   make -C examples/c bench-interleaved  # the C ABI and the Rust API timed
+#                                     # alternately in one process
 # The library is the C build: no std, its own panic handler, panic = "abort",
 # one codegen unit (one copy of each table: several units each keep their own),
 # in its own target directory (target/ffi-c) so it never clobbers the
@@ -21,7 +23,7 @@ WRAP_EXE := $(TARGET_DIR)/c-wrap
 BENCH := $(TARGET_DIR)/c-bench
 INCLUDE := $(ROOT)/crates/umirope-ffi/include
 
-.PHONY: all run wrap lib bench bench-exe rust-bench instructions clean
+.PHONY: all run wrap lib bench bench-exe rust-bench bench-interleaved instructions clean
 
 all: $(EXE) $(WRAP_EXE)
 
@@ -53,6 +55,11 @@ rust-bench:
 bench: bench-exe rust-bench
 	$(BENCH)
 	$(TARGET_DIR)/release/examples/step_bench
+
+# The C ABI (umirope_step_all, called from Rust on storages set up through
+# the C ABI) and the Rust API, alternating runs in one process.
+bench-interleaved: rust-bench
+	$(TARGET_DIR)/release/examples/step_bench interleaved
 
 instructions: bench-exe rust-bench
 	C_BENCH=$(BENCH) RUST_BENCH=$(TARGET_DIR)/release/examples/step_bench ./instructions.sh

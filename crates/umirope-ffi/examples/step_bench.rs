@@ -5,7 +5,14 @@
 //! ```text
 //! cargo run --release -p umirope-ffi --example step_bench
 //! cargo run --release -p umirope-ffi --example step_bench -- count VARIANT ROPES FRAMES
+//! cargo run --release -p umirope-ffi --example step_bench -- interleaved
 //! ```
+//!
+//! `interleaved` times the C ABI's `umirope_step_all` (called from here, on
+//! storages set up through the C ABI) and the Rust API's `Rope::step` on
+//! the same ropes in one process, alternating runs, so that the machine's
+//! load falls on both alike: best of 7 of each, ns a rope-step, and the
+//! ratio.
 //!
 //! `make -C examples/c bench` runs it beside the C bench, and
 //! `examples/c/instructions.sh` counts both under callgrind.
@@ -64,6 +71,71 @@ fn bench<M: Metric, R: Recip>(n: usize) -> f64 {
     best
 }
 
+/// The bench's ropes as C storages (`bench.c`'s `setup`).
+fn c_ropes(v: Variant, n: usize) -> Vec<umirope_ffi::UmiropeRope> {
+    use umirope_ffi::*;
+    (0..n)
+        .map(|_| {
+            // SAFETY: the storage is a live local, zeroed, of the right size
+            let mut r: UmiropeRope = unsafe { core::mem::zeroed() };
+            let d = UmiropeRopeDesc {
+                a: UmiropeEnd {
+                    pos: UmiropeVec2 { x: 160 << 16, y: 20 << 16 },
+                    vel: UmiropeVec2::default(),
+                    locked: 1,
+                },
+                b: UmiropeEnd {
+                    pos: UmiropeVec2 { x: 210 << 16, y: 6_986_264 },
+                    vel: UmiropeVec2::default(),
+                    locked: 0,
+                },
+                length: 100 << 16,
+                variant: v.id(),
+            };
+            // SAFETY: pointers to live locals
+            unsafe {
+                assert_eq!(umirope_rope_init(&mut r, &d), UmiropeStatus::Ok);
+                assert_eq!(umirope_set_gravity(&mut r, UmiropeVec2 { x: 0, y: 16384 }), UmiropeStatus::Ok);
+                assert_eq!(umirope_set_solve_arc(&mut r), UmiropeStatus::Ok);
+            }
+            r
+        })
+        .collect()
+}
+
+#[inline(never)]
+fn run_c(ropes: &mut [umirope_ffi::UmiropeRope], frames: u64) {
+    for _ in 0..frames {
+        let r = black_box(&mut *ropes);
+        // SAFETY: `r` is a live array of initialised storages
+        let st = unsafe { umirope_ffi::umirope_step_all(r.as_mut_ptr(), r.len()) };
+        assert_eq!(st, umirope_ffi::UmiropeStatus::Ok);
+    }
+}
+
+/// The C ABI and the Rust API, alternating runs in this process: best of 7
+/// each, ns a rope-step.
+fn interleaved<M: Metric, R: Recip>(v: Variant, n: usize) -> (f64, f64) {
+    let frames = 2_000_000 / n as u64;
+    let (mut best_c, mut best_r) = (f64::INFINITY, f64::INFINITY);
+    let mut c = c_ropes(v, n);
+    let mut r = vec![pendulum::<M, R>(); n];
+    run_c(&mut c, frames / 4);
+    run(&mut r, frames / 4);
+    for _ in 0..7 {
+        c = c_ropes(v, n);
+        let t = Instant::now();
+        run_c(&mut c, frames);
+        best_c = best_c.min(t.elapsed().as_nanos() as f64 / (frames as f64 * n as f64));
+        r.fill(pendulum::<M, R>());
+        let t = Instant::now();
+        run(&mut r, frames);
+        best_r = best_r.min(t.elapsed().as_nanos() as f64 / (frames as f64 * n as f64));
+    }
+    black_box((&c, &r));
+    (best_c, best_r)
+}
+
 fn count<M: Metric, R: Recip>(n: usize, frames: u64) {
     let mut ropes = vec![pendulum::<M, R>(); n];
     run(&mut ropes, frames);
@@ -80,6 +152,18 @@ fn main() {
         let frames: u64 = frames.parse().expect("frames");
         let v = Variant::from_id(variant.parse().expect("variant")).expect("a variant's number");
         with_variant!(v, M, R => count::<M, R>(n, frames));
+        return;
+    }
+    if let [mode] = args.as_slice()
+        && mode == "interleaved"
+    {
+        println!("# variant ropes c_abi_ns rust_ns ratio (best of 7 each, alternating, one process)");
+        for v in BENCHED {
+            for n in [1, 4, 64] {
+                let (c, r) = with_variant!(v, M, R => interleaved::<M, R>(v, n));
+                println!("{} {n} {c:.2} {r:.2} {:.3}", v.name().replace(' ', "-"), c / r);
+            }
+        }
         return;
     }
     println!("# side variant ropes ns_per_rope_step");

@@ -83,14 +83,14 @@
 //! # What the checks cost
 //!
 //! `make -C examples/c instructions` (callgrind, the bench's pendulum: Arc
-//! solve, no points) counts `umirope_step_all` at about 180 instructions a
-//! rope above the Rust step it wraps, for every variant (Magnitude 596
-//! against 415, Manhattan 322 against 142; the table is in
-//! `docs/EMBEDDING.md`): some 165 for the check — about 60 fields, each a
-//! compare and a branch not taken, the 128 bytes of unused point slots,
-//! the plan recomputed from the state — and the rest the batch loop, the
-//! second pass and the dispatch. It is the price of refusing a damaged
-//! snapshot on every call; nothing is copied or decoded.
+//! solve, no points) counts `umirope_step_all` at about 257 to 286
+//! instructions a rope above the Rust step it wraps, for every variant (the
+//! table is in `docs/EMBEDDING.md`): the core's `Rope::is_sound` (about 60
+//! fields, the 128 bytes of unused point slots, the plan recomputed from
+//! the state), the wrap state's check ([`WrapBlock::is_sound`], without
+//! branches), the sweep's start written back, the batch loop. It is the
+//! price of refusing a damaged snapshot on every call; nothing is copied
+//! or decoded.
 
 use core::mem::{align_of, offset_of, size_of};
 
