@@ -6,7 +6,13 @@
 //! cargo run --release -p umirope-ffi --example step_bench
 //! cargo run --release -p umirope-ffi --example step_bench -- count VARIANT ROPES FRAMES
 //! cargo run --release -p umirope-ffi --example step_bench -- interleaved
+//! cargo run --release -p umirope-ffi --example step_bench -- wrap c|rust FRAMES
 //! ```
+//!
+//! `wrap` runs `FRAMES` wrapping frames of `examples/c/wrap.c`'s first rope
+//! (a lure swinging round its level) through the C ABI's
+//! `umirope_wrap_step` or the core's `WrapRope::step`, and nothing else: for
+//! instruction counts under callgrind.
 //!
 //! `interleaved` times the C ABI's `umirope_step_all` (called from here, on
 //! storages set up through the C ABI) and the Rust API's `Rope::step` on
@@ -136,6 +142,76 @@ fn interleaved<M: Metric, R: Recip>(v: Variant, n: usize) -> (f64, f64) {
     (best_c, best_r)
 }
 
+/// `wrap.c`'s first rope round its level, `frames` frames, through the C
+/// ABI (`c`) or the core.
+fn wrap_count(c: bool, frames: u64) {
+    use umirope::wrap::{ArrayScenery, Buffers, Corner, Polyline, Rect, Shapes, WrapRope};
+    use umirope_ffi::*;
+    let px = |x: i32, y: i32| UmiropeVec2 { x: x << 16, y: y << 16 };
+    let p = |v: UmiropeVec2| Vec2::new(Fx::from_bits(v.x), Fx::from_bits(v.y));
+    let boxes = [UmiropeBox { min: px(110, 60), max: px(140, 80) }];
+    let triangle = [px(40, 120), px(70, 150), px(20, 150)];
+    let wall = [px(160, 100), px(190, 120), px(195, 170)];
+    if c {
+        let polygons = [UmiropePolygon { points: triangle.as_ptr(), count: 3 }];
+        let polylines = [UmiropePolyline { points: wall.as_ptr(), count: 3, closed: 0 }];
+        let desc = UmiropeSceneryDesc {
+            boxes: boxes.as_ptr(),
+            box_count: 1,
+            polygons: polygons.as_ptr(),
+            polygon_count: 1,
+            polylines: polylines.as_ptr(),
+            polyline_count: 1,
+            cell_log2: 5,
+        };
+        let mut memory = vec![0u64; 256];
+        // SAFETY: every pointer is to a live local that outlives its use
+        unsafe {
+            let mut scenery: UmiropeScenery = core::mem::zeroed();
+            let st = umirope_scenery_init(&mut scenery, &desc, memory.as_mut_ptr(), memory.len());
+            assert_eq!(st, UmiropeStatus::Ok);
+            let mut r: UmiropeRope = core::mem::zeroed();
+            let d = UmiropeRopeDesc {
+                a: UmiropeEnd { pos: px(100, 0), vel: UmiropeVec2::default(), locked: 1 },
+                b: UmiropeEnd { pos: px(20, 100), vel: px(2, 0), locked: 0 },
+                length: 128 << 16,
+                variant: Variant::Magnitude.id(),
+            };
+            assert_eq!(umirope_rope_init(&mut r, &d), UmiropeStatus::Ok);
+            assert_eq!(umirope_set_gravity(&mut r, UmiropeVec2 { x: 0, y: 16384 }), UmiropeStatus::Ok);
+            assert_eq!(umirope_set_solve_rigid(&mut r), UmiropeStatus::Ok);
+            for _ in 0..frames {
+                let st = umirope_wrap_step(black_box(&mut r), &scenery, core::ptr::null_mut());
+                assert_eq!(st, UmiropeStatus::Ok);
+            }
+            black_box(&r);
+        }
+    } else {
+        let rects = [Rect { min: p(boxes[0].min), max: p(boxes[0].max) }];
+        let tri = triangle.map(p);
+        let polygons: [&[Vec2<Fx>]; 1] = [&tri];
+        let w = wall.map(p);
+        let polylines = [Polyline { points: &w, closed: false }];
+        let shapes = Shapes { boxes: &rects, polygons: &polygons, polylines: &polylines };
+        let sizes = ArrayScenery::sizes(&shapes, 5).expect("the level");
+        let (mut corners, mut cells, mut entries) =
+            (vec![Corner::default(); sizes.corners], vec![0; sizes.cells], vec![0; sizes.entries]);
+        let buffers = Buffers { corners: &mut corners, cells: &mut cells, entries: &mut entries };
+        let scenery = ArrayScenery::new(shapes, buffers, 5).expect("the level");
+        let cfg = Config::rigid().with_gravity(Vec2::new(Fx::ZERO, Fx::from_bits(16384)));
+        let a = End::locked(p(px(100, 0)));
+        let b = End::free(p(px(20, 100))).with_velocity(p(px(2, 0)));
+        let rope: FfiRope<umirope::Magnitude, umirope::Lut<256, 1>> = Rope::new(a, b, Fx::from_int(128), cfg).unwrap();
+        let mut r = WrapRope::try_new(rope).unwrap();
+        for _ in 0..frames {
+            black_box(&mut r).step(&scenery, |e| {
+                black_box(e);
+            });
+        }
+        black_box(&r);
+    }
+}
+
 fn count<M: Metric, R: Recip>(n: usize, frames: u64) {
     let mut ropes = vec![pendulum::<M, R>(); n];
     run(&mut ropes, frames);
@@ -152,6 +228,12 @@ fn main() {
         let frames: u64 = frames.parse().expect("frames");
         let v = Variant::from_id(variant.parse().expect("variant")).expect("a variant's number");
         with_variant!(v, M, R => count::<M, R>(n, frames));
+        return;
+    }
+    if let [mode, side, frames] = args.as_slice()
+        && mode == "wrap"
+    {
+        wrap_count(side == "c", frames.parse().expect("frames"));
         return;
     }
     if let [mode] = args.as_slice()

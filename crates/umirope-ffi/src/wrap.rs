@@ -26,9 +26,10 @@ use core::mem::{align_of, size_of};
 use core::ptr;
 
 use umirope::wrap::{
-    ArrayScenery, ArraySceneryError, Buffers, Corner, CornerId, Event, Polyline, Rect, Shapes, Sizes, WrapRope,
+    ArrayScenery, ArraySceneryError, Buffers, Contact, Corner, CornerId, EndCollision, Event, Face, Polyline, Rect,
+    SceneryQuery, Shapes, Sizes, WrapRope,
 };
-use umirope::{Fx, Side, Vec2, with_variant};
+use umirope::{End, Fx, Side, Vec2, with_variant};
 
 use crate::storage::{self, PHASE_REST, PHASE_WRAPPED, WrapBlock};
 use crate::{UmiropeRope, UmiropeStatus, UmiropeVec2, c_vec, checked, fx, get, put, run, slot};
@@ -964,6 +965,45 @@ fn c_event(e: Event, scenery: &Held) -> UmiropeEvent {
     }
 }
 
+/// The scenery as a wrapping call asks it: the core's, without its
+/// fingerprint, so that the layer keeps no wedge cache. The storage holds
+/// no wedges (they are a cache, not state), so one built during a call
+/// would be thrown away at its end: building it costs more than the corner
+/// query it saves in that one call. The events are the same either way
+/// (the wedge is exact).
+struct Uncached<'a>(&'a Held);
+
+impl SceneryQuery for Uncached<'_> {
+    #[inline]
+    fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+    #[inline]
+    fn for_each_corner_in<F: FnMut(CornerId, &Corner)>(&self, min: P, max: P, f: F) {
+        self.0.for_each_corner_in(min, max, f);
+    }
+    #[inline]
+    fn strictly_contains(&self, p: P) -> bool {
+        self.0.strictly_contains(p)
+    }
+    #[inline]
+    fn blocks_path(&self, pivot: P, a: P, b: P) -> bool {
+        self.0.blocks_path(pivot, a, b)
+    }
+    #[inline]
+    fn face(&self, pivot: P, a: P, b: P) -> Option<Face> {
+        self.0.face(pivot, a, b)
+    }
+    #[inline]
+    fn fingerprint(&self) -> Option<u64> {
+        None
+    }
+    #[inline]
+    fn resolve_end(&self, mode: EndCollision, pivot: P, last: P, end: End<Fx>) -> Option<Contact> {
+        self.0.resolve_end(mode, pivot, last, end)
+    }
+}
+
 /// What a wrapping call runs.
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Wrapping {
@@ -998,6 +1038,7 @@ unsafe fn wrapping(
         // SAFETY: checked.
         let block = *unsafe { storage::wrap_block(s.base) };
         let mut on = |e: Event| sink.push(c_event(e, sc));
+        let sc = &Uncached(sc);
         with_variant!(s.variant, M, R => {
             // SAFETY: checked; `M` and `R` are its variant's.
             let r = *unsafe { s.rope::<M, R>() };
