@@ -995,6 +995,10 @@ impl SceneryQuery for Uncached<'_> {
         self.0.face(pivot, a, b)
     }
     #[inline]
+    fn crosses_segment(&self, a: P, b: P) -> bool {
+        self.0.crosses_segment(a, b)
+    }
+    #[inline]
     fn fingerprint(&self) -> Option<u64> {
         None
     }

@@ -67,6 +67,8 @@ fn parse(dis: &str) -> BTreeMap<String, Func> {
             if let Some(sym) = r.split_whitespace().nth(1) {
                 let sym = sym.rsplit_once(['+', '-']).map_or(sym, |(s, _)| s);
                 let sym = sym.strip_prefix(".text.").unwrap_or(sym);
+                // a cold function's section: `.text.unlikely.<name>`
+                let sym = sym.strip_prefix("unlikely.").unwrap_or(sym);
                 f.refs.insert((sym.to_string(), is_branch || r.starts_with("R_X86_64_PLT32")));
             }
         }
@@ -166,6 +168,9 @@ fn mnemonic_classes() {
     assert_eq!(f["umirope_step"].insns.len(), 3);
     assert!(f["umirope_step"].refs.contains(&("_ZN3foo17hE".to_string(), true)));
     assert_eq!(f["umirope_step"].insns[2].0, "div");
+    // a call into a cold function's section names the function
+    let cold = "0000000000000000 <umirope_wrap>:\n   0:\tcall   5 <umirope_wrap+0x5>\t1: R_X86_64_PLT32\t.text.unlikely._ZN3bar17hE-0x4\n";
+    assert!(parse(cold)["umirope_wrap"].refs.contains(&("_ZN3bar17hE".to_string(), true)));
 }
 
 #[test]
