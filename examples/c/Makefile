@@ -1,8 +1,11 @@
 # Builds the C engine against the umirope static library and runs it.
 #   make -C examples/c run            # 600 frames of the seed grid
 #   make -C examples/c run FRAMES=60
+#   make -C examples/c wrap           # three ropes wrapping round a level
 #   make -C examples/c bench          # ns a rope-step, C ABI beside the Rust API
 #   make -C examples/c instructions   # the same, in instructions (callgrind)
+#   make -C examples/c bench-interleaved  # the C ABI and the Rust API timed
+#                                     # alternately in one process
 # The library is the C build: no std, its own panic handler, panic = "abort",
 # one codegen unit (one copy of each table: several units each keep their own),
 # in its own target directory (target/ffi-c) so it never clobbers the
@@ -16,12 +19,13 @@ FRAMES ?= 600
 TARGET_DIR ?= $(ROOT)/target/ffi-c
 LIB := $(TARGET_DIR)/release/libumirope_ffi.a
 EXE := $(TARGET_DIR)/c-engine
+WRAP_EXE := $(TARGET_DIR)/c-wrap
 BENCH := $(TARGET_DIR)/c-bench
 INCLUDE := $(ROOT)/crates/umirope-ffi/include
 
-.PHONY: all run lib bench bench-exe rust-bench instructions clean
+.PHONY: all run wrap lib bench bench-exe rust-bench bench-interleaved instructions clean
 
-all: $(EXE)
+all: $(EXE) $(WRAP_EXE)
 
 lib:
 	cd $(ROOT) && CARGO_TARGET_DIR=$(TARGET_DIR) $(CARGO) build -p umirope-ffi --release \
@@ -33,6 +37,12 @@ $(EXE): main.c $(INCLUDE)/umirope.h lib
 
 run: $(EXE)
 	$(EXE) $(FRAMES)
+
+$(WRAP_EXE): wrap.c $(INCLUDE)/umirope.h lib
+	$(CC) $(CFLAGS) -I$(INCLUDE) wrap.c $(LIB) -o $@
+
+wrap: $(WRAP_EXE)
+	$(WRAP_EXE) $(FRAMES)
 
 bench-exe: lib
 	$(CC) $(CFLAGS) -I$(INCLUDE) bench.c $(LIB) -o $(BENCH)
@@ -46,8 +56,13 @@ bench: bench-exe rust-bench
 	$(BENCH)
 	$(TARGET_DIR)/release/examples/step_bench
 
+# The C ABI (umirope_step_all, called from Rust on storages set up through
+# the C ABI) and the Rust API, alternating runs in one process.
+bench-interleaved: rust-bench
+	$(TARGET_DIR)/release/examples/step_bench interleaved
+
 instructions: bench-exe rust-bench
 	C_BENCH=$(BENCH) RUST_BENCH=$(TARGET_DIR)/release/examples/step_bench ./instructions.sh
 
 clean:
-	rm -f $(EXE) $(BENCH)
+	rm -f $(EXE) $(WRAP_EXE) $(BENCH)

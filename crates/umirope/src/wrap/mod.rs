@@ -64,5 +64,5 @@ pub use collide::{Contact, EndCollision};
 pub use corner::{Corner, CornerId};
 pub use play::PlayState;
 pub use query::{Face, SceneryQuery};
-pub use rope::{EVENT_BUDGET, Event, Winding, Wrap, WrapRope, substeps_refused};
+pub use rope::{EVENT_BUDGET, Event, Winding, Wrap, WrapRope, WrapState, substeps_refused};
 pub use wedge::Wedge;
