@@ -328,13 +328,21 @@ pub struct WrapState<const CAP: usize> {
     pub arc_from: [P; 2],
     /// The end-collision effect in force.
     pub collision: Option<EndCollision>,
+    /// A throw in flight or a stowed line ([`WrapRope::play_state`]).
+    pub play: super::play::PlayState,
 }
 
 impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// The wrap state apart from the rope ([`WrapState`]).
     #[must_use]
     pub fn state(&self) -> WrapState<CAP> {
-        WrapState { wraps: self.wraps, last: self.last, arc_from: self.arc_from, collision: self.collision }
+        WrapState {
+            wraps: self.wraps,
+            last: self.last,
+            arc_from: self.arc_from,
+            collision: self.collision,
+            play: self.play,
+        }
     }
 
     /// A wrapping rope from a rope and the wrap state [`state`](Self::state)
@@ -343,8 +351,8 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// handled as [`wrap`](Self::wrap) handles it: every point pinned.
     #[must_use]
     pub fn from_state(rope: Rope<Fx, M, R, CAP>, state: WrapState<CAP>) -> Self {
-        let WrapState { wraps, last, arc_from, collision } = state;
-        Self { rope, wraps, last, collision, wedges: [Wedge::EMPTY; 2], arc_from }
+        let WrapState { wraps, last, arc_from, collision, play } = state;
+        Self { rope, wraps, last, collision, wedges: [Wedge::EMPTY; 2], arc_from, play }
     }
 }
 
