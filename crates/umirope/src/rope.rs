@@ -725,40 +725,60 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// its velocity that fits). A locked end's `prev` is left alone.
     #[inline]
     pub fn step(&mut self) {
-        let p = self.plan;
-        if p.has(Plan::FULL) {
-            return self.step_full();
-        }
-        // the plain frame, one copy per lock pattern, solve, points and
-        // gravity (bits 0–4 of the plan)
-        macro_rules! plain {
-            ($($bits:literal => $arc:literal, $a:literal, $b:literal, $pts:literal);* $(;)?) => {
-                match p.0 & (Plan::A | Plan::B | Plan::ARC | Plan::POINTS | Plan::GRAVITY) {
-                    $(
-                        $bits => self.plain::<$arc, $a, $b, $pts, false>(),
-                        // the same with gravity (bit 4)
-                        v if v == $bits | Plan::GRAVITY => self.plain::<$arc, $a, $b, $pts, true>(),
-                    )*
+        // one indexed call: the plan's low six bits pick the frame (the
+        // plain frames by lock pattern, solve, points and gravity; the full
+        // frame for every plan with `FULL` set; nothing when both ends are
+        // locked and nothing else runs). The mask keeps any byte in range.
+        let frames: &[fn(&mut Self); 64] = &Self::FRAMES;
+        frames[usize::from(self.plan.0 & 63)](self)
+    }
+
+    /// The frame each plan runs, indexed by the plan's bits 0–5 (see
+    /// [`Rope::step`]); built at compile time.
+    const FRAMES: [fn(&mut Self); 64] = {
+        let mut t: [fn(&mut Self); 64] = [Self::frame_nothing; 64];
+        let mut i = 0;
+        while i < 64 {
+            t[i] = if i & Plan::FULL as usize != 0 {
+                Self::step_full
+            } else {
+                // bits: A 1, B 2, ARC 4, POINTS 8, GRAVITY 16
+                match i {
+                    1 => Self::plain::<false, true, false, false, false>,
+                    2 => Self::plain::<false, false, true, false, false>,
+                    3 => Self::plain::<false, true, true, false, false>,
+                    5 => Self::plain::<true, true, false, false, false>,
+                    6 => Self::plain::<true, false, true, false, false>,
+                    7 => Self::plain::<true, true, true, false, false>,
+                    9 => Self::plain::<false, true, false, true, false>,
+                    10 => Self::plain::<false, false, true, true, false>,
+                    11 => Self::plain::<false, true, true, true, false>,
+                    13 => Self::plain::<true, true, false, true, false>,
+                    14 => Self::plain::<true, false, true, true, false>,
+                    15 => Self::plain::<true, true, true, true, false>,
+                    17 => Self::plain::<false, true, false, false, true>,
+                    18 => Self::plain::<false, false, true, false, true>,
+                    19 => Self::plain::<false, true, true, false, true>,
+                    21 => Self::plain::<true, true, false, false, true>,
+                    22 => Self::plain::<true, false, true, false, true>,
+                    23 => Self::plain::<true, true, true, false, true>,
+                    25 => Self::plain::<false, true, false, true, true>,
+                    26 => Self::plain::<false, false, true, true, true>,
+                    27 => Self::plain::<false, true, true, true, true>,
+                    29 => Self::plain::<true, true, false, true, true>,
+                    30 => Self::plain::<true, false, true, true, true>,
+                    31 => Self::plain::<true, true, true, true, true>,
                     // both ends locked, nothing reeled: nothing changes
-                    _ => {}
+                    _ => Self::frame_nothing,
                 }
             };
+            i += 1;
         }
-        plain! {
-            1 => false, true, false, false;
-            2 => false, false, true, false;
-            3 => false, true, true, false;
-            5 => true, true, false, false;
-            6 => true, false, true, false;
-            7 => true, true, true, false;
-            9 => false, true, false, true;
-            10 => false, false, true, true;
-            11 => false, true, true, true;
-            13 => true, true, false, true;
-            14 => true, false, true, true;
-            15 => true, true, true, true;
-        }
-    }
+        t
+    };
+
+    /// The frame of a plain rope with both ends locked.
+    fn frame_nothing(&mut self) {}
 
     /// Reel, spring and Verlet (steps 1–3 of the module doc). A wrapping
     /// layer runs between this and [`constrain`](Self::constrain).
