@@ -58,8 +58,99 @@ pub fn scale_frac(v: Vec2<Fx>, num: Fx, inv: FxInv) -> Vec2<Fx> {
     // shift − 16 in [0, 62] (any larger shift leaves only the sign: 62 does too)
     let k = p >> inv.shift.saturating_sub(16).min(62);
     let k = if inv.shift < 16 { if p > 0 { ONE_Q32 } else { 0 } } else { k };
-    let k = k.clamp(0, ONE_Q32);
-    // |v.bits| ≤ 2³¹ and k ≤ 2³², so the products fit in i64
+    scale_by(v, k.clamp(0, ONE_Q32))
+}
+
+/// [`scale_frac`] for `num ∈ [0, x)` and an inverse of `x` that the
+/// crate's tables built (`shift ∈ [15, 47]`): the same value, with the
+/// checks that only other inputs need left out (the rope's solve, whose
+/// share of the excess is below the segment's length).
+///
+/// For such inputs `p = num.bits · y` is in `[0, 2⁶³)`, so the ratio
+/// `k = p >> (shift − 16)` needs no lower clamp; a shift of 15 comes only
+/// from `x ≤ 1 ulp`, where `num < x` leaves `num = 0` and `p = 0`, which
+/// every shift maps to the same `k = 0` as [`scale_frac`]'s rule. The
+/// shift is masked to `[0, 63]`, so no input panics; outside the stated
+/// inputs the value is not [`scale_frac`]'s.
+#[must_use]
+#[inline(always)]
+pub(crate) fn scale_frac_below(v: Vec2<Fx>, num: Fx, inv: FxInv) -> Vec2<Fx> {
+    const ONE_Q32: i64 = 1 << 32;
+    // |num.bits| ≤ 2³¹ and y < 2³²: the product fits in i64
+    let p = (num.to_bits() as i64) * (inv.y as i64);
+    let k = (p >> (inv.shift.wrapping_sub(16) & 63)).min(ONE_Q32);
+    // a negative num (outside the contract) would give k < 0: kept above
+    // −2³² so that the products below stay in i64
+    scale_by(v, k.max(-ONE_Q32))
+}
+
+/// `v · k` for `k ∈ [−2³², 2³²]` (Q0.32), each component rounded to
+/// nearest: `(c.bits · k + 2³¹) >> 32`.
+#[inline(always)]
+fn scale_by(v: Vec2<Fx>, k: i64) -> Vec2<Fx> {
+    // |c.bits| ≤ 2³¹ and |k| ≤ 2³², so the products fit in i64
     let scale = |c: Fx| Fx::from_bits((((c.to_bits() as i64) * k + (1 << 31)) >> 32) as i32);
     Vec2::new(scale(v.x), scale(v.y))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ops::NoOps;
+    use crate::{recip, rsqrt};
+
+    /// A length from a seed: every octave from 1 ulp to 32767 px.
+    fn length(k: u64) -> i32 {
+        let bits = ((k & 31) as u32).min(30);
+        let mant = (k >> 8) as i32 & ((1 << bits) - 1);
+        ((1i32 << bits) | mant).min(i32::MAX - 1)
+    }
+
+    /// `scale_frac_below` is `scale_frac` for every numerator in `[0, x)`
+    /// and every inverse of `x` the crate builds (the reciprocal tables
+    /// and the folded root's, whose zero vector's inverse it leaves alone).
+    #[test]
+    fn scale_frac_below_is_scale_frac_for_a_numerator_below_the_length() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        for _ in 0..200_000 {
+            let x = Fx::from_bits(length(next()));
+            let lim = (1i64 << 30) - 1;
+            let c = |r: u64| Fx::from_bits((((r >> 1) as i64 & ((1 << 31) - 1)) - (1 << 30)).max(-lim) as i32);
+            let v = Vec2::new(c(next()), c(next()));
+            let d = Vec2::new(c(next()).shr((next() as u32 & 31).min(29)), c(next()).shr((next() as u32 & 31).min(29)));
+            let invs = [
+                recip::inv_lut::<256, 1, _>(x, &mut NoOps),
+                recip::inv_lut::<16, 0, _>(x, &mut NoOps),
+                recip::inv_lin::<256, _>(x, &mut NoOps),
+                recip::inv_int::<256, _>(x, &mut NoOps),
+            ];
+            let r = next();
+            let num = Fx::from_bits(match r & 3 {
+                0 => 0,
+                1 => x.to_bits() - 1,
+                _ => ((r >> 2) as i32 & i32::MAX).min(x.to_bits() - 1),
+            });
+            for inv in invs {
+                assert_eq!(scale_frac_below(v, num, inv), scale_frac(v, num, inv), "{x:?} {num:?} {inv:?}");
+            }
+            // the folded root's inverse, the zero vector's included
+            if let Some((len, inv)) = rsqrt::hypot_lin_fit_below::<256, _>(d, &mut NoOps) {
+                let full = rsqrt::hypot_lin_fit::<256, _>(d, &mut NoOps);
+                assert_eq!(Some(len), full.map(|f| f.0));
+                let full_inv = full.map_or(inv, |f| f.1);
+                for num in [0, len.to_bits() >> 1, len.to_bits() - 1] {
+                    let num = Fx::from_bits(num.max(0));
+                    if num < len || num.to_bits() == 0 {
+                        assert_eq!(scale_frac_below(v, num, inv), scale_frac(v, num, full_inv), "{d:?} {num:?}");
+                    }
+                }
+            }
+        }
+    }
 }

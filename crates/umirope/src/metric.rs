@@ -73,6 +73,15 @@ pub trait Metric: Copy + Default + Eq + Hash + Debug + 'static {
         let _ = (d, limit);
         false
     }
+    /// [`Metric::measure_fit`] for the solve, whose inverse is used only
+    /// by [`Real::scale_frac_below`] (a numerator below the length): the
+    /// same length, and an inverse that scales such a numerator the same
+    /// way (the zero vector's may differ: its numerator is 0). The default
+    /// is [`Metric::measure_fit`].
+    #[inline(always)]
+    fn measure_fit_below<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> Option<(N, Option<N::Inv>)> {
+        Self::measure_fit(d, ops)
+    }
     /// `1/|d|` from a [`Metric::measure`] result: the metric's own, or `R`'s.
     #[inline(always)]
     fn inv<N: Real, R: Recip, O: Ops>(len: N, own: Option<N::Inv>, ops: &mut O) -> N::Inv {
@@ -166,6 +175,10 @@ impl<const T: usize> Metric for MagnitudeLin<T> {
     #[inline(always)]
     fn measure_fit<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> Option<(N, Option<N::Inv>)> {
         N::hypot_lin_fit::<T, O>(d, ops).map(|(len, inv)| (len, Some(inv)))
+    }
+    #[inline(always)]
+    fn measure_fit_below<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> Option<(N, Option<N::Inv>)> {
+        N::hypot_lin_fit_below::<T, O>(d, ops).map(|(len, inv)| (len, Some(inv)))
     }
 }
 

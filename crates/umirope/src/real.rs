@@ -155,6 +155,15 @@ pub trait Real:
         let (len, inv) = Self::hypot_lin::<N, O>(v, ops);
         if len < Self::from_fx(Fx::MAX) { Some((len, inv)) } else { None }
     }
+    /// [`Real::hypot_lin_fit`] for an inverse that only
+    /// [`Real::scale_frac_below`] will use: the same length, and the same
+    /// inverse except for the zero vector's, which may be any that scales
+    /// a numerator below the length (0) to 0. The default is
+    /// [`Real::hypot_lin_fit`].
+    #[inline(always)]
+    fn hypot_lin_fit_below<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<(Self, Self::Inv)> {
+        Self::hypot_lin_fit::<N, O>(v, ops)
+    }
     /// `1/self` from the source material's table of `1/n`, indexed by the
     /// length rounded to a whole px, with `N` entries.
     fn recip_int<const N: usize, O: Ops>(self, ops: &mut O) -> Self::Inv;
@@ -166,6 +175,15 @@ pub trait Real:
     /// inverse's relative error, not a 16.16 rounding of the ratio times
     /// `|v|`.
     fn scale_frac<O: Ops>(v: Vec2<Self>, num: Self, inv: Self::Inv, ops: &mut O) -> Vec2<Self>;
+    /// [`Real::scale_frac`] for a `num` the caller has proved to lie in
+    /// `[0, x)` (`x` the length `inv` inverts, built by the crate's own
+    /// tables): the same value, without the checks that only other inputs
+    /// need. The rope's solve calls it with a share of the excess below the
+    /// segment's length. The default is [`Real::scale_frac`].
+    #[inline(always)]
+    fn scale_frac_below<O: Ops>(v: Vec2<Self>, num: Self, inv: Self::Inv, ops: &mut O) -> Vec2<Self> {
+        Self::scale_frac(v, num, inv, ops)
+    }
 }
 
 impl<N: Real> Vec2<N> {

@@ -143,7 +143,10 @@ pub fn recip_mantissa_lin<const N: usize, O: Ops>(m: u32, ops: &mut O) -> u32 {
     ops.op(Op::MulFull);
     ops.op(Op::Shift(32));
     ops.op(Op::Add);
-    (a as u64).saturating_sub(bf) as u32
+    // a ≥ b·f for every f the index selects, checked at compile time for
+    // this table: the subtraction cannot wrap
+    const { assert!(Folded::<N, false>::LINE_POSITIVE, "the folded line must stay positive") };
+    ((a as u64) - bf) as u32
 }
 
 /// `1/x` as an [`FxInv`] by the folded `N`-entry table (one multiply).

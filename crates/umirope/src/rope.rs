@@ -860,8 +860,8 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             // a length or a sum past 32768 px (only ends flung apart get
             // there) is solved at an eighth of the size: the metric and
             // the sums branch where they would saturate
-            let Some((la, own_a)) = M::measure_fit(da, &mut ops) else { return self.solve_wide(None) };
-            let Some((lb, own_b)) = M::measure_fit(db, &mut ops) else { return self.solve_wide(None) };
+            let Some((la, own_a)) = M::measure_fit_below(da, &mut ops) else { return self.solve_wide(None) };
+            let Some((lb, own_b)) = M::measure_fit_below(db, &mut ops) else { return self.solve_wide(None) };
             let Some(total) = la.add_fit(self.interior).and_then(|t| t.add_fit(lb)) else {
                 return self.solve_wide(None);
             };
@@ -892,7 +892,7 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             // a length that saturates (ends 32768 px apart or more, which
             // only ends flung apart reach) is solved at an eighth of the
             // size: the metric branches where it would saturate
-            let Some((len, own)) = M::measure_fit(d, &mut ops) else {
+            let Some((len, own)) = M::measure_fit_below(d, &mut ops) else {
                 return self.solve_wide(None);
             };
             // len ∈ [0, 32768) px and L ∈ (0, 32767] px: the difference
@@ -1245,12 +1245,12 @@ fn pull_plain<N: Real>(
     } else if let Some(dir) = dir {
         // `dir` is not `d`: the move can leave the convex hull of the end
         // and its neighbour, so it is clamped into the domain again
-        let m = N::scale_frac(dir, share, inv, &mut NoOps);
+        let m = N::scale_frac_below(dir, share, inv, &mut NoOps);
         *pos = Vec2::new(pos.x.add_clamp(m.x, lo, hi), pos.y.add_clamp(m.y, lo, hi));
     } else {
         // d·k with k ∈ [0, 1] is between 0 and d componentwise: pos + d·k
         // lies between the end and its neighbour, in the domain
-        let m = N::scale_frac(d, share, inv, &mut NoOps);
+        let m = N::scale_frac_below(d, share, inv, &mut NoOps);
         *pos = Vec2::new(pos.x.exact_add(m.x), pos.y.exact_add(m.y));
     }
 }

@@ -68,7 +68,9 @@ fn octave_index<O: Ops>(m: u64, hb: u32, ops: &mut O) -> usize {
     let top = (m >> 63) as usize;
     ops.op(Op::Shift(1));
     ops.op(Op::Shift((63 - hb) as u8));
-    (top << hb) | ((((m << (1 - top)) >> (63 - hb)) as usize) & ((1 << hb) - 1))
+    // [2, 4) (top = 1): the bits from 63 down, the leading one the top
+    // half's; [1, 2): the hb bits below bit 62. One shift and one mask.
+    ((m >> (62 - hb + top as u32)) as usize) & (((1 << hb) - 1) | (top << hb))
 }
 
 /// `y ≈ 2³¹ / √g` (Q1.31) for `m = g · 2⁶²`, `m ∈ [2⁶², 2⁶⁴)`: table
@@ -128,7 +130,10 @@ pub fn rsqrt_mantissa_lin<const N: usize, O: Ops>(m: u64, ops: &mut O) -> u32 {
     ops.op(Op::MulFull);
     ops.op(Op::Shift(31));
     ops.op(Op::Add);
-    (a as u64).saturating_sub(bg) as u32
+    // a ≥ b·g for every g the index selects, checked at compile time for
+    // this table: the subtraction cannot wrap
+    const { assert!(Folded::<N, true>::LINE_POSITIVE, "the folded line must stay positive") };
+    ((a as u64) - bg) as u32
 }
 
 /// `(|v|, 1/|v|)` by the folded `N`-entry reciprocal-square-root table (one
@@ -150,22 +155,42 @@ pub fn hypot_lin_fit<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> Option
     fit(len).map(|len| (len, inv))
 }
 
+/// [`hypot_lin_fit`] for an inverse that only a numerator below the
+/// length will use ([`crate::inv::scale_frac_below`]): the zero vector's
+/// inverse is left as the path computes it (that of `|v|² = 2⁻³²`
+/// px², the smallest nonzero square), where [`hypot_lin_fit`] replaces it
+/// by [`FxInv::ZERO`]. Its numerator can only be 0, which both scale to 0.
+#[must_use]
+#[inline(always)]
+pub fn hypot_lin_fit_below<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> Option<(Fx, FxInv)> {
+    let (_, len, inv) = hypot_lin_unfixed::<N, O>(v, ops);
+    fit(len).map(|len| (len, inv))
+}
+
 /// The raw 16.16 bits of `|v|` (any `u64`: not yet saturated) and `1/|v|`.
 #[inline(always)]
 fn hypot_lin_raw<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> (u64, FxInv) {
+    let (s, len, inv) = hypot_lin_unfixed::<N, O>(v, ops);
+    // the zero vector's inverse is replaced: no branch, no merge of two
+    // inverses
+    let zero = s == 0;
+    (len, FxInv { y: if zero { 0 } else { inv.y }, shift: if zero { 16 } else { inv.shift }, narrow: zero })
+}
+
+/// `x² + y²`, the raw 16.16 bits of `|v|` (not yet saturated) and `1/|v|`,
+/// the zero vector taking the path of `s | 1` (its root rounds to 0 or
+/// 1 ulp; its inverse is that of the smallest nonzero square).
+#[inline(always)]
+fn hypot_lin_unfixed<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> (u64, u64, FxInv) {
     let s = sum_sq(v, ops);
     ops.op(Op::Cmp);
-    // the zero vector takes the same path with `s | 1` (its root rounds to
-    // 0) and its inverse is replaced at the end: no branch, no merge of
-    // two inverses
     let e = (s | 1).leading_zeros() & !1;
     let m = s << e;
     ops.op(Op::Clz);
     ops.op(Op::Shift(e as u8));
     let y = rsqrt_mantissa_lin::<N, O>(m, ops);
     let (len, inv) = root_and_inverse(m, e, y, false, ops);
-    let zero = s == 0;
-    (len, FxInv { y: if zero { 0 } else { inv.y }, shift: if zero { 16 } else { inv.shift }, narrow: zero })
+    (s, len, inv)
 }
 
 /// `x² + y²` in Q32.32: exact (`u64` holds any `Vec2<Fx>`).
@@ -219,7 +244,9 @@ fn root_and_inverse<O: Ops>(m: u64, e: u32, y: u32, narrow: bool, ops: &mut O) -
     // |v| = √g · 2^(31 − e/2) raw, √g = g·y: Q2.30 · Q1.31 = Q3.61
     let g = m >> 32;
     let sh = 30 + half_e;
-    let len = ((g * y as u64) + (1u64 << (sh - 1))) >> sh;
+    // rounded to nearest: ((p >> (sh − 1)) + 1) >> 1 is (p + 2^(sh−1)) >> sh
+    // (p = q·2^(sh−1) + r, r < 2^(sh−1): both are ⌊(q + 1)/2⌋)
+    let len = (((g * y as u64) >> (sh - 1)) + 1) >> 1;
     ops.op(if narrow { Op::MulHalf } else { Op::MulFull });
     ops.op(Op::Add);
     ops.op(Op::Shift(sh as u8));

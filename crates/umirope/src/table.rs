@@ -72,4 +72,34 @@ impl<const N: usize, const RSQRT: bool> Folded<N, RSQRT> {
     pub(crate) const T: [(u32, u32); N] = folded::<N>(if RSQRT { Fold::Rsqrt } else { Fold::Recip });
     /// `log2(N)`.
     pub(crate) const LOG2: u32 = N.trailing_zeros();
+    /// `a ≥ b·x` for every entry and every mantissa `x` its index can
+    /// select (the line's value at the top of the interval, the largest
+    /// `x` there, is not negative): `a − b·x` then needs no saturation.
+    pub(crate) const LINE_POSITIVE: bool = line_positive(&Self::T, RSQRT);
+}
+
+/// The check behind [`Folded::LINE_POSITIVE`]: for each entry, the line at
+/// the largest mantissa its index selects, in the units the lookups use
+/// (recip: `(b · m) >> 32`, `m < 2³¹ + (i+1)·2³¹/N`; rsqrt: `(b · g) >> 31`,
+/// `g` the Q2.30 top of the interval of [`rsqrt_bounds_q40`]).
+#[allow(clippy::integer_division, clippy::integer_division_remainder_used)]
+const fn line_positive<const N: usize>(t: &[(u32, u32); N], rsqrt: bool) -> bool {
+    // Const evaluation only: these divisions run on the build machine.
+    let mut i = 0;
+    while i < N {
+        let (a, b) = (t[i].0 as u128, t[i].1 as u128);
+        let bx = if rsqrt {
+            let h = (N / 2) as u128;
+            let nb = if (i as u128) < h { h + i as u128 + 1 } else { 2 * i as u128 + 2 };
+            (b * ((nb << 30) / h - 1)) >> 31
+        } else {
+            let m_max = (1u128 << 31) + (((i as u128) + 1) << 31) / N as u128 - 1;
+            (b * m_max) >> 32
+        };
+        if bx > a {
+            return false;
+        }
+        i += 1;
+    }
+    true
 }

@@ -148,6 +148,10 @@ impl Real for Fx {
         rsqrt::hypot_lin_fit::<N, O>(v, ops)
     }
     #[inline(always)]
+    fn hypot_lin_fit_below<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<(Self, FxInv)> {
+        rsqrt::hypot_lin_fit_below::<N, O>(v, ops)
+    }
+    #[inline(always)]
     fn recip_int<const N: usize, O: Ops>(self, ops: &mut O) -> FxInv {
         recip::inv_int::<N, O>(self, ops)
     }
@@ -168,5 +172,16 @@ impl Real for Fx {
         ops.op(Op::Shift(32));
         ops.op(Op::Shift(32));
         inv::scale_frac(v, num, inv)
+    }
+    #[inline(always)]
+    fn scale_frac_below<O: Ops>(v: Vec2<Self>, num: Self, inv: FxInv, ops: &mut O) -> Vec2<Self> {
+        ops.op(if inv.narrow { Op::MulHalf } else { Op::MulFull });
+        ops.op(Op::Shift(inv.shift.saturating_sub(16) as u8));
+        ops.op(Op::Cmp);
+        ops.op(Op::MulFull);
+        ops.op(Op::MulFull);
+        ops.op(Op::Shift(32));
+        ops.op(Op::Shift(32));
+        inv::scale_frac_below(v, num, inv)
     }
 }
