@@ -79,6 +79,17 @@ pub trait Real:
         (self + a + b).max(lo).min(hi)
     }
 
+    /// `(2·self − prev + g).max(lo).min(hi)`, the Verlet extrapolation,
+    /// formed exactly (16.16: in `i64`): for `self`, `prev` in `[lo, hi]`
+    /// and `|g| ≤ 2¹⁴ px` the same value as the saturating
+    /// `(self + (self − prev) + g)` clamped (whose `self − prev` is then
+    /// exact, and a saturated sum stays outside `[lo, hi]` whatever `g`
+    /// adds), for `|lo|, |hi| < 2¹⁴ px`. The default is that form.
+    #[inline(always)]
+    fn extrapolate_clamp(self, prev: Self, g: Self, lo: Self, hi: Self) -> Self {
+        self.add2_clamp(self.exact_sub(prev), g, lo, hi)
+    }
+
     /// `self + o` for two lengths, or `None` when the sum is past what
     /// 16.16 holds (`Fx::MAX`; a system that does not overflow may say
     /// `None` at `Fx::MAX` itself): a 16.16 system branches on the

@@ -832,23 +832,55 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         self.solve::<ARC, A, B, POINTS>();
     }
 
+    /// Stores the free ends' positions.
+    #[inline(always)]
+    fn store<const A: bool, const B: bool>(&mut self, pa: Vec2<N>, pb: Vec2<N>) {
+        if A {
+            self.a.pos = pa;
+        }
+        if B {
+            self.b.pos = pb;
+        }
+    }
+
     /// Verlet for the free ends, gravity at most (the plain frame):
     /// `pos ← clamp(pos + (pos − prev) + g)`, `prev ← pos`.
     #[inline(always)]
     fn verlet<const A: bool, const B: bool, const GRAVITY: bool>(&mut self) {
+        let (pa, pb) = self.verlet_at::<A, B, GRAVITY>();
+        self.store::<A, B>(pa, pb);
+    }
+
+    /// [`Rope::verlet`] with the new positions returned, not stored (`prev`
+    /// is): a locked end's position is returned as it is.
+    #[inline(always)]
+    fn verlet_at<const A: bool, const B: bool, const GRAVITY: bool>(&mut self) -> (Vec2<N>, Vec2<N>) {
         let (lo, hi) = (N::from_fx(-POS_LIMIT), N::from_fx(POS_LIMIT));
-        let g = self.effects.gravity;
-        if A {
-            verlet_end::<N, GRAVITY>(&mut self.a, g, lo, hi);
-        }
-        if B {
-            verlet_end::<N, GRAVITY>(&mut self.b, g, lo, hi);
-        }
+        let g = if GRAVITY { self.effects.gravity } else { Vec2::ZERO };
+        let pa = if A { verlet_end(&mut self.a, g, lo, hi) } else { self.a.pos };
+        let pb = if B { verlet_end(&mut self.b, g, lo, hi) } else { self.b.pos };
+        (pa, pb)
     }
 
     /// The Rigid or Arc solve (the plain frame), for free ends `A`, `B`.
     #[inline(always)]
     fn solve<const ARC: bool, const A: bool, const B: bool, const POINTS: bool>(&mut self) {
+        if let Some((pa, pb)) = self.solve_at::<ARC, A, B, POINTS>(self.a.pos, self.b.pos) {
+            self.store::<A, B>(pa, pb);
+        }
+    }
+
+    /// The Rigid or Arc solve (the plain frame), for free ends `A`, `B` at
+    /// `pa`, `pb` (their stored positions are not read): the positions it
+    /// leaves them at, not stored (a locked end's as it was given), or
+    /// `None` when nothing moved (the rope is slack) or the wide solve
+    /// took over and stored them itself.
+    #[inline(always)]
+    fn solve_at<const ARC: bool, const A: bool, const B: bool, const POINTS: bool>(
+        &mut self,
+        mut pa: Vec2<N>,
+        mut pb: Vec2<N>,
+    ) -> Option<(Vec2<N>, Vec2<N>)> {
         let mut ops = NoOps;
         // every position here is in the domain, so each difference of two
         // is exact in 16.16 (|Δ| < 2¹⁵ px)
@@ -856,50 +888,50 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         let (lo, hi) = (N::from_fx(-POS_LIMIT), N::from_fx(POS_LIMIT));
         if POINTS {
             let (p0, pn) = self.points.front_back();
-            let (da, db) = (diff(p0, self.a.pos), diff(pn, self.b.pos));
+            let (da, db) = (diff(p0, pa), diff(pn, pb));
             // a length or a sum past 32768 px (only ends flung apart get
             // there) is solved at an eighth of the size: the metric and
             // the sums branch where they would saturate
-            let Some((la, own_a)) = M::measure_fit_below(da, &mut ops) else { return self.solve_wide(None) };
-            let Some((lb, own_b)) = M::measure_fit_below(db, &mut ops) else { return self.solve_wide(None) };
+            let Some((la, own_a)) = M::measure_fit_below(da, &mut ops) else { return self.wide_at::<A, B>(pa, pb) };
+            let Some((lb, own_b)) = M::measure_fit_below(db, &mut ops) else { return self.wide_at::<A, B>(pa, pb) };
             let Some(total) = la.add_fit(self.interior).and_then(|t| t.add_fit(lb)) else {
-                return self.solve_wide(None);
+                return self.wide_at::<A, B>(pa, pb);
             };
             // total ∈ [0, 32768) px and L ∈ (0, 32767] px, so excess =
             // total − L fits; a rope never pushes
             let excess = total.exact_sub(self.length);
             if excess <= N::ZERO {
-                return;
+                return None;
             }
             let share = if A && B { excess.shr(1) } else { excess };
             if A {
                 let inv = M::inv::<N, R, _>(la, own_a, &mut ops);
                 let dir = if ARC { Some(diff(p0, self.a.prev)) } else { None };
-                pull_plain(&mut self.a.pos, da, dir, la, inv, share, lo, hi);
+                pull_plain(&mut pa, da, dir, la, inv, share, lo, hi);
             }
             if B {
                 let inv = M::inv::<N, R, _>(lb, own_b, &mut ops);
                 let dir = if ARC { Some(diff(pn, self.b.prev)) } else { None };
-                pull_plain(&mut self.b.pos, db, dir, lb, inv, share, lo, hi);
+                pull_plain(&mut pb, db, dir, lb, inv, share, lo, hi);
             }
         } else {
             // one segment, A → B, measured once before either end moves
-            let d = diff(self.b.pos, self.a.pos);
+            let d = diff(pb, pa);
             // a slack rope is told apart on squares, before any root
             if M::surely_within(d, self.length) {
-                return;
+                return None;
             }
             // a length that saturates (ends 32768 px apart or more, which
             // only ends flung apart reach) is solved at an eighth of the
             // size: the metric branches where it would saturate
             let Some((len, own)) = M::measure_fit_below(d, &mut ops) else {
-                return self.solve_wide(None);
+                return self.wide_at::<A, B>(pa, pb);
             };
             // len ∈ [0, 32768) px and L ∈ (0, 32767] px: the difference
             // fits; a rope never pushes
             let excess = len.exact_sub(self.length);
             if excess <= N::ZERO {
-                return;
+                return None;
             }
             let share = if A && B { excess.shr(1) } else { excess };
             let inv = M::inv::<N, R, _>(len, own, &mut ops);
@@ -908,14 +940,25 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             let dir_a = if ARC { Some(diff(self.b.prev, self.a.prev)) } else { None };
             let dir_b = if ARC { Some(diff(self.a.prev, self.b.prev)) } else { None };
             if A {
-                pull_plain(&mut self.a.pos, d, dir_a, len, inv, share, lo, hi);
+                pull_plain(&mut pa, d, dir_a, len, inv, share, lo, hi);
             }
             if B {
                 // |d| < 2¹⁵ px componentwise: −d fits
                 let nd = Vec2::new(d.x.exact_neg(), d.y.exact_neg());
-                pull_plain(&mut self.b.pos, nd, dir_b, len, inv, share, lo, hi);
+                pull_plain(&mut pb, nd, dir_b, len, inv, share, lo, hi);
             }
         }
+        Some((pa, pb))
+    }
+
+    /// The wide solve from the plain one: the positions stored, then
+    /// solved and stored by [`Rope::solve_wide`] (`None`: nothing is left
+    /// to store).
+    #[inline(always)]
+    fn wide_at<const A: bool, const B: bool>(&mut self, pa: Vec2<N>, pb: Vec2<N>) -> Option<(Vec2<N>, Vec2<N>)> {
+        self.store::<A, B>(pa, pb);
+        self.solve_wide(None);
+        None
     }
 
     /// The full frame, for every config the plain one does not cover.
@@ -1207,20 +1250,15 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     }
 }
 
-/// One free end's plain Verlet step: `pos ← clamp(2·pos − prev + g)`.
+/// One free end's plain Verlet step: `prev ← pos`, and the new position
+/// `clamp(2·pos − prev + g)` returned (not stored).
 #[inline(always)]
-fn verlet_end<N: Real, const GRAVITY: bool>(e: &mut End<N>, g: Vec2<N>, lo: N, hi: N) {
-    // pos and prev are in the domain (|x|, |y| ≤ POS_LIMIT < 2¹⁴ px), so
-    // their difference fits 16.16 exactly
-    let vel = Vec2::new(e.pos.x.exact_sub(e.prev.x), e.pos.y.exact_sub(e.prev.y));
-    e.prev = e.pos;
-    // the sum formed wide and clamped: what the saturating `pos + vel + g`
-    // then clamp gives, as |g| ≤ 64 px
-    e.pos = if GRAVITY {
-        Vec2::new(e.pos.x.add2_clamp(vel.x, g.x, lo, hi), e.pos.y.add2_clamp(vel.y, g.y, lo, hi))
-    } else {
-        Vec2::new(e.pos.x.add_clamp(vel.x, lo, hi), e.pos.y.add_clamp(vel.y, lo, hi))
-    };
+fn verlet_end<N: Real>(e: &mut End<N>, g: Vec2<N>, lo: N, hi: N) -> Vec2<N> {
+    let (pos, prev) = (e.pos, e.prev);
+    e.prev = pos;
+    // formed exactly and clamped: what the saturating `pos + vel + g` then
+    // clamp gives, as |g| ≤ 64 px and pos, prev are in the domain
+    Vec2::new(pos.x.extrapolate_clamp(prev.x, g.x, lo, hi), pos.y.extrapolate_clamp(prev.y, g.y, lo, hi))
 }
 
 /// The plain solve's move of one end toward its neighbour `pos + d`, by

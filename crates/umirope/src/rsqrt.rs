@@ -121,10 +121,16 @@ pub const fn rsqrt_lin_table<const N: usize>() -> [(u32, u32); N] {
 #[inline(always)]
 pub fn rsqrt_mantissa_lin<const N: usize, O: Ops>(m: u64, ops: &mut O) -> u32 {
     let idx = octave_index(m, Folded::<N, true>::LOG2 - 1, ops);
+    rsqrt_line::<N, O>(idx, m >> 32, ops)
+}
+
+/// The folded step `y = a − b·g` of entry `idx` (any index: masked) at
+/// `g` (Q2.30, in the entry's interval or below it).
+#[inline(always)]
+fn rsqrt_line<const N: usize, O: Ops>(idx: usize, g: u64, ops: &mut O) -> u32 {
     ops.op(Op::Lookup(4));
     ops.op(Op::Lookup(4));
-    let (a, b) = Folded::<N, true>::T[idx];
-    let g = m >> 32; // Q2.30
+    let (a, b) = Folded::<N, true>::T[idx & (N - 1)];
     // y = a − b·g: Q0.32 · Q2.30 = Q2.62, >> 31 → Q1.31
     let bg = ((b as u64) * g) >> 31;
     ops.op(Op::MulFull);
@@ -157,9 +163,9 @@ pub fn hypot_lin_fit<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> Option
 
 /// [`hypot_lin_fit`] for an inverse that only a numerator below the
 /// length will use ([`crate::inv::scale_frac_below`]): the zero vector's
-/// inverse is left as the path computes it (that of `|v|² = 2⁻³²`
-/// px², the smallest nonzero square), where [`hypot_lin_fit`] replaces it
-/// by [`FxInv::ZERO`]. Its numerator can only be 0, which both scale to 0.
+/// inverse is left as the path computes it (a table entry's line at
+/// `g = 0`), where [`hypot_lin_fit`] replaces it by [`FxInv::ZERO`]. Its
+/// length is 0, so no numerator is below it.
 #[must_use]
 #[inline(always)]
 pub fn hypot_lin_fit_below<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> Option<(Fx, FxInv)> {
@@ -177,18 +183,30 @@ fn hypot_lin_raw<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> (u64, FxIn
     (len, FxInv { y: if zero { 0 } else { inv.y }, shift: if zero { 16 } else { inv.shift }, narrow: zero })
 }
 
-/// `x² + y²`, the raw 16.16 bits of `|v|` (not yet saturated) and `1/|v|`,
-/// the zero vector taking the path of `s | 1` (its root rounds to 0 or
-/// 1 ulp; its inverse is that of the smallest nonzero square).
+/// `x² + y²`, the raw 16.16 bits of `|v|` (not yet saturated) and `1/|v|`;
+/// the zero vector takes the same path (its `m` is 0, so its root is 0,
+/// and its inverse is a table entry's line at `g = 0`).
 #[inline(always)]
 fn hypot_lin_unfixed<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> (u64, u64, FxInv) {
     let s = sum_sq(v, ops);
     ops.op(Op::Cmp);
-    let e = (s | 1).leading_zeros() & !1;
-    let m = s << e;
+    // normalised by the exact leading-zero count, `m1 = s << e1` has its
+    // top bit set; the even shift of the method is `e = e1 − odd`, so
+    // `m = m1 >> odd` (m1's low bit is 0 when odd), and the index of `m`
+    // ([`octave_index`]: the top half for g ∈ [2, 4), i.e. e1 even) is
+    // m1's top bits with the leading one cleared for an odd e1
+    let e1 = (s | 1).leading_zeros();
+    let odd = e1 & 1;
+    let m1 = s << e1;
+    let e = e1 - odd;
+    let m = m1 >> odd;
     ops.op(Op::Clz);
     ops.op(Op::Shift(e as u8));
-    let y = rsqrt_mantissa_lin::<N, O>(m, ops);
+    let hb = Folded::<N, true>::LOG2 - 1;
+    ops.op(Op::Shift(1));
+    ops.op(Op::Shift((63 - hb) as u8));
+    let idx = ((m1 >> (63 - hb)) as usize) ^ ((odd as usize) << hb);
+    let y = rsqrt_line::<N, O>(idx, m >> 32, ops);
     let (len, inv) = root_and_inverse(m, e, y, false, ops);
     (s, len, inv)
 }

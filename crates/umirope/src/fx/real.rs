@@ -88,6 +88,13 @@ impl Real for Fx {
         Fx::from_bits(s.max(lo.to_bits() as i64).min(hi.to_bits() as i64) as i32)
     }
     #[inline(always)]
+    fn extrapolate_clamp(self, prev: Self, g: Self, lo: Self, hi: Self) -> Self {
+        // 2·|self| + |prev| + |g| < 2³⁴: exact in i64, and the clamp in i32
+        let (p, q) = (self.to_bits() as i64, prev.to_bits() as i64);
+        let s = p + p - q + g.to_bits() as i64;
+        Fx::from_bits(s.max(lo.to_bits() as i64).min(hi.to_bits() as i64) as i32)
+    }
+    #[inline(always)]
     fn min(self, other: Self) -> Self {
         Fx::min(self, other)
     }
