@@ -300,10 +300,74 @@ fn subnormal_check(_: &mut Criterion) {
     }
 }
 
+/// The single-rope steps the docs compare, timed interleaved in this
+/// process: each round times every contender once (`FRAMES` steps from the
+/// same start, the fastest of 3), in turn, so that a change in the
+/// machine's load lands on all of them alike; the figures are medians over
+/// the rounds, and each ratio is the median of the per-round ratios to the
+/// plain f64 step. Runs only when `UMIROPE_INTERLEAVED_MD` names a file,
+/// which it writes as a Markdown table (and prints):
+///
+/// `UMIROPE_INTERLEAVED_MD=docs/report/interleaved.md cargo bench --bench step -- interleaved`
+fn interleaved(_: &mut Criterion) {
+    const FRAMES: u32 = 100_000;
+    const ROUNDS: usize = 21;
+    let Some(out) = std::env::var_os("UMIROPE_INTERLEAVED_MD") else { return };
+    let s = pendulum(false);
+    type Timer = Box<dyn Fn() -> f64>;
+    fn timer<T: Copy + 'static>(rope: T, step: fn(&mut T)) -> Timer {
+        Box::new(move || {
+            (0..3)
+                .map(|_| {
+                    let mut r = black_box(rope);
+                    let t = Instant::now();
+                    for _ in 0..FRAMES {
+                        step(black_box(&mut r));
+                    }
+                    black_box(r);
+                    t.elapsed().as_secs_f64() * 1e9 / f64::from(FRAMES)
+                })
+                .fold(f64::INFINITY, f64::min)
+        })
+    }
+    let mut contenders: Vec<(String, Timer)> = vec![
+        ("plain f64".into(), timer(PlainF64::new(&s), PlainF64::step)),
+        ("f64 core".into(), timer(core::<F64, Magnitude, Lut<256, 1>>(&s), |r| r.step())),
+    ];
+    for v in Variant::ALL {
+        with_variant!(v, M, R => contenders.push((format!("16.16 {v}"), timer(core::<Fx, M, R>(&s), |r| r.step()))));
+    }
+    let mut ns = vec![Vec::with_capacity(ROUNDS); contenders.len()];
+    for _ in 0..ROUNDS {
+        for (k, (_, t)) in contenders.iter().enumerate() {
+            ns[k].push(t());
+        }
+    }
+    let median = |mut v: Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+    let load = load.split_whitespace().next().unwrap_or("?").to_string();
+    let mut md = format!(
+        "Single-rope taut step (`pendulum_wide.ron`, Arc), timed interleaved in one process: {ROUNDS} rounds, each \
+         timing every row in turn ({FRAMES} steps, the fastest of 3); medians over the rounds, the ratio the median \
+         of the per-round ratios to the plain f64 step. Load average {load} at the end. \
+         `UMIROPE_INTERLEAVED_MD=docs/report/interleaved.md cargo bench --bench step -- interleaved`\n\n\
+         | step | ns/step | × plain f64 |\n|---|---:|---:|\n"
+    );
+    for (k, (name, _)) in contenders.iter().enumerate() {
+        let ratio = median((0..ROUNDS).map(|r| ns[k][r] / ns[0][r]).collect());
+        md += &format!("| {name} | {:.2} | {ratio:.2} |\n", median(ns[k].clone()));
+    }
+    print!("{md}");
+    std::fs::write(&out, md).expect("writes the interleaved table");
+}
+
 /// The peer chain: 32 particles, 10 relaxation passes a frame.
 fn chain(c: &mut Criterion) {
     peer::bench_chain(c, &pendulum(false), STEPS);
 }
 
-criterion_group!(benches, subnormal_check, step_taut, step_slack, points, effects, many, chain);
+criterion_group!(benches, subnormal_check, interleaved, step_taut, step_slack, points, effects, many, chain);
 criterion_main!(benches);

@@ -49,7 +49,7 @@
 //! - `amplitude.svg`: the swing's amplitude (°) over 10 periods at 30° and
 //!   60° for Rigid, Arc and Rigid × 8 substeps, in 16.16.
 //!
-//! # JSON schema ([`SCHEMA`] = 1)
+//! # JSON schema ([`SCHEMA`] = 2)
 //!
 //! ```text
 //! {
@@ -61,10 +61,10 @@
 //!   "scenes": [str],                      // asset scene files compared
 //!   "variants": [{
 //!     "variant": str,                     // as in benches/step.rs
-//!     "kind": "variant" | "solve",
+//!     "kind": "baseline" | "variant" | "solve",
 //!     "number": "f64" | "16.16", "metric": str, "recip": str, "solve": str,
 //!     "ns_per_step": { "taut": f64, "slack": f64 },
-//!     "ratio_to_reference": f64,          // taut ns / the f64 reference's
+//!     "ratio_to_plain_f64": f64,          // taut ns / the plain f64 step's
 //!     "ops_per_side": OpCounts | null,    // mul_full, mul_half, mul_narrow, div, add,
 //!                                         // shift, shift_bits, shift_cycles, cmp, clz,
 //!                                         // lookup, sqrt_loop
@@ -89,6 +89,7 @@ use std::path::{Path, PathBuf};
 use std::time::{Instant, SystemTime, UNIX_EPOCH};
 
 use clap::Args;
+use glam::DVec2;
 use plotters::prelude::*;
 use serde::Serialize;
 use umirope::{Fx, Lut, Magnitude, Metric, Recip, Rope, Solve, Variant, with_variant};
@@ -107,7 +108,7 @@ use umirope_reference::{RefRope, RefSolve};
 use crate::error::CliError;
 
 /// The version of the JSON layout (see the module doc).
-pub const SCHEMA: u32 = 1;
+pub const SCHEMA: u32 = 2;
 
 /// Frames a rope is stepped from its copied start in one timed iteration
 /// (as `benches/step.rs`).
@@ -211,7 +212,8 @@ pub struct EnergyKept {
 pub struct Row {
     /// The variant's name, as in `benches/step.rs`.
     pub variant: String,
-    /// `variant` (a metric/reciprocal choice) or `solve` (a solve mode).
+    /// `baseline` (the plain f64 step), `variant` (a metric/reciprocal
+    /// choice) or `solve` (a solve mode).
     pub kind: &'static str,
     /// Number system.
     pub number: &'static str,
@@ -223,8 +225,9 @@ pub struct Row {
     pub solve: String,
     /// Measured ns per step.
     pub ns_per_step: NsPerStep,
-    /// `ns_per_step.taut` over the f64 reference's.
-    pub ratio_to_reference: f64,
+    /// `ns_per_step.taut` over the plain f64 step's (the honest
+    /// yardstick: a minimal f64 step of the same physics, [`PlainF64`]).
+    pub ratio_to_plain_f64: f64,
     /// Counted operations per side per frame.
     pub ops_per_side: Option<OpCounts>,
     /// Where the counts come from.
@@ -460,7 +463,7 @@ struct Ctx {
 }
 
 /// A metric/reciprocal variant of the core in `N`.
-fn variant_row<N: SimReal, M: Metric, R: Recip>(c: &Ctx, name: &str, v: Variant, ref_ns: f64) -> Row {
+fn variant_row<N: SimReal, M: Metric, R: Recip>(c: &Ctx, name: &str, v: Variant, plain_ns: f64) -> Row {
     let taut_rope = build_rope::<N, M, R>(&c.taut, 0).ok();
     let slack_rope = build_rope::<N, M, R>(&c.slack, 0).ok();
     let t = |r: Option<Rope<N, M, R, CAPACITY>>| r.map_or(f64::NAN, |r| time_steps(&c.o, &r, |r| r.step()));
@@ -474,7 +477,7 @@ fn variant_row<N: SimReal, M: Metric, R: Recip>(c: &Ctx, name: &str, v: Variant,
         metric: v.metric().to_string(),
         recip: if N::KIND == "f64" { "divide".into() } else { v.recip().to_string() },
         solve: solve_name(solve, 1),
-        ratio_to_reference: ns.taut / ref_ns,
+        ratio_to_plain_f64: ns.taut / plain_ns,
         ns_per_step: ns,
         ops_per_side: Some(ops.step_taut),
         ops_source: "opcount::count_variant (taut pendulum, the timed scene's solve)",
@@ -484,8 +487,91 @@ fn variant_row<N: SimReal, M: Metric, R: Recip>(c: &Ctx, name: &str, v: Variant,
     }
 }
 
-/// The f64 reference row (and its taut ns, the ratio's denominator).
-fn reference_row(c: &Ctx) -> Row {
+/// The plain f64 step: one free end hanging from a locked pivot, Verlet
+/// with gravity, then the Arc solve (pull along the start-of-frame
+/// direction, onto the pivot if the excess is the whole length) — the
+/// same 11-line step as `benches/step.rs`'s, the yardstick the report's
+/// ratios divide by. It runs only the timed pendulum (end A locked, B
+/// free, no points).
+#[derive(Clone, Copy, Debug)]
+pub struct PlainF64 {
+    pivot: DVec2,
+    pos: DVec2,
+    prev: DVec2,
+    gravity: DVec2,
+    length: f64,
+}
+
+impl PlainF64 {
+    /// The timed pendulum of `s` (its first rope's ends and length, the
+    /// scene's gravity).
+    #[must_use]
+    pub fn new(s: &Scene) -> Self {
+        let r = &s.ropes[0];
+        let pos = DVec2::from(r.b.pos);
+        Self {
+            pivot: DVec2::from(r.a.pos),
+            pos,
+            prev: pos - DVec2::from(r.b.vel),
+            gravity: DVec2::from(s.gravity),
+            length: r.length,
+        }
+    }
+
+    /// The free end's position (px).
+    #[must_use]
+    pub fn pos(&self) -> DVec2 {
+        self.pos
+    }
+
+    /// One frame.
+    #[inline]
+    pub fn step(&mut self) {
+        let vel = self.pos - self.prev;
+        self.prev = self.pos;
+        self.pos += vel + self.gravity;
+        let d = self.pivot - self.pos;
+        let len = d.length();
+        let excess = len - self.length;
+        if excess > 0.0 {
+            if excess >= len {
+                self.pos = self.pivot;
+            } else {
+                self.pos += (self.pivot - self.prev) * (excess / len);
+            }
+        }
+    }
+}
+
+/// The plain f64 row (and its taut ns, the ratios' denominator): timed
+/// only; its errors are not measured (it runs one scene's rope).
+fn plain_row(c: &Ctx) -> Row {
+    let (taut, slack) = (PlainF64::new(&c.taut), PlainF64::new(&c.slack));
+    let ns =
+        NsPerStep { taut: time_steps(&c.o, &taut, PlainF64::step), slack: time_steps(&c.o, &slack, PlainF64::step) };
+    Row {
+        variant: "plain f64".into(),
+        kind: "baseline",
+        number: "f64",
+        metric: "Magnitude".into(),
+        recip: "divide".into(),
+        solve: solve_name(SolveSpec::Arc, 1),
+        ratio_to_plain_f64: 1.0,
+        ns_per_step: ns,
+        ops_per_side: None,
+        ops_source: "none (the bench's yardstick, not counted)",
+        snes_cycles: None,
+        errors: c
+            .scenes
+            .iter()
+            .map(|(name, _)| SceneErrors { scene: name.clone(), pos_max_exact_px: None, pos_max_quantised_px: None })
+            .collect(),
+        energy_kept: EnergyKept { deg30: None, deg60: None },
+    }
+}
+
+/// The f64 reference row.
+fn reference_row(c: &Ctx, plain_ns: f64) -> Row {
     let (taut, slack) = (reference_rope(&c.taut, 0), reference_rope(&c.slack, 0));
     let ns = NsPerStep { taut: time_steps(&c.o, &taut, RefRope::step), slack: time_steps(&c.o, &slack, RefRope::step) };
     let solve = c.taut.ropes[0].solve;
@@ -502,7 +588,7 @@ fn reference_row(c: &Ctx) -> Row {
         metric: "Magnitude".into(),
         recip: "divide".into(),
         solve: solve_name(solve, 1),
-        ratio_to_reference: 1.0,
+        ratio_to_plain_f64: ns.taut / plain_ns,
         ns_per_step: ns,
         ops_per_side: None,
         ops_source: "none (independent f64 code, not counted)",
@@ -522,7 +608,7 @@ fn reference_row(c: &Ctx) -> Row {
 
 /// A solve mode, on 16.16 with the exact square root and the 256-entry
 /// reciprocal (the energy tests' variant).
-fn solve_row(c: &Ctx, name: &'static str, solve: SolveSpec, substeps: u32, ref_ns: f64) -> Row {
+fn solve_row(c: &Ctx, name: &'static str, solve: SolveSpec, substeps: u32, plain_ns: f64) -> Row {
     type M = Magnitude;
     type R = Lut<256, 1>;
     let taut_s = with_solve(&c.taut, solve, substeps);
@@ -546,7 +632,7 @@ fn solve_row(c: &Ctx, name: &'static str, solve: SolveSpec, substeps: u32, ref_n
         metric: "Magnitude".into(),
         recip: "lut256+1".into(),
         solve: solve_name(solve, substeps),
-        ratio_to_reference: ns.taut / ref_ns,
+        ratio_to_plain_f64: ns.taut / plain_ns,
         ns_per_step: ns,
         snes_cycles: ops.as_ref().map(counts::cycles),
         ops_per_side: ops,
@@ -603,12 +689,12 @@ pub fn build(o: &Options) -> Result<Report, CliError> {
     let load_before = loadavg();
     let (taut, slack) = timed_scenes()?;
     let c = Ctx { o: o.clone(), taut, slack, scenes: asset_scenes()? };
-    let reference = reference_row(&c);
-    let ref_ns = reference.ns_per_step.taut;
-    let mut rows = vec![reference];
-    rows.push(variant_row::<F64, Magnitude, Lut<256, 1>>(&c, "f64 core", Variant::Magnitude, ref_ns));
+    let plain = plain_row(&c);
+    let plain_ns = plain.ns_per_step.taut;
+    let mut rows = vec![plain, reference_row(&c, plain_ns)];
+    rows.push(variant_row::<F64, Magnitude, Lut<256, 1>>(&c, "f64 core", Variant::Magnitude, plain_ns));
     for v in Variant::ALL {
-        rows.push(with_variant!(v, M, R => variant_row::<Fx, M, R>(&c, &format!("16.16 {v}"), v, ref_ns)));
+        rows.push(with_variant!(v, M, R => variant_row::<Fx, M, R>(&c, &format!("16.16 {v}"), v, plain_ns)));
     }
     for (name, solve, sub) in [
         ("solve: Rigid", SolveSpec::Rigid, 1),
@@ -616,7 +702,7 @@ pub fn build(o: &Options) -> Result<Report, CliError> {
         ("solve: Rigid ×8 substeps", SolveSpec::Rigid, 8),
         ("solve: Spring k=0.5 c=0", SolveSpec::Spring { stiffness: 0.5, damping: 0.0 }, 1),
     ] {
-        rows.push(solve_row(&c, name, solve, sub, ref_ns));
+        rows.push(solve_row(&c, name, solve, sub, plain_ns));
     }
     let unix_time = SystemTime::now().duration_since(UNIX_EPOCH).map_or(0, |d| d.as_secs());
     Ok(Report {
@@ -651,7 +737,9 @@ fn pct(x: f64) -> String {
 pub fn markdown(r: &Report) -> String {
     let mut s = format!(
         "Run at unix time {} ({} build) on {} ({} cores), {}; load average {:.2} before, {:.2} after.\n\
-         ns per step: median of {} samples of {} × {} steps on {} (criterion, `cargo bench --bench step`, is the \
+         ns per step: median of {} samples of {} × {} steps on {}, each row timed in turn; × plain f64 is the taut \
+         ns over the plain f64 step's (a minimal f64 step of the same physics, the benches' yardstick; criterion, \
+         `cargo bench --bench step`, times them side by side and is the \
          authoritative timing). Ops and SNES cycles per side per frame. Error: max end-position error (px) against \
          the f64 Euclidean reference over the asset scenes ({}), exact / 16.16-quantised constants. Energy: kept \
          after 10 periods of a frictionless pendulum (L = 100 px, g = 0.25 px/frame²).\n\n",
@@ -668,7 +756,7 @@ pub fn markdown(r: &Report) -> String {
         r.timing.scene,
         r.scenes.join(", "),
     );
-    s += "| variant | solve | ns/step taut | ns/step slack | × f64 ref | muls/side | div | SNES cycles | err exact px | err quantised px | energy 30° | energy 60° |\n";
+    s += "| variant | solve | ns/step taut | ns/step slack | × plain f64 | muls/side | div | SNES cycles | err exact px | err quantised px | energy 30° | energy 60° |\n";
     s += "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for v in &r.variants {
         s += &format!(
@@ -677,7 +765,7 @@ pub fn markdown(r: &Report) -> String {
             v.solve,
             v.ns_per_step.taut,
             v.ns_per_step.slack,
-            v.ratio_to_reference,
+            v.ratio_to_plain_f64,
             v.ops_per_side.map_or_else(|| "–".into(), |o| o.muls().to_string()),
             v.ops_per_side.map_or_else(|| "–".into(), |o| o.div.to_string()),
             v.snes_cycles.map_or_else(|| "–".into(), |c| c.to_string()),
@@ -988,21 +1076,21 @@ mod tests {
         let scenes = v["scenes"].as_array().unwrap();
         assert!(scenes.iter().any(|s| s == "pendulum_wide.ron"), "{scenes:?}");
         let rows = v["variants"].as_array().unwrap();
-        // the f64 reference, the core in f64, every row of the variant
-        // table, and 4 solve modes
-        assert_eq!(rows.len(), 2 + umirope::Variant::ALL.len() + 4);
+        // the plain f64 step, the f64 reference, the core in f64, every
+        // row of the variant table, and 4 solve modes
+        assert_eq!(rows.len(), 3 + umirope::Variant::ALL.len() + 4);
         for row in rows {
             let name = row["variant"].as_str().unwrap();
             assert!(row["ns_per_step"]["taut"].as_f64().is_some_and(|x| x > 0.0), "{name}");
             assert!(row["ns_per_step"]["slack"].as_f64().is_some_and(|x| x > 0.0), "{name}");
-            assert!(row["ratio_to_reference"].is_number(), "{name}");
+            assert!(row["ratio_to_plain_f64"].is_number(), "{name}");
             assert_eq!(row["errors"].as_array().unwrap().len(), scenes.len(), "{name}");
             for e in row["errors"].as_array().unwrap() {
                 assert!(e["scene"].is_string() && e.get("pos_max_exact_px").is_some());
                 assert!(e.get("pos_max_quantised_px").is_some());
             }
             assert!(row["energy_kept"].get("deg30").is_some() && row["energy_kept"].get("deg60").is_some());
-            if name == "f64 reference" {
+            if name == "f64 reference" || name == "plain f64" {
                 assert!(row["ops_per_side"].is_null() && row["snes_cycles"].is_null());
             } else {
                 for k in ["mul_full", "mul_half", "mul_narrow", "div", "add", "shift", "cmp", "lookup", "sqrt_loop"] {
@@ -1016,6 +1104,21 @@ mod tests {
         let text = serde_json::to_string(r).unwrap();
         let back: serde_json::Value = serde_json::from_str(&text).unwrap();
         assert_eq!(back["variants"].as_array().map(Vec::len), Some(rows.len()));
+    }
+
+    /// The plain f64 step is the physics of the timed scene: it follows
+    /// the f64 reference's rope (Arc, exact) over 600 frames.
+    #[test]
+    fn the_plain_f64_step_follows_the_reference() {
+        let (taut, _) = timed_scenes().unwrap();
+        let (mut plain, mut reference) = (PlainF64::new(&taut), reference_rope(&taut, 0));
+        let mut worst = 0f64;
+        for _ in 0..600 {
+            plain.step();
+            reference.step();
+            worst = worst.max(plain.pos().distance(reference.b.pos));
+        }
+        assert!(worst < 1e-6, "{worst}");
     }
 
     /// The figures the report exists to show are sane even in a quick run:
