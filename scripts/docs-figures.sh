@@ -7,6 +7,7 @@
 # - ops.md: `cargo bench --bench ops` (operations counted by running the code)
 # - instructions.md: `scripts/instructions.sh` (callgrind, load-proof)
 # - criterion.md: `cargo bench --bench step --bench wrap`, summarised
+# - interleaved.md: the same run's single-rope steps timed interleaved
 #
 # Nothing in docs/ is typed by hand: rerun this and commit what it writes.
 set -euo pipefail
@@ -17,6 +18,6 @@ rm -f "$out"/run-*.json
 cargo run --release -- report --out "$out"
 cargo bench --bench ops > "$out/ops.md"
 bash scripts/instructions.sh > "$out/instructions.md"
-cargo bench --bench step --bench wrap -- --warm-up-time 1 --measurement-time 3
+UMIROPE_INTERLEAVED_MD="$out/interleaved.md" cargo bench --bench step --bench wrap -- --warm-up-time 1 --measurement-time 3
 python3 scripts/criterion-summary.py target/criterion > "$out/criterion.md"
 echo "docs-figures: wrote $out"

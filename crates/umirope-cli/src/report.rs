@@ -732,6 +732,37 @@ fn pct(x: f64) -> String {
     format!("{:.1}%", x * 100.0)
 }
 
+/// The SNES paragraph: the cheapest 16.16 variant (by the cost model's
+/// cycles) whose end error is under 1 px on every asset scene, where its
+/// cycles go, and what the same counts would cost with narrower
+/// multiplies (the cost model's 32×16 and 16×16 prices).
+fn snes_budget(r: &Report) -> String {
+    let best = r
+        .variants
+        .iter()
+        .filter(|v| v.kind == "variant" && v.number == "16.16")
+        .filter(|v| v.worst(false).is_some_and(|e| e < 1.0))
+        .filter_map(|v| Some((v, v.snes_cycles?, v.ops_per_side?)))
+        .min_by_key(|(_, c, _)| *c);
+    let Some((v, total, o)) = best else { return String::new() };
+    let muls = o.mul_full * counts::MUL_FULL + o.mul_half * counts::MUL_HALF + o.mul_narrow * counts::MUL_NARROW;
+    let rest = total.saturating_sub(muls);
+    format!(
+        "\nSNES (cost model of `umirope_harness::counts`): the cheapest 16.16 variant under 1 px end error on every \
+         asset scene is **{}**, {total} cycles a frame ({} rope(s) in a tenth of a 60 Hz frame): multiplies {muls} \
+         ({} 32×32, {} 32×16, {} 16×16), everything else {rest} (shifts {}). The same operations with every \
+         multiply 32×16 would cost {} cycles, with every multiply 16×16 {}.\n",
+        v.variant,
+        counts::ropes_per_tenth_frame(total),
+        o.mul_full,
+        o.mul_half,
+        o.mul_narrow,
+        o.shift_cycles,
+        rest + o.muls() * counts::MUL_HALF,
+        rest + o.muls() * counts::MUL_NARROW,
+    )
+}
+
 /// The report as Markdown: the main table, then the errors per scene.
 #[must_use]
 pub fn markdown(r: &Report) -> String {
@@ -775,6 +806,7 @@ pub fn markdown(r: &Report) -> String {
             fmt_opt(v.energy_kept.deg60, pct),
         );
     }
+    s += &snes_budget(r);
     s += "\nMax end-position error per scene (px), exact / quantised constants:\n\n| variant |";
     for n in &r.scenes {
         s += &format!(" {n} |");
