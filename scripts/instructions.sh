@@ -9,7 +9,9 @@
 # the same figure for an empty function called through the same loop (the
 # loop and the indirect call). Needs valgrind (apt-get install -y valgrind).
 #
-# scripts/instructions.sh            the table on stdout
+# scripts/instructions.sh            the table on stdout, then the minimal
+#                                   hand-written step's count beside the
+#                                   core's (the program's `minimal` case)
 # N=200 is set in the program; the figures are the mean over steps N..2N.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -48,6 +50,7 @@ awk -F'\t' -v n="$n" -v commit="$commit" -v rustc="$rustc" '
     # dumps of case k: 2 + 3k (N steps), 3 + 3k (2N steps)
     per = (tot[3 + 3 * k] - tot[2 + 3 * k]) / n
     if ($1 == "loop") { overhead = per; next }
+    if ($1 == "minimal") { minimal = per - overhead; next }
     if (!($1 in seen)) { seen[$1] = 1; rows[++nrows] = $1 }
     if (!($2 in cseen)) { cseen[$2] = 1; cols[++ncols] = $2 }
     cell[$1, $2] = per - overhead
@@ -63,5 +66,9 @@ awk -F'\t' -v n="$n" -v commit="$commit" -v rustc="$rustc" '
       printf "| %s |", rows[r]
       for (c = 1; c <= ncols; c++) printf " %.0f |", cell[rows[r], cols[c]]
       printf "\n"
+    }
+    if (minimal > 0) {
+      core = cell["rsqrt256 folded", "Arc taut"]
+      printf "\nA minimal hand-written 16.16 step of the same rope (rsqrt256 folded, taut Arc, end A locked, no points; plain integers, its trajectory checked bit for bit against the core'"'"'s over 600 frames): %.0f instructions; the core'"'"'s step is %.2f× it.\n", minimal, core / minimal
     }
   }' "$out/totals" "$out/cases"

@@ -130,6 +130,94 @@ fn variants(list: bool) {
     variant::<Manhattan, IntTable<256>>("manhattan + int-table (source)", list);
 }
 
+/// The folded reciprocal-square-root table the core's `MagnitudeLin<256>`
+/// uses, built by the same `const fn`.
+static RSQRT_LIN: [(u32, u32); 256] = umirope::rsqrt::rsqrt_lin_table::<256>();
+
+/// A minimal hand-written 16.16 step of the `rsqrt256 folded` taut Arc
+/// pendulum (end A locked at the pivot, B free, gravity, no points):
+/// plain integers, no generics, no plan, the same arithmetic as the core
+/// in the same order — its trajectory is checked bit for bit against the
+/// core's before it is measured. It keeps what the core's guarantees need
+/// on this rope (the domain clamp, the slack test on squares, the snap
+/// onto the pivot, the ratio clamped to 1) and leaves out what this rope
+/// never reaches (the wide path, other lock patterns).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Minimal {
+    pivot: [i32; 2],
+    pos: [i32; 2],
+    prev: [i32; 2],
+    g: [i32; 2],
+    len: i32,
+}
+
+impl Minimal {
+    fn of<M: Metric, R: Recip>(r: &Rope<Fx, M, R, CAP>) -> Self {
+        let v = |p: Vec2<Fx>| [p.x.to_bits(), p.y.to_bits()];
+        let g = r.config().gravity.unwrap_or(Vec2::new(fx!(0), fx!(0)));
+        Self { pivot: v(r.a().pos), pos: v(r.b().pos), prev: v(r.b().prev), g: v(g), len: r.length().to_bits() }
+    }
+
+    fn step(m: &mut Self) {
+        const LIM: i64 = (1 << 30) - 1;
+        let mut pos = [0i32; 2];
+        for (k, p) in pos.iter_mut().enumerate() {
+            let (x, q) = (i64::from(m.pos[k]), i64::from(m.prev[k]));
+            *p = (2 * x - q + i64::from(m.g[k])).clamp(-LIM, LIM) as i32;
+        }
+        m.prev = m.pos;
+        let d = [pos[0] - m.pivot[0], pos[1] - m.pivot[1]];
+        let s = (i64::from(d[0]) * i64::from(d[0])) as u64 + (i64::from(d[1]) * i64::from(d[1])) as u64;
+        let l = i64::from(m.len);
+        let t = l - 2 - (l >> 14);
+        if t > 0 && s <= (t * t) as u64 {
+            m.pos = pos;
+            return;
+        }
+        let e1 = (s | 1).leading_zeros();
+        let odd = e1 & 1;
+        let m1 = s << e1;
+        let half_e = (e1 - odd) >> 1;
+        let g = (m1 >> odd) >> 32;
+        let (a, b) = RSQRT_LIN[(((m1 >> 56) as usize) ^ ((odd as usize) << 7)) & 255];
+        let y = u64::from(a) - ((u64::from(b) * g) >> 31);
+        let len = (((g * y) >> (29 + half_e)) + 1) >> 1;
+        let excess = len as i64 - l;
+        if len >= i32::MAX as u64 || excess <= 0 {
+            m.pos = pos;
+            return;
+        }
+        if excess >= len as i64 {
+            m.pos = m.pivot;
+            return;
+        }
+        let k = ((excess as u64 * y) >> (30 - half_e)).min(1 << 32) as i64;
+        for (c, p) in pos.iter_mut().enumerate() {
+            let dir = i64::from(m.pivot[c] - m.prev[c]);
+            *p = (i64::from(*p) + ((dir * k + (1 << 31)) >> 32)).clamp(-LIM, LIM) as i32;
+        }
+        m.pos = pos;
+    }
+}
+
+/// The minimal step's case: its trajectory checked against the core's
+/// over 600 frames (a panic if one bit differs), then measured.
+fn minimal(list: bool) {
+    if list {
+        println!("minimal\tArc taut");
+        return;
+    }
+    let mut core = pendulum::<MagnitudeLin<256>, LinLut<256>>(Solve::Arc, 0, false);
+    let start = Minimal::of(&core);
+    let mut m = start;
+    for frame in 0..600 {
+        core.step();
+        Minimal::step(&mut m);
+        assert_eq!(m, Minimal::of(&core), "the minimal step left the core's trajectory at frame {frame}");
+    }
+    measure(start, Minimal::step);
+}
+
 fn main() {
     let list = std::env::args().any(|a| a == "--list");
     if list {
@@ -139,4 +227,5 @@ fn main() {
         measure(rope, nothing);
     }
     variants(list);
+    minimal(list);
 }
