@@ -44,6 +44,24 @@ impl Fx {
     }
 }
 
+/// `s` clamped into `[lo, hi]` (`lo ≤ hi`), as 16.16: a sum inside the
+/// range (a position staying in the domain, nearly always) takes one
+/// predicted branch, so the clamp is off the step's dependency chain; the
+/// clamp itself is out of line.
+#[inline(always)]
+fn clamp_wide(s: i64, lo: Fx, hi: Fx) -> Fx {
+    let (l, h) = (lo.to_bits() as i64, hi.to_bits() as i64);
+    // l ≤ s ≤ h as one unsigned compare: s − l and h − l are exact in i64
+    // (|s| < 2³⁴, |l|, |h| ≤ 2³¹), and s − l wraps to a huge u64 below l
+    if (s.wrapping_sub(l) as u64) <= (h.wrapping_sub(l) as u64) { Fx::from_bits(s as i32) } else { clamp_cold(s, l, h) }
+}
+
+#[cold]
+#[inline(never)]
+fn clamp_cold(s: i64, l: i64, h: i64) -> Fx {
+    Fx::from_bits(s.max(l).min(h) as i32)
+}
+
 impl Real for Fx {
     type Inv = FxInv;
     const ZERO: Self = Fx::ZERO;
@@ -78,8 +96,7 @@ impl Real for Fx {
     #[inline(always)]
     fn add_clamp(self, a: Self, lo: Self, hi: Self) -> Self {
         // |self|, |a| ≤ 2³¹: the sum fits in i64, and the clamp in i32
-        let s = self.to_bits() as i64 + a.to_bits() as i64;
-        Fx::from_bits(s.max(lo.to_bits() as i64).min(hi.to_bits() as i64) as i32)
+        clamp_wide(self.to_bits() as i64 + a.to_bits() as i64, lo, hi)
     }
     #[inline(always)]
     fn add2_clamp(self, a: Self, b: Self, lo: Self, hi: Self) -> Self {
