@@ -315,14 +315,20 @@ fn interleaved(_: &mut Criterion) {
     let Some(out) = std::env::var_os("UMIROPE_INTERLEAVED_MD") else { return };
     let s = pendulum(false);
     type Timer = Box<dyn Fn() -> f64>;
-    fn timer<T: Copy + 'static>(rope: T, step: fn(&mut T)) -> Timer {
+    // `step` a type of its own, not a pointer: each contender's step is
+    // called directly (and inlined where it can be), as in its criterion
+    // benchmark
+    fn timer<T: Copy + 'static>(rope: T, step: impl Fn(&mut T) + 'static) -> Timer {
         Box::new(move || {
             (0..3)
                 .map(|_| {
                     let mut r = black_box(rope);
                     let t = Instant::now();
+                    // as criterion's loops: the state between steps is the
+                    // compiler's to keep (an inlined f64 step keeps it in
+                    // registers; the core's step, a call, in memory)
                     for _ in 0..FRAMES {
-                        step(black_box(&mut r));
+                        step(&mut r);
                     }
                     black_box(r);
                     t.elapsed().as_secs_f64() * 1e9 / f64::from(FRAMES)
