@@ -56,10 +56,23 @@ fn clamp_wide(s: i64, lo: Fx, hi: Fx) -> Fx {
     if (s.wrapping_sub(l) as u64) <= (h.wrapping_sub(l) as u64) { Fx::from_bits(s as i32) } else { clamp_cold(s, l, h) }
 }
 
+/// Generic (over the sum's type, always `i64` here) so that it is
+/// instantiated in the crate that steps the rope, like the rest of the
+/// step: a non-generic function would live in this crate's object code,
+/// and a `no_std` staticlib (the C ABI) would then link that object and
+/// the precompiled `core` code it refers to, unwinding tables included.
 #[cold]
 #[inline(never)]
-fn clamp_cold(s: i64, l: i64, h: i64) -> Fx {
-    Fx::from_bits(s.max(l).min(h) as i32)
+fn clamp_cold<S: Into<i64>>(s: S, l: i64, h: i64) -> Fx {
+    let s = s.into();
+    let c = if s < l {
+        l
+    } else if s > h {
+        h
+    } else {
+        s
+    };
+    Fx::from_bits(c as i32)
 }
 
 impl Real for Fx {
