@@ -79,6 +79,17 @@ pub trait Real:
         (self + a + b).max(lo).min(hi)
     }
 
+    /// `(2·self − prev + g).max(lo).min(hi)`, the Verlet extrapolation,
+    /// formed exactly (16.16: in `i64`): for `self`, `prev` in `[lo, hi]`
+    /// and `|g| ≤ 2¹⁴ px` the same value as the saturating
+    /// `(self + (self − prev) + g)` clamped (whose `self − prev` is then
+    /// exact, and a saturated sum stays outside `[lo, hi]` whatever `g`
+    /// adds), for `|lo|, |hi| < 2¹⁴ px`. The default is that form.
+    #[inline(always)]
+    fn extrapolate_clamp(self, prev: Self, g: Self, lo: Self, hi: Self) -> Self {
+        self.add2_clamp(self.exact_sub(prev), g, lo, hi)
+    }
+
     /// `self + o` for two lengths, or `None` when the sum is past what
     /// 16.16 holds (`Fx::MAX`; a system that does not overflow may say
     /// `None` at `Fx::MAX` itself): a 16.16 system branches on the
@@ -155,6 +166,15 @@ pub trait Real:
         let (len, inv) = Self::hypot_lin::<N, O>(v, ops);
         if len < Self::from_fx(Fx::MAX) { Some((len, inv)) } else { None }
     }
+    /// [`Real::hypot_lin_fit`] for an inverse that only
+    /// [`Real::scale_frac_below`] will use: the same length, and the same
+    /// inverse except for the zero vector's, which may be any that scales
+    /// a numerator below the length (0) to 0. The default is
+    /// [`Real::hypot_lin_fit`].
+    #[inline(always)]
+    fn hypot_lin_fit_below<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<(Self, Self::Inv)> {
+        Self::hypot_lin_fit::<N, O>(v, ops)
+    }
     /// `1/self` from the source material's table of `1/n`, indexed by the
     /// length rounded to a whole px, with `N` entries.
     fn recip_int<const N: usize, O: Ops>(self, ops: &mut O) -> Self::Inv;
@@ -166,6 +186,15 @@ pub trait Real:
     /// inverse's relative error, not a 16.16 rounding of the ratio times
     /// `|v|`.
     fn scale_frac<O: Ops>(v: Vec2<Self>, num: Self, inv: Self::Inv, ops: &mut O) -> Vec2<Self>;
+    /// [`Real::scale_frac`] for a `num` the caller has proved to lie in
+    /// `[0, x)` (`x` the length `inv` inverts, built by the crate's own
+    /// tables): the same value, without the checks that only other inputs
+    /// need. The rope's solve calls it with a share of the excess below the
+    /// segment's length. The default is [`Real::scale_frac`].
+    #[inline(always)]
+    fn scale_frac_below<O: Ops>(v: Vec2<Self>, num: Self, inv: Self::Inv, ops: &mut O) -> Vec2<Self> {
+        Self::scale_frac(v, num, inv, ops)
+    }
 }
 
 impl<N: Real> Vec2<N> {

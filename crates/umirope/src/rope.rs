@@ -725,40 +725,60 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// its velocity that fits). A locked end's `prev` is left alone.
     #[inline]
     pub fn step(&mut self) {
-        let p = self.plan;
-        if p.has(Plan::FULL) {
-            return self.step_full();
-        }
-        // the plain frame, one copy per lock pattern, solve, points and
-        // gravity (bits 0–4 of the plan)
-        macro_rules! plain {
-            ($($bits:literal => $arc:literal, $a:literal, $b:literal, $pts:literal);* $(;)?) => {
-                match p.0 & (Plan::A | Plan::B | Plan::ARC | Plan::POINTS | Plan::GRAVITY) {
-                    $(
-                        $bits => self.plain::<$arc, $a, $b, $pts, false>(),
-                        // the same with gravity (bit 4)
-                        v if v == $bits | Plan::GRAVITY => self.plain::<$arc, $a, $b, $pts, true>(),
-                    )*
+        // one indexed call: the plan's low six bits pick the frame (the
+        // plain frames by lock pattern, solve, points and gravity; the full
+        // frame for every plan with `FULL` set; nothing when both ends are
+        // locked and nothing else runs). The mask keeps any byte in range.
+        let frames: &[fn(&mut Self); 64] = &Self::FRAMES;
+        frames[usize::from(self.plan.0 & 63)](self)
+    }
+
+    /// The frame each plan runs, indexed by the plan's bits 0–5 (see
+    /// [`Rope::step`]); built at compile time.
+    const FRAMES: [fn(&mut Self); 64] = {
+        let mut t: [fn(&mut Self); 64] = [Self::frame_nothing; 64];
+        let mut i = 0;
+        while i < 64 {
+            t[i] = if i & Plan::FULL as usize != 0 {
+                Self::step_full
+            } else {
+                // bits: A 1, B 2, ARC 4, POINTS 8, GRAVITY 16
+                match i {
+                    1 => Self::plain::<false, true, false, false, false>,
+                    2 => Self::plain::<false, false, true, false, false>,
+                    3 => Self::plain::<false, true, true, false, false>,
+                    5 => Self::plain::<true, true, false, false, false>,
+                    6 => Self::plain::<true, false, true, false, false>,
+                    7 => Self::plain::<true, true, true, false, false>,
+                    9 => Self::plain::<false, true, false, true, false>,
+                    10 => Self::plain::<false, false, true, true, false>,
+                    11 => Self::plain::<false, true, true, true, false>,
+                    13 => Self::plain::<true, true, false, true, false>,
+                    14 => Self::plain::<true, false, true, true, false>,
+                    15 => Self::plain::<true, true, true, true, false>,
+                    17 => Self::plain::<false, true, false, false, true>,
+                    18 => Self::plain::<false, false, true, false, true>,
+                    19 => Self::plain::<false, true, true, false, true>,
+                    21 => Self::plain::<true, true, false, false, true>,
+                    22 => Self::plain::<true, false, true, false, true>,
+                    23 => Self::plain::<true, true, true, false, true>,
+                    25 => Self::plain::<false, true, false, true, true>,
+                    26 => Self::plain::<false, false, true, true, true>,
+                    27 => Self::plain::<false, true, true, true, true>,
+                    29 => Self::plain::<true, true, false, true, true>,
+                    30 => Self::plain::<true, false, true, true, true>,
+                    31 => Self::plain::<true, true, true, true, true>,
                     // both ends locked, nothing reeled: nothing changes
-                    _ => {}
+                    _ => Self::frame_nothing,
                 }
             };
+            i += 1;
         }
-        plain! {
-            1 => false, true, false, false;
-            2 => false, false, true, false;
-            3 => false, true, true, false;
-            5 => true, true, false, false;
-            6 => true, false, true, false;
-            7 => true, true, true, false;
-            9 => false, true, false, true;
-            10 => false, false, true, true;
-            11 => false, true, true, true;
-            13 => true, true, false, true;
-            14 => true, false, true, true;
-            15 => true, true, true, true;
-        }
-    }
+        t
+    };
+
+    /// The frame of a plain rope with both ends locked.
+    fn frame_nothing(&mut self) {}
 
     /// Reel, spring and Verlet (steps 1–3 of the module doc). A wrapping
     /// layer runs between this and [`constrain`](Self::constrain).
@@ -812,23 +832,55 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         self.solve::<ARC, A, B, POINTS>();
     }
 
+    /// Stores the free ends' positions.
+    #[inline(always)]
+    fn store<const A: bool, const B: bool>(&mut self, pa: Vec2<N>, pb: Vec2<N>) {
+        if A {
+            self.a.pos = pa;
+        }
+        if B {
+            self.b.pos = pb;
+        }
+    }
+
     /// Verlet for the free ends, gravity at most (the plain frame):
     /// `pos ← clamp(pos + (pos − prev) + g)`, `prev ← pos`.
     #[inline(always)]
     fn verlet<const A: bool, const B: bool, const GRAVITY: bool>(&mut self) {
+        let (pa, pb) = self.verlet_at::<A, B, GRAVITY>();
+        self.store::<A, B>(pa, pb);
+    }
+
+    /// [`Rope::verlet`] with the new positions returned, not stored (`prev`
+    /// is): a locked end's position is returned as it is.
+    #[inline(always)]
+    fn verlet_at<const A: bool, const B: bool, const GRAVITY: bool>(&mut self) -> (Vec2<N>, Vec2<N>) {
         let (lo, hi) = (N::from_fx(-POS_LIMIT), N::from_fx(POS_LIMIT));
-        let g = self.effects.gravity;
-        if A {
-            verlet_end::<N, GRAVITY>(&mut self.a, g, lo, hi);
-        }
-        if B {
-            verlet_end::<N, GRAVITY>(&mut self.b, g, lo, hi);
-        }
+        let g = if GRAVITY { self.effects.gravity } else { Vec2::ZERO };
+        let pa = if A { verlet_end(&mut self.a, g, lo, hi) } else { self.a.pos };
+        let pb = if B { verlet_end(&mut self.b, g, lo, hi) } else { self.b.pos };
+        (pa, pb)
     }
 
     /// The Rigid or Arc solve (the plain frame), for free ends `A`, `B`.
     #[inline(always)]
     fn solve<const ARC: bool, const A: bool, const B: bool, const POINTS: bool>(&mut self) {
+        if let Some((pa, pb)) = self.solve_at::<ARC, A, B, POINTS>(self.a.pos, self.b.pos) {
+            self.store::<A, B>(pa, pb);
+        }
+    }
+
+    /// The Rigid or Arc solve (the plain frame), for free ends `A`, `B` at
+    /// `pa`, `pb` (their stored positions are not read): the positions it
+    /// leaves them at, not stored (a locked end's as it was given), or
+    /// `None` when nothing moved (the rope is slack) or the wide solve
+    /// took over and stored them itself.
+    #[inline(always)]
+    fn solve_at<const ARC: bool, const A: bool, const B: bool, const POINTS: bool>(
+        &mut self,
+        mut pa: Vec2<N>,
+        mut pb: Vec2<N>,
+    ) -> Option<(Vec2<N>, Vec2<N>)> {
         let mut ops = NoOps;
         // every position here is in the domain, so each difference of two
         // is exact in 16.16 (|Δ| < 2¹⁵ px)
@@ -836,50 +888,50 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         let (lo, hi) = (N::from_fx(-POS_LIMIT), N::from_fx(POS_LIMIT));
         if POINTS {
             let (p0, pn) = self.points.front_back();
-            let (da, db) = (diff(p0, self.a.pos), diff(pn, self.b.pos));
+            let (da, db) = (diff(p0, pa), diff(pn, pb));
             // a length or a sum past 32768 px (only ends flung apart get
             // there) is solved at an eighth of the size: the metric and
             // the sums branch where they would saturate
-            let Some((la, own_a)) = M::measure_fit(da, &mut ops) else { return self.solve_wide(None) };
-            let Some((lb, own_b)) = M::measure_fit(db, &mut ops) else { return self.solve_wide(None) };
+            let Some((la, own_a)) = M::measure_fit_below(da, &mut ops) else { return self.wide_at::<A, B>(pa, pb) };
+            let Some((lb, own_b)) = M::measure_fit_below(db, &mut ops) else { return self.wide_at::<A, B>(pa, pb) };
             let Some(total) = la.add_fit(self.interior).and_then(|t| t.add_fit(lb)) else {
-                return self.solve_wide(None);
+                return self.wide_at::<A, B>(pa, pb);
             };
             // total ∈ [0, 32768) px and L ∈ (0, 32767] px, so excess =
             // total − L fits; a rope never pushes
             let excess = total.exact_sub(self.length);
             if excess <= N::ZERO {
-                return;
+                return None;
             }
             let share = if A && B { excess.shr(1) } else { excess };
             if A {
                 let inv = M::inv::<N, R, _>(la, own_a, &mut ops);
                 let dir = if ARC { Some(diff(p0, self.a.prev)) } else { None };
-                pull_plain(&mut self.a.pos, da, dir, la, inv, share, lo, hi);
+                pull_plain(&mut pa, da, dir, la, inv, share, lo, hi);
             }
             if B {
                 let inv = M::inv::<N, R, _>(lb, own_b, &mut ops);
                 let dir = if ARC { Some(diff(pn, self.b.prev)) } else { None };
-                pull_plain(&mut self.b.pos, db, dir, lb, inv, share, lo, hi);
+                pull_plain(&mut pb, db, dir, lb, inv, share, lo, hi);
             }
         } else {
             // one segment, A → B, measured once before either end moves
-            let d = diff(self.b.pos, self.a.pos);
+            let d = diff(pb, pa);
             // a slack rope is told apart on squares, before any root
             if M::surely_within(d, self.length) {
-                return;
+                return None;
             }
             // a length that saturates (ends 32768 px apart or more, which
             // only ends flung apart reach) is solved at an eighth of the
             // size: the metric branches where it would saturate
-            let Some((len, own)) = M::measure_fit(d, &mut ops) else {
-                return self.solve_wide(None);
+            let Some((len, own)) = M::measure_fit_below(d, &mut ops) else {
+                return self.wide_at::<A, B>(pa, pb);
             };
             // len ∈ [0, 32768) px and L ∈ (0, 32767] px: the difference
             // fits; a rope never pushes
             let excess = len.exact_sub(self.length);
             if excess <= N::ZERO {
-                return;
+                return None;
             }
             let share = if A && B { excess.shr(1) } else { excess };
             let inv = M::inv::<N, R, _>(len, own, &mut ops);
@@ -888,14 +940,25 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             let dir_a = if ARC { Some(diff(self.b.prev, self.a.prev)) } else { None };
             let dir_b = if ARC { Some(diff(self.a.prev, self.b.prev)) } else { None };
             if A {
-                pull_plain(&mut self.a.pos, d, dir_a, len, inv, share, lo, hi);
+                pull_plain(&mut pa, d, dir_a, len, inv, share, lo, hi);
             }
             if B {
                 // |d| < 2¹⁵ px componentwise: −d fits
                 let nd = Vec2::new(d.x.exact_neg(), d.y.exact_neg());
-                pull_plain(&mut self.b.pos, nd, dir_b, len, inv, share, lo, hi);
+                pull_plain(&mut pb, nd, dir_b, len, inv, share, lo, hi);
             }
         }
+        Some((pa, pb))
+    }
+
+    /// The wide solve from the plain one: the positions stored, then
+    /// solved and stored by [`Rope::solve_wide`] (`None`: nothing is left
+    /// to store).
+    #[inline(always)]
+    fn wide_at<const A: bool, const B: bool>(&mut self, pa: Vec2<N>, pb: Vec2<N>) -> Option<(Vec2<N>, Vec2<N>)> {
+        self.store::<A, B>(pa, pb);
+        self.solve_wide(None);
+        None
     }
 
     /// The full frame, for every config the plain one does not cover.
@@ -1187,20 +1250,15 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     }
 }
 
-/// One free end's plain Verlet step: `pos ← clamp(2·pos − prev + g)`.
+/// One free end's plain Verlet step: `prev ← pos`, and the new position
+/// `clamp(2·pos − prev + g)` returned (not stored).
 #[inline(always)]
-fn verlet_end<N: Real, const GRAVITY: bool>(e: &mut End<N>, g: Vec2<N>, lo: N, hi: N) {
-    // pos and prev are in the domain (|x|, |y| ≤ POS_LIMIT < 2¹⁴ px), so
-    // their difference fits 16.16 exactly
-    let vel = Vec2::new(e.pos.x.exact_sub(e.prev.x), e.pos.y.exact_sub(e.prev.y));
-    e.prev = e.pos;
-    // the sum formed wide and clamped: what the saturating `pos + vel + g`
-    // then clamp gives, as |g| ≤ 64 px
-    e.pos = if GRAVITY {
-        Vec2::new(e.pos.x.add2_clamp(vel.x, g.x, lo, hi), e.pos.y.add2_clamp(vel.y, g.y, lo, hi))
-    } else {
-        Vec2::new(e.pos.x.add_clamp(vel.x, lo, hi), e.pos.y.add_clamp(vel.y, lo, hi))
-    };
+fn verlet_end<N: Real>(e: &mut End<N>, g: Vec2<N>, lo: N, hi: N) -> Vec2<N> {
+    let (pos, prev) = (e.pos, e.prev);
+    e.prev = pos;
+    // formed exactly and clamped: what the saturating `pos + vel + g` then
+    // clamp gives, as |g| ≤ 64 px and pos, prev are in the domain
+    Vec2::new(pos.x.extrapolate_clamp(prev.x, g.x, lo, hi), pos.y.extrapolate_clamp(prev.y, g.y, lo, hi))
 }
 
 /// The plain solve's move of one end toward its neighbour `pos + d`, by
@@ -1225,12 +1283,12 @@ fn pull_plain<N: Real>(
     } else if let Some(dir) = dir {
         // `dir` is not `d`: the move can leave the convex hull of the end
         // and its neighbour, so it is clamped into the domain again
-        let m = N::scale_frac(dir, share, inv, &mut NoOps);
+        let m = N::scale_frac_below(dir, share, inv, &mut NoOps);
         *pos = Vec2::new(pos.x.add_clamp(m.x, lo, hi), pos.y.add_clamp(m.y, lo, hi));
     } else {
         // d·k with k ∈ [0, 1] is between 0 and d componentwise: pos + d·k
         // lies between the end and its neighbour, in the domain
-        let m = N::scale_frac(d, share, inv, &mut NoOps);
+        let m = N::scale_frac_below(d, share, inv, &mut NoOps);
         *pos = Vec2::new(pos.x.exact_add(m.x), pos.y.exact_add(m.y));
     }
 }

@@ -44,6 +44,37 @@ impl Fx {
     }
 }
 
+/// `s` clamped into `[lo, hi]` (`lo ≤ hi`), as 16.16: a sum inside the
+/// range (a position staying in the domain, nearly always) takes one
+/// predicted branch, so the clamp is off the step's dependency chain; the
+/// clamp itself is out of line.
+#[inline(always)]
+fn clamp_wide(s: i64, lo: Fx, hi: Fx) -> Fx {
+    let (l, h) = (lo.to_bits() as i64, hi.to_bits() as i64);
+    // l ≤ s ≤ h as one unsigned compare: s − l and h − l are exact in i64
+    // (|s| < 2³⁴, |l|, |h| ≤ 2³¹), and s − l wraps to a huge u64 below l
+    if (s.wrapping_sub(l) as u64) <= (h.wrapping_sub(l) as u64) { Fx::from_bits(s as i32) } else { clamp_cold(s, l, h) }
+}
+
+/// Generic (over the sum's type, always `i64` here) so that it is
+/// instantiated in the crate that steps the rope, like the rest of the
+/// step: a non-generic function would live in this crate's object code,
+/// and a `no_std` staticlib (the C ABI) would then link that object and
+/// the precompiled `core` code it refers to, unwinding tables included.
+#[cold]
+#[inline(never)]
+fn clamp_cold<S: Into<i64>>(s: S, l: i64, h: i64) -> Fx {
+    let s = s.into();
+    let c = if s < l {
+        l
+    } else if s > h {
+        h
+    } else {
+        s
+    };
+    Fx::from_bits(c as i32)
+}
+
 impl Real for Fx {
     type Inv = FxInv;
     const ZERO: Self = Fx::ZERO;
@@ -78,13 +109,19 @@ impl Real for Fx {
     #[inline(always)]
     fn add_clamp(self, a: Self, lo: Self, hi: Self) -> Self {
         // |self|, |a| ≤ 2³¹: the sum fits in i64, and the clamp in i32
-        let s = self.to_bits() as i64 + a.to_bits() as i64;
-        Fx::from_bits(s.max(lo.to_bits() as i64).min(hi.to_bits() as i64) as i32)
+        clamp_wide(self.to_bits() as i64 + a.to_bits() as i64, lo, hi)
     }
     #[inline(always)]
     fn add2_clamp(self, a: Self, b: Self, lo: Self, hi: Self) -> Self {
         // three i32 fit in i64
         let s = self.to_bits() as i64 + a.to_bits() as i64 + b.to_bits() as i64;
+        Fx::from_bits(s.max(lo.to_bits() as i64).min(hi.to_bits() as i64) as i32)
+    }
+    #[inline(always)]
+    fn extrapolate_clamp(self, prev: Self, g: Self, lo: Self, hi: Self) -> Self {
+        // 2·|self| + |prev| + |g| < 2³⁴: exact in i64, and the clamp in i32
+        let (p, q) = (self.to_bits() as i64, prev.to_bits() as i64);
+        let s = p + p - q + g.to_bits() as i64;
         Fx::from_bits(s.max(lo.to_bits() as i64).min(hi.to_bits() as i64) as i32)
     }
     #[inline(always)]
@@ -148,6 +185,10 @@ impl Real for Fx {
         rsqrt::hypot_lin_fit::<N, O>(v, ops)
     }
     #[inline(always)]
+    fn hypot_lin_fit_below<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<(Self, FxInv)> {
+        rsqrt::hypot_lin_fit_below::<N, O>(v, ops)
+    }
+    #[inline(always)]
     fn recip_int<const N: usize, O: Ops>(self, ops: &mut O) -> FxInv {
         recip::inv_int::<N, O>(self, ops)
     }
@@ -168,5 +209,16 @@ impl Real for Fx {
         ops.op(Op::Shift(32));
         ops.op(Op::Shift(32));
         inv::scale_frac(v, num, inv)
+    }
+    #[inline(always)]
+    fn scale_frac_below<O: Ops>(v: Vec2<Self>, num: Self, inv: FxInv, ops: &mut O) -> Vec2<Self> {
+        ops.op(if inv.narrow { Op::MulHalf } else { Op::MulFull });
+        ops.op(Op::Shift(inv.shift.saturating_sub(16) as u8));
+        ops.op(Op::Cmp);
+        ops.op(Op::MulFull);
+        ops.op(Op::MulFull);
+        ops.op(Op::Shift(32));
+        ops.op(Op::Shift(32));
+        inv::scale_frac_below(v, num, inv)
     }
 }
