@@ -178,6 +178,8 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
 
     /// The throw's rules, before the solve (module doc): a hooked end takes
     /// the line up; a free one on a taut line is pulled back.
+    #[cold]
+    #[inline(never)]
     pub(super) fn play_rules(&mut self, on_event: &mut impl FnMut(Event)) {
         let Some(side) = self.play.thrown else { return };
         let end = *self.rope().end(side);
@@ -199,6 +201,8 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     }
 
     /// After a frame: a stowed end is put back on the hand.
+    #[cold]
+    #[inline(never)]
     pub(super) fn follow_hand(&mut self) {
         let Some(side) = self.play.stowed else { return };
         let hand = *self.rope().end(other(side));

@@ -469,7 +469,9 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         if self.rope.substeps_log2().is_some() {
             return;
         }
-        self.play_rules(on_event);
+        if self.play.thrown.is_some() {
+            self.play_rules(on_event);
+        }
         let pre = [self.rope.a().pos, self.rope.b().pos];
         if !scenery.is_empty() {
             self.arc_step();
@@ -495,8 +497,13 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         self.last = [self.rope.a().pos, self.rope.b().pos];
         // a line that went taut in the solve's frame is a miss before the
         // next frame's spring can pull the thrower
-        self.play_rules(on_event);
-        self.follow_hand();
+        // a rope no play verb touched pays two tests a frame
+        if self.play.thrown.is_some() {
+            self.play_rules(on_event);
+        }
+        if self.play.stowed.is_some() {
+            self.follow_hand();
+        }
     }
 
     /// The `Arc` solve on a frame whose wraps or unwraps moved an end's
