@@ -1,7 +1,8 @@
 #![allow(missing_docs)] // criterion_group! generates an undocumented fn
-//! Peers, side by side in one run: rapier2d's `RopeJoint` against the f64
-//! reference rope, the core in 16.16 and the 32×10 Jakobsen chain, all on
-//! the swing of `pendulum_wide.ron` (L = 100 px, 30°, g = 0.25 px/frame²).
+//! Peers, side by side in one run: rapier2d's `RopeJoint` against the plain
+//! f64 step (the benches' yardstick), the f64 reference rope, the core in
+//! 16.16 and the 32×10 Jakobsen chain, all on the swing of
+//! `pendulum_wide.ron` (L = 100 px, 30°, g = 0.25 px/frame²).
 //!
 //! rapier2d: a fixed body at the pivot and a dynamic ball (radius 5 px,
 //! default density) on a `RopeJoint` of max distance L; default
@@ -52,6 +53,18 @@ fn rapier_world(s: &Scene) -> (PhysicsWorld, RigidBodyHandle) {
 
 fn peers(c: &mut Criterion) {
     let s = pendulum();
+
+    // the yardstick every ratio divides by (benches/step.rs)
+    let plain = peer::PlainF64::new(&s);
+    c.bench_function("peers/plain f64", |b| {
+        b.iter(|| {
+            let mut r = plain;
+            for _ in 0..STEPS {
+                r.step();
+            }
+            black_box(r)
+        })
+    });
 
     let rope: RefRope = reference_rope(&s, 0);
     c.bench_function("peers/f64 reference", |b| {

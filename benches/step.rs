@@ -87,51 +87,8 @@ fn bench_reference(c: &mut Criterion, group: &str, s: &Scene) {
     });
 }
 
-/// The plain f64 step: one free end hanging from a locked pivot, Verlet
-/// with gravity, then the Arc solve (pull along the start-of-frame
-/// direction, onto the pivot if the excess is the whole length).
-#[derive(Clone, Copy, Debug)]
-struct PlainF64 {
-    pivot: DVec2,
-    pos: DVec2,
-    prev: DVec2,
-    gravity: DVec2,
-    length: f64,
-}
-
-impl PlainF64 {
-    fn new(s: &Scene) -> Self {
-        let r = &s.ropes[0];
-        let pos = DVec2::from(r.b.pos);
-        Self {
-            pivot: DVec2::from(r.a.pos),
-            pos,
-            prev: pos - DVec2::from(r.b.vel),
-            gravity: DVec2::from(s.gravity),
-            length: r.length,
-        }
-    }
-
-    #[inline]
-    fn step(&mut self) {
-        let vel = self.pos - self.prev;
-        self.prev = self.pos;
-        self.pos += vel + self.gravity;
-        let d = self.pivot - self.pos;
-        let len = d.length();
-        let excess = len - self.length;
-        if excess > 0.0 {
-            if excess >= len {
-                self.pos = self.pivot;
-            } else {
-                self.pos += (self.pivot - self.prev) * (excess / len);
-            }
-        }
-    }
-}
-
 fn bench_plain(c: &mut Criterion, group: &str, s: &Scene) {
-    let rope = PlainF64::new(s);
+    let rope = peer::PlainF64::new(s);
     c.bench_function(&format!("{group}/plain f64"), |b| {
         b.iter(|| {
             let mut r = rope;
@@ -229,7 +186,7 @@ fn bench_many<T: Clone>(c: &mut Criterion, name: &str, ropes: &[T], step: impl F
 fn many(c: &mut Criterion) {
     let s = pendulum(false);
     for n in [1usize, 4, 16, 64] {
-        bench_many(c, "plain f64", &copies(n, &s, PlainF64::new), PlainF64::step);
+        bench_many(c, "plain f64", &copies(n, &s, peer::PlainF64::new), peer::PlainF64::step);
         bench_many(c, "f64 core", &copies(n, &s, core::<F64, Magnitude, Lut<256, 1>>), |r| r.step());
         bench_many(c, "16.16 rsqrt256 folded", &copies(n, &s, core::<Fx, MagnitudeLin<256>, LinLut<256>>), |r| {
             r.step()
@@ -281,7 +238,7 @@ fn subnormal_check(_: &mut Criterion) {
     const FRAMES: u32 = 200_000;
     let s = pendulum(false);
     let base = core::<F64, Magnitude, Lut<256, 1>>(&s);
-    let plain = ns_per_step(PlainF64::new(&s), FRAMES, PlainF64::step);
+    let plain = ns_per_step(peer::PlainF64::new(&s), FRAMES, peer::PlainF64::step);
     let reel = Reel { rate: F64(0.0), min: F64(1.0), max: F64(32767.0) };
     for (name, cfg) in [("plain frame", base.config()), ("full frame", base.config().with_reel(reel))] {
         let time = |payload: f64| {
@@ -337,7 +294,7 @@ fn interleaved(_: &mut Criterion) {
         })
     }
     let mut contenders: Vec<(String, Timer)> = vec![
-        ("plain f64".into(), timer(PlainF64::new(&s), PlainF64::step)),
+        ("plain f64".into(), timer(peer::PlainF64::new(&s), peer::PlainF64::step)),
         ("f64 core".into(), timer(core::<F64, Magnitude, Lut<256, 1>>(&s), |r| r.step())),
     ];
     for v in Variant::ALL {

@@ -9,6 +9,7 @@
 # - wrap-instructions.md: `scripts/wrap-instructions.sh` (callgrind, the wrap bench's cases)
 # - criterion.md: `cargo bench --bench step --bench wrap`, summarised
 # - interleaved.md: the same run's single-rope steps timed interleaved
+# - peers.md: `cargo bench --features peers --bench peers` (builds rapier2d), summarised
 #
 # Nothing in docs/ is typed by hand: rerun this and commit what it writes.
 set -euo pipefail
@@ -21,5 +22,8 @@ cargo bench --bench ops > "$out/ops.md"
 bash scripts/instructions.sh > "$out/instructions.md"
 bash scripts/wrap-instructions.sh > "$out/wrap-instructions.md"
 UMIROPE_INTERLEAVED_MD="$out/interleaved.md" cargo bench --bench step --bench wrap -- --warm-up-time 1 --measurement-time 3
-python3 scripts/criterion-summary.py target/criterion > "$out/criterion.md"
+python3 scripts/criterion-summary.py target/criterion --skip peers/ > "$out/criterion.md"
+cargo bench --features peers --bench peers -- --warm-up-time 1 --measurement-time 3
+python3 scripts/criterion-summary.py target/criterion --only peers/ \
+  --ratio-to "peers/plain f64" --ratio-to "peers/16.16 rsqrt256 folded" > "$out/peers.md"
 echo "docs-figures: wrote $out"
