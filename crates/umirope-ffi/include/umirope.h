@@ -59,6 +59,9 @@
 // against the core's `TABLE_BYTES` figures over its variant table.
 #define UMIROPE_TABLE_BYTES 5952
 
+// "No end" in a [`UmiropePlayState`].
+#define UMIROPE_NO_SIDE UINT32_MAX
+
 // Size of a [`UmiropeScenery`] in 64-bit words.
 #define UMIROPE_SCENERY_WORDS 24
 
@@ -102,8 +105,9 @@ enum UmiropeStatus
     // memory: [`umirope_scenery_sizes`]).
     UMIROPE_STATUS_BUFFER_TOO_SMALL = 10,
     // The rope asks for something the wrapping layer does not do:
-    // substeps (`umirope_set_substeps`) on a wrapping call. Wrapping runs
-    // one step a frame.
+    // substeps (`umirope_set_substeps`) on a wrapping call, a throw or a
+    // release, or substeps on a rope in play. Wrapping runs one step a
+    // frame.
     UMIROPE_STATUS_UNSUPPORTED = 11,
 };
 #ifndef __cplusplus
@@ -158,9 +162,14 @@ enum UmiropeEventKind
     // An end had more wrap events in one frame than the core's budget
     // (256); its sweep stopped there.
     UMIROPE_EVENT_KIND_BUDGET = 4,
-    // A free end hit a surface with `UMIROPE_END_COLLISION_STICK` and
-    // locked there, at `at`.
+    // A free end hit a surface with `UMIROPE_END_COLLISION_STICK` (or a
+    // thrown end, [`crate::umirope_throw`], hit one) and locked there, at
+    // `at`.
     UMIROPE_EVENT_KIND_HOOKED = 5,
+    // A thrown end pulled its line taut before it hooked on: the line ran
+    // out, and the end was pulled back to the hand, where it was when the
+    // line ran out is `at` (the line is stowed, the rope limp).
+    UMIROPE_EVENT_KIND_PULLED_BACK = 6,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -283,6 +292,31 @@ typedef uint32_t UmiropeSide;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
+// The kind of a length solve ([`UmiropeSolve::kind`]); numbered from 1,
+// so that a zeroed [`UmiropeSolve`] names none and is refused.
+enum UmiropeSolveKind
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+    // The rigid solve ([`crate::umirope_set_solve_rigid`]).
+    UMIROPE_SOLVE_KIND_RIGID = 1,
+    // The energy-faithful rigid solve ([`crate::umirope_set_solve_arc`]).
+    UMIROPE_SOLVE_KIND_ARC = 2,
+    // A partial solve, `fraction` of the excess a frame
+    // ([`crate::umirope_set_solve_fraction`]).
+    UMIROPE_SOLVE_KIND_FRACTION = 3,
+    // A spring, `stiffness` and `damping` ([`crate::umirope_set_solve_spring`]).
+    UMIROPE_SOLVE_KIND_SPRING = 4,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum UmiropeSolveKind UmiropeSolveKind;
+#else
+typedef uint32_t UmiropeSolveKind;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
 // The variants: every row of the core's table (`umirope::Variant`), by
 // its number there (a stable number: a new variant is only ever
 // appended). Each names how a segment is measured and how its reciprocal
@@ -396,6 +430,41 @@ typedef struct UmiropeRopeDesc {
     // A [`UmiropeVariant`] value.
     uint32_t variant;
 } UmiropeRopeDesc;
+
+// What [`umirope_release`] let go of: the core's `Released`.
+typedef struct UmiropeReleased {
+    // The end ([`UmiropeSide`] value).
+    uint32_t side;
+    // Where it was let go, px.
+    struct UmiropeVec2 pos;
+    // The velocity it flies on, `pos − prev`, px/frame: the velocity it
+    // had at the end of the last frame the rope held it.
+    struct UmiropeVec2 vel;
+} UmiropeReleased;
+
+// A length solve, as [`umirope_throw`] turns it on.
+typedef struct UmiropeSolve {
+    // A [`UmiropeSolveKind`] value.
+    uint32_t kind;
+    // `FRACTION`: the fraction of the excess removed a frame, `(0, 1]`;
+    // ignored by the other kinds.
+    UmiropeFx fraction;
+    // `SPRING`: `k`, `(0, 1]`; ignored by the other kinds.
+    UmiropeFx stiffness;
+    // `SPRING`: `c`, `[0, 1]`; ignored by the other kinds.
+    UmiropeFx damping;
+} UmiropeSolve;
+
+// What the play verbs left a rope doing ([`umirope_get_play_state`]): the
+// core's `PlayState`. Both [`UMIROPE_NO_SIDE`] for a rope no verb touched.
+typedef struct UmiropePlayState {
+    // The end in flight after a throw ([`UmiropeSide`] value), until it
+    // hooks on or is pulled back; else [`UMIROPE_NO_SIDE`].
+    uint32_t thrown;
+    // The end stowed at the other one (the line let go of, or a missed
+    // throw pulled back), which rides with it; else [`UMIROPE_NO_SIDE`].
+    uint32_t stowed;
+} UmiropePlayState;
 
 // A solid axis-aligned box, `min` to `max` (raw 16.16 px, y down; each
 // component of `min` strictly below `max`'s, both in the domain).
@@ -524,8 +593,9 @@ typedef struct UmiropeEvent {
     // `WRAPPED`: the bend it holds (1 clockwise, -1 counter-clockwise);
     // else 0.
     int32_t winding;
-    // The corner's position (`WRAPPED`, `UNWRAPPED`, `REFUSED`), or where
-    // the end holds (`HOOKED`), raw 16.16 px; else (0, 0).
+    // The corner's position (`WRAPPED`, `UNWRAPPED`, `REFUSED`), where
+    // the end holds (`HOOKED`), or where the thrown end was when its line
+    // ran out (`PULLED_BACK`), raw 16.16 px; else (0, 0).
     struct UmiropeVec2 at;
     // `REFUSED`: why (`FULL` or `OUT_OF_RANGE`); else `OK`.
     UmiropeStatus status;
@@ -697,7 +767,9 @@ UmiropeStatus umirope_set_reel_rate(struct UmiropeRope *rope, UmiropeFx rate);
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
-// `OUT_OF_RANGE` for `log2_steps > 4`.
+// `OUT_OF_RANGE` for `log2_steps > 4`; `UNSUPPORTED` for substeps on a
+// rope with a throw in flight or a stowed line ([`umirope_get_play_state`]:
+// the play state is the wrapping layer's, which runs one step a frame).
 //
 // # Safety
 // As [`umirope_set_gravity`].
@@ -924,6 +996,108 @@ UmiropeStatus umirope_push_point(struct UmiropeRope *rope, uint32_t side, struct
 // # Safety
 // As [`umirope_set_gravity`]; `out` is null or writable.
 UmiropeStatus umirope_pop_point(struct UmiropeRope *rope, uint32_t side, struct UmiropeVec2 *out);
+
+// Pushes end `side` ([`UmiropeSide`]) by `accel` px/frame² for the next
+// frame only (the core's `WrapRope::push`): kept where Verlet keeps
+// velocity, `prev ← prev − accel`, so without friction the next frame is
+// bit for bit the frame with gravity `g + accel`.
+//
+// # Errors
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+// `INVALID_ENUM` (side); `OUT_OF_RANGE` for a component of `accel`
+// outside `[-64, 64]` px/frame², a locked end, or a push that would take
+// the end's `prev − accel` out of the domain.
+//
+// # Safety
+// As [`crate::umirope_set_gravity`].
+UmiropeStatus umirope_push(struct UmiropeRope *rope, uint32_t side, struct UmiropeVec2 accel);
+
+// Pumps end `side` ([`UmiropeSide`]): a push of `input · strength`
+// px/frame² along the rope's tangent there, perpendicular to the end's
+// segment to its neighbour (the last wrap point, or the other end), the
+// core's `WrapRope::pump` (`1/|d|` from the rope's own metric: no
+// divide). `input` 1 turns the end counter-clockwise on screen about its
+// neighbour (rightward at the bottom of a swing), -1 the other way, 0 not
+// at all. Writes the push made to `applied` (null: not written): zero for
+// input 0, strength 0, or an end on its neighbour.
+//
+// # Errors
+// `NULL_POINTER` (rope), `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+// `INVALID_ENUM` (side); `OUT_OF_RANGE` for `input` not -1, 0 or 1,
+// `strength` outside `[0, 32]` px/frame², a locked end, or as
+// [`umirope_push`].
+//
+// # Safety
+// As [`crate::umirope_set_gravity`]; `applied` is null or writable.
+UmiropeStatus umirope_pump(struct UmiropeRope *rope,
+                           uint32_t side,
+                           int32_t input,
+                           UmiropeFx strength,
+                           struct UmiropeVec2 *applied);
+
+// Lets go of end `side` ([`UmiropeSide`]), the core's
+// `WrapRope::release`: the rope goes limp (its solve is turned off), the
+// end is unlocked and flies on with the velocity it has, and the line
+// comes back to it — the other end is stowed there and rides with it (no
+// end collision, no wrapping; its points are dropped). Ends a throw in
+// flight. Writes what was let go to `out` (null: not written).
+//
+// # Errors
+// `NULL_POINTER` (rope), `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
+// `INVALID_ENUM` (side); `UNSUPPORTED` for a rope with substeps (a stowed
+// line is the wrapping layer's, which runs one step a frame).
+//
+// # Safety
+// As [`crate::umirope_set_gravity`]; `out` is null or writable.
+UmiropeStatus umirope_release(struct UmiropeRope *rope, uint32_t side, struct UmiropeReleased *out);
+
+// Throws end `side` ([`UmiropeSide`]) from the other end's position (the
+// hand) at `velocity` px/frame (the end's own, not relative to the hand),
+// on a slack line of set length `length`, with `solve` turned on — the
+// core's `WrapRope::throw`. Every point is dropped and the wrap state
+// starts afresh (the line leaves the hand straight). Until it hooks on,
+// the thrown end collides as `UMIROPE_END_COLLISION_STICK` whatever the
+// rope's end collision: where it meets the scenery it locks (`HOOKED`),
+// and the line is taken up to the hook (the set length becomes the
+// measured length, within the reel's limits). If the line goes taut
+// first it is pulled back to the hand and stowed (`PULLED_BACK`).
+//
+// # Errors
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+// `INVALID_ENUM` for a side or solve kind that names none;
+// `OUT_OF_RANGE` for a component of `velocity` outside `[-256, 256]`
+// px/frame or one that takes the end's `prev` out of the domain, a
+// `length` outside `(0, 32767]` px or the reel's limits, or a solve's
+// number outside its range; `UNSUPPORTED` for a rope with substeps.
+//
+// # Safety
+// As [`crate::umirope_set_gravity`].
+UmiropeStatus umirope_throw(struct UmiropeRope *rope,
+                            uint32_t side,
+                            struct UmiropeVec2 velocity,
+                            UmiropeFx length,
+                            struct UmiropeSolve solve);
+
+// Writes 1 to `out` if the rope has no length solve (a released rope,
+// whose ends fly as free particles, or one whose solve was never turned
+// on), else 0: the core's `Rope::is_limp`.
+//
+// # Errors
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
+//
+// # Safety
+// As [`crate::umirope_get_effects`].
+UmiropeStatus umirope_is_limp(const struct UmiropeRope *rope, uint8_t *out);
+
+// Writes which end is in flight after a throw and which is stowed to
+// `out`: the core's `WrapRope::play_state`.
+//
+// # Errors
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
+//
+// # Safety
+// As [`crate::umirope_get_effects`].
+UmiropeStatus umirope_get_play_state(const struct UmiropeRope *rope, struct UmiropePlayState *out);
 
 // Checks the scenery `desc` describes and writes what it needs to `out`:
 // the words of memory [`umirope_scenery_init`] takes, and the counts the

@@ -104,9 +104,11 @@
 #[cfg(any(test, not(feature = "panic-handler")))]
 extern crate std;
 
+mod play;
 mod storage;
 mod wrap;
 
+pub use play::*;
 pub use wrap::*;
 
 use core::ffi::c_char;
@@ -221,8 +223,9 @@ pub enum UmiropeStatus {
     /// memory: [`umirope_scenery_sizes`]).
     BufferTooSmall = 10,
     /// The rope asks for something the wrapping layer does not do:
-    /// substeps (`umirope_set_substeps`) on a wrapping call. Wrapping runs
-    /// one step a frame.
+    /// substeps (`umirope_set_substeps`) on a wrapping call, a throw or a
+    /// release, or substeps on a rope in play. Wrapping runs one step a
+    /// frame.
     Unsupported = 11,
 }
 
@@ -934,14 +937,28 @@ pub unsafe extern "C" fn umirope_set_reel_rate(rope: *mut UmiropeRope, rate: Umi
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
-/// `OUT_OF_RANGE` for `log2_steps > 4`.
+/// `OUT_OF_RANGE` for `log2_steps > 4`; `UNSUPPORTED` for substeps on a
+/// rope with a throw in flight or a stowed line ([`umirope_get_play_state`]:
+/// the play state is the wrapping layer's, which runs one step a frame).
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_set_substeps(rope: *mut UmiropeRope, log2_steps: u8) -> UmiropeStatus {
-    // SAFETY: forwarded from the caller.
-    unsafe { configure(rope, |c| Ok(Config { substeps_log2: (log2_steps != 0).then_some(log2_steps), ..c })) }
+    run(|| {
+        // SAFETY: forwarded from the caller.
+        let s = unsafe { slot(rope.cast_const()) }?;
+        // SAFETY: checked; only read.
+        if log2_steps != 0 && unsafe { storage::wrap_block(s.base) }.in_play() {
+            return Err(UmiropeStatus::Unsupported);
+        }
+        // SAFETY: forwarded from the caller.
+        match unsafe { configure(rope, |c| Ok(Config { substeps_log2: (log2_steps != 0).then_some(log2_steps), ..c })) }
+        {
+            UmiropeStatus::Ok => Ok(()),
+            e => Err(e),
+        }
+    })
 }
 
 /// Turns off the effects whose bits are set in `mask`
@@ -1132,6 +1149,14 @@ impl Work {
 /// call.
 #[inline(always)]
 unsafe fn work_on(s: Slot, w: Work) {
+    // SAFETY: checked; only read.
+    if !matches!(w, Work::Advance) && unsafe { storage::wrap_block(s.base) }.in_play() {
+        // a throw in flight or a stowed line: the wrapping layer's frame
+        // round nothing (a checked storage in play has no substeps)
+        // SAFETY: forwarded from the caller.
+        unsafe { play::plain_frame(s, matches!(w, Work::Constrain)) };
+        return;
+    }
     with_variant!(s.variant, M, R => {
         // SAFETY: checked; `M` and `R` are its variant's; exclusive.
         w.on(unsafe { storage::place::<M, R>(s.base) });
@@ -1206,6 +1231,12 @@ pub unsafe extern "C" fn umirope_step_all(ropes: *mut UmiropeRope, count: usize)
             with_variant!(first, M, R => {
                 for i in 0..count {
                     let base = ropes.wrapping_add(i).cast::<u8>();
+                    // SAFETY: checked just now; only read.
+                    if unsafe { storage::wrap_block(base) }.in_play() {
+                        // SAFETY: as below.
+                        unsafe { play::plain_frame(Slot { base, variant: first }, false) };
+                        continue;
+                    }
                     // SAFETY: checked just now, of this variant (stepping
                     // one rope writes no other); the caller guarantees
                     // exclusive access.

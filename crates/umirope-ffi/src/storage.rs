@@ -5,10 +5,10 @@
 //!
 //! | bytes | what |
 //! |---|---|
-//! | 0–3 | the rope tag [`MAGIC`] ("UMR", layout version 4) |
+//! | 0–3 | the rope tag [`MAGIC`] ("UMR", layout version 5) |
 //! | 4–7 | the variant: its number in the core's table (`umirope::Variant::id`) |
 //! | 8–231 | the core rope `Rope<Fx, M, R, 16>` of that variant, in its stated layout (`umirope::rope::raw`) |
-//! | 232–351 | the wrap state ([`WrapBlock`]): the wrap deque, the sweep's start, the end collision |
+//! | 232–351 | the wrap state ([`WrapBlock`]): the wrap deque, the sweep's start, the end collision, the play state |
 //!
 //! # The wrap state
 //!
@@ -24,7 +24,19 @@
 //! | 328–343 | between `umirope_wrap` and the constrain that ends the frame: the points the `Arc` solve pulls the ends toward; zero otherwise |
 //! | 344 | the end collision (0 off, 1 stop, 2 slide, 3 stick) |
 //! | 345 | the frame's phase: 1 between `umirope_wrap` and the constrain, 0 otherwise |
-//! | 346–351 | zero |
+//! | 346 | the end in flight after a throw (`umirope::wrap::PlayState::thrown`: 0 none, 1 A, 2 B) |
+//! | 347 | the end stowed at the other (`PlayState::stowed`: 0 none, 1 A, 2 B); not both 346 and 347 |
+//! | 348–351 | zero |
+//!
+//! (Layout version 4 had no play state: bytes 346–347 were zero. Version 5
+//! gives them a meaning, so its tag differs: a library of either version
+//! refuses the other's storage as not a rope rather than misread it.)
+//!
+//! The play state is the wrapping layer's (a thrown end hooks on or is
+//! pulled back in the frame's constrain, a stowed end follows the hand),
+//! and the wrapping layer runs one step a frame: a rope with substeps
+//! holds none (the play verbs and `umirope_set_substeps` refuse the
+//! combination, and a storage holding both is corrupt).
 //!
 //! The wrap deque is in lock-step with the rope's points: a point the
 //! engine pushes is pinned (a pulley), a pop removes its wrap too. The
@@ -95,8 +107,8 @@
 use core::mem::{align_of, offset_of, size_of};
 
 use umirope::rope::POS_LIMIT;
-use umirope::wrap::{CornerId, EndCollision, Winding, Wrap, WrapRope, WrapState};
-use umirope::{End, Fx, Lut, Magnitude, Metric, Points, Recip, Rope, Variant, Vec2, with_variant};
+use umirope::wrap::{CornerId, EndCollision, PlayState, Winding, Wrap, WrapRope, WrapState};
+use umirope::{End, Fx, Lut, Magnitude, Metric, Points, Recip, Rope, Side, Variant, Vec2, with_variant};
 
 use crate::{UMIROPE_CAPACITY, UMIROPE_ROPE_SIZE, UmiropeStatus};
 
@@ -107,8 +119,8 @@ pub(crate) type FfiRope<M, R> = Rope<Fx, M, R, UMIROPE_CAPACITY>;
 /// measure.
 pub(crate) type View = FfiRope<Magnitude, Lut<256, 1>>;
 
-/// The tag that marks an initialised rope: "UMR" and layout version 4.
-pub(crate) const MAGIC: u32 = 0x554D_5204;
+/// The tag that marks an initialised rope: "UMR" and layout version 5.
+pub(crate) const MAGIC: u32 = 0x554D_5205;
 
 /// Where the core rope starts in the storage, bytes.
 pub(crate) const ROPE_AT: usize = size_of::<Header>();
@@ -222,7 +234,7 @@ pub(crate) unsafe fn check_rope(base: *const u8) -> bool {
         return false;
     }
     // SAFETY: the header was accepted, so the storage is a rope's.
-    unsafe { wrap_block(base) }.is_sound(r.points().len())
+    unsafe { wrap_block(base) }.is_sound(r.points().len(), r.substeps_log2().is_some())
 }
 
 /// The rope in a checked storage, as the variant-free type (every variant
@@ -377,8 +389,12 @@ pub(crate) struct WrapBlock {
     pub(crate) collision: u8,
     /// [`PHASE_REST`] or [`PHASE_WRAPPED`].
     pub(crate) phase: u8,
+    /// The end in flight after a throw: 0 none, 1 A, 2 B ([`side_code`]).
+    pub(crate) thrown: u8,
+    /// The end stowed at the other: 0 none, 1 A, 2 B; 0 if `thrown` is not.
+    pub(crate) stowed: u8,
     /// Zero.
-    pub(crate) zero: [u8; 6],
+    pub(crate) zero: [u8; 4],
 }
 
 /// Sixteen zero words, then sixteen all-ones: `PAST_U32[16 − n..32 − n]`
@@ -452,7 +468,38 @@ pub(crate) const fn collision_of(code: u8) -> Option<Option<EndCollision>> {
     }
 }
 
+/// A play state's byte for an end: 0 none, 1 A, 2 B.
+pub(crate) const fn side_code(s: Option<Side>) -> u8 {
+    match s {
+        None => 0,
+        Some(Side::A) => 1,
+        Some(Side::B) => 2,
+    }
+}
+
+/// The end of a play state's byte that [`WrapBlock::is_sound`] accepted.
+const fn side_of(code: u8) -> Option<Side> {
+    match code {
+        1 => Some(Side::A),
+        2 => Some(Side::B),
+        _ => None,
+    }
+}
+
 impl WrapBlock {
+    /// A throw in flight or a stowed line: the frame's constrain is the
+    /// wrapping layer's.
+    #[inline(always)]
+    pub(crate) fn in_play(&self) -> bool {
+        (self.thrown | self.stowed) != 0
+    }
+
+    /// The play state held here (a block [`is_sound`](Self::is_sound)
+    /// accepted).
+    pub(crate) fn play(&self) -> PlayState {
+        PlayState { thrown: side_of(self.thrown), stowed: side_of(self.stowed) }
+    }
+
     /// The wrap state of a new rope with ends at `a` and `b`: no points,
     /// the sweep starting where the ends are, no end collision.
     pub(crate) const fn fresh(a: Vec2<Fx>, b: Vec2<Fx>) -> Self {
@@ -463,24 +510,26 @@ impl WrapBlock {
             arc_from: [ZERO; 2],
             collision: 0,
             phase: PHASE_REST,
-            zero: [0; 6],
+            thrown: 0,
+            stowed: 0,
+            zero: [0; 4],
         }
     }
 
     /// `true` if these bytes are the wrap state of a rope with `n ≤ CAP`
-    /// points: a winding code for each point and zero past them, the
-    /// sweep's start in the domain, the `Arc` pull points in the domain
-    /// mid-frame and zero otherwise, a known end collision and phase, the
-    /// zero bytes zero.
+    /// points, with substeps or not (`substeps`): a winding code for each
+    /// point and zero past them, the sweep's start in the domain, the `Arc`
+    /// pull points in the domain mid-frame and zero otherwise, a known end
+    /// collision and phase, a play state (at most one of a thrown and a
+    /// stowed end, each 0, 1 or 2; none with substeps), the zero bytes
+    /// zero.
     ///
     /// Written for the machine code, as it runs on every call: no branch,
     /// whole words at a time (the 16 windings as one `u128`, the tail's
     /// eight bytes as one `u64`, the corners masked by a window of
     /// [`PAST_U32`] in four vector ands).
     #[inline(always)]
-    pub(crate) fn is_sound(&self, n: usize) -> bool {
-        // the masks of the slots at or past n: a window into a row of
-        // sixteen zeros then sixteen ones, at 16 − n (n ≤ 16)
+    pub(crate) fn is_sound(&self, n: usize, substeps: bool) -> bool {
         // the masks of the slots at or past n: a window into a row of
         // sixteen zeros then sixteen ones, at 16 − n (n ≤ 16)
         let k = UMIROPE_CAPACITY.saturating_sub(n);
@@ -499,24 +548,28 @@ impl WrapBlock {
         let low = u128::from_le_bytes([0x01; UMIROPE_CAPACITY]);
         let threes = w & (w >> 1) & low;
         let windings = (w & high) | threes | (w & past);
-        // the tail: collision ≤ 3, phase ≤ 1, six zero bytes
+        // the tail: collision ≤ 3, phase ≤ 1, thrown and stowed ≤ 2 and
+        // not both set (nor either with substeps), four zero bytes
         let tail = u64::from_le_bytes([
             self.collision,
             self.phase,
+            self.thrown,
+            self.stowed,
             self.zero[0],
             self.zero[1],
             self.zero[2],
             self.zero[3],
-            self.zero[4],
-            self.zero[5],
         ]);
+        let (t, w) = (self.thrown, self.stowed);
+        let play = (t != 3) & (w != 3) & ((t == 0) | (w == 0)) & (((t | w) == 0) | !substeps);
         let mid = self.phase == PHASE_WRAPPED;
         let [p, q] = self.arc_from;
         let arc_zero = (p.x.to_bits() | p.y.to_bits() | q.x.to_bits() | q.y.to_bits()) == 0;
         let arc = if mid { in_domain(p) & in_domain(q) } else { arc_zero };
         (windings == 0)
             & (corners == 0)
-            & (tail & !0x0103 == 0)
+            & (tail & !0x0303_0103 == 0)
+            & play
             & in_domain(self.last[0])
             & in_domain(self.last[1])
             & arc
@@ -537,6 +590,7 @@ impl WrapBlock {
         s.wraps = wraps;
         s.last = self.last;
         s.collision = collision_of(self.collision).unwrap_or(None);
+        s.play = self.play();
         if self.phase == PHASE_WRAPPED {
             s.arc_from = self.arc_from;
         }
@@ -552,6 +606,7 @@ impl WrapBlock {
             *w = winding_code(x.winding);
         }
         b.collision = collision_code(s.collision);
+        (b.thrown, b.stowed) = (side_code(s.play.thrown), side_code(s.play.stowed));
         if phase == PHASE_WRAPPED {
             b.arc_from = s.arc_from;
             b.phase = PHASE_WRAPPED;

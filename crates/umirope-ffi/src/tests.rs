@@ -756,9 +756,19 @@ fn verdict(r: &UmiropeRope) -> UmiropeStatus {
     let mut collision = 0;
     let got = unsafe { umirope_get_end_collision(r, &mut collision) };
     assert_eq!(got, stepped, "calls disagree about one storage");
+    // the play verbs and queries say the same
+    let (mut ps, mut limp) = (UmiropePlayState::default(), 0u8);
+    for got in unsafe { [umirope_get_play_state(r, &mut ps), umirope_is_limp(r, &mut limp)] } {
+        assert_eq!(got, stepped, "calls disagree about one storage");
+    }
+    let mut w = r_copy(r);
+    let released = unsafe { umirope_release(&mut w, A, ptr::null_mut()) };
     if stepped == S::Ok {
         assert_eq!(wrapped, if substeps { S::Unsupported } else { S::Ok });
+        assert_eq!(released, if substeps { S::Unsupported } else { S::Ok });
     } else {
+        assert_eq!(released, stepped, "calls disagree about one storage");
+        assert_eq!(w.opaque, r.opaque, "a refused release changed the storage");
         assert_eq!(wrapped, stepped, "calls disagree about one storage");
         assert_eq!(x.opaque, r.opaque, "a refused step changed the storage");
         assert_eq!(y.opaque, r.opaque, "a refused set_length changed the storage");
@@ -810,7 +820,8 @@ fn assert_valid(r: &UmiropeRope) {
 
 /// Regression: single flipped bytes crashed the library (SEGV at bytes
 /// 248–251) or hung it (a flipped substep count). Every single-bit flip of
-/// several stored ropes is either refused (CORRUPT; NOT_INITIALIZED where
+/// several stored ropes (wrapping ones among them, mid-frame, mid-throw and
+/// let go of) is either refused (CORRUPT; NOT_INITIALIZED where
 /// it hits the rope tag) by every call, changing nothing, or accepted as a
 /// valid in-domain rope that steps.
 #[test]
@@ -907,4 +918,5 @@ fn an_end_reaching_the_domain_edge_is_clamped_and_stops() {
     assert_eq!(r.opaque, before);
 }
 
+mod play;
 mod wrapping;

@@ -241,9 +241,14 @@ pub enum UmiropeEventKind {
     /// An end had more wrap events in one frame than the core's budget
     /// (256); its sweep stopped there.
     Budget = 4,
-    /// A free end hit a surface with `UMIROPE_END_COLLISION_STICK` and
-    /// locked there, at `at`.
+    /// A free end hit a surface with `UMIROPE_END_COLLISION_STICK` (or a
+    /// thrown end, [`crate::umirope_throw`], hit one) and locked there, at
+    /// `at`.
     Hooked = 5,
+    /// A thrown end pulled its line taut before it hooked on: the line ran
+    /// out, and the end was pulled back to the hand, where it was when the
+    /// line ran out is `at` (the line is stowed, the rope limp).
+    PulledBack = 6,
 }
 
 /// One wrap event.
@@ -259,8 +264,9 @@ pub struct UmiropeEvent {
     /// `WRAPPED`: the bend it holds (1 clockwise, -1 counter-clockwise);
     /// else 0.
     pub winding: i32,
-    /// The corner's position (`WRAPPED`, `UNWRAPPED`, `REFUSED`), or where
-    /// the end holds (`HOOKED`), raw 16.16 px; else (0, 0).
+    /// The corner's position (`WRAPPED`, `UNWRAPPED`, `REFUSED`), where
+    /// the end holds (`HOOKED`), or where the thrown end was when its line
+    /// ran out (`PULLED_BACK`), raw 16.16 px; else (0, 0).
     pub at: UmiropeVec2,
     /// `REFUSED`: why (`FULL` or `OUT_OF_RANGE`); else `OK`.
     pub status: UmiropeStatus,
@@ -954,6 +960,7 @@ fn c_event(e: Event, scenery: &Held) -> UmiropeEvent {
         Event::Refused { side: s, corner, error } => UmiropeEvent { status: error.into(), ..ev(K::Refused, s, corner) },
         Event::Budget { side: s } => ev(K::Budget, s, CornerId::NONE),
         Event::Hooked { side: s, at } => UmiropeEvent { at: c_vec(at), ..ev(K::Hooked, s, CornerId::NONE) },
+        Event::PulledBack { side: s, at } => UmiropeEvent { at: c_vec(at), ..ev(K::PulledBack, s, CornerId::NONE) },
         _ => UmiropeEvent {
             kind: K::Other as u32,
             side: 0,

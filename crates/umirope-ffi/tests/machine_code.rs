@@ -200,8 +200,8 @@ fn exported_functions_have_no_divide_no_float_and_no_panic() {
     // every function reachable from an exported symbol, with how it was reached
     let roots: Vec<&String> = funcs.keys().filter(|n| n.starts_with("umirope_")).collect();
     assert!(roots.len() >= 30, "only {} umirope_* symbols: {roots:?}", roots.len());
-    // every function the header declares is scanned (the wrapping calls
-    // and the scenery's among them)
+    // every function the header declares is scanned (the wrapping calls,
+    // the scenery's and the play verbs among them)
     let header =
         std::fs::read_to_string(common::workspace().join("crates/umirope-ffi/include/umirope.h")).expect("the header");
     // `umirope_name(` anywhere: a declaration (or a call in a comment, of a
@@ -218,7 +218,18 @@ fn exported_functions_have_no_divide_no_float_and_no_panic() {
         .collect();
     let missing: Vec<&&str> = declared.iter().filter(|d| !roots.iter().any(|r| r.as_str() == **d)).collect();
     assert!(missing.is_empty(), "declared in the header, not in the library's exports: {missing:?}");
-    for f in ["umirope_scenery_init", "umirope_wrap_step", "umirope_wrap", "umirope_wrap_constrain"] {
+    for f in [
+        "umirope_scenery_init",
+        "umirope_wrap_step",
+        "umirope_wrap",
+        "umirope_wrap_constrain",
+        "umirope_push",
+        "umirope_pump",
+        "umirope_release",
+        "umirope_throw",
+        "umirope_is_limp",
+        "umirope_get_play_state",
+    ] {
         assert!(declared.contains(f), "{f} is not declared in the header");
     }
     let mut parent: BTreeMap<&str, &str> = BTreeMap::new();

@@ -11,7 +11,7 @@ use umirope::wrap::{ArrayScenery, Buffers, Corner, EndCollision, Event, Polyline
 use super::*;
 
 /// A point in whole px.
-fn pi(x: i32, y: i32) -> UmiropeVec2 {
+pub(super) fn pi(x: i32, y: i32) -> UmiropeVec2 {
     UmiropeVec2 { x: x << 16, y: y << 16 }
 }
 
@@ -30,7 +30,7 @@ fn leak<T>(v: Vec<T>) -> &'static [T] {
 }
 
 /// The C description of these shapes (arrays leaked).
-fn describe(
+pub(super) fn describe(
     boxes: Vec<UmiropeBox>,
     polygons: Vec<Vec<UmiropeVec2>>,
     polylines: Vec<(Vec<UmiropeVec2>, bool)>,
@@ -62,7 +62,7 @@ fn describe(
 
 impl TestScenery {
     /// Built through `umirope_scenery_init` (memory leaked).
-    fn built(mut self) -> Self {
+    pub(super) fn built(mut self) -> Self {
         let mut sizes = UmiropeScenerySizes::default();
         assert_eq!(unsafe { umirope_scenery_sizes(&self.desc, &mut sizes) }, S::Ok);
         let memory = Vec::leak(vec![0u64; sizes.words]);
@@ -72,7 +72,7 @@ impl TestScenery {
     }
 
     /// The core's own scenery over the same shapes, built directly.
-    fn core(&self) -> ArrayScenery<'static> {
+    pub(super) fn core(&self) -> ArrayScenery<'static> {
         let p = |v: &UmiropeVec2| Vec2::new(Fx::from_bits(v.x), Fx::from_bits(v.y));
         let boxes = leak(self.boxes.iter().map(|b| Rect { min: p(&b.min), max: p(&b.max) }).collect());
         let polygons: &'static [&'static [Vec2<Fx>]] =
@@ -137,12 +137,12 @@ fn core_lure<M: Metric, R: Recip>(lure: UmiropeVec2, arc: bool) -> WrapRope<M, R
     WrapRope::try_new(Rope::new(a, b, fx!(128), cfg).unwrap()).unwrap()
 }
 
-fn fx_of(p: UmiropeVec2) -> Vec2<Fx> {
+pub(super) fn fx_of(p: UmiropeVec2) -> Vec2<Fx> {
     Vec2::new(Fx::from_bits(p.x), Fx::from_bits(p.y))
 }
 
 /// A C event from a core one, as the ABI writes it.
-fn want_event(e: &Event, sc: &ArrayScenery<'_>) -> UmiropeEvent {
+pub(super) fn want_event(e: &Event, sc: &ArrayScenery<'_>) -> UmiropeEvent {
     let at = |c: umirope::wrap::CornerId| sc.corner(c).map_or(UmiropeVec2::default(), |c| c_vec(c.pos));
     let base = |kind: UmiropeEventKind, side: umirope::Side, corner: umirope::wrap::CornerId| UmiropeEvent {
         kind: kind as u32,
@@ -160,19 +160,22 @@ fn want_event(e: &Event, sc: &ArrayScenery<'_>) -> UmiropeEvent {
         Event::Hooked { side, at } => {
             UmiropeEvent { at: c_vec(at), ..base(UmiropeEventKind::Hooked, side, umirope::wrap::CornerId::NONE) }
         }
+        Event::PulledBack { side, at } => {
+            UmiropeEvent { at: c_vec(at), ..base(UmiropeEventKind::PulledBack, side, umirope::wrap::CornerId::NONE) }
+        }
         ref other => panic!("unexpected event {other:?}"),
     }
 }
 
-fn events_of(buf: &mut [UmiropeEvent]) -> UmiropeEvents {
+pub(super) fn events_of(buf: &mut [UmiropeEvent]) -> UmiropeEvents {
     UmiropeEvents { events: buf.as_mut_ptr(), capacity: buf.len(), count: 0, dropped: 0 }
 }
 
-const NO_EVENT: UmiropeEvent =
+pub(super) const NO_EVENT: UmiropeEvent =
     UmiropeEvent { kind: 0, side: 0, corner: 0, winding: 0, at: UmiropeVec2 { x: 0, y: 0 }, status: S::Ok };
 
 /// The core rope and wrap state in a storage.
-fn wrap_rope_of<M: Metric, R: Recip>(r: &UmiropeRope) -> WrapRope<M, R, UMIROPE_CAPACITY> {
+pub(super) fn wrap_rope_of<M: Metric, R: Recip>(r: &UmiropeRope) -> WrapRope<M, R, UMIROPE_CAPACITY> {
     let core = core_of_variant::<M, R>(r);
     let block = *unsafe { storage::wrap_block(r.opaque.as_ptr().cast()) };
     WrapRope::from_state(core, block.state(&core))
@@ -710,8 +713,9 @@ fn every_invalid_scenery_is_named_and_refused() {
 
 /// Wrapping ropes whose storages use every field of the wrap state: wrap
 /// points of both windings on the layer's side and pinned points, each
-/// end collision, the sweep's start off the ends, and one taken between
-/// `umirope_wrap` and its constrain.
+/// end collision, the sweep's start off the ends, one taken between
+/// `umirope_wrap` and its constrain, and the play state (a rope mid-throw,
+/// a released one).
 pub(super) fn damage_ropes() -> Vec<(&'static str, UmiropeRope)> {
     let sc = scenery();
     let mut out = Vec::new();
@@ -754,5 +758,25 @@ pub(super) fn damage_ropes() -> Vec<(&'static str, UmiropeRope)> {
     lure.pos = pi(70, 50);
     unsafe { assert_eq!(umirope_set_end(&mut r, B, &lure), S::Ok) };
     wrapped("wrapping, stick, a dragged end", r, UmiropeEndCollision::Stick, 0, false);
+    // in play: a lure in flight (thrown from the hook), and a line let go
+    // of and stowed at the player
+    let mut r = lure_rope(Variant::Rsqrt256Folded, pi(20, 100), true);
+    let arc = UmiropeSolve { kind: UmiropeSolveKind::Arc as u32, ..UmiropeSolve::default() };
+    unsafe { assert_eq!(umirope_throw(&mut r, B, pi(3, 2), fx!(120).to_bits(), arc), S::Ok) };
+    wrapped("in play, mid-throw, slide", r, UmiropeEndCollision::Slide, 4, false);
+    let mut r = lure_rope(Variant::ManhattanNr1, pi(190, 60), false);
+    for _ in 0..30 {
+        assert_eq!(unsafe { umirope_wrap_step(&mut r, &*sc.scenery, ptr::null_mut()) }, S::Ok);
+    }
+    unsafe { assert_eq!(umirope_release(&mut r, B, ptr::null_mut()), S::Ok) };
+    wrapped("in play, released and stowed, stop", r, UmiropeEndCollision::Stop, 3, false);
+    let play = |r: &UmiropeRope| {
+        let mut ps = UmiropePlayState::default();
+        assert_eq!(unsafe { umirope_get_play_state(r, &mut ps) }, S::Ok);
+        (ps.thrown, ps.stowed)
+    };
+    let n = out.len();
+    assert_eq!(play(&out[n - 2].1), (B, UMIROPE_NO_SIDE), "still in flight");
+    assert_eq!(play(&out[n - 1].1), (UMIROPE_NO_SIDE, A), "stowed");
     out
 }
