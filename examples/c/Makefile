@@ -2,6 +2,7 @@
 #   make -C examples/c run            # 600 frames of the seed grid
 #   make -C examples/c run FRAMES=60
 #   make -C examples/c wrap           # three ropes wrapping round a level
+#   make -C examples/c play           # throw, hook on, pump, let go, miss
 #   make -C examples/c bench          # ns a rope-step, C ABI beside the Rust API
 #   make -C examples/c instructions   # the same, in instructions (callgrind)
 #   make -C examples/c bench-interleaved  # the C ABI and the Rust API timed
@@ -20,12 +21,13 @@ TARGET_DIR ?= $(ROOT)/target/ffi-c
 LIB := $(TARGET_DIR)/release/libumirope_ffi.a
 EXE := $(TARGET_DIR)/c-engine
 WRAP_EXE := $(TARGET_DIR)/c-wrap
+PLAY_EXE := $(TARGET_DIR)/c-play
 BENCH := $(TARGET_DIR)/c-bench
 INCLUDE := $(ROOT)/crates/umirope-ffi/include
 
-.PHONY: all run wrap lib bench bench-exe rust-bench bench-interleaved instructions clean
+.PHONY: all run wrap play lib bench bench-exe rust-bench bench-interleaved instructions clean
 
-all: $(EXE) $(WRAP_EXE)
+all: $(EXE) $(WRAP_EXE) $(PLAY_EXE)
 
 lib:
 	cd $(ROOT) && CARGO_TARGET_DIR=$(TARGET_DIR) $(CARGO) build -p umirope-ffi --release \
@@ -43,6 +45,12 @@ $(WRAP_EXE): wrap.c $(INCLUDE)/umirope.h lib
 
 wrap: $(WRAP_EXE)
 	$(WRAP_EXE) $(FRAMES)
+
+$(PLAY_EXE): play.c $(INCLUDE)/umirope.h lib
+	$(CC) $(CFLAGS) -I$(INCLUDE) play.c $(LIB) -o $@
+
+play: $(PLAY_EXE)
+	$(PLAY_EXE) $(FRAMES)
 
 bench-exe: lib
 	$(CC) $(CFLAGS) -I$(INCLUDE) bench.c $(LIB) -o $(BENCH)
@@ -65,4 +73,4 @@ instructions: bench-exe rust-bench
 	C_BENCH=$(BENCH) RUST_BENCH=$(TARGET_DIR)/release/examples/step_bench ./instructions.sh
 
 clean:
-	rm -f $(EXE) $(WRAP_EXE) $(BENCH)
+	rm -f $(EXE) $(WRAP_EXE) $(PLAY_EXE) $(BENCH)

@@ -58,6 +58,15 @@
 //! [`umirope_set_end_collision`], writing events into a caller buffer
 //! ([`UmiropeEvents`]).
 //!
+//! # Playing
+//!
+//! The core's play verbs on a wrapping rope (`umirope::wrap::play`) are
+//! here too, bit for bit, with the play state (a throw in flight, a stowed
+//! line) in the storage: [`umirope_push`], [`umirope_pump`],
+//! [`umirope_release`], [`umirope_throw`], [`umirope_is_limp`],
+//! [`umirope_get_play_state`]; a throw hooks on or is pulled back in the
+//! wrapping frame (`UMIROPE_EVENT_KIND_HOOKED`, `_PULLED_BACK`).
+//!
 //! # Variants
 //!
 //! Every row of the core's variant table (`umirope::Variant`: a metric and

@@ -309,3 +309,211 @@ fn c_wrap_trace_is_bit_for_bit_the_rust_wrap_run() {
     assert!(err.contains("bad level: invalid scenery shape, list 1 index 1 problem 2"), "{err}");
     assert!(err.contains("mid-frame snapshot: same bytes"), "{err}");
 }
+
+// ---------------------------------------------------------------------------
+// the playing engine, examples/c/play.c
+// ---------------------------------------------------------------------------
+
+mod play_run {
+    use std::fmt::Write as _;
+
+    use umirope::wrap::{
+        ArrayScenery, Buffers, Corner, CornerId, EndCollision, Event, Polyline, Rect, Shapes, WrapRope,
+    };
+    use umirope::{Config, End, Fx, LinLut, Lut, Magnitude, MagnitudeLin, Metric, Recip, Rope, Side, Solve, Vec2, fx};
+
+    /// `play.c`'s frames.
+    pub const FRAMES: u32 = 240;
+
+    fn p(x: i32, y: i32) -> Vec2<Fx> {
+        Vec2::from_ints(x, y)
+    }
+
+    /// A side for C (`UMIROPE_NO_SIDE` for none).
+    fn c_side(s: Option<Side>) -> u32 {
+        s.map_or(u32::MAX, |s| s as u32)
+    }
+
+    /// A player rope of `play.c` and its session, printing `play.c`'s lines.
+    pub trait Player {
+        fn play(&mut self, frame: u32, rope: usize, out: &mut String);
+        fn step(&mut self, scenery: &ArrayScenery<'_>, events: &mut Vec<Event>);
+        fn line(&self, frame: u32, rope: usize) -> String;
+    }
+
+    pub struct Session<M, R> {
+        rope: WrapRope<M, R, 16>,
+        hooked_at: Option<u32>,
+    }
+
+    impl<M: Metric, R: Recip> Session<M, R> {
+        fn release(&mut self, frame: u32, rope: usize, out: &mut String) {
+            let r = self.rope.release(Side::B);
+            let (pos, vel) = (r.pos, r.velocity);
+            writeln!(
+                out,
+                "r {frame} {rope} {} {} {} {} {}",
+                r.side as u32,
+                pos.x.to_bits(),
+                pos.y.to_bits(),
+                vel.x.to_bits(),
+                vel.y.to_bits()
+            )
+            .unwrap();
+        }
+    }
+
+    impl<M: Metric, R: Recip> Player for Session<M, R> {
+        /// `play.c`'s `play`: the same verbs from the same state.
+        fn play(&mut self, frame: u32, rope: usize, out: &mut String) {
+            let ps = self.rope.play_state();
+            let (a, b) = (*self.rope.rope().a(), *self.rope.rope().b());
+            if frame == 0 {
+                self.release(frame, rope, out);
+                self.rope.rope_mut().set_locked(Side::B, true);
+            } else if frame == 3 {
+                self.rope.throw(Side::A, p(0, -6), fx!(104), Solve::Arc).expect("the throw");
+            }
+            if self.hooked_at.is_none() && frame > 3 && ps.thrown.is_none() && a.locked {
+                self.hooked_at = Some(frame);
+                self.rope.rope_mut().set_locked(Side::B, false);
+            }
+            if let Some(h) = self.hooked_at {
+                let t = frame - h;
+                if (1..=80).contains(&t) {
+                    let input = if b.velocity().x >= Fx::ZERO { 1 } else { -1 };
+                    let push = self.rope.pump(Side::B, input, Fx::from_bits(8192)).expect("the pump");
+                    writeln!(out, "p {frame} {rope} {input} {} {}", push.x.to_bits(), push.y.to_bits()).unwrap();
+                }
+                if t == 20 {
+                    self.rope.push(Side::B, Vec2::new(Fx::from_bits(32768), Fx::from_bits(-16384))).expect("the push");
+                }
+                if t == 81 {
+                    self.release(frame, rope, out);
+                }
+                if t == 84 {
+                    let spring = Solve::Spring { stiffness: Fx::from_bits(32768), damping: Fx::from_bits(6554) };
+                    self.rope.throw(Side::A, p(-9, 0), fx!(40), spring).expect("the second throw");
+                }
+            }
+        }
+        fn step(&mut self, scenery: &ArrayScenery<'_>, events: &mut Vec<Event>) {
+            self.rope.step(scenery, |e| events.push(e));
+        }
+        fn line(&self, frame: u32, rope: usize) -> String {
+            let r = self.rope.rope();
+            let (a, b) = (r.a(), r.b());
+            let ps = self.rope.play_state();
+            format!(
+                "s {frame} {rope} {} {} {} {} {} {} {} {} {} {}",
+                a.pos.x.to_bits(),
+                a.pos.y.to_bits(),
+                b.pos.x.to_bits(),
+                b.pos.y.to_bits(),
+                r.measured_length().to_bits(),
+                r.points().len(),
+                u8::from(a.locked),
+                c_side(ps.thrown),
+                c_side(ps.stowed),
+                u8::from(r.is_limp())
+            )
+        }
+    }
+
+    /// One of `play.c`'s players, from its literal numbers.
+    fn player<M: Metric, R: Recip>(collision: Option<EndCollision>) -> Session<M, R> {
+        let cfg = Config::default().with_gravity(Vec2::new(fx!(0), fx!(0.25)));
+        let e = End::free(p(125, 140));
+        let r = Rope::new(e, e, fx!(1), cfg).expect("a play.c rope");
+        Session { rope: WrapRope::try_new(r).expect("no substeps").with_end_collision(collision), hooked_at: None }
+    }
+
+    pub fn players() -> Vec<Box<dyn Player>> {
+        vec![
+            Box::new(player::<Magnitude, Lut<256, 1>>(None)),
+            Box::new(player::<MagnitudeLin<256>, LinLut<256>>(Some(EndCollision::Slide))),
+        ]
+    }
+
+    /// `play.c`'s level (wrap.c's), built by the core directly, and the
+    /// trace its sessions make on it.
+    pub fn trace(frames: u32) -> String {
+        let boxes = [Rect::from_ints(110, 60, 140, 80)];
+        let triangle = [p(40, 120), p(70, 150), p(20, 150)];
+        let polygons: [&[Vec2<Fx>]; 1] = [&triangle];
+        let wall = [p(160, 100), p(190, 120), p(195, 170)];
+        let polylines = [Polyline { points: &wall, closed: false }];
+        let shapes = Shapes { boxes: &boxes, polygons: &polygons, polylines: &polylines };
+        let sizes = ArrayScenery::sizes(&shapes, 5).expect("play.c's level");
+        let (mut corners, mut cells, mut entries) =
+            (vec![Corner::default(); sizes.corners], vec![0; sizes.cells], vec![0; sizes.entries]);
+        let buffers = Buffers { corners: &mut corners, cells: &mut cells, entries: &mut entries };
+        let scenery = ArrayScenery::new(shapes, buffers, 5).expect("play.c's level");
+        let at = |c: CornerId| scenery.corner(c).map_or((0, 0), |c| (c.pos.x.to_bits(), c.pos.y.to_bits()));
+        let mut ropes = players();
+        let mut s = String::from(
+            "# s frame rope a.x a.y b.x b.y measured points a.locked thrown stowed limp\n\
+             # p frame rope input push.x push.y\n\
+             # r frame rope side pos.x pos.y vel.x vel.y\n\
+             # e frame rope kind side corner winding at.x at.y status\n",
+        );
+        for (i, r) in ropes.iter().enumerate() {
+            writeln!(s, "{}", r.line(0, i)).unwrap();
+        }
+        for f in 0..frames {
+            for (i, r) in ropes.iter_mut().enumerate() {
+                r.play(f, i, &mut s);
+                let mut events = Vec::new();
+                r.step(&scenery, &mut events);
+                writeln!(s, "{}", r.line(f + 1, i)).unwrap();
+                for e in events {
+                    let (kind, side, corner, winding, (x, y)) = match e {
+                        Event::Wrapped { side, corner, winding } => (1, side, corner.0, winding.sign(), at(corner)),
+                        Event::Unwrapped { side, corner } => (2, side, corner.0, 0, at(corner)),
+                        Event::Hooked { side, at } => (5, side, u32::MAX, 0, (at.x.to_bits(), at.y.to_bits())),
+                        Event::PulledBack { side, at } => (6, side, u32::MAX, 0, (at.x.to_bits(), at.y.to_bits())),
+                        other => panic!("play.c's sessions have no {other:?}"),
+                    };
+                    writeln!(s, "e {} {i} {kind} {} {corner} {winding} {x} {y} 0", f + 1, side as u32).unwrap();
+                }
+            }
+        }
+        s
+    }
+}
+
+/// `examples/c/play.c` plays a scripted session on two players through
+/// the play verbs — let go of the line, throw and hook on, pump the swing,
+/// push, let go, throw again and run out of line — and its trace (every
+/// end, the measured length, the points, the play state, each pump's push,
+/// each release's report and every event, each frame) is bit for bit the
+/// core's `WrapRope` verbs and frames on the core's `ArrayScenery`.
+#[test]
+fn c_play_trace_is_bit_for_bit_the_rust_play_session() {
+    let exe = compile("play");
+    let run = Command::new(&exe).arg(play_run::FRAMES.to_string()).output().expect("run the C engine");
+    assert!(run.status.success(), "the C engine failed:\n{}", String::from_utf8_lossy(&run.stderr));
+    let c = String::from_utf8(run.stdout).expect("utf-8 trace");
+    let rust = play_run::trace(play_run::FRAMES);
+    let (cl, rl): (Vec<&str>, Vec<&str>) = (c.lines().collect(), rust.lines().collect());
+    for (k, (a, b)) in cl.iter().zip(&rl).enumerate() {
+        assert_eq!(a, b, "line {} differs (C left, Rust right)", k + 1);
+    }
+    assert_eq!(cl.len(), rl.len(), "trace lengths differ");
+    let count = |kind: &str| rl.iter().filter(|l| l.starts_with("e ") && l.split(' ').nth(3) == Some(kind)).count();
+    let (hooks, pulled) = (count("5"), count("6"));
+    let pumps = rl.iter().filter(|l| l.starts_with("p ") && !l.ends_with(" 0 0")).count();
+    let releases = rl.iter().filter(|l| l.starts_with("r ")).count();
+    assert_eq!((hooks, pulled, releases), (2, 2, 4), "each session hooks on, lets go twice and misses once");
+    assert_eq!(pumps, 2 * 80, "every pump pushes");
+    eprintln!(
+        "C play trace == Rust play session: {} lines, {} frames × 2 players, {hooks} hooks, {pulled} pulled back, \
+         {pumps} pumps, {releases} releases",
+        rl.len() - 4,
+        play_run::FRAMES
+    );
+    let err = String::from_utf8_lossy(&run.stderr);
+    assert!(err.contains("pump input 2: value out of range, nothing changed"), "{err}");
+    assert!(err.contains("throw with no solve kind: invalid enum value, nothing changed"), "{err}");
+    assert!(err.contains("throw with substeps: unsupported by wrapping, nothing changed"), "{err}");
+}
