@@ -1200,6 +1200,12 @@ unsafe fn frame(rope: *mut UmiropeRope, w: Work) -> UmiropeStatus {
 /// cut to what was left to the edge, and is zero once it rests there; it
 /// is not reflected.
 ///
+/// A rope in play (a throw in flight or a stowed line,
+/// [`umirope_get_play_state`]) takes the wrapping frame round an empty
+/// scenery ([`umirope_wrap_step`] with nothing to wrap on, its events
+/// discarded): the throw still runs out of line, the stowed end still
+/// follows the hand.
+///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 ///
@@ -1286,7 +1292,9 @@ pub unsafe extern "C" fn umirope_advance(rope: *mut UmiropeRope) -> UmiropeStatu
     unsafe { frame(rope, Work::Advance) }
 }
 
-/// The positional solve only (a spring rope does nothing here).
+/// The positional solve only (a spring rope does nothing here); for a
+/// rope in play, the wrapping layer's constrain round an empty scenery, as
+/// in [`umirope_step`].
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
