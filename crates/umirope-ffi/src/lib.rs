@@ -1248,6 +1248,8 @@ pub unsafe extern "C" fn umirope_step_all(ropes: *mut UmiropeRope, count: usize)
                     let base = ropes.wrapping_add(i).cast::<u8>();
                     // SAFETY: checked just now; only read.
                     if unsafe { storage::wrap_block(base) }.in_play() {
+                        // a throw in flight or a stowed line: the wrapping
+                        // frame round nothing
                         // SAFETY: as below.
                         unsafe { play::plain_frame(Slot { base, variant: first }, false) };
                         continue;

@@ -491,7 +491,7 @@ impl WrapBlock {
     /// wrapping layer's.
     #[inline(always)]
     pub(crate) fn in_play(&self) -> bool {
-        (self.thrown | self.stowed) != 0
+        u16::from_le_bytes([self.thrown, self.stowed]) != 0
     }
 
     /// The play state held here (a block [`is_sound`](Self::is_sound)
@@ -560,8 +560,12 @@ impl WrapBlock {
             self.zero[2],
             self.zero[3],
         ]);
-        let (t, w) = (self.thrown, self.stowed);
-        let play = (t != 3) & (w != 3) & ((t == 0) | (w == 0)) & (((t | w) == 0) | !substeps);
+        // with both codes ≤ 3 (the mask below), `thrown + 4·stowed` is in
+        // 0..16; the pairs a rope can hold are (0, 0), (1, 0), (2, 0),
+        // (0, 1), (0, 2): bits 0, 1, 2, 4 and 8 — only bit 0 with substeps
+        let k = u32::from(self.thrown & 3) | (u32::from(self.stowed & 3) << 2);
+        let pairs: u32 = if substeps { 0x001 } else { 0x117 };
+        let play = (pairs >> k) & 1 != 0;
         let mid = self.phase == PHASE_WRAPPED;
         let [p, q] = self.arc_from;
         let arc_zero = (p.x.to_bits() | p.y.to_bits() | q.x.to_bits() | q.y.to_bits()) == 0;
