@@ -95,12 +95,14 @@
 //! # What the checks cost
 //!
 //! `make -C examples/c instructions` (callgrind, the bench's pendulum: Arc
-//! solve, no points) counts `umirope_step_all` at about 257 to 286
-//! instructions a rope above the Rust step it wraps, for every variant (the
-//! table is in `docs/EMBEDDING.md`): the core's `Rope::is_sound` (about 60
+//! solve, no points) counts `umirope_step_all` at about 285
+//! instructions a rope above the Rust step it wraps, for every variant, in
+//! batches of 4 ropes (the table is in `docs/EMBEDDING.md`; 1 or 64 ropes
+//! differ by under 30): the core's `Rope::is_sound` (about 60
 //! fields, the 128 bytes of unused point slots, the plan recomputed from
 //! the state), the wrap state's check ([`WrapBlock::is_sound`], without
-//! branches), the sweep's start written back, the batch loop. It is the
+//! branches, the play state's codes among it), the sweep's start written
+//! back, the batch loop (and its test for a rope in play). It is the
 //! price of refusing a damaged snapshot on every call; nothing is copied
 //! or decoded.
 
