@@ -427,3 +427,42 @@ fn a_rope_no_verb_touched_is_not_in_play() {
     assert_eq!(unsafe { umirope_get_play_state(&r, &mut ps) }, S::Ok);
     assert_eq!((ps.thrown, ps.stowed), (UMIROPE_NO_SIDE, UMIROPE_NO_SIDE), "limp is not released");
 }
+
+/// A `memcpy` of a rope in play is a snapshot of the play too: copied mid-
+/// throw (between frames and between `umirope_wrap` and its constrain) and
+/// stowed, the copy runs on as the original, byte for byte, and the throw
+/// still hooks on.
+#[test]
+fn a_copy_of_a_rope_in_play_is_a_snapshot() {
+    let sc = scenery();
+    let (mut r, _) = player::<Magnitude, Lut<256, 1>>(Variant::Magnitude, pi(125, 140), None);
+    unsafe {
+        assert_eq!(umirope_set_locked(&mut r, B, 1), S::Ok);
+        assert_eq!(umirope_throw(&mut r, A, pi(0, -6), fx!(104).to_bits(), ARC), S::Ok);
+    }
+    let mut hooked = 0;
+    for frame in 0..40 {
+        let mut snap = r_copy(&r);
+        let mut got = [NO_EVENT; 4];
+        let mut ev = events_of(&mut got);
+        unsafe {
+            assert_eq!(umirope_wrap_advance(&mut r), S::Ok);
+            assert_eq!(umirope_wrap(&mut r, &*sc.scenery, &mut ev), S::Ok);
+        }
+        let mut mid = r_copy(&r);
+        unsafe {
+            assert_eq!(umirope_wrap_constrain(&mut r, &*sc.scenery, &mut ev), S::Ok);
+            assert_eq!(umirope_wrap_constrain(&mut mid, &*sc.scenery, ptr::null_mut()), S::Ok);
+            assert_eq!(umirope_wrap_step(&mut snap, &*sc.scenery, ptr::null_mut()), S::Ok);
+        }
+        hooked += got[..ev.count].iter().filter(|e| e.kind == UmiropeEventKind::Hooked as u32).count();
+        assert!(same(&r, &mid) && same(&r, &snap), "frame {frame}");
+        if frame == 30 {
+            assert_eq!(unsafe { umirope_release(&mut r, B, ptr::null_mut()) }, S::Ok);
+        }
+    }
+    assert_eq!(hooked, 1, "the throw hooks on the box");
+    let mut ps = UmiropePlayState::default();
+    assert_eq!(unsafe { umirope_get_play_state(&r, &mut ps) }, S::Ok);
+    assert_eq!((ps.thrown, ps.stowed), (UMIROPE_NO_SIDE, A), "let go of, the lure stowed");
+}
