@@ -10,9 +10,11 @@
 //! wrap block (the `storage` module's table), so a `memcpy` of a rope mid-
 //! throw is a snapshot of the throw too.
 //!
-//! A throw hooks on, or is pulled back, in the wrapping layer's constrain:
-//! [`crate::umirope_wrap_step`] (or the split frame) reports it as a
-//! `HOOKED` or `PULLED_BACK` event. The plain [`crate::umirope_step`] of a
+//! A thrown end hooks on in the wrapping frame's end collision
+//! ([`crate::umirope_wrap`], or [`crate::umirope_wrap_step`]: a `HOOKED`
+//! event), and the line is taken up to the hook, or pulled back when it
+//! runs out (`PULLED_BACK`), in its constrain
+//! ([`crate::umirope_wrap_constrain`]). The plain [`crate::umirope_step`] of a
 //! rope in play is the wrapping step round an empty scenery, its events
 //! discarded. The wrapping layer runs one step a frame, so the verbs that
 //! start a play state ([`umirope_throw`], [`umirope_release`]) refuse a
