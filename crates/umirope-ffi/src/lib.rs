@@ -58,6 +58,15 @@
 //! [`umirope_set_end_collision`], writing events into a caller buffer
 //! ([`UmiropeEvents`]).
 //!
+//! # Playing
+//!
+//! The core's play verbs on a wrapping rope (`umirope::wrap::play`) are
+//! here too, bit for bit, with the play state (a throw in flight, a stowed
+//! line) in the storage: [`umirope_push`], [`umirope_pump`],
+//! [`umirope_release`], [`umirope_throw`], [`umirope_is_limp`],
+//! [`umirope_get_play_state`]; a throw hooks on or is pulled back in the
+//! wrapping frame (`UMIROPE_EVENT_KIND_HOOKED`, `_PULLED_BACK`).
+//!
 //! # Variants
 //!
 //! Every row of the core's variant table (`umirope::Variant`: a metric and
@@ -104,9 +113,11 @@
 #[cfg(any(test, not(feature = "panic-handler")))]
 extern crate std;
 
+mod play;
 mod storage;
 mod wrap;
 
+pub use play::*;
 pub use wrap::*;
 
 use core::ffi::c_char;
@@ -221,8 +232,9 @@ pub enum UmiropeStatus {
     /// memory: [`umirope_scenery_sizes`]).
     BufferTooSmall = 10,
     /// The rope asks for something the wrapping layer does not do:
-    /// substeps (`umirope_set_substeps`) on a wrapping call. Wrapping runs
-    /// one step a frame.
+    /// substeps (`umirope_set_substeps`) on a wrapping call, a throw or a
+    /// release, or substeps on a rope in play. Wrapping runs one step a
+    /// frame.
     Unsupported = 11,
 }
 
@@ -934,14 +946,28 @@ pub unsafe extern "C" fn umirope_set_reel_rate(rope: *mut UmiropeRope, rate: Umi
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
-/// `OUT_OF_RANGE` for `log2_steps > 4`.
+/// `OUT_OF_RANGE` for `log2_steps > 4`; `UNSUPPORTED` for substeps on a
+/// rope with a throw in flight or a stowed line ([`umirope_get_play_state`]:
+/// the play state is the wrapping layer's, which runs one step a frame).
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_set_substeps(rope: *mut UmiropeRope, log2_steps: u8) -> UmiropeStatus {
-    // SAFETY: forwarded from the caller.
-    unsafe { configure(rope, |c| Ok(Config { substeps_log2: (log2_steps != 0).then_some(log2_steps), ..c })) }
+    run(|| {
+        // SAFETY: forwarded from the caller.
+        let s = unsafe { slot(rope.cast_const()) }?;
+        // SAFETY: checked; only read.
+        if log2_steps != 0 && unsafe { storage::wrap_block(s.base) }.in_play() {
+            return Err(UmiropeStatus::Unsupported);
+        }
+        // SAFETY: forwarded from the caller.
+        match unsafe { configure(rope, |c| Ok(Config { substeps_log2: (log2_steps != 0).then_some(log2_steps), ..c })) }
+        {
+            UmiropeStatus::Ok => Ok(()),
+            e => Err(e),
+        }
+    })
 }
 
 /// Turns off the effects whose bits are set in `mask`
@@ -1132,6 +1158,14 @@ impl Work {
 /// call.
 #[inline(always)]
 unsafe fn work_on(s: Slot, w: Work) {
+    // SAFETY: checked; only read.
+    if !matches!(w, Work::Advance) && unsafe { storage::wrap_block(s.base) }.in_play() {
+        // a throw in flight or a stowed line: the wrapping layer's frame
+        // round nothing (a checked storage in play has no substeps)
+        // SAFETY: forwarded from the caller.
+        unsafe { play::plain_frame(s, matches!(w, Work::Constrain)) };
+        return;
+    }
     with_variant!(s.variant, M, R => {
         // SAFETY: checked; `M` and `R` are its variant's; exclusive.
         w.on(unsafe { storage::place::<M, R>(s.base) });
@@ -1165,6 +1199,12 @@ unsafe fn frame(rope: *mut UmiropeRope, w: Work) -> UmiropeStatus {
 /// (each coordinate to ±(16384 − 2⁻¹⁶) px): its velocity on that axis is
 /// cut to what was left to the edge, and is zero once it rests there; it
 /// is not reflected.
+///
+/// A rope in play (a throw in flight or a stowed line,
+/// [`umirope_get_play_state`]) takes the wrapping frame round an empty
+/// scenery ([`umirope_wrap_step`] with nothing to wrap on, its events
+/// discarded): the throw still runs out of line, the stowed end still
+/// follows the hand.
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
@@ -1206,6 +1246,14 @@ pub unsafe extern "C" fn umirope_step_all(ropes: *mut UmiropeRope, count: usize)
             with_variant!(first, M, R => {
                 for i in 0..count {
                     let base = ropes.wrapping_add(i).cast::<u8>();
+                    // SAFETY: checked just now; only read.
+                    if unsafe { storage::wrap_block(base) }.in_play() {
+                        // a throw in flight or a stowed line: the wrapping
+                        // frame round nothing
+                        // SAFETY: as below.
+                        unsafe { play::plain_frame(Slot { base, variant: first }, false) };
+                        continue;
+                    }
                     // SAFETY: checked just now, of this variant (stepping
                     // one rope writes no other); the caller guarantees
                     // exclusive access.
@@ -1246,7 +1294,9 @@ pub unsafe extern "C" fn umirope_advance(rope: *mut UmiropeRope) -> UmiropeStatu
     unsafe { frame(rope, Work::Advance) }
 }
 
-/// The positional solve only (a spring rope does nothing here).
+/// The positional solve only (a spring rope does nothing here); for a
+/// rope in play, the wrapping layer's constrain round an empty scenery, as
+/// in [`umirope_step`].
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
