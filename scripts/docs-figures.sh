@@ -9,6 +9,7 @@
 # - wrap-instructions.md: `scripts/wrap-instructions.sh` (callgrind, the wrap bench's cases)
 # - criterion.md: `cargo bench --bench step --bench wrap`, summarised
 # - interleaved.md: the same run's single-rope steps timed interleaved
+# - c-abi.md: `scripts/c-figures.sh` (the C ABI against the Rust API: callgrind and interleaved time)
 # - peers.md: `cargo bench --features peers --bench peers` (builds rapier2d), summarised
 #
 # Nothing in docs/ is typed by hand: rerun this and commit what it writes.
@@ -21,6 +22,7 @@ cargo run --release -- report --out "$out"
 cargo bench --bench ops > "$out/ops.md"
 bash scripts/instructions.sh > "$out/instructions.md"
 bash scripts/wrap-instructions.sh > "$out/wrap-instructions.md"
+bash scripts/c-figures.sh > "$out/c-abi.md"
 UMIROPE_INTERLEAVED_MD="$out/interleaved.md" cargo bench --bench step --bench wrap -- --warm-up-time 1 --measurement-time 3
 python3 scripts/criterion-summary.py target/criterion --skip peers/ > "$out/criterion.md"
 cargo bench --features peers --bench peers -- --warm-up-time 1 --measurement-time 3

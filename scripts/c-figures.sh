@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# The C ABI's measured figures, as Markdown the docs link to
+# (docs/report/c-abi.md):
+#
+#   scripts/c-figures.sh > docs/report/c-abi.md
+#
+# - instructions a rope-step, C ABI (`umirope_step_all`) against the Rust
+#   API (`Rope::step`), every variant at 1, 4 and 64 ropes:
+#   `make -C examples/c instructions` (callgrind; examples/c/instructions.sh)
+# - instructions a wrapping frame of examples/c/wrap.c's first rope, C ABI
+#   (`umirope_wrap_step`) against the core's `WrapRope::step`: the
+#   difference of a 1200-frame and a 600-frame run of `step_bench wrap`
+#   under callgrind
+# - nanoseconds a rope-step, the two timed alternately in one process:
+#   `make -C examples/c bench-interleaved`
+#
+# Instruction counts do not move with the machine's load; nanoseconds do.
+# Needs valgrind and a C compiler.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+for tool in valgrind make; do
+  command -v "$tool" >/dev/null 2>&1 || { echo "c-figures: $tool not found" >&2; exit 1; }
+done
+
+make -s -C examples/c bench-exe rust-bench >/dev/null
+bench=target/ffi-c/release/examples/step_bench # the Makefile's TARGET_DIR
+steps=$(make -s -C examples/c instructions | grep -v '^#')
+
+commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
+rustc=$(rustc --version | cut -d' ' -f2)
+echo "The C ABI against the Rust API, measured by \`scripts/c-figures.sh\` at commit $commit (rustc $rustc, x86-64, release)."
+echo
+echo "## Instructions a rope-step"
+echo
+echo "\`make -C examples/c instructions\` (callgrind): the bench's pendulum (Arc solve, no points), F and 2F frames, the difference over F × ropes."
+echo
+echo "| variant | ropes | C ABI | Rust | × Rust |"
+echo "|---|---:|---:|---:|---:|"
+awk '{ printf "| %s | %s | %s | %s | %.2f |\n", $1, $2, $3, $4, $5 }' <<<"$steps"
+
+ir() { # instructions of `step_bench wrap SIDE FRAMES`
+  valgrind --tool=callgrind --callgrind-out-file=/dev/null "$bench" wrap "$1" "$2" 2>&1 >/dev/null \
+    | sed -n 's/.*Collected : \([0-9]*\).*/\1/p' | sort -n | tail -n 1
+}
+c1=$(ir c 600); c2=$(ir c 1200); r1=$(ir rust 600); r2=$(ir rust 1200)
+echo
+echo "## Instructions a wrapping frame"
+echo
+echo "\`step_bench wrap c|rust FRAMES\` under callgrind: examples/c/wrap.c's first rope, frames 601–1200."
+echo
+echo "| C ABI \`umirope_wrap_step\` | Rust \`WrapRope::step\` | × Rust |"
+echo "|---:|---:|---:|"
+awk -v c1="$c1" -v c2="$c2" -v r1="$r1" -v r2="$r2" 'BEGIN {
+  c = (c2 - c1) / 600; r = (r2 - r1) / 600; printf "| %.1f | %.1f | %.2f |\n", c, r, c / r }'
+
+echo
+echo "## Time a rope-step"
+echo
+echo "\`make -C examples/c bench-interleaved\`: the C ABI's \`umirope_step_all\` and the Rust API on the same ropes in one process, alternating runs, best of 7 each (nanoseconds move with the machine's load; the ratio within a row is the figure)."
+echo
+echo "| variant | ropes | C ABI, ns | Rust, ns | × Rust |"
+echo "|---|---:|---:|---:|---:|"
+make -s -C examples/c bench-interleaved | grep -v '^#' \
+  | awk '{ printf "| %s | %s | %s | %s | %.2f |\n", $1, $2, $3, $4, $5 }'
