@@ -87,8 +87,7 @@ pub extern "C" fn umirope_nostd_play_check(frames: u32) -> i32 {
     use umirope::{Side, Solve};
     static CEILING: [Rect; 1] = [Rect::from_ints(0, 0, 200, 20)];
     let mut storage = Storage::<4, 64, 64>::new();
-    let Ok(scenery) = ArrayScenery::new(Shapes { boxes: &CEILING, ..Shapes::default() }, storage.buffers(), 5)
-    else {
+    let Ok(scenery) = ArrayScenery::new(Shapes { boxes: &CEILING, ..Shapes::default() }, storage.buffers(), 5) else {
         return -1;
     };
     let hand = Vec2::new(fx!(100), fx!(90));
