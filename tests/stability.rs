@@ -320,9 +320,16 @@ proptest! {
         if recip == RecipKind::IntTable {
             return Ok(());
         }
+        // back to its length: the path in true px. A reciprocal-square-root
+        // table with no Newton step measures a long segment a few percent
+        // off (1.6% seen for 16 entries), and the rope settles where its own
+        // metric reads the length, so those variants get 5%; the bug this
+        // guards against left a rope 35% too long
         let snap = rope.snapshot();
         let got = path_length(metric, snap.a, &points, snap.b);
-        prop_assert!(got <= (fixed + len) * 1.001 + 1.0, "{:?} {:?} {:?}: {} px for {}", metric, recip, solve, got, fixed + len);
+        let coarse = metric == MetricKind::MagnitudeLut && matches!(recip, RecipKind::Lut { nr: 0, .. });
+        let tolerance = if coarse { 0.05 } else { 0.001 };
+        prop_assert!(got <= (fixed + len) * (1.0 + tolerance) + 1.0, "{:?} {:?} {:?}: {} px for {}", metric, recip, solve, got, fixed + len);
     }
 }
 
