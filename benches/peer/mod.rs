@@ -1,6 +1,6 @@
 //! Peers for the benches: the `fixed` crate's `I16F16` as a number system
 //! for the core's own rope algorithm, a Jakobsen Verlet chain, and the
-//! plain f64 step every ratio divides by.
+//! plain f64 step every ratio divides by (the harness's).
 
 use std::ops::{Add, Mul, Neg, Sub};
 
@@ -169,48 +169,4 @@ impl Chain {
     }
 }
 
-/// The plain f64 step: one free end hanging from a locked pivot, Verlet
-/// with gravity, then the Arc solve (pull along the start-of-frame
-/// direction, onto the pivot if the excess is the whole length).
-#[derive(Clone, Copy, Debug)]
-pub struct PlainF64 {
-    pivot: DVec2,
-    pos: DVec2,
-    prev: DVec2,
-    gravity: DVec2,
-    length: f64,
-}
-
-impl PlainF64 {
-    /// The scene's rope 0 (end A the pivot, end B the swinging end).
-    #[must_use]
-    pub fn new(s: &Scene) -> Self {
-        let r = &s.ropes[0];
-        let pos = DVec2::from(r.b.pos);
-        Self {
-            pivot: DVec2::from(r.a.pos),
-            pos,
-            prev: pos - DVec2::from(r.b.vel),
-            gravity: DVec2::from(s.gravity),
-            length: r.length,
-        }
-    }
-
-    /// One frame.
-    #[inline]
-    pub fn step(&mut self) {
-        let vel = self.pos - self.prev;
-        self.prev = self.pos;
-        self.pos += vel + self.gravity;
-        let d = self.pivot - self.pos;
-        let len = d.length();
-        let excess = len - self.length;
-        if excess > 0.0 {
-            if excess >= len {
-                self.pos = self.pivot;
-            } else {
-                self.pos += (self.pivot - self.prev) * (excess / len);
-            }
-        }
-    }
-}
+pub use umirope_harness::measure::plain::PlainF64;

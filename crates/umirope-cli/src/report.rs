@@ -89,10 +89,10 @@ use std::path::{Path, PathBuf};
 use std::time::{Instant, SystemTime, UNIX_EPOCH};
 
 use clap::Args;
-use glam::DVec2;
 use plotters::prelude::*;
 use serde::Serialize;
 use umirope::{Fx, Lut, Magnitude, Metric, Recip, Rope, Solve, Variant, with_variant};
+use umirope_harness::measure::plain::PlainF64;
 
 use umirope_harness::backend::{self, CAPACITY, SimRope, Snapshot, build_rope};
 use umirope_harness::counts;
@@ -226,7 +226,7 @@ pub struct Row {
     /// Measured ns per step.
     pub ns_per_step: NsPerStep,
     /// `ns_per_step.taut` over the plain f64 step's (the honest
-    /// yardstick: a minimal f64 step of the same physics, [`PlainF64`]).
+    /// yardstick: a minimal f64 step of the same physics, [`PlainF64`](umirope_harness::measure::plain::PlainF64)).
     pub ratio_to_plain_f64: f64,
     /// Counted operations per side per frame.
     pub ops_per_side: Option<OpCounts>,
@@ -484,62 +484,6 @@ fn variant_row<N: SimReal, M: Metric, R: Recip>(c: &Ctx, name: &str, v: Variant,
         snes_cycles: Some(ops.snes_cycles),
         errors: errors_on::<N, M, R>(c, Scene::clone),
         energy_kept: energy(|th| core_swing::<N, M, R>(th, solve, 1)),
-    }
-}
-
-/// The plain f64 step: one free end hanging from a locked pivot, Verlet
-/// with gravity, then the Arc solve (pull along the start-of-frame
-/// direction, onto the pivot if the excess is the whole length) — the
-/// same 11-line step as `benches/step.rs`'s, the yardstick the report's
-/// ratios divide by. It runs only the timed pendulum (end A locked, B
-/// free, no points).
-#[derive(Clone, Copy, Debug)]
-pub struct PlainF64 {
-    pivot: DVec2,
-    pos: DVec2,
-    prev: DVec2,
-    gravity: DVec2,
-    length: f64,
-}
-
-impl PlainF64 {
-    /// The timed pendulum of `s` (its first rope's ends and length, the
-    /// scene's gravity).
-    #[must_use]
-    pub fn new(s: &Scene) -> Self {
-        let r = &s.ropes[0];
-        let pos = DVec2::from(r.b.pos);
-        Self {
-            pivot: DVec2::from(r.a.pos),
-            pos,
-            prev: pos - DVec2::from(r.b.vel),
-            gravity: DVec2::from(s.gravity),
-            length: r.length,
-        }
-    }
-
-    /// The free end's position (px).
-    #[must_use]
-    pub fn pos(&self) -> DVec2 {
-        self.pos
-    }
-
-    /// One frame.
-    #[inline]
-    pub fn step(&mut self) {
-        let vel = self.pos - self.prev;
-        self.prev = self.pos;
-        self.pos += vel + self.gravity;
-        let d = self.pivot - self.pos;
-        let len = d.length();
-        let excess = len - self.length;
-        if excess > 0.0 {
-            if excess >= len {
-                self.pos = self.pivot;
-            } else {
-                self.pos += (self.pivot - self.prev) * (excess / len);
-            }
-        }
     }
 }
 
