@@ -165,12 +165,57 @@ fn literal_seed_ropes_are_the_seed_grid_scene() {
 // the wrapping engine, examples/c/wrap.c
 // ---------------------------------------------------------------------------
 
+/// The level `wrap.c` and `play.c` share, built by the core directly, and
+/// an event as their trace lines number it.
+mod level {
+    use umirope::wrap::{ArrayScenery, Buffers, Corner, Event, Polyline, Rect, Shapes};
+    use umirope::{Fx, Vec2};
+
+    fn p(x: i32, y: i32) -> Vec2<Fx> {
+        Vec2::from_ints(x, y)
+    }
+
+    /// Runs `f` on the examples' level: a box, a triangle and a wall.
+    pub fn with_level<T>(f: impl FnOnce(&ArrayScenery<'_>) -> T) -> T {
+        let boxes = [Rect::from_ints(110, 60, 140, 80)];
+        let triangle = [p(40, 120), p(70, 150), p(20, 150)];
+        let polygons: [&[Vec2<Fx>]; 1] = [&triangle];
+        let wall = [p(160, 100), p(190, 120), p(195, 170)];
+        let polylines = [Polyline { points: &wall, closed: false }];
+        let shapes = Shapes { boxes: &boxes, polygons: &polygons, polylines: &polylines };
+        let sizes = ArrayScenery::sizes(&shapes, 5).expect("the examples' level");
+        let (mut corners, mut cells, mut entries) =
+            (vec![Corner::default(); sizes.corners], vec![0; sizes.cells], vec![0; sizes.entries]);
+        let buffers = Buffers { corners: &mut corners, cells: &mut cells, entries: &mut entries };
+        f(&ArrayScenery::new(shapes, buffers, 5).expect("the examples' level"))
+    }
+
+    /// `kind side corner winding at.x at.y status`, as the header numbers
+    /// them (a corner's event at the corner's position).
+    pub fn event_fields(scenery: &ArrayScenery<'_>, e: Event) -> String {
+        let at =
+            |c: umirope::wrap::CornerId| scenery.corner(c).map_or((0, 0), |c| (c.pos.x.to_bits(), c.pos.y.to_bits()));
+        let bits = |v: Vec2<Fx>| (v.x.to_bits(), v.y.to_bits());
+        let (kind, side, corner, winding, (x, y), status) = match e {
+            Event::Wrapped { side, corner, winding } => (1, side, corner.0, winding.sign(), at(corner), 0),
+            Event::Unwrapped { side, corner } => (2, side, corner.0, 0, at(corner), 0),
+            Event::Refused { side, corner, error } => {
+                let st = if matches!(error, umirope::Error::Full { .. }) { 6 } else { 4 };
+                (3, side, corner.0, 0, at(corner), st)
+            }
+            Event::Budget { side } => (4, side, u32::MAX, 0, (0, 0), 0),
+            Event::Hooked { side, at } => (5, side, u32::MAX, 0, bits(at), 0),
+            Event::PulledBack { side, at } => (6, side, u32::MAX, 0, bits(at), 0),
+            other => panic!("the examples make no {other:?}"),
+        };
+        format!("{kind} {} {corner} {winding} {x} {y} {status}", side as u32)
+    }
+}
+
 mod wrap_run {
     use std::fmt::Write as _;
 
-    use umirope::wrap::{
-        ArrayScenery, Buffers, Corner, CornerId, EndCollision, Event, Polyline, Rect, Shapes, WrapRope,
-    };
+    use umirope::wrap::{ArrayScenery, EndCollision, Event, WrapRope};
     use umirope::{
         Config, End, Fx, LinLut, Lut, Magnitude, MagnitudeLin, Manhattan, Metric, Recip, Rope, Solve, Vec2, fx,
     };
@@ -234,49 +279,27 @@ mod wrap_run {
     /// `wrap.c`'s level, built by the core directly, and the trace its
     /// ropes make on it.
     pub fn trace(frames: u32) -> String {
-        let boxes = [Rect::from_ints(110, 60, 140, 80)];
-        let triangle = [p(40, 120), p(70, 150), p(20, 150)];
-        let polygons: [&[Vec2<Fx>]; 1] = [&triangle];
-        let wall = [p(160, 100), p(190, 120), p(195, 170)];
-        let polylines = [Polyline { points: &wall, closed: false }];
-        let shapes = Shapes { boxes: &boxes, polygons: &polygons, polylines: &polylines };
-        let sizes = ArrayScenery::sizes(&shapes, 5).expect("wrap.c's level");
-        let (mut corners, mut cells, mut entries) =
-            (vec![Corner::default(); sizes.corners], vec![0; sizes.cells], vec![0; sizes.entries]);
-        let buffers = Buffers { corners: &mut corners, cells: &mut cells, entries: &mut entries };
-        let scenery = ArrayScenery::new(shapes, buffers, 5).expect("wrap.c's level");
-        let at = |c: CornerId| scenery.corner(c).map_or((0, 0), |c| (c.pos.x.to_bits(), c.pos.y.to_bits()));
-        let mut ropes = ropes();
-        let mut s = String::from(
-            "# s frame rope a.x a.y b.x b.y measured points b.locked\n\
+        super::level::with_level(|scenery| {
+            let mut ropes = ropes();
+            let mut s = String::from(
+                "# s frame rope a.x a.y b.x b.y measured points b.locked\n\
              # e frame rope kind side corner winding at.x at.y status\n",
-        );
-        for (i, r) in ropes.iter().enumerate() {
-            writeln!(s, "{}", r.line(0, i)).unwrap();
-        }
-        for f in 1..=frames {
-            for (i, r) in ropes.iter_mut().enumerate() {
-                let mut events = Vec::new();
-                r.step(&scenery, &mut events);
-                writeln!(s, "{}", r.line(f, i)).unwrap();
-                for e in events {
-                    // kind side corner winding at status, as the header numbers them
-                    let (kind, side, corner, winding, (x, y), status) = match e {
-                        Event::Wrapped { side, corner, winding } => (1, side, corner.0, winding.sign(), at(corner), 0),
-                        Event::Unwrapped { side, corner } => (2, side, corner.0, 0, at(corner), 0),
-                        Event::Refused { side, corner, error } => {
-                            let st = if matches!(error, umirope::Error::Full { .. }) { 6 } else { 4 };
-                            (3, side, corner.0, 0, at(corner), st)
-                        }
-                        Event::Budget { side } => (4, side, u32::MAX, 0, (0, 0), 0),
-                        Event::Hooked { side, at } => (5, side, u32::MAX, 0, (at.x.to_bits(), at.y.to_bits()), 0),
-                        other => panic!("wrap.c's ropes have no {other:?}"),
-                    };
-                    writeln!(s, "e {f} {i} {kind} {} {corner} {winding} {x} {y} {status}", side as u32).unwrap();
+            );
+            for (i, r) in ropes.iter().enumerate() {
+                writeln!(s, "{}", r.line(0, i)).unwrap();
+            }
+            for f in 1..=frames {
+                for (i, r) in ropes.iter_mut().enumerate() {
+                    let mut events = Vec::new();
+                    r.step(scenery, &mut events);
+                    writeln!(s, "{}", r.line(f, i)).unwrap();
+                    for e in events {
+                        writeln!(s, "e {f} {i} {}", super::level::event_fields(scenery, e)).unwrap();
+                    }
                 }
             }
-        }
-        s
+            s
+        })
     }
 }
 
@@ -317,9 +340,7 @@ fn c_wrap_trace_is_bit_for_bit_the_rust_wrap_run() {
 mod play_run {
     use std::fmt::Write as _;
 
-    use umirope::wrap::{
-        ArrayScenery, Buffers, Corner, CornerId, EndCollision, Event, Polyline, Rect, Shapes, WrapRope,
-    };
+    use umirope::wrap::{ArrayScenery, EndCollision, Event, WrapRope};
     use umirope::{Config, End, Fx, LinLut, Lut, Magnitude, MagnitudeLin, Metric, Recip, Rope, Side, Solve, Vec2, fx};
 
     /// `play.c`'s frames.
@@ -438,47 +459,30 @@ mod play_run {
     /// `play.c`'s level (wrap.c's), built by the core directly, and the
     /// trace its sessions make on it.
     pub fn trace(frames: u32) -> String {
-        let boxes = [Rect::from_ints(110, 60, 140, 80)];
-        let triangle = [p(40, 120), p(70, 150), p(20, 150)];
-        let polygons: [&[Vec2<Fx>]; 1] = [&triangle];
-        let wall = [p(160, 100), p(190, 120), p(195, 170)];
-        let polylines = [Polyline { points: &wall, closed: false }];
-        let shapes = Shapes { boxes: &boxes, polygons: &polygons, polylines: &polylines };
-        let sizes = ArrayScenery::sizes(&shapes, 5).expect("play.c's level");
-        let (mut corners, mut cells, mut entries) =
-            (vec![Corner::default(); sizes.corners], vec![0; sizes.cells], vec![0; sizes.entries]);
-        let buffers = Buffers { corners: &mut corners, cells: &mut cells, entries: &mut entries };
-        let scenery = ArrayScenery::new(shapes, buffers, 5).expect("play.c's level");
-        let at = |c: CornerId| scenery.corner(c).map_or((0, 0), |c| (c.pos.x.to_bits(), c.pos.y.to_bits()));
-        let mut ropes = players();
-        let mut s = String::from(
-            "# s frame rope a.x a.y b.x b.y measured points a.locked thrown stowed limp\n\
+        super::level::with_level(|scenery| {
+            let mut ropes = players();
+            let mut s = String::from(
+                "# s frame rope a.x a.y b.x b.y measured points a.locked thrown stowed limp\n\
              # p frame rope input push.x push.y\n\
              # r frame rope side pos.x pos.y vel.x vel.y\n\
              # e frame rope kind side corner winding at.x at.y status\n",
-        );
-        for (i, r) in ropes.iter().enumerate() {
-            writeln!(s, "{}", r.line(0, i)).unwrap();
-        }
-        for f in 0..frames {
-            for (i, r) in ropes.iter_mut().enumerate() {
-                r.play(f, i, &mut s);
-                let mut events = Vec::new();
-                r.step(&scenery, &mut events);
-                writeln!(s, "{}", r.line(f + 1, i)).unwrap();
-                for e in events {
-                    let (kind, side, corner, winding, (x, y)) = match e {
-                        Event::Wrapped { side, corner, winding } => (1, side, corner.0, winding.sign(), at(corner)),
-                        Event::Unwrapped { side, corner } => (2, side, corner.0, 0, at(corner)),
-                        Event::Hooked { side, at } => (5, side, u32::MAX, 0, (at.x.to_bits(), at.y.to_bits())),
-                        Event::PulledBack { side, at } => (6, side, u32::MAX, 0, (at.x.to_bits(), at.y.to_bits())),
-                        other => panic!("play.c's sessions have no {other:?}"),
-                    };
-                    writeln!(s, "e {} {i} {kind} {} {corner} {winding} {x} {y} 0", f + 1, side as u32).unwrap();
+            );
+            for (i, r) in ropes.iter().enumerate() {
+                writeln!(s, "{}", r.line(0, i)).unwrap();
+            }
+            for f in 0..frames {
+                for (i, r) in ropes.iter_mut().enumerate() {
+                    r.play(f, i, &mut s);
+                    let mut events = Vec::new();
+                    r.step(scenery, &mut events);
+                    writeln!(s, "{}", r.line(f + 1, i)).unwrap();
+                    for e in events {
+                        writeln!(s, "e {} {i} {}", f + 1, super::level::event_fields(scenery, e)).unwrap();
+                    }
                 }
             }
-        }
-        s
+            s
+        })
     }
 }
 
