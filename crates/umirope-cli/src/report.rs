@@ -226,7 +226,7 @@ pub struct Row {
     /// Measured ns per step.
     pub ns_per_step: NsPerStep,
     /// `ns_per_step.taut` over the plain f64 step's (the honest
-    /// yardstick: a minimal f64 step of the same physics, [`PlainF64`](umirope_harness::measure::plain::PlainF64)).
+    /// yardstick: a minimal f64 step of the same physics, [`PlainF64`]).
     pub ratio_to_plain_f64: f64,
     /// Counted operations per side per frame.
     pub ops_per_side: Option<OpCounts>,
