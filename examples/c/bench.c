@@ -1,6 +1,7 @@
 /*
- * The cost of a rope-step through the C ABI: umirope_step_all over 1, 4 and
- * 64 ropes of each benched variant, in ns a rope.
+ * The cost of a rope-step through the C ABI: umirope_step_all (every rope
+ * checked whole) and umirope_step_all_unchecked (the frame loop's call) over
+ * 1, 4 and 64 ropes of each benched variant, in ns a rope.
  *
  * Every rope is pendulum_wide.ron's: pivot A locked at (160, 20), B at 30
  * degrees from the vertical on a 100 px rope, gravity 0.25 px/frame^2, the
@@ -10,7 +11,8 @@
  * runs both.
  *
  *   bench                          the table (best of 7 runs per cell)
- *   bench count VARIANT ROPES FRAMES steps FRAMES frames and nothing else
+ *   bench count VARIANT ROPES FRAMES [unchecked]
+ *                                  steps FRAMES frames and nothing else
  *                                  (for instruction counts under callgrind)
  *   bench variants                 the benched variants' numbers
  *   bench name VARIANT             a variant's name
@@ -71,25 +73,27 @@ static double now_ns(void) {
     return (double)t.tv_sec * 1e9 + (double)t.tv_nsec;
 }
 
-static void run(int n, long frames) {
+typedef UmiropeStatus (*StepAll)(UmiropeRope *, size_t);
+
+static void run(StepAll step_all, int n, long frames) {
     long f;
     for (f = 0; f < frames; f++) {
-        check(umirope_step_all(ropes, (size_t)n), "step_all");
+        check(step_all(ropes, (size_t)n), "step_all");
     }
 }
 
 /* Best of 7 runs of about 2M rope-steps each, ns a rope-step. */
-static double bench(int n, uint32_t variant) {
+static double bench(StepAll step_all, int n, uint32_t variant) {
     long frames = 2000000L / n;
     double best = 1e30;
     int rep;
     setup(n, variant);
-    run(n, frames / 4);
+    run(step_all, n, frames / 4);
     for (rep = 0; rep < 7; rep++) {
         double t0, dt;
         setup(n, variant);
         t0 = now_ns();
-        run(n, frames);
+        run(step_all, n, frames);
         dt = (now_ns() - t0) / ((double)frames * n);
         if (dt < best) {
             best = dt;
@@ -117,14 +121,22 @@ int main(int argc, char **argv) {
     static const int counts[] = {1, 4, 64};
     size_t m;
     int k;
-    if (argc == 5 && strcmp(argv[1], "count") == 0) {
+    if ((argc == 5 || argc == 6) && strcmp(argv[1], "count") == 0) {
         int n = atoi(argv[3]);
+        StepAll step_all = umirope_step_all;
         if (n < 1 || n > MAX_ROPES) {
             fprintf(stderr, "ropes in [1, %d]\n", MAX_ROPES);
             return 1;
         }
+        if (argc == 6) {
+            if (strcmp(argv[5], "unchecked") != 0) {
+                fprintf(stderr, "the fifth argument is `unchecked` or nothing\n");
+                return 1;
+            }
+            step_all = umirope_step_all_unchecked;
+        }
         setup(n, (uint32_t)atoi(argv[2]));
-        run(n, atol(argv[4]));
+        run(step_all, n, atol(argv[4]));
         return 0;
     }
     if (argc == 2 && strcmp(argv[1], "variants") == 0) {
@@ -140,7 +152,9 @@ int main(int argc, char **argv) {
     printf("# side variant ropes ns_per_rope_step\n");
     for (m = 0; m < VARIANTS; m++) {
         for (k = 0; k < 3; k++) {
-            printf("c %s %d %.2f\n", word(variants[m]), counts[k], bench(counts[k], variants[m]));
+            printf("c %s %d %.2f\n", word(variants[m]), counts[k], bench(umirope_step_all, counts[k], variants[m]));
+            printf("c-unchecked %s %d %.2f\n", word(variants[m]), counts[k],
+                   bench(umirope_step_all_unchecked, counts[k], variants[m]));
             fflush(stdout);
         }
     }

@@ -873,6 +873,51 @@ UmiropeStatus umirope_step(struct UmiropeRope *rope);
 // uses during the call.
 UmiropeStatus umirope_step_all(struct UmiropeRope *ropes, size_t count);
 
+// [`umirope_step_all`] without checking each rope whole first: for the
+// frame loop's ropes, which only this library's calls write.
+//
+// It checks the pointer, that every rope has the rope tag and the first
+// rope's variant, and the few bytes that keep a step defined and its
+// work bounded (each end's `locked` byte, the point ring's counts, the
+// substep count, that the rope is not in play or mid-frame); a batch
+// that fails any of these goes to [`umirope_step_all`], which checks it
+// whole and refuses or steps it. Otherwise each rope is stepped as
+// `umirope_step_all` would step it, with about 250 fewer instructions a
+// rope (`docs/report/c-abi.md`).
+//
+// What it does not check is the rest of what [`umirope_step_all`] does:
+// every position in the domain, every effect's number in range, the
+// bytes canonical. A storage damaged there is stepped as whatever rope
+// its bytes read as, without undefined behaviour and in bounded time, but
+// not as any rope the library could make, and it may stay non-canonical
+// (and a debug build of the library may stop at an arithmetic overflow).
+// After writing a storage's bytes yourself — restoring a snapshot,
+// loading a save, receiving one — check it once with
+// [`umirope_rope_check`] (or step it with [`umirope_step_all`]).
+//
+// # Errors
+// `NULL_POINTER` (with `count > 0`), `MISALIGNED`; and for a batch that
+// goes to [`umirope_step_all`], its errors (then no rope is stepped or
+// changed).
+//
+// # Safety
+// As [`umirope_step_all`].
+UmiropeStatus umirope_step_all_unchecked(struct UmiropeRope *ropes, size_t count);
+
+// Checks the storage behind `rope` whole, as every call but
+// [`umirope_step_all_unchecked`] does: the rope tag, the variant, and the
+// rope itself — every position in the domain, every index, count, tag
+// and effect's number in range, the bytes canonical, the wrap state
+// consistent. For a storage whose bytes were written from outside (a
+// snapshot restored, a save loaded) before it goes to the unchecked step.
+//
+// # Errors
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
+//
+// # Safety
+// `rope` is null or points to `UMIROPE_ROPE_SIZE` readable bytes.
+UmiropeStatus umirope_rope_check(const struct UmiropeRope *rope);
+
 // Reel, spring and Verlet only: an engine's own wrapping runs between
 // this and [`umirope_constrain`].
 //

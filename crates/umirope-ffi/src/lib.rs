@@ -1280,6 +1280,121 @@ pub unsafe extern "C" fn umirope_step_all(ropes: *mut UmiropeRope, count: usize)
     })
 }
 
+/// [`umirope_step_all`] without checking each rope whole first: for the
+/// frame loop's ropes, which only this library's calls write.
+///
+/// It checks the pointer, that every rope has the rope tag and the first
+/// rope's variant, and the few bytes that keep a step defined and its
+/// work bounded (each end's `locked` byte, the point ring's counts, the
+/// substep count, that the rope is not in play or mid-frame); a batch
+/// that fails any of these goes to [`umirope_step_all`], which checks it
+/// whole and refuses or steps it. Otherwise each rope is stepped as
+/// `umirope_step_all` would step it, with about 250 fewer instructions a
+/// rope (`docs/report/c-abi.md`).
+///
+/// What it does not check is the rest of what [`umirope_step_all`] does:
+/// every position in the domain, every effect's number in range, the
+/// bytes canonical. A storage damaged there is stepped as whatever rope
+/// its bytes read as, without undefined behaviour and in bounded time, but
+/// not as any rope the library could make, and it may stay non-canonical
+/// (and a debug build of the library may stop at an arithmetic overflow).
+/// After writing a storage's bytes yourself — restoring a snapshot,
+/// loading a save, receiving one — check it once with
+/// [`umirope_rope_check`] (or step it with [`umirope_step_all`]).
+///
+/// # Errors
+/// `NULL_POINTER` (with `count > 0`), `MISALIGNED`; and for a batch that
+/// goes to [`umirope_step_all`], its errors (then no rope is stepped or
+/// changed).
+///
+/// # Safety
+/// As [`umirope_step_all`].
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umirope_step_all_unchecked(ropes: *mut UmiropeRope, count: usize) -> UmiropeStatus {
+    if count == 0 {
+        return UmiropeStatus::Ok;
+    }
+    if ropes.is_null() {
+        return UmiropeStatus::NullPointer;
+    }
+    if !ropes.is_aligned() {
+        return UmiropeStatus::Misaligned;
+    }
+    // SAFETY: non-null and aligned; the caller's first rope; only read.
+    let first = unsafe { ropes.cast::<u64>().read() };
+    // the faults of every rope, ORed: a header other than the first's, or
+    // what `check_bounded` finds
+    let mut faults = 0;
+    for i in 0..count {
+        let base = ropes.wrapping_add(i).cast::<u8>();
+        // SAFETY: inside the caller's array of `count` ropes; only read.
+        faults |= unsafe { (base.cast::<u64>().read() ^ first) | u64::from(storage::check_bounded(base)) };
+    }
+    // SAFETY: as above.
+    let first = unsafe { ropes.cast::<storage::Header>().read() };
+    match storage::variant(first.variant) {
+        Some(v) if (faults == 0) & (first.magic == storage::MAGIC) => {
+            // SAFETY: every rope has this variant and bytes that read as a
+            // rope at rest (`check_bounded`); the caller guarantees the
+            // rest.
+            with_variant!(v, M, R => unsafe { step_at_rest::<M, R>(ropes, count) });
+            UmiropeStatus::Ok
+        }
+        // SAFETY: forwarded from the caller.
+        _ => unsafe { step_all_checked(ropes, count) },
+    }
+}
+
+/// The unchecked step's batch: one frame for each rope, then the padding
+/// and the sweep's start as every plain step leaves them.
+///
+/// # Safety
+/// `ropes` points to `count` storages of variant `M`, `R` that
+/// [`storage::check_bounded`] accepted, which no one else uses.
+#[inline(always)]
+unsafe fn step_at_rest<M: Metric, R: Recip>(ropes: *mut UmiropeRope, count: usize) {
+    for i in 0..count {
+        let base = ropes.wrapping_add(i).cast::<u8>();
+        // SAFETY: of this variant, with bytes that read as a rope (its
+        // `bool`s valid) at rest; stepping one rope writes no other.
+        unsafe {
+            storage::place::<M, R>(base).step();
+            storage::settle(base);
+            storage::rest_sweep(base);
+        }
+    }
+}
+
+/// [`umirope_step_all`], where the unchecked step sends a batch it will
+/// not take.
+///
+/// # Safety
+/// As [`umirope_step_all`].
+#[cold]
+#[inline(never)]
+unsafe fn step_all_checked(ropes: *mut UmiropeRope, count: usize) -> UmiropeStatus {
+    // SAFETY: forwarded from the caller.
+    unsafe { umirope_step_all(ropes, count) }
+}
+
+/// Checks the storage behind `rope` whole, as every call but
+/// [`umirope_step_all_unchecked`] does: the rope tag, the variant, and the
+/// rope itself — every position in the domain, every index, count, tag
+/// and effect's number in range, the bytes canonical, the wrap state
+/// consistent. For a storage whose bytes were written from outside (a
+/// snapshot restored, a save loaded) before it goes to the unchecked step.
+///
+/// # Errors
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
+///
+/// # Safety
+/// `rope` is null or points to `UMIROPE_ROPE_SIZE` readable bytes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umirope_rope_check(rope: *const UmiropeRope) -> UmiropeStatus {
+    // SAFETY: forwarded from the caller.
+    run(|| unsafe { slot(rope) }.map(|_| ()))
+}
+
 /// Reel, spring and Verlet only: an engine's own wrapping runs between
 /// this and [`umirope_constrain`].
 ///

@@ -163,6 +163,7 @@ const fn same_layout_for_every_variant() -> bool {
             && l.length == v.length
             && l.len_prev == v.len_prev
             && l.effects == v.effects
+            && l.substeps_log2 == v.substeps_log2
             && l.plan == v.plan
             && l.size == v.size;
         if !same {
@@ -237,6 +238,51 @@ pub(crate) unsafe fn check_rope(base: *const u8) -> bool {
     }
     // SAFETY: the header was accepted, so the storage is a rope's.
     unsafe { wrap_block(base) }.is_sound(r.points().len(), r.substeps_log2().is_some())
+}
+
+/// The few bytes that keep a step defined and its meaning the checked
+/// step's, and nothing else (what `umirope_step_all_unchecked` checks):
+/// each end's `locked` byte 0 or 1 with zero padding (a `bool`: any other
+/// byte is not a value of the type), and the rope at rest, neither in play
+/// nor mid-frame (a rope in play takes the wrapping layer's frame, which
+/// reads the whole wrap state; one mid-frame has pull points to clear —
+/// the checked call takes both). Any bytes that pass read as a core rope,
+/// which the core's safe code steps in bounded time whatever its numbers
+/// (its loops run over at most `2¹⁶` points and 16 substeps); they need
+/// not be a rope the core could have made ([`check_rope`] is that check).
+/// Reads only; zero if the bytes pass (the bits set are the faults: an OR
+/// of words, with no branch or compare, as the frame loop's call runs it
+/// for every rope).
+///
+/// # Safety
+/// `base` is non-null, 8-aligned and points to [`UMIROPE_ROPE_SIZE`]
+/// readable bytes.
+#[inline(always)]
+pub(crate) unsafe fn check_bounded(base: *const u8) -> u32 {
+    // SAFETY: 4 bytes at an offset inside the storage; little-endian, so
+    // `[locked, 0, 0, 0]` is the word `locked` (as in `check_rope`), and
+    // the wrap state's `[collision, phase, thrown, stowed]` is zero but
+    // its low byte at rest.
+    let word = |at: usize| u32::from_le_bytes(unsafe { base.add(at).cast::<[u8; 4]>().read() });
+    ((word(ROPE_AT + END_TAILS[0]) | word(ROPE_AT + END_TAILS[1])) & !1)
+        | (word(WRAP_AT + offset_of!(WrapBlock, collision)) & !0xFF)
+}
+
+/// The sweep's start where the ends are now: what a plain step leaves of
+/// the wrap state of a rope that [`check_bounded`] found at rest (its pull
+/// points and phase are zero already; [`rest_wrap`] is the whole of it).
+///
+/// # Safety
+/// As [`rest_wrap`].
+#[inline(always)]
+pub(crate) unsafe fn rest_sweep(base: *mut u8) {
+    // SAFETY: the ends and the wrap state are plain integers inside the
+    // storage; the ends are read, then the wrap state written.
+    unsafe {
+        let r = &*base.add(ROPE_AT).cast::<View>();
+        let last = [r.a().pos, r.b().pos];
+        (*base.add(WRAP_AT).cast::<WrapBlock>()).last = last;
+    }
 }
 
 /// The rope in a checked storage, as the variant-free type (every variant

@@ -919,4 +919,5 @@ fn an_end_reaching_the_domain_edge_is_clamped_and_stops() {
 }
 
 mod play;
+mod unchecked;
 mod wrapping;

@@ -99,6 +99,8 @@ const WIDE_SHIFT: u32 = 3;
 pub const GRAVITY_LIMIT: Fx = Fx::from_int(64);
 /// The largest reel rate, 256 px/frame.
 pub const REEL_RATE_LIMIT: Fx = Fx::from_int(256);
+/// The most substeps a frame takes: `2^SUBSTEPS_LOG2_MAX` = 16.
+pub const SUBSTEPS_LOG2_MAX: u8 = 4;
 
 /// Which end.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -385,7 +387,7 @@ fn check_config<N: Real>(c: &Config<N>) -> Result<(), Error> {
         Some(Solve::Rigid | Solve::Arc) | None => {}
     }
     if let Some(k) = c.substeps_log2
-        && !(1..=4).contains(&k)
+        && !(1..=SUBSTEPS_LOG2_MAX).contains(&k)
     {
         return Err(Error::OutOfRange { field: "substeps_log2", allowed: "[1, 4] (2 to 16 steps a frame)" });
     }
@@ -976,7 +978,10 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     #[inline(never)]
     fn step_substeps(&mut self) {
         let Some(k) = self.effects.substeps() else { return };
-        let k = u32::from(k);
+        // a rope read from bytes may hold any count: bounded here, so that
+        // any bytes run in bounded time (every rope the core makes has
+        // k ≤ SUBSTEPS_LOG2_MAX, which this leaves as it is)
+        let k = u32::from(k.min(SUBSTEPS_LOG2_MAX));
         let frame = self.effects;
         // the substep's figures (a field of an effect that is off is zero,
         // and stays zero shifted); the plan's bits stay right (no effect

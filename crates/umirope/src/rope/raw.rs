@@ -52,7 +52,7 @@
 
 use core::mem::{offset_of, size_of};
 
-use super::{GRAVITY_LIMIT, LENGTH_MAX, POS_LIMIT, Plan, REEL_RATE_LIMIT, Rope};
+use super::{GRAVITY_LIMIT, LENGTH_MAX, POS_LIMIT, Plan, REEL_RATE_LIMIT, Rope, SUBSTEPS_LOG2_MAX};
 use crate::effects::{self, FRICTION, GRAVITY, REEL};
 use crate::end::End;
 use crate::fx::Fx;
@@ -84,6 +84,8 @@ pub struct Layout {
     pub len_prev: usize,
     /// The effects (numbers, then tags).
     pub effects: usize,
+    /// Log2 of the substeps (`u8`, 0 off), among the effects' tags.
+    pub substeps_log2: usize,
     /// The plan byte, then three zero bytes.
     pub plan: usize,
     /// The rope's size.
@@ -102,6 +104,7 @@ impl<N, M, R, const CAP: usize> Rope<N, M, R, CAP> {
         length: offset_of!(Self, length),
         len_prev: offset_of!(Self, len_prev),
         effects: offset_of!(Self, effects),
+        substeps_log2: offset_of!(Self, effects) + offset_of!(effects::Effects<N>, substeps_log2),
         plan: offset_of!(Self, plan),
         size: size_of::<Self>(),
     };
@@ -114,6 +117,7 @@ const _: () = {
     assert!(size_of::<End<Fx>>() == 20 && offset_of!(End<Fx>, locked) == 16);
     assert!(l.a == 0 && l.b == 20 && l.points == 40 && l.ring_head == 168 && l.ring_len == 170);
     assert!(l.interior == 172 && l.length == 176 && l.len_prev == 180 && l.effects == 184);
+    assert!(l.substeps_log2 == 218);
     assert!(size_of::<effects::Effects<Fx>>() == 36 && l.plan == 220 && l.size == 224);
     assert!(l.size == 8 * 16 + 96 && core::mem::align_of::<R16>() == 4);
 };
@@ -147,7 +151,7 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         let kind = e.solve;
         if (e.on & !(GRAVITY | FRICTION | REEL) != 0)
             | (kind > effects::SOLVE_SPRING)
-            | (e.substeps_log2 > 4)
+            | (e.substeps_log2 > SUBSTEPS_LOG2_MAX)
             | (e.zero != 0)
             | (self.zero != [0; 3])
         {
@@ -270,6 +274,23 @@ mod tests {
             both += usize::from(takes);
         }
         assert!(both > 20 && both < cfgs.len(), "{both} of {} taken", cfgs.len());
+    }
+
+    /// Any bytes step in bounded time: a substep count past the limit
+    /// (which no constructor or mutator makes, and `is_sound` refuses)
+    /// runs as the limit, not as `2²⁵⁵` substeps.
+    #[test]
+    fn a_substep_count_past_the_limit_runs_as_the_limit() {
+        let mut r = base();
+        r.set_config(Config::default().with_gravity(Vec2::new(fx!(0), fx!(0.25))).with_substeps_log2(4)).unwrap();
+        let mut past = r;
+        past.effects.substeps_log2 = 255;
+        assert!(!past.is_sound());
+        for _ in 0..20 {
+            r.step();
+            past.step();
+            assert_eq!((past.a, past.b), (r.a, r.b));
+        }
     }
 
     #[test]
