@@ -878,12 +878,12 @@ UmiropeStatus umirope_step_all(struct UmiropeRope *ropes, size_t count);
 //
 // It checks the pointer, that every rope has the rope tag and the first
 // rope's variant, and the few bytes that keep a step defined and its
-// work bounded (each end's `locked` byte, the point ring's counts, the
-// substep count, that the rope is not in play or mid-frame); a batch
-// that fails any of these goes to [`umirope_step_all`], which checks it
-// whole and refuses or steps it. Otherwise each rope is stepped as
-// `umirope_step_all` would step it, with about 250 fewer instructions a
-// rope (`docs/report/c-abi.md`).
+// meaning the checked one's: each end's `locked` byte (a `bool` in the
+// core's rope) and that no rope is in play or mid-frame. A batch that
+// fails any of these goes to [`umirope_step_all`], which checks it whole
+// and refuses or steps it. Otherwise each rope is stepped as
+// `umirope_step_all` would step it, to the same bytes, for a fraction
+// of the checks' cost (`docs/report/c-abi.md` has both counted).
 //
 // What it does not check is the rest of what [`umirope_step_all`] does:
 // every position in the domain, every effect's number in range, the

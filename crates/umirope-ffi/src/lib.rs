@@ -1285,12 +1285,12 @@ pub unsafe extern "C" fn umirope_step_all(ropes: *mut UmiropeRope, count: usize)
 ///
 /// It checks the pointer, that every rope has the rope tag and the first
 /// rope's variant, and the few bytes that keep a step defined and its
-/// work bounded (each end's `locked` byte, the point ring's counts, the
-/// substep count, that the rope is not in play or mid-frame); a batch
-/// that fails any of these goes to [`umirope_step_all`], which checks it
-/// whole and refuses or steps it. Otherwise each rope is stepped as
-/// `umirope_step_all` would step it, with about 250 fewer instructions a
-/// rope (`docs/report/c-abi.md`).
+/// meaning the checked one's: each end's `locked` byte (a `bool` in the
+/// core's rope) and that no rope is in play or mid-frame. A batch that
+/// fails any of these goes to [`umirope_step_all`], which checks it whole
+/// and refuses or steps it. Otherwise each rope is stepped as
+/// `umirope_step_all` would step it, to the same bytes, for a fraction
+/// of the checks' cost (`docs/report/c-abi.md` has both counted).
 ///
 /// What it does not check is the rest of what [`umirope_step_all`] does:
 /// every position in the domain, every effect's number in range, the
@@ -1332,8 +1332,9 @@ pub unsafe extern "C" fn umirope_step_all_unchecked(ropes: *mut UmiropeRope, cou
     }
     // SAFETY: as above.
     let first = unsafe { ropes.cast::<storage::Header>().read() };
+    faults |= u64::from(first.magic ^ storage::MAGIC);
     match storage::variant(first.variant) {
-        Some(v) if (faults == 0) & (first.magic == storage::MAGIC) => {
+        Some(v) if faults == 0 => {
             // SAFETY: every rope has this variant and bytes that read as a
             // rope at rest (`check_bounded`); the caller guarantees the
             // rest.
