@@ -9,9 +9,12 @@
 # the same figure for an empty function called through the same loop (the
 # loop and the indirect call). Needs valgrind (apt-get install -y valgrind).
 #
-# scripts/instructions.sh            the table on stdout, then the minimal
-#                                   hand-written step's count beside the
-#                                   core's (the program's `minimal` case)
+# scripts/instructions.sh            the table on stdout, then a second
+#                                   one: for each case with a minimal
+#                                   hand-written step (the program's
+#                                   `minimal: <variant>` cases), the
+#                                   core's count, the minimal step's and
+#                                   their ratio, computed here
 # N=200 is set in the program; the figures are the mean over steps N..2N.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -50,7 +53,12 @@ awk -F'\t' -v n="$n" -v commit="$commit" -v rustc="$rustc" '
     # dumps of case k: 2 + 3k (N steps), 3 + 3k (2N steps)
     per = (tot[3 + 3 * k] - tot[2 + 3 * k]) / n
     if ($1 == "loop") { overhead = per; next }
-    if ($1 == "minimal") { minimal = per - overhead; next }
+    if ($1 ~ /^minimal: /) {
+      v = substr($1, 10)
+      mins[++nmins] = v SUBSEP $2
+      mcell[v, $2] = per - overhead
+      next
+    }
     if (!($1 in seen)) { seen[$1] = 1; rows[++nrows] = $1 }
     if (!($2 in cseen)) { cseen[$2] = 1; cols[++ncols] = $2 }
     cell[$1, $2] = per - overhead
@@ -67,8 +75,14 @@ awk -F'\t' -v n="$n" -v commit="$commit" -v rustc="$rustc" '
       for (c = 1; c <= ncols; c++) printf " %.0f |", cell[rows[r], cols[c]]
       printf "\n"
     }
-    if (minimal > 0) {
-      core = cell["rsqrt256 folded", "Arc taut"]
-      printf "\nA minimal hand-written 16.16 step of the same rope (rsqrt256 folded, taut Arc, end A locked, no points; plain integers, its trajectory checked bit for bit against the core'"'"'s over 600 frames): %.0f instructions; the core'"'"'s step is %.2f× it.\n", minimal, core / minimal
+    if (nmins > 0) {
+      printf "\nMinimal forms: for each case below, a minimal hand-written 16.16 step of the same rope (taut or slack pendulum, end A locked, no points; plain integers, no generics, the core'"'"'s rounding; each trajectory checked bit for bit against the core'"'"'s over 600 frames before it is measured), and the core'"'"'s step over it.\n\n"
+      printf "| variant | setting | core | minimal | core / minimal |\n|---|---|---:|---:|---:|\n"
+      for (i = 1; i <= nmins; i++) {
+        split(mins[i], key, SUBSEP)
+        c = cell[key[1], key[2]]
+        m = mcell[key[1], key[2]]
+        printf "| %s | %s | %.0f | %.0f | %.2f× |\n", key[1], key[2], c, m, c / m
+      }
     }
   }' "$out/totals" "$out/cases"

@@ -130,18 +130,29 @@ fn variants(list: bool) {
     variant::<Manhattan, IntTable<256>>("manhattan + int-table (source)", list);
 }
 
-/// The folded reciprocal-square-root table the core's `MagnitudeLin<256>`
-/// uses, built by the same `const fn`.
+/// The tables the minimal steps read, built by the core's own `const fn`s:
+/// the folded reciprocal-square-root table of `MagnitudeLin<256>`, the
+/// reciprocal-square-root table of `MagnitudeLut<256, _>` and the
+/// reciprocal table of `Lut<256, _>`.
 static RSQRT_LIN: [(u32, u32); 256] = umirope::rsqrt::rsqrt_lin_table::<256>();
+static RSQRT: [u16; 256] = umirope::rsqrt::rsqrt_table::<256>();
+static RECIP: [u16; 256] = umirope::recip::recip_table::<256>();
 
-/// A minimal hand-written 16.16 step of the `rsqrt256 folded` taut Arc
-/// pendulum (end A locked at the pivot, B free, gravity, no points):
-/// plain integers, no generics, no plan, the same arithmetic as the core
-/// in the same order — its trajectory is checked bit for bit against the
-/// core's before it is measured. It keeps what the core's guarantees need
-/// on this rope (the domain clamp, the slack test on squares, the snap
-/// onto the pivot, the ratio clamped to 1) and leaves out what this rope
-/// never reaches (the wide path, other lock patterns).
+/// The domain's bound, `2¹⁴ − 2⁻¹⁶` px, raw.
+const LIM: i64 = (1 << 30) - 1;
+
+/// Minimal hand-written 16.16 steps of the pendulum (end A locked at the
+/// pivot, B free, gravity, no points), one per variant and solve: plain
+/// integers, no generics, no plan, the same arithmetic as the core in the
+/// same order (up to exact rewrites, such as `(t << 15)² >> 31 = t² >> 1`
+/// for a 16-bit table entry `t`) — each trajectory is checked bit for bit
+/// against the core's before it is measured. They keep what the core's
+/// guarantees need on this rope (the domain clamp, the slack test on
+/// squares where the metric has one, the snap onto the pivot, the ratio
+/// clamped to 1) and leave out what this rope never reaches (the wide
+/// path of a length past 32768 px, which they treat as slack; other lock
+/// patterns). The locked end's `prev` is its position, so the Arc
+/// direction `a.prev − b.prev` is `pivot − prev`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 struct Minimal {
     pivot: [i32; 2],
@@ -158,8 +169,53 @@ impl Minimal {
         Self { pivot: v(r.a().pos), pos: v(r.b().pos), prev: v(r.b().prev), g: v(g), len: r.length().to_bits() }
     }
 
-    fn step(m: &mut Self) {
-        const LIM: i64 = (1 << 30) - 1;
+    /// Verlet, `clamp(2·pos − prev + g)`: the new position, written to
+    /// `pos` (an out-parameter: a returned array is packed into one
+    /// register, which costs instructions); `prev ← pos`.
+    #[inline(always)]
+    fn verlet(&mut self, pos: &mut [i32; 2]) {
+        for (k, p) in pos.iter_mut().enumerate() {
+            let (x, q) = (i64::from(self.pos[k]), i64::from(self.prev[k]));
+            *p = (2 * x - q + i64::from(self.g[k])).clamp(-LIM, LIM) as i32;
+        }
+        self.prev = self.pos;
+    }
+
+    /// The segment `pos − pivot` (B − A), each component exact (both are
+    /// in the domain).
+    #[inline(always)]
+    fn span(&self, pos: [i32; 2]) -> [i32; 2] {
+        [pos[0] - self.pivot[0], pos[1] - self.pivot[1]]
+    }
+
+    /// The slack test on squares: `|d|² ≤ t²`, `t = L − 2 ulp − L·2⁻ᵏ`.
+    #[inline(always)]
+    fn slack(&self, s: u64, k: u32) -> bool {
+        let l = i64::from(self.len);
+        let t = l - 2 - (l >> k);
+        t > 0 && s <= (t * t) as u64
+    }
+
+    /// The Arc move: `pos + (pivot − prev)·k` (`k` the ratio in Q0.32,
+    /// each component rounded to nearest), clamped into the domain.
+    #[inline(always)]
+    fn pull_arc(&mut self, mut pos: [i32; 2], k: i64) {
+        for (c, p) in pos.iter_mut().enumerate() {
+            let dir = i64::from(self.pivot[c] - self.prev[c]);
+            *p = (i64::from(*p) + ((dir * k + (1 << 31)) >> 32)).clamp(-LIM, LIM) as i32;
+        }
+        self.pos = pos;
+    }
+
+    /// The ratio `excess / len` in Q0.32, clamped to 1, from an inverse
+    /// `y` (Q1.31) with the shift `sh = shift − 16`.
+    #[inline(always)]
+    fn ratio(excess: i64, y: u64, sh: u32) -> i64 {
+        ((excess as u64 * y) >> sh).min(1 << 32) as i64
+    }
+
+    /// `rsqrt256 folded` (`MagnitudeLin<256>`), Arc.
+    fn folded_arc(m: &mut Self) {
         let mut pos = [0i32; 2];
         for (k, p) in pos.iter_mut().enumerate() {
             let (x, q) = (i64::from(m.pos[k]), i64::from(m.prev[k]));
@@ -198,24 +254,220 @@ impl Minimal {
         }
         m.pos = pos;
     }
+
+    /// `rsqrt256 folded`, Rigid: the move is along `pivot − pos`, which
+    /// keeps the end between itself and the pivot (no clamp).
+    fn folded_rigid(m: &mut Self) {
+        let mut pos = [0i32; 2];
+        m.verlet(&mut pos);
+        let d = m.span(pos);
+        let s = (i64::from(d[0]) * i64::from(d[0])) as u64 + (i64::from(d[1]) * i64::from(d[1])) as u64;
+        if m.slack(s, 14) {
+            m.pos = pos;
+            return;
+        }
+        let (len, y, half_e) = Self::folded_root(s);
+        let l = i64::from(m.len);
+        let excess = len as i64 - l;
+        if len >= i32::MAX as u64 || excess <= 0 {
+            m.pos = pos;
+            return;
+        }
+        if excess >= len as i64 {
+            m.pos = m.pivot;
+            return;
+        }
+        let k = Self::ratio(excess, y, 30 - half_e);
+        for (p, dc) in pos.iter_mut().zip(d) {
+            *p += ((-i64::from(dc) * k + (1 << 31)) >> 32) as i32;
+        }
+        m.pos = pos;
+    }
+
+    /// The folded root of `s = |d|²` (Q32.32): the raw 16.16 length
+    /// (rounded), `y ≈ 1/√g` (Q1.31) and half the even normalising shift.
+    #[inline(always)]
+    fn folded_root(s: u64) -> (u64, u64, u32) {
+        let e1 = (s | 1).leading_zeros();
+        let odd = e1 & 1;
+        let m1 = s << e1;
+        let half_e = (e1 - odd) >> 1;
+        let g = (m1 >> odd) >> 32;
+        let (a, b) = RSQRT_LIN[(((m1 >> 56) as usize) ^ ((odd as usize) << 7)) & 255];
+        let y = u64::from(a) - ((u64::from(b) * g) >> 31);
+        ((((g * y) >> (29 + half_e)) + 1) >> 1, y, half_e)
+    }
+
+    /// `rsqrt256+1` (`MagnitudeLut<256, 1>`), Arc: the table's `y₀` and
+    /// one Newton step `y = y₀(3 − g·y₀²)/2`, then the root `g·y`.
+    fn rsqrt1_arc(m: &mut Self) {
+        let mut pos = [0i32; 2];
+        m.verlet(&mut pos);
+        let d = m.span(pos);
+        let s = (i64::from(d[0]) * i64::from(d[0])) as u64 + (i64::from(d[1]) * i64::from(d[1])) as u64;
+        if m.slack(s, 14) {
+            m.pos = pos;
+            return;
+        }
+        // s > 0 past the slack test (or len = 0 below, as the core's)
+        let e1 = (s | 1).leading_zeros();
+        let odd = e1 & 1;
+        let m1 = s << e1;
+        let half_e = (e1 - odd) >> 1;
+        let g = (m1 >> odd) >> 32;
+        let t = u64::from(RSQRT[(((m1 >> 56) as usize) ^ ((odd as usize) << 7)) & 255]);
+        // y₀ = t << 15 (Q1.31): y₀² >> 31 = t² >> 1, and y₀·x >> 32 =
+        // t·x >> 17; g·y₀² is within 0.4% of 1 (Q1.31), far below 3
+        let gy2 = (g * ((t * t) >> 1)) >> 30;
+        let y = (t * ((3 << 31) - gy2)) >> 17;
+        let len = (((g * y) >> (29 + half_e)) + 1) >> 1;
+        let l = i64::from(m.len);
+        let excess = len as i64 - l;
+        if len >= i32::MAX as u64 || excess <= 0 {
+            m.pos = pos;
+            return;
+        }
+        if excess >= len as i64 {
+            m.pos = m.pivot;
+            return;
+        }
+        m.pull_arc(pos, Self::ratio(excess, y, 30 - half_e));
+    }
+
+    /// `magnitude exact sqrt + lut256+1` (`Magnitude, Lut<256, 1>`), Arc:
+    /// the correctly rounded root digit by digit, then `1/len` by the
+    /// reciprocal table and one Newton step `y = y₀(2 − f·y₀)`.
+    fn exact_arc(m: &mut Self) {
+        let mut pos = [0i32; 2];
+        m.verlet(&mut pos);
+        let d = m.span(pos);
+        let s = (i64::from(d[0]) * i64::from(d[0])) as u64 + (i64::from(d[1]) * i64::from(d[1])) as u64;
+        // correctly rounded: a margin of 2 ulp (L > 0, so L >> 31 = 0)
+        let l = i64::from(m.len);
+        let t = l - 2;
+        if t > 0 && s <= (t * t) as u64 {
+            m.pos = pos;
+            return;
+        }
+        // round(√s): r = ⌊√s⌋, rem = s − r², then up if rem > r
+        let (mut rem, mut r) = (s, 0u64);
+        let mut bit = 1u64 << ((63 - (s | 1).leading_zeros()) & !1);
+        while bit != 0 {
+            if rem >= r + bit {
+                rem -= r + bit;
+                r = (r >> 1) + bit;
+            } else {
+                r >>= 1;
+            }
+            bit >>= 2;
+        }
+        let len = r + u64::from(rem > r);
+        let excess = len as i64 - l;
+        if len >= i32::MAX as u64 || excess <= 0 {
+            m.pos = pos;
+            return;
+        }
+        if excess >= len as i64 {
+            m.pos = m.pivot;
+            return;
+        }
+        // 1/len: f = len << lz (Q1.31), y₀ = t << 15: f·y₀ >> 31 = f·t >> 16,
+        // y₀·x >> 31 = t·x >> 16; f·y₀ is within 0.2% of 1, below 2
+        let lz = (len as u32).leading_zeros();
+        let f = u64::from((len as u32) << lz);
+        let t = u64::from(RECIP[(f >> 23) as usize & 255]);
+        let y = (t * ((1 << 32) - ((f * t) >> 16))) >> 16;
+        m.pull_arc(pos, Self::ratio(excess, y, 30 - lz));
+    }
+
+    /// `1/len` by the bare 256-entry reciprocal table (`Lut<256, 0>`):
+    /// the ratio `excess / len` in Q0.32, clamped to 1 (`len > 0`).
+    #[inline(always)]
+    fn recip0_ratio(excess: i64, len: u32) -> i64 {
+        let lz = len.leading_zeros();
+        let y = u64::from(RECIP[((len << lz) >> 23) as usize & 255]) << 15;
+        Self::ratio(excess, y, 30 - lz)
+    }
+
+    /// `manhattan + lut256+0` (`Manhattan, Lut<256, 0>`), Arc: `|dx| + |dy|`.
+    fn manhattan_arc(m: &mut Self) {
+        let mut pos = [0i32; 2];
+        m.verlet(&mut pos);
+        let d = m.span(pos);
+        // each |dc| < 2³¹: the sum fits u32
+        let len = d[0].unsigned_abs() + d[1].unsigned_abs();
+        let excess = i64::from(len) - i64::from(m.len);
+        if len > i32::MAX as u32 || excess <= 0 {
+            m.pos = pos;
+            return;
+        }
+        if excess >= i64::from(len) {
+            m.pos = m.pivot;
+            return;
+        }
+        m.pull_arc(pos, Self::recip0_ratio(excess, len));
+    }
+
+    /// `octagonal + lut256+0` (`Octagonal, Lut<256, 0>`), Arc:
+    /// `max(M, M − M/8 + m/2)`.
+    fn octagonal_arc(m: &mut Self) {
+        let mut pos = [0i32; 2];
+        m.verlet(&mut pos);
+        let d = m.span(pos);
+        let (ax, ay) = (d[0].unsigned_abs(), d[1].unsigned_abs());
+        let (big, small) = (ax.max(ay), ax.min(ay));
+        // big, small < 2³¹: the sum fits u32
+        let len = big.max(big - (big >> 3) + (small >> 1));
+        let excess = i64::from(len) - i64::from(m.len);
+        if len > i32::MAX as u32 || excess <= 0 {
+            m.pos = pos;
+            return;
+        }
+        if excess >= i64::from(len) {
+            m.pos = m.pivot;
+            return;
+        }
+        m.pull_arc(pos, Self::recip0_ratio(excess, len));
+    }
 }
 
-/// The minimal step's case: its trajectory checked against the core's
+/// The minimal steps, each beside the core variant and setting it
+/// reproduces: (the core's row and column in the table, the step).
+type Case = (&'static str, &'static str, fn(&mut Minimal));
+
+/// One minimal step's case: its trajectory checked against the core's
 /// over 600 frames (a panic if one bit differs), then measured.
-fn minimal(list: bool) {
+fn minimal_case<M: Metric, R: Recip>((name, column, step): Case, list: bool) {
     if list {
-        println!("minimal\tArc taut");
+        println!("minimal: {name}\t{column}");
         return;
     }
-    let mut core = pendulum::<MagnitudeLin<256>, LinLut<256>>(Solve::Arc, 0, false);
+    let (_, solve, points, slack) = COLUMNS.into_iter().find(|c| c.0 == column).expect("a column of the table");
+    let mut core = pendulum::<M, R>(solve, points, slack);
     let start = Minimal::of(&core);
     let mut m = start;
     for frame in 0..600 {
         core.step();
-        Minimal::step(&mut m);
-        assert_eq!(m, Minimal::of(&core), "the minimal step left the core's trajectory at frame {frame}");
+        step(&mut m);
+        assert_eq!(
+            m,
+            Minimal::of(&core),
+            "the minimal step of {name}, {column} left the core's trajectory at frame {frame}"
+        );
     }
-    measure(start, Minimal::step);
+    measure(start, step);
+}
+
+/// Every minimal step, after the core's cases.
+fn minimal(list: bool) {
+    type Folded = MagnitudeLin<256>;
+    minimal_case::<Folded, LinLut<256>>(("rsqrt256 folded", "Arc taut", Minimal::folded_arc), list);
+    minimal_case::<Folded, LinLut<256>>(("rsqrt256 folded", "Rigid taut", Minimal::folded_rigid), list);
+    minimal_case::<Folded, LinLut<256>>(("rsqrt256 folded", "slack", Minimal::folded_arc), list);
+    minimal_case::<MagnitudeLut<256, 1>, Lut<256, 1>>(("rsqrt256+1", "Arc taut", Minimal::rsqrt1_arc), list);
+    minimal_case::<Magnitude, Lut<256, 1>>(("magnitude exact sqrt + lut256+1", "Arc taut", Minimal::exact_arc), list);
+    minimal_case::<Octagonal, Lut<256, 0>>(("octagonal + lut256+0", "Arc taut", Minimal::octagonal_arc), list);
+    minimal_case::<Manhattan, Lut<256, 0>>(("manhattan + lut256+0", "Arc taut", Minimal::manhattan_arc), list);
 }
 
 fn main() {
