@@ -44,6 +44,12 @@ pub trait Metric: Copy + Default + Eq + Hash + Debug + 'static {
     const NAME: &'static str;
     /// ROM cost of its own tables, bytes (0 for table-free metrics).
     const TABLE_BYTES: usize;
+    /// `true` when [`Metric::surely_within`] can return `true` (the
+    /// metrics with a root). With no points, the rope's plain frame then
+    /// runs that test first and the rest of the solve out of line, so a
+    /// slack frame saves none of the registers the solve needs; the
+    /// results are the same either way. The default is `false`.
+    const SLACK_TEST: bool = false;
     /// `|d|` in this metric.
     fn length<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> N;
     /// `|d|`, and `1/|d|` when the metric forms it on the way (then the
@@ -99,6 +105,7 @@ pub struct Magnitude;
 
 impl Metric for Magnitude {
     const NAME: &'static str = "magnitude";
+    const SLACK_TEST: bool = true;
     const TABLE_BYTES: usize = 0;
     #[inline(always)]
     fn surely_within<N: Real>(d: Vec2<N>, limit: N) -> bool {
@@ -123,6 +130,7 @@ pub struct MagnitudeLut<const N: usize, const NR: u32>;
 
 impl<const T: usize, const NR: u32> Metric for MagnitudeLut<T, NR> {
     const NAME: &'static str = "magnitude-rsqrt";
+    const SLACK_TEST: bool = true;
     const TABLE_BYTES: usize = 2 * T;
     #[inline(always)]
     fn surely_within<N: Real>(d: Vec2<N>, limit: N) -> bool {
@@ -156,6 +164,7 @@ pub struct MagnitudeLin<const N: usize>;
 
 impl<const T: usize> Metric for MagnitudeLin<T> {
     const NAME: &'static str = "magnitude-rsqrt-lin";
+    const SLACK_TEST: bool = true;
     const TABLE_BYTES: usize = 8 * T;
     #[inline(always)]
     fn surely_within<N: Real>(d: Vec2<N>, limit: N) -> bool {

@@ -826,10 +826,34 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// The plain frame: Verlet with gravity at most, then the Rigid or Arc
     /// solve, for free ends `A`, `B` and with or without points. A function
     /// of its own per plan, so that each saves only the registers it needs.
+    ///
+    /// With no points and a metric with a slack test
+    /// ([`Metric::SLACK_TEST`]), the frame ends here when the test passes
+    /// and the rest of the solve is a function of its own
+    /// ([`Rope::solve_taut`]): the slack frame then saves none of the
+    /// registers the solve needs (a layout choice: the results are the
+    /// same).
     #[inline(never)]
     fn plain<const ARC: bool, const A: bool, const B: bool, const POINTS: bool, const GRAVITY: bool>(&mut self) {
         self.verlet::<A, B, GRAVITY>();
+        if !POINTS && M::SLACK_TEST {
+            // both ends are in the domain: the difference is exact
+            let d = Vec2::new(self.b.pos.x.exact_sub(self.a.pos.x), self.b.pos.y.exact_sub(self.a.pos.y));
+            if M::surely_within(d, self.length) {
+                return;
+            }
+            return self.solve_taut::<ARC, A, B>(d);
+        }
         self.solve::<ARC, A, B, POINTS>();
+    }
+
+    /// The plain solve of a rope with no points past its slack test,
+    /// `d = B − A` (see [`Rope::plain`]).
+    #[inline(never)]
+    fn solve_taut<const ARC: bool, const A: bool, const B: bool>(&mut self, d: Vec2<N>) {
+        if let Some((pa, pb)) = self.solve_one_at::<ARC, A, B>(self.a.pos, self.b.pos, d) {
+            self.store::<A, B>(pa, pb);
+        }
     }
 
     /// Stores the free ends' positions.
@@ -921,32 +945,49 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             if M::surely_within(d, self.length) {
                 return None;
             }
-            // a length that saturates (ends 32768 px apart or more, which
-            // only ends flung apart reach) is solved at an eighth of the
-            // size: the metric branches where it would saturate
-            let Some((len, own)) = M::measure_fit_below(d, &mut ops) else {
-                return self.wide_at::<A, B>(pa, pb);
-            };
-            // len ∈ [0, 32768) px and L ∈ (0, 32767] px: the difference
-            // fits; a rope never pushes
-            let excess = len.exact_sub(self.length);
-            if excess <= N::ZERO {
-                return None;
-            }
-            let share = if A && B { excess.shr(1) } else { excess };
-            let inv = M::inv::<N, R, _>(len, own, &mut ops);
-            // the start-of-frame direction (Arc): `prev` is where each end
-            // was, and the other end is its neighbour
-            let dir_a = if ARC { Some(diff(self.b.prev, self.a.prev)) } else { None };
-            let dir_b = if ARC { Some(diff(self.a.prev, self.b.prev)) } else { None };
-            if A {
-                pull_plain(&mut pa, d, dir_a, len, inv, share, lo, hi);
-            }
-            if B {
-                // |d| < 2¹⁵ px componentwise: −d fits
-                let nd = Vec2::new(d.x.exact_neg(), d.y.exact_neg());
-                pull_plain(&mut pb, nd, dir_b, len, inv, share, lo, hi);
-            }
+            return self.solve_one_at::<ARC, A, B>(pa, pb, d);
+        }
+        Some((pa, pb))
+    }
+
+    /// [`Rope::solve_at`] with no points, past the slack test: `d = pb − pa`.
+    #[inline(always)]
+    fn solve_one_at<const ARC: bool, const A: bool, const B: bool>(
+        &mut self,
+        mut pa: Vec2<N>,
+        mut pb: Vec2<N>,
+        d: Vec2<N>,
+    ) -> Option<(Vec2<N>, Vec2<N>)> {
+        let mut ops = NoOps;
+        // both ends are in the domain: each difference of two positions is
+        // exact in 16.16
+        let diff = |p: Vec2<N>, q: Vec2<N>| Vec2::new(p.x.exact_sub(q.x), p.y.exact_sub(q.y));
+        let (lo, hi) = (N::from_fx(-POS_LIMIT), N::from_fx(POS_LIMIT));
+        // a length that saturates (ends 32768 px apart or more, which
+        // only ends flung apart reach) is solved at an eighth of the
+        // size: the metric branches where it would saturate
+        let Some((len, own)) = M::measure_fit_below(d, &mut ops) else {
+            return self.wide_at::<A, B>(pa, pb);
+        };
+        // len ∈ [0, 32768) px and L ∈ (0, 32767] px: the difference
+        // fits; a rope never pushes
+        let excess = len.exact_sub(self.length);
+        if excess <= N::ZERO {
+            return None;
+        }
+        let share = if A && B { excess.shr(1) } else { excess };
+        let inv = M::inv::<N, R, _>(len, own, &mut ops);
+        // the start-of-frame direction (Arc): `prev` is where each end
+        // was, and the other end is its neighbour
+        let dir_a = if ARC { Some(diff(self.b.prev, self.a.prev)) } else { None };
+        let dir_b = if ARC { Some(diff(self.a.prev, self.b.prev)) } else { None };
+        if A {
+            pull_plain(&mut pa, d, dir_a, len, inv, share, lo, hi);
+        }
+        if B {
+            // |d| < 2¹⁵ px componentwise: −d fits
+            let nd = Vec2::new(d.x.exact_neg(), d.y.exact_neg());
+            pull_plain(&mut pb, nd, dir_b, len, inv, share, lo, hi);
         }
         Some((pa, pb))
     }

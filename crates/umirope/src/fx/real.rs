@@ -46,33 +46,21 @@ impl Fx {
 
 /// `s` clamped into `[lo, hi]` (`lo ≤ hi`), as 16.16: a sum inside the
 /// range (a position staying in the domain, nearly always) takes one
-/// predicted branch, so the clamp is off the step's dependency chain; the
-/// clamp itself is out of line.
+/// predicted branch, so the clamp is off the step's dependency chain. The
+/// clamp itself is a block of the same function, not a call: a call would
+/// keep the step's live values in callee-saved registers, saved and
+/// restored on every frame that reaches the step, the slack ones included.
 #[inline(always)]
 fn clamp_wide(s: i64, lo: Fx, hi: Fx) -> Fx {
     let (l, h) = (lo.to_bits() as i64, hi.to_bits() as i64);
     // l ≤ s ≤ h as one unsigned compare: s − l and h − l are exact in i64
     // (|s| < 2³⁴, |l|, |h| ≤ 2³¹), and s − l wraps to a huge u64 below l
-    if (s.wrapping_sub(l) as u64) <= (h.wrapping_sub(l) as u64) { Fx::from_bits(s as i32) } else { clamp_cold(s, l, h) }
-}
-
-/// Generic (over the sum's type, always `i64` here) so that it is
-/// instantiated in the crate that steps the rope, like the rest of the
-/// step: a non-generic function would live in this crate's object code,
-/// and a `no_std` staticlib (the C ABI) would then link that object and
-/// the precompiled `core` code it refers to, unwinding tables included.
-#[cold]
-#[inline(never)]
-fn clamp_cold<S: Into<i64>>(s: S, l: i64, h: i64) -> Fx {
-    let s = s.into();
-    let c = if s < l {
-        l
-    } else if s > h {
-        h
+    if (s.wrapping_sub(l) as u64) <= (h.wrapping_sub(l) as u64) {
+        Fx::from_bits(s as i32)
     } else {
-        s
-    };
-    Fx::from_bits(c as i32)
+        // `max` then `min`, not `clamp`, which panics when l > h
+        Fx::from_bits(s.max(l).min(h) as i32)
+    }
 }
 
 impl Real for Fx {
