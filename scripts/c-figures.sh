@@ -4,8 +4,10 @@
 #
 #   scripts/c-figures.sh > docs/report/c-abi.md
 #
-# - instructions a rope-step, C ABI (`umirope_step_all`) against the Rust
-#   API (`Rope::step`), every variant at 1, 4 and 64 ropes:
+# - instructions a rope-step, C ABI (`umirope_step_all`, every rope
+#   checked whole, and `umirope_step_all_unchecked`, the frame loop's call)
+#   against the Rust API (`Rope::step`), every benched variant at 1, 4 and
+#   64 ropes:
 #   `make -C examples/c instructions` (callgrind; examples/c/instructions.sh)
 # - instructions a wrapping frame of examples/c/wrap.c's first rope, C ABI
 #   (`umirope_wrap_step`) against the core's `WrapRope::step`: the
@@ -32,11 +34,11 @@ echo "The C ABI against the Rust API, measured by \`scripts/c-figures.sh\` at co
 echo
 echo "## Instructions a rope-step"
 echo
-echo "\`make -C examples/c instructions\` (callgrind): the bench's pendulum (Arc solve, no points), F and 2F frames, the difference over F × ropes."
+echo "\`make -C examples/c instructions\` (callgrind): the bench's pendulum (Arc solve, no points), F and 2F frames, the difference over F × ropes. \`umirope_step_all\` checks every rope whole; \`umirope_step_all_unchecked\` checks the rope tag, the variant, the \`locked\` bytes and that no rope is in play (the frame loop's call, for ropes only the library writes)."
 echo
-echo "| variant | ropes | C ABI | Rust | × Rust |"
-echo "|---|---:|---:|---:|---:|"
-awk '{ printf "| %s | %s | %s | %s | %.2f |\n", $1, $2, $3, $4, $5 }' <<<"$steps"
+echo "| variant | ropes | \`step_all\` | \`step_all_unchecked\` | Rust | checked × Rust | unchecked × Rust |"
+echo "|---|---:|---:|---:|---:|---:|---:|"
+awk '{ printf "| %s | %s | %s | %s | %s | %.2f | %.2f |\n", $1, $2, $3, $4, $5, $6, $7 }' <<<"$steps"
 
 ir() { # instructions of `step_bench wrap SIDE FRAMES`
   valgrind --tool=callgrind --callgrind-out-file=/dev/null "$bench" wrap "$1" "$2" 2>&1 >/dev/null \
@@ -56,9 +58,9 @@ awk -v c1="$c1" -v c2="$c2" -v r1="$r1" -v r2="$r2" 'BEGIN {
 echo
 echo "## Time a rope-step"
 echo
-echo "\`make -C examples/c bench-interleaved\`: the C ABI's \`umirope_step_all\` and the Rust API on the same ropes in one process, alternating runs, best of 7 each (nanoseconds move with the machine's load; the ratio within a row is the figure)."
+echo "\`make -C examples/c bench-interleaved\`: the C ABI's \`umirope_step_all\` and \`umirope_step_all_unchecked\` and the Rust API on the same ropes in one process, in turn, best of 7 each (nanoseconds move with the machine's load; the ratios within a row are the figure)."
 echo
-echo "| variant | ropes | C ABI, ns | Rust, ns | × Rust |"
-echo "|---|---:|---:|---:|---:|"
+echo "| variant | ropes | \`step_all\`, ns | \`step_all_unchecked\`, ns | Rust, ns | checked × Rust | unchecked × Rust |"
+echo "|---|---:|---:|---:|---:|---:|---:|"
 make -s -C examples/c bench-interleaved | grep -v '^#' \
-  | awk '{ printf "| %s | %s | %s | %s | %.2f |\n", $1, $2, $3, $4, $5 }'
+  | awk '{ printf "| %s | %s | %s | %s | %s | %.2f | %.2f |\n", $1, $2, $3, $4, $5, $6, $7 }'

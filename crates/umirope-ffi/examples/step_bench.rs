@@ -14,11 +14,11 @@
 //! `umirope_wrap_step` or the core's `WrapRope::step`, and nothing else: for
 //! instruction counts under callgrind.
 //!
-//! `interleaved` times the C ABI's `umirope_step_all` (called from here, on
-//! storages set up through the C ABI) and the Rust API's `Rope::step` on
-//! the same ropes in one process, alternating runs, so that the machine's
-//! load falls on both alike: best of 7 of each, ns a rope-step, and the
-//! ratio.
+//! `interleaved` times the C ABI's `umirope_step_all` and
+//! `umirope_step_all_unchecked` (called from here, on storages set up
+//! through the C ABI) and the Rust API's `Rope::step` on the same ropes in
+//! one process, in turn, so that the machine's load falls on all three
+//! alike: best of 7 of each, ns a rope-step, and the two ratios to Rust.
 //!
 //! `make -C examples/c bench` runs it beside the C bench, and
 //! `examples/c/instructions.sh` counts both under callgrind.
@@ -109,37 +109,45 @@ fn c_ropes(v: Variant, n: usize) -> Vec<umirope_ffi::UmiropeRope> {
         .collect()
 }
 
+/// A C ABI batch step: `umirope_step_all` or `umirope_step_all_unchecked`.
+type StepAll = unsafe extern "C" fn(*mut umirope_ffi::UmiropeRope, usize) -> umirope_ffi::UmiropeStatus;
+
 #[inline(never)]
-fn run_c(ropes: &mut [umirope_ffi::UmiropeRope], frames: u64) {
+fn run_c(step_all: StepAll, ropes: &mut [umirope_ffi::UmiropeRope], frames: u64) {
     for _ in 0..frames {
         let r = black_box(&mut *ropes);
         // SAFETY: `r` is a live array of initialised storages
-        let st = unsafe { umirope_ffi::umirope_step_all(r.as_mut_ptr(), r.len()) };
+        let st = unsafe { step_all(r.as_mut_ptr(), r.len()) };
         assert_eq!(st, umirope_ffi::UmiropeStatus::Ok);
     }
 }
 
-/// The C ABI and the Rust API, alternating runs in this process: best of 7
-/// each, ns a rope-step.
-fn interleaved<M: Metric, R: Recip>(v: Variant, n: usize) -> (f64, f64) {
+/// The C ABI's two batch steps and the Rust API, in turn in this process:
+/// best of 7 each, ns a rope-step (checked, unchecked, Rust).
+fn interleaved<M: Metric, R: Recip>(v: Variant, n: usize) -> [f64; 3] {
     let frames = 2_000_000 / n as u64;
-    let (mut best_c, mut best_r) = (f64::INFINITY, f64::INFINITY);
-    let mut c = c_ropes(v, n);
+    let mut best = [f64::INFINITY; 3];
+    let sides: [StepAll; 2] = [umirope_ffi::umirope_step_all, umirope_ffi::umirope_step_all_unchecked];
     let mut r = vec![pendulum::<M, R>(); n];
-    run_c(&mut c, frames / 4);
+    for step_all in sides {
+        run_c(step_all, &mut c_ropes(v, n), frames / 4);
+    }
     run(&mut r, frames / 4);
     for _ in 0..7 {
-        c = c_ropes(v, n);
-        let t = Instant::now();
-        run_c(&mut c, frames);
-        best_c = best_c.min(t.elapsed().as_nanos() as f64 / (frames as f64 * n as f64));
+        for (k, step_all) in sides.into_iter().enumerate() {
+            let mut c = c_ropes(v, n);
+            let t = Instant::now();
+            run_c(step_all, &mut c, frames);
+            best[k] = best[k].min(t.elapsed().as_nanos() as f64 / (frames as f64 * n as f64));
+            black_box(&c);
+        }
         r.fill(pendulum::<M, R>());
         let t = Instant::now();
         run(&mut r, frames);
-        best_r = best_r.min(t.elapsed().as_nanos() as f64 / (frames as f64 * n as f64));
+        best[2] = best[2].min(t.elapsed().as_nanos() as f64 / (frames as f64 * n as f64));
     }
-    black_box((&c, &r));
-    (best_c, best_r)
+    black_box(&r);
+    best
 }
 
 /// `wrap.c`'s first rope round its level, `frames` frames, through the C
@@ -239,11 +247,14 @@ fn main() {
     if let [mode] = args.as_slice()
         && mode == "interleaved"
     {
-        println!("# variant ropes c_abi_ns rust_ns ratio (best of 7 each, alternating, one process)");
+        println!(
+            "# variant ropes checked_ns unchecked_ns rust_ns checked/rust unchecked/rust \
+             (best of 7 each, in turn, one process)"
+        );
         for v in BENCHED {
             for n in [1, 4, 64] {
-                let (c, r) = with_variant!(v, M, R => interleaved::<M, R>(v, n));
-                println!("{} {n} {c:.2} {r:.2} {:.3}", v.name().replace(' ', "-"), c / r);
+                let [c, u, r] = with_variant!(v, M, R => interleaved::<M, R>(v, n));
+                println!("{} {n} {c:.2} {u:.2} {r:.2} {:.3} {:.3}", v.name().replace(' ', "-"), c / r, u / r);
             }
         }
         return;

@@ -1333,18 +1333,26 @@ pub unsafe extern "C" fn umirope_step_all_unchecked(ropes: *mut UmiropeRope, cou
     // SAFETY: as above.
     let first = unsafe { ropes.cast::<storage::Header>().read() };
     faults |= u64::from(first.magic ^ storage::MAGIC);
-    match storage::variant(first.variant) {
-        Some(v) if faults == 0 => {
-            // SAFETY: every rope has this variant and bytes that read as a
-            // rope at rest (`check_bounded`); the caller guarantees the
-            // rest.
-            with_variant!(v, M, R => unsafe { step_at_rest::<M, R>(ropes, count) });
-            UmiropeStatus::Ok
-        }
+    match STEP_AT_REST.get(first.variant as usize) {
+        // SAFETY: every rope has this variant and bytes that read as a
+        // rope at rest (`check_bounded`); the caller guarantees the rest.
+        Some(step) if faults == 0 => unsafe { step(ropes, count) },
         // SAFETY: forwarded from the caller.
         _ => unsafe { step_all_checked(ropes, count) },
     }
 }
+
+/// The unchecked step's batch for each variant, by its number.
+static STEP_AT_REST: [unsafe fn(*mut UmiropeRope, usize) -> UmiropeStatus; Variant::ALL.len()] = {
+    let mut t = [step_at_rest::<umirope::Magnitude, umirope::Lut<256, 1>>
+        as unsafe fn(*mut UmiropeRope, usize) -> UmiropeStatus; Variant::ALL.len()];
+    let mut k = 0;
+    while k < t.len() {
+        t[k] = with_variant!(Variant::ALL[k], M, R => step_at_rest::<M, R>);
+        k += 1;
+    }
+    t
+};
 
 /// The unchecked step's batch: one frame for each rope, then the padding
 /// and the sweep's start as every plain step leaves them.
@@ -1352,8 +1360,7 @@ pub unsafe extern "C" fn umirope_step_all_unchecked(ropes: *mut UmiropeRope, cou
 /// # Safety
 /// `ropes` points to `count` storages of variant `M`, `R` that
 /// [`storage::check_bounded`] accepted, which no one else uses.
-#[inline(always)]
-unsafe fn step_at_rest<M: Metric, R: Recip>(ropes: *mut UmiropeRope, count: usize) {
+unsafe fn step_at_rest<M: Metric, R: Recip>(ropes: *mut UmiropeRope, count: usize) -> UmiropeStatus {
     for i in 0..count {
         let base = ropes.wrapping_add(i).cast::<u8>();
         // SAFETY: of this variant, with bytes that read as a rope (its
@@ -1364,6 +1371,7 @@ unsafe fn step_at_rest<M: Metric, R: Recip>(ropes: *mut UmiropeRope, count: usiz
             storage::rest_sweep(base);
         }
     }
+    UmiropeStatus::Ok
 }
 
 /// [`umirope_step_all`], where the unchecked step sends a batch it will
