@@ -270,7 +270,8 @@ pub(crate) unsafe fn check_bounded(base: *const u8) -> u32 {
 
 /// The sweep's start where the ends are now: what a plain step leaves of
 /// the wrap state of a rope that [`check_bounded`] found at rest (its pull
-/// points and phase are zero already; [`rest_wrap`] is the whole of it).
+/// points and phase are zero already; [`rest_wrap`] is the whole of it,
+/// this and those).
 ///
 /// # Safety
 /// As [`rest_wrap`].
@@ -278,10 +279,20 @@ pub(crate) unsafe fn check_bounded(base: *const u8) -> u32 {
 pub(crate) unsafe fn rest_sweep(base: *mut u8) {
     // SAFETY: the ends and the wrap state are plain integers inside the
     // storage; the ends are read, then the wrap state written.
+    //
+    // Coordinate by coordinate, in 4-byte loads: the step has just stored
+    // the ends' coordinates one by one, and an 8-byte load of two of them
+    // cannot take its value from those stores while they are in flight
+    // (it waits for them to reach the cache, which costs more time than
+    // the rest of a cheap step). `read_volatile` keeps the loads 4 bytes
+    // wide: merged, they would be that load again.
     unsafe {
-        let r = &*base.add(ROPE_AT).cast::<View>();
-        let last = [r.a().pos, r.b().pos];
-        (*base.add(WRAP_AT).cast::<WrapBlock>()).last = last;
+        let from = base.add(ROPE_AT).cast::<i32>();
+        let to = base.add(WRAP_AT + offset_of!(WrapBlock, last)).cast::<i32>();
+        for (k, at) in [View::LAYOUT.a, View::LAYOUT.a + 4, View::LAYOUT.b, View::LAYOUT.b + 4].into_iter().enumerate()
+        {
+            to.add(k).write(from.byte_add(at).read_volatile());
+        }
     }
 }
 
@@ -329,10 +340,19 @@ pub(crate) unsafe fn place<'a, M: Metric, R: Recip>(base: *mut u8) -> &'a mut Ff
 #[inline(always)]
 pub(crate) unsafe fn settle(base: *mut u8) {
     for at in END_TAILS {
-        // SAFETY: the three padding bytes after `locked`, inside the rope.
-        unsafe { base.add(ROPE_AT + at + 1).write_bytes(0, 3) };
+        // the whole word `[locked, 0, 0, 0]` in one store, the width of
+        // the next call's load of it (see `rest_sweep` on loads wider than
+        // the stores in flight to them)
+        // SAFETY: `locked` and the three padding bytes after it, inside
+        // the rope, 4-aligned (the storage is 8-aligned, the rope at 8 and
+        // the tails at 16 and 36 in it); `locked` was checked to be 0 or 1.
+        unsafe {
+            let tail = base.add(ROPE_AT + at);
+            tail.cast::<u32>().write(u32::from(tail.read()));
+        }
     }
 }
+const _: () = assert!((ROPE_AT + END_TAILS[0]).is_multiple_of(4) && (ROPE_AT + END_TAILS[1]).is_multiple_of(4));
 
 /// Writes rope `r` of variant `v` to the storage at `base`: header and
 /// rope (ring at slot 0, padding zero). The wrap state is left as it is.
@@ -400,10 +420,8 @@ pub(crate) unsafe fn rest_wrap(base: *mut u8) {
     // SAFETY: the ends and the wrap state are plain integers inside the
     // storage; the ends are read, then the wrap state written.
     unsafe {
-        let r = &*base.add(ROPE_AT).cast::<View>();
-        let last = [r.a().pos, r.b().pos];
+        rest_sweep(base);
         let w = base.add(WRAP_AT).cast::<WrapBlock>();
-        (*w).last = last;
         (*w).arc_from = [ZERO; 2];
         (*w).phase = 0;
     }
