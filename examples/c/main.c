@@ -121,6 +121,13 @@ static void show_storage(void) {
     if (umirope_step(&damaged) != UMIROPE_STATUS_CORRUPT) {
         exit(1);
     }
+    /* bytes that come from outside (a snapshot restored, a save loaded) are
+     * checked once where they come in, before the frame loop's unchecked
+     * step takes them */
+    if (umirope_rope_check(&damaged) != UMIROPE_STATUS_CORRUPT || umirope_rope_check(&x) != UMIROPE_STATUS_OK) {
+        fprintf(stderr, "umirope_rope_check: a damaged snapshot passed, or a sound one did not\n");
+        exit(1);
+    }
 }
 
 /* A bad argument is refused and changes nothing: show it once, on stderr. */
@@ -171,9 +178,11 @@ int main(int argc, char **argv) {
     show_storage();
     printf("# frame rope a.x a.y b.x b.y length measured points\n");
     trace(0);
-    /* the main loop: one fixed 60 Hz step per frame */
+    /* the main loop: one fixed 60 Hz step per frame. Only the library's
+     * calls write these ropes, so the frame loop's step, which checks only
+     * what keeps a step defined (umirope_step_all checks each rope whole) */
     for (f = 1; f <= frames; f++) {
-        CHECK(umirope_step_all(ropes, ROPES));
+        CHECK(umirope_step_all_unchecked(ropes, ROPES));
         trace(f);
     }
     return 0;

@@ -1321,22 +1321,18 @@ pub unsafe extern "C" fn umirope_step_all_unchecked(ropes: *mut UmiropeRope, cou
         return UmiropeStatus::Misaligned;
     }
     // SAFETY: non-null and aligned; the caller's first rope; only read.
-    let first = unsafe { ropes.cast::<u64>().read() };
-    // the faults of every rope, ORed: a header other than the first's, or
-    // what `check_bounded` finds
-    let mut faults = 0;
+    let mut faults = storage::BatchFaults::of(unsafe { ropes.cast::<u64>().read() });
     for i in 0..count {
-        let base = ropes.wrapping_add(i).cast::<u8>();
         // SAFETY: inside the caller's array of `count` ropes; only read.
-        faults |= unsafe { (base.cast::<u64>().read() ^ first) | u64::from(storage::check_bounded(base)) };
+        unsafe { faults.add(ropes.wrapping_add(i).cast::<u8>()) };
     }
     // SAFETY: as above.
     let first = unsafe { ropes.cast::<storage::Header>().read() };
-    faults |= u64::from(first.magic ^ storage::MAGIC);
+    let faults = faults.any() | (first.magic != storage::MAGIC);
     match STEP_AT_REST.get(first.variant as usize) {
         // SAFETY: every rope has this variant and bytes that read as a
-        // rope at rest (`check_bounded`); the caller guarantees the rest.
-        Some(step) if faults == 0 => unsafe { step(ropes, count) },
+        // rope at rest (`BatchFaults`); the caller guarantees the rest.
+        Some(step) if !faults => unsafe { step(ropes, count) },
         // SAFETY: forwarded from the caller.
         _ => unsafe { step_all_checked(ropes, count) },
     }
@@ -1359,7 +1355,7 @@ static STEP_AT_REST: [unsafe fn(*mut UmiropeRope, usize) -> UmiropeStatus; Varia
 ///
 /// # Safety
 /// `ropes` points to `count` storages of variant `M`, `R` that
-/// [`storage::check_bounded`] accepted, which no one else uses.
+/// [`storage::BatchFaults`] accepted, which no one else uses.
 unsafe fn step_at_rest<M: Metric, R: Recip>(ropes: *mut UmiropeRope, count: usize) -> UmiropeStatus {
     for i in 0..count {
         let base = ropes.wrapping_add(i).cast::<u8>();

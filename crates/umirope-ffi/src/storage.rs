@@ -240,36 +240,80 @@ pub(crate) unsafe fn check_rope(base: *const u8) -> bool {
     unsafe { wrap_block(base) }.is_sound(r.points().len(), r.substeps_log2().is_some())
 }
 
-/// The few bytes that keep a step defined and its meaning the checked
-/// step's, and nothing else (what `umirope_step_all_unchecked` checks):
-/// each end's `locked` byte 0 or 1 with zero padding (a `bool`: any other
-/// byte is not a value of the type), and the rope at rest, neither in play
-/// nor mid-frame (a rope in play takes the wrapping layer's frame, which
-/// reads the whole wrap state; one mid-frame has pull points to clear —
-/// the checked call takes both). Any bytes that pass read as a core rope,
-/// which the core's safe code steps in bounded time whatever its numbers
-/// (its loops run over at most `2¹⁶` points and 16 substeps); they need
-/// not be a rope the core could have made ([`check_rope`] is that check).
-/// Reads only; zero if the bytes pass (the bits set are the faults: an OR
-/// of words, with no branch or compare, as the frame loop's call runs it
-/// for every rope).
+/// One rope's [`BatchFaults`] verdict, its header aside: `true` if the
+/// unchecked step takes its bytes.
 ///
 /// # Safety
 /// `base` is non-null, 8-aligned and points to [`UMIROPE_ROPE_SIZE`]
 /// readable bytes.
-#[inline(always)]
-pub(crate) unsafe fn check_bounded(base: *const u8) -> u32 {
-    // SAFETY: 4 bytes at an offset inside the storage; little-endian, so
-    // `[locked, 0, 0, 0]` is the word `locked` (as in `check_rope`), and
-    // the wrap state's `[collision, phase, thrown, stowed]` is zero but
-    // its low byte at rest.
-    let word = |at: usize| u32::from_le_bytes(unsafe { base.add(at).cast::<[u8; 4]>().read() });
-    ((word(ROPE_AT + END_TAILS[0]) | word(ROPE_AT + END_TAILS[1])) & !1)
-        | (word(WRAP_AT + offset_of!(WrapBlock, collision)) & !0xFF)
+#[cfg(test)]
+pub(crate) unsafe fn check_bounded(base: *const u8) -> bool {
+    // SAFETY: forwarded from the caller; the header compared with itself.
+    let mut f = BatchFaults::of(unsafe { base.cast::<u64>().read() });
+    // SAFETY: forwarded from the caller.
+    unsafe { f.add(base) };
+    !f.any()
+}
+
+/// The few bytes that keep a step defined and its meaning the checked
+/// step's, and nothing else, over a batch (what `umirope_step_all_unchecked`
+/// checks): each rope's header the first rope's (one variant: one
+/// dispatch), each end's `locked` byte 0 or 1 with zero padding (a `bool`:
+/// any other byte is not a value of the type), and the rope at rest,
+/// neither in play nor mid-frame (a rope in play takes the wrapping layer's
+/// frame, which reads the whole wrap state; one mid-frame has pull points
+/// to clear — the checked call takes both). Any bytes that pass read as a
+/// core rope, which the core's safe code steps in bounded time whatever its
+/// numbers (its loops run over at most `2¹⁶` points and 16 substeps); they
+/// need not be a rope the core could have made ([`check_rope`] is that
+/// check).
+///
+/// Every word it reads is ORed into one of three, rope by rope, and the
+/// masks applied once at the end: the frame loop's call runs this for
+/// every rope, four loads and five ALU operations a rope, no branch.
+#[derive(Clone, Copy)]
+pub(crate) struct BatchFaults {
+    first: u64,
+    header: u64,
+    tails: u32,
+    play: u32,
+}
+
+impl BatchFaults {
+    /// No rope yet; headers are compared with `first`.
+    #[inline(always)]
+    pub(crate) const fn of(first: u64) -> Self {
+        Self { first, header: 0, tails: 0, play: 0 }
+    }
+
+    /// Adds the rope at `base`.
+    ///
+    /// # Safety
+    /// `base` is non-null, 8-aligned and points to [`UMIROPE_ROPE_SIZE`]
+    /// readable bytes.
+    #[inline(always)]
+    pub(crate) unsafe fn add(&mut self, base: *const u8) {
+        // SAFETY: 8 and 4 bytes at offsets inside the storage; little-
+        // endian, so `[locked, 0, 0, 0]` is the word `locked` (as in
+        // `check_rope`), and the wrap state's `[collision, phase, thrown,
+        // stowed]` is zero but its low byte at rest.
+        let word = |at: usize| u32::from_le_bytes(unsafe { base.add(at).cast::<[u8; 4]>().read() });
+        // SAFETY: the 8-byte header, at the storage's (8-aligned) start.
+        self.header |= unsafe { base.cast::<u64>().read() } ^ self.first;
+        self.tails |= word(ROPE_AT + END_TAILS[0]) | word(ROPE_AT + END_TAILS[1]);
+        self.play |= word(WRAP_AT + offset_of!(WrapBlock, collision));
+    }
+
+    /// Whether any rope added fails: a header other than the first's, a
+    /// `locked` word other than 0 or 1, a play or phase byte set.
+    #[inline(always)]
+    pub(crate) const fn any(&self) -> bool {
+        (self.header | (self.tails & !1) as u64 | (self.play & !0xFF) as u64) != 0
+    }
 }
 
 /// The sweep's start where the ends are now: what a plain step leaves of
-/// the wrap state of a rope that [`check_bounded`] found at rest (its pull
+/// the wrap state of a rope that [`BatchFaults`] found at rest (its pull
 /// points and phase are zero already; [`rest_wrap`] is the whole of it,
 /// this and those).
 ///

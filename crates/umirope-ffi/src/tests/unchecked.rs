@@ -60,7 +60,7 @@ fn the_unchecked_step_writes_the_checked_step_s_bytes() {
 fn ropes_in_play_and_mid_frame_are_among_those_compared() {
     let ropes = ropes();
     let word = |r: &UmiropeRope| unsafe { storage::check_bounded(r.opaque.as_ptr().cast()) };
-    let handed_over = ropes.iter().filter(|(_, r)| word(r) != 0).count();
+    let handed_over = ropes.iter().filter(|(_, r)| !word(r)).count();
     assert!(handed_over >= 2, "{handed_over} ropes in play or mid-frame");
     assert!(2 * handed_over < ropes.len());
 }
@@ -102,7 +102,7 @@ fn flips() -> Vec<(&'static str, usize, UmiropeRope, UmiropeStatus, bool)> {
             let mut x = r_copy(&rope);
             *x.opaque.get_mut(bit >> 6).unwrap() ^= 1 << (bit & 63);
             let base = x.opaque.as_ptr().cast::<u8>();
-            let takes = unsafe { storage::check_header(base).is_ok() && storage::check_bounded(base) == 0 };
+            let takes = unsafe { storage::check_header(base).is_ok() && storage::check_bounded(base) };
             out.push((name, bit, r_copy(&x), verdict(&x), takes));
         }
     }
