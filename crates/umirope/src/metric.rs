@@ -50,6 +50,10 @@ pub trait Metric: Copy + Default + Eq + Hash + Debug + 'static {
     /// slack frame saves none of the registers the solve needs; the
     /// results are the same either way. The default is `false`.
     const SLACK_TEST: bool = false;
+    /// `true` when [`Metric::measure_fit_below_shift`] uses its shift (the
+    /// folded root): the rope's plain frame then asks [`Real::near_shift`]
+    /// first. The default is `false`.
+    const NEAR_SHIFT: bool = false;
     /// `|d|` in this metric.
     fn length<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> N;
     /// `|d|`, and `1/|d|` when the metric forms it on the way (then the
@@ -87,6 +91,16 @@ pub trait Metric: Copy + Default + Eq + Hash + Debug + 'static {
     #[inline(always)]
     fn measure_fit_below<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> Option<(N, Option<N::Inv>)> {
         Self::measure_fit(d, ops)
+    }
+    /// [`Metric::measure_fit_below`] of a `d` whose root's normalising
+    /// shift [`Real::near_shift`] gave (from the rope's set length, for a
+    /// single segment): the same result, which a metric may reach sooner
+    /// from it ([`Real::hypot_lin_fit_below_shift`]). The default ignores
+    /// it.
+    #[inline(always)]
+    fn measure_fit_below_shift<N: Real, O: Ops>(d: Vec2<N>, shift: u32, ops: &mut O) -> Option<(N, Option<N::Inv>)> {
+        let _ = shift;
+        Self::measure_fit_below(d, ops)
     }
     /// `1/|d|` from a [`Metric::measure`] result: the metric's own, or `R`'s.
     #[inline(always)]
@@ -165,6 +179,7 @@ pub struct MagnitudeLin<const N: usize>;
 impl<const T: usize> Metric for MagnitudeLin<T> {
     const NAME: &'static str = "magnitude-rsqrt-lin";
     const SLACK_TEST: bool = true;
+    const NEAR_SHIFT: bool = true;
     const TABLE_BYTES: usize = 8 * T;
     #[inline(always)]
     fn surely_within<N: Real>(d: Vec2<N>, limit: N) -> bool {
@@ -188,6 +203,10 @@ impl<const T: usize> Metric for MagnitudeLin<T> {
     #[inline(always)]
     fn measure_fit_below<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> Option<(N, Option<N::Inv>)> {
         N::hypot_lin_fit_below::<T, O>(d, ops).map(|(len, inv)| (len, Some(inv)))
+    }
+    #[inline(always)]
+    fn measure_fit_below_shift<N: Real, O: Ops>(d: Vec2<N>, shift: u32, ops: &mut O) -> Option<(N, Option<N::Inv>)> {
+        N::hypot_lin_fit_below_shift::<T, O>(d, shift, ops).map(|(len, inv)| (len, Some(inv)))
     }
 }
 

@@ -175,6 +175,30 @@ pub trait Real:
     fn hypot_lin_fit_below<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<(Self, Self::Inv)> {
         Self::hypot_lin_fit::<N, O>(v, ops)
     }
+    /// The normalising shift of `v`'s root when `near` gives it — `v` "about
+    /// `near` long" for this number system's roots, so that the shift is
+    /// known as soon as `near` is, earlier than `v` in a step (16.16: `|v|²`
+    /// and `near²` have the same leading-zero count; see
+    /// `rsqrt::near_shift`) — for [`Real::hypot_lin_fit_below_shift`].
+    /// Only a dispatch: the results are the same either way. The default is
+    /// `None` (no such shortcut).
+    #[inline(always)]
+    fn near_shift(v: Vec2<Self>, near: Self) -> Option<u32> {
+        let _ = (v, near);
+        None
+    }
+    /// [`Real::hypot_lin_fit_below`] of a `v` whose normalising shift
+    /// [`Real::near_shift`] gave: the same result (for another shift,
+    /// another). The default ignores it.
+    #[inline(always)]
+    fn hypot_lin_fit_below_shift<const N: usize, O: Ops>(
+        v: Vec2<Self>,
+        shift: u32,
+        ops: &mut O,
+    ) -> Option<(Self, Self::Inv)> {
+        let _ = shift;
+        Self::hypot_lin_fit_below::<N, O>(v, ops)
+    }
     /// `1/self` from the source material's table of `1/n`, indexed by the
     /// length rounded to a whole px, with `N` entries.
     fn recip_int<const N: usize, O: Ops>(self, ops: &mut O) -> Self::Inv;

@@ -844,7 +844,15 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             if M::surely_within(d, self.length) {
                 return;
             }
-            return self.solve_taut::<ARC, A, B>(d);
+            // a segment about as long as the set length (nearly every taut
+            // frame) is normalised by the set length's shift, known from
+            // the start of the frame (see `Real::near_shift`)
+            if M::NEAR_SHIFT
+                && let Some(shift) = N::near_shift(d, self.length)
+            {
+                return self.solve_taut::<ARC, A, B, true>(d, shift);
+            }
+            return self.solve_taut::<ARC, A, B, false>(d, 0);
         }
         self.solve::<ARC, A, B, POINTS>();
     }
@@ -852,8 +860,8 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// The plain solve of a rope with no points past its slack test,
     /// `d = B − A` (see [`Rope::plain`]).
     #[inline(never)]
-    fn solve_taut<const ARC: bool, const A: bool, const B: bool>(&mut self, d: Vec2<N>) {
-        if let Some((pa, pb)) = self.solve_one_at::<ARC, A, B>(self.a.pos, self.b.pos, d) {
+    fn solve_taut<const ARC: bool, const A: bool, const B: bool, const NEAR: bool>(&mut self, d: Vec2<N>, shift: u32) {
+        if let Some((pa, pb)) = self.solve_one_at::<ARC, A, B, NEAR>(self.a.pos, self.b.pos, d, shift) {
             self.store::<A, B>(pa, pb);
         }
     }
@@ -947,18 +955,23 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             if M::surely_within(d, self.length) {
                 return None;
             }
-            return self.solve_one_at::<ARC, A, B>(pa, pb, d);
+            return self.solve_one_at::<ARC, A, B, false>(pa, pb, d, 0);
         }
         Some((pa, pb))
     }
 
     /// [`Rope::solve_at`] with no points, past the slack test: `d = pb − pa`.
     #[inline(always)]
-    fn solve_one_at<const ARC: bool, const A: bool, const B: bool>(
+    ///
+    /// `NEAR`: `shift` is the root's normalising shift, which the caller
+    /// had from [`Real::near_shift`] ([`Metric::measure_fit_below_shift`]);
+    /// otherwise it is not used.
+    fn solve_one_at<const ARC: bool, const A: bool, const B: bool, const NEAR: bool>(
         &mut self,
         mut pa: Vec2<N>,
         mut pb: Vec2<N>,
         d: Vec2<N>,
+        shift: u32,
     ) -> Option<(Vec2<N>, Vec2<N>)> {
         let mut ops = NoOps;
         // both ends are in the domain: each difference of two positions is
@@ -968,7 +981,8 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         // a length that saturates (ends 32768 px apart or more, which
         // only ends flung apart reach) is solved at an eighth of the
         // size: the metric branches where it would saturate
-        let Some((len, own)) = M::measure_fit_below(d, &mut ops) else {
+        let fit = if NEAR { M::measure_fit_below_shift(d, shift, &mut ops) } else { M::measure_fit_below(d, &mut ops) };
+        let Some((len, own)) = fit else {
             return self.wide_at::<A, B>(pa, pb);
         };
         // len ∈ [0, 32768) px and L ∈ (0, 32767] px: the difference

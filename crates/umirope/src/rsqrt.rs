@@ -173,6 +173,44 @@ pub fn hypot_lin_fit_below<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> 
     fit(len).map(|len| (len, inv))
 }
 
+/// [`hypot_lin_fit_below`] of a `v` whose `|v|² | 1` has `shift` leading
+/// zeros ([`near_shift`] gives it): the same result, reached sooner on a
+/// superscalar CPU.
+///
+/// The table's normalising shift is the leading-zero count of `|v|²`,
+/// which a serial step would wait for: the step's chain runs through it.
+/// Taken from the square of a length known from the start of the frame
+/// (the rope's set length, which a taut segment is a little over), it is
+/// there before `|v|²` is, and the check that it is `|v|²`'s own only
+/// decides the caller's predicted branch. For another `shift` the result
+/// is another (no panic: any `shift` below 64 is a shift).
+#[must_use]
+#[inline(always)]
+pub fn hypot_lin_fit_below_shift<const N: usize, O: Ops>(v: Vec2<Fx>, shift: u32, ops: &mut O) -> Option<(Fx, FxInv)> {
+    let s = sum_sq(v, ops);
+    let (len, inv) = hypot_lin_from::<N, O>(s, shift & 63, ops);
+    fit(len).map(|len| (len, inv))
+}
+
+/// The leading-zero count of `|v|²` when it is that of `near²` (`near`'s
+/// bits read as unsigned: the square is exact in `u64`), which is known
+/// before `|v|²` is: the shift [`hypot_lin_fit_below_shift`] takes;
+/// `None` where the two differ (the squares on two sides of a power of
+/// two) or either is 0. Decided without counting `|v|²`'s zeros: two
+/// words have their top bit in one place exactly when their XOR is below
+/// their AND (the AND keeps that bit, the XOR clears it and is below it;
+/// with the top bits apart the XOR keeps the higher; with either 0 the AND
+/// is 0 and nothing is below it).
+#[must_use]
+#[inline(always)]
+pub fn near_shift(v: Vec2<Fx>, near: Fx) -> Option<u32> {
+    let l = u64::from(near.to_bits().cast_unsigned());
+    let (a, b) = (v.length_squared(), l * l);
+    // b > 0 where the test passes: `| 1` changes neither its count nor
+    // (for a nonzero `a`) `a | 1`'s, which the root counts
+    ((a ^ b) < (a & b)).then(|| (b | 1).leading_zeros())
+}
+
 /// The raw 16.16 bits of `|v|` (any `u64`: not yet saturated) and `1/|v|`.
 #[inline(always)]
 fn hypot_lin_raw<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> (u64, FxInv) {
@@ -189,13 +227,20 @@ fn hypot_lin_raw<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> (u64, FxIn
 #[inline(always)]
 fn hypot_lin_unfixed<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> (u64, u64, FxInv) {
     let s = sum_sq(v, ops);
+    let (len, inv) = hypot_lin_from::<N, O>(s, (s | 1).leading_zeros(), ops);
+    (s, len, inv)
+}
+
+/// The raw 16.16 bits of `√s` (not yet saturated) and `1/√s`, for `s` of
+/// leading-zero count `e1` (of `s | 1`).
+#[inline(always)]
+fn hypot_lin_from<const N: usize, O: Ops>(s: u64, e1: u32, ops: &mut O) -> (u64, FxInv) {
     ops.op(Op::Cmp);
     // normalised by the exact leading-zero count, `m1 = s << e1` has its
     // top bit set; the even shift of the method is `e = e1 − odd`, so
     // `m = m1 >> odd` (m1's low bit is 0 when odd), and the index of `m`
     // ([`octave_index`]: the top half for g ∈ [2, 4), i.e. e1 even) is
     // m1's top bits with the leading one cleared for an odd e1
-    let e1 = (s | 1).leading_zeros();
     let odd = e1 & 1;
     let m1 = s << e1;
     let e = e1 - odd;
@@ -207,8 +252,7 @@ fn hypot_lin_unfixed<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> (u64, 
     ops.op(Op::Shift((63 - hb) as u8));
     let idx = ((m1 >> (63 - hb)) as usize) ^ ((odd as usize) << hb);
     let y = rsqrt_line::<N, O>(idx, m >> 32, ops);
-    let (len, inv) = root_and_inverse(m, e, y, false, ops);
-    (s, len, inv)
+    root_and_inverse(m, e, y, false, ops)
 }
 
 /// `x² + y²` in Q32.32: exact (`u64` holds any `Vec2<Fx>`).

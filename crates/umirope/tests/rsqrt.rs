@@ -254,3 +254,65 @@ fn hypot_lin256_length_and_inverse() {
     }
     assert!(worst >= 0.5 * 5.69e-6, "the bound is attained: {worst:e}");
 }
+
+mod near {
+    use proptest::prelude::*;
+    use umirope::rsqrt::{hypot_lin_fit_below, hypot_lin_fit_below_shift, near_shift};
+    use umirope::{Fx, NoOps, Vec2};
+
+    /// The step's shortcut: normalised by the set length's shift when the
+    /// segment's square has it, the folded root is the exact path's, bit
+    /// for bit (length and inverse), for 16 and 256 entries.
+    fn same(x: i32, y: i32, near: i32) -> bool {
+        let (v, near) = (Vec2::new(Fx::from_bits(x), Fx::from_bits(y)), Fx::from_bits(near));
+        let Some(shift) = near_shift(v, near) else {
+            return false;
+        };
+        assert_eq!(shift, (v.length_squared() | 1).leading_zeros(), "the shift is |v|²'s own");
+        let want = (hypot_lin_fit_below::<256, _>(v, &mut NoOps), hypot_lin_fit_below::<16, _>(v, &mut NoOps));
+        let got = (
+            hypot_lin_fit_below_shift::<256, _>(v, shift, &mut NoOps),
+            hypot_lin_fit_below_shift::<16, _>(v, shift, &mut NoOps),
+        );
+        assert_eq!(got, want, "v = ({x}, {y}), near = {near:?}");
+        true
+    }
+
+    proptest! {
+        /// Segments a little over the set length (a taut rope), at any
+        /// angle and scale: where the shift holds, the results agree.
+        #[test]
+        fn near_the_set_length_the_shortcut_is_the_exact_path(
+            near in 1i32..=i32::MAX,
+            stretch in 0u32..(1 << 12),
+            angle in 0u32..1024,
+        ) {
+            // |v| ≈ near·(1 + stretch·2⁻¹⁶) at `angle`·2π/1024, in i64 so that
+            // a long segment does not wrap
+            let len = i64::from(near) + ((i64::from(near) * i64::from(stretch)) >> 16);
+            let t = f64::from(angle) * core::f64::consts::TAU / 1024.0;
+            let (x, y) = ((len as f64 * t.cos()) as i64, (len as f64 * t.sin()) as i64);
+            prop_assume!(i32::try_from(x).is_ok() && i32::try_from(y).is_ok());
+            prop_assume!(same(x as i32, y as i32, near));
+        }
+
+        /// Any vector and any length: where the shift holds, the results
+        /// agree.
+        #[test]
+        fn anywhere_the_shift_holds_the_shortcut_is_the_exact_path(x in any::<i32>(), y in any::<i32>(), near in 1i32..=i32::MAX) {
+            // most pairs miss: pick `near` with the square's shift instead
+            let s = (i64::from(x).pow(2) + i64::from(y).pow(2)) as u64;
+            let root = s.isqrt().min(i32::MAX as u64) as i32;
+            let near = if root > 0 { root } else { near };
+            prop_assume!(same(x, y, near));
+        }
+    }
+
+    #[test]
+    fn the_shift_misses_across_a_power_of_two() {
+        // |v|² just over 2³² and near² just under it: the shortcut is not taken
+        let v = Vec2::new(Fx::from_bits(1 << 16), Fx::from_bits(1));
+        assert_eq!(near_shift(v, Fx::from_bits((1 << 16) - 1)), None);
+        assert_eq!(near_shift(v, Fx::from_bits(1 << 16)), Some(31));
+    }
+}

@@ -177,6 +177,18 @@ impl Real for Fx {
         rsqrt::hypot_lin_fit_below::<N, O>(v, ops)
     }
     #[inline(always)]
+    fn near_shift(v: Vec2<Self>, near: Self) -> Option<u32> {
+        rsqrt::near_shift(v, near)
+    }
+    #[inline(always)]
+    fn hypot_lin_fit_below_shift<const N: usize, O: Ops>(
+        v: Vec2<Self>,
+        shift: u32,
+        ops: &mut O,
+    ) -> Option<(Self, FxInv)> {
+        rsqrt::hypot_lin_fit_below_shift::<N, O>(v, shift, ops)
+    }
+    #[inline(always)]
     fn recip_int<const N: usize, O: Ops>(self, ops: &mut O) -> FxInv {
         recip::inv_int::<N, O>(self, ops)
     }
