@@ -90,6 +90,17 @@ pub trait Real:
         self.add2_clamp(self.exact_sub(prev), g, lo, hi)
     }
 
+    /// [`Real::extrapolate_clamp`] where the clamp leaves the value as it
+    /// is, and `None` where it would move it (16.16: `2·self − prev + g`
+    /// outside `[lo, hi]`): the rope's plain frame takes the clamped path
+    /// for a `None`, so that the frame's common path carries no clamp on
+    /// its dependency chain (the next frame starts from this value). The
+    /// default is the clamped value, always `Some`.
+    #[inline(always)]
+    fn extrapolate_within(self, prev: Self, g: Self, lo: Self, hi: Self) -> Option<Self> {
+        Some(self.extrapolate_clamp(prev, g, lo, hi))
+    }
+
     /// `self + o` for two lengths, or `None` when the sum is past what
     /// 16.16 holds (`Fx::MAX`; a system that does not overflow may say
     /// `None` at `Fx::MAX` itself): a 16.16 system branches on the

@@ -837,7 +837,36 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// same).
     #[inline(never)]
     fn plain<const ARC: bool, const A: bool, const B: bool, const POINTS: bool, const GRAVITY: bool>(&mut self) {
+        // Verlet with no clamp on the chain: a free end that would leave
+        // the domain takes the clamped frame instead (nothing is stored
+        // before the choice)
+        let Some((pa, pb)) = self.verlet_within::<A, B, GRAVITY>() else {
+            return self.plain_clamped::<ARC, A, B, POINTS, GRAVITY>();
+        };
+        if A {
+            self.a.prev = self.a.pos;
+        }
+        if B {
+            self.b.prev = self.b.pos;
+        }
+        self.store::<A, B>(pa, pb);
+        self.plain_solve::<ARC, A, B, POINTS>();
+    }
+
+    /// [`Rope::plain`] for a frame whose Verlet step reaches the domain's
+    /// edge (clamped there).
+    #[cold]
+    #[inline(never)]
+    fn plain_clamped<const ARC: bool, const A: bool, const B: bool, const POINTS: bool, const GRAVITY: bool>(
+        &mut self,
+    ) {
         self.verlet::<A, B, GRAVITY>();
+        self.plain_solve::<ARC, A, B, POINTS>();
+    }
+
+    /// The plain frame's solve, after its Verlet step.
+    #[inline(always)]
+    fn plain_solve<const ARC: bool, const A: bool, const B: bool, const POINTS: bool>(&mut self) {
         if !POINTS && M::SLACK_TEST {
             // both ends are in the domain: the difference is exact
             let d = Vec2::new(self.b.pos.x.exact_sub(self.a.pos.x), self.b.pos.y.exact_sub(self.a.pos.y));
@@ -883,6 +912,25 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     fn verlet<const A: bool, const B: bool, const GRAVITY: bool>(&mut self) {
         let (pa, pb) = self.verlet_at::<A, B, GRAVITY>();
         self.store::<A, B>(pa, pb);
+    }
+
+    /// The free ends' Verlet positions where each stays in the domain
+    /// unclamped ([`Real::extrapolate_within`]), nothing stored; `None`
+    /// where one would be clamped. A locked end's position is returned as
+    /// it is.
+    #[inline(always)]
+    fn verlet_within<const A: bool, const B: bool, const GRAVITY: bool>(&self) -> Option<(Vec2<N>, Vec2<N>)> {
+        let (lo, hi) = (N::from_fx(-POS_LIMIT), N::from_fx(POS_LIMIT));
+        let g = if GRAVITY { self.effects.gravity } else { Vec2::ZERO };
+        let within = |e: &End<N>| -> Option<Vec2<N>> {
+            Some(Vec2::new(
+                e.pos.x.extrapolate_within(e.prev.x, g.x, lo, hi)?,
+                e.pos.y.extrapolate_within(e.prev.y, g.y, lo, hi)?,
+            ))
+        };
+        let pa = if A { within(&self.a)? } else { self.a.pos };
+        let pb = if B { within(&self.b)? } else { self.b.pos };
+        Some((pa, pb))
     }
 
     /// [`Rope::verlet`] with the new positions returned, not stored (`prev`

@@ -113,6 +113,14 @@ impl Real for Fx {
         Fx::from_bits(s.max(lo.to_bits() as i64).min(hi.to_bits() as i64) as i32)
     }
     #[inline(always)]
+    fn extrapolate_within(self, prev: Self, g: Self, lo: Self, hi: Self) -> Option<Self> {
+        // as `extrapolate_clamp`; lo ≤ s ≤ hi as one unsigned compare
+        // (s − lo and hi − lo are exact in i64)
+        let (p, q, l, h) = (self.to_bits() as i64, prev.to_bits() as i64, lo.to_bits() as i64, hi.to_bits() as i64);
+        let s = p + p - q + g.to_bits() as i64;
+        ((s.wrapping_sub(l) as u64) <= (h.wrapping_sub(l) as u64)).then_some(Fx::from_bits(s as i32))
+    }
+    #[inline(always)]
     fn min(self, other: Self) -> Self {
         Fx::min(self, other)
     }
