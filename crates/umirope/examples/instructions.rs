@@ -349,19 +349,9 @@ impl Minimal {
             m.pos = pos;
             return;
         }
-        // round(√s): r = ⌊√s⌋, rem = s − r², then up if rem > r
-        let (mut rem, mut r) = (s, 0u64);
-        let mut bit = 1u64 << ((63 - (s | 1).leading_zeros()) & !1);
-        while bit != 0 {
-            if rem >= r + bit {
-                rem -= r + bit;
-                r = (r >> 1) + bit;
-            } else {
-                r >>= 1;
-            }
-            bit >>= 2;
-        }
-        let len = r + u64::from(rem > r);
+        // round(√s), digit by digit: the core's own integer root (plain
+        // integers in, plain integers out)
+        let len = umirope::rsqrt::isqrt_round(s);
         let excess = len as i64 - l;
         if len >= i32::MAX as u64 || excess <= 0 {
             m.pos = pos;
@@ -416,7 +406,9 @@ impl Minimal {
         let d = m.span(pos);
         let (ax, ay) = (d[0].unsigned_abs(), d[1].unsigned_abs());
         let (big, small) = (ax.max(ay), ax.min(ay));
-        // big, small < 2³¹: the sum fits u32
+        // big, small < 2³¹: the sum fits u32 (the two steps are written
+        // out each: as one shared helper they cost the minimal forms three
+        // instructions)
         let len = big.max(big - (big >> 3) + (small >> 1));
         let excess = i64::from(len) - i64::from(m.len);
         if len > i32::MAX as u32 || excess <= 0 {
