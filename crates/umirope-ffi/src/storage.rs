@@ -95,16 +95,20 @@
 //! # What the checks cost
 //!
 //! `make -C examples/c instructions` (callgrind, the bench's pendulum: Arc
-//! solve, no points) counts `umirope_step_all` at about 285
-//! instructions a rope above the Rust step it wraps, for every variant, in
-//! batches of 4 ropes (the table is in `docs/EMBEDDING.md`; 1 or 64 ropes
-//! differ by under 30): the core's `Rope::is_sound` (about 60
-//! fields, the 128 bytes of unused point slots, the plan recomputed from
-//! the state), the wrap state's check ([`WrapBlock::is_sound`], without
-//! branches, the play state's codes among it), the sweep's start written
-//! back, the batch loop (and its test for a rope in play). It is the
-//! price of refusing a damaged snapshot on every call; nothing is copied
-//! or decoded.
+//! solve, no points) counts `umirope_step_all` at about 280
+//! instructions a rope above the Rust step it wraps, for every variant
+//! (the table is `docs/report/c-abi.md`). That is the core's
+//! `Rope::is_sound` (about 60 fields, the 128 bytes of unused point slots,
+//! the plan recomputed from the state), the wrap state's check
+//! ([`WrapBlock::is_sound`], without branches, the play state's codes
+//! among it), the sweep's start written back, the batch loop (and its test
+//! for a rope in play). It is the price of refusing a damaged snapshot on
+//! every call; nothing is copied or decoded.
+//!
+//! `umirope_step_all_unchecked`, the frame loop's call, checks only what
+//! keeps a step defined ([`BatchFaults`]: four loads and five ALU
+//! operations a rope). It writes the same bytes, for about 20 instructions
+//! a rope above the Rust step and about 50 a call.
 
 use core::mem::{align_of, offset_of, size_of};
 
