@@ -51,7 +51,7 @@ pub trait Metric: Copy + Default + Eq + Hash + Debug + 'static {
     /// results are the same either way. The default is `false`.
     const SLACK_TEST: bool = false;
     /// `true` when [`Metric::measure_fit_below_shift`] uses its shift (the
-    /// folded root): the rope's plain frame then asks [`Real::near_shift`]
+    /// table roots): the rope's plain frame then asks [`Real::near_shift`]
     /// first. The default is `false`.
     const NEAR_SHIFT: bool = false;
     /// `|d|` in this metric.
@@ -145,6 +145,7 @@ pub struct MagnitudeLut<const N: usize, const NR: u32>;
 impl<const T: usize, const NR: u32> Metric for MagnitudeLut<T, NR> {
     const NAME: &'static str = "magnitude-rsqrt";
     const SLACK_TEST: bool = true;
+    const NEAR_SHIFT: bool = true;
     const TABLE_BYTES: usize = 2 * T;
     #[inline(always)]
     fn surely_within<N: Real>(d: Vec2<N>, limit: N) -> bool {
@@ -166,6 +167,10 @@ impl<const T: usize, const NR: u32> Metric for MagnitudeLut<T, NR> {
     #[inline(always)]
     fn measure_fit<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> Option<(N, Option<N::Inv>)> {
         N::hypot_lut_fit::<T, NR, O>(d, ops).map(|(len, inv)| (len, Some(inv)))
+    }
+    #[inline(always)]
+    fn measure_fit_below_shift<N: Real, O: Ops>(d: Vec2<N>, shift: u32, ops: &mut O) -> Option<(N, Option<N::Inv>)> {
+        N::hypot_lut_fit_shift::<T, NR, O>(d, shift, ops).map(|(len, inv)| (len, Some(inv)))
     }
 }
 

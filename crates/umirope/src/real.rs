@@ -198,6 +198,18 @@ pub trait Real:
         let _ = (v, near);
         None
     }
+    /// [`Real::hypot_lut_fit`] of a `v` whose normalising shift
+    /// [`Real::near_shift`] gave: the same result (for another shift,
+    /// another). The default ignores it.
+    #[inline(always)]
+    fn hypot_lut_fit_shift<const N: usize, const NR: u32, O: Ops>(
+        v: Vec2<Self>,
+        shift: u32,
+        ops: &mut O,
+    ) -> Option<(Self, Self::Inv)> {
+        let _ = shift;
+        Self::hypot_lut_fit::<N, NR, O>(v, ops)
+    }
     /// [`Real::hypot_lin_fit_below`] of a `v` whose normalising shift
     /// [`Real::near_shift`] gave: the same result (for another shift,
     /// another). The default ignores it.

@@ -282,6 +282,28 @@ pub fn hypot_lut_fit<const N: usize, const NR: u32, O: Ops>(v: Vec2<Fx>, ops: &m
     fit(len).map(|len| (len, inv))
 }
 
+/// [`hypot_lut_fit`] of a `v` whose `|v|²` has `shift` leading zeros
+/// ([`near_shift`] gives it): the same result, sooner, as
+/// [`hypot_lin_fit_below_shift`] for the folded table. (`|v|² > 0` where
+/// `near_shift` gave a shift.)
+#[must_use]
+#[inline(always)]
+pub fn hypot_lut_fit_shift<const N: usize, const NR: u32, O: Ops>(
+    v: Vec2<Fx>,
+    shift: u32,
+    ops: &mut O,
+) -> Option<(Fx, FxInv)> {
+    let s = sum_sq(v, ops);
+    ops.op(Op::Cmp);
+    let e = shift & 62; // even, in [0, 62]
+    let m = s << e;
+    ops.op(Op::Clz);
+    ops.op(Op::Shift(e as u8));
+    let y = rsqrt_mantissa::<N, NR, O>(m, ops);
+    let (len, inv) = root_and_inverse(m, e, y, NR == 0, ops);
+    fit(len).map(|len| (len, inv))
+}
+
 /// The raw 16.16 bits of `|v|` (not yet saturated) and `1/|v|`.
 #[inline(always)]
 fn hypot_lut_raw<const N: usize, const NR: u32, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> (u64, FxInv) {

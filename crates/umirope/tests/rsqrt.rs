@@ -257,12 +257,15 @@ fn hypot_lin256_length_and_inverse() {
 
 mod near {
     use proptest::prelude::*;
-    use umirope::rsqrt::{hypot_lin_fit_below, hypot_lin_fit_below_shift, near_shift};
+    use umirope::rsqrt::{
+        hypot_lin_fit_below, hypot_lin_fit_below_shift, hypot_lut_fit, hypot_lut_fit_shift, near_shift,
+    };
     use umirope::{Fx, NoOps, Vec2};
 
     /// The step's shortcut: normalised by the set length's shift when the
-    /// segment's square has it, the folded root is the exact path's, bit
-    /// for bit (length and inverse), for 16 and 256 entries.
+    /// segment's square has it, the table roots are the exact path's, bit
+    /// for bit (length and inverse): the folded table of 16 and 256
+    /// entries, and the tables with 0, 1 and 2 Newton–Raphson steps.
     fn same(x: i32, y: i32, near: i32) -> bool {
         let (v, near) = (Vec2::new(Fx::from_bits(x), Fx::from_bits(y)), Fx::from_bits(near));
         let Some(shift) = near_shift(v, near) else {
@@ -273,6 +276,18 @@ mod near {
         let got = (
             hypot_lin_fit_below_shift::<256, _>(v, shift, &mut NoOps),
             hypot_lin_fit_below_shift::<16, _>(v, shift, &mut NoOps),
+        );
+        assert_eq!(got, want, "v = ({x}, {y}), near = {near:?}");
+        // and the tables with Newton–Raphson steps
+        let want = (
+            hypot_lut_fit::<256, 0, _>(v, &mut NoOps),
+            hypot_lut_fit::<256, 1, _>(v, &mut NoOps),
+            hypot_lut_fit::<16, 2, _>(v, &mut NoOps),
+        );
+        let got = (
+            hypot_lut_fit_shift::<256, 0, _>(v, shift, &mut NoOps),
+            hypot_lut_fit_shift::<256, 1, _>(v, shift, &mut NoOps),
+            hypot_lut_fit_shift::<16, 2, _>(v, shift, &mut NoOps),
         );
         assert_eq!(got, want, "v = ({x}, {y}), near = {near:?}");
         true

@@ -189,6 +189,14 @@ impl Real for Fx {
         rsqrt::near_shift(v, near)
     }
     #[inline(always)]
+    fn hypot_lut_fit_shift<const N: usize, const NR: u32, O: Ops>(
+        v: Vec2<Self>,
+        shift: u32,
+        ops: &mut O,
+    ) -> Option<(Self, FxInv)> {
+        rsqrt::hypot_lut_fit_shift::<N, NR, O>(v, shift, ops)
+    }
+    #[inline(always)]
     fn hypot_lin_fit_below_shift<const N: usize, O: Ops>(
         v: Vec2<Self>,
         shift: u32,
