@@ -295,12 +295,7 @@ pub fn hypot_lut_fit_shift<const N: usize, const NR: u32, O: Ops>(
 ) -> Option<(Fx, FxInv)> {
     let s = sum_sq(v, ops);
     ops.op(Op::Cmp);
-    let e = shift & 62; // even, in [0, 62]
-    let m = s << e;
-    ops.op(Op::Clz);
-    ops.op(Op::Shift(e as u8));
-    let y = rsqrt_mantissa::<N, NR, O>(m, ops);
-    let (len, inv) = root_and_inverse(m, e, y, NR == 0, ops);
+    let (len, inv) = hypot_lut_from::<N, NR, O>(s, shift, ops);
     fit(len).map(|len| (len, inv))
 }
 
@@ -312,7 +307,14 @@ fn hypot_lut_raw<const N: usize, const NR: u32, O: Ops>(v: Vec2<Fx>, ops: &mut O
     if s == 0 {
         return (0, FxInv::ZERO);
     }
-    let e = s.leading_zeros() & !1; // even, in [0, 62]
+    hypot_lut_from::<N, NR, O>(s, s.leading_zeros(), ops)
+}
+
+/// The raw 16.16 bits of `√s` (not yet saturated) and `1/√s`, for `s > 0`
+/// of leading-zero count `lz`.
+#[inline(always)]
+fn hypot_lut_from<const N: usize, const NR: u32, O: Ops>(s: u64, lz: u32, ops: &mut O) -> (u64, FxInv) {
+    let e = lz & 62; // even, in [0, 62]
     let m = s << e;
     ops.op(Op::Clz);
     ops.op(Op::Shift(e as u8));

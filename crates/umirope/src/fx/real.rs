@@ -217,24 +217,27 @@ impl Real for Fx {
     }
     #[inline(always)]
     fn scale_frac<O: Ops>(v: Vec2<Self>, num: Self, inv: FxInv, ops: &mut O) -> Vec2<Self> {
-        ops.op(if inv.narrow { Op::MulHalf } else { Op::MulFull });
-        ops.op(Op::Shift(inv.shift.saturating_sub(16) as u8));
-        ops.op(Op::Cmp);
-        ops.op(Op::MulFull);
-        ops.op(Op::MulFull);
-        ops.op(Op::Shift(32));
-        ops.op(Op::Shift(32));
+        count_scale_frac(inv, ops);
         inv::scale_frac(v, num, inv)
     }
     #[inline(always)]
     fn scale_frac_below<O: Ops>(v: Vec2<Self>, num: Self, inv: FxInv, ops: &mut O) -> Vec2<Self> {
-        ops.op(if inv.narrow { Op::MulHalf } else { Op::MulFull });
-        ops.op(Op::Shift(inv.shift.saturating_sub(16) as u8));
-        ops.op(Op::Cmp);
-        ops.op(Op::MulFull);
-        ops.op(Op::MulFull);
-        ops.op(Op::Shift(32));
-        ops.op(Op::Shift(32));
+        // the same operations: what it leaves out are checks, not arithmetic
+        count_scale_frac(inv, ops);
         inv::scale_frac_below(v, num, inv)
     }
+}
+
+/// The operations of [`Real::scale_frac`] (and `scale_frac_below`): the
+/// ratio `num·inv` shifted into Q0.32 and clamped, then one multiply and
+/// shift per component.
+#[inline(always)]
+fn count_scale_frac<O: Ops>(inv: FxInv, ops: &mut O) {
+    ops.op(if inv.narrow { Op::MulHalf } else { Op::MulFull });
+    ops.op(Op::Shift(inv.shift.saturating_sub(16) as u8));
+    ops.op(Op::Cmp);
+    ops.op(Op::MulFull);
+    ops.op(Op::MulFull);
+    ops.op(Op::Shift(32));
+    ops.op(Op::Shift(32));
 }
