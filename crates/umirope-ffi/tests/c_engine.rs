@@ -303,6 +303,22 @@ mod wrap_run {
     }
 }
 
+/// Compiles `examples/c/<name>.c`, runs it for `frames` frames and checks
+/// its stdout line for line against `rust`; the lines of `rust`, and what
+/// the engine wrote on stderr.
+fn same_trace<'a>(name: &str, frames: u32, rust: &'a str) -> (Vec<&'a str>, String) {
+    let exe = compile(name);
+    let run = Command::new(&exe).arg(frames.to_string()).output().expect("run the C engine");
+    assert!(run.status.success(), "the C engine failed:\n{}", String::from_utf8_lossy(&run.stderr));
+    let c = String::from_utf8(run.stdout).expect("utf-8 trace");
+    let (cl, rl): (Vec<&str>, Vec<&str>) = (c.lines().collect(), rust.lines().collect());
+    for (k, (a, b)) in cl.iter().zip(&rl).enumerate() {
+        assert_eq!(a, b, "line {} differs (C left, Rust right)", k + 1);
+    }
+    assert_eq!(cl.len(), rl.len(), "trace lengths differ");
+    (rl, String::from_utf8_lossy(&run.stderr).into_owned())
+}
+
 /// `examples/c/wrap.c` swings three ropes round its level through the
 /// wrapping calls (the one-call step and the split, with each end
 /// collision): its trace — every end, the measured length, the points and
@@ -310,16 +326,8 @@ mod wrap_run {
 /// the core's `ArrayScenery` over the same numbers.
 #[test]
 fn c_wrap_trace_is_bit_for_bit_the_rust_wrap_run() {
-    let exe = compile("wrap");
-    let run = Command::new(&exe).arg(wrap_run::FRAMES.to_string()).output().expect("run the C engine");
-    assert!(run.status.success(), "the C engine failed:\n{}", String::from_utf8_lossy(&run.stderr));
-    let c = String::from_utf8(run.stdout).expect("utf-8 trace");
     let rust = wrap_run::trace(wrap_run::FRAMES);
-    let (cl, rl): (Vec<&str>, Vec<&str>) = (c.lines().collect(), rust.lines().collect());
-    for (k, (a, b)) in cl.iter().zip(&rl).enumerate() {
-        assert_eq!(a, b, "line {} differs (C left, Rust right)", k + 1);
-    }
-    assert_eq!(cl.len(), rl.len(), "trace lengths differ");
+    let (rl, err) = same_trace("wrap", wrap_run::FRAMES, &rust);
     let count = |kind: &str| rl.iter().filter(|l| l.starts_with("e ") && l.split(' ').nth(3) == Some(kind)).count();
     let (wraps, unwraps, hooks) = (count("1"), count("2"), count("5"));
     assert!(wraps > 5 && unwraps > 2 && hooks == 1, "the ropes wrap, unwrap and hook: {wraps} {unwraps} {hooks}");
@@ -328,7 +336,6 @@ fn c_wrap_trace_is_bit_for_bit_the_rust_wrap_run() {
         rl.len() - 2,
         wrap_run::FRAMES
     );
-    let err = String::from_utf8_lossy(&run.stderr);
     assert!(err.contains("bad level: invalid scenery shape, list 1 index 1 problem 2"), "{err}");
     assert!(err.contains("mid-frame snapshot: same bytes"), "{err}");
 }
@@ -494,16 +501,8 @@ mod play_run {
 /// core's `WrapRope` verbs and frames on the core's `ArrayScenery`.
 #[test]
 fn c_play_trace_is_bit_for_bit_the_rust_play_session() {
-    let exe = compile("play");
-    let run = Command::new(&exe).arg(play_run::FRAMES.to_string()).output().expect("run the C engine");
-    assert!(run.status.success(), "the C engine failed:\n{}", String::from_utf8_lossy(&run.stderr));
-    let c = String::from_utf8(run.stdout).expect("utf-8 trace");
     let rust = play_run::trace(play_run::FRAMES);
-    let (cl, rl): (Vec<&str>, Vec<&str>) = (c.lines().collect(), rust.lines().collect());
-    for (k, (a, b)) in cl.iter().zip(&rl).enumerate() {
-        assert_eq!(a, b, "line {} differs (C left, Rust right)", k + 1);
-    }
-    assert_eq!(cl.len(), rl.len(), "trace lengths differ");
+    let (rl, err) = same_trace("play", play_run::FRAMES, &rust);
     let count = |kind: &str| rl.iter().filter(|l| l.starts_with("e ") && l.split(' ').nth(3) == Some(kind)).count();
     let (hooks, pulled) = (count("5"), count("6"));
     let pumps = rl.iter().filter(|l| l.starts_with("p ") && !l.ends_with(" 0 0")).count();
@@ -516,7 +515,6 @@ fn c_play_trace_is_bit_for_bit_the_rust_play_session() {
         rl.len() - 4,
         play_run::FRAMES
     );
-    let err = String::from_utf8_lossy(&run.stderr);
     assert!(err.contains("pump input 2: value out of range, nothing changed"), "{err}");
     assert!(err.contains("throw with no solve kind: invalid enum value, nothing changed"), "{err}");
     assert!(err.contains("throw with substeps: unsupported by wrapping, nothing changed"), "{err}");
