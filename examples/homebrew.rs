@@ -20,7 +20,7 @@
 
 use std::io::{self, Write};
 
-use umirope::wrap::{ArrayScenery, EndCollision, Event, Rect, Shapes, Storage, WrapRope};
+use umirope::wrap::{ArrayScenery, EndCollision, Event, Rect, Shapes, Sizes, Storage, WrapRope};
 use umirope::{Config, End, Fx, FxRope, Lut, Magnitude, Reel, Solve, Vec2, fx};
 
 /// Points a rope can hold: wrap points on box corners.
@@ -32,11 +32,12 @@ type EngineRope = WrapRope<Magnitude, Lut<256, 1>, CAP>;
 
 /// RAM: the plain rope is 96 bytes plus 8 per point, on every target (its
 /// layout is stated: `umirope::rope::raw`); the wrap state adds 8 per point
-/// and at most 136 bytes on a 64-bit target (the last positions, the end
-/// collision, two wedge caches of 40 bytes and the Arc step's start points).
+/// and at most 216 bytes on a 64-bit target (the last positions, the end
+/// collision, two wedge caches of 64 bytes, the held lengths' cache of 56
+/// and the Arc step's start points).
 const _: () = assert!(size_of::<FxRope<CAP>>() == 96 + 8 * CAP);
 #[cfg(target_pointer_width = "64")]
-const _: () = assert!(size_of::<EngineRope>() <= size_of::<FxRope<CAP>>() + 8 * CAP + 136);
+const _: () = assert!(size_of::<EngineRope>() <= size_of::<FxRope<CAP>>() + 8 * CAP + 216);
 
 /// ROM: the reciprocal table the rope links (the exact metric has none).
 const TABLE_BYTES: usize = <umirope::Lut<256, 1> as umirope::Recip>::TABLE_BYTES;
@@ -58,7 +59,7 @@ const FLOOR: i32 = 184;
 /// The level: a crate under the first hook, a ledge right of the second, a
 /// post left of the third — and the floor and the screen's edges, as boxes
 /// too (drawn apart).
-static SOLIDS: [Rect; 6] = [
+const SOLIDS: [Rect; 6] = [
     Rect::from_ints(40, 48, 56, 64),
     Rect::from_ints(150, 40, 176, 48),
     Rect::from_ints(200, 84, 214, 150),
@@ -69,11 +70,18 @@ static SOLIDS: [Rect; 6] = [
 /// The boxes drawn as `#` (the first three).
 const DRAWN: usize = 3;
 
-/// The scenery's memory: 24 corners, the grid of 32 px cells over the
-/// level's 288×264 px (10 × 9 cells, two rows of starts), and the entries;
-/// checked when the scenery is built.
-type LevelStorage = Storage<24, 182, 256>;
+/// The level as the scenery reads it, with cells of 32 px.
+const LEVEL: Shapes<'static> = Shapes { boxes: &SOLIDS, polygons: &[], polylines: &[] };
 const CELL_LOG2: u8 = 5;
+
+/// The scenery's memory (its corners, the grid over the level, the
+/// entries), sized by the compiler: `ArrayScenery::sizes` is a `const fn`,
+/// and an invalid level fails the build here.
+const SIZES: Sizes = match ArrayScenery::sizes(&LEVEL, CELL_LOG2) {
+    Ok(s) => s,
+    Err(_) => panic!("the level is invalid"),
+};
+type LevelStorage = Storage<{ SIZES.corners }, { SIZES.cells }, { SIZES.entries }>;
 
 /// The engine's state: fixed-size, owned, `Copy` (a save state is a copy).
 #[derive(Clone, Copy)]
@@ -271,7 +279,7 @@ fn report(e: &Engine, out: &mut impl Write) -> io::Result<()> {
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut storage = LevelStorage::new();
-    let level = ArrayScenery::new(Shapes { boxes: &SOLIDS, ..Shapes::default() }, storage.buffers(), CELL_LOG2)?;
+    let level = ArrayScenery::new(LEVEL, storage.buffers(), CELL_LOG2)?;
     let mut engine = Engine::new()?;
     let stdout = io::stdout();
     let mut out = stdout.lock();

@@ -154,8 +154,11 @@ class Graph:
         return self.info[s][1]
 
     def roots(self, patterns):
-        res = [re.compile(p) for p in patterns]
-        return [s for s in self.start if any(r.search(self.name(s)) for r in res)]
+        """The functions matching each pattern, in the patterns' order."""
+        out = []
+        for r in (re.compile(p) for p in patterns):
+            out += [s for s in self.start if r.search(self.name(s)) and s not in out]
+        return out
 
     def walk(self, root, cold=None):
         """Reachable functions from `root`, each with its parent in a shortest

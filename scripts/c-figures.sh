@@ -24,9 +24,11 @@ for tool in valgrind make; do
   command -v "$tool" >/dev/null 2>&1 || { echo "c-figures: $tool not found" >&2; exit 1; }
 done
 
-make -s -C examples/c bench-exe rust-bench >/dev/null
-bench=target/ffi-c/release/examples/step_bench # the Makefile's TARGET_DIR
-steps=$(make -s -C examples/c instructions | grep -v '^#')
+# the Makefile's own target folder, ffi-c, under CARGO_TARGET_DIR (default target/)
+ffi_dir="$(realpath -m "${CARGO_TARGET_DIR:-target}")/ffi-c"
+make -s -C examples/c TARGET_DIR="$ffi_dir" bench-exe rust-bench >/dev/null
+bench="$ffi_dir/release/examples/step_bench"
+steps=$(make -s -C examples/c TARGET_DIR="$ffi_dir" instructions | grep -v '^#')
 
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
 rustc=$(rustc --version | cut -d' ' -f2)
@@ -62,5 +64,5 @@ echo "\`make -C examples/c bench-interleaved\`: the C ABI's \`umirope_step_all\`
 echo
 echo "| variant | ropes | \`step_all\`, ns | \`step_all_unchecked\`, ns | Rust, ns | checked × Rust | unchecked × Rust |"
 echo "|---|---:|---:|---:|---:|---:|---:|"
-make -s -C examples/c bench-interleaved | grep -v '^#' \
+make -s -C examples/c TARGET_DIR="$ffi_dir" bench-interleaved | grep -v '^#' \
   | awk '{ printf "| %s | %s | %s | %s | %s | %.2f | %.2f |\n", $1, $2, $3, $4, $5, $6, $7 }'

@@ -28,6 +28,12 @@ if ! command -v arm-none-eabi-objdump >/dev/null 2>&1; then
 fi
 
 crate=crates/umirope-nostd-check
+# cargo runs in the crate's folder: a relative CARGO_TARGET_DIR is taken from there
+case "${CARGO_TARGET_DIR:-}" in
+  "") out="$crate/target" ;;
+  /*) out="$CARGO_TARGET_DIR" ;;
+  *) out="$crate/$CARGO_TARGET_DIR" ;;
+esac
 status=0
 for target in ${TARGETS:-thumbv6m-none-eabi thumbv4t-none-eabi armv4t-none-eabi}; do
   case "$target" in
@@ -35,7 +41,7 @@ for target in ${TARGETS:-thumbv6m-none-eabi thumbv4t-none-eabi armv4t-none-eabi}
     *) build=(cargo +nightly build -Zbuild-std=core) ;;
   esac
   (cd "$crate" && "${build[@]}" -q --release --target "$target")
-  python3 scripts/arm-helpers.py archive "$crate/target/$target/release/libumirope_nostd_check.a" \
+  python3 scripts/arm-helpers.py archive "$out/$target/release/libumirope_nostd_check.a" \
     --entries umirope_nostd_ --step umirope_nostd_rope_step --step umirope_nostd_wrap_step \
     --label "${target%-none-eabi}" || status=1
 done

@@ -4,13 +4,14 @@
 #   scripts/fuzz-long.sh [SECONDS] [TARGET ...]     run each target SECONDS (default 600)
 #   scripts/fuzz-long.sh --summary                  only rewrite the table from the logs
 #
-# Each run's libFuzzer output goes to target/fuzz-logs/<target>.log; the
+# Each run's libFuzzer output goes to fuzz-logs/<target>.log under
+# $CARGO_TARGET_DIR (default target/); the
 # table in docs/report/fuzz.md is libFuzzer's own final line for each log
 # (runs, coverage, corpus, exec/s) and the crash count (files in
 # fuzz/artifacts/<target>/). Needs a nightly toolchain and cargo-fuzz.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-logs=target/fuzz-logs
+logs="${CARGO_TARGET_DIR:-target}/fuzz-logs"
 mkdir -p "$logs" docs/report
 
 run() {

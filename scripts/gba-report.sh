@@ -64,6 +64,7 @@ echo "gba-report: arm-rom" >&2
 : >"$work/gba-iwram-hot.ld"
 arm_build
 cp "$arm" "$work/bench-arm-rom.elf"
+cp "$work/bench.map" "$work/bench-arm-rom.map"
 run "$work/bench-arm-rom.elf" "$work/arm-rom.log"
 
 # the measured steps' roots, by demangled name, from the types the bench printed
@@ -80,22 +81,33 @@ for line in open(sys.argv[1]):
         args.pop()
         if metric == "umirope::metric::Magnitude":
             args.pop()
-    print(f"taut\t{name}\t<umirope::rope::Rope<{', '.join(args)}>>::plain::<true, false, true, false, true>")
-    print(f"wrap\t{name}\tbench::wrap_case::<{metric}, {recip}>")
+    rope = f"<umirope::rope::Rope<{', '.join(args)}>>"
+    print(f"taut\t{name}\t{rope}::plain::<true, false, true, false, true>")
+    print(f"wrap\t{name}\tbench::wrap_step::<{metric}, {recip}>")
+    # the plan's advance and solve, which the wrapping frame calls through
+    # the core's tables (the walk does not follow a call through a
+    # register): B free with gravity, Rigid, with points and without
+    print(f"wrapplan\t{name}\t{rope}::advance_plain::<false, true, true>")
+    print(f"wrapplan\t{name}\t{rope}::constrain_plain::<false, false, true, true>")
+    print(f"wrapplan\t{name}\t{rope}::constrain_plain::<false, false, true, false>")
 EOF
 
 # IWRAM left for the list: to 0x03006700 (gba-iwram.ld's stack guard) after agb's own
 agb_iwram=$(arm-none-eabi-size -A "$arm" | awk '$1 == ".iwram" { print $2 }')
 # less 512 B for the interworking veneers the linker adds to the placed code
 budget=$((0x6700 - agb_iwram - 512))
-# the goals' two variants first, then the rest of the table, then the wrap cases
+# the goals' two variants first, then the rest of the table (the wrapping
+# frames get links of their own, below)
 mapfile -t patterns < <(awk -F'\t' '$1 == "taut" && ($2 == "rsqrt256 folded" || $2 == "manhattan+lut256+0")' "$work/roots"
-  awk -F'\t' '$1 == "taut" && $2 != "rsqrt256 folded" && $2 != "manhattan+lut256+0"' "$work/roots"
-  awk -F'\t' '$1 == "wrap"' "$work/roots")
-regexes=()
-for p in "${patterns[@]}"; do
-  regexes+=("^$(printf '%s' "${p#*$'\t'*$'\t'}" | sed 's/[][\.*^$(){}+?|]/\\&/g')\$")
-done
+  awk -F'\t' '$1 == "taut" && $2 != "rsqrt256 folded" && $2 != "manhattan+lut256+0"' "$work/roots")
+# an anchored regex for each line of roots given (its third field)
+anchored() {
+  local p
+  for p in "$@"; do
+    printf '^%s$\n' "$(printf '%s' "${p#*$'\t'*$'\t'}" | sed 's/[][\.*^$(){}+?|]/\\&/g')"
+  done
+}
+mapfile -t regexes < <(anchored "${patterns[@]}")
 # the cold paths (LLVM's .text.unlikely: a frame clamped at the domain's edge,
 # the solve of ends 32768 px apart) stay in ROM
 python3 scripts/arm-helpers.py sections "$arm" "$work/bench.map" "$budget" --cold '::(plain_clamped|solve_wide)(::|$)' "${regexes[@]}" \
@@ -106,6 +118,32 @@ touch "$gba/src/bin/bench.rs" # the list changed, not the flags: relink
 arm_build
 cp "$arm" "$work/bench-arm-iwram.elf"
 run "$work/bench-arm-iwram.elf" "$work/arm-iwram.log"
+
+# A game that wraps places its one variant's wrapping frame: one link per
+# wrapping variant, with that frame (and the plan's advance and solve) alone
+# in IWRAM. Left in ROM: the paths the measured rope never takes (the full
+# frame, end collision, the play verbs, the reset of a rope whose points
+# were changed behind the layer's back) and the check an unwrap makes of a
+# pivot on a wall (`through_pivot`, cold: run on unwrap frames only).
+wrap_cold='::(plain_clamped|solve_wide|advance_full_dispatch|constrain_full_dispatch|resolve_end|keep_out|settle|play_rules|follow_hand|through_pivot|arc_pull|new)(::|$)'
+# (the variants the bench ran a wrapping case for)
+mapfile -t wrap_names < <(grep -ao 'case=wrap-100 .* variant=.*$' "$work/thumb-rom.log" | sed 's/^.* variant=//')
+: >"$work/iwram-placement-wrap.txt"
+for k in "${!wrap_names[@]}"; do
+  v=${wrap_names[$k]}
+  echo "gba-report: arm-iwram-wrap-$k ($v)" >&2
+  mapfile -t wp < <(awk -F'\t' -v v="$v" '($1 == "wrap" || $1 == "wrapplan") && $2 == v' "$work/roots")
+  mapfile -t wr < <(anchored "${wp[@]}")
+  echo "$v:" >>"$work/iwram-placement-wrap.txt"
+  python3 scripts/arm-helpers.py sections "$work/bench-arm-rom.elf" "$work/bench-arm-rom.map" "$budget" --cold "$wrap_cold" "${wr[@]}" \
+    >"$work/gba-iwram-hot.ld" 2>>"$work/iwram-placement-wrap.txt"
+  touch "$gba/src/bin/bench.rs"
+  arm_build
+  cp "$arm" "$work/bench-arm-iwram-wrap-$k.elf"
+  run "$work/bench-arm-iwram-wrap-$k.elf" "$work/arm-iwram-wrap-$k.log"
+  arm-none-eabi-nm -C "$work/bench-arm-iwram-wrap-$k.elf" >"$work/nm-arm-iwram-wrap-$k.txt"
+  arm-none-eabi-size -A "$work/bench-arm-iwram-wrap-$k.elf" >"$work/size-arm-iwram-wrap-$k.txt"
+done
 
 echo "gba-report: helpers" >&2
 python3 scripts/arm-helpers.py helpers "$thumb" "${regexes[@]}" >"$work/helpers-thumb-rom.txt"
@@ -152,16 +190,32 @@ for line in open(ops):
         snes[cells[0][6:]] = int(cells[11])
 
 roots = [l.rstrip("\n").split("\t") for l in open(f"{work}/roots")]
-nm = {}
-for line in open(f"{work}/nm-arm-iwram.txt"):
-    parts = line.rstrip("\n").split(" ", 2)
-    if len(parts) == 3:
-        nm.setdefault(parts[2], int(parts[0], 16))
+
+def read_nm(path):
+    nm = {}
+    for line in open(path):
+        parts = line.rstrip("\n").split(" ", 2)
+        if len(parts) == 3:
+            nm.setdefault(parts[2], int(parts[0], 16))
+    return nm
+
+nm = read_nm(f"{work}/nm-arm-iwram.txt")
+# the wrapping frames' ARM, IWRAM figures come from their own links, one a variant
+wrap_links = [v for v in order if ("thumb-rom", "wrap-100", v) in cycles]
+wrap_nm = {}
+for k, v in enumerate(wrap_links):
+    wrap_nm[v] = read_nm(f"{work}/nm-arm-iwram-wrap-{k}.txt")
+    cycles.pop(("arm-iwram", "wrap-100", v), None)
+    for line in open(f"{work}/arm-iwram-wrap-{k}.log"):
+        m = re.search(r"GBA Debug: cycles isa=(\w+) case=wrap-100 (.*?) variant=(.*)$", line)
+        if m and m.group(3) == v:
+            cycles["arm-iwram", "wrap-100", v] = {a: int(x) for a, x in re.findall(r"(\w+)=(\d+)", m.group(2))} | {"isa": m.group(1)}
 
 def where(case, v):
+    table = wrap_nm.get(v, {}) if case == "wrap" else nm
     for c, name, sym in roots:
         if c == case and name == v:
-            a = nm.get(sym)
+            a = table.get(sym)
             return "IWRAM" if a is not None and a >> 24 == 3 else "ROM"
     return "?"
 
@@ -210,7 +264,12 @@ w("`cargo bench --bench ops`) as committed.\n")
 
 w("## Wrapping step, 100 corners\n")
 w("`umirope::wrap::WrapRope` over an `ArrayScenery` of 25 boxes (100 corners; the field of")
-w("`benches/wrap.rs`), the Rigid 30° swing's first 64 frames from rest, every frame timed.\n")
+w("`benches/wrap.rs`), the Rigid 30° swing's first 64 frames from rest, every frame timed. Its")
+w("**ARM, IWRAM** figure is from a link of its own for each variant, with that variant's wrapping frame")
+w("(`bench::wrap_step`, what a game calls a frame) and the plan's advance and solve alone in IWRAM; the")
+w("paths this rope never takes (the full frame, end collision, the play verbs) and two that run only on")
+w("event frames (`through_pivot`, an unwrap's check of a pivot on a wall, and `arc_pull`, Arc's step on a")
+w("frame whose wraps moved a pivot) stay in ROM.\n")
 w("| variant | Thumb, ROM: mean (most) | ARM, ROM | ARM, IWRAM | IWRAM: share of a frame (most) | code |")
 w("|---|---|---|---|---|---|")
 for v in order:
@@ -241,10 +300,21 @@ for p, label in PLACEMENTS:
         if len(parts) == 3 and parts[1].isdigit():
             size[parts[0]] = int(parts[1])
     w(f"| {label} | {size.get('.text', 0):,} | {size.get('.rodata', 0):,} | {size.get('.iwram', 0):,} |")
+for k, v in enumerate(wrap_links):
+    size = {}
+    for line in open(f"{work}/size-arm-iwram-wrap-{k}.txt"):
+        parts = line.split()
+        if len(parts) == 3 and parts[1].isdigit():
+            size[parts[0]] = int(parts[1])
+    w(f"| ARM, IWRAM: the wrapping frame of {v} | {size.get('.text', 0):,} | {size.get('.rodata', 0):,} | {size.get('.iwram', 0):,} |")
 w("\nWhat went to IWRAM, step by step (`scripts/arm-helpers.py sections`; bytes of code and tables each")
 w("step added beyond those already placed):\n")
 w("```text")
 w(open(f"{work}/iwram-placement.txt").read().rstrip())
+w("```\n")
+w("And in each wrapping frame's link:\n")
+w("```text")
+w(open(f"{work}/iwram-placement-wrap.txt").read().rstrip())
 w("```\n")
 
 w("## Software helpers each step can reach\n")

@@ -15,6 +15,10 @@
 #                                   `minimal: <variant>` cases), the
 #                                   core's count, the minimal step's and
 #                                   their ratio, computed here
+# INSTRUCTIONS_FEATURES=compact scripts/instructions.sh
+#                                   the same with the core's cargo
+#                                   features given (the heading names
+#                                   them): the compact build's cost
 # N=200 is set in the program; the figures are the mean over steps N..2N.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,8 +28,9 @@ if ! command -v valgrind >/dev/null 2>&1; then
   exit 1
 fi
 
-cargo build --release -q -p umirope --example instructions
-bin=target/release/examples/instructions
+cargo build --release -q -p umirope --example instructions ${INSTRUCTIONS_FEATURES:+--features "$INSTRUCTIONS_FEATURES"}
+target_dir="${CARGO_TARGET_DIR:-target}"
+bin="$target_dir/release/examples/instructions"
 n=200
 
 out=$(mktemp -d)
@@ -46,7 +51,7 @@ done >"$out/totals"
 
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
 rustc=$(rustc --version | cut -d' ' -f2)
-awk -F'\t' -v n="$n" -v commit="$commit" -v rustc="$rustc" '
+awk -F'\t' -v n="$n" -v commit="$commit" -v rustc="$rustc" -v features="${INSTRUCTIONS_FEATURES:-}" '
   FNR == NR { tot[FNR] = $1; next }
   {
     k = FNR - 1
@@ -64,7 +69,8 @@ awk -F'\t' -v n="$n" -v commit="$commit" -v rustc="$rustc" '
     cell[$1, $2] = per - overhead
   }
   END {
-    printf "Instructions per `Rope<Fx, M, R>::step` (callgrind, x86-64, release; mean of steps %d..%d of the 30° pendulum; loop and call overhead of %.1f subtracted). `scripts/instructions.sh`, commit %s, rustc %s.\n\n", n, 2 * n, overhead, commit, rustc
+    built = features == "" ? "release" : "release, features `" features "`"
+    printf "Instructions per `Rope<Fx, M, R>::step` (callgrind, x86-64, %s; mean of steps %d..%d of the 30° pendulum; loop and call overhead of %.1f subtracted). `%sscripts/instructions.sh`, commit %s, rustc %s.\n\n", built, n, 2 * n, overhead, features == "" ? "" : "INSTRUCTIONS_FEATURES=" features " ", commit, rustc
     printf "| variant |"
     for (c = 1; c <= ncols; c++) printf " %s |", cols[c]
     printf "\n|---|"

@@ -4,11 +4,13 @@
 #
 #   scripts/viewer-screenshot.sh [OUT.png] [SCENE]      (default out/viewer.png, the seed grid)
 #
-# The keys: M once for each of the 18 rows of the core's variant table
-# (every variant, round to the scene's own), B twice
-# (bouncy and back), then SPACE (pause) and `.` (one frame), so the picture
-# is a paused frame of the labelled 2×2 grid with the status strip saying
-# PAUSED. ESC then closes the viewer, which must exit with status 0.
+# The keys, each held down 100 ms (a tap of a few ms can fall between two
+# of the viewer's polls and be lost): M once (every rope to the next row of
+# the core's variant table, so the labels name other variants than the
+# scene's; a wrapping rope keeps its own), B twice (bouncy and back), then
+# SPACE (pause) and `.` (one frame), so the picture is a paused frame with
+# the status strip saying PAUSED. ESC then closes the viewer, which must
+# exit with status 0.
 #
 # With VIEW_ARGS set, those arguments go to `umirope view` and no keys are
 # sent: the viewer is left to run until it pauses itself (`--pause-at N`),
@@ -43,7 +45,8 @@ if [ "${#need[@]}" -gt 0 ]; then
 fi
 
 cargo build --release -p umirope-cli --bin umirope
-bin=target/release/umirope
+target_dir="${CARGO_TARGET_DIR:-target}"
+bin="$target_dir/release/umirope"
 
 # a free display number
 n=99
@@ -77,12 +80,13 @@ done
 [ -n "$wid" ] || { echo "viewer-screenshot: no viewer window appeared" >&2; exit 1; }
 
 xdotool windowfocus --sync "$wid" 2>/dev/null || true
-key() { xdotool key --clearmodifiers "$@"; sleep 0.15; }
+# a key held 100 ms, then 150 ms for the viewer to act on it
+key() { xdotool keydown --clearmodifiers "$1"; sleep 0.1; xdotool keyup --clearmodifiers "$1"; sleep 0.15; }
 if [ -n "${VIEW_ARGS:-}" ]; then
   sleep "${PAUSE_WAIT:-6}"
 else
   sleep 1.5 # about 90 frames at 60 Hz: the ropes have snapped taut and swing
-  for _ in $(seq 18); do key m; done
+  key m
   key b; key b
   key space
   key period

@@ -7,6 +7,9 @@
 #   make -C examples/c instructions   # the same, in instructions (callgrind)
 #   make -C examples/c bench-interleaved  # the C ABI and the Rust API timed
 #                                     # alternately in one process
+#   make -C examples/c installed PREFIX=/usr/local
+#                                     # the engines against an installed umirope
+#                                     # (scripts/c-install.sh PREFIX), via pkg-config
 # The library is the C build: no std, its own panic handler, panic = "abort",
 # one codegen unit (one copy of each table: several units each keep their own),
 # in its own target directory (target/ffi-c) so it never clobbers the
@@ -25,7 +28,7 @@ PLAY_EXE := $(TARGET_DIR)/c-play
 BENCH := $(TARGET_DIR)/c-bench
 INCLUDE := $(ROOT)/crates/umirope-ffi/include
 
-.PHONY: all run wrap play lib bench bench-exe rust-bench bench-interleaved instructions clean
+.PHONY: all run wrap play lib bench bench-exe rust-bench bench-interleaved instructions installed clean
 
 all: $(EXE) $(WRAP_EXE) $(PLAY_EXE)
 
@@ -71,6 +74,20 @@ bench-interleaved: rust-bench
 
 instructions: bench-exe rust-bench
 	C_BENCH=$(BENCH) RUST_BENCH=$(TARGET_DIR)/release/examples/step_bench ./instructions.sh
+
+# The three engines built against an installed umirope, as a C project
+# outside this repository builds them: the header and the library found by
+# pkg-config (its Libs pick the shared library; the static one is
+# PREFIX/lib/libumirope.a), into INSTALLED_DIR.
+PREFIX ?= /usr/local
+INSTALLED_DIR ?= $(TARGET_DIR)/installed
+PKG := PKG_CONFIG_PATH=$(PREFIX)/lib/pkgconfig pkg-config
+
+installed:
+	mkdir -p $(INSTALLED_DIR)
+	for s in main wrap play; do \
+		$(CC) $(CFLAGS) $$($(PKG) --cflags umirope) $$s.c $$($(PKG) --libs umirope) -o $(INSTALLED_DIR)/c-$$s || exit 1; \
+	done
 
 clean:
 	rm -f $(EXE) $(WRAP_EXE) $(PLAY_EXE) $(BENCH)

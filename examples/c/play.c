@@ -19,7 +19,9 @@
  *                line, Arc solve: it hooks on the box (HOOKED)
  *   hooked       step off: the player's end free
  *   +1 to +80    pump with the swing (1/8 px/frame^2 along the tangent,
- *                the way the player moves); at +20 a push up and right
+ *                the way the player moves); at +20, in place of that
+ *                frame's pump, a push up and right (one push an end a
+ *                frame)
  *   +81          let go: the player flies on, the line comes back to it
  *   +84          throw the lure back at 9 px/frame on 40 px of a spring
  *                line: it runs out of line and is pulled back (PULLED_BACK)
@@ -141,7 +143,7 @@ static void play(int f, int i) {
     }
     if (hooked_at[i] >= 0) {
         int t = f - hooked_at[i];
-        if (t >= 1 && t <= 80) {
+        if (t >= 1 && t <= 80 && t != 20) {
             /* pump with the swing: +1 while the player moves right */
             int input = b.vel.x >= 0 ? 1 : -1;
             UmiropeVec2 push;

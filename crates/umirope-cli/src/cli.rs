@@ -2,17 +2,26 @@
 //! workspace's default `cargo run --release`.
 //!
 //! ```text
-//! umirope                         compare assets/scenes/seed_grid.ron, and write
-//!                                 out/seed_grid.png (2×2, labelled) and out/seed_grid.gif
-//! umirope run SCENE [--frames N] [--trace FILE.csv] [--png FILE] [--gif FILE]
+//! umirope                         compare the built-in seed_grid.ron, and write
+//!                                 ./out/seed_grid.png (2×2, labelled) and ./out/seed_grid.gif
+//! umirope run SCENE [--frames N] [--trace FILE.csv] [--png FILE] [--gif FILE] [--events FILE.csv]
 //! umirope compare SCENE [--frames N]
-//! umirope report [--out DIR] [--quick]
-//! umirope view [SCENE] [--paused] [--quit-after FRAMES]
+//! umirope report [--out DIR] [--quick] [--plots-from RUN.json]
+//! umirope view [SCENE] [--play] [--paused] [--pause-at FRAME] [--quit-after FRAMES]
 //! ```
 //!
+//! A SCENE is a path relative to the current folder; a bare file name with
+//! no such file there is the built-in scene of that name ([`crate::builtin`]:
+//! every scene of `assets/scenes/`, embedded), so the installed binary works
+//! from any folder. Nothing is read from, or written to, the checkout it was
+//! built in: `./out` is the current folder's.
+//!
+//! With `-` for `--trace` or `--events` the CSV is standard output and the
+//! run's summary goes to standard error.
+//!
 //! `report` writes JSON, Markdown and plots to `--out` (default
-//! `target/umirope-report/`); `view`, the desktop viewer, is built with the
-//! crate's default feature `viewer`.
+//! `./out/report/`); `view`, the desktop viewer, is built with the crate's
+//! default feature `viewer`.
 //!
 //! Errors print `error: …` to stderr and exit with code 2; nothing panics.
 //! Outputs are checked before a run starts (never the input, never two on
@@ -52,8 +61,9 @@ pub const GIF_MAX_PICTURES: u32 = 120;
     version,
     about = "Run, compare and draw umirope scenes (16.16 fixed-point ropes).",
     long_about = "Run, compare and draw umirope scenes (16.16 fixed-point ropes).\n\n\
-                  With no subcommand: compare assets/scenes/seed_grid.ron against the f64 \
-                  reference and write out/seed_grid.png and out/seed_grid.gif."
+                  With no subcommand: compare the built-in seed_grid.ron against the f64 \
+                  reference and write ./out/seed_grid.png and ./out/seed_grid.gif (in the current folder).",
+    after_help = crate::builtin::help()
 )]
 struct Cli {
     #[command(subcommand)]
@@ -68,7 +78,7 @@ enum Command {
     /// Compare the 16.16 core against the f64 reference, per rope.
     Compare(CompareArgs),
     /// Time, count and compare every variant; write JSON, Markdown and
-    /// plots to target/umirope-report/ (run it from a release build).
+    /// plots to ./out/report/ (run it from a release build).
     Report(crate::report::ReportArgs),
     /// Open the desktop viewer on a scene (default: the seed's 2×2 grid).
     #[cfg(feature = "viewer")]
@@ -77,7 +87,8 @@ enum Command {
 
 #[derive(Debug, Args)]
 struct RunArgs {
-    /// The scene file (RON).
+    /// The scene file (RON), relative to the current folder; with no such
+    /// file, a bare name (`wrap_post.ron`) is the built-in scene of that name.
     scene: PathBuf,
     /// Frames to run, overriding the scene's `frames`.
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_FRAMES)))]
@@ -100,7 +111,8 @@ struct RunArgs {
 
 #[derive(Debug, Args)]
 struct CompareArgs {
-    /// The scene file (RON).
+    /// The scene file (RON), relative to the current folder; with no such
+    /// file, a bare name (`wrap_post.ron`) is the built-in scene of that name.
     scene: PathBuf,
     /// Frames to run, overriding the scene's `frames`.
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_FRAMES)))]
@@ -139,7 +151,7 @@ where
     };
     let result = match cli.command {
         None => default_run(out),
-        Some(Command::Run(a)) => run_cmd(&a, out),
+        Some(Command::Run(a)) => run_cmd(&a, out, err),
         Some(Command::Compare(a)) => compare_cmd(&a, out),
         Some(Command::Report(a)) => crate::report::main(&a, out),
         #[cfg(feature = "viewer")]
@@ -160,21 +172,17 @@ fn say(out: &mut dyn Write, text: fmt::Arguments<'_>) {
     let _ = out.write_fmt(text);
 }
 
-fn load(path: &Path) -> Result<Scene, CliError> {
-    Ok(scene::load(path)?)
-}
-
 fn build_err(path: &Path) -> impl Fn(BuildError) -> CliError + '_ {
     move |error| CliError::Build { path: path.to_path_buf(), error }
 }
 
 /// The default job: compare the seed grid, draw it, say where.
 fn default_run(out: &mut dyn Write) -> Result<(), CliError> {
-    let path = scene::scenes_dir().join("seed_grid.ron");
-    let s = load(&path)?;
+    let (path, s) = crate::builtin::named("seed_grid.ron")?;
     let c = compare::<umirope::Fx>(&s, s.frames).map_err(build_err(&path))?;
     say(out, format_args!("{c}\n"));
-    let dir = scene::workspace_root().join("out");
+    // the current folder's, never the checkout the binary was built in
+    let dir = PathBuf::from("out");
     fs::create_dir_all(&dir).map_err(|error| CliError::Write { path: dir.clone(), error })?;
     let png = dir.join("seed_grid.png");
     let gif = dir.join("seed_grid.gif");
@@ -184,16 +192,15 @@ fn default_run(out: &mut dyn Write) -> Result<(), CliError> {
     Ok(())
 }
 
-fn run_cmd(a: &RunArgs, out: &mut dyn Write) -> Result<(), CliError> {
+fn run_cmd(a: &RunArgs, out: &mut dyn Write, err: &mut dyn Write) -> Result<(), CliError> {
     // the outputs are checked before the scene is even read
     let outputs = Outputs::plan(&a.scene, a.trace.as_deref(), a.png.as_deref(), a.gif.as_deref(), a.events.as_deref())?;
-    let s = load(&a.scene)?;
+    let (path, s) = crate::builtin::load(&a.scene)?;
     let frames = a.frames.unwrap_or(s.frames);
-    let (last, logs) = simulate(&a.scene, &s, frames, &outputs)?;
-    // with a CSV on standard output, the summary goes to nothing
-    let mut sink = io::sink();
+    let (last, logs) = simulate(&path, &s, frames, &outputs)?;
+    // with a CSV on standard output, the summary goes to standard error
     let on_stdout = [&outputs.trace, &outputs.events].iter().any(|t| **t == Some(Target::Stdout));
-    let out: &mut dyn Write = if on_stdout { &mut sink } else { out };
+    let out: &mut dyn Write = if on_stdout { err } else { out };
     let title = if s.title.is_empty() { "scene".to_string() } else { scene::printable(&s.title) };
     say(out, format_args!("{title}: {frames} frames on the 16.16 core\n"));
     for (i, (spec, snap)) in s.ropes.iter().zip(&last).enumerate() {
@@ -214,19 +221,7 @@ fn run_cmd(a: &RunArgs, out: &mut dyn Write) -> Result<(), CliError> {
     }
     if wrapping::wraps(&s) {
         for (i, log) in logs.iter().enumerate() {
-            let n = |k: WrapKind| log.iter().filter(|e| e.kind == k).count();
-            say(
-                out,
-                format_args!(
-                    "rope {i} wrapping: {} wraps, {} unwraps, {} refused (deque full: the rope may cross a corner), {} \
-                     budget stops, {} hooked\n",
-                    n(WrapKind::Wrapped),
-                    n(WrapKind::Unwrapped),
-                    n(WrapKind::Refused),
-                    n(WrapKind::Budget),
-                    n(WrapKind::Hooked)
-                ),
-            );
+            say(out, format_args!("{}\n", wrap_summary(i, log)));
         }
     }
     for (what, p) in [("trace", &a.trace), ("png", &a.png), ("gif", &a.gif), ("events", &a.events)] {
@@ -238,11 +233,41 @@ fn run_cmd(a: &RunArgs, out: &mut dyn Write) -> Result<(), CliError> {
 }
 
 fn compare_cmd(a: &CompareArgs, out: &mut dyn Write) -> Result<(), CliError> {
-    let s = load(&a.scene)?;
+    let (path, s) = crate::builtin::load(&a.scene)?;
+    if !s.input.is_empty() {
+        let name = a.scene.display();
+        return Err(CliError::Unsupported {
+            path,
+            reason: format!(
+                "compare cannot check a scene with an input track ({} entries of play verbs: throw, pump, reel, \
+                 release), because the f64 reference has no play verbs; run it on the 16.16 core with `umirope \
+                 run {name}`, or compare a copy of the scene without its `input`",
+                s.input.len()
+            ),
+        });
+    }
     let frames = a.frames.unwrap_or(s.frames);
-    let c = compare::<umirope::Fx>(&s, frames).map_err(build_err(&a.scene))?;
+    let c = compare::<umirope::Fx>(&s, frames).map_err(build_err(&path))?;
     say(out, format_args!("{c}"));
     Ok(())
+}
+
+/// Rope `i`'s wrap summary line; the refusal note only when the deque
+/// refused a corner.
+#[must_use]
+pub fn wrap_summary(i: usize, log: &[WrapLog]) -> String {
+    let n = |k: WrapKind| log.iter().filter(|e| e.kind == k).count();
+    let refused = match n(WrapKind::Refused) {
+        0 => "0 refused".to_string(),
+        r => format!("{r} refused (deque full: the rope may cross a corner)"),
+    };
+    format!(
+        "rope {i} wrapping: {} wraps, {} unwraps, {refused}, {} budget stops, {} hooked",
+        n(WrapKind::Wrapped),
+        n(WrapKind::Unwrapped),
+        n(WrapKind::Budget),
+        n(WrapKind::Hooked)
+    )
 }
 
 /// The trace's header.
@@ -302,6 +327,15 @@ impl Outputs {
     }
 }
 
+/// A GIF of a `frames`-frame run has a picture of every `every`-th state
+/// and of the last: `ceil(frames / every) + 1` pictures, at most
+/// [`GIF_MAX_PICTURES`]. `every` is a multiple of 3 frames (5/100 s at
+/// 60 Hz), so the GIF's delay is exact.
+#[must_use]
+pub fn gif_every(frames: u32) -> u32 {
+    frames.div_ceil(GIF_MAX_PICTURES - 1).div_ceil(3).max(1) * 3
+}
+
 /// Runs `s` for `frames` frames on the 16.16 core, streaming the trace and
 /// the GIF's pictures as it goes (memory does not grow with the run);
 /// returns the last state. Every file is written whole or not at all.
@@ -320,9 +354,7 @@ fn simulate(
         Some(t) => Some((t.create().map_err(fail(t))?, t)),
         None => None,
     };
-    // one picture every `every` frames, a multiple of 3 frames (5/100 s at
-    // 60 Hz) so the GIF's delay is exact
-    let every = frames.div_ceil(GIF_MAX_PICTURES).div_ceil(3).max(1) * 3;
+    let every = gif_every(frames);
     let labels: Vec<String> = Vec::new();
     let mut snaps = sim.snapshots();
     let mut gif = match &out.gif {
@@ -430,7 +462,8 @@ mod tests {
         let (code, out, err) = cli(&["run", "/nonexistent/x.ron"]);
         assert_eq!(code, EXIT_ERROR);
         assert!(out.is_empty());
-        assert_eq!(err, "error: /nonexistent/x.ron: not found\n");
+        assert!(err.starts_with("error: /nonexistent/x.ron: not found"), "{err}");
+        assert!(err.contains("seed_grid.ron") && err.ends_with("wrap_shared_corners.ron\n"), "{err}");
     }
 
     #[test]
@@ -500,6 +533,86 @@ mod tests {
         assert_eq!(code, 0, "{err}");
         assert!(out.contains("| rope"), "{out}");
         assert!(out.contains("quantised"), "{out}");
+    }
+
+    /// `compare` on a play scene says what is wrong and what to run
+    /// instead, not a range error on a field.
+    #[test]
+    fn compare_on_a_scene_with_an_input_track_says_what_to_do() {
+        let (code, out, err) = cli(&["compare", &asset("play_gap.ron")]);
+        assert_eq!(code, EXIT_ERROR);
+        assert!(out.is_empty(), "{out}");
+        assert!(err.contains("compare cannot check a scene with an input track"), "{err}");
+        assert!(err.contains("`umirope run ") && err.contains("play_gap.ron`"), "{err}");
+        assert!(!err.contains("out of range") && !err.contains("allowed"), "{err}");
+    }
+
+    /// A misspelt solve names every solve the scene format has.
+    #[test]
+    fn an_unknown_solve_names_the_allowed_solves() {
+        let d = tmp_dir("solve");
+        let p = d.join("s.ron");
+        let text = fs::read_to_string(asset("pendulum_small.ron")).unwrap();
+        assert!(text.contains("solve: Rigid"), "the scene names its solve");
+        fs::write(&p, text.replacen("solve: Rigid", "solve: Rigd", 1)).unwrap();
+        let (code, _, err) = cli(&["run", &p.to_string_lossy()]);
+        assert_eq!(code, EXIT_ERROR);
+        assert!(err.contains("field ropes[0].solve: unknown value `Rigd`"), "{err}");
+        assert!(err.contains("allowed `Rigid`, `Arc`, `Fraction` or `Spring`"), "{err}");
+        assert!(!err.contains("SolveSpec"), "the Rust type is no name of the scene's: {err}");
+        let _ = fs::remove_dir_all(&d);
+    }
+
+    /// The refusal note is printed with a refusal, and only then.
+    #[test]
+    fn the_refused_note_only_when_something_was_refused() {
+        let (code, out, err) = cli(&["run", &asset("wrap_post.ron")]);
+        assert_eq!(code, 0, "{err}");
+        assert!(out.contains("rope 0 wrapping: ") && out.contains(" 0 refused,"), "{out}");
+        assert!(!out.contains("deque full"), "{out}");
+        let e = |kind| WrapLog { frame: 3, side: umirope::Side::B, kind, corner: [1.0, 2.0] };
+        let line = wrap_summary(0, &[e(WrapKind::Wrapped), e(WrapKind::Refused), e(WrapKind::Refused)]);
+        assert!(
+            line.contains("1 wraps") && line.contains("2 refused (deque full: the rope may cross a corner)"),
+            "{line}"
+        );
+    }
+
+    /// With the events on standard output the summary is on standard
+    /// error: neither is lost, nor mixed into the other.
+    #[test]
+    fn with_events_on_stdout_the_summary_goes_to_stderr() {
+        let (code, out, err) = cli(&["run", &asset("wrap_post.ron"), "--events", "-"]);
+        assert_eq!(code, 0, "{err}");
+        assert!(err.contains("frames on the 16.16 core") && err.contains("rope 0 wrapping: "), "{err}");
+        assert!(!out.contains("frames on the 16.16 core"), "{out}");
+    }
+
+    /// The GIF holds at most [`GIF_MAX_PICTURES`] pictures, whatever the
+    /// length, and every `every`-th state and the last.
+    #[test]
+    fn a_gif_has_at_most_the_promised_pictures() {
+        for frames in [1, 2, 3, 4, 118, 119, 120, 121, 237, 238, 239, 357, 358, 360, 361, 1000, MAX_FRAMES] {
+            let every = gif_every(frames);
+            let pictures = frames.div_ceil(every) + 1;
+            assert!(pictures <= GIF_MAX_PICTURES && every.is_multiple_of(3), "{frames} frames: {pictures} pictures");
+        }
+        let d = tmp_dir("gifcount");
+        for frames in ["360", "7"] {
+            let gif = d.join(format!("g{frames}.gif"));
+            let (code, _, err) =
+                cli(&["run", &asset("pendulum_small.ron"), "--frames", frames, "--gif", &gif.to_string_lossy()]);
+            assert_eq!(code, 0, "{err}");
+            let mut dec = gif::DecodeOptions::new().read_info(fs::File::open(&gif).unwrap()).unwrap();
+            let mut n = 0;
+            while dec.read_next_frame().unwrap().is_some() {
+                n += 1;
+            }
+            let f: u32 = frames.parse().unwrap();
+            assert!(n <= GIF_MAX_PICTURES, "{frames} frames: {n} pictures");
+            assert_eq!(n, f.div_ceil(gif_every(f)) + 1, "{frames} frames");
+        }
+        let _ = fs::remove_dir_all(&d);
     }
 
     #[test]

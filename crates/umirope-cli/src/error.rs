@@ -14,6 +14,13 @@ use umirope_harness::scene::SceneError;
 pub enum CliError {
     /// The scene could not be loaded.
     Scene(SceneError),
+    /// No scene file at the path given, and no built-in scene of that name.
+    NoScene {
+        /// The path as given.
+        path: PathBuf,
+        /// The built-in scenes' names, comma-separated.
+        builtins: String,
+    },
     /// A scene value the core rejected while running.
     Build {
         /// The scene file.
@@ -31,6 +38,14 @@ pub enum CliError {
         /// Why.
         reason: String,
     },
+    /// A command that cannot do what was asked of this scene (`compare` on
+    /// a scene with an input track).
+    Unsupported {
+        /// The scene file.
+        path: PathBuf,
+        /// What is wrong and what to do instead.
+        reason: String,
+    },
     /// A file could not be written.
     Write {
         /// The file.
@@ -44,10 +59,17 @@ impl fmt::Display for CliError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::Scene(e) => e.fmt(f),
+            Self::NoScene { path, builtins } => write!(
+                f,
+                "{}: not found (a path is taken from the current folder); the built-in scenes, found by \
+                 bare name: {builtins}",
+                path.display()
+            ),
             Self::Build { path, error } => write!(f, "{}: {error}", path.display()),
             Self::Output { flag, path, reason } => {
                 write!(f, "{flag} {}: {reason}; nothing was written", path.display())
             }
+            Self::Unsupported { path, reason } => write!(f, "{}: {reason}", path.display()),
             Self::Write { path, error } => write!(f, "{}: cannot write: {error}", path.display()),
         }
     }

@@ -4,10 +4,12 @@
 //! the subcommands `run`, `compare`, `report`, `view`), [`report`] (the
 //! accuracy / ops / time report as JSON, Markdown and plots), [`render`]
 //! (PNG and GIF pictures of a run), [`viewer`] (the desktop viewer) and
-//! [`play`] (its play mode, `view --play`).
+//! [`play`] (its play mode, `view --play`); [`builtin`] embeds the asset
+//! scenes, so the binary needs no checkout to run.
 //! Everything it shows is computed by `umirope-harness`; nothing here
 //! simulates.
 
+pub mod builtin;
 pub mod cli;
 pub mod error;
 pub mod output;

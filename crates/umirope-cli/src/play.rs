@@ -18,8 +18,8 @@
 //! W replays bit for bit (`umirope run`). A scene that has an input track
 //! plays it back first, as a demo, until its last entry or the first play
 //! key (then the player takes over from there). The status strip shows the
-//! line's set length, its stretch, the player's speed, the wraps, and
-//! whether the line is hooked, in flight or let go.
+//! line's set length, its stretch (none once let go), the player's speed,
+//! the wraps, and whether the line is hooked, in flight or let go.
 //!
 //! Everything but the window is [`PlayViewer`], tested headless by its
 //! pixels and its state.
@@ -34,8 +34,8 @@ use umirope_harness::play::{Keys, PlaySession};
 use umirope_harness::scene;
 use umirope_harness::spec::{InputSchedule, InputSpec, Scene};
 
-use crate::render::{self, Canvas, theme};
-use crate::viewer::{STEP, STRIP};
+use crate::render::{self, Canvas, Rect, TextBox, theme};
+use crate::viewer::{STEP, StripGroup, strip_height, strip_layout, strip_rows, widest};
 
 /// Where W writes the session.
 pub const SESSION_FILE: &str = "out/play-session.ron";
@@ -49,6 +49,8 @@ pub struct PlayViewer {
     paused: bool,
     keys: Keys,
     live: bool,
+    /// The strip's rows, fixed for the window (its widest wording's).
+    strip_rows: usize,
 }
 
 impl PlayViewer {
@@ -62,7 +64,63 @@ impl PlayViewer {
         let demo = InputSchedule::new(&scene);
         let demo_end = scene.input.iter().map(|e| e.frame.saturating_add(e.frames)).max().unwrap_or(0);
         let live = scene.input.is_empty();
-        Ok(Self { scene, demo, demo_end, session, paused: false, keys: Keys::default(), live })
+        let width = scene.view.width;
+        let capacity = umirope_harness::backend::CAPACITY;
+        let worst = |limp: bool, hooked: bool| {
+            let st = umirope_harness::play::Status {
+                length: 32767.0,
+                stretch: -32767.0,
+                speed: 9999.99,
+                wraps: capacity,
+                limp,
+            };
+            status_groups("PAUSED", &st, if hooked { "hooked" } else { "in flight" })
+        };
+        let rows = strip_rows(width, &widest(&worst(false, false), &worst(true, true)));
+        Ok(Self { scene, demo, demo_end, session, paused: false, keys: Keys::default(), live, strip_rows: rows })
+    }
+
+    /// The window's size: the level over the strip.
+    #[must_use]
+    pub fn size(&self) -> (u32, u32) {
+        (self.scene.view.width, self.scene.view.height + strip_height(self.strip_rows))
+    }
+
+    /// The strip's words now: the line's state, then the key help.
+    #[must_use]
+    pub fn strip_groups(&self) -> Vec<StripGroup> {
+        let Some(s) = self.session.status() else { return help_groups() };
+        let log = self.session.ropes().first().map(|r| r.wrap_log()).unwrap_or_default();
+        let hooked = log.iter().rev().find(|e| matches!(e.kind, WrapKind::Hooked | WrapKind::PulledBack));
+        let state = if s.limp {
+            "let go"
+        } else if hooked.is_some_and(|e| e.kind == WrapKind::Hooked) {
+            "hooked"
+        } else {
+            "in flight"
+        };
+        let mode = if self.paused {
+            "PAUSED"
+        } else if self.live {
+            "play"
+        } else {
+            "demo"
+        };
+        status_groups(mode, &s, state)
+    }
+
+    /// Every line of text the play mode draws: the level's (the rope's
+    /// name, the frame number, the lengths), then the strip.
+    #[must_use]
+    pub fn text_boxes(&self) -> Vec<TextBox> {
+        let snaps = self.session.snapshots();
+        let labels: Vec<String> = self.scene.ropes.iter().map(|_| String::new()).collect();
+        let mut out = render::text_layout(self.session.scene(), &snaps, &labels, self.session.frame());
+        let (w, h) = self.size();
+        let y0 = i32::try_from(self.scene.view.height).unwrap_or(i32::MAX);
+        let within = Rect::new(0, y0, i32::try_from(w).unwrap_or(i32::MAX), i32::try_from(h).unwrap_or(0) - y0);
+        out.extend(strip_layout(w, y0, &self.strip_groups()).into_iter().map(|t| TextBox { within, ..t }));
+        out
     }
 
     /// The session.
@@ -151,45 +209,26 @@ impl PlayViewer {
         })
     }
 
-    /// The status strip's first line.
+    /// The status strip's first line (its words as one line).
     #[must_use]
     pub fn status_line(&self) -> String {
-        let Some(s) = self.session.status() else { return String::new() };
-        let log = self.session.ropes().first().map(|r| r.wrap_log()).unwrap_or_default();
-        let hooked = log.iter().rev().find(|e| matches!(e.kind, WrapKind::Hooked | WrapKind::PulledBack));
-        let state = if s.limp {
-            "let go"
-        } else if hooked.is_some_and(|e| e.kind == WrapKind::Hooked) {
-            "hooked"
-        } else {
-            "in flight"
-        };
-        let mode = if self.paused {
-            "PAUSED"
-        } else if self.live {
-            "play"
-        } else {
-            "demo"
-        };
-        // the frame is in the picture's top right corner
-        format!(
-            "{mode}  line {:.1} px  stretch {:+.2} px  speed {:.2} px/f  wraps {}  {state}",
-            s.length, s.stretch, s.speed, s.wraps
-        )
+        self.strip_groups().first().map(|(w, _)| w.join("  ")).unwrap_or_default()
     }
 
-    /// The picture: the level by [`render::draw`] over the status strip.
+    /// The picture: the level by [`render::draw`] over the status strip
+    /// ([`PlayViewer::size`]).
     #[must_use]
     pub fn render(&self) -> Canvas {
         let snaps = self.session.snapshots();
         let labels: Vec<String> = self.scene.ropes.iter().map(|_| String::new()).collect();
         let scene = render::draw(self.session.scene(), &snaps, &labels, self.session.frame());
-        let mut c = Canvas::new(scene.width, scene.height + STRIP, theme::BACKGROUND);
+        let (w, h) = self.size();
+        let mut c = Canvas::new(w, h, theme::BACKGROUND);
         c.pixels[..scene.pixels.len()].copy_from_slice(&scene.pixels);
-        let y0 = i32::try_from(scene.height).unwrap_or(i32::MAX) + 4;
-        c.text(4, y0, &self.status_line(), theme::TEXT);
-        c.text(4, y0 + 10, "Left/Right pump  Up/Down reel  Z throw at pointer  C throw 60 deg  X let go", theme::DIM);
-        c.text(4, y0 + 20, "W write session  TAB again  SPACE pause  . step  ESC quit", theme::DIM);
+        let y0 = i32::try_from(scene.height).unwrap_or(i32::MAX);
+        for t in strip_layout(w, y0, &self.strip_groups()) {
+            t.paint(&mut c);
+        }
         c
     }
 
@@ -209,10 +248,49 @@ impl PlayViewer {
     }
 }
 
-/// The level `view --play` opens with no scene.
-#[must_use]
-pub fn default_level() -> PathBuf {
-    scene::scenes_dir().join("play_gap.ron")
+/// The play keys' help, as strip words.
+fn help_groups() -> Vec<StripGroup> {
+    let help = [
+        "Left/Right pump",
+        "Up/Down reel",
+        "Z throw at pointer",
+        "C throw 60 deg",
+        "X let go",
+        "W write session",
+        "TAB again",
+        "SPACE pause",
+        ". step",
+        "ESC quit",
+    ];
+    vec![(help.iter().map(|w| (*w).to_string()).collect(), theme::DIM)]
+}
+
+/// The strip's words for the line's status `s`: `mode`, the set length, the
+/// stretch (none for a line let go: it holds nothing), the speed, the wraps
+/// and `state`; then the key help.
+fn status_groups(mode: &str, s: &umirope_harness::play::Status, state: &str) -> Vec<StripGroup> {
+    // a line let go is stowed at the hand: measured − set says nothing of it
+    let stretch = if s.limp { "stretch none (no hook)".to_string() } else { format!("stretch {:+.2} px", s.stretch) };
+    let status = vec![
+        mode.to_string(),
+        format!("line {:.1} px", s.length),
+        stretch,
+        format!("speed {:.2} px/f", s.speed),
+        format!("wraps {}", s.wraps),
+        state.to_string(),
+    ];
+    let mut out = vec![(status, theme::TEXT)];
+    out.extend(help_groups());
+    out
+}
+
+/// The level `view --play` opens with no scene: the built-in
+/// `play_gap.ron`, named `play_gap.ron (built in)`.
+///
+/// # Errors
+/// None in a built binary (the tests parse every built-in scene).
+pub fn default_level() -> Result<(PathBuf, Scene), crate::error::CliError> {
+    crate::builtin::named("play_gap.ron")
 }
 
 /// The play mode's window loop (see the module doc); `pause_at` pauses at
@@ -229,8 +307,7 @@ pub fn run(
 ) -> Result<(), String> {
     use minifb::{Key, KeyRepeat, MouseMode, Window, WindowOptions};
 
-    let path = path.map_or_else(default_level, Path::to_path_buf);
-    let s = scene::load(&path).map_err(|e| e.to_string())?;
+    let (path, s) = path.map_or_else(default_level, crate::builtin::load).map_err(|e| e.to_string())?;
     let title = format!(
         "umirope view --play: {}",
         if s.title.is_empty() { path.display().to_string() } else { s.title.clone() }
@@ -301,7 +378,7 @@ mod tests {
     use umirope_harness::sim::run as run_scene;
 
     fn level() -> PlayViewer {
-        PlayViewer::new(scene::load(default_level()).expect("loads")).expect("builds")
+        PlayViewer::new(default_level().expect("loads").1).expect("builds")
     }
 
     fn press(v: &mut PlayViewer, keys: Keys, frames: u32) {
@@ -316,7 +393,7 @@ mod tests {
     #[test]
     fn the_demo_plays_the_scenes_track() {
         let mut v = level();
-        let scene = scene::load(default_level()).expect("loads");
+        let scene = default_level().expect("loads").1;
         let want = run_scene::<umirope::Fx>(&scene, 200).expect("runs");
         for f in 0..200 {
             assert!(!v.live(), "a demo until its last entry");
@@ -339,14 +416,13 @@ mod tests {
         let line = v.status_line();
         assert!(line.contains("hooked") && line.contains("line ") && line.contains("speed"), "{line}");
         let c = v.render();
-        assert_eq!(c.height, v.scene.view.height + STRIP);
+        assert_eq!((c.width, c.height), v.size());
     }
 
     /// A throw press between two frames is not lost; a pause stops frames.
     #[test]
     fn a_press_waits_for_its_frame_and_pause_holds() {
-        let mut v = PlayViewer::new(Scene { input: Vec::new(), ..scene::load(default_level()).expect("loads") })
-            .expect("builds");
+        let mut v = PlayViewer::new(Scene { input: Vec::new(), ..default_level().expect("loads").1 }).expect("builds");
         v.set_keys(Keys { throw: true, ..Keys::default() });
         v.set_keys(Keys::default());
         v.set_paused(true);
@@ -361,10 +437,15 @@ mod tests {
         assert!(a.pixels == v.render().pixels, "a paused frame draws the same");
     }
 
-    /// W's file is a scene whose run is the session, bit for bit.
+    /// W's file is a scene whose run, for its own `frames`, is the whole
+    /// session, bit for bit: a session longer than the scene it started
+    /// from (play_gap.ron runs 360 frames) replays to its end.
     #[test]
-    fn the_written_session_replays_bit_for_bit() {
+    fn the_written_session_replays_whole_for_its_own_frames() {
         let mut v = level();
+        let written_for = v.scene.frames;
+        // the scene's own length, then more
+        press(&mut v, Keys::default(), written_for + 40);
         press(&mut v, Keys::default(), 60);
         press(&mut v, Keys { right: true, ..Keys::default() }, 30);
         press(&mut v, Keys { up: true, ..Keys::default() }, 3);
@@ -375,9 +456,11 @@ mod tests {
         let path = dir.join("session.ron");
         v.write_session(&path).expect("writes");
         let scene = scene::load(&path).expect("the session is a scene");
-        let frames = v.session().frame();
-        let replay = run_scene::<umirope::Fx>(&scene, frames).expect("runs");
-        let end = &replay[frames as usize][0];
+        assert!(v.session().frame() > written_for);
+        // the file says how long to run, as `umirope run` reads it
+        let replay = run_scene::<umirope::Fx>(&scene, scene.frames).expect("runs");
+        assert_eq!(replay.len(), v.session().frame() as usize + 1, "every state of the session, no more");
+        let end = replay.last().expect("a state")[0].clone();
         let now = &v.session().snapshots()[0];
         assert_eq!((end.a_bits, end.b_bits, end.length_bits), (now.a_bits, now.b_bits, now.length_bits));
         let _ = std::fs::remove_dir_all(&dir);
@@ -387,7 +470,7 @@ mod tests {
     /// --events -` prints.
     #[test]
     fn the_documented_events_are_the_runs() {
-        let scene = scene::load(default_level()).expect("loads");
+        let scene = default_level().expect("loads").1;
         let mut sim = umirope_harness::sim::Sim::new::<umirope::Fx>(&scene).expect("builds");
         for _ in 0..scene.frames {
             sim.step().expect("steps");
@@ -397,6 +480,53 @@ mod tests {
         let doc = std::fs::read_to_string(scene::workspace_root().join("docs/PLAY.md")).expect("docs/PLAY.md");
         let block = doc.split("```text\n").nth(1).and_then(|b| b.split("```").next()).expect("a text block");
         assert_eq!(block.lines().collect::<Vec<_>>(), rows);
+    }
+
+    /// The play mode's strip fits its window in every scene it can play,
+    /// in each state of the line, and at its widest.
+    #[test]
+    fn the_play_strip_fits_every_scenes_window() {
+        for path in scene::asset_scenes().expect("scenes") {
+            let name = path.file_name().unwrap().to_string_lossy().into_owned();
+            let s = scene::load(&path).expect("loads");
+            if !s.effects.contains(&umirope_harness::spec::Effect::Wrap) {
+                continue; // play needs a level to hook on
+            }
+            let Ok(mut v) = PlayViewer::new(s) else { continue };
+            let check = |v: &PlayViewer, when: &str| {
+                crate::viewer::tests::assert_text_fits(
+                    &format!("{name} {when}"),
+                    v.size(),
+                    &v.text_boxes(),
+                    &[],
+                    &v.strip_groups(),
+                );
+                assert_eq!((v.render().width, v.render().height), v.size());
+            };
+            check(&v, "at the start");
+            press(&mut v, Keys { release: true, ..Keys::default() }, 1);
+            check(&v, "let go");
+            press(&mut v, Keys { throw: true, ..Keys::default() }, 1);
+            check(&v, "thrown");
+            press(&mut v, Keys::default(), 40);
+            v.set_paused(true);
+            check(&v, "later, paused");
+        }
+    }
+
+    /// A line let go holds nothing: the strip shows no stretch for it (it
+    /// showed measured − set, −104 px, for the line stowed at the hand).
+    #[test]
+    fn a_line_let_go_shows_no_stretch() {
+        let mut v = level();
+        press(&mut v, Keys { release: true, ..Keys::default() }, 1);
+        press(&mut v, Keys::default(), 5);
+        let line = v.status_line();
+        assert!(line.contains("let go") && line.contains("stretch none (no hook)"), "{line}");
+        assert!(!line.contains("stretch -") && !line.contains("stretch +"), "{line}");
+        press(&mut v, Keys { throw: true, ..Keys::default() }, 1);
+        press(&mut v, Keys::default(), 30);
+        assert!(v.status_line().contains("stretch +") || v.status_line().contains("stretch -"), "{}", v.status_line());
     }
 
     #[test]

@@ -497,6 +497,164 @@ fn chars_in(px: i32) -> usize {
     usize::try_from(px.max(0) / GLYPH).unwrap_or(0)
 }
 
+/// What a line of overlay text is part of.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TextOf {
+    /// Rope `i`'s label (one or more lines).
+    Label(usize),
+    /// Rope `i`'s `m … / L …` line.
+    Lengths(usize),
+    /// A cell's frame number.
+    Frame,
+    /// Line group `k` of the viewer's status strip (one or more lines).
+    Strip(usize),
+}
+
+/// One line of overlay text: where it is drawn and what it says.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct TextBox {
+    /// Top-left, px.
+    pub x: i32,
+    /// Top, px.
+    pub y: i32,
+    /// The text (its glyphs, [`GLYPH`] px each).
+    pub text: String,
+    /// Its colour.
+    pub color: u32,
+    /// What it belongs to.
+    pub of: TextOf,
+    /// Where it must stay (its cell, or the strip).
+    pub within: Rect,
+}
+
+impl TextBox {
+    /// Its pixel box, `[x, x + GLYPH·chars) × [y, y + GLYPH)`.
+    #[must_use]
+    pub fn rect(&self) -> Rect {
+        let n = i32::try_from(self.text.chars().count()).unwrap_or(i32::MAX);
+        Rect::new(self.x, self.y, n.saturating_mul(GLYPH), GLYPH)
+    }
+
+    /// Paints it.
+    pub fn paint(&self, c: &mut Canvas) {
+        c.text(self.x, self.y, &self.text, self.color);
+    }
+}
+
+impl Rect {
+    /// Whether `o` lies wholly inside.
+    #[must_use]
+    pub const fn holds(&self, o: &Self) -> bool {
+        o.x >= self.x && o.y >= self.y && o.x + o.w <= self.x + self.w && o.y + o.h <= self.y + self.h
+    }
+
+    /// Whether the two share a pixel.
+    #[must_use]
+    pub const fn overlaps(&self, o: &Self) -> bool {
+        self.x < o.x + o.w && o.x < self.x + self.w && self.y < o.y + o.h && o.y < self.y + self.h
+    }
+}
+
+/// `words` (each kept whole) flowed into lines of at most `first` chars for
+/// the first line and `rest` for the others, joined by `sep`. A word longer
+/// than its line is cut with `..` (`fit`): only then is text lost.
+#[must_use]
+pub fn flow<S: AsRef<str>>(words: &[S], sep: &str, first: usize, rest: usize) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    let mut line = String::new();
+    for w in words {
+        let w = w.as_ref();
+        let room = if lines.is_empty() { first } else { rest };
+        let need = line.chars().count() + if line.is_empty() { 0 } else { sep.chars().count() } + w.chars().count();
+        if !line.is_empty() && need > room {
+            lines.push(std::mem::take(&mut line));
+        }
+        let room = if lines.is_empty() { first } else { rest };
+        if line.is_empty() {
+            line = fit(w, room);
+        } else {
+            line.push_str(sep);
+            line.push_str(w);
+        }
+    }
+    if !line.is_empty() || lines.is_empty() {
+        lines.push(line);
+    }
+    lines
+}
+
+/// The lines of text [`draw`] puts over the cells: each rope's label
+/// top-left (wrapped at spaces to its cell's width, the first line beside
+/// the frame number), the frame number top-right, and each rope's
+/// `m <measured> / L <set>` bottom-left.
+#[must_use]
+pub fn text_layout(scene: &Scene, snaps: &[Snapshot], labels: &[String], frame: u32) -> Vec<TextBox> {
+    let (cells, of) = layout(&scene.view, snaps.len());
+    let mut out = Vec::new();
+    let frame_text = format!("f {frame}");
+    let frame_w = GLYPH * i32::try_from(frame_text.len()).unwrap_or(0);
+    let mut top = vec![0_i32; cells.len()];
+    let mut bottom = vec![0_i32; cells.len()];
+    let count: Vec<i32> =
+        (0..cells.len()).map(|k| i32::try_from(of.iter().filter(|&&o| o == k).count()).unwrap_or(i32::MAX)).collect();
+    let shared: Vec<bool> = count.iter().map(|&n| n > 1).collect();
+    for cell in &cells {
+        let r = cell.rect;
+        let text = frame_text.clone();
+        out.push(TextBox {
+            x: r.x + r.w - MARGIN - frame_w,
+            y: r.y + MARGIN,
+            text,
+            color: theme::DIM,
+            of: TextOf::Frame,
+            within: r,
+        });
+    }
+    for (i, s) in snaps.iter().enumerate() {
+        let k = of[i];
+        let r = cells[k].rect;
+        let indent = if shared[k] { LINE } else { 0 };
+        let x = r.x + MARGIN + indent;
+        let label = labels
+            .get(i)
+            .filter(|l| !l.is_empty())
+            .cloned()
+            .or_else(|| scene.ropes.get(i).map(|r| r.name.clone()).filter(|n| !n.is_empty()))
+            .or_else(|| scene.ropes.get(i).map(default_label))
+            .unwrap_or_else(|| format!("rope {i}"));
+        // the first label line of a cell shares its row with the frame number
+        let full = chars_in(r.w - 2 * MARGIN - indent);
+        let first = if top[k] == 0 { chars_in(r.w - 3 * MARGIN - frame_w - indent) } else { full };
+        let words: Vec<&str> = label.split(' ').filter(|w| !w.is_empty()).collect();
+        let mut lines = flow(&words, " ", first, full);
+        // rows above the cell's block of length lines: a label that needs
+        // more is cut there, its last row ending in `..`, never drawn over
+        // the lengths or out of the cell
+        // (row t's glyphs end at MARGIN + t·LINE + GLYPH; the lengths start
+        // at h − MARGIN − GLYPH − (count − 1)·LINE)
+        let free = r.h - 2 * MARGIN - 2 * GLYPH - (count[k] - 1) * LINE;
+        let rows = if free < 0 { 0 } else { usize::try_from(free / LINE + 1 - top[k]).unwrap_or(0) };
+        if lines.len() > rows {
+            lines.truncate(rows);
+            if let Some(last) = lines.last_mut() {
+                let room = if rows == 1 && top[k] == 0 { first } else { full };
+                *last = fit(&format!("{last} .."), room);
+            }
+        }
+        for line in lines {
+            let y = r.y + MARGIN + top[k] * LINE;
+            out.push(TextBox { x, y, text: line, color: theme::TEXT, of: TextOf::Label(i), within: r });
+            top[k] += 1;
+        }
+        let lengths = format!("m {:.2} / L {:.2}", s.measured, s.length);
+        // the bottom block lists ropes in the same order as the labels
+        let y = r.y + r.h - MARGIN - GLYPH - (count[k] - 1 - bottom[k]) * LINE;
+        out.push(TextBox { x, y, text: fit(&lengths, full), color: theme::DIM, of: TextOf::Lengths(i), within: r });
+        bottom[k] += 1;
+    }
+    out
+}
+
 /// Draws `snaps` (one per rope, in scene order) at frame `frame`, laid out
 /// per `scene.view` (see the module doc).
 ///
@@ -563,47 +721,22 @@ pub fn draw(scene: &Scene, snaps: &[Snapshot], labels: &[String], frame: u32) ->
         }
     }
 
-    // text: labels top-left, frame top-right, lengths bottom-left
-    let frame_text = format!("f {frame}");
-    let frame_w = GLYPH * i32::try_from(frame_text.len()).unwrap_or(0);
-    let mut top = vec![0_i32; cells.len()];
-    let mut bottom = vec![0_i32; cells.len()];
-    let count: Vec<i32> =
-        (0..cells.len()).map(|k| i32::try_from(of.iter().filter(|&&o| o == k).count()).unwrap_or(i32::MAX)).collect();
-    let shared: Vec<bool> = count.iter().map(|&n| n > 1).collect();
-    for cell in &cells {
-        let r = cell.rect;
-        c.text(r.x + r.w - MARGIN - frame_w, r.y + MARGIN, &frame_text, theme::DIM);
-    }
-    for (i, s) in snaps.iter().enumerate() {
-        let k = of[i];
-        let r = cells[k].rect;
-        let indent = if shared[k] { LINE } else { 0 };
-        let x = r.x + MARGIN;
-        let label = labels
-            .get(i)
-            .filter(|l| !l.is_empty())
-            .cloned()
-            .or_else(|| scene.ropes.get(i).map(|r| r.name.clone()).filter(|n| !n.is_empty()))
-            .or_else(|| scene.ropes.get(i).map(default_label))
-            .unwrap_or_else(|| format!("rope {i}"));
-        // the first label line shares its row with the frame number
-        let room = if top[k] == 0 { r.w - 3 * MARGIN - frame_w } else { r.w - 2 * MARGIN };
-        let y = r.y + MARGIN + top[k] * LINE;
-        if shared[k] {
-            c.fill_rect(x, y + 1, 6, 6, rope_colour(i));
+    // text: labels top-left, frame top-right, lengths bottom-left; a
+    // shared cell's swatches mark each rope's first label line and lengths
+    let shared = of.len() > 1 && scene.view.columns == 0;
+    let mut marked = vec![false; snaps.len()];
+    for t in text_layout(scene, snaps, labels, frame) {
+        if shared {
+            match t.of {
+                TextOf::Label(i) if !marked[i] => {
+                    marked[i] = true;
+                    c.fill_rect(t.x - LINE, t.y + 1, 6, 6, rope_colour(i));
+                }
+                TextOf::Lengths(i) => c.fill_rect(t.x - LINE, t.y + 1, 6, 6, rope_colour(i)),
+                _ => {}
+            }
         }
-        c.text(x + indent, y, &fit(&label, chars_in(room - indent)), theme::TEXT);
-        top[k] += 1;
-
-        let lengths = format!("m {:.2} / L {:.2}", s.measured, s.length);
-        // the bottom block lists ropes in the same order as the labels
-        let y = r.y + r.h - MARGIN - GLYPH - (count[k] - 1 - bottom[k]) * LINE;
-        if shared[k] {
-            c.fill_rect(x, y + 1, 6, 6, rope_colour(i));
-        }
-        c.text(x + indent, y, &fit(&lengths, chars_in(r.w - 2 * MARGIN - indent)), theme::DIM);
-        bottom[k] += 1;
+        t.paint(&mut c);
     }
     c
 }
@@ -1096,6 +1229,33 @@ mod tests {
         edge.fill_rect(20, 0, 5, 5, 1);
         edge.fill_rect(-5, -5, 100, 100, 1);
         assert!(edge.pixels.iter().all(|&p| p == 1));
+    }
+
+    /// Many-word labels wrap within their cell and, in a cell too low for
+    /// them, stop above the lengths with `..`: no line leaves its cell or
+    /// lies on another, in a grid and in a shared cell.
+    #[test]
+    fn wrapped_labels_stay_in_their_cell_and_off_the_lengths() {
+        let long = vec!["magnitude+lut256+1, both free, fraction 0.35, and more words than fit".to_string(); 4];
+        for (w, h, columns) in [(200, 60, 2), (200, 200, 2), (640, 480, 2), (160, 90, 0), (640, 480, 0)] {
+            let mut scene = grid_scene();
+            scene.view = View { width: w, height: h, columns, origin: [0.0, 0.0], extent: [320.0, 240.0] };
+            let boxes = text_layout(&scene, &snaps(&scene), &long, 360);
+            for (i, t) in boxes.iter().enumerate() {
+                assert!(t.within.holds(&t.rect()), "{w}×{h}/{columns}: {:?} leaves {:?}", t.text, t.within);
+                for u in &boxes[..i] {
+                    assert!(!t.rect().overlaps(&u.rect()), "{w}×{h}/{columns}: {:?} on {:?}", t.text, u.text);
+                }
+            }
+            let label0: Vec<&str> =
+                boxes.iter().filter(|t| t.of == TextOf::Label(0)).map(|t| t.text.as_str()).collect();
+            if (w, h, columns) == (640, 480, 2) {
+                assert_eq!(label0.join(" "), long[0], "room enough: the whole label");
+                assert!(label0.len() > 1);
+            } else if (w, h) == (200, 60) {
+                assert!(label0.last().is_some_and(|l| l.ends_with("..")), "{label0:?}");
+            }
+        }
     }
 
     fn scratch(name: &str) -> PathBuf {

@@ -1,10 +1,11 @@
 //! `umirope report`: what accuracy costs, per variant — time per step,
 //! counted operations and SNES cycles, error against the f64 reference on
 //! every asset scene, and swing energy kept — written as JSON, Markdown and
-//! plots to `target/umirope-report/`.
+//! plots to `out/report/` in the current folder (or `--out`).
 //!
 //! ```text
 //! cargo run --release -- report [--out DIR] [--quick]
+//! cargo run --release -- report --plots-from docs/report/run-<unix>.json   # the plots again, measuring nothing
 //! ```
 //!
 //! # What each figure is
@@ -90,7 +91,7 @@ use std::time::{Instant, SystemTime, UNIX_EPOCH};
 
 use clap::Args;
 use plotters::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use umirope::{Fx, Lut, Magnitude, Metric, Recip, Rope, Solve, Variant, with_variant};
 use umirope_harness::measure::plain::PlainF64;
 
@@ -117,12 +118,16 @@ pub const STEPS: usize = 100;
 /// `umirope report`'s arguments.
 #[derive(Debug, Args)]
 pub struct ReportArgs {
-    /// Where to write (default: target/umirope-report under the workspace root).
+    /// Where to write (default: out/report in the current folder).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
     /// Few timing samples and short comparisons: checks the pipeline, not the figures.
     #[arg(long)]
     pub quick: bool,
+    /// Measure nothing: draw the plots again from a run's JSON, into
+    /// `--out` (default: the JSON's folder).
+    #[arg(long, value_name = "RUN.json", conflicts_with = "quick")]
+    pub plots_from: Option<PathBuf>,
 }
 
 /// How much to measure.
@@ -151,7 +156,7 @@ impl Options {
 }
 
 /// The machine a run measured.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Machine {
     /// `/proc/cpuinfo`'s model name.
     pub cpu: String,
@@ -166,7 +171,7 @@ pub struct Machine {
 }
 
 /// How the timings were taken.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TimingSetup {
     /// Steps per iteration.
     pub steps: u64,
@@ -179,7 +184,7 @@ pub struct TimingSetup {
 }
 
 /// ns per step.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct NsPerStep {
     /// The swing, stretched every frame: the solve always runs.
     pub taut: f64,
@@ -188,7 +193,7 @@ pub struct NsPerStep {
 }
 
 /// One scene's end-position errors.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SceneErrors {
     /// The scene file's name.
     pub scene: String,
@@ -199,7 +204,7 @@ pub struct SceneErrors {
 }
 
 /// Swing energy kept after 10 periods.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct EnergyKept {
     /// Released at 30°.
     pub deg30: Option<f64>,
@@ -208,15 +213,15 @@ pub struct EnergyKept {
 }
 
 /// One row of the report.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Row {
     /// The variant's name, as in `benches/step.rs`.
     pub variant: String,
     /// `baseline` (the plain f64 step), `variant` (a metric/reciprocal
     /// choice) or `solve` (a solve mode).
-    pub kind: &'static str,
+    pub kind: String,
     /// Number system.
-    pub number: &'static str,
+    pub number: String,
     /// Metric.
     pub metric: String,
     /// Reciprocal method.
@@ -231,7 +236,7 @@ pub struct Row {
     /// Counted operations per side per frame.
     pub ops_per_side: Option<OpCounts>,
     /// Where the counts come from.
-    pub ops_source: &'static str,
+    pub ops_source: String,
     /// Estimated SNES cycles per side per frame.
     pub snes_cycles: Option<u64>,
     /// Per asset scene.
@@ -253,7 +258,7 @@ impl Row {
 }
 
 /// The amplitude envelope of one swing.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct AmplitudeSeries {
     /// The solve mode.
     pub mode: String,
@@ -264,14 +269,14 @@ pub struct AmplitudeSeries {
 }
 
 /// A whole run.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Report {
     /// [`SCHEMA`].
     pub schema: u32,
     /// When (s since 1970).
     pub unix_time: u64,
     /// `release` or `debug`.
-    pub build: &'static str,
+    pub build: String,
     /// Where.
     pub machine: Machine,
     /// How the timings were taken.
@@ -309,9 +314,9 @@ fn time_steps<T: Clone>(o: &Options, start: &T, mut step: impl FnMut(&mut T)) ->
     median(samples)
 }
 
-/// The timed scenes: `pendulum_wide.ron`, and its slack copy.
+/// The timed scenes: the built-in `pendulum_wide.ron`, and its slack copy.
 fn timed_scenes() -> Result<(Scene, Scene), CliError> {
-    let taut = scene::load(scene::scenes_dir().join("pendulum_wide.ron"))?;
+    let (_, taut) = crate::builtin::named("pendulum_wide.ron")?;
     let mut slack = taut.clone();
     slack.ropes[0].length = 1000.0;
     Ok((taut, slack))
@@ -319,16 +324,15 @@ fn timed_scenes() -> Result<(Scene, Scene), CliError> {
 
 // ---------------------------------------------------------------- errors
 
-/// The asset scenes, by file name — less those that wrap: the f64
-/// reference knows no scenery, so an error against it would measure the
-/// wrapping, not the arithmetic.
+/// The asset scenes (the built-in copies, [`crate::builtin::SCENES`]), by
+/// file name — less those that wrap: the f64 reference knows no scenery, so
+/// an error against it would measure the wrapping, not the arithmetic.
 fn asset_scenes() -> Result<Vec<(String, Scene)>, CliError> {
     let mut out = Vec::new();
-    for p in scene::asset_scenes()? {
-        let name = p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-        let s = scene::load(&p)?;
+    for (name, _) in crate::builtin::SCENES {
+        let (_, s) = crate::builtin::named(name)?;
         if !s.effects.contains(&Effect::Wrap) {
-            out.push((name, s));
+            out.push(((*name).to_string(), s));
         }
     }
     Ok(out)
@@ -472,15 +476,15 @@ fn variant_row<N: SimReal, M: Metric, R: Recip>(c: &Ctx, name: &str, v: Variant,
     let ops = opcount::count_variant::<N, M, R>(name, solve);
     Row {
         variant: name.to_string(),
-        kind: "variant",
-        number: N::KIND,
+        kind: "variant".into(),
+        number: N::KIND.into(),
         metric: v.metric().to_string(),
         recip: if N::KIND == "f64" { "divide".into() } else { v.recip().to_string() },
         solve: solve_name(solve, 1),
         ratio_to_plain_f64: ns.taut / plain_ns,
         ns_per_step: ns,
         ops_per_side: Some(ops.step_taut),
-        ops_source: "opcount::count_variant (taut pendulum, the timed scene's solve)",
+        ops_source: "opcount::count_variant (taut pendulum, the timed scene's solve)".into(),
         snes_cycles: Some(ops.snes_cycles),
         errors: errors_on::<N, M, R>(c, Scene::clone),
         energy_kept: energy(|th| core_swing::<N, M, R>(th, solve, 1)),
@@ -495,15 +499,15 @@ fn plain_row(c: &Ctx) -> Row {
         NsPerStep { taut: time_steps(&c.o, &taut, PlainF64::step), slack: time_steps(&c.o, &slack, PlainF64::step) };
     Row {
         variant: "plain f64".into(),
-        kind: "baseline",
-        number: "f64",
+        kind: "baseline".into(),
+        number: "f64".into(),
         metric: "Magnitude".into(),
         recip: "divide".into(),
         solve: solve_name(SolveSpec::Arc, 1),
         ratio_to_plain_f64: 1.0,
         ns_per_step: ns,
         ops_per_side: None,
-        ops_source: "none (the bench's yardstick, not counted)",
+        ops_source: "none (the bench's yardstick, not counted)".into(),
         snes_cycles: None,
         errors: c
             .scenes
@@ -527,15 +531,15 @@ fn reference_row(c: &Ctx, plain_ns: f64) -> Row {
     };
     Row {
         variant: "f64 reference".into(),
-        kind: "variant",
-        number: "f64",
+        kind: "variant".into(),
+        number: "f64".into(),
         metric: "Magnitude".into(),
         recip: "divide".into(),
         solve: solve_name(solve, 1),
         ratio_to_plain_f64: ns.taut / plain_ns,
         ns_per_step: ns,
         ops_per_side: None,
-        ops_source: "none (independent f64 code, not counted)",
+        ops_source: "none (independent f64 code, not counted)".into(),
         snes_cycles: None,
         errors: c
             .scenes
@@ -571,8 +575,8 @@ fn solve_row(c: &Ctx, name: &'static str, solve: SolveSpec, substeps: u32, plain
     });
     Row {
         variant: name.to_string(),
-        kind: "solve",
-        number: Fx::KIND,
+        kind: "solve".into(),
+        number: Fx::KIND.into(),
         metric: "Magnitude".into(),
         recip: "lut256+1".into(),
         solve: solve_name(solve, substeps),
@@ -580,7 +584,7 @@ fn solve_row(c: &Ctx, name: &'static str, solve: SolveSpec, substeps: u32, plain
         ns_per_step: ns,
         snes_cycles: ops.as_ref().map(counts::cycles),
         ops_per_side: ops,
-        ops_source: "the taut scene's whole frame under Counted, 64 frames",
+        ops_source: "the taut scene's whole frame under Counted, 64 frames".into(),
         errors: errors_on::<Fx, M, R>(c, |s| with_solve(s, solve, substeps)),
         energy_kept: energy(|th| core_swing::<Fx, M, R>(th, solve, substeps)),
     }
@@ -652,7 +656,7 @@ pub fn build(o: &Options) -> Result<Report, CliError> {
     Ok(Report {
         schema: SCHEMA,
         unix_time,
-        build: if cfg!(debug_assertions) { "debug" } else { "release" },
+        build: if cfg!(debug_assertions) { "debug" } else { "release" }.into(),
         machine: machine(load_before),
         timing: TimingSetup {
             steps: STEPS as u64,
@@ -769,7 +773,7 @@ pub fn markdown(r: &Report) -> String {
 }
 
 /// The smallest error shown on a log axis; smaller errors (the f64 core's
-/// rounding) are drawn at it.
+/// rounding) are drawn at it, as a hollow ring with "≤ 1e-9" in the label.
 pub const ERROR_FLOOR: f64 = 1e-9;
 
 /// A short label for a plot point.
@@ -781,23 +785,43 @@ fn short(name: &str) -> String {
         .replace("solve: ", "")
 }
 
-/// `(x, error, label)` for the Pareto plots: rows with a figure for `x`.
-fn pareto_points(r: &Report, x: impl Fn(&Row) -> Option<f64>) -> Vec<(f64, f64, String)> {
+/// A point of a Pareto plot.
+#[derive(Clone, Debug, PartialEq)]
+struct ParetoPoint {
+    /// Cost (ns or cycles).
+    x: f64,
+    /// Error, px, at least [`ERROR_FLOOR`].
+    e: f64,
+    /// Its label, with "≤ 1e-9" when clamped.
+    label: String,
+    /// The error was below [`ERROR_FLOOR`] and is drawn at it.
+    clamped: bool,
+}
+
+/// The Pareto plots' points: rows with a figure for `x`.
+fn pareto_points(r: &Report, x: impl Fn(&Row) -> Option<f64>) -> Vec<ParetoPoint> {
     r.variants
         .iter()
         .filter(|v| v.kind == "variant")
         .filter_map(|v| {
             let e = v.worst(false)?;
             let x = x(v)?;
-            (x.is_finite() && x > 0.0 && e.is_finite()).then(|| (x, e.max(ERROR_FLOOR), short(&v.variant)))
+            (x.is_finite() && x > 0.0 && e.is_finite()).then(|| {
+                let clamped = e < ERROR_FLOOR;
+                let mut label = short(&v.variant);
+                if clamped {
+                    label.push_str(" (error ≤ 1e-9)");
+                }
+                ParetoPoint { x, e: e.max(ERROR_FLOOR), label, clamped }
+            })
         })
         .collect()
 }
 
 /// The Pareto front of `(x, error)`: no other point is both cheaper and
 /// more accurate; sorted by x.
-fn front(points: &[(f64, f64, String)]) -> Vec<(f64, f64)> {
-    let mut p: Vec<(f64, f64)> = points.iter().map(|(x, e, _)| (*x, *e)).collect();
+fn front(points: &[ParetoPoint]) -> Vec<(f64, f64)> {
+    let mut p: Vec<(f64, f64)> = points.iter().map(|q| (q.x, q.e)).collect();
     p.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
     let mut out: Vec<(f64, f64)> = Vec::new();
     for q in p {
@@ -808,19 +832,54 @@ fn front(points: &[(f64, f64, String)]) -> Vec<(f64, f64)> {
     out
 }
 
-/// Label offsets (px from each point) that overlap no earlier label, as far
-/// as a few candidate places allow; labels are ~6 px a character, 12 px high.
-fn labels(points: &[(f64, f64, String)], pixel: &[(i32, i32)]) -> Vec<(i32, i32)> {
-    const CANDIDATES: [(i32, i32); 7] = [(7, -6), (7, -18), (7, 6), (7, -30), (7, 18), (7, -42), (7, 30)];
-    let mut taken: Vec<(i32, i32, i32, i32)> = Vec::new();
+/// A pixel box `[x0, x1) × [y0, y1)` of the plot.
+type PxBox = (i32, i32, i32, i32);
+
+fn overlaps(a: PxBox, b: PxBox) -> bool {
+    a.0 < b.2 && b.0 < a.2 && a.1 < b.3 && b.1 < a.3
+}
+
+/// The width a label of the plots' 11 px sans-serif takes at most, px:
+/// 7 px a character (the font's widest lowercase and digits are under 7).
+const LABEL_CHAR_PX: i32 = 7;
+/// A label's height, px.
+const LABEL_H: i32 = 13;
+/// A point marker's half size, px.
+const MARKER_R: i32 = 4;
+
+/// Where each label goes, as its top-left offset from its point: the first
+/// of the candidate places, right of the point then left of it, at
+/// widening heights, whose box lies inside `area` (the plotting area, so
+/// never on the title or the axes) and overlaps no earlier label, no
+/// point's marker and nothing in `keep_out` (the legend). `None` for a
+/// label with no such place (the test asserts there is none).
+fn labels(points: &[ParetoPoint], pixel: &[(i32, i32)], area: PxBox, keep_out: &[PxBox]) -> Vec<Option<PxBox>> {
+    let markers: Vec<PxBox> =
+        pixel.iter().map(|&(x, y)| (x - MARKER_R, y - MARKER_R, x + MARKER_R + 1, y + MARKER_R + 1)).collect();
+    let mut taken: Vec<PxBox> = keep_out.to_vec();
     let mut out = Vec::with_capacity(points.len());
-    for ((_, _, label), &(px, py)) in points.iter().zip(pixel) {
-        let w = i32::try_from(label.chars().count()).unwrap_or(40) * 6;
-        let boxed = |(dx, dy): (i32, i32)| (px + dx, py + dy, px + dx + w, py + dy + 12);
-        let free = |b: (i32, i32, i32, i32)| taken.iter().all(|t| b.2 <= t.0 || t.2 <= b.0 || b.3 <= t.1 || t.3 <= b.1);
-        let off = CANDIDATES.into_iter().find(|&o| free(boxed(o))).unwrap_or(CANDIDATES[0]);
-        taken.push(boxed(off));
-        out.push(off);
+    for (p, &(px, py)) in points.iter().zip(pixel) {
+        let w = i32::try_from(p.label.chars().count()).unwrap_or(40) * LABEL_CHAR_PX;
+        let mut candidates = Vec::new();
+        // beside the point first, then further up and down, right then left
+        for k in 0..12 {
+            for dy in [-6 - 13 * k, -6 + 13 * k] {
+                candidates.push((px + 8, py + dy));
+                candidates.push((px - 8 - w, py + dy));
+            }
+        }
+        let place = candidates.into_iter().map(|(x, y)| (x, y, x + w, y + LABEL_H)).find(|&b| {
+            b.0 >= area.0
+                && b.1 >= area.1
+                && b.2 <= area.2
+                && b.3 <= area.3
+                && !taken.iter().any(|&t| overlaps(b, t))
+                && !markers.iter().any(|&m| overlaps(b, m))
+        });
+        if let Some(b) = place {
+            taken.push(b);
+        }
+        out.push(place);
     }
     out
 }
@@ -829,25 +888,29 @@ fn plot_err(e: impl std::fmt::Display) -> io::Error {
     io::Error::other(e.to_string())
 }
 
-/// An error-against-cost plot as SVG text.
-fn pareto_svg(
+/// An error-against-cost plot as SVG text, and its labels' boxes (px) with
+/// the plotting area they must lie in.
+fn pareto_layout(
     title: &str,
     x_label: &str,
-    points: &[(f64, f64, String)],
+    points: &[ParetoPoint],
     vline: Option<(f64, &str)>,
-) -> io::Result<String> {
+) -> io::Result<(String, Vec<Option<PxBox>>, PxBox)> {
     let mut svg = String::new();
+    let boxes;
+    let area_box;
     {
         let root = SVGBackend::with_string(&mut svg, (900, 600)).into_drawing_area();
         root.fill(&WHITE).map_err(plot_err)?;
-        let (mut x0, mut x1) = points.iter().fold((f64::INFINITY, 0.0f64), |(a, b), p| (a.min(p.0), b.max(p.0)));
+        let (mut x0, mut x1) = points.iter().fold((f64::INFINITY, 0.0f64), |(a, b), p| (a.min(p.x), b.max(p.x)));
         if let Some((x, _)) = vline {
             x0 = x0.min(x);
             x1 = x1.max(x);
         }
-        let (y0, y1) = points.iter().fold((f64::INFINITY, 0.0f64), |(a, b), p| (a.min(p.1), b.max(p.1)));
-        let (x0, x1) = if x0.is_finite() { (x0 / 1.5, x1 * 1.5) } else { (1.0, 10.0) };
-        let (y0, y1) = if y0.is_finite() { (y0 / 3.0, y1 * 3.0) } else { (ERROR_FLOOR, 1.0) };
+        let (y0, y1) = points.iter().fold((f64::INFINITY, 0.0f64), |(a, b), p| (a.min(p.e), b.max(p.e)));
+        // room left and right for labels, and above for the legend
+        let (x0, x1) = if x0.is_finite() { (x0 / 2.0, x1 * 2.0) } else { (1.0, 10.0) };
+        let (y0, y1) = if y0.is_finite() { (y0 / 3.0, y1 * 30.0) } else { (ERROR_FLOOR, 1.0) };
         let mut chart = ChartBuilder::on(&root)
             .caption(title, ("sans-serif", 20))
             .margin(15)
@@ -863,26 +926,62 @@ fn pareto_svg(
             .x_label_formatter(&|x| format!("{x:.0}"))
             .draw()
             .map_err(plot_err)?;
+        let mut legend: Vec<String> = Vec::new();
         if let Some((x, label)) = vline {
             chart
                 .draw_series(LineSeries::new([(x, y0), (x, y1)], MAGENTA.stroke_width(2)))
                 .map_err(plot_err)?
                 .label(label.to_string())
                 .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], MAGENTA.stroke_width(2)));
+            legend.push(label.to_string());
         }
         chart
             .draw_series(LineSeries::new(front(points), RED.stroke_width(2)))
             .map_err(plot_err)?
             .label("Pareto front")
             .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], RED.stroke_width(2)));
-        // labels placed greedily where they overlap no earlier label
-        let pixel: Vec<(i32, i32)> = points.iter().map(|(x, e, _)| chart.backend_coord(&(*x, *e))).collect();
-        let offsets = labels(points, &pixel);
+        legend.push("Pareto front".into());
+        if points.iter().any(|p| p.clamped) {
+            chart
+                .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
+                .map_err(plot_err)?
+                .label(format!("error below {ERROR_FLOOR:.0e} px, drawn at it"))
+                .legend(|(x, y)| Circle::new((x + 10, y), MARKER_R, BLUE.stroke_width(2)));
+            legend.push(format!("error below {ERROR_FLOOR:.0e} px, drawn at it"));
+        }
+        let (xr, yr) = chart.plotting_area().get_pixel_range();
+        area_box = (xr.start, yr.start, xr.end, yr.end);
+        // the legend in the upper right corner: 20 px a row, the sample and
+        // the text, a margin round it (as plotters draws it, rounded up)
+        let widest = legend.iter().map(|l| l.chars().count()).max().unwrap_or(0);
+        let lw = 50 + LABEL_CHAR_PX * i32::try_from(widest).unwrap_or(60);
+        let lh = 20 * i32::try_from(legend.len()).unwrap_or(4) + 20;
+        let legend_box = (area_box.2 - lw, area_box.1, area_box.2, area_box.1 + lh);
+        // the vertical line is no place for a label either
+        let mut keep_out = vec![legend_box];
+        if let Some((x, _)) = vline {
+            let (vx, _) = chart.backend_coord(&(x, y0));
+            keep_out.push((vx - 2, area_box.1, vx + 3, area_box.3));
+        }
+        let pixel: Vec<(i32, i32)> = points.iter().map(|p| chart.backend_coord(&(p.x, p.e))).collect();
+        boxes = labels(points, &pixel, area_box, &keep_out);
         chart
-            .draw_series(points.iter().zip(offsets).map(|((x, e, label), off)| {
-                EmptyElement::at((*x, *e))
-                    + Circle::new((0, 0), 4, BLUE.filled())
-                    + Text::new(label.clone(), off, ("sans-serif", 11))
+            .draw_series(points.iter().zip(&pixel).zip(&boxes).map(|((p, &(px, py)), b)| {
+                let marker = if p.clamped {
+                    Circle::new((0, 0), MARKER_R, BLUE.stroke_width(2))
+                } else {
+                    Circle::new((0, 0), MARKER_R, BLUE.filled())
+                };
+                // a label with no free place is drawn right of its point (never, as tested)
+                let off = b.map_or((8, -6), |b| (b.0 - px, b.1 - py));
+                // a label moved off its point's row is tied to it by a thin grey line
+                let w = b.map_or(0, |b| b.2 - b.0);
+                let end = if off.0 > 0 { (off.0 - 1, off.1 + 6) } else { (off.0 + w + 1, off.1 + 6) };
+                let leader = if off.1 == -6 { vec![(0, 0)] } else { vec![(0, 0), end] };
+                EmptyElement::at((p.x, p.e))
+                    + PathElement::new(leader, RGBColor(150, 150, 150).stroke_width(1))
+                    + marker
+                    + Text::new(p.label.clone(), off, ("sans-serif", 11))
             }))
             .map_err(plot_err)?;
         chart
@@ -894,23 +993,29 @@ fn pareto_svg(
             .map_err(plot_err)?;
         root.present().map_err(plot_err)?;
     }
-    Ok(svg)
+    Ok((svg, boxes, area_box))
 }
+
+fn pareto_time_points(r: &Report) -> (Vec<ParetoPoint>, Option<(f64, String)>) {
+    let pts = pareto_points(r, |v| (v.variant != "f64 reference").then_some(v.ns_per_step.taut));
+    let ref_ns = r.variants.iter().find(|v| v.variant == "f64 reference").map(|v| v.ns_per_step.taut);
+    let vline =
+        ref_ns.filter(|n| n.is_finite() && *n > 0.0).map(|n| (n, format!("f64 reference: {n:.1} ns (error 0)")));
+    (pts, vline)
+}
+
+const PARETO_TIME: (&str, &str) =
+    ("Accuracy against time: every variant on the asset scenes", "ns per step, taut (log)");
+const PARETO_SNES: (&str, &str) = ("Accuracy against estimated SNES cost", "SNES CPU cycles per side per frame (log)");
 
 /// `pareto-time.svg`: error against measured ns per step (taut).
 ///
 /// # Errors
 /// Plotting failed.
 pub fn pareto_time_svg(r: &Report) -> io::Result<String> {
-    let pts = pareto_points(r, |v| (v.variant != "f64 reference").then_some(v.ns_per_step.taut));
-    let ref_ns = r.variants.iter().find(|v| v.variant == "f64 reference").map(|v| v.ns_per_step.taut);
-    let label = ref_ns.map(|n| format!("f64 reference: {n:.1} ns (error 0)"));
-    pareto_svg(
-        "Accuracy against time: every variant on the asset scenes",
-        "ns per step, taut (log)",
-        &pts,
-        ref_ns.filter(|n| n.is_finite() && *n > 0.0).zip(label.as_deref()),
-    )
+    let (pts, vline) = pareto_time_points(r);
+    let (title, x) = PARETO_TIME;
+    Ok(pareto_layout(title, x, &pts, vline.as_ref().map(|(n, l)| (*n, l.as_str())))?.0)
 }
 
 /// `pareto-snes.svg`: error against estimated SNES cycles per side.
@@ -919,10 +1024,18 @@ pub fn pareto_time_svg(r: &Report) -> io::Result<String> {
 /// Plotting failed.
 pub fn pareto_snes_svg(r: &Report) -> io::Result<String> {
     let pts = pareto_points(r, |v| v.snes_cycles.map(|c| c as f64));
-    pareto_svg("Accuracy against estimated SNES cost", "SNES CPU cycles per side per frame (log)", &pts, None)
+    let (title, x) = PARETO_SNES;
+    Ok(pareto_layout(title, x, &pts, None)?.0)
 }
 
-/// `amplitude.svg`: the swing's amplitude over 10 periods per solve mode.
+/// The amplitude plot's series name: mode and release angle.
+fn amplitude_name(s: &AmplitudeSeries) -> String {
+    format!("{}, from {:.0}°", s.mode, s.theta0_deg)
+}
+
+/// `amplitude.svg`: the swing's amplitude over 10 periods per solve mode,
+/// each release angle its own legend entry (30°: solid, round markers;
+/// 60°: the colour lighter, square markers).
 ///
 /// # Errors
 /// Plotting failed.
@@ -936,7 +1049,8 @@ pub fn amplitude_svg(r: &Report) -> io::Result<String> {
             .margin(15)
             .x_label_area_size(45)
             .y_label_area_size(55)
-            .build_cartesian_2d(0.0..10.0, 0.0..65.0)
+            // room above the 60° swings for the legend
+            .build_cartesian_2d(0.0..10.0, 0.0..82.0)
             .map_err(plot_err)?;
         chart.configure_mesh().x_desc("time, periods").y_desc("amplitude, degrees").draw().map_err(plot_err)?;
         let colour = |mode: &str| match mode {
@@ -945,15 +1059,31 @@ pub fn amplitude_svg(r: &Report) -> io::Result<String> {
             _ => GREEN,
         };
         for s in &r.amplitude {
-            let c = colour(&s.mode);
+            let base = colour(&s.mode);
+            let high = s.theta0_deg > 45.0;
+            // the 60° swings lighter, with squares: told apart in the legend too
+            let c = if high { base.mix(0.45) } else { base.mix(1.0) };
             let pts: Vec<(f64, f64)> = s.points.iter().map(|p| (p[0], p[1])).collect();
             let series = chart.draw_series(LineSeries::new(pts.clone(), c.stroke_width(2))).map_err(plot_err)?;
-            if s.theta0_deg == 30.0 {
-                series
-                    .label(s.mode.clone())
-                    .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], c.stroke_width(2)));
+            if high {
+                series.label(amplitude_name(s)).legend(move |(x, y)| {
+                    EmptyElement::at((x, y))
+                        + PathElement::new([(0, 0), (20, 0)], c.stroke_width(2))
+                        + Rectangle::new([(7, -3), (13, 3)], c.filled())
+                });
+                chart
+                    .draw_series(
+                        pts.iter().map(|&p| EmptyElement::at(p) + Rectangle::new([(-2, -2), (2, 2)], c.filled())),
+                    )
+                    .map_err(plot_err)?;
+            } else {
+                series.label(amplitude_name(s)).legend(move |(x, y)| {
+                    EmptyElement::at((x, y))
+                        + PathElement::new([(0, 0), (20, 0)], c.stroke_width(2))
+                        + Circle::new((10, 0), 3, c.filled())
+                });
+                chart.draw_series(pts.iter().map(|&p| Circle::new(p, 2, c.filled()))).map_err(plot_err)?;
             }
-            chart.draw_series(pts.iter().map(|&p| Circle::new(p, 2, c.filled()))).map_err(plot_err)?;
         }
         chart
             .configure_series_labels()
@@ -993,6 +1123,15 @@ pub fn write(r: &Report, dir: &Path) -> Result<Written, CliError> {
     fs::write(&json, text + "\n").map_err(fail(&json))?;
     let markdown_path = dir.join("report.md");
     fs::write(&markdown_path, markdown(r)).map_err(fail(&markdown_path))?;
+    let plots = write_plots(r, dir)?;
+    Ok(Written { json, markdown: markdown_path, plots })
+}
+
+/// Writes `r`'s three plots into `dir` (which exists); returns their paths.
+///
+/// # Errors
+/// A plot that fails or cannot be written.
+pub fn write_plots(r: &Report, dir: &Path) -> Result<Vec<PathBuf>, CliError> {
     let mut plots = Vec::new();
     for (name, svg) in [
         ("pareto-time.svg", pareto_time_svg(r)),
@@ -1000,11 +1139,25 @@ pub fn write(r: &Report, dir: &Path) -> Result<Written, CliError> {
         ("amplitude.svg", amplitude_svg(r)),
     ] {
         let p = dir.join(name);
-        let svg = svg.map_err(fail(&p))?;
-        fs::write(&p, svg).map_err(fail(&p))?;
+        let svg = svg.map_err(|error| CliError::Write { path: p.clone(), error })?;
+        fs::write(&p, svg).map_err(|error| CliError::Write { path: p.clone(), error })?;
         plots.push(p);
     }
-    Ok(Written { json, markdown: markdown_path, plots })
+    Ok(plots)
+}
+
+/// A run's JSON read back ([`Report`], schema [`SCHEMA`]).
+///
+/// # Errors
+/// The file cannot be read, is not a report, or is of another schema.
+pub fn read_run(path: &Path) -> Result<Report, CliError> {
+    let bad = |reason: String| CliError::Output { flag: "--plots-from", path: path.to_path_buf(), reason };
+    let text = fs::read_to_string(path).map_err(|e| bad(e.to_string()))?;
+    let r: Report = serde_json::from_str(&text).map_err(|e| bad(format!("not a report run: {e}")))?;
+    if r.schema != SCHEMA {
+        return Err(bad(format!("schema {} (this build reads schema {SCHEMA})", r.schema)));
+    }
+    Ok(r)
 }
 
 /// `umirope report`: measure, write, print the table and where it went.
@@ -1012,12 +1165,23 @@ pub fn write(r: &Report, dir: &Path) -> Result<Written, CliError> {
 /// # Errors
 /// As [`build`] and [`write`](fn@write).
 pub fn main(a: &ReportArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    if let Some(run) = &a.plots_from {
+        let r = read_run(run)?;
+        let dir = a.out.clone().unwrap_or_else(|| run.parent().map_or_else(PathBuf::new, Path::to_path_buf));
+        let dir = if dir.as_os_str().is_empty() { PathBuf::from(".") } else { dir };
+        fs::create_dir_all(&dir).map_err(|error| CliError::Write { path: dir.clone(), error })?;
+        for p in write_plots(&r, &dir)? {
+            let _ = writeln!(out, "wrote {}", p.display());
+        }
+        return Ok(());
+    }
     let o = if a.quick { Options::quick() } else { Options::full() };
     if cfg!(debug_assertions) {
         let _ = writeln!(out, "note: a debug build — the timings mean nothing; use `cargo run --release`");
     }
     let r = build(&o)?;
-    let dir = a.out.clone().unwrap_or_else(|| scene::workspace_root().join("target").join("umirope-report"));
+    // the current folder's, never the checkout the binary was built in
+    let dir = a.out.clone().unwrap_or_else(|| PathBuf::from("out").join("report"));
     let w = write(&r, &dir)?;
     let _ = write!(out, "{}", markdown(&r));
     let _ = writeln!(out, "\nwrote {}\nwrote {}", w.json.display(), w.markdown.display());
@@ -1126,9 +1290,75 @@ mod tests {
         }
     }
 
+    /// The committed run the docs' plots are drawn from.
+    fn docs_run() -> Report {
+        let dir = scene::workspace_root().join("docs/report");
+        let mut runs: Vec<PathBuf> = fs::read_dir(&dir)
+            .expect("docs/report")
+            .map(|e| e.expect("entry").path())
+            .filter(|p| p.file_name().is_some_and(|n| n.to_string_lossy().starts_with("run-")))
+            .collect();
+        runs.sort();
+        read_run(runs.last().expect("a run in docs/report")).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    /// Every point label of both Pareto plots has a place inside the
+    /// plotting area (so off the title and the axes), clear of every other
+    /// label, every marker and the legend, on the docs' run (a quick run's
+    /// timings move with the machine's load: its points are no fixed case).
+    #[test]
+    fn pareto_labels_overprint_nothing() {
+        for r in [&docs_run()] {
+            let (pts, vline) = pareto_time_points(r);
+            let time = pareto_layout(PARETO_TIME.0, PARETO_TIME.1, &pts, vline.as_ref().map(|(n, l)| (*n, l.as_str())));
+            let snes_pts = pareto_points(r, |v| v.snes_cycles.map(|c| c as f64));
+            let snes = pareto_layout(PARETO_SNES.0, PARETO_SNES.1, &snes_pts, None);
+            for ((_, boxes, area), pts) in [(time.unwrap(), &pts), (snes.unwrap(), &snes_pts)] {
+                assert!(pts.len() >= 10, "{} points", pts.len());
+                let placed: Vec<PxBox> = boxes
+                    .iter()
+                    .zip(pts)
+                    .map(|(b, p)| b.unwrap_or_else(|| panic!("no free place for {:?}", p.label)))
+                    .collect();
+                for (i, &a) in placed.iter().enumerate() {
+                    assert!(a.0 >= area.0 && a.1 >= area.1 && a.2 <= area.2 && a.3 <= area.3, "{a:?} outside {area:?}");
+                    for &b in &placed[..i] {
+                        assert!(!overlaps(a, b), "{a:?} on {b:?}");
+                    }
+                }
+            }
+        }
+    }
+
+    /// An error under the log axis' floor is drawn at it, and says so: its
+    /// label and a hollow marker, explained in the legend.
+    #[test]
+    fn a_clamped_error_is_marked_as_clamped() {
+        let r = docs_run();
+        let pts = pareto_time_points(&r).0;
+        let core = pts.iter().find(|p| p.label.starts_with("f64 core")).expect("the f64 core");
+        assert!(core.clamped && core.e == ERROR_FLOOR, "{core:?}");
+        assert!(core.label.contains("≤ 1e-9"), "{}", core.label);
+        assert!(pts.iter().filter(|p| p.clamped).all(|p| p.label.contains("≤ 1e-9")));
+        assert!(pts.iter().filter(|p| !p.clamped).all(|p| !p.label.contains("≤")));
+        let svg = pareto_time_svg(&r).unwrap();
+        assert!(svg.contains("f64 core (error ≤ 1e-9)") && svg.contains("drawn at it"), "the label and the legend");
+    }
+
+    /// The amplitude legend names each swing's mode and its release angle.
+    #[test]
+    fn the_amplitude_legend_tells_30_from_60_degrees() {
+        let svg = amplitude_svg(&docs_run()).unwrap();
+        for mode in ["Rigid", "Arc", "Rigid ×8 substeps"] {
+            for deg in [30, 60] {
+                assert!(svg.contains(&format!("{mode}, from {deg}°")), "{mode} {deg}°");
+            }
+        }
+    }
+
     #[test]
     fn the_pareto_front_keeps_only_undominated_points() {
-        let p = |x: f64, e: f64| (x, e, String::new());
+        let p = |x: f64, e: f64| ParetoPoint { x, e, label: String::new(), clamped: false };
         let f = front(&[p(1.0, 10.0), p(2.0, 5.0), p(3.0, 7.0), p(4.0, 1.0), p(0.5, 20.0)]);
         assert_eq!(f, vec![(0.5, 20.0), (1.0, 10.0), (2.0, 5.0), (4.0, 1.0)]);
     }

@@ -14,7 +14,8 @@
 //! | Up / Down (held) | reel in / out at 2 px/frame |
 //! | left mouse (held) | drag the free end nearest the pointer; release to throw it |
 //!
-//! With no scene it shows `assets/scenes/seed_grid.ron`: the source
+//! With no scene it shows the built-in `seed_grid.ron` (embedded from
+//! `assets/scenes/`, see [`crate::builtin`]): the source
 //! material's four ropes in a 2×2 grid, each cell labelled with its variant,
 //! its ends and its solve. A status strip under the cells shows the frame,
 //! whether it runs, the points in each rope's deque, the reel rate and the
@@ -42,11 +43,10 @@ use umirope_harness::backend::wrapping::{self, WrapSim};
 use umirope_harness::backend::{self as variant, CAPACITY, SimRope, Snapshot, WrapKind, WrapLog};
 use umirope_harness::error::BuildError;
 use umirope_harness::num::{self, Counted, OpCounts};
-use umirope_harness::scene;
 use umirope_harness::spec::{ReelSchedule, Scene, SolveSpec};
 use umirope_wrap::Scenery;
 
-use crate::render::{self, Canvas, theme};
+use crate::render::{self, Canvas, Rect, TextBox, TextOf, theme};
 
 /// The fixed step: 60 frames per second of wall time, however fast the
 /// display refreshes.
@@ -59,8 +59,69 @@ pub const BOUNCY: Fx = fx!(0.2);
 pub const SPRING: (Fx, Fx) = (fx!(0.125), fx!(0.25));
 /// How close (px on screen) the pointer must be to grab a free end.
 pub const GRAB_PX: f64 = 16.0;
-/// Height of the status strip under the cells, px.
-pub const STRIP: u32 = 38;
+/// Pitch of the status strip's lines, px.
+pub const STRIP_LINE: u32 = 10;
+
+/// Height of a status strip of `rows` lines under the cells, px: 4 px
+/// above the first and below the last line's 8 px glyphs, and the ones
+/// between [`STRIP_LINE`] apart.
+#[must_use]
+pub fn strip_height(rows: usize) -> u32 {
+    let rows = u32::try_from(rows.max(1)).unwrap_or(u32::MAX / STRIP_LINE);
+    8 + STRIP_LINE * (rows - 1) + 8
+}
+
+/// The words of one group of the status strip (a status line, the key
+/// help), in its colour: each group starts a line and flows on to more
+/// lines at the window's width, its words kept whole.
+pub type StripGroup = (Vec<String>, u32);
+
+/// The strip's text for a window `width` px wide, its top at `y0`: each
+/// group flowed ([`render::flow`]) into lines of `width − 8` px.
+#[must_use]
+pub fn strip_layout(width: u32, y0: i32, groups: &[StripGroup]) -> Vec<TextBox> {
+    let w = i32::try_from(width).unwrap_or(i32::MAX);
+    let chars = usize::try_from((w - 8).max(0) / render::GLYPH).unwrap_or(0);
+    let within = Rect::new(0, y0, w, i32::MAX / 2);
+    let mut out = Vec::new();
+    let mut row = 0;
+    for (k, (words, color)) in groups.iter().enumerate() {
+        for line in render::flow(words, "  ", chars, chars) {
+            let y = y0 + 4 + row * i32::try_from(STRIP_LINE).unwrap_or(10);
+            out.push(TextBox { x: 4, y, text: line, color: *color, of: TextOf::Strip(k), within });
+            row += 1;
+        }
+    }
+    out
+}
+
+/// The rows a strip of `groups` takes at `width`.
+#[must_use]
+pub fn strip_rows(width: u32, groups: &[StripGroup]) -> usize {
+    strip_layout(width, 0, groups).len()
+}
+
+/// Word by word the longer of two wordings of a strip: lines flowed from
+/// it are never fewer than from either (a greedy flow of words no longer,
+/// one for one, fits in as few lines).
+#[must_use]
+pub fn widest(a: &[StripGroup], b: &[StripGroup]) -> Vec<StripGroup> {
+    a.iter()
+        .zip(b)
+        .map(|((wa, c), (wb, _))| {
+            let n = wa.len().max(wb.len());
+            let pick = |i: usize| {
+                let (x, y) = (wa.get(i).map_or("", String::as_str), wb.get(i).map_or("", String::as_str));
+                if x.chars().count() >= y.chars().count() { x.to_string() } else { y.to_string() }
+            };
+            ((0..n).map(pick).collect(), *c)
+        })
+        .collect()
+}
+
+fn words(ws: &[&str]) -> Vec<String> {
+    ws.iter().map(|w| (*w).to_string()).collect()
+}
 
 type N = Counted<Fx>;
 
@@ -151,25 +212,6 @@ fn down_v(v: umirope::Vec2<N>) -> umirope::Vec2<Fx> {
     umirope::Vec2::new(v.x.0, v.y.0)
 }
 
-fn map_solve<A: Copy, B>(s: Solve<A>, f: impl Fn(A) -> B) -> Solve<B> {
-    match s {
-        Solve::Rigid => Solve::Rigid,
-        Solve::Arc => Solve::Arc,
-        Solve::Fraction(x) => Solve::Fraction(f(x)),
-        Solve::Spring { stiffness, damping } => Solve::Spring { stiffness: f(stiffness), damping: f(damping) },
-    }
-}
-
-fn map_config<A: Copy, B>(c: Config<A>, f: impl Fn(A) -> B + Copy) -> Config<B> {
-    Config {
-        gravity: c.gravity.map(|g| umirope::Vec2::new(f(g.x), f(g.y))),
-        friction: c.friction.map(f),
-        solve: c.solve.map(|s| map_solve(s, f)),
-        reel: c.reel.map(|r| Reel { rate: f(r.rate), min: f(r.min), max: f(r.max) }),
-        substeps_log2: c.substeps_log2,
-    }
-}
-
 impl<M: Metric + 'static, R: Recip + 'static> ViewOps for WrapTyped<M, R> {
     fn variant(&self) -> Variant {
         self.variant
@@ -187,10 +229,10 @@ impl<M: Metric + 'static, R: Recip + 'static> ViewOps for WrapTyped<M, R> {
         SimRope::constrain(&mut self.sim);
     }
     fn config(&self) -> Config<N> {
-        map_config(self.sim.wrap_rope().rope().config(), up)
+        self.sim.wrap_rope().rope().config().map(up)
     }
     fn set_config(&mut self, c: Config<N>) -> Result<(), umirope::Error> {
-        self.sim.wrap_rope_mut().rope_mut().set_config(map_config(c, |x: N| x.0))
+        self.sim.wrap_rope_mut().rope_mut().set_config(c.map(|x: N| x.0))
     }
     fn length(&self) -> N {
         up(self.sim.wrap_rope().rope().length())
@@ -336,6 +378,9 @@ pub struct Viewer {
     reel: f64,
     ops: OpCounts,
     drag: Option<Drag>,
+    /// The strip's rows, fixed for the window: as many as its widest
+    /// wording takes ([`Viewer::strip_groups`] at their largest).
+    strip_rows: usize,
 }
 
 fn fx_n(x: f64) -> Option<N> {
@@ -353,7 +398,123 @@ impl Viewer {
         let ropes =
             (0..scene.ropes.len()).map(|i| ViewRope::build(&scene, i, scenery.as_ref())).collect::<Result<_, _>>()?;
         let schedule = ReelSchedule::new(&scene);
-        Ok(Self { scene, schedule, ropes, frame: 0, paused: false, reel: 0.0, ops: OpCounts::default(), drag: None })
+        let mut v = Self {
+            scene,
+            schedule,
+            ropes,
+            frame: 0,
+            paused: false,
+            reel: 0.0,
+            ops: OpCounts::default(),
+            drag: None,
+            strip_rows: 1,
+        };
+        v.strip_rows = strip_rows(v.scene.view.width, &v.widest_strip());
+        Ok(v)
+    }
+
+    /// The status strip's words now: the frame line, the ops (or, for
+    /// wrapping ropes, the wrap counts) and the key help.
+    #[must_use]
+    pub fn strip_groups(&self) -> Vec<StripGroup> {
+        let points: Vec<String> = self.ropes.iter().map(|r| r.points().to_string()).collect();
+        let state = if self.paused { "PAUSED" } else { "running" };
+        self.groups_of(self.frame, state, &points.join("/"), self.reel, &self.ops, self.wrap_counts())
+    }
+
+    fn groups_of(
+        &self,
+        frame: u32,
+        state: &str,
+        points: &str,
+        reel: f64,
+        o: &OpCounts,
+        wraps: Option<(usize, usize, usize)>,
+    ) -> Vec<StripGroup> {
+        let status = vec![
+            format!("frame {frame}"),
+            state.to_string(),
+            "60 Hz".to_string(),
+            format!("points {points}"),
+            format!("reel {reel:+.0} px/f"),
+        ];
+        // wrapping ropes run as 16.16 (uncounted): their line is the wrap log
+        let second = match wraps {
+            Some((w, u, refused)) => {
+                vec!["wrapping:".into(), format!("{w} wraps"), format!("{u} unwraps"), format!("{refused} refused")]
+            }
+            None => vec![
+                "ops/frame:".into(),
+                format!("{} mul", o.muls()),
+                format!("{} div", o.div),
+                format!("{} sqrt", o.sqrt_loop),
+                format!("{} add", o.add),
+                format!("{} cmp", o.cmp),
+                format!("{} shift", o.shift),
+                format!("{} lookup", o.lookup),
+            ],
+        };
+        let help = words(&[
+            "ESC quit",
+            "TAB reset",
+            "SPACE pause",
+            ". step",
+            "B bouncy",
+            "S spring",
+            "M metric",
+            "Up/Dn reel",
+            "mouse: drag an end",
+        ]);
+        vec![(status, theme::TEXT), (second, theme::DIM), (help, theme::DIM)]
+    }
+
+    /// The strip at its widest: a seven-digit frame, every deque full,
+    /// six-digit counts.
+    fn widest_strip(&self) -> Vec<StripGroup> {
+        let full: Vec<String> = self.ropes.iter().map(|_| CAPACITY.to_string()).collect();
+        let big = OpCounts {
+            mul_full: 999_999,
+            div: 999_999,
+            sqrt_loop: 999_999,
+            add: 999_999,
+            cmp: 999_999,
+            shift: 999_999,
+            lookup: 999_999,
+            ..OpCounts::default()
+        };
+        let wraps = self.wrap_counts().map(|_| (99_999, 99_999, 99_999));
+        let a = self.groups_of(9_999_999, "running", &full.join("/"), -REEL_RATE, &big, wraps);
+        let b = self.groups_of(9_999_999, "PAUSED", &full.join("/"), REEL_RATE, &big, wraps);
+        widest(&a, &b)
+    }
+
+    /// The window's size: the scene's picture over the strip.
+    #[must_use]
+    pub fn size(&self) -> (u32, u32) {
+        (self.scene.view.width, self.scene.view.height + strip_height(self.strip_rows))
+    }
+
+    /// Every line of text the viewer draws: the cells' labels, frame
+    /// numbers and lengths, then the status strip.
+    #[must_use]
+    pub fn text_boxes(&self) -> Vec<TextBox> {
+        let snaps = self.snapshots();
+        let labels: Vec<String> = (0..self.ropes.len()).map(|i| self.label(i)).collect();
+        let mut out = render::text_layout(&self.scene, &snaps, &labels, self.frame);
+        let (w, h) = self.size();
+        let y0 = i32::try_from(self.scene.view.height).unwrap_or(i32::MAX);
+        let mut strip = strip_layout(w, y0, &self.strip_groups());
+        for t in &mut strip {
+            t.within = Rect::new(0, y0, i32::try_from(w).unwrap_or(i32::MAX), i32::try_from(h).unwrap_or(0) - y0);
+        }
+        out.extend(strip);
+        out
+    }
+
+    /// The strip's rows.
+    #[must_use]
+    pub fn strip_rows(&self) -> usize {
+        self.strip_rows
     }
 
     /// The scene shown.
@@ -403,6 +564,7 @@ impl Viewer {
             Some(Solve::Fraction(f)) if f.0 == BOUNCY => "bouncy".to_string(),
             Some(Solve::Fraction(f)) => format!("fraction {:.2}", f.0),
             Some(Solve::Spring { .. }) => "spring".to_string(),
+            Some(other) => format!("{other:?}"),
         };
         format!("{}, {ends}, {solve}", r.variant())
     }
@@ -453,7 +615,8 @@ impl Viewer {
                 _ => (Counted(SPRING.0), Counted(SPRING.1)),
             };
             let own = Solve::Spring { stiffness: k, damping: c };
-            let cfg = Config { solve: f(r.config().solve, own), ..r.config() };
+            let mut cfg = r.config();
+            cfg.solve = f(cfg.solve, own);
             // values from the scene or constants in range: never refused
             let _ = r.set_config(cfg);
         }
@@ -477,7 +640,9 @@ impl Viewer {
                     Reel { rate: fx_n(rate).unwrap_or_default(), min: Counted(fx!(8)), max: Counted(max) }
                 }
             };
-            let _ = r.set_config(Config { reel: Some(reel), ..cfg });
+            let mut cfg = cfg;
+            cfg.reel = Some(reel);
+            let _ = r.set_config(cfg);
         }
     }
 
@@ -546,7 +711,9 @@ impl Viewer {
     fn step(&mut self) {
         for (i, rate) in self.schedule.at(&self.scene, self.frame).collect::<Vec<_>>() {
             if let (Some(r), Some(rate)) = (self.ropes.get_mut(i), fx_n(rate)) {
-                let _ = r.set_config(Config { reel: r.config().reel.map(|reel| Reel { rate, ..reel }), ..r.config() });
+                let mut cfg = r.config();
+                cfg.reel = cfg.reel.map(|reel| Reel { rate, ..reel });
+                let _ = r.set_config(cfg);
             }
         }
         let drag = self.drag;
@@ -588,39 +755,19 @@ impl Viewer {
     }
 
     /// The picture: the scene by [`render::draw`], with the viewer's
-    /// labels, over a status strip of [`STRIP`] px.
+    /// labels, over the status strip ([`Viewer::size`]).
     #[must_use]
     pub fn render(&self) -> Canvas {
         let snaps = self.snapshots();
         let labels: Vec<String> = (0..self.ropes.len()).map(|i| self.label(i)).collect();
         let scene = render::draw(&self.scene, &snaps, &labels, self.frame);
-        let mut c = Canvas::new(scene.width, scene.height + STRIP, theme::BACKGROUND);
+        let (w, h) = self.size();
+        let mut c = Canvas::new(w, h, theme::BACKGROUND);
         c.pixels[..scene.pixels.len()].copy_from_slice(&scene.pixels);
-        let y0 = i32::try_from(scene.height).unwrap_or(i32::MAX) + 4;
-        let points: Vec<String> = self.ropes.iter().map(|r| r.points().to_string()).collect();
-        let state = if self.paused { "PAUSED" } else { "running" };
-        let line1 =
-            format!("frame {}  {state}  60 Hz  points {}  reel {:+.0} px/f", self.frame, points.join("/"), self.reel);
-        let o = &self.ops;
-        let counted = format!(
-            "ops/frame: {} mul  {} div  {} sqrt  {} add  {} cmp  {} shift  {} lookup",
-            o.muls(),
-            o.div,
-            o.sqrt_loop,
-            o.add,
-            o.cmp,
-            o.shift,
-            o.lookup
-        );
-        // wrapping ropes run as 16.16 (uncounted): their strip line is the wrap log
-        let line2 = match self.wrap_counts() {
-            Some((w, u, refused)) => format!("wrapping: {w} wraps  {u} unwraps  {refused} refused"),
-            None => counted,
-        };
-        let line3 = "ESC quit TAB reset SPACE pause . step B bouncy S spring M metric Up/Dn reel";
-        c.text(4, y0, &line1, theme::TEXT);
-        c.text(4, y0 + 10, &line2, theme::DIM);
-        c.text(4, y0 + 20, line3, theme::DIM);
+        let y0 = i32::try_from(scene.height).unwrap_or(i32::MAX);
+        for t in strip_layout(w, y0, &self.strip_groups()) {
+            t.paint(&mut c);
+        }
         c
     }
 }
@@ -628,7 +775,9 @@ impl Viewer {
 /// `umirope view`'s arguments.
 #[derive(Debug, Clone, clap::Args)]
 pub struct ViewArgs {
-    /// The scene file (RON); default: assets/scenes/seed_grid.ron.
+    /// The scene file (RON), relative to the current folder; with no such
+    /// file, a bare name is the built-in scene of that name (default: the
+    /// built-in seed_grid.ron).
     pub scene: Option<PathBuf>,
     /// Start paused.
     #[arg(long)]
@@ -636,8 +785,8 @@ pub struct ViewArgs {
     /// Quit by itself after this many frames (for scripts).
     #[arg(long, value_name = "FRAMES")]
     pub quit_after: Option<u32>,
-    /// Play mode: rope 0's end B is the player (default scene:
-    /// assets/scenes/play_gap.ron); see docs/PLAY.md.
+    /// Play mode: rope 0's end B is the player (default scene: the
+    /// built-in play_gap.ron); see docs/PLAY.md.
     #[arg(long)]
     pub play: bool,
     /// Pause by itself at this frame (for screenshots).
@@ -665,8 +814,11 @@ fn run(args: &ViewArgs, out: &mut dyn Write) -> Result<(), String> {
         return crate::play::run(args.scene.as_deref(), args.paused, args.pause_at, args.quit_after, out);
     }
 
-    let path = args.scene.clone().unwrap_or_else(|| scene::scenes_dir().join("seed_grid.ron"));
-    let s = scene::load(&path).map_err(|e| e.to_string())?;
+    let (path, s) = match &args.scene {
+        Some(p) => crate::builtin::load(p),
+        None => crate::builtin::named("seed_grid.ron"),
+    }
+    .map_err(|e| e.to_string())?;
     let mut v = Viewer::new(s).map_err(|e| format!("{}: {e}", path.display()))?;
     v.paused = args.paused;
     let first = v.render();
@@ -728,8 +880,9 @@ fn display_name(path: &Path, s: &Scene) -> String {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
+    use umirope_harness::scene;
 
     fn seed() -> Viewer {
         let s = scene::load(scene::scenes_dir().join("seed_grid.ron")).unwrap_or_else(|e| panic!("{e}"));
@@ -757,7 +910,7 @@ mod tests {
         let b = v.render();
         assert_eq!(v.frame(), 37);
         assert_eq!(a, b, "a paused frame must render the same pixels");
-        assert_eq!((a.width, a.height), (640, 480 + STRIP));
+        assert_eq!((a.width, a.height), (640, 480 + strip_height(v.strip_rows())));
         assert!(a.pixels.iter().all(|p| theme::PALETTE.contains(p)));
     }
 
@@ -933,12 +1086,99 @@ mod tests {
         assert!(v.snapshots()[0].points.is_empty());
     }
 
+    /// No line of `boxes` leaves its cell or the window, none overlaps
+    /// another, and every label and strip group is there whole: its lines,
+    /// rejoined, are what was to be said.
+    pub(crate) fn assert_text_fits(
+        what: &str,
+        size: (u32, u32),
+        boxes: &[TextBox],
+        labels: &[String],
+        strip: &[StripGroup],
+    ) {
+        let window = Rect::new(0, 0, i32::try_from(size.0).unwrap(), i32::try_from(size.1).unwrap());
+        for (i, t) in boxes.iter().enumerate() {
+            let r = t.rect();
+            assert!(window.holds(&r), "{what}: {:?} at {r:?} is cut off by the {size:?} window", t.text);
+            assert!(t.within.holds(&r), "{what}: {:?} at {r:?} leaves its place {:?}", t.text, t.within);
+            for u in &boxes[..i] {
+                assert!(!r.overlaps(&u.rect()), "{what}: {:?} overlaps {:?}", t.text, u.text);
+            }
+        }
+        let joined = |of: TextOf, sep: &str| {
+            boxes.iter().filter(|t| t.of == of).map(|t| t.text.as_str()).collect::<Vec<_>>().join(sep)
+        };
+        for (i, l) in labels.iter().enumerate().filter(|(_, l)| !l.is_empty()) {
+            assert_eq!(&joined(TextOf::Label(i), " "), l, "{what}: label {i} cut");
+        }
+        for (k, (words, _)) in strip.iter().enumerate() {
+            assert_eq!(joined(TextOf::Strip(k), "  "), words.join("  "), "{what}: strip line {k} cut");
+        }
+    }
+
+    fn assert_viewer_fits(what: &str, v: &Viewer) {
+        let labels: Vec<String> = (0..v.ropes.len()).map(|i| v.label(i)).collect();
+        assert_text_fits(what, v.size(), &v.text_boxes(), &labels, &v.strip_groups());
+        // and the picture drawn is that size
+        let c = v.render();
+        assert_eq!((c.width, c.height), v.size(), "{what}");
+    }
+
+    /// At every asset scene's window size, the cells' labels (the solve
+    /// included, whatever B, S and M made of it), the frame numbers, the
+    /// lengths and the whole status strip (the key help too) fit, each in
+    /// its place, none cut off, none over another; its widest wording too.
+    #[test]
+    fn the_strip_and_the_labels_fit_every_scenes_window() {
+        let scenes = scene::asset_scenes().unwrap();
+        assert!(scenes.len() >= 10);
+        for path in scenes {
+            let name = path.file_name().unwrap().to_string_lossy().into_owned();
+            let mut v = Viewer::new(scene::load(&path).unwrap()).unwrap();
+            for _ in 0..90 {
+                v.tick();
+            }
+            assert_viewer_fits(&name, &v);
+            // the strip's widest wording takes no more rows than reserved
+            assert!(strip_rows(v.size().0, &v.widest_strip()) <= v.strip_rows(), "{name}");
+            let mut w = v.clone();
+            w.ops = OpCounts { mul_full: 999_999, add: 999_999, cmp: 999_999, ..OpCounts::default() };
+            w.frame = 9_999_999;
+            assert_viewer_fits(&format!("{name}, widest"), &w);
+            for (key, n) in [(Input::ToggleBouncy, 1), (Input::ToggleSpring, 1), (Input::TogglePause, 1)] {
+                for _ in 0..n {
+                    v.input(key);
+                }
+                assert_viewer_fits(&format!("{name} after {key:?}"), &v);
+            }
+            // every row of the variant table
+            for k in 0..Variant::ALL.len() {
+                v.input(Input::CycleMetric);
+                assert_viewer_fits(&format!("{name}, variant {k} on"), &v);
+            }
+        }
+    }
+
+    /// The labels show the solve, so B and S are seen to act.
+    #[test]
+    fn the_seed_grids_labels_show_the_solve() {
+        let mut v = seed();
+        v.input(Input::ToggleBouncy);
+        let shown: String = v
+            .text_boxes()
+            .iter()
+            .filter(|t| matches!(t.of, TextOf::Label(_)))
+            .map(|t| format!("{} ", t.text))
+            .collect();
+        assert_eq!(shown.matches("bouncy").count(), 4, "{shown}");
+    }
+
     #[test]
     fn the_status_strip_shows_frame_and_ops() {
         let mut v = seed();
         v.tick();
         let c = v.render();
-        let strip = (480..480 + i64::from(STRIP)).flat_map(|y| (0..640).map(move |x| (x, y)));
+        let strip = (480..480 + i64::from(strip_height(v.strip_rows()))).flat_map(|y| (0..640).map(move |x| (x, y)));
         let lit = strip.filter(|&(x, y)| c.get(x, y) == Some(theme::TEXT)).count();
         assert!(lit > 200, "only {lit} text pixels in the strip");
         let mut alone = Canvas::new(640, 20, 0);

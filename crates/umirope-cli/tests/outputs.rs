@@ -106,7 +106,7 @@ fn peak_kib(scene: &Path, gif: &Path) -> u64 {
 }
 
 /// The GIF is streamed to its encoder: a run ten times longer (and with
-/// its 120 pictures instead of 21) peaks within 10% of the same memory.
+/// its 101 pictures instead of 21) peaks within 10% of the same memory.
 #[cfg(target_os = "linux")]
 #[test]
 fn run_gif_peak_memory_does_not_grow_with_the_frame_count() {

@@ -26,10 +26,10 @@
 // Size of the opaque storage in 64-bit words.
 #define UMIROPE_ROPE_WORDS 44
 
-// Size of a [`UmiropeRope`] in bytes (RAM cost of one rope).
+// Size of a `UmiropeRope` in bytes (RAM cost of one rope).
 #define UMIROPE_ROPE_SIZE (UMIROPE_ROPE_WORDS * 8)
 
-// The number of variants ([`UmiropeVariant`] values are `0` to
+// The number of variants (`UmiropeVariant` values are `0` to
 // `UMIROPE_VARIANT_COUNT − 1`).
 #define UMIROPE_VARIANT_COUNT 18
 
@@ -61,10 +61,26 @@
 // in a build with fewer variants, to be at least what they use).
 #define UMIROPE_TABLE_BYTES 5952
 
-// "No end" in a [`UmiropePlayState`].
+// The library's major version (the workspace's `version`; a 0.x minor
+// release may break the ABI, so the shared library's SONAME carries the
+// minor: `libumirope.so.0.1`).
+#define UMIROPE_VERSION_MAJOR 0
+
+// The library's minor version.
+#define UMIROPE_VERSION_MINOR 1
+
+// The library's patch version.
+#define UMIROPE_VERSION_PATCH 0
+
+// The version the header was made for, as one number: `major << 16 |
+// minor << 8 | patch`. Compare it with `umirope_version` at start-up to
+// catch a header and a library of different versions.
+#define UMIROPE_VERSION (((UMIROPE_VERSION_MAJOR << 16) | (UMIROPE_VERSION_MINOR << 8)) | UMIROPE_VERSION_PATCH)
+
+// "No end" in a `UmiropePlayState`.
 #define UMIROPE_NO_SIDE UINT32_MAX
 
-// Size of a [`UmiropeScenery`] in 64-bit words.
+// Size of a `UmiropeScenery` in 64-bit words.
 #define UMIROPE_SCENERY_WORDS 24
 
 // The result of every call. `UMIROPE_STATUS_OK` is 0; on any other value
@@ -78,10 +94,11 @@ enum UmiropeStatus
     UMIROPE_STATUS_OK = 0,
     // A required pointer was null.
     UMIROPE_STATUS_NULL_POINTER = 1,
-    // A pointer was not aligned for its type (see [`umirope_rope_align`]).
+    // A pointer was not aligned for its type (see `umirope_rope_align`).
     UMIROPE_STATUS_MISALIGNED = 2,
-    // The rope storage was never initialised by [`umirope_rope_init`]
-    // (its rope tag is not there).
+    // The rope storage was never initialised by `umirope_rope_init`
+    // (its rope tag is not there), or a scenery was never made by
+    // `umirope_scenery_init` (its scenery tag is not there).
     UMIROPE_STATUS_NOT_INITIALIZED = 3,
     // A number outside its domain (a coordinate with |x| > 16384 − 2⁻¹⁶
     // px, a length outside `(0, 32767]`, a rope that would measure more
@@ -89,28 +106,37 @@ enum UmiropeStatus
     UMIROPE_STATUS_OUT_OF_RANGE = 4,
     // An enum or boolean argument that names no variant.
     UMIROPE_STATUS_INVALID_ENUM = 5,
-    // The point deque is full ([`UMIROPE_CAPACITY`] points).
+    // The point deque is full (`UMIROPE_CAPACITY` points).
     UMIROPE_STATUS_FULL = 6,
     // The point deque is empty.
     UMIROPE_STATUS_EMPTY = 7,
     // The storage carries the rope tag but is not a rope: a damaged
     // snapshot (an index, count, tag, substep count or flag out of range,
     // a position outside the domain, a length out of range, a byte that
-    // should be zero). Every call refuses it and leaves it as it is.
+    // should be zero). Every call refuses it and leaves it as it is. For
+    // a scenery: its words changed since `umirope_scenery_init` wrote them
+    // (its check word does not match: `UmiropeScenery`).
     UMIROPE_STATUS_CORRUPT = 8,
     // A scenery shape is invalid (a box with `min` not below `max`, a
     // polygon that is not strictly convex, a polyline that folds back, a
-    // vertex outside the domain, …): [`umirope_scenery_check`] names the
+    // vertex outside the domain, …): `umirope_scenery_check` names the
     // shape and the problem.
     UMIROPE_STATUS_INVALID_SHAPE = 9,
     // A caller buffer is shorter than the call needs (the scenery's
-    // memory: [`umirope_scenery_sizes`]).
+    // memory: `umirope_scenery_sizes`).
     UMIROPE_STATUS_BUFFER_TOO_SMALL = 10,
     // The rope asks for something the wrapping layer does not do:
     // substeps (`umirope_set_substeps`) on a wrapping call, a throw or a
     // release, or substeps on a rope in play. Wrapping runs one step a
     // frame.
     UMIROPE_STATUS_UNSUPPORTED = 11,
+    // A call out of the split wrapping frame's order: the frame is
+    // `umirope_wrap_advance`, then `umirope_wrap`, then
+    // `umirope_wrap_constrain`, each once; while it is open (after the
+    // advance, before its constrain) every other stepping call, and
+    // `umirope_set_substeps`, `umirope_throw` and `umirope_release`, are
+    // refused with this.
+    UMIROPE_STATUS_OUT_OF_ORDER = 12,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -120,7 +146,7 @@ typedef int32_t UmiropeStatus;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
-// The end collision of a wrapping rope ([`umirope_set_end_collision`]):
+// The end collision of a wrapping rope (`umirope_set_end_collision`):
 // what a free end does when its path meets a surface.
 enum UmiropeEndCollision
 #if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
@@ -145,7 +171,7 @@ typedef uint32_t UmiropeEndCollision;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
-// What a wrap event says happened ([`UmiropeEvent::kind`]).
+// What a wrap event says happened (`UmiropeEvent.kind`).
 enum UmiropeEventKind
 #if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
   : uint32_t
@@ -159,13 +185,20 @@ enum UmiropeEventKind
     UMIROPE_EVENT_KIND_UNWRAPPED = 2,
     // A corner should have been wrapped but the rope refused the point
     // (`status`: `FULL`, or `OUT_OF_RANGE` if the rope would be too
-    // long); that end's sweep stopped for the frame.
+    // long); that end's sweep stopped for the frame. The corner is not
+    // wrapped and not retried: the frame's constrain moves the sweep's
+    // start on to where the end is, so the rope's segment stays through
+    // the solid (no collision, no further event for that corner) until it
+    // sweeps back out across the corner the way it came, or the engine
+    // makes room and the segment meets a corner again. An engine that must
+    // not let a rope lie through a solid keeps the deque from filling
+    // (pops pins, or lets go) when it sees this event.
     UMIROPE_EVENT_KIND_REFUSED = 3,
     // An end had more wrap events in one frame than the core's budget
     // (256); its sweep stopped there.
     UMIROPE_EVENT_KIND_BUDGET = 4,
     // A free end hit a surface with `UMIROPE_END_COLLISION_STICK` (or a
-    // thrown end, [`crate::umirope_throw`], hit one) and locked there, at
+    // thrown end, `umirope_throw`, hit one) and locked there, at
     // `at`.
     UMIROPE_EVENT_KIND_HOOKED = 5,
     // A thrown end pulled its line taut before it hooked on: the line ran
@@ -183,20 +216,20 @@ typedef uint32_t UmiropeEventKind;
 
 // The four metrics of earlier versions of this ABI, each the variant with
 // that metric and the 256-entry reciprocal table with one Newton–Raphson
-// step: what [`umirope_set_metric`] takes and [`umirope_get_metric`] gives.
-// New code names a [`UmiropeVariant`].
+// step: what `umirope_set_metric` takes and `umirope_get_metric` gives.
+// New code names a `UmiropeVariant`.
 enum UmiropeMetric
 #if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
   : uint32_t
 #endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
  {
-    // [`UmiropeVariant::Magnitude`].
+    // `UMIROPE_VARIANT_MAGNITUDE`.
     UMIROPE_METRIC_MAGNITUDE = 0,
-    // [`UmiropeVariant::Rsqrt256Nr1`].
+    // `UMIROPE_VARIANT_RSQRT256_NR1`.
     UMIROPE_METRIC_MAGNITUDE_LUT = 1,
-    // [`UmiropeVariant::ManhattanNr1`].
+    // `UMIROPE_VARIANT_MANHATTAN_NR1`.
     UMIROPE_METRIC_MANHATTAN = 2,
-    // [`UmiropeVariant::OctagonalNr1`].
+    // `UMIROPE_VARIANT_OCTAGONAL_NR1`.
     UMIROPE_METRIC_OCTAGONAL = 3,
 };
 #ifndef __cplusplus
@@ -207,7 +240,7 @@ typedef uint32_t UmiropeMetric;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
-// Which list of a [`UmiropeSceneryDesc`] a report names.
+// Which list of a `UmiropeSceneryDesc` a report names.
 enum UmiropeShapeList
 #if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
   : uint32_t
@@ -230,7 +263,7 @@ typedef uint32_t UmiropeShapeList;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
-// What is wrong with a scenery ([`umirope_scenery_check`]).
+// What is wrong with a scenery (`umirope_scenery_check`).
 enum UmiropeShapeProblem
 #if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
   : uint32_t
@@ -238,7 +271,8 @@ enum UmiropeShapeProblem
  {
     // Nothing: the scenery is valid.
     UMIROPE_SHAPE_PROBLEM_NONE = 0,
-    // A vertex outside the domain, `[-16384, 16384)` px.
+    // A vertex outside the domain: a coordinate with |x| > 16384 − 2⁻¹⁶
+    // px (raw |bits| > 1073741823; ±16384 itself is outside).
     UMIROPE_SHAPE_PROBLEM_OUTSIDE_DOMAIN = 1,
     // A box whose `min` is not below its `max` in x and y.
     UMIROPE_SHAPE_PROBLEM_MIN_NOT_BELOW_MAX = 2,
@@ -255,7 +289,7 @@ enum UmiropeShapeProblem
     UMIROPE_SHAPE_PROBLEM_CELL_LOG2 = 7,
     // More shapes, corners or grid entries than a 32-bit index holds.
     UMIROPE_SHAPE_PROBLEM_TOO_LARGE = 8,
-    // The memory buffer is shorter than [`umirope_scenery_sizes`] says
+    // The memory buffer is shorter than `umirope_scenery_sizes` says
     // (`needed` and `given` in words).
     UMIROPE_SHAPE_PROBLEM_BUFFER_TOO_SMALL = 9,
     // A null array or points pointer with a non-zero count.
@@ -294,21 +328,21 @@ typedef uint32_t UmiropeSide;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
-// The kind of a length solve ([`UmiropeSolve::kind`]); numbered from 1,
-// so that a zeroed [`UmiropeSolve`] names none and is refused.
+// The kind of a length solve (`UmiropeSolve.kind`); numbered from 1,
+// so that a zeroed `UmiropeSolve` names none and is refused.
 enum UmiropeSolveKind
 #if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
   : uint32_t
 #endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
  {
-    // The rigid solve ([`crate::umirope_set_solve_rigid`]).
+    // The rigid solve (`umirope_set_solve_rigid`).
     UMIROPE_SOLVE_KIND_RIGID = 1,
-    // The energy-faithful rigid solve ([`crate::umirope_set_solve_arc`]).
+    // The energy-faithful rigid solve (`umirope_set_solve_arc`).
     UMIROPE_SOLVE_KIND_ARC = 2,
     // A partial solve, `fraction` of the excess a frame
-    // ([`crate::umirope_set_solve_fraction`]).
+    // (`umirope_set_solve_fraction`).
     UMIROPE_SOLVE_KIND_FRACTION = 3,
-    // A spring, `stiffness` and `damping` ([`crate::umirope_set_solve_spring`]).
+    // A spring, `stiffness` and `damping` (`umirope_set_solve_spring`).
     UMIROPE_SOLVE_KIND_SPRING = 4,
 };
 #ifndef __cplusplus
@@ -322,7 +356,7 @@ typedef uint32_t UmiropeSolveKind;
 // The variants: every row of the core's table (`umirope::Variant`), by
 // its number there (a stable number: a new variant is only ever
 // appended). Each names how a segment is measured and how its reciprocal
-// is taken; [`umirope_variant_name`] spells the core's name. The header's
+// is taken; `umirope_variant_name` spells the core's name. The header's
 // list is checked against the core's table by `tests/header.rs`.
 //
 // Accuracy and cost of each: `docs/ACCURACY.md` and
@@ -382,14 +416,6 @@ typedef uint32_t UmiropeVariant;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
-// A rope's storage: opaque to C, [`UMIROPE_ROPE_SIZE`] bytes. Declare it
-// anywhere (static, stack, inside an engine struct), then call
-// [`umirope_rope_init`]. Copying it with `memcpy` copies the rope, and two
-// ropes in the same state have the same bytes.
-typedef struct UmiropeRope {
-    uint64_t opaque[UMIROPE_ROPE_WORDS];
-} UmiropeRope;
-
 // A 16.16 fixed-point number, raw bits: `value = bits / 65536`.
 typedef int32_t UmiropeFx;
 
@@ -411,17 +437,17 @@ typedef struct UmiropeEnd {
     // at rest).
     struct UmiropeVec2 vel;
     // 1 if the end is locked (never moves), 0 if free; other values are
-    // rejected with [`UmiropeStatus::InvalidEnum`].
+    // rejected with `UMIROPE_STATUS_INVALID_ENUM`.
     uint8_t locked;
 } UmiropeEnd;
 
-// What [`umirope_rope_init`] needs: the two ends, the set length and the
+// What `umirope_rope_init` needs: the two ends, the set length and the
 // variant. Every effect starts off; turn effects on with the setters.
 //
-// (The last field was `metric`, a [`UmiropeMetric`], before every variant
+// (The last field was `metric`, a `UmiropeMetric`, before every variant
 // was offered: its old values are not the same variants' numbers. Name a
 // variant, e.g. `UMIROPE_VARIANT_MANHATTAN_NR1` for what
-// `UMIROPE_METRIC_MANHATTAN` was; [`UmiropeMetric`] lists the four.)
+// `UMIROPE_METRIC_MANHATTAN` was; `UmiropeMetric` lists the four.)
 typedef struct UmiropeRopeDesc {
     // End A (the front of the point deque).
     struct UmiropeEnd a;
@@ -429,13 +455,21 @@ typedef struct UmiropeRopeDesc {
     struct UmiropeEnd b;
     // The set length `L`, px, in `(0, 32767]`.
     UmiropeFx length;
-    // A [`UmiropeVariant`] value.
+    // A `UmiropeVariant` value.
     uint32_t variant;
 } UmiropeRopeDesc;
 
-// What [`umirope_release`] let go of: the core's `Released`.
+// A rope's storage: opaque to C, `UMIROPE_ROPE_SIZE` bytes. Declare it
+// anywhere (static, stack, inside an engine struct), then call
+// `umirope_rope_init`. Copying it with `memcpy` copies the rope, and two
+// ropes in the same state have the same bytes.
+typedef struct UmiropeRope {
+    uint64_t opaque[UMIROPE_ROPE_WORDS];
+} UmiropeRope;
+
+// What `umirope_release` let go of: the core's `Released`.
 typedef struct UmiropeReleased {
-    // The end ([`UmiropeSide`] value).
+    // The end (`UmiropeSide` value).
     uint32_t side;
     // Where it was let go, px.
     struct UmiropeVec2 pos;
@@ -444,9 +478,9 @@ typedef struct UmiropeReleased {
     struct UmiropeVec2 vel;
 } UmiropeReleased;
 
-// A length solve, as [`umirope_throw`] turns it on.
+// A length solve, as `umirope_throw` turns it on.
 typedef struct UmiropeSolve {
-    // A [`UmiropeSolveKind`] value.
+    // A `UmiropeSolveKind` value.
     uint32_t kind;
     // `FRACTION`: the fraction of the excess removed a frame, `(0, 1]`;
     // ignored by the other kinds.
@@ -457,14 +491,14 @@ typedef struct UmiropeSolve {
     UmiropeFx damping;
 } UmiropeSolve;
 
-// What the play verbs left a rope doing ([`umirope_get_play_state`]): the
-// core's `PlayState`. Both [`UMIROPE_NO_SIDE`] for a rope no verb touched.
+// What the play verbs left a rope doing (`umirope_get_play_state`): the
+// core's `PlayState`. Both `UMIROPE_NO_SIDE` for a rope no verb touched.
 typedef struct UmiropePlayState {
-    // The end in flight after a throw ([`UmiropeSide`] value), until it
-    // hooks on or is pulled back; else [`UMIROPE_NO_SIDE`].
+    // The end in flight after a throw (`UmiropeSide` value), until it
+    // hooks on or is pulled back; else `UMIROPE_NO_SIDE`.
     uint32_t thrown;
     // The end stowed at the other one (the line let go of, or a missed
-    // throw pulled back), which rides with it; else [`UMIROPE_NO_SIDE`].
+    // throw pulled back), which rides with it; else `UMIROPE_NO_SIDE`.
     uint32_t stowed;
 } UmiropePlayState;
 
@@ -478,7 +512,8 @@ typedef struct UmiropeBox {
 } UmiropeBox;
 
 // A solid strictly convex polygon: `count` (at least 3) vertices at
-// `points`, in either winding.
+// `points`, in either winding (its corners are numbered clockwise on
+// screen whichever it is: `UmiropeSceneryDesc`).
 typedef struct UmiropePolygon {
     // The vertices, in order.
     const struct UmiropeVec2 *points;
@@ -502,9 +537,16 @@ typedef struct UmiropePolyline {
 // 0) and the grid's cell size.
 //
 // Corner ids, which wrap events carry, run in order through every box's
-// four corners (from `min`, clockwise on screen), then each polygon's,
-// then each polyline's convex corners; [`umirope_scenery_corner`] says
-// where each one is.
+// four corners, then each polygon's, then each polyline's convex corners;
+// `umirope_scenery_corner` says where each one is. Within a shape:
+//
+// - a box's four run clockwise on screen (+y down) from `min`: `min`,
+//   (`max.x`, `min.y`), `max`, (`min.x`, `max.y`);
+// - a polygon's run clockwise on screen too, one a vertex: from `v0`
+//   forward (`v0`, `v1`, …) if its vertices are stored clockwise, from
+//   the last back (`vₙ₋₁`, …, `v0`) if they are stored counter-clockwise;
+// - a polyline's convex corners (its open ends and every vertex where it
+//   bends) run in the order of its points.
 typedef struct UmiropeSceneryDesc {
     // Solid boxes.
     const struct UmiropeBox *boxes;
@@ -523,9 +565,9 @@ typedef struct UmiropeSceneryDesc {
     uint8_t cell_log2;
 } UmiropeSceneryDesc;
 
-// What a scenery needs ([`umirope_scenery_sizes`]).
+// What a scenery needs (`umirope_scenery_sizes`).
 typedef struct UmiropeScenerySizes {
-    // The 64-bit words of memory [`umirope_scenery_init`] needs.
+    // The 64-bit words of memory `umirope_scenery_init` needs.
     size_t words;
     // Of which: the convex corners (a wrap event's corner id is below
     // this).
@@ -537,15 +579,15 @@ typedef struct UmiropeScenerySizes {
     size_t entries;
 } UmiropeScenerySizes;
 
-// The verdict on a scenery ([`umirope_scenery_check`]): the status
-// [`umirope_scenery_init`] would return and, if it is not `OK`, what is
+// The verdict on a scenery (`umirope_scenery_check`): the status
+// `umirope_scenery_init` would return and, if it is not `OK`, what is
 // wrong and where.
 typedef struct UmiropeSceneryReport {
-    // What [`umirope_scenery_init`] would return.
+    // What `umirope_scenery_init` would return.
     UmiropeStatus status;
-    // The problem ([`UmiropeShapeProblem`] value).
+    // The problem (`UmiropeShapeProblem` value).
     uint32_t problem;
-    // The list of the shape at fault ([`UmiropeShapeList`] value).
+    // The list of the shape at fault (`UmiropeShapeList` value).
     uint32_t list;
     // Its index in that list.
     size_t index;
@@ -557,14 +599,27 @@ typedef struct UmiropeSceneryReport {
     size_t given;
 } UmiropeSceneryReport;
 
-// A scenery: opaque to C, [`UMIROPE_SCENERY_WORDS`] words; declare it
-// anywhere and call [`umirope_scenery_init`]. It refers to the engine's
-// arrays and its memory buffer (module doc): it is not a snapshot.
+// A scenery: opaque to C, `UMIROPE_SCENERY_WORDS` words; declare it
+// anywhere and call `umirope_scenery_init`. It refers to the engine's
+// arrays and its memory buffer (as `umirope_scenery_init` says): it is
+// not a snapshot, but
+// it may be copied with `memcpy` (it holds no pointer to itself).
+//
+// What is checked, and what is trusted: every call that takes a scenery
+// checks its own words — the scenery tag (`NOT_INITIALIZED` without it)
+// and a check word over all the others that `umirope_scenery_init`
+// wrote (`CORRUPT` if any changed: any change confined to one 64-bit
+// word is always caught, a change to several all but certainly, with
+// odds of about 2⁻⁶⁴ of a miss). That costs 23 multiplies a call,
+// whatever the scenery's size. What the scenery points to — the memory
+// buffer and the engine's shape arrays — is trusted, not checked: they
+// must stay as `umirope_scenery_init` left them (its Safety section),
+// and a change there is undefined behaviour.
 typedef struct UmiropeScenery {
     uint64_t opaque[UMIROPE_SCENERY_WORDS];
 } UmiropeScenery;
 
-// Where a scenery corner is ([`umirope_scenery_corner`]).
+// Where a scenery corner is (`umirope_scenery_corner`).
 typedef struct UmiropeCorner {
     // Its position, raw 16.16 px.
     struct UmiropeVec2 pos;
@@ -574,7 +629,7 @@ typedef struct UmiropeCorner {
     uint8_t solid;
 } UmiropeCorner;
 
-// A point's wrap ([`umirope_get_wrap`]).
+// A point's wrap (`umirope_get_wrap`).
 typedef struct UmiropeWrap {
     // The scenery corner it sits on, or `UINT32_MAX` for a point the
     // engine pushed (a pulley: never unwrapped).
@@ -586,9 +641,9 @@ typedef struct UmiropeWrap {
 
 // One wrap event.
 typedef struct UmiropeEvent {
-    // A [`UmiropeEventKind`] value.
+    // A `UmiropeEventKind` value.
     uint32_t kind;
-    // The end whose segment it happened to ([`crate::UmiropeSide`] value).
+    // The end whose segment it happened to (`UmiropeSide` value).
     uint32_t side;
     // The corner (`WRAPPED`, `UNWRAPPED`, `REFUSED`), or `UINT32_MAX`.
     uint32_t corner;
@@ -608,7 +663,9 @@ typedef struct UmiropeEvent {
 // and adds to `count` (never past `capacity`) and to `dropped` (the
 // events that did not fit); the engine resets both when it has read them.
 typedef struct UmiropeEvents {
-    // The caller's array (may be null with `capacity` 0).
+    // The caller's array of `capacity` events; null only with `capacity`
+    // 0 (then every event is counted in `dropped`). A null array with a
+    // `capacity` above 0 is refused with `NULL_POINTER`.
     struct UmiropeEvent *events;
     // Its length.
     size_t capacity;
@@ -622,7 +679,7 @@ typedef struct UmiropeEvents {
 extern "C" {
 #endif // __cplusplus
 
-// `sizeof(UmiropeRope)`: the bytes one rope needs ([`UMIROPE_ROPE_SIZE`]).
+// `sizeof(UmiropeRope)`: the bytes one rope needs (`UMIROPE_ROPE_SIZE`).
 // (A constant: it returns the size, not a status.)
 size_t umirope_rope_size(void);
 
@@ -630,9 +687,21 @@ size_t umirope_rope_size(void);
 // alignment, not a status.)
 size_t umirope_rope_align(void);
 
-// The number of points a rope can hold ([`UMIROPE_CAPACITY`]). (A
+// The number of points a rope can hold (`UMIROPE_CAPACITY`). (A
 // constant: it returns the capacity, not a status.)
 size_t umirope_capacity(void);
+
+// The library's version, as `UMIROPE_VERSION` packs it. (A constant:
+// it returns the version, not a status.)
+uint32_t umirope_version(void);
+
+// A description to start from: end A locked at the origin, end B free and
+// at rest 100 px below it, a set length of 100 px, and the variant a game
+// should start with, `UMIROPE_VARIANT_RSQRT256_FOLDED` (a library built
+// without it refuses it with `UMIROPE_STATUS_INVALID_ENUM`: set another).
+// Set the fields you need on it rather than on a zeroed struct, so that a
+// field a later version adds starts at its default in your code too.
+struct UmiropeRopeDesc umirope_rope_desc_default(void);
 
 // A short, static, NUL-terminated name for a status value
 // (`"ok"`, `"null pointer"`, …; `"unknown status"` for other values).
@@ -644,7 +713,9 @@ const char *umirope_status_name(int32_t status);
 // result depends on `desc` alone.
 //
 // The rope as placed must measure at most 32767 px in its variant's
-// metric (for a new rope, the segment A → B).
+// metric (for a new rope, the segment A → B): the path limit, which
+// `umirope_set_end`, `umirope_push_point` and `umirope_set_variant`
+// hold too.
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`; `OUT_OF_RANGE` for a coordinate, velocity
@@ -654,11 +725,11 @@ const char *umirope_status_name(int32_t status);
 // storage is untouched.
 //
 // # Safety
-// `rope` is null or points to [`UMIROPE_ROPE_SIZE`] writable bytes; `desc`
-// is null or points to a readable [`UmiropeRopeDesc`].
+// `rope` is null or points to `UMIROPE_ROPE_SIZE` writable bytes; `desc`
+// is null or points to a readable `UmiropeRopeDesc`.
 UmiropeStatus umirope_rope_init(struct UmiropeRope *rope, const struct UmiropeRopeDesc *desc);
 
-// The number of variants, [`UMIROPE_VARIANT_COUNT`]. (A constant: it
+// The number of variants, `UMIROPE_VARIANT_COUNT`. (A constant: it
 // returns the count, not a status.)
 uint32_t umirope_variant_count(void);
 
@@ -688,32 +759,32 @@ UmiropeStatus umirope_set_gravity(struct UmiropeRope *rope, struct UmiropeVec2 g
 // `OUT_OF_RANGE`.
 //
 // # Safety
-// As [`umirope_set_gravity`].
+// As `umirope_set_gravity`.
 UmiropeStatus umirope_set_friction(struct UmiropeRope *rope, UmiropeFx f);
 
 // Turns the constraint on as the rigid solve, the source material's: the
 // whole excess is removed every frame, pulling each end along its
 // *current* direction. That bleeds swing energy (about `g/L` of damping a
 // frame: a frictionless 30° swing keeps about 4% of its energy after 10
-// periods); [`umirope_set_solve_arc`] does not, at the same cost.
+// periods); `umirope_set_solve_arc` does not, at the same cost.
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
-// As [`umirope_set_gravity`].
+// As `umirope_set_gravity`.
 UmiropeStatus umirope_set_solve_rigid(struct UmiropeRope *rope);
 
 // Turns the constraint on as the energy-faithful rigid solve: the whole
 // excess is removed every frame, pulling each end along its direction at
 // the start of the frame, so a frictionless swing keeps its energy (the
-// rigid solve of [`umirope_set_solve_rigid`] bleeds it). Same cost.
+// rigid solve of `umirope_set_solve_rigid` bleeds it). Same cost.
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
-// As [`umirope_set_gravity`].
+// As `umirope_set_gravity`.
 UmiropeStatus umirope_set_solve_arc(struct UmiropeRope *rope);
 
 // Turns the constraint on as a partial solve: `fraction` of the excess,
@@ -726,7 +797,7 @@ UmiropeStatus umirope_set_solve_arc(struct UmiropeRope *rope);
 // `OUT_OF_RANGE`.
 //
 // # Safety
-// As [`umirope_set_gravity`].
+// As `umirope_set_gravity`.
 UmiropeStatus umirope_set_solve_fraction(struct UmiropeRope *rope, UmiropeFx fraction);
 
 // Turns the constraint on as a spring: tension `k·excess + c·(stretch
@@ -738,19 +809,22 @@ UmiropeStatus umirope_set_solve_fraction(struct UmiropeRope *rope, UmiropeFx fra
 // `OUT_OF_RANGE`.
 //
 // # Safety
-// As [`umirope_set_gravity`].
+// As `umirope_set_gravity`.
 UmiropeStatus umirope_set_solve_spring(struct UmiropeRope *rope, UmiropeFx stiffness, UmiropeFx damping);
 
 // Turns reeling on: the set length changes by `rate` px/frame (positive
 // pays line out, `[-256, 256]`), clamped to `[min, max]` with
-// `0 < min ≤ max ≤ 32767` px.
+// `0 < min ≤ L ≤ max ≤ 32767` px, `L` the set length now: the limits
+// must hold the set length (to reel to limits that leave it out, set the
+// length into them first with `umirope_set_length`).
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
-// `OUT_OF_RANGE`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+// `OUT_OF_RANGE` for a rate, `min` or `max` outside its range, or limits
+// that leave out the set length.
 //
 // # Safety
-// As [`umirope_set_gravity`].
+// As `umirope_set_gravity`.
 UmiropeStatus umirope_set_reel(struct UmiropeRope *rope, UmiropeFx rate, UmiropeFx min, UmiropeFx max);
 
 // Sets the reel rate (px/frame, `[-256, 256]`), keeping the limits; turns
@@ -761,7 +835,7 @@ UmiropeStatus umirope_set_reel(struct UmiropeRope *rope, UmiropeFx rate, Umirope
 // `OUT_OF_RANGE`.
 //
 // # Safety
-// As [`umirope_set_gravity`].
+// As `umirope_set_gravity`.
 UmiropeStatus umirope_set_reel_rate(struct UmiropeRope *rope, UmiropeFx rate);
 
 // Runs each frame as `2^log2_steps` steps. The argument is a base-2
@@ -772,11 +846,13 @@ UmiropeStatus umirope_set_reel_rate(struct UmiropeRope *rope, UmiropeFx rate);
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
 // `OUT_OF_RANGE` for `log2_steps > 4`; `UNSUPPORTED` for substeps on a
-// rope with a throw in flight or a stowed line ([`umirope_get_play_state`]:
-// the play state is the wrapping layer's, which runs one step a frame).
+// rope with a throw in flight or a stowed line (`umirope_get_play_state`:
+// the play state is the wrapping layer's, which runs one step a frame);
+// `OUT_OF_ORDER` in the middle of a split wrapping frame
+// (`umirope_wrap_advance`).
 //
 // # Safety
-// As [`umirope_set_gravity`].
+// As `umirope_set_gravity`.
 UmiropeStatus umirope_set_substeps(struct UmiropeRope *rope, uint8_t log2_steps);
 
 // Turns off the effects whose bits are set in `mask`
@@ -784,10 +860,10 @@ UmiropeStatus umirope_set_substeps(struct UmiropeRope *rope, uint8_t log2_steps)
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
-// `INVALID_ENUM` for a bit outside [`UMIROPE_EFFECT_ALL`].
+// `INVALID_ENUM` for a bit outside `UMIROPE_EFFECT_ALL`.
 //
 // # Safety
-// As [`umirope_set_gravity`].
+// As `umirope_set_gravity`.
 UmiropeStatus umirope_clear_effects(struct UmiropeRope *rope, uint32_t mask);
 
 // Writes the bits of the effects that are on (`UMIROPE_EFFECT_*`) to `out`.
@@ -796,10 +872,10 @@ UmiropeStatus umirope_clear_effects(struct UmiropeRope *rope, uint32_t mask);
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
-// As [`umirope_set_gravity`]; `out` is null or writable.
+// As `umirope_set_gravity`; `out` is null or writable.
 UmiropeStatus umirope_get_effects(const struct UmiropeRope *rope, uint32_t *out);
 
-// Changes the variant ([`UmiropeVariant`]), keeping the ends, the set
+// Changes the variant (`UmiropeVariant`), keeping the ends, the set
 // length, the points and the effects. The cached interior length and the
 // spring's last length are re-measured in the new variant's metric.
 //
@@ -809,40 +885,40 @@ UmiropeStatus umirope_get_effects(const struct UmiropeRope *rope, uint32_t *out)
 // the rope would measure more than 32767 px in the new metric.
 //
 // # Safety
-// As [`umirope_set_gravity`].
+// As `umirope_set_gravity`.
 UmiropeStatus umirope_set_variant(struct UmiropeRope *rope, uint32_t variant);
 
-// Writes the rope's variant ([`UmiropeVariant`] value) to `out`.
+// Writes the rope's variant (`UmiropeVariant` value) to `out`.
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
-// As [`umirope_get_effects`].
+// As `umirope_get_effects`.
 UmiropeStatus umirope_get_variant(const struct UmiropeRope *rope, uint32_t *out);
 
-// [`umirope_set_variant`] by one of the four metrics of earlier versions
-// ([`UmiropeMetric`]): the variant with that metric and the 256-entry
+// `umirope_set_variant` by one of the four metrics of earlier versions
+// (`UmiropeMetric`): the variant with that metric and the 256-entry
 // reciprocal table with one Newton–Raphson step.
 //
 // # Errors
-// As [`umirope_set_variant`]; `INVALID_ENUM` for a value that names no
-// [`UmiropeMetric`].
+// As `umirope_set_variant`; `INVALID_ENUM` for a value that names no
+// `UmiropeMetric`.
 //
 // # Safety
-// As [`umirope_set_gravity`].
+// As `umirope_set_gravity`.
 UmiropeStatus umirope_set_metric(struct UmiropeRope *rope, uint32_t metric);
 
-// Writes the rope's metric as a [`UmiropeMetric`] value to `out`, for a
+// Writes the rope's metric as a `UmiropeMetric` value to `out`, for a
 // rope of one of the four variants those values name.
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
 // `OUT_OF_RANGE` for a rope of any other variant (ask
-// [`umirope_get_variant`]).
+// `umirope_get_variant`).
 //
 // # Safety
-// As [`umirope_get_effects`].
+// As `umirope_get_effects`.
 UmiropeStatus umirope_get_metric(const struct UmiropeRope *rope, uint32_t *out);
 
 // One frame: reel, spring, Verlet, then the positional solve.
@@ -853,16 +929,18 @@ UmiropeStatus umirope_get_metric(const struct UmiropeRope *rope, uint32_t *out);
 // is not reflected.
 //
 // A rope in play (a throw in flight or a stowed line,
-// [`umirope_get_play_state`]) takes the wrapping frame round an empty
-// scenery ([`umirope_wrap_step`] with nothing to wrap on, its events
+// `umirope_get_play_state`) takes the wrapping frame round an empty
+// scenery (`umirope_wrap_step` with nothing to wrap on, its events
 // discarded): the throw still runs out of line, the stowed end still
 // follows the hand.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+// `OUT_OF_ORDER` in the middle of a split wrapping frame
+// (`umirope_wrap_advance`).
 //
 // # Safety
-// As [`umirope_set_gravity`].
+// As `umirope_set_gravity`.
 UmiropeStatus umirope_step(struct UmiropeRope *rope);
 
 // One frame for each of `count` ropes in the array `ropes`, in place.
@@ -870,26 +948,27 @@ UmiropeStatus umirope_step(struct UmiropeRope *rope);
 //
 // # Errors
 // `NULL_POINTER` (with `count > 0`), `MISALIGNED`, `NOT_INITIALIZED` or
-// `CORRUPT` if any rope is; then no rope is stepped or changed.
+// `CORRUPT` if any rope is, `OUT_OF_ORDER` if any is in the middle of a
+// split wrapping frame; then no rope is stepped or changed.
 //
 // # Safety
 // `ropes` is null or points to `count` rope storages that no one else
 // uses during the call.
 UmiropeStatus umirope_step_all(struct UmiropeRope *ropes, size_t count);
 
-// [`umirope_step_all`] without checking each rope whole first: for the
+// `umirope_step_all` without checking each rope whole first: for the
 // frame loop's ropes, which only this library's calls write.
 //
 // It checks the pointer, that every rope has the rope tag and the first
 // rope's variant, and the few bytes that keep a step defined and its
 // meaning the checked one's: each end's `locked` byte (a `bool` in the
 // core's rope) and that no rope is in play or mid-frame. A batch that
-// fails any of these goes to [`umirope_step_all`], which checks it whole
+// fails any of these goes to `umirope_step_all`, which checks it whole
 // and refuses or steps it. Otherwise each rope is stepped as
 // `umirope_step_all` would step it, to the same bytes, for a fraction
 // of the checks' cost (`docs/report/c-abi.md` has both counted).
 //
-// What it does not check is the rest of what [`umirope_step_all`] does:
+// What it does not check is the rest of what `umirope_step_all` does:
 // every position in the domain, every effect's number in range, the
 // bytes canonical. A storage damaged there is stepped as whatever rope
 // its bytes read as, without undefined behaviour and in bounded time, but
@@ -897,19 +976,19 @@ UmiropeStatus umirope_step_all(struct UmiropeRope *ropes, size_t count);
 // (and a debug build of the library may stop at an arithmetic overflow).
 // After writing a storage's bytes yourself — restoring a snapshot,
 // loading a save, receiving one — check it once with
-// [`umirope_rope_check`] (or step it with [`umirope_step_all`]).
+// `umirope_rope_check` (or step it with `umirope_step_all`).
 //
 // # Errors
 // `NULL_POINTER` (with `count > 0`), `MISALIGNED`; and for a batch that
-// goes to [`umirope_step_all`], its errors (then no rope is stepped or
+// goes to `umirope_step_all`, its errors (then no rope is stepped or
 // changed).
 //
 // # Safety
-// As [`umirope_step_all`].
+// As `umirope_step_all`.
 UmiropeStatus umirope_step_all_unchecked(struct UmiropeRope *ropes, size_t count);
 
 // Checks the storage behind `rope` whole, as every call but
-// [`umirope_step_all_unchecked`] does: the rope tag, the variant, and the
+// `umirope_step_all_unchecked` does: the rope tag, the variant, and the
 // rope itself — every position in the domain, every index, count, tag
 // and effect's number in range, the bytes canonical, the wrap state
 // consistent. For a storage whose bytes were written from outside (a
@@ -923,27 +1002,29 @@ UmiropeStatus umirope_step_all_unchecked(struct UmiropeRope *ropes, size_t count
 UmiropeStatus umirope_rope_check(const struct UmiropeRope *rope);
 
 // Reel, spring and Verlet only: an engine's own wrapping runs between
-// this and [`umirope_constrain`].
+// this and `umirope_constrain`.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+// `OUT_OF_ORDER` in the middle of a split wrapping frame.
 //
 // # Safety
-// As [`umirope_set_gravity`].
+// As `umirope_set_gravity`.
 UmiropeStatus umirope_advance(struct UmiropeRope *rope);
 
 // The positional solve only (a spring rope does nothing here); for a
 // rope in play, the wrapping layer's constrain round an empty scenery, as
-// in [`umirope_step`].
+// in `umirope_step`.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+// `OUT_OF_ORDER` in the middle of a split wrapping frame.
 //
 // # Safety
-// As [`umirope_set_gravity`].
+// As `umirope_set_gravity`.
 UmiropeStatus umirope_constrain(struct UmiropeRope *rope);
 
-// Writes end `side` ([`UmiropeSide`]) to `out`: position, velocity
+// Writes end `side` (`UmiropeSide`) to `out`: position, velocity
 // (`pos − prev`, px/frame) and whether it is locked.
 //
 // # Errors
@@ -951,10 +1032,10 @@ UmiropeStatus umirope_constrain(struct UmiropeRope *rope);
 // `INVALID_ENUM`.
 //
 // # Safety
-// As [`umirope_get_effects`].
+// As `umirope_get_effects`.
 UmiropeStatus umirope_get_end(const struct UmiropeRope *rope, uint32_t side, struct UmiropeEnd *out);
 
-// Replaces end `side` ([`UmiropeSide`]) with `end` (a locked end is set at
+// Replaces end `side` (`UmiropeSide`) with `end` (a locked end is set at
 // rest: its `vel` is ignored). This is how an engine drags or teleports an
 // end. The rope as placed — the whole path A → points → B in its metric —
 // must still measure at most 32767 px.
@@ -966,7 +1047,7 @@ UmiropeStatus umirope_get_end(const struct UmiropeRope *rope, uint32_t side, str
 // 32767 px.
 //
 // # Safety
-// As [`umirope_set_gravity`]; `end` is null or readable.
+// As `umirope_set_gravity`; `end` is null or readable.
 UmiropeStatus umirope_set_end(struct UmiropeRope *rope, uint32_t side, const struct UmiropeEnd *end);
 
 // Locks (`locked = 1`) or frees (`0`) end `side`, keeping its position and
@@ -977,7 +1058,7 @@ UmiropeStatus umirope_set_end(struct UmiropeRope *rope, uint32_t side, const str
 // `INVALID_ENUM`.
 //
 // # Safety
-// As [`umirope_set_gravity`].
+// As `umirope_set_gravity`.
 UmiropeStatus umirope_set_locked(struct UmiropeRope *rope, uint32_t side, uint8_t locked);
 
 // Writes the set length `L` (px) to `out`.
@@ -986,17 +1067,18 @@ UmiropeStatus umirope_set_locked(struct UmiropeRope *rope, uint32_t side, uint8_
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
-// As [`umirope_get_effects`].
+// As `umirope_get_effects`.
 UmiropeStatus umirope_get_length(const struct UmiropeRope *rope, UmiropeFx *out);
 
-// Sets the set length `L`, px, in `(0, 32767]`.
+// Sets the set length `L`, px, in `(0, 32767]` and, with reeling on,
+// in the reel's `[min, max]` (`umirope_set_reel`).
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
-// `OUT_OF_RANGE`.
+// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+// `OUT_OF_RANGE` outside those.
 //
 // # Safety
-// As [`umirope_set_gravity`].
+// As `umirope_set_gravity`.
 UmiropeStatus umirope_set_length(struct UmiropeRope *rope, UmiropeFx length);
 
 // Writes the measured length now (px, in the rope's metric: the whole path
@@ -1008,7 +1090,7 @@ UmiropeStatus umirope_set_length(struct UmiropeRope *rope, UmiropeFx length);
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
-// As [`umirope_get_effects`].
+// As `umirope_get_effects`.
 UmiropeStatus umirope_measured_length(const struct UmiropeRope *rope, UmiropeFx *out);
 
 // Writes the number of points between the ends to `out`.
@@ -1017,7 +1099,7 @@ UmiropeStatus umirope_measured_length(const struct UmiropeRope *rope, UmiropeFx 
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
-// As [`umirope_get_effects`].
+// As `umirope_get_effects`.
 UmiropeStatus umirope_point_count(const struct UmiropeRope *rope, size_t *out);
 
 // Writes point `index` (0 = end A's neighbour) to `out`.
@@ -1027,23 +1109,23 @@ UmiropeStatus umirope_point_count(const struct UmiropeRope *rope, size_t *out);
 // `OUT_OF_RANGE` if `index` is not below the point count.
 //
 // # Safety
-// As [`umirope_get_effects`].
+// As `umirope_get_effects`.
 UmiropeStatus umirope_get_point(const struct UmiropeRope *rope, size_t index, struct UmiropeVec2 *out);
 
-// Pushes point `p` on end `side`'s end of the deque ([`UmiropeSide`]): a
+// Pushes point `p` on end `side`'s end of the deque (`UmiropeSide`): a
 // wrap point the engine found, or a pulley.
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
-// `INVALID_ENUM`; `FULL` at [`UMIROPE_CAPACITY`] points; `OUT_OF_RANGE`
+// `INVALID_ENUM`; `FULL` at `UMIROPE_CAPACITY` points; `OUT_OF_RANGE`
 // for a coordinate with |x| > 16384 − 2⁻¹⁶ px, or if the rope's path
 // A → points → B would measure more than 32767 px with the point.
 //
 // # Safety
-// As [`umirope_set_gravity`].
+// As `umirope_set_gravity`.
 UmiropeStatus umirope_push_point(struct UmiropeRope *rope, uint32_t side, struct UmiropeVec2 p);
 
-// Pops the point next to end `side` ([`UmiropeSide`]) and writes it to
+// Pops the point next to end `side` (`UmiropeSide`) and writes it to
 // `out`, which may be null to discard it.
 //
 // # Errors
@@ -1051,25 +1133,34 @@ UmiropeStatus umirope_push_point(struct UmiropeRope *rope, uint32_t side, struct
 // `INVALID_ENUM`; `EMPTY` with no points.
 //
 // # Safety
-// As [`umirope_set_gravity`]; `out` is null or writable.
+// As `umirope_set_gravity`; `out` is null or writable.
 UmiropeStatus umirope_pop_point(struct UmiropeRope *rope, uint32_t side, struct UmiropeVec2 *out);
 
-// Pushes end `side` ([`UmiropeSide`]) by `accel` px/frame² for the next
+// Pushes end `side` (`UmiropeSide`) by `accel` px/frame² for the next
 // frame only (the core's `WrapRope::push`): kept where Verlet keeps
 // velocity, `prev ← prev − accel`, so without friction the next frame is
 // bit for bit the frame with gravity `g + accel`.
 //
+// One push an end a frame: a second non-zero push (or pump) of the same
+// end before the next frame's Verlet step (`umirope_wrap_step`,
+// `umirope_wrap_advance`, `umirope_step`, `umirope_step_all`,
+// `umirope_step_all_unchecked`, `umirope_advance`) is refused with
+// `OUT_OF_RANGE`, so a frame's push stays within `[-64, 64]` px/frame²;
+// add the accelerations and push once. A zero push is always accepted
+// and changes nothing.
+//
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
 // `INVALID_ENUM` (side); `OUT_OF_RANGE` for a component of `accel`
-// outside `[-64, 64]` px/frame², a locked end, or a push that would take
-// the end's `prev − accel` out of the domain.
+// outside `[-64, 64]` px/frame², a locked end, a push that would take
+// the end's `prev − accel` out of the domain, or a second push of the
+// end this frame.
 //
 // # Safety
-// As [`crate::umirope_set_gravity`].
+// As `umirope_set_gravity`.
 UmiropeStatus umirope_push(struct UmiropeRope *rope, uint32_t side, struct UmiropeVec2 accel);
 
-// Pumps end `side` ([`UmiropeSide`]): a push of `input · strength`
+// Pumps end `side` (`UmiropeSide`): a push of `input · strength`
 // px/frame² along the rope's tangent there, perpendicular to the end's
 // segment to its neighbour (the last wrap point, or the other end), the
 // core's `WrapRope::pump` (`1/|d|` from the rope's own metric: no
@@ -1082,17 +1173,17 @@ UmiropeStatus umirope_push(struct UmiropeRope *rope, uint32_t side, struct Umiro
 // `NULL_POINTER` (rope), `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
 // `INVALID_ENUM` (side); `OUT_OF_RANGE` for `input` not -1, 0 or 1,
 // `strength` outside `[0, 32]` px/frame², a locked end, or as
-// [`umirope_push`].
+// `umirope_push` (a non-zero pump is the end's one push this frame).
 //
 // # Safety
-// As [`crate::umirope_set_gravity`]; `applied` is null or writable.
+// As `umirope_set_gravity`; `applied` is null or writable.
 UmiropeStatus umirope_pump(struct UmiropeRope *rope,
                            uint32_t side,
                            int32_t input,
                            UmiropeFx strength,
                            struct UmiropeVec2 *applied);
 
-// Lets go of end `side` ([`UmiropeSide`]), the core's
+// Lets go of end `side` (`UmiropeSide`), the core's
 // `WrapRope::release`: the rope goes limp (its solve is turned off), the
 // end is unlocked and flies on with the velocity it has, and the line
 // comes back to it — the other end is stowed there and rides with it (no
@@ -1102,13 +1193,15 @@ UmiropeStatus umirope_pump(struct UmiropeRope *rope,
 // # Errors
 // `NULL_POINTER` (rope), `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
 // `INVALID_ENUM` (side); `UNSUPPORTED` for a rope with substeps (a stowed
-// line is the wrapping layer's, which runs one step a frame).
+// line is the wrapping layer's, which runs one step a frame);
+// `OUT_OF_ORDER` in the middle of a split wrapping frame
+// (`umirope_wrap_advance`).
 //
 // # Safety
-// As [`crate::umirope_set_gravity`]; `out` is null or writable.
+// As `umirope_set_gravity`; `out` is null or writable.
 UmiropeStatus umirope_release(struct UmiropeRope *rope, uint32_t side, struct UmiropeReleased *out);
 
-// Throws end `side` ([`UmiropeSide`]) from the other end's position (the
+// Throws end `side` (`UmiropeSide`) from the other end's position (the
 // hand) at `velocity` px/frame (the end's own, not relative to the hand),
 // on a slack line of set length `length`, with `solve` turned on — the
 // core's `WrapRope::throw`. Every point is dropped and the wrap state
@@ -1125,10 +1218,12 @@ UmiropeStatus umirope_release(struct UmiropeRope *rope, uint32_t side, struct Um
 // `OUT_OF_RANGE` for a component of `velocity` outside `[-256, 256]`
 // px/frame or one that takes the end's `prev` out of the domain, a
 // `length` outside `(0, 32767]` px or the reel's limits, or a solve's
-// number outside its range; `UNSUPPORTED` for a rope with substeps.
+// number outside its range; `UNSUPPORTED` for a rope with substeps;
+// `OUT_OF_ORDER` in the middle of a split wrapping frame
+// (`umirope_wrap_advance`).
 //
 // # Safety
-// As [`crate::umirope_set_gravity`].
+// As `umirope_set_gravity`.
 UmiropeStatus umirope_throw(struct UmiropeRope *rope,
                             uint32_t side,
                             struct UmiropeVec2 velocity,
@@ -1143,7 +1238,7 @@ UmiropeStatus umirope_throw(struct UmiropeRope *rope,
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
-// As [`crate::umirope_get_effects`].
+// As `umirope_get_effects`.
 UmiropeStatus umirope_is_limp(const struct UmiropeRope *rope, uint8_t *out);
 
 // Writes which end is in flight after a throw and which is stowed to
@@ -1153,11 +1248,11 @@ UmiropeStatus umirope_is_limp(const struct UmiropeRope *rope, uint8_t *out);
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
-// As [`crate::umirope_get_effects`].
+// As `umirope_get_effects`.
 UmiropeStatus umirope_get_play_state(const struct UmiropeRope *rope, struct UmiropePlayState *out);
 
 // Checks the scenery `desc` describes and writes what it needs to `out`:
-// the words of memory [`umirope_scenery_init`] takes, and the counts the
+// the words of memory `umirope_scenery_init` takes, and the counts the
 // core derives. Ask once (at start-up, or while making the level) and
 // declare the memory statically.
 //
@@ -1166,7 +1261,7 @@ UmiropeStatus umirope_get_play_state(const struct UmiropeRope *rope, struct Umir
 // description); `INVALID_SHAPE` for an invalid shape, `INVALID_ENUM` for a
 // polyline's `closed` that is neither 0 nor 1, `OUT_OF_RANGE` for
 // `cell_log2` outside `[2, 12]` or a scenery too large to index
-// ([`umirope_scenery_check`] says which shape and what).
+// (`umirope_scenery_check` says which shape and what).
 //
 // # Safety
 // `desc` is null or points to a readable description whose arrays (and
@@ -1174,7 +1269,7 @@ UmiropeStatus umirope_get_play_state(const struct UmiropeRope *rope, struct Umir
 // null or writable.
 UmiropeStatus umirope_scenery_sizes(const struct UmiropeSceneryDesc *desc, struct UmiropeScenerySizes *out);
 
-// Says what [`umirope_scenery_init`] would make of `desc` with `words`
+// Says what `umirope_scenery_init` would make of `desc` with `words`
 // words of memory: writes the status it would return to `out->status`
 // and, if that is not `OK`, the problem, the shape at fault (its list and
 // index) and, for a short buffer, the words needed and given.
@@ -1185,29 +1280,32 @@ UmiropeStatus umirope_scenery_sizes(const struct UmiropeSceneryDesc *desc, struc
 // `NULL_POINTER` or `MISALIGNED` for `out`; then nothing is written.
 //
 // # Safety
-// As [`umirope_scenery_sizes`].
+// As `umirope_scenery_sizes`.
 UmiropeStatus umirope_scenery_check(const struct UmiropeSceneryDesc *desc,
                                     size_t words,
                                     struct UmiropeSceneryReport *out);
 
 // Builds the scenery `desc` describes into `scenery`, over `words` words
-// of memory at `memory` (at least [`umirope_scenery_sizes`]'s `words`):
+// of memory at `memory` (at least `umirope_scenery_sizes`'s `words`):
 // validates every shape, then lays out the core's views of the shapes,
 // its convex corners and its grid in `memory`. The shape arrays are read
 // in place from then on.
 //
 // While the scenery is used, the shape arrays, their points and `memory`
 // must stay where they are and must not change (call it again after
-// changing the level).
+// changing the level). Every byte it writes is a function of the level
+// and of where its arrays and `memory` are (padding included): two
+// sceneries made from one level over the same memory are equal under
+// `memcmp`, and so are their memories.
 //
 // # Errors
-// As [`umirope_scenery_sizes`], for `scenery` too; `BUFFER_TOO_SMALL` if
+// As `umirope_scenery_sizes`, for `scenery` too; `BUFFER_TOO_SMALL` if
 // `words` is short; `NULL_POINTER`/`MISALIGNED` for `memory`. On error
 // neither `scenery` nor `memory` is changed.
 //
 // # Safety
-// As [`umirope_scenery_sizes`]; `scenery` is null or points to a writable
-// [`UmiropeScenery`]; `memory` is null or points to `words` writable
+// As `umirope_scenery_sizes`; `scenery` is null or points to a writable
+// `UmiropeScenery`; `memory` is null or points to `words` writable
 // words, used by nothing else while the scenery is.
 UmiropeStatus umirope_scenery_init(struct UmiropeScenery *scenery,
                                    const struct UmiropeSceneryDesc *desc,
@@ -1219,42 +1317,43 @@ UmiropeStatus umirope_scenery_init(struct UmiropeScenery *scenery,
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`; `NOT_INITIALIZED` for a scenery
-// [`umirope_scenery_init`] did not make.
+// `umirope_scenery_init` did not make (no scenery tag), `CORRUPT` for
+// one whose words changed since (`UmiropeScenery`).
 //
 // # Safety
-// `scenery` is null or a scenery as [`umirope_scenery_init`] requires;
+// `scenery` is null or a scenery as `umirope_scenery_init` requires;
 // `out` is null or writable.
 UmiropeStatus umirope_scenery_corner_count(const struct UmiropeScenery *scenery, size_t *out);
 
 // Writes corner `id` of the scenery (a wrap event's `corner`) to `out`.
 //
 // # Errors
-// As [`umirope_scenery_corner_count`]; `OUT_OF_RANGE` for an id that
+// As `umirope_scenery_corner_count`; `OUT_OF_RANGE` for an id that
 // names no corner.
 //
 // # Safety
-// As [`umirope_scenery_corner_count`].
+// As `umirope_scenery_corner_count`.
 UmiropeStatus umirope_scenery_corner(const struct UmiropeScenery *scenery, uint32_t id, struct UmiropeCorner *out);
 
-// Sets the end collision of a wrapping rope (an [`UmiropeEndCollision`]
+// Sets the end collision of a wrapping rope (an `UmiropeEndCollision`
 // value): what its free ends do when their path meets the scenery in a
-// wrapping call. Off at [`crate::umirope_rope_init`].
+// wrapping call. Off at `umirope_rope_init`.
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
 // `INVALID_ENUM` for a value that names none.
 //
 // # Safety
-// As [`crate::umirope_set_gravity`].
+// As `umirope_set_gravity`.
 UmiropeStatus umirope_set_end_collision(struct UmiropeRope *rope, uint32_t mode);
 
-// Writes the rope's end collision ([`UmiropeEndCollision`] value) to `out`.
+// Writes the rope's end collision (`UmiropeEndCollision` value) to `out`.
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
-// As [`crate::umirope_get_effects`].
+// As `umirope_get_effects`.
 UmiropeStatus umirope_get_end_collision(const struct UmiropeRope *rope, uint32_t *out);
 
 // Writes the wrap of point `index` (0 = end A's neighbour) to `out`: the
@@ -1265,7 +1364,7 @@ UmiropeStatus umirope_get_end_collision(const struct UmiropeRope *rope, uint32_t
 // `OUT_OF_RANGE` if `index` is not below the point count.
 //
 // # Safety
-// As [`crate::umirope_get_effects`].
+// As `umirope_get_effects`.
 UmiropeStatus umirope_get_wrap(const struct UmiropeRope *rope, size_t index, struct UmiropeWrap *out);
 
 // One wrapping frame: reel, spring and Verlet; end collision (if on);
@@ -1274,58 +1373,77 @@ UmiropeStatus umirope_get_wrap(const struct UmiropeRope *rope, size_t index, str
 // `events` (null: discarded), A's before B's, in the order they happen.
 //
 // # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED` (rope or scenery),
-// `CORRUPT`; `OUT_OF_RANGE` for an `events` whose `count` is past its
-// `capacity`; `UNSUPPORTED` for a rope with substeps. Then nothing is
-// changed: neither the rope nor `events`.
+// `NULL_POINTER` (the rope, the scenery, or an `events` whose array is
+// null with a `capacity` above 0), `MISALIGNED`, `NOT_INITIALIZED`
+// (rope or scenery), `CORRUPT` (rope or scenery: `UmiropeScenery`);
+// `OUT_OF_RANGE` for an `events` whose `count` is past its `capacity`;
+// `UNSUPPORTED` for a rope with substeps; `OUT_OF_ORDER` in the middle
+// of a split frame (`umirope_wrap_advance`). Then nothing is changed:
+// neither the rope nor `events`.
 //
 // # Safety
-// As [`crate::umirope_set_gravity`]; `scenery` is null or a scenery as
-// [`umirope_scenery_init`] requires; `events` is null or points to a
-// writable [`UmiropeEvents`] whose `events` is null or points to
-// `capacity` writable [`UmiropeEvent`]s.
+// As `umirope_set_gravity`; `scenery` is null or a scenery as
+// `umirope_scenery_init` requires; `events` is null or points to a
+// writable `UmiropeEvents` whose `events` points to `capacity`
+// writable `UmiropeEvent`s (or is null, with `capacity` 0).
 UmiropeStatus umirope_wrap_step(struct UmiropeRope *rope,
                                 const struct UmiropeScenery *scenery,
                                 struct UmiropeEvents *events);
 
 // The first part of a wrapping frame split for an engine's own code:
-// reel, spring and Verlet ([`crate::umirope_advance`]), refusing a rope
-// with substeps as the wrapping calls do. Then [`umirope_wrap`], then
-// [`umirope_wrap_constrain`]: the three are [`umirope_wrap_step`].
+// reel, spring and Verlet (`umirope_advance`), refusing a rope
+// with substeps as the wrapping calls do. Then `umirope_wrap`, then
+// `umirope_wrap_constrain`: the three are `umirope_wrap_step`.
+//
+// The order is enforced, and kept in the rope's storage (so a snapshot
+// taken mid-frame resumes it): `umirope_wrap_advance`, then
+// `umirope_wrap`, then `umirope_wrap_constrain`, each once, and only
+// between frames a new advance. While the frame is open every other
+// stepping call (`umirope_step`, `umirope_step_all`,
+// `umirope_step_all_unchecked`, `umirope_advance`, `umirope_constrain`,
+// `umirope_wrap_step`, a second `umirope_wrap_advance` or
+// `umirope_wrap`, a `umirope_wrap_constrain` before the wrap), and
+// `umirope_set_substeps`, `umirope_throw` and `umirope_release`, return
+// `OUT_OF_ORDER` and change nothing. The other calls (the queries, the
+// setters, the points, `umirope_push` for the next frame) are taken
+// between the three as at any time.
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
-// `UNSUPPORTED` for a rope with substeps.
+// `UNSUPPORTED` for a rope with substeps; `OUT_OF_ORDER` unless the rope
+// is between frames.
 //
 // # Safety
-// As [`crate::umirope_set_gravity`].
+// As `umirope_set_gravity`.
 UmiropeStatus umirope_wrap_advance(struct UmiropeRope *rope);
 
 // The middle of a split wrapping frame: end collision (if on), then the
 // wrap and unwrap sweep of both ends from where they were at the last
 // constrain to where they are now (`WrapRope::wrap`). The rope keeps what
-// the following [`umirope_wrap_constrain`] needs in its storage (a
+// the following `umirope_wrap_constrain` needs in its storage (a
 // snapshot taken between the two restores the frame midway).
 //
 // # Errors
-// As [`umirope_wrap_step`].
+// As `umirope_wrap_step`; `OUT_OF_ORDER` unless the last stepping call
+// was `umirope_wrap_advance`.
 //
 // # Safety
-// As [`umirope_wrap_step`].
+// As `umirope_wrap_step`.
 UmiropeStatus umirope_wrap(struct UmiropeRope *rope,
                            const struct UmiropeScenery *scenery,
                            struct UmiropeEvents *events);
 
 // The end of a split wrapping frame: the length solve (with the `Arc`
-// solve, along the pull directions [`umirope_wrap`] kept), the end
+// solve, along the pull directions `umirope_wrap` kept), the end
 // collision's check of the solve's motion, its sweep, and the sweep's
 // start set to where the ends are (`WrapRope::constrain`).
 //
 // # Errors
-// As [`umirope_wrap_step`].
+// As `umirope_wrap_step`; `OUT_OF_ORDER` unless the last stepping call
+// was `umirope_wrap`.
 //
 // # Safety
-// As [`umirope_wrap_step`].
+// As `umirope_wrap_step`.
 UmiropeStatus umirope_wrap_constrain(struct UmiropeRope *rope,
                                      const struct UmiropeScenery *scenery,
                                      struct UmiropeEvents *events);

@@ -45,6 +45,19 @@
 //! [`UmiropeStatus::Corrupt`], and is not changed. Nothing in a damaged
 //! snapshot can crash or hang the library.
 //!
+//! # The path limit
+//!
+//! A rope as the engine places it — by [`umirope_rope_init`],
+//! [`umirope_set_end`], [`umirope_push_point`], [`umirope_set_variant`]
+//! or [`umirope_set_metric`] — measures at most 32767 px along its whole
+//! path A → points → B, in its variant's metric (a Manhattan rope's
+//! `|x| + |y|`): each of those calls returns `OUT_OF_RANGE` and changes
+//! nothing otherwise. So every rope placed is inside 16.16, and
+//! [`umirope_measured_length`] is exact for it. In motion, ends flung
+//! apart can stretch a rope past 32767 px (the core solves such a path at
+//! an eighth of its size and pulls it back); the measured length then
+//! saturates, and the calls above refuse to place it further out.
+//!
 //! # Wrapping
 //!
 //! Every rope carries the state of the core's wrapping layer in its
@@ -112,6 +125,11 @@
 //! - `all-variants` (default): every variant.
 //! - `variant-*`, one for each variant (`variant-rsqrt256-folded`, …, the
 //!   core's list): that variant compiled in. At least one must be on.
+//! - `compact`: the core's `compact` (each frame one copy that reads the
+//!   rope's plan, not a copy per plan): the same results in less code, for
+//!   a slower step. With one variant, what fits a small ROM:
+//!   `--no-default-features --features variant-X,compact,panic-handler`
+//!   (`scripts/sizes.sh` measures it).
 
 #![no_std]
 #![deny(missing_docs)]
@@ -221,7 +239,8 @@ pub enum UmiropeStatus {
     /// A pointer was not aligned for its type (see [`umirope_rope_align`]).
     Misaligned = 2,
     /// The rope storage was never initialised by [`umirope_rope_init`]
-    /// (its rope tag is not there).
+    /// (its rope tag is not there), or a scenery was never made by
+    /// `umirope_scenery_init` (its scenery tag is not there).
     NotInitialized = 3,
     /// A number outside its domain (a coordinate with |x| > 16384 − 2⁻¹⁶
     /// px, a length outside `(0, 32767]`, a rope that would measure more
@@ -236,7 +255,9 @@ pub enum UmiropeStatus {
     /// The storage carries the rope tag but is not a rope: a damaged
     /// snapshot (an index, count, tag, substep count or flag out of range,
     /// a position outside the domain, a length out of range, a byte that
-    /// should be zero). Every call refuses it and leaves it as it is.
+    /// should be zero). Every call refuses it and leaves it as it is. For
+    /// a scenery: its words changed since `umirope_scenery_init` wrote them
+    /// (its check word does not match: `UmiropeScenery`).
     Corrupt = 8,
     /// A scenery shape is invalid (a box with `min` not below `max`, a
     /// polygon that is not strictly convex, a polyline that folds back, a
@@ -251,6 +272,13 @@ pub enum UmiropeStatus {
     /// release, or substeps on a rope in play. Wrapping runs one step a
     /// frame.
     Unsupported = 11,
+    /// A call out of the split wrapping frame's order: the frame is
+    /// `umirope_wrap_advance`, then `umirope_wrap`, then
+    /// `umirope_wrap_constrain`, each once; while it is open (after the
+    /// advance, before its constrain) every other stepping call, and
+    /// `umirope_set_substeps`, `umirope_throw` and `umirope_release`, are
+    /// refused with this.
+    OutOfOrder = 12,
 }
 
 /// The variants: every row of the core's table (`umirope::Variant`), by
@@ -446,14 +474,29 @@ fn parts(r: &View) -> Parts {
 
 /// A rope of metric `M` and reciprocal `R` from `p`: made, its points
 /// pushed, and its config set last so the spring's previous length is
-/// measured with the points.
-fn assemble<M: Metric, R: Recip>(p: &Parts) -> Result<FfiRope<M, R>, Error> {
+/// measured with the points; refused if its path is longer than the path
+/// limit ([`path_fits`]).
+fn assemble<M: Metric, R: Recip>(p: &Parts) -> Result<FfiRope<M, R>, UmiropeStatus> {
     let mut r = FfiRope::<M, R>::new(p.a, p.b, p.length, Config::default())?;
     for q in p.points.iter() {
         r.push_back(q)?;
     }
     r.set_config(p.config)?;
+    path_fits(&r)?;
     Ok(r)
+}
+
+/// The path limit of a rope as placed: its whole path A → points → B,
+/// measured in its variant's metric, at most 32767 px
+/// ([`umirope::rope::LENGTH_MAX`]), else `OUT_OF_RANGE`. What
+/// [`umirope_rope_init`], [`umirope_set_end`], [`umirope_push_point`] and
+/// [`umirope_set_variant`] hold a rope to (the core's own constructors take
+/// ends anywhere in the domain and solve a longer path at an eighth of
+/// its size; this ABI keeps every rope it places inside 16.16, so that
+/// [`umirope_measured_length`] is exact for it). The measure saturates
+/// above 32767 px, so a longer path is never taken for a short one.
+fn path_fits<M: Metric, R: Recip>(r: &FfiRope<M, R>) -> Result<(), UmiropeStatus> {
+    if r.measured_length() <= umirope::rope::LENGTH_MAX { Ok(()) } else { Err(UmiropeStatus::OutOfRange) }
 }
 
 impl From<Error> for UmiropeStatus {
@@ -685,6 +728,65 @@ pub extern "C" fn umirope_capacity() -> usize {
     UMIROPE_CAPACITY
 }
 
+/// The library's major version (the workspace's `version`; a 0.x minor
+/// release may break the ABI, so the shared library's SONAME carries the
+/// minor: `libumirope.so.0.1`).
+pub const UMIROPE_VERSION_MAJOR: u32 = 0;
+
+/// The library's minor version.
+pub const UMIROPE_VERSION_MINOR: u32 = 1;
+
+/// The library's patch version.
+pub const UMIROPE_VERSION_PATCH: u32 = 0;
+
+/// The version the header was made for, as one number: `major << 16 |
+/// minor << 8 | patch`. Compare it with [`umirope_version`] at start-up to
+/// catch a header and a library of different versions.
+pub const UMIROPE_VERSION: u32 = (UMIROPE_VERSION_MAJOR << 16) | (UMIROPE_VERSION_MINOR << 8) | UMIROPE_VERSION_PATCH;
+
+/// A decimal number from Cargo's version fields, at compile time.
+const fn decimal(s: &str) -> u32 {
+    let b = s.as_bytes();
+    let (mut i, mut n) = (0, 0u32);
+    while i < b.len() {
+        n = n * 10 + (b[i] - b'0') as u32;
+        i += 1;
+    }
+    n
+}
+
+// the header's version is the crate's: a release that forgets to bump one
+// of them fails to build
+const _: () = assert!(
+    UMIROPE_VERSION_MAJOR == decimal(env!("CARGO_PKG_VERSION_MAJOR"))
+        && UMIROPE_VERSION_MINOR == decimal(env!("CARGO_PKG_VERSION_MINOR"))
+        && UMIROPE_VERSION_PATCH == decimal(env!("CARGO_PKG_VERSION_PATCH"))
+);
+
+/// The library's version, as [`UMIROPE_VERSION`] packs it. (A constant:
+/// it returns the version, not a status.)
+#[unsafe(no_mangle)]
+pub extern "C" fn umirope_version() -> u32 {
+    UMIROPE_VERSION
+}
+
+/// A description to start from: end A locked at the origin, end B free and
+/// at rest 100 px below it, a set length of 100 px, and the variant a game
+/// should start with, `UMIROPE_VARIANT_RSQRT256_FOLDED` (a library built
+/// without it refuses it with `UMIROPE_STATUS_INVALID_ENUM`: set another).
+/// Set the fields you need on it rather than on a zeroed struct, so that a
+/// field a later version adds starts at its default in your code too.
+#[unsafe(no_mangle)]
+pub extern "C" fn umirope_rope_desc_default() -> UmiropeRopeDesc {
+    let px = |n: i32| n << 16;
+    UmiropeRopeDesc {
+        a: UmiropeEnd { pos: UmiropeVec2 { x: 0, y: 0 }, vel: UmiropeVec2::default(), locked: 1 },
+        b: UmiropeEnd { pos: UmiropeVec2 { x: 0, y: px(100) }, vel: UmiropeVec2::default(), locked: 0 },
+        length: px(100),
+        variant: UmiropeVariant::Rsqrt256Folded as u32,
+    }
+}
+
 /// A short, static, NUL-terminated name for a status value
 /// (`"ok"`, `"null pointer"`, …; `"unknown status"` for other values).
 #[unsafe(no_mangle)]
@@ -702,6 +804,7 @@ pub extern "C" fn umirope_status_name(status: i32) -> *const c_char {
         9 => c"invalid scenery shape",
         10 => c"buffer too small",
         11 => c"unsupported by wrapping",
+        12 => c"call out of the frame's order",
         _ => c"unknown status",
     };
     s.as_ptr()
@@ -713,7 +816,9 @@ pub extern "C" fn umirope_status_name(status: i32) -> *const c_char {
 /// result depends on `desc` alone.
 ///
 /// The rope as placed must measure at most 32767 px in its variant's
-/// metric (for a new rope, the segment A → B).
+/// metric (for a new rope, the segment A → B): the path limit, which
+/// [`umirope_set_end`], [`umirope_push_point`] and [`umirope_set_variant`]
+/// hold too.
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`; `OUT_OF_RANGE` for a coordinate, velocity
@@ -935,11 +1040,14 @@ pub unsafe extern "C" fn umirope_set_solve_spring(
 
 /// Turns reeling on: the set length changes by `rate` px/frame (positive
 /// pays line out, `[-256, 256]`), clamped to `[min, max]` with
-/// `0 < min ≤ max ≤ 32767` px.
+/// `0 < min ≤ L ≤ max ≤ 32767` px, `L` the set length now: the limits
+/// must hold the set length (to reel to limits that leave it out, set the
+/// length into them first with [`umirope_set_length`]).
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
-/// `OUT_OF_RANGE`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+/// `OUT_OF_RANGE` for a rate, `min` or `max` outside its range, or limits
+/// that leave out the set length.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
@@ -978,7 +1086,9 @@ pub unsafe extern "C" fn umirope_set_reel_rate(rope: *mut UmiropeRope, rate: Umi
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
 /// `OUT_OF_RANGE` for `log2_steps > 4`; `UNSUPPORTED` for substeps on a
 /// rope with a throw in flight or a stowed line ([`umirope_get_play_state`]:
-/// the play state is the wrapping layer's, which runs one step a frame).
+/// the play state is the wrapping layer's, which runs one step a frame);
+/// `OUT_OF_ORDER` in the middle of a split wrapping frame
+/// ([`umirope_wrap_advance`]).
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
@@ -987,13 +1097,19 @@ pub unsafe extern "C" fn umirope_set_substeps(rope: *mut UmiropeRope, log2_steps
     run(|| {
         // SAFETY: forwarded from the caller.
         let s = unsafe { slot(rope.cast_const()) }?;
+        // SAFETY: checked.
+        unsafe { at_rest(s) }?;
         // SAFETY: checked; only read.
         if log2_steps != 0 && unsafe { storage::wrap_block(s.base) }.in_play() {
             return Err(UmiropeStatus::Unsupported);
         }
         // SAFETY: forwarded from the caller.
-        match unsafe { configure(rope, |c| Ok(Config { substeps_log2: (log2_steps != 0).then_some(log2_steps), ..c })) }
-        {
+        match unsafe {
+            configure(rope, |mut c| {
+                c.substeps_log2 = (log2_steps != 0).then_some(log2_steps);
+                Ok(c)
+            })
+        } {
             UmiropeStatus::Ok => Ok(()),
             e => Err(e),
         }
@@ -1206,6 +1322,25 @@ unsafe fn work_on(s: Slot, w: Work) {
         // SAFETY: as above.
         unsafe { storage::rest_wrap(s.base) };
     }
+    if !matches!(w, Work::Constrain) {
+        // SAFETY: as above.
+        unsafe { storage::clear_pushed(s.base) };
+    }
+}
+
+/// `OUT_OF_ORDER` for a rope in the middle of a split wrapping frame
+/// (after `umirope_wrap_advance`, before its `umirope_wrap_constrain`).
+///
+/// # Safety
+/// `s` is a checked storage.
+#[inline(always)]
+unsafe fn at_rest(s: Slot) -> Result<(), UmiropeStatus> {
+    // SAFETY: checked; only read.
+    if unsafe { storage::wrap_block(s.base) }.phase == storage::PHASE_REST {
+        Ok(())
+    } else {
+        Err(UmiropeStatus::OutOfOrder)
+    }
 }
 
 /// Checks the rope behind `rope` and runs `w` on it in the storage itself.
@@ -1217,6 +1352,8 @@ unsafe fn frame(rope: *mut UmiropeRope, w: Work) -> UmiropeStatus {
     run(|| {
         // SAFETY: forwarded from the caller.
         let s = unsafe { slot(rope.cast_const()) }?;
+        // SAFETY: checked.
+        unsafe { at_rest(s) }?;
         // SAFETY: checked; the caller guarantees exclusive, writable bytes.
         unsafe { work_on(s, w) };
         Ok(())
@@ -1237,7 +1374,9 @@ unsafe fn frame(rope: *mut UmiropeRope, w: Work) -> UmiropeStatus {
 /// follows the hand.
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+/// `OUT_OF_ORDER` in the middle of a split wrapping frame
+/// ([`umirope_wrap_advance`]).
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
@@ -1252,7 +1391,8 @@ pub unsafe extern "C" fn umirope_step(rope: *mut UmiropeRope) -> UmiropeStatus {
 ///
 /// # Errors
 /// `NULL_POINTER` (with `count > 0`), `MISALIGNED`, `NOT_INITIALIZED` or
-/// `CORRUPT` if any rope is; then no rope is stepped or changed.
+/// `CORRUPT` if any rope is, `OUT_OF_ORDER` if any is in the middle of a
+/// split wrapping frame; then no rope is stepped or changed.
 ///
 /// # Safety
 /// `ropes` is null or points to `count` rope storages that no one else
@@ -1265,11 +1405,22 @@ pub unsafe extern "C" fn umirope_step_all(ropes: *mut UmiropeRope, count: usize)
         }
         checked(ropes)?;
         // SAFETY: the first of the caller's `count` ropes; only read.
-        let first = unsafe { slot(ropes.cast_const()) }?.variant;
+        let s = unsafe { slot(ropes.cast_const()) }?;
+        let first = s.variant;
+        // every rope's phase ORed: none may be mid-frame (one test after
+        // the loop, no branch in it)
+        // SAFETY: checked; only read.
+        let mut phases = unsafe { storage::wrap_block(s.base) }.phase;
         let mut one_variant = true;
         for i in 1..count {
             // SAFETY: inside the caller's array of `count` ropes; only read.
-            one_variant &= unsafe { slot(ropes.add(i).cast_const()) }?.variant == first;
+            let s = unsafe { slot(ropes.add(i).cast_const()) }?;
+            one_variant &= s.variant == first;
+            // SAFETY: checked; only read.
+            phases |= unsafe { storage::wrap_block(s.base) }.phase;
+        }
+        if phases != storage::PHASE_REST {
+            return Err(UmiropeStatus::OutOfOrder);
         }
         if one_variant {
             // the engine's usual batch: one dispatch for all of it
@@ -1291,6 +1442,7 @@ pub unsafe extern "C" fn umirope_step_all(ropes: *mut UmiropeRope, count: usize)
                         storage::place::<M, R>(base).step();
                         storage::settle(base);
                         storage::rest_wrap(base);
+                        storage::clear_pushed(base);
                     }
                 }
             });
@@ -1397,6 +1549,7 @@ unsafe fn step_at_rest<M: Metric, R: Recip>(ropes: *mut UmiropeRope, count: usiz
             storage::place::<M, R>(base).step();
             storage::settle(base);
             storage::rest_sweep(base);
+            storage::clear_pushed(base);
         }
     }
     UmiropeStatus::Ok
@@ -1436,7 +1589,8 @@ pub unsafe extern "C" fn umirope_rope_check(rope: *const UmiropeRope) -> Umirope
 /// this and [`umirope_constrain`].
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+/// `OUT_OF_ORDER` in the middle of a split wrapping frame.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
@@ -1451,7 +1605,8 @@ pub unsafe extern "C" fn umirope_advance(rope: *mut UmiropeRope) -> UmiropeStatu
 /// in [`umirope_step`].
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+/// `OUT_OF_ORDER` in the middle of a split wrapping frame.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
@@ -1512,6 +1667,7 @@ pub unsafe extern "C" fn umirope_set_end(rope: *mut UmiropeRope, side: u32, end:
             // SAFETY: checked; the caller guarantees it is readable.
             let e = core_end(&unsafe { get(end) })?;
             r.set_end(side, e)?;
+            path_fits(&r)?;
         })
     })
 }
@@ -1553,11 +1709,12 @@ pub unsafe extern "C" fn umirope_get_length(rope: *const UmiropeRope, out: *mut 
     })
 }
 
-/// Sets the set length `L`, px, in `(0, 32767]`.
+/// Sets the set length `L`, px, in `(0, 32767]` and, with reeling on,
+/// in the reel's `[min, max]` ([`umirope_set_reel`]).
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
-/// `OUT_OF_RANGE`.
+/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
+/// `OUT_OF_RANGE` outside those.
 ///
 /// # Safety
 /// As [`umirope_set_gravity`].
@@ -1655,6 +1812,7 @@ pub unsafe extern "C" fn umirope_push_point(rope: *mut UmiropeRope, side: u32, p
                 Side::A => r.push_front(fx(p))?,
                 Side::B => r.push_back(fx(p))?,
             }
+            path_fits(&r)?;
         })?;
         // the wrap deque in lock-step: a pushed point is pinned
         // SAFETY: a checked storage (just written); the caller guarantees

@@ -128,15 +128,18 @@ pub(crate) unsafe fn plain_frame(s: Slot, constrain_only: bool) {
         // SAFETY: checked; `M` and `R` are its variant's.
         let r = *unsafe { s.rope::<M, R>() };
         let mut wr = WrapRope::from_state(r, block.state(&r));
-        if constrain_only {
+        // the Verlet step takes the pushes made for it
+        let pushed = if constrain_only {
             wr.constrain(&Nothing, &mut |_| {});
+            block.pushed
         } else {
             wr.step(&Nothing, |_| {});
-        }
+            0
+        };
         // SAFETY: the caller guarantees the storage is writable.
         unsafe {
             s.store(wr.rope());
-            storage::store_wrap(s.base, &WrapBlock::of(&wr.state(), storage::PHASE_REST));
+            storage::store_wrap(s.base, &WrapBlock::of(&wr.state(), storage::PHASE_REST, pushed));
         }
     });
 }
@@ -147,11 +150,13 @@ pub(crate) unsafe fn plain_frame(s: Slot, constrain_only: bool) {
 /// was in: a refused call (`?` in the body) changes no byte of the storage.
 /// `Result<T, UmiropeStatus>` of the body's value.
 macro_rules! play {
-    ($rope:expr, $s:ident, $w:ident => $body:expr) => {{
+    ($rope:expr, $s:ident, $w:ident, $pushed:ident => $body:expr) => {{
         // SAFETY: forwarded from the caller.
         let $s = unsafe { slot($rope.cast_const()) }?;
         // SAFETY: checked; only read here.
         let block = *unsafe { storage::wrap_block($s.base) };
+        #[allow(unused_mut)]
+        let mut $pushed = block.pushed;
         with_variant!($s.variant, M, R => {
             // SAFETY: checked; `M` and `R` are its variant's.
             let r = *unsafe { $s.rope::<M, R>() };
@@ -160,11 +165,24 @@ macro_rules! play {
             // SAFETY: the caller guarantees the storage is writable.
             unsafe {
                 $s.store($w.rope());
-                storage::store_wrap($s.base, &WrapBlock::of(&$w.state(), block.phase));
+                storage::store_wrap($s.base, &WrapBlock::of(&$w.state(), block.phase, $pushed));
             }
             Ok::<_, UmiropeStatus>(value)
         })
     }};
+}
+
+/// `OUT_OF_RANGE` if end `side` was pushed since the last advance (one
+/// push an end a frame, so that a frame's push stays in its range), else
+/// `pushed` with `side`'s bit set.
+fn push_once(pushed: u8, side: Side) -> Result<u8, UmiropeStatus> {
+    let bit = 1 << (side as u8);
+    if pushed & bit != 0 { Err(UmiropeStatus::OutOfRange) } else { Ok(pushed | bit) }
+}
+
+/// `OUT_OF_ORDER` for a rope in the middle of a split wrapping frame.
+fn at_rest(phase: u8) -> Result<(), UmiropeStatus> {
+    if phase == storage::PHASE_REST { Ok(()) } else { Err(UmiropeStatus::OutOfOrder) }
 }
 
 /// An out-parameter that may be null, checked when it is not.
@@ -198,11 +216,20 @@ fn c_side(s: Option<Side>) -> u32 {
 /// velocity, `prev ← prev − accel`, so without friction the next frame is
 /// bit for bit the frame with gravity `g + accel`.
 ///
+/// One push an end a frame: a second non-zero push (or pump) of the same
+/// end before the next frame's Verlet step (`umirope_wrap_step`,
+/// `umirope_wrap_advance`, `umirope_step`, `umirope_step_all`,
+/// `umirope_step_all_unchecked`, `umirope_advance`) is refused with
+/// `OUT_OF_RANGE`, so a frame's push stays within `[-64, 64]` px/frame²;
+/// add the accelerations and push once. A zero push is always accepted
+/// and changes nothing.
+///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
 /// `INVALID_ENUM` (side); `OUT_OF_RANGE` for a component of `accel`
-/// outside `[-64, 64]` px/frame², a locked end, or a push that would take
-/// the end's `prev − accel` out of the domain.
+/// outside `[-64, 64]` px/frame², a locked end, a push that would take
+/// the end's `prev − accel` out of the domain, or a second push of the
+/// end this frame.
 ///
 /// # Safety
 /// As [`crate::umirope_set_gravity`].
@@ -210,7 +237,13 @@ fn c_side(s: Option<Side>) -> u32 {
 pub unsafe extern "C" fn umirope_push(rope: *mut UmiropeRope, side: u32, accel: UmiropeVec2) -> UmiropeStatus {
     run(|| {
         let side = self::side(side);
-        play!(rope, _s, w => w.push(side?, fx(accel))?)
+        play!(rope, _s, w, pushed => {
+            let side = side?;
+            w.push(side, fx(accel))?;
+            if accel != UmiropeVec2::default() {
+                pushed = push_once(pushed, side)?;
+            }
+        })
     })
 }
 
@@ -227,7 +260,7 @@ pub unsafe extern "C" fn umirope_push(rope: *mut UmiropeRope, side: u32, accel: 
 /// `NULL_POINTER` (rope), `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
 /// `INVALID_ENUM` (side); `OUT_OF_RANGE` for `input` not -1, 0 or 1,
 /// `strength` outside `[0, 32]` px/frame², a locked end, or as
-/// [`umirope_push`].
+/// [`umirope_push`] (a non-zero pump is the end's one push this frame).
 ///
 /// # Safety
 /// As [`crate::umirope_set_gravity`]; `applied` is null or writable.
@@ -241,12 +274,16 @@ pub unsafe extern "C" fn umirope_pump(
 ) -> UmiropeStatus {
     run(|| {
         let side = self::side(side);
-        let a = play!(rope, _s, w => {
+        let a = play!(rope, _s, w, pushed => {
             let side = side?;
             optional(applied)?;
             // outside i8, as outside -1..=1: the core's refusal of `input`
             let input = i8::try_from(input).unwrap_or(i8::MAX);
-            w.pump(side, input, Fx::from_bits(strength))?
+            let a = w.pump(side, input, Fx::from_bits(strength))?;
+            if a != Vec2::new(Fx::ZERO, Fx::ZERO) {
+                pushed = push_once(pushed, side)?;
+            }
+            a
         })?;
         if !applied.is_null() {
             // SAFETY: checked; the caller guarantees it is writable.
@@ -266,7 +303,9 @@ pub unsafe extern "C" fn umirope_pump(
 /// # Errors
 /// `NULL_POINTER` (rope), `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
 /// `INVALID_ENUM` (side); `UNSUPPORTED` for a rope with substeps (a stowed
-/// line is the wrapping layer's, which runs one step a frame).
+/// line is the wrapping layer's, which runs one step a frame);
+/// `OUT_OF_ORDER` in the middle of a split wrapping frame
+/// (`umirope_wrap_advance`).
 ///
 /// # Safety
 /// As [`crate::umirope_set_gravity`]; `out` is null or writable.
@@ -278,9 +317,11 @@ pub unsafe extern "C" fn umirope_release(
 ) -> UmiropeStatus {
     run(|| {
         let side = self::side(side);
-        let r = play!(rope, s, w => {
+        let r = play!(rope, s, w, _pushed => {
             let side = side?;
             optional(out)?;
+            // SAFETY: checked; only read.
+            at_rest(unsafe { storage::wrap_block(s.base) }.phase)?;
             // SAFETY: checked; only read.
             if unsafe { s.view() }.substeps_log2().is_some() {
                 return Err(UmiropeStatus::Unsupported);
@@ -313,7 +354,9 @@ pub unsafe extern "C" fn umirope_release(
 /// `OUT_OF_RANGE` for a component of `velocity` outside `[-256, 256]`
 /// px/frame or one that takes the end's `prev` out of the domain, a
 /// `length` outside `(0, 32767]` px or the reel's limits, or a solve's
-/// number outside its range; `UNSUPPORTED` for a rope with substeps.
+/// number outside its range; `UNSUPPORTED` for a rope with substeps;
+/// `OUT_OF_ORDER` in the middle of a split wrapping frame
+/// (`umirope_wrap_advance`).
 ///
 /// # Safety
 /// As [`crate::umirope_set_gravity`].
@@ -327,8 +370,10 @@ pub unsafe extern "C" fn umirope_throw(
 ) -> UmiropeStatus {
     run(|| {
         let (side, solve) = (self::side(side), self::solve(solve));
-        play!(rope, s, w => {
+        play!(rope, s, w, _pushed => {
             let (side, solve) = (side?, solve?);
+            // SAFETY: checked; only read.
+            at_rest(unsafe { storage::wrap_block(s.base) }.phase)?;
             // SAFETY: checked; only read.
             if unsafe { s.view() }.substeps_log2().is_some() {
                 return Err(UmiropeStatus::Unsupported);

@@ -5,7 +5,7 @@
 //!
 //! | bytes | what |
 //! |---|---|
-//! | 0–3 | the rope tag [`MAGIC`] ("UMR", layout version 5) |
+//! | 0–3 | the rope tag [`MAGIC`] ("UMR", layout version 6) |
 //! | 4–7 | the variant: its number in the core's table (`umirope::Variant::id`) |
 //! | 8–231 | the core rope `Rope<Fx, M, R, 16>` of that variant, in its stated layout (`umirope::rope::raw`) |
 //! | 232–351 | the wrap state ([`WrapBlock`]): the wrap deque, the sweep's start, the end collision, the play state |
@@ -23,14 +23,16 @@
 //! | 312–327 | where ends A and B were when the rope was last consistent (the next sweep's start), four 16.16 `i32`s |
 //! | 328–343 | between `umirope_wrap` and the constrain that ends the frame: the points the `Arc` solve pulls the ends toward; zero otherwise |
 //! | 344 | the end collision (0 off, 1 stop, 2 slide, 3 stick) |
-//! | 345 | the frame's phase: 1 between `umirope_wrap` and the constrain, 0 otherwise |
+//! | 345 | the split wrapping frame's phase ([`PHASE_REST`] 0 between frames, [`PHASE_ADVANCED`] 2 after `umirope_wrap_advance`, [`PHASE_WRAPPED`] 1 after `umirope_wrap`); not 0 with substeps |
 //! | 346 | the end in flight after a throw (`umirope::wrap::PlayState::thrown`: 0 none, 1 A, 2 B) |
 //! | 347 | the end stowed at the other (`PlayState::stowed`: 0 none, 1 A, 2 B); not both 346 and 347 |
-//! | 348–351 | zero |
+//! | 348 | the ends pushed since the last advance (`umirope_push`, `umirope_pump`): bit 0 A, bit 1 B |
+//! | 349–351 | zero |
 //!
-//! (Layout version 4 had no play state: bytes 346–347 were zero. Version 5
-//! gives them a meaning, so its tag differs: a library of either version
-//! refuses the other's storage as not a rope rather than misread it.)
+//! (Each layout version that gives bytes a new meaning has its own tag —
+//! version 5 the play state, version 6 the phase after an advance and the
+//! pushed ends — so a library of one version refuses another's storage as
+//! not a rope rather than misread it.)
 //!
 //! The play state is the wrapping layer's (a thrown end hooks on or is
 //! pulled back in the frame's constrain, a stowed end follows the hand),
@@ -95,7 +97,7 @@
 //! # What the checks cost
 //!
 //! `make -C examples/c instructions` (callgrind, the bench's pendulum: Arc
-//! solve, no points) counts `umirope_step_all` at about 280
+//! solve, no points) counts `umirope_step_all` at about 290
 //! instructions a rope above the Rust step it wraps, for every variant
 //! (the table is `docs/report/c-abi.md`). That is the core's
 //! `Rope::is_sound` (about 60 fields, the 128 bytes of unused point slots,
@@ -125,8 +127,8 @@ pub(crate) type FfiRope<M, R> = Rope<Fx, M, R, UMIROPE_CAPACITY>;
 /// measure.
 pub(crate) type View = FfiRope<Magnitude, Lut<256, 1>>;
 
-/// The tag that marks an initialised rope: "UMR" and layout version 5.
-pub(crate) const MAGIC: u32 = 0x554D_5205;
+/// The tag that marks an initialised rope: "UMR" and layout version 6.
+pub(crate) const MAGIC: u32 = 0x554D_5206;
 
 /// Where the core rope starts in the storage, bytes.
 pub(crate) const ROPE_AT: usize = size_of::<Header>();
@@ -476,6 +478,17 @@ pub(crate) unsafe fn rest_wrap(base: *mut u8) {
     }
 }
 
+/// No end pushed since this advance: what every call that runs the
+/// Verlet step leaves (a push is for the next frame only).
+///
+/// # Safety
+/// As [`rest_wrap`].
+#[inline(always)]
+pub(crate) unsafe fn clear_pushed(base: *mut u8) {
+    // SAFETY: a plain byte of the wrap state, inside the storage.
+    unsafe { base.add(WRAP_AT + offset_of!(WrapBlock, pushed)).write(0) };
+}
+
 /// The origin.
 const ZERO: Vec2<Fx> = Vec2::new(Fx::ZERO, Fx::ZERO);
 
@@ -483,6 +496,8 @@ const ZERO: Vec2<Fx> = Vec2::new(Fx::ZERO, Fx::ZERO);
 pub(crate) const PHASE_REST: u8 = 0;
 /// Between `umirope_wrap` and the constrain that ends the frame.
 pub(crate) const PHASE_WRAPPED: u8 = 1;
+/// Between `umirope_wrap_advance` and `umirope_wrap`.
+pub(crate) const PHASE_ADVANCED: u8 = 2;
 
 /// The wrap state of a rope in plain integers (the module doc's table):
 /// every bit pattern is a value, so it is read from any bytes and then
@@ -502,14 +517,17 @@ pub(crate) struct WrapBlock {
     pub(crate) arc_from: [Vec2<Fx>; 2],
     /// 0 off, 1 stop, 2 slide, 3 stick.
     pub(crate) collision: u8,
-    /// [`PHASE_REST`] or [`PHASE_WRAPPED`].
+    /// [`PHASE_REST`], [`PHASE_ADVANCED`] or [`PHASE_WRAPPED`].
     pub(crate) phase: u8,
     /// The end in flight after a throw: 0 none, 1 A, 2 B ([`side_code`]).
     pub(crate) thrown: u8,
     /// The end stowed at the other: 0 none, 1 A, 2 B; 0 if `thrown` is not.
     pub(crate) stowed: u8,
+    /// The ends pushed since the last advance: bit 0 A, bit 1 B (one
+    /// push an end a frame: `umirope_push`).
+    pub(crate) pushed: u8,
     /// Zero.
-    pub(crate) zero: [u8; 4],
+    pub(crate) zero: [u8; 3],
 }
 
 /// Sixteen zero words, then sixteen all-ones: `PAST_U32[16 − n..32 − n]`
@@ -627,7 +645,8 @@ impl WrapBlock {
             phase: PHASE_REST,
             thrown: 0,
             stowed: 0,
-            zero: [0; 4],
+            pushed: 0,
+            zero: [0; 3],
         }
     }
 
@@ -663,17 +682,18 @@ impl WrapBlock {
         let low = u128::from_le_bytes([0x01; UMIROPE_CAPACITY]);
         let threes = w & (w >> 1) & low;
         let windings = (w & high) | threes | (w & past);
-        // the tail: collision ≤ 3, phase ≤ 1, thrown and stowed ≤ 2 and
-        // not both set (nor either with substeps), four zero bytes
+        // the tail: collision ≤ 3, phase ≤ 2 (and 0 with substeps), thrown
+        // and stowed ≤ 2 and not both set (nor either with substeps), the
+        // pushed ends ≤ 3, three zero bytes
         let tail = u64::from_le_bytes([
             self.collision,
             self.phase,
             self.thrown,
             self.stowed,
+            self.pushed,
             self.zero[0],
             self.zero[1],
             self.zero[2],
-            self.zero[3],
         ]);
         // with both codes ≤ 3 (the mask below), `thrown + 4·stowed` is in
         // 0..16; the pairs a rope can hold are (0, 0), (1, 0), (2, 0),
@@ -685,9 +705,11 @@ impl WrapBlock {
         let [p, q] = self.arc_from;
         let arc_zero = (p.x.to_bits() | p.y.to_bits() | q.x.to_bits() | q.y.to_bits()) == 0;
         let arc = if mid { in_domain(p) & in_domain(q) } else { arc_zero };
+        let phase = (self.phase != 3) & !(substeps & (self.phase != PHASE_REST));
         (windings == 0)
             & (corners == 0)
-            & (tail & !0x0303_0103 == 0)
+            & (tail & !0x03_0303_0303 == 0)
+            & phase
             & play
             & in_domain(self.last[0])
             & in_domain(self.last[1])
@@ -717,8 +739,8 @@ impl WrapBlock {
     }
 
     /// The block holding wrap state `s` in phase `phase` (the `Arc` pull
-    /// points kept only in [`PHASE_WRAPPED`]).
-    pub(crate) fn of(s: &WrapState<UMIROPE_CAPACITY>, phase: u8) -> Self {
+    /// points kept only in [`PHASE_WRAPPED`]), with the ends `pushed`.
+    pub(crate) fn of(s: &WrapState<UMIROPE_CAPACITY>, phase: u8, pushed: u8) -> Self {
         let mut b = Self::fresh(s.last[0], s.last[1]);
         for ((c, w), x) in b.corners.iter_mut().zip(b.windings.iter_mut()).zip(s.wraps.iter()) {
             *c = x.corner.0;
@@ -728,8 +750,9 @@ impl WrapBlock {
         (b.thrown, b.stowed) = (side_code(s.play.thrown), side_code(s.play.stowed));
         if phase == PHASE_WRAPPED {
             b.arc_from = s.arc_from;
-            b.phase = PHASE_WRAPPED;
         }
+        b.phase = phase;
+        b.pushed = pushed;
         b
     }
 

@@ -556,6 +556,7 @@ fn every_status_has_a_name() {
         S::InvalidShape,
         S::BufferTooSmall,
         S::Unsupported,
+        S::OutOfOrder,
     ];
     let names: Vec<&str> = all.iter().map(|&s| name(s as i32)).collect();
     assert_eq!(names[0], "ok");
@@ -564,7 +565,7 @@ fn every_status_has_a_name() {
     dedup.sort_unstable();
     dedup.dedup();
     assert_eq!(dedup.len(), all.len(), "names are distinct");
-    assert_eq!(name(12), "unknown status");
+    assert_eq!(name(13), "unknown status");
     assert_eq!(name(-1), "unknown status");
 }
 
@@ -728,7 +729,11 @@ fn damage_ropes() -> Vec<(&'static str, UmiropeRope)> {
 /// What every call says of a storage: `Ok` or the one refusal.
 fn verdict(r: &UmiropeRope) -> UmiropeStatus {
     let mut x = r_copy(r);
+    // a sound storage in the middle of a split wrapping frame refuses the
+    // plain step for its order, not for its bytes
     let stepped = unsafe { umirope_step(&mut x) };
+    let mid = stepped == S::OutOfOrder;
+    let stepped = if mid { S::Ok } else { stepped };
     let (mut e, mut n, mut m, mut p) = (UmiropeEnd::default(), 0usize, 0u32, UmiropeVec2::default());
     let reads = unsafe {
         [
@@ -764,8 +769,20 @@ fn verdict(r: &UmiropeRope) -> UmiropeStatus {
     let mut w = r_copy(r);
     let released = unsafe { umirope_release(&mut w, A, ptr::null_mut()) };
     if stepped == S::Ok {
-        assert_eq!(wrapped, if substeps { S::Unsupported } else { S::Ok });
-        assert_eq!(released, if substeps { S::Unsupported } else { S::Ok });
+        let want = if substeps {
+            S::Unsupported
+        } else if mid {
+            S::OutOfOrder
+        } else {
+            S::Ok
+        };
+        assert_eq!(wrapped, want);
+        assert_eq!(released, want);
+        if mid {
+            assert_eq!(x.opaque, r.opaque, "a refused step changed the storage");
+            assert_eq!(z.opaque, r.opaque, "a refused wrapping step changed the storage");
+            assert_eq!(w.opaque, r.opaque, "a refused release changed the storage");
+        }
     } else {
         assert_eq!(released, stepped, "calls disagree about one storage");
         assert_eq!(w.opaque, r.opaque, "a refused release changed the storage");
@@ -800,17 +817,31 @@ fn assert_valid(r: &UmiropeRope) {
     let mut again = filled();
     unsafe {
         storage::store(again.opaque.as_mut_ptr().cast(), s.variant, &rope);
-        let w = storage::WrapBlock::of(&block.state(&rope), block.phase);
+        let w = storage::WrapBlock::of(&block.state(&rope), block.phase, block.pushed);
         storage::store_wrap(again.opaque.as_mut_ptr().cast(), &w);
     }
     assert!(same(&again, r), "an accepted storage is not canonical");
-    let mut x = r_copy(r);
+    // it finishes its split frame, if it is in one
+    let sc = wrapping::scenery();
+    let finished = || {
+        let mut x = r_copy(r);
+        unsafe {
+            if block.phase == storage::PHASE_ADVANCED {
+                assert_eq!(umirope_wrap(&mut x, &*sc.scenery, ptr::null_mut()), S::Ok);
+            }
+            if block.phase != storage::PHASE_REST {
+                assert_eq!(umirope_wrap_constrain(&mut x, &*sc.scenery, ptr::null_mut()), S::Ok);
+            }
+        }
+        x
+    };
+    // then it steps
+    let mut x = finished();
     for _ in 0..3 {
         assert_eq!(unsafe { umirope_step(&mut x) }, S::Ok);
     }
     // and it wraps
-    let sc = wrapping::scenery();
-    let mut x = r_copy(r);
+    let mut x = finished();
     let substeps = rope.substeps_log2().is_some();
     for _ in 0..3 {
         let st = unsafe { umirope_wrap_step(&mut x, &*sc.scenery, ptr::null_mut()) };

@@ -31,7 +31,7 @@ use umirope::wrap::{
 };
 use umirope::{End, Fx, Side, Vec2, with_variant};
 
-use crate::storage::{self, PHASE_REST, PHASE_WRAPPED, WrapBlock};
+use crate::storage::{self, PHASE_ADVANCED, PHASE_REST, PHASE_WRAPPED, WrapBlock};
 use crate::{UmiropeRope, UmiropeStatus, UmiropeVec2, c_vec, checked, fx, get, put, run, slot};
 
 /// A solid axis-aligned box, `min` to `max` (raw 16.16 px, y down; each
@@ -46,7 +46,8 @@ pub struct UmiropeBox {
 }
 
 /// A solid strictly convex polygon: `count` (at least 3) vertices at
-/// `points`, in either winding.
+/// `points`, in either winding (its corners are numbered clockwise on
+/// screen whichever it is: [`UmiropeSceneryDesc`]).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct UmiropePolygon {
@@ -74,9 +75,16 @@ pub struct UmiropePolyline {
 /// 0) and the grid's cell size.
 ///
 /// Corner ids, which wrap events carry, run in order through every box's
-/// four corners (from `min`, clockwise on screen), then each polygon's,
-/// then each polyline's convex corners; [`umirope_scenery_corner`] says
-/// where each one is.
+/// four corners, then each polygon's, then each polyline's convex corners;
+/// [`umirope_scenery_corner`] says where each one is. Within a shape:
+///
+/// - a box's four run clockwise on screen (+y down) from `min`: `min`,
+///   (`max.x`, `min.y`), `max`, (`min.x`, `max.y`);
+/// - a polygon's run clockwise on screen too, one a vertex: from `v0`
+///   forward (`v0`, `v1`, …) if its vertices are stored clockwise, from
+///   the last back (`vₙ₋₁`, …, `v0`) if they are stored counter-clockwise;
+/// - a polyline's convex corners (its open ends and every vertex where it
+///   bends) run in the order of its points.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct UmiropeSceneryDesc {
@@ -118,7 +126,20 @@ pub const UMIROPE_SCENERY_WORDS: usize = 24;
 
 /// A scenery: opaque to C, [`UMIROPE_SCENERY_WORDS`] words; declare it
 /// anywhere and call [`umirope_scenery_init`]. It refers to the engine's
-/// arrays and its memory buffer (module doc): it is not a snapshot.
+/// arrays and its memory buffer (as [`umirope_scenery_init`] says): it is
+/// not a snapshot, but
+/// it may be copied with `memcpy` (it holds no pointer to itself).
+///
+/// What is checked, and what is trusted: every call that takes a scenery
+/// checks its own words — the scenery tag (`NOT_INITIALIZED` without it)
+/// and a check word over all the others that [`umirope_scenery_init`]
+/// wrote (`CORRUPT` if any changed: any change confined to one 64-bit
+/// word is always caught, a change to several all but certainly, with
+/// odds of about 2⁻⁶⁴ of a miss). That costs 23 multiplies a call,
+/// whatever the scenery's size. What the scenery points to — the memory
+/// buffer and the engine's shape arrays — is trusted, not checked: they
+/// must stay as [`umirope_scenery_init`] left them (its Safety section),
+/// and a change there is undefined behaviour.
 #[repr(C)]
 pub struct UmiropeScenery {
     pub(crate) opaque: [u64; UMIROPE_SCENERY_WORDS],
@@ -144,7 +165,8 @@ pub enum UmiropeShapeList {
 pub enum UmiropeShapeProblem {
     /// Nothing: the scenery is valid.
     None = 0,
-    /// A vertex outside the domain, `[-16384, 16384)` px.
+    /// A vertex outside the domain: a coordinate with |x| > 16384 − 2⁻¹⁶
+    /// px (raw |bits| > 1073741823; ±16384 itself is outside).
     OutsideDomain = 1,
     /// A box whose `min` is not below its `max` in x and y.
     MinNotBelowMax = 2,
@@ -236,7 +258,14 @@ pub enum UmiropeEventKind {
     Unwrapped = 2,
     /// A corner should have been wrapped but the rope refused the point
     /// (`status`: `FULL`, or `OUT_OF_RANGE` if the rope would be too
-    /// long); that end's sweep stopped for the frame.
+    /// long); that end's sweep stopped for the frame. The corner is not
+    /// wrapped and not retried: the frame's constrain moves the sweep's
+    /// start on to where the end is, so the rope's segment stays through
+    /// the solid (no collision, no further event for that corner) until it
+    /// sweeps back out across the corner the way it came, or the engine
+    /// makes room and the segment meets a corner again. An engine that must
+    /// not let a rope lie through a solid keeps the deque from filling
+    /// (pops pins, or lets go) when it sees this event.
     Refused = 3,
     /// An end had more wrap events in one frame than the core's budget
     /// (256); its sweep stopped there.
@@ -279,7 +308,9 @@ pub struct UmiropeEvent {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct UmiropeEvents {
-    /// The caller's array (may be null with `capacity` 0).
+    /// The caller's array of `capacity` events; null only with `capacity`
+    /// 0 (then every event is counted in `dropped`). A null array with a
+    /// `capacity` above 0 is refused with `NULL_POINTER`.
     pub events: *mut UmiropeEvent,
     /// Its length.
     pub capacity: usize,
@@ -315,13 +346,37 @@ type Held = ArrayScenery<'static>;
 /// Where the core's scenery starts in a [`UmiropeScenery`], bytes.
 const HELD_AT: usize = 8;
 
+/// The bytes of the core scenery's fields: eight slices (the three shape
+/// lists, the corners, the grid's two rows of starts and two of items),
+/// the grid's five `u32`s and the fingerprint. The rest of its size is
+/// padding, after the grid (the one field of alignment 4, which the
+/// compiler lays out after the fields of alignment 8): it is zeroed after
+/// the scenery is written, so that every byte of a scenery is a function
+/// of its level (two made from one level compare equal under `memcmp`).
+const HELD_FIELDS: usize = 8 * size_of::<&[u32]>() + 5 * size_of::<u32>() + size_of::<u64>();
+
+/// The word of a [`UmiropeScenery`] that holds its check word
+/// ([`check_word`]): the last.
+const CHECK_AT: usize = UMIROPE_SCENERY_WORDS - 1;
+
+/// The check word of a scenery's other words: `h ← (h ⊕ wᵢ)·K` over
+/// words 0 to [`CHECK_AT`] − 1 (`K` odd, so each step is a bijection of
+/// `h`: any change confined to one word changes the result, and a change
+/// to several is missed with odds of about 2⁻⁶⁴). 23 multiplies.
+fn check_word(w: &[u64; UMIROPE_SCENERY_WORDS]) -> u64 {
+    w.iter().take(CHECK_AT).fold(0x9E37_79B9_7F4A_7C15, |h, &x| (h ^ x).wrapping_mul(0xBF58_476D_1CE4_E5B9))
+}
+
 /// A point, as the core reads it (`Vec2<Fx>` has `UmiropeVec2`'s layout).
 type P = Vec2<Fx>;
 /// A polygon's view, as the core reads it.
 type PolygonView = &'static [P];
 
 const _: () = {
-    assert!(HELD_AT + size_of::<Held>() <= size_of::<UmiropeScenery>(), "UMIROPE_SCENERY_WORDS is too small");
+    assert!(HELD_AT + size_of::<Held>() <= CHECK_AT * 8, "UMIROPE_SCENERY_WORDS is too small");
+    // the padding is the tail (see HELD_FIELDS); a core scenery with
+    // other fields is a layout to look at again
+    assert!(size_of::<Held>() == HELD_FIELDS.next_multiple_of(align_of::<Held>()) && HELD_FIELDS < size_of::<Held>());
     assert!(align_of::<Held>() <= 8 && align_of::<UmiropeScenery>() == 8);
     // the C vertices are read in place as the core's points
     assert!(size_of::<P>() == size_of::<UmiropeVec2>() && align_of::<P>() == align_of::<UmiropeVec2>());
@@ -331,21 +386,29 @@ const _: () = {
     assert!(align_of::<Corner>() <= 8 && align_of::<u32>() <= 8);
 };
 
-/// The scenery behind `scenery`, checked: non-null, aligned, initialised.
+/// The scenery behind `scenery`, checked: non-null, aligned, initialised,
+/// its words unchanged since [`umirope_scenery_init`] wrote them (its
+/// check word, [`check_word`]).
 ///
 /// # Safety
-/// `scenery` is null or points to a [`UmiropeScenery`] that
-/// [`umirope_scenery_init`] wrote (or any readable bytes without its tag),
-/// whose arrays and memory are alive and unchanged.
+/// `scenery` is null or points to [`UMIROPE_SCENERY_WORDS`] readable
+/// words; if they are a scenery's that [`umirope_scenery_init`] wrote
+/// (whatever was changed in them since), its arrays and memory are alive
+/// and unchanged.
 unsafe fn held<'a>(scenery: *const UmiropeScenery) -> Result<&'a Held, UmiropeStatus> {
     checked(scenery)?;
-    // SAFETY: non-null and aligned; the caller guarantees the bytes.
-    let tag = unsafe { scenery.cast::<u64>().read() };
-    if tag != SCENERY_MAGIC {
+    // SAFETY: non-null and aligned; the caller guarantees the words (plain
+    // integers: any bits are a value).
+    let words = unsafe { &(*scenery).opaque };
+    if words[0] != SCENERY_MAGIC {
         return Err(UmiropeStatus::NotInitialized);
     }
-    // SAFETY: the tag says `umirope_scenery_init` wrote a scenery here,
-    // and the caller keeps what it refers to alive.
+    if check_word(words) != words[CHECK_AT] {
+        return Err(UmiropeStatus::Corrupt);
+    }
+    // SAFETY: the tag and the check word say `umirope_scenery_init` wrote
+    // these bytes as a scenery, and the caller keeps what it refers to
+    // alive.
     Ok(unsafe { &*scenery.cast::<u8>().add(HELD_AT).cast::<Held>() })
 }
 
@@ -669,7 +732,10 @@ pub unsafe extern "C" fn umirope_scenery_check(
 ///
 /// While the scenery is used, the shape arrays, their points and `memory`
 /// must stay where they are and must not change (call it again after
-/// changing the level).
+/// changing the level). Every byte it writes is a function of the level
+/// and of where its arrays and `memory` are (padding included): two
+/// sceneries made from one level over the same memory are equal under
+/// `memcmp`, and so are their memories.
 ///
 /// # Errors
 /// As [`umirope_scenery_sizes`], for `scenery` too; `BUFFER_TOO_SMALL` if
@@ -744,7 +810,12 @@ pub unsafe extern "C" fn umirope_scenery_init(
             let s = scenery.cast::<u8>();
             s.write_bytes(0, size_of::<UmiropeScenery>());
             s.add(HELD_AT).cast::<Held>().write(held);
+            // the padding after the fields, which the write may have left
+            // as anything
+            s.add(HELD_AT + HELD_FIELDS).write_bytes(0, size_of::<Held>() - HELD_FIELDS);
             s.cast::<u64>().write(SCENERY_MAGIC);
+            let check = check_word(&(*scenery).opaque);
+            s.cast::<u64>().add(CHECK_AT).write(check);
         }
         Ok(())
     })
@@ -755,7 +826,8 @@ pub unsafe extern "C" fn umirope_scenery_init(
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`; `NOT_INITIALIZED` for a scenery
-/// [`umirope_scenery_init`] did not make.
+/// [`umirope_scenery_init`] did not make (no scenery tag), `CORRUPT` for
+/// one whose words changed since ([`UmiropeScenery`]).
 ///
 /// # Safety
 /// `scenery` is null or a scenery as [`umirope_scenery_init`] requires;
@@ -1048,30 +1120,40 @@ unsafe fn wrapping(
         }
         // SAFETY: checked.
         let block = *unsafe { storage::wrap_block(s.base) };
+        // the split frame's order: advance, wrap, constrain
+        let needs = match w {
+            Wrapping::Step => PHASE_REST,
+            Wrapping::Wrap => PHASE_ADVANCED,
+            Wrapping::Constrain => PHASE_WRAPPED,
+        };
+        if block.phase != needs {
+            return Err(UmiropeStatus::OutOfOrder);
+        }
         let mut on = |e: Event| sink.push(c_event(e, sc));
         let sc = &Uncached(sc);
         with_variant!(s.variant, M, R => {
             // SAFETY: checked; `M` and `R` are its variant's.
             let r = *unsafe { s.rope::<M, R>() };
             let mut wr = WrapRope::from_state(r, block.state(&r));
-            let phase = match w {
+            // a frame's Verlet step takes the pushes made for it
+            let (phase, pushed) = match w {
                 Wrapping::Step => {
                     wr.step(sc, &mut on);
-                    PHASE_REST
+                    (PHASE_REST, 0)
                 }
                 Wrapping::Wrap => {
                     wr.wrap(sc, &mut on);
-                    PHASE_WRAPPED
+                    (PHASE_WRAPPED, block.pushed)
                 }
                 Wrapping::Constrain => {
                     wr.constrain(sc, &mut on);
-                    PHASE_REST
+                    (PHASE_REST, block.pushed)
                 }
             };
             // SAFETY: the caller guarantees the storage is writable.
             unsafe {
                 s.store(wr.rope());
-                storage::store_wrap(s.base, &WrapBlock::of(&wr.state(), phase));
+                storage::store_wrap(s.base, &WrapBlock::of(&wr.state(), phase, pushed));
             }
         });
         sink.finish();
@@ -1085,16 +1167,19 @@ unsafe fn wrapping(
 /// `events` (null: discarded), A's before B's, in the order they happen.
 ///
 /// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED` (rope or scenery),
-/// `CORRUPT`; `OUT_OF_RANGE` for an `events` whose `count` is past its
-/// `capacity`; `UNSUPPORTED` for a rope with substeps. Then nothing is
-/// changed: neither the rope nor `events`.
+/// `NULL_POINTER` (the rope, the scenery, or an `events` whose array is
+/// null with a `capacity` above 0), `MISALIGNED`, `NOT_INITIALIZED`
+/// (rope or scenery), `CORRUPT` (rope or scenery: [`UmiropeScenery`]);
+/// `OUT_OF_RANGE` for an `events` whose `count` is past its `capacity`;
+/// `UNSUPPORTED` for a rope with substeps; `OUT_OF_ORDER` in the middle
+/// of a split frame ([`umirope_wrap_advance`]). Then nothing is changed:
+/// neither the rope nor `events`.
 ///
 /// # Safety
 /// As [`crate::umirope_set_gravity`]; `scenery` is null or a scenery as
 /// [`umirope_scenery_init`] requires; `events` is null or points to a
-/// writable [`UmiropeEvents`] whose `events` is null or points to
-/// `capacity` writable [`UmiropeEvent`]s.
+/// writable [`UmiropeEvents`] whose `events` points to `capacity`
+/// writable [`UmiropeEvent`]s (or is null, with `capacity` 0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_wrap_step(
     rope: *mut UmiropeRope,
@@ -1110,9 +1195,23 @@ pub unsafe extern "C" fn umirope_wrap_step(
 /// with substeps as the wrapping calls do. Then [`umirope_wrap`], then
 /// [`umirope_wrap_constrain`]: the three are [`umirope_wrap_step`].
 ///
+/// The order is enforced, and kept in the rope's storage (so a snapshot
+/// taken mid-frame resumes it): `umirope_wrap_advance`, then
+/// `umirope_wrap`, then `umirope_wrap_constrain`, each once, and only
+/// between frames a new advance. While the frame is open every other
+/// stepping call (`umirope_step`, `umirope_step_all`,
+/// `umirope_step_all_unchecked`, `umirope_advance`, `umirope_constrain`,
+/// `umirope_wrap_step`, a second `umirope_wrap_advance` or
+/// `umirope_wrap`, a `umirope_wrap_constrain` before the wrap), and
+/// `umirope_set_substeps`, `umirope_throw` and `umirope_release`, return
+/// `OUT_OF_ORDER` and change nothing. The other calls (the queries, the
+/// setters, the points, `umirope_push` for the next frame) are taken
+/// between the three as at any time.
+///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
-/// `UNSUPPORTED` for a rope with substeps.
+/// `UNSUPPORTED` for a rope with substeps; `OUT_OF_ORDER` unless the rope
+/// is between frames.
 ///
 /// # Safety
 /// As [`crate::umirope_set_gravity`].
@@ -1125,11 +1224,14 @@ pub unsafe extern "C" fn umirope_wrap_advance(rope: *mut UmiropeRope) -> Umirope
         if unsafe { s.view() }.substeps_log2().is_some() {
             return Err(UmiropeStatus::Unsupported);
         }
-        // SAFETY: forwarded from the caller.
+        // SAFETY: forwarded from the caller (`OUT_OF_ORDER` unless the
+        // rope is between frames).
         match unsafe { crate::umirope_advance(rope) } {
-            UmiropeStatus::Ok => Ok(()),
-            e => Err(e),
+            // SAFETY: checked; the caller guarantees it is writable.
+            UmiropeStatus::Ok => unsafe { storage::edit_wrap(s.base, |b| b.phase = PHASE_ADVANCED) },
+            e => return Err(e),
         }
+        Ok(())
     })
 }
 
@@ -1140,7 +1242,8 @@ pub unsafe extern "C" fn umirope_wrap_advance(rope: *mut UmiropeRope) -> Umirope
 /// snapshot taken between the two restores the frame midway).
 ///
 /// # Errors
-/// As [`umirope_wrap_step`].
+/// As [`umirope_wrap_step`]; `OUT_OF_ORDER` unless the last stepping call
+/// was [`umirope_wrap_advance`].
 ///
 /// # Safety
 /// As [`umirope_wrap_step`].
@@ -1160,7 +1263,8 @@ pub unsafe extern "C" fn umirope_wrap(
 /// start set to where the ends are (`WrapRope::constrain`).
 ///
 /// # Errors
-/// As [`umirope_wrap_step`].
+/// As [`umirope_wrap_step`]; `OUT_OF_ORDER` unless the last stepping call
+/// was [`umirope_wrap`].
 ///
 /// # Safety
 /// As [`umirope_wrap_step`].

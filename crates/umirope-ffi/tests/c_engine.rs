@@ -408,7 +408,8 @@ mod play_run {
             }
             if let Some(h) = self.hooked_at {
                 let t = frame - h;
-                if (1..=80).contains(&t) {
+                // the pump, but at +20 the push (one push an end a frame)
+                if (1..=80).contains(&t) && t != 20 {
                     let input = if b.velocity().x >= Fx::ZERO { 1 } else { -1 };
                     let push = self.rope.pump(Side::B, input, Fx::from_bits(8192)).expect("the pump");
                     writeln!(out, "p {frame} {rope} {input} {} {}", push.x.to_bits(), push.y.to_bits()).unwrap();
@@ -508,7 +509,7 @@ fn c_play_trace_is_bit_for_bit_the_rust_play_session() {
     let pumps = rl.iter().filter(|l| l.starts_with("p ") && !l.ends_with(" 0 0")).count();
     let releases = rl.iter().filter(|l| l.starts_with("r ")).count();
     assert_eq!((hooks, pulled, releases), (2, 2, 4), "each session hooks on, lets go twice and misses once");
-    assert_eq!(pumps, 2 * 80, "every pump pushes");
+    assert_eq!(pumps, 2 * 79, "every pump pushes");
     eprintln!(
         "C play trace == Rust play session: {} lines, {} frames × 2 players, {hooks} hooks, {pulled} pulled back, \
          {pumps} pumps, {releases} releases",

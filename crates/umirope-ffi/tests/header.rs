@@ -1,7 +1,64 @@
-//! `include/umirope.h` is what cbindgen makes of `src/lib.rs` now: the
+//! `include/umirope.h` is what cbindgen makes of `src/lib.rs` now, with
+//! the doc comments' rustdoc links spelled as C names ([`c_names`]): the
 //! committed header is never stale. `UMIROPE_BLESS=1` rewrites it.
 
 use std::path::Path;
+
+/// CamelCase → SCREAMING_SNAKE_CASE, as cbindgen renames
+/// (`Rsqrt256Folded` → `RSQRT256_FOLDED`).
+fn screaming(name: &str) -> String {
+    let mut s = String::new();
+    for (i, c) in name.chars().enumerate() {
+        if c.is_ascii_uppercase() && i > 0 {
+            s.push('_');
+        }
+        s.push(c.to_ascii_uppercase());
+    }
+    s
+}
+
+/// The C name of a rustdoc link's target: `crate::umirope_throw` is
+/// `umirope_throw`, `UmiropeStatus::InvalidEnum` the enumerator
+/// `UMIROPE_STATUS_INVALID_ENUM`, `UmiropeEvent::kind` the field
+/// `UmiropeEvent.kind`; a C name (`UMIROPE_CAPACITY`, `UmiropeSide`,
+/// `umirope_rope_align`) is itself.
+fn c_name(link: &str) -> String {
+    let link = link.strip_prefix("crate::").unwrap_or(link);
+    match link.split_once("::") {
+        Some((ty, member)) if member.starts_with(|c: char| c.is_ascii_uppercase()) => {
+            format!("{}_{}", screaming(ty), screaming(member))
+        }
+        Some((ty, member)) => format!("{ty}.{member}"),
+        None => link.to_string(),
+    }
+}
+
+/// The header with every rustdoc link of its comments (`` [`X`] ``) written
+/// as `` `X` `` in C's names ([`c_name`]): the comments are read by C
+/// programmers, who know `UMIROPE_STATUS_INVALID_ENUM`, not
+/// `UmiropeStatus::InvalidEnum`.
+fn c_names(header: &str) -> String {
+    let mut out = String::with_capacity(header.len());
+    let mut rest = header;
+    while let Some(at) = rest.find("[`") {
+        out.push_str(&rest[..at]);
+        let after = &rest[at + 2..];
+        match after.find("`]") {
+            Some(end) if !after[..end].contains(['`', '\n']) => {
+                out.push('`');
+                out.push_str(&c_name(&after[..end]));
+                out.push('`');
+                rest = &after[end + 2..];
+            }
+            _ => {
+                out.push_str("[`");
+                rest = after;
+            }
+        }
+    }
+    out.push_str(rest);
+    out
+}
 
 #[test]
 fn committed_header_is_current() {
@@ -14,7 +71,7 @@ fn committed_header_is_current() {
         .expect("cbindgen could not generate the header");
     let mut fresh = Vec::new();
     bindings.write(&mut fresh);
-    let fresh = String::from_utf8(fresh).expect("utf-8 header");
+    let fresh = c_names(&String::from_utf8(fresh).expect("utf-8 header"));
     let path = dir.join("include/umirope.h");
     if std::env::var_os("UMIROPE_BLESS").is_some() {
         std::fs::write(&path, &fresh).expect("write the header");
@@ -30,6 +87,23 @@ fn committed_header_is_current() {
             line.map_or_else(|| "end".to_string(), |l| (l + 1).to_string()),
         );
     }
+}
+
+/// The header's comments speak C: no rustdoc link, no Rust path to one of
+/// its own types or functions.
+#[test]
+fn header_comments_use_c_names() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let header = std::fs::read_to_string(dir.join("include/umirope.h")).expect("the header");
+    for (n, line) in header.lines().enumerate() {
+        let rust = line.contains("[`") || line.contains("crate::");
+        let path = line.split('`').skip(1).step_by(2).any(|code| code.starts_with("Umirope") && code.contains("::"));
+        assert!(!rust && !path, "line {} of the header names a Rust item: {line}", n + 1);
+    }
+    assert_eq!(c_name("UmiropeStatus::InvalidEnum"), "UMIROPE_STATUS_INVALID_ENUM");
+    assert_eq!(c_name("UmiropeVariant::Rsqrt256Nr1"), "UMIROPE_VARIANT_RSQRT256_NR1");
+    assert_eq!(c_name("crate::umirope_throw"), "umirope_throw");
+    assert_eq!(c_name("UmiropeEvent::kind"), "UmiropeEvent.kind");
 }
 
 /// The header's `UMIROPE_VARIANT_*` list is the core's variant table: one
@@ -48,20 +122,8 @@ fn header_lists_every_variant_of_the_core_table() {
             Some((name.to_string(), value.parse().ok()?))
         })
         .collect();
-    let want: Vec<(String, u32)> = umirope::Variant::ALL
-        .iter()
-        .map(|v| {
-            // CamelCase → SCREAMING_SNAKE_CASE, as cbindgen renames
-            let mut s = String::new();
-            for (i, c) in format!("{v:?}").chars().enumerate() {
-                if c.is_ascii_uppercase() && i > 0 {
-                    s.push('_');
-                }
-                s.push(c.to_ascii_uppercase());
-            }
-            (s, v.id())
-        })
-        .collect();
+    let want: Vec<(String, u32)> =
+        umirope::Variant::ALL.iter().map(|v| (screaming(&format!("{v:?}")), v.id())).collect();
     assert_eq!(listed, want, "the header's variants are not the core's table");
     assert!(header.contains(&format!("#define UMIROPE_VARIANT_COUNT {}", want.len())));
 }

@@ -23,7 +23,7 @@
 use umirope::Op;
 
 /// Operation counts, by kind.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, serde::Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 pub struct OpCounts {
     /// 32×32 multiplies.
     pub mul_full: u64,

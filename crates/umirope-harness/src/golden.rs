@@ -81,6 +81,9 @@ fn solve(s: &Solve<Fx>) -> String {
         Solve::Spring { stiffness, damping } => {
             format!("Solve::Spring {{ stiffness: {}, damping: {} }}", f(stiffness), f(damping))
         }
+        // `Solve` is non_exhaustive: a solve added to the core and not yet
+        // here writes a file that does not compile, and says why
+        other => format!("compile_error!(\"the golden generator cannot write {other:?}\")"),
     }
 }
 
@@ -88,16 +91,27 @@ fn opt<T>(x: Option<T>, show: impl FnOnce(T) -> String) -> String {
     x.map_or_else(|| "None".into(), |x| format!("Some({})", show(x)))
 }
 
+/// `Config::new()` and a `with_*` call for each effect on (`Config` is
+/// non_exhaustive: no struct literal outside the core).
 fn config(c: &Config<Fx>) -> String {
     let reel = |r: Reel<Fx>| format!("Reel {{ rate: {}, min: {}, max: {} }}", f(r.rate), f(r.min), f(r.max));
-    format!(
-        "Config {{ gravity: {}, friction: {}, solve: {}, reel: {}, substeps_log2: {:?} }}",
-        opt(c.gravity, v),
-        opt(c.friction, f),
-        opt(c.solve.as_ref(), solve),
-        opt(c.reel, reel),
-        c.substeps_log2
-    )
+    let mut out = String::from("Config::new()");
+    if let Some(g) = c.gravity {
+        out += &format!(".with_gravity({})", v(g));
+    }
+    if let Some(x) = c.friction {
+        out += &format!(".with_friction({})", f(x));
+    }
+    if let Some(s) = &c.solve {
+        out += &format!(".with_solve({})", solve(s));
+    }
+    if let Some(r) = c.reel {
+        out += &format!(".with_reel({})", reel(r));
+    }
+    if let Some(k) = c.substeps_log2 {
+        out += &format!(".with_substeps_log2({k})");
+    }
+    out
 }
 
 /// One scene's `Scene { .. }` literal; `sizes` grows to hold its scenery.

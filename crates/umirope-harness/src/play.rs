@@ -167,11 +167,13 @@ impl PlaySession {
         &self.track
     }
 
-    /// The scene with the recorded track, compacted ([`compact`]): a
-    /// replay of the session.
+    /// The scene with the recorded track, compacted ([`compact`]), and
+    /// `frames` the session's length (within a scene's `[1, MAX_FRAMES]`):
+    /// a replay of the whole session, whatever the scene played ran for.
     #[must_use]
     pub fn replay(&self) -> Scene {
-        Scene { input: compact(&self.track), ..self.scene.clone() }
+        let frames = self.frame.clamp(1, crate::scene::MAX_FRAMES);
+        Scene { input: compact(&self.track), frames, ..self.scene.clone() }
     }
 
     /// The player's rope, for the status strip.

@@ -251,13 +251,16 @@ fn a_pump_pushes_along_the_tangent_and_leaves_the_length() {
 }
 
 /// The session's recorded track, as a scene file, reproduces the session
-/// bit for bit: every state of every frame, through the loader.
+/// bit for bit for the file's own `frames`: every state of every frame,
+/// through the loader.
 #[test]
 fn the_recorded_track_replays_the_session_bit_for_bit() {
     let (p, states) = play(&the_levels_keys(), 360);
     let text = ron::ser::to_string_pretty(&p.replay(), ron::ser::PrettyConfig::default()).expect("writes");
     let scene = parse("replay.ron", &text).expect("the replay is a valid scene");
-    let replayed = run::<umirope::Fx>(&scene, 360).expect("runs");
+    // the file's own length: the session's
+    assert_eq!(scene.frames, p.frame());
+    let replayed = run::<umirope::Fx>(&scene, scene.frames).expect("runs");
     assert_eq!(replayed.len(), states.len());
     for (f, (r, s)) in replayed.iter().zip(&states).enumerate() {
         assert_eq!((r[0].a_bits, r[0].b_bits, r[0].length_bits), (s.a_bits, s.b_bits, s.length_bits), "state {f}");

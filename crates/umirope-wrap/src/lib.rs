@@ -101,3 +101,8 @@ pub use umirope::wrap::rope as wrap;
 pub use array::ArrayShapes;
 pub use scenery::{Exact, Scenery, SceneryError, Shape};
 pub use umirope::wrap::{Corner, CornerId, EndCollision, Event, SceneryQuery, Winding, Wrap, WrapRope};
+
+// The README's example, compiled and run as a doc test.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeExample;

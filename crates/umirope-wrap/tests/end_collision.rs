@@ -315,3 +315,53 @@ fn regression_fuzz_both_ends_free_on_a_wall() {
     })
     .unwrap();
 }
+
+#[test]
+fn stick_never_locks_an_end_beyond_the_ropes_reach() {
+    // the thrower is locked 130 px under a ceiling; the lure flies straight
+    // up at 12 px/frame. A frame's motion carries it past the line's reach
+    // before the solve pulls it back, so with a 125 px line it meets the
+    // ceiling 5 px beyond its reach: it must not hook there (both ends
+    // locked, no solve could take the excess out). With 135 px it hooks.
+    let ceiling = [Shape::rect(0, 0, 400, 20)];
+    let parry = Scenery::new(ceiling.to_vec()).unwrap();
+    for (length, reaches) in [(125, false), (135, true)] {
+        let make = || {
+            let cfg = Config::rigid();
+            let thrower = End::locked(p(100, 150));
+            let thrown = End::free(p(100, 140)).with_velocity(Vec2::new(Fx::ZERO, fx!(-12)));
+            let rope = FxRope::<8>::new(thrower, thrown, Fx::from_int(length), cfg).unwrap();
+            WrapRope::try_new(rope).unwrap().with_end_collision(Some(EndCollision::Stick))
+        };
+        let check = |name: &str, r: &mut Rope, scenery: &dyn Fn(&mut Rope) -> Vec<Event>| {
+            let mut hooks = 0;
+            for frame in 0..40 {
+                let ev = scenery(r);
+                hooks += ev.iter().filter(|e| matches!(e, Event::Hooked { .. })).count();
+                let b = r.rope().b();
+                assert!(
+                    !b.locked || r.rope().excess() <= Fx::ZERO,
+                    "{name}, L {length}, frame {frame}: locked {:.4} px beyond its reach",
+                    f(r.rope().excess())
+                );
+                assert_eq!(b.locked, hooks > 0, "{name}, L {length}: locked exactly when hooked");
+                // Rigid: the whole excess is gone after every frame
+                assert!(
+                    r.rope().excess() <= Fx::from_bits(2),
+                    "{name}, L {length}, frame {frame}: {:?}",
+                    r.rope().excess()
+                );
+            }
+            assert_eq!(hooks > 0, reaches, "{name}, L {length}: hooked {hooks} times");
+        };
+        common::with_array(&ceiling, 4, |array| {
+            let mut r = make();
+            check("array", &mut r, &|r: &mut Rope| run(r, array, 1));
+        })
+        .unwrap();
+        let mut r = make();
+        check("parry", &mut r, &|r: &mut Rope| run(r, &parry, 1));
+        let mut r = make();
+        check("parry exact", &mut r, &|r: &mut Rope| run(r, &Exact(&parry), 1));
+    }
+}

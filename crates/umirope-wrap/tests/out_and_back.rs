@@ -106,7 +106,9 @@ proptest! {
             .iter()
             .map(|(&(i, j), &(w, h))| Shape::rect(i * 40 + 2, j * 40 + 2, i * 40 + 2 + w.min(36), j * 40 + 2 + h.min(36)))
             .collect();
-        let Ok(scenery) = Scenery::new(shapes) else { return Ok(()) };
+        let scenery = Scenery::new(shapes);
+        prop_assume!(scenery.is_ok(), "a scenery parry accepts");
+        let Ok(scenery) = scenery else { return Ok(()) };
         let hook = (-60, -60);
         let drive = drive(&path);
         let at: Vec<_> = (0..=drive.frames()).map(|f| drive.position(f)).collect();

@@ -32,6 +32,10 @@ use core::ops::{Add, AddAssign, Mul, Neg, Sub, SubAssign};
 // use `Fx` without a cycle.
 mod real;
 
+// `Fx` to and from `f32`/`f64`, for drawing and tools only.
+#[cfg(feature = "float")]
+mod float;
+
 /// Number of fractional bits.
 pub const FRAC_BITS: u32 = 16;
 

@@ -9,19 +9,23 @@
 //! or pulleys). See [`rope`] for the model and the equations of a frame.
 //!
 //! ```
-//! use umirope::{Config, End, FxRope, Vec2, fx};
+//! use umirope::{Config, End, FoldedRope, Solve, Vec2, fx};
 //!
 //! // a hook in the ceiling and a lure hanging 40 px below, swinging
 //! let hook = End::locked(Vec2::new(fx!(100), fx!(0)));
 //! let lure = End::free(Vec2::new(fx!(100), fx!(40))).with_velocity(Vec2::new(fx!(1.5), fx!(0)));
-//! let cfg = Config::rigid().with_gravity(Vec2::new(fx!(0), fx!(0.28125)));
-//! let mut rope = FxRope::<8>::new(hook, lure, fx!(40), cfg)?;
+//! let cfg = Config::default().with_solve(Solve::Arc).with_gravity(Vec2::new(fx!(0), fx!(0.28125)));
+//! let mut rope = FoldedRope::<8>::new(hook, lure, fx!(40), cfg)?;
 //! for _ in 0..600 {
 //!     rope.step();
 //! }
 //! assert!(rope.excess() < fx!(0.01));
 //! # Ok::<(), umirope::Error>(())
 //! ```
+//!
+//! [`FoldedRope`] is the rope a game should start with, and `Solve::Arc`
+//! the solve that keeps a swing's energy; `docs/EMBEDDING.md` says why and
+//! when to pick another.
 //!
 //! # Guarantees, by construction
 //!
@@ -85,6 +89,20 @@
 //! - `variant-manhattan-lut256-1`: the Manhattan metric, the 256-entry reciprocal table and one step.
 //! - `variant-manhattan-lut256-folded`: the Manhattan metric and the folded 256-entry reciprocal table.
 //! - `variant-manhattan-int256`: the Manhattan metric and the 256-entry `1/n` integer table.
+//!
+//! And one that trades speed for code size:
+//!
+//! - `compact` (off by default): the plain frame (Rigid or Arc, gravity at
+//!   most), its two halves ([`Rope::advance`], [`Rope::constrain`]) and the
+//!   full frame are each one copy that reads the rope's plan at run time,
+//!   instead of a copy for each combination of effects and locked ends.
+//!   The results are the same, bit for bit (the frames are one source; a
+//!   unit test runs both forms side by side), in a fraction of the code:
+//!   one variant's rope links into less than 64 KB of thumbv4t code
+//!   (`scripts/sizes.sh`, `docs/report/sizes.md`), where the default
+//!   build's does not. The step is slower (`docs/report/instructions-compact.md`
+//!   against `docs/report/instructions.md`): for a ROM that must be small, not
+//!   for a game that has the room.
 
 #![no_std]
 #![forbid(unsafe_code)]
@@ -96,6 +114,11 @@
     clippy::std_instead_of_core,
     clippy::alloc_instead_of_core
 )]
+
+// first, so that `with_variant!` is in scope by its name in the modules
+// below (the rope's unit tests)
+#[macro_use]
+pub mod variant;
 
 mod effects;
 pub mod end;
@@ -111,7 +134,6 @@ pub mod recip;
 pub mod rope;
 pub mod rsqrt;
 mod table;
-pub mod variant;
 pub mod vec2;
 pub mod wide;
 pub mod wrap;
@@ -130,3 +152,26 @@ pub use rope::{Config, FxRope, Reel, Rope, Side, Solve};
 pub use variant::{MetricId, RecipId, Variant};
 pub use vec2::Vec2;
 pub use wrap::{ArrayScenery, EndCollision, Event, SceneryQuery, WrapRope};
+
+/// The rope a game should start with: the `rsqrt256 folded` row of
+/// [`Variant`], Euclidean length from a 256-entry reciprocal-square-root
+/// table with its Newton–Raphson step folded in ([`MagnitudeLin`]), and the
+/// folded reciprocal table ([`LinLut`]): the cheapest variant whose end
+/// error stays under 1 px (`docs/ACCURACY.md`, and the instruction counts
+/// in `docs/report/instructions.md`). [`FxRope`] is the exact-root one.
+pub type FoldedRope<const CAP: usize = 16> = Rope<Fx, MagnitudeLin<256>, LinLut<256>, CAP>;
+
+// The crate's README, the workspace README's and the embedding guide's
+// Rust examples, compiled and run as doc tests (`cargo test --doc -p
+// umirope`), so they stay true.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct CrateReadmeExamples;
+
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+struct ReadmeExamples;
+
+#[cfg(doctest)]
+#[doc = include_str!("../../../docs/EMBEDDING.md")]
+struct EmbeddingExamples;

@@ -86,8 +86,10 @@ pub trait Metric: Copy + Default + Eq + Hash + Debug + 'static {
     /// [`Metric::measure_fit`] for the solve, whose inverse is used only
     /// by [`Real::scale_frac_below`] (a numerator below the length): the
     /// same length, and an inverse that scales such a numerator the same
-    /// way (the zero vector's may differ: its numerator is 0). The default
-    /// is [`Metric::measure_fit`].
+    /// way (the zero vector's may differ: its numerator is 0). `d` is a
+    /// difference of two positions in the domain, so no component is the
+    /// most negative value ([`Real::exact_abs`]). The default is
+    /// [`Metric::measure_fit`].
     #[inline(always)]
     fn measure_fit_below<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> Option<(N, Option<N::Inv>)> {
         Self::measure_fit(d, ops)
@@ -236,6 +238,14 @@ impl Metric for Manhattan {
         ops.op(Op::Cmp);
         ops.op(Op::Add);
         d.x.abs().add_fit(d.y.abs()).map(|len| (len, None))
+    }
+    #[inline(always)]
+    fn measure_fit_below<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> Option<(N, Option<N::Inv>)> {
+        ops.op(Op::Cmp);
+        ops.op(Op::Cmp);
+        ops.op(Op::Add);
+        // a difference of two positions in the domain: plain absolute values
+        d.x.exact_abs().add_fit(d.y.exact_abs()).map(|len| (len, None))
     }
 }
 

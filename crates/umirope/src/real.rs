@@ -63,6 +63,14 @@ pub trait Real:
     fn exact_neg(self) -> Self {
         -self
     }
+    /// `|self|` under the same contract as [`Real::exact_add`] (`self` is
+    /// not the most negative value: a difference of two positions in the
+    /// domain never is). 16.16: a plain `i32` abs, where [`Real::abs`]
+    /// saturates.
+    #[inline(always)]
+    fn exact_abs(self) -> Self {
+        self.abs()
+    }
     /// `(self + a).max(lo).min(hi)` for `lo ≤ hi`, as if the sum were
     /// formed exactly: the same value as the saturating form for every
     /// input, as the clamp range lies inside the number's range (a

@@ -80,6 +80,8 @@ use crate::real::Real;
 use crate::recip::{Lut, Recip};
 use crate::vec2::Vec2;
 
+#[cfg(all(test, not(feature = "compact")))]
+mod compact_tests;
 pub mod raw;
 
 /// The largest coordinate magnitude, `2¹⁴ − 2⁻¹⁶` px: any difference of two
@@ -112,7 +114,11 @@ pub enum Side {
 }
 
 /// How the rope's length is enforced.
+///
+/// `#[non_exhaustive]`: a new solve may be added; a `match` in another
+/// crate has a wildcard arm.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub enum Solve<N> {
     /// Remove the whole excess each frame (the source material's rigid rope).
     /// It pulls each end along its *current* direction, which bleeds swing
@@ -157,7 +163,12 @@ pub struct Reel<N> {
 /// assert_eq!(cfg.solve, Some(Solve::Rigid));
 /// assert_eq!(cfg.friction, None);
 /// ```
+///
+/// `Config` is `#[non_exhaustive]`: a new effect is a new field, so other
+/// crates build one from [`Config::new`] (or `default()`) with the
+/// `with_*` methods, which are `const`, and read or set its fields.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub struct Config<N> {
     /// Added to each free end's position every frame (px/frame²).
     pub gravity: Option<Vec2<N>>,
@@ -172,43 +183,87 @@ pub struct Config<N> {
     pub substeps_log2: Option<u8>,
 }
 
-impl<N> Default for Config<N> {
-    /// Every effect off.
-    fn default() -> Self {
-        Self { gravity: None, friction: None, solve: None, reel: None, substeps_log2: None }
+impl<N> Solve<N> {
+    /// The same solve with its numbers converted by `f` (for a model in
+    /// another number system, a float reference say).
+    #[must_use]
+    pub fn map<T>(self, f: impl Fn(N) -> T) -> Solve<T> {
+        match self {
+            Self::Rigid => Solve::Rigid,
+            Self::Arc => Solve::Arc,
+            Self::Fraction(x) => Solve::Fraction(f(x)),
+            Self::Spring { stiffness, damping } => Solve::Spring { stiffness: f(stiffness), damping: f(damping) },
+        }
+    }
+}
+
+impl<N> Reel<N> {
+    /// The same reeling with its numbers converted by `f`.
+    #[must_use]
+    pub fn map<T>(self, f: impl Fn(N) -> T) -> Reel<T> {
+        Reel { rate: f(self.rate), min: f(self.min), max: f(self.max) }
     }
 }
 
 impl<N> Config<N> {
+    /// The same config with its numbers converted by `f`.
+    #[must_use]
+    pub fn map<T>(self, f: impl Fn(N) -> T + Copy) -> Config<T> {
+        Config {
+            gravity: self.gravity.map(|g| Vec2::new(f(g.x), f(g.y))),
+            friction: self.friction.map(f),
+            solve: self.solve.map(|s| s.map(f)),
+            reel: self.reel.map(|r| r.map(f)),
+            substeps_log2: self.substeps_log2,
+        }
+    }
+}
+
+impl<N> Default for Config<N> {
+    /// Every effect off ([`Config::new`]).
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<N> Config<N> {
+    /// Every effect off.
+    #[must_use]
+    pub const fn new() -> Self {
+        Self { gravity: None, friction: None, solve: None, reel: None, substeps_log2: None }
+    }
+}
+
+impl<N: Copy> Config<N> {
     /// Only the rigid constraint.
     #[must_use]
-    pub fn rigid() -> Self {
-        Self { solve: Some(Solve::Rigid), ..Self::default() }
+    pub const fn rigid() -> Self {
+        Self::new().with_solve(Solve::Rigid)
     }
     /// With gravity.
     #[must_use]
-    pub fn with_gravity(self, g: Vec2<N>) -> Self {
+    pub const fn with_gravity(self, g: Vec2<N>) -> Self {
         Self { gravity: Some(g), ..self }
     }
     /// With friction.
     #[must_use]
-    pub fn with_friction(self, f: N) -> Self {
+    pub const fn with_friction(self, f: N) -> Self {
         Self { friction: Some(f), ..self }
     }
     /// With a solve.
     #[must_use]
-    pub fn with_solve(self, s: Solve<N>) -> Self {
+    pub const fn with_solve(self, s: Solve<N>) -> Self {
         Self { solve: Some(s), ..self }
     }
     /// With reeling.
     #[must_use]
-    pub fn with_reel(self, r: Reel<N>) -> Self {
+    pub const fn with_reel(self, r: Reel<N>) -> Self {
         Self { reel: Some(r), ..self }
     }
     /// With `2ᵏ` substeps a frame (`k ∈ [1, 4]`; checked when the config
     /// is given to a rope).
     #[must_use]
-    pub fn with_substeps_log2(self, k: u8) -> Self {
+    pub const fn with_substeps_log2(self, k: u8) -> Self {
         Self { substeps_log2: Some(k), ..self }
     }
 }
@@ -322,6 +377,155 @@ impl Plan {
     #[inline(always)]
     const fn has(self, bit: u8) -> bool {
         self.0 & bit != 0
+    }
+}
+
+/// The plan bits the plain frame branches on, known at compile time
+/// (`Fixed`) or read at run time ([`Plan`] itself). The plain frame is
+/// written once, over [`Bits`]: with `Fixed` each plan has a copy of its
+/// own, holding only the code the plan runs (the fast frame: each test of
+/// a bit is on a constant, so the code generator leaves out the branch
+/// not taken); with [`Plan`] one copy serves every plan and branches on
+/// its bits (the `compact` feature's plain frame, when `Fixed` is not
+/// built). A plan runs the same operations on the same values through
+/// either, so both leave the same bits.
+trait PlanBits: Copy {
+    /// The bits, when they are known at compile time.
+    const KNOWN: Option<u8>;
+    /// The bits the taut solve of a rope with no points reads (neither
+    /// points nor gravity), for the one function of its own it has.
+    type Taut: PlanBits;
+    /// The bits at run time.
+    fn read(self) -> u8;
+    /// The bits of [`PlanBits::Taut`].
+    fn taut(self) -> Self::Taut;
+}
+
+/// A plan's bits as a type: one copy of the plain frame per plan.
+#[cfg(not(feature = "compact"))]
+#[derive(Clone, Copy)]
+struct Fixed<const ARC: bool, const A: bool, const B: bool, const POINTS: bool, const GRAVITY: bool>;
+
+#[cfg(not(feature = "compact"))]
+impl<const ARC: bool, const A: bool, const B: bool, const POINTS: bool, const GRAVITY: bool>
+    Fixed<ARC, A, B, POINTS, GRAVITY>
+{
+    const BITS: u8 = (ARC as u8 * Plan::ARC)
+        | (A as u8 * Plan::A)
+        | (B as u8 * Plan::B)
+        | (POINTS as u8 * Plan::POINTS)
+        | (GRAVITY as u8 * Plan::GRAVITY);
+}
+
+#[cfg(not(feature = "compact"))]
+impl<const ARC: bool, const A: bool, const B: bool, const POINTS: bool, const GRAVITY: bool> PlanBits
+    for Fixed<ARC, A, B, POINTS, GRAVITY>
+{
+    const KNOWN: Option<u8> = Some(Self::BITS);
+    type Taut = Fixed<ARC, A, B, false, false>;
+    #[inline(always)]
+    fn read(self) -> u8 {
+        Self::BITS
+    }
+    #[inline(always)]
+    fn taut(self) -> Self::Taut {
+        Fixed
+    }
+}
+
+/// A plan's bits at run time: one copy of the plain frame for every plan.
+impl PlanBits for Plan {
+    const KNOWN: Option<u8> = None;
+    type Taut = Plan;
+    #[inline(always)]
+    fn read(self) -> u8 {
+        self.0
+    }
+    #[inline(always)]
+    fn taut(self) -> Plan {
+        self
+    }
+}
+
+/// The plain frame's view of a plan's bits (see [`PlanBits`]).
+#[derive(Clone, Copy)]
+struct Bits<P>(P);
+
+impl<P: PlanBits> Bits<P> {
+    #[inline(always)]
+    fn has(self, bit: u8) -> bool {
+        match P::KNOWN {
+            Some(known) => known & bit != 0,
+            None => self.0.read() & bit != 0,
+        }
+    }
+    /// Arc (else Rigid).
+    #[inline(always)]
+    fn arc(self) -> bool {
+        self.has(Plan::ARC)
+    }
+    /// End A is free.
+    #[inline(always)]
+    fn a(self) -> bool {
+        self.has(Plan::A)
+    }
+    /// End B is free.
+    #[inline(always)]
+    fn b(self) -> bool {
+        self.has(Plan::B)
+    }
+    /// There are points between the ends.
+    #[inline(always)]
+    fn points(self) -> bool {
+        self.has(Plan::POINTS)
+    }
+    /// Gravity is on.
+    #[inline(always)]
+    fn gravity(self) -> bool {
+        self.has(Plan::GRAVITY)
+    }
+    /// The bits the taut solve reads.
+    #[inline(always)]
+    fn taut(self) -> Bits<P::Taut> {
+        Bits(self.0.taut())
+    }
+}
+
+/// The lengths of a rope's locked ends' segments, remembered between
+/// frames by [`Rope::constrain_held`]: a cache, not state. Each end's
+/// entry holds the end's position, its neighbouring point and what the
+/// metric measured between them; it is used only while both are where they
+/// were, so a stale one is measured again, never used. `default()` is empty.
+///
+/// Keep one per rope (a rope of another metric measures differently).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct HeldLengths<N> {
+    /// Per end (A, B): the end's position, its neighbour, and the
+    /// measure (`None`: too long for the plain solve).
+    ends: [Option<HeldLength<N>>; 2],
+}
+
+/// One end's entry of [`HeldLengths`].
+type HeldLength<N> = (Vec2<N>, Vec2<N>, Option<N>);
+
+impl<N: Real> HeldLengths<N> {
+    /// The plain solve's measure of the segment from `end` to `pivot`
+    /// (its length; no inverse: a locked end is not moved), from the
+    /// cache if `side`'s entry is for these two points.
+    #[inline]
+    fn get<M: Metric>(&mut self, side: Side, pivot: Vec2<N>, end: Vec2<N>) -> Option<(N, Option<N::Inv>)> {
+        let slot = &mut self.ends[side as usize];
+        let len = match *slot {
+            Some((e, p, len)) if e == end && p == pivot => len,
+            _ => {
+                // both points are in the domain: the difference is exact
+                let d = Vec2::new(pivot.x.exact_sub(end.x), pivot.y.exact_sub(end.y));
+                let len = M::measure_fit_below(d, &mut NoOps).map(|(l, _)| l);
+                *slot = Some((end, pivot, len));
+                len
+            }
+        };
+        len.map(|l| (l, None))
     }
 }
 
@@ -616,10 +820,10 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// unchanged.
     pub fn push_front(&mut self, p: Vec2<N>) -> Result<(), Error> {
         let interior = self.grown_interior(p, self.points.front().map(|q| q - p))?;
-        let before = *self;
+        let before = self.measured_length();
         self.points.push_front(p).map_err(|_| Error::Full { capacity: CAP })?;
         self.interior = interior;
-        self.carry_len_prev(&before);
+        self.carry_len_prev(before);
         Ok(())
     }
 
@@ -632,10 +836,10 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// unchanged.
     pub fn push_back(&mut self, p: Vec2<N>) -> Result<(), Error> {
         let interior = self.grown_interior(p, self.points.back().map(|q| p - q))?;
-        let before = *self;
+        let before = self.measured_length();
         self.points.push_back(p).map_err(|_| Error::Full { capacity: CAP })?;
         self.interior = interior;
-        self.carry_len_prev(&before);
+        self.carry_len_prev(before);
         Ok(())
     }
 
@@ -644,14 +848,14 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// # Errors
     /// [`Error::Empty`] if there are no points; the rope is unchanged.
     pub fn pop_front(&mut self) -> Result<Vec2<N>, Error> {
-        let before = *self;
+        let before = self.measured_length();
         let p = self.points.pop_front().ok_or(Error::Empty)?;
         self.interior = match self.points.front() {
             // subtracting the same value that was added: exact in 16.16
             Some(q) if self.points.len() > 1 => self.interior - M::length(q - p, &mut NoOps),
             _ => N::ZERO,
         };
-        self.carry_len_prev(&before);
+        self.carry_len_prev(before);
         Ok(p)
     }
 
@@ -660,23 +864,24 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// # Errors
     /// [`Error::Empty`] if there are no points; the rope is unchanged.
     pub fn pop_back(&mut self) -> Result<Vec2<N>, Error> {
-        let before = *self;
+        let before = self.measured_length();
         let p = self.points.pop_back().ok_or(Error::Empty)?;
         self.interior = match self.points.back() {
             Some(q) if self.points.len() > 1 => self.interior - M::length(p - q, &mut NoOps),
             _ => N::ZERO,
         };
-        self.carry_len_prev(&before);
+        self.carry_len_prev(before);
         Ok(p)
     }
 
-    /// After a push or pop: the spring's `len_prev` moves by the same step
-    /// as the measured length, so a point added off the rope's line (a
-    /// pulley) is not read as a stretch rate on the next frame, and a wrap
-    /// point on the line changes nothing.
-    fn carry_len_prev(&mut self, before: &Self) {
+    /// After a push or pop (`before`: the measured length before it): the
+    /// spring's `len_prev` moves by the same step as the measured length,
+    /// so a point added off the rope's line (a pulley) is not read as a
+    /// stretch rate on the next frame, and a wrap point on the line
+    /// changes nothing.
+    fn carry_len_prev(&mut self, before: N) {
         self.replan();
-        self.len_prev = self.len_prev + (self.measured_length() - before.measured_length());
+        self.len_prev = self.len_prev + (self.measured_length() - before);
     }
 
     /// Locks or frees an end (a locked end never moves).
@@ -743,85 +948,253 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         while i < 64 {
             t[i] = if i & Plan::FULL as usize != 0 {
                 Self::step_full
+            } else if i & (Plan::A | Plan::B) as usize == 0 {
+                // both ends locked, nothing reeled: nothing changes
+                Self::frame_nothing
             } else {
-                // bits: A 1, B 2, ARC 4, POINTS 8, GRAVITY 16
-                match i {
-                    1 => Self::plain::<false, true, false, false, false>,
-                    2 => Self::plain::<false, false, true, false, false>,
-                    3 => Self::plain::<false, true, true, false, false>,
-                    5 => Self::plain::<true, true, false, false, false>,
-                    6 => Self::plain::<true, false, true, false, false>,
-                    7 => Self::plain::<true, true, true, false, false>,
-                    9 => Self::plain::<false, true, false, true, false>,
-                    10 => Self::plain::<false, false, true, true, false>,
-                    11 => Self::plain::<false, true, true, true, false>,
-                    13 => Self::plain::<true, true, false, true, false>,
-                    14 => Self::plain::<true, false, true, true, false>,
-                    15 => Self::plain::<true, true, true, true, false>,
-                    17 => Self::plain::<false, true, false, false, true>,
-                    18 => Self::plain::<false, false, true, false, true>,
-                    19 => Self::plain::<false, true, true, false, true>,
-                    21 => Self::plain::<true, true, false, false, true>,
-                    22 => Self::plain::<true, false, true, false, true>,
-                    23 => Self::plain::<true, true, true, false, true>,
-                    25 => Self::plain::<false, true, false, true, true>,
-                    26 => Self::plain::<false, false, true, true, true>,
-                    27 => Self::plain::<false, true, true, true, true>,
-                    29 => Self::plain::<true, true, false, true, true>,
-                    30 => Self::plain::<true, false, true, true, true>,
-                    31 => Self::plain::<true, true, true, true, true>,
-                    // both ends locked, nothing reeled: nothing changes
-                    _ => Self::frame_nothing,
-                }
+                Self::plain_frame_of(i)
             };
             i += 1;
         }
         t
     };
 
-    /// The frame of a plain rope with both ends locked.
+    /// The plain frame of plan `i` (bits A 1, B 2, ARC 4, POINTS 8,
+    /// GRAVITY 16; at least one end free): a copy of its own.
+    #[cfg(not(feature = "compact"))]
+    const fn plain_frame_of(i: usize) -> fn(&mut Self) {
+        match i {
+            1 => Self::plain::<false, true, false, false, false>,
+            2 => Self::plain::<false, false, true, false, false>,
+            3 => Self::plain::<false, true, true, false, false>,
+            5 => Self::plain::<true, true, false, false, false>,
+            6 => Self::plain::<true, false, true, false, false>,
+            7 => Self::plain::<true, true, true, false, false>,
+            9 => Self::plain::<false, true, false, true, false>,
+            10 => Self::plain::<false, false, true, true, false>,
+            11 => Self::plain::<false, true, true, true, false>,
+            13 => Self::plain::<true, true, false, true, false>,
+            14 => Self::plain::<true, false, true, true, false>,
+            15 => Self::plain::<true, true, true, true, false>,
+            17 => Self::plain::<false, true, false, false, true>,
+            18 => Self::plain::<false, false, true, false, true>,
+            19 => Self::plain::<false, true, true, false, true>,
+            21 => Self::plain::<true, true, false, false, true>,
+            22 => Self::plain::<true, false, true, false, true>,
+            23 => Self::plain::<true, true, true, false, true>,
+            25 => Self::plain::<false, true, false, true, true>,
+            26 => Self::plain::<false, false, true, true, true>,
+            27 => Self::plain::<false, true, true, true, true>,
+            29 => Self::plain::<true, true, false, true, true>,
+            30 => Self::plain::<true, false, true, true, true>,
+            31 => Self::plain::<true, true, true, true, true>,
+            _ => Self::frame_nothing,
+        }
+    }
+
+    /// The plain frame of plan `i`, `compact` build: one copy for every
+    /// plan ([`Rope::plain_any`]).
+    #[cfg(feature = "compact")]
+    const fn plain_frame_of(_: usize) -> fn(&mut Self) {
+        Self::plain_any
+    }
+
+    /// Nothing to do: the frame, advance and solve of a plain rope with
+    /// both ends locked.
     fn frame_nothing(&mut self) {}
 
     /// Reel, spring and Verlet (steps 1–3 of the module doc). A wrapping
     /// layer runs between this and [`constrain`](Self::constrain).
+    ///
+    /// One indexed call, as [`step`](Self::step): each plan's advance is a
+    /// function of its own, so a caller's code holds none of the others
+    /// (what a game places in fast memory is the plan it runs).
     #[inline]
     pub fn advance(&mut self) {
-        if self.plan.has(Plan::FULL) {
-            return self.advance_full_dispatch();
-        }
-        match self.plan.0 & (Plan::A | Plan::B | Plan::GRAVITY) {
-            1 => self.verlet::<true, false, false>(),
-            2 => self.verlet::<false, true, false>(),
-            3 => self.verlet::<true, true, false>(),
-            17 => self.verlet::<true, false, true>(),
-            18 => self.verlet::<false, true, true>(),
-            19 => self.verlet::<true, true, true>(),
-            _ => {}
-        }
+        let advances: &[fn(&mut Self); 64] = &Self::ADVANCES;
+        advances[usize::from(self.plan.0 & 63)](self)
     }
 
     /// The positional solve (step 4 of the module doc); a spring rope
-    /// does nothing here.
+    /// does nothing here. One indexed call, as [`advance`](Self::advance).
     #[inline]
     pub fn constrain(&mut self) {
-        let p = self.plan;
-        if p.has(Plan::FULL) {
-            return self.constrain_full_dispatch();
+        self.constrain_held(&mut HeldLengths::default());
+    }
+
+    /// [`constrain`](Self::constrain), reading the length of a locked
+    /// end's segment from `held` when that end and its neighbouring point
+    /// are where they were when `held` last measured it (and measuring it
+    /// into `held` when not). The same result as `constrain`, bit for bit,
+    /// for one square root less a frame: for a caller that keeps a rope's
+    /// points and locked ends still from frame to frame, such as a
+    /// wrapping layer with the hand locked.
+    ///
+    /// ```
+    /// use umirope::rope::HeldLengths;
+    /// use umirope::{Config, End, FxRope, Vec2, fx};
+    ///
+    /// let hand = End::locked(Vec2::from_ints(0, 0));
+    /// let lure = End::free(Vec2::from_ints(60, 90));
+    /// let mut rope = FxRope::<4>::new(hand, lure, fx!(100), Config::rigid())?;
+    /// rope.push_front(Vec2::from_ints(10, 40))?; // a peg the line runs over
+    /// let (mut plain, mut held) = (rope, HeldLengths::default());
+    /// for _ in 0..3 {
+    ///     plain.advance();
+    ///     plain.constrain();
+    ///     rope.advance();
+    ///     rope.constrain_held(&mut held);
+    ///     assert_eq!(rope, plain);
+    /// }
+    /// # Ok::<(), umirope::Error>(())
+    /// ```
+    #[inline]
+    pub fn constrain_held(&mut self, held: &mut HeldLengths<N>) {
+        let constrains: &[fn(&mut Self, &mut HeldLengths<N>); 64] = &Self::CONSTRAINS;
+        constrains[usize::from(self.plan.0 & 63)](self, held)
+    }
+
+    /// Each plan's [`advance`](Self::advance), indexed by the plan's bits
+    /// 0–5 (A 1, B 2, ARC 4, POINTS 8, GRAVITY 16, FULL 32).
+    const ADVANCES: [fn(&mut Self); 64] = {
+        let mut t: [fn(&mut Self); 64] = [Self::frame_nothing; 64];
+        let mut i = 0;
+        while i < 64 {
+            t[i] = if i & Plan::FULL as usize != 0 {
+                Self::advance_full_dispatch
+            } else if i & (Plan::A | Plan::B) as usize == 0 {
+                Self::frame_nothing
+            } else {
+                Self::advance_of(i)
+            };
+            i += 1;
         }
-        match p.0 & (Plan::A | Plan::B | Plan::ARC | Plan::POINTS) {
-            1 => self.solve::<false, true, false, false>(),
-            2 => self.solve::<false, false, true, false>(),
-            3 => self.solve::<false, true, true, false>(),
-            5 => self.solve::<true, true, false, false>(),
-            6 => self.solve::<true, false, true, false>(),
-            7 => self.solve::<true, true, true, false>(),
-            9 => self.solve::<false, true, false, true>(),
-            10 => self.solve::<false, false, true, true>(),
-            11 => self.solve::<false, true, true, true>(),
-            13 => self.solve::<true, true, false, true>(),
-            14 => self.solve::<true, false, true, true>(),
-            15 => self.solve::<true, true, true, true>(),
-            _ => {}
+        t
+    };
+
+    /// Each plan's [`constrain_held`](Self::constrain_held), indexed as
+    /// [`Rope::ADVANCES`].
+    const CONSTRAINS: [fn(&mut Self, &mut HeldLengths<N>); 64] = {
+        let mut t: [fn(&mut Self, &mut HeldLengths<N>); 64] = [Self::constrain_nothing; 64];
+        let mut i = 0;
+        while i < 64 {
+            t[i] = if i & Plan::FULL as usize != 0 {
+                Self::constrain_full_held
+            } else if i & (Plan::A | Plan::B) as usize == 0 {
+                Self::constrain_nothing
+            } else {
+                Self::constrain_of(i)
+            };
+            i += 1;
+        }
+        t
+    };
+
+    /// The advance of plain plan `i` (at least one end free): a copy of its own.
+    #[cfg(not(feature = "compact"))]
+    const fn advance_of(i: usize) -> fn(&mut Self) {
+        match i & (Plan::A | Plan::B | Plan::GRAVITY) as usize {
+            1 => Self::advance_plain::<true, false, false>,
+            2 => Self::advance_plain::<false, true, false>,
+            3 => Self::advance_plain::<true, true, false>,
+            17 => Self::advance_plain::<true, false, true>,
+            18 => Self::advance_plain::<false, true, true>,
+            _ => Self::advance_plain::<true, true, true>,
+        }
+    }
+
+    /// The advance of plain plan `i`, `compact` build: one copy for every
+    /// plan ([`Rope::verlet_any`]).
+    #[cfg(feature = "compact")]
+    const fn advance_of(_: usize) -> fn(&mut Self) {
+        Self::verlet_any
+    }
+
+    /// The solve of plain plan `i` (at least one end free): a copy of its own.
+    #[cfg(not(feature = "compact"))]
+    const fn constrain_of(i: usize) -> fn(&mut Self, &mut HeldLengths<N>) {
+        match i & (Plan::A | Plan::B | Plan::ARC | Plan::POINTS) as usize {
+            1 => Self::constrain_plain::<false, true, false, false>,
+            2 => Self::constrain_plain::<false, false, true, false>,
+            3 => Self::constrain_plain::<false, true, true, false>,
+            5 => Self::constrain_plain::<true, true, false, false>,
+            6 => Self::constrain_plain::<true, false, true, false>,
+            7 => Self::constrain_plain::<true, true, true, false>,
+            9 => Self::constrain_plain::<false, true, false, true>,
+            10 => Self::constrain_plain::<false, false, true, true>,
+            11 => Self::constrain_plain::<false, true, true, true>,
+            13 => Self::constrain_plain::<true, true, false, true>,
+            14 => Self::constrain_plain::<true, false, true, true>,
+            _ => Self::constrain_plain::<true, true, true, true>,
+        }
+    }
+
+    /// The solve of plain plan `i`, `compact` build: one copy for every
+    /// plan ([`Rope::constrain_any`]).
+    #[cfg(feature = "compact")]
+    const fn constrain_of(_: usize) -> fn(&mut Self, &mut HeldLengths<N>) {
+        Self::constrain_any
+    }
+
+    /// The plain plans' [`advance`](Self::advance): Verlet, gravity at most.
+    #[cfg(not(feature = "compact"))]
+    #[inline(never)]
+    fn advance_plain<const A: bool, const B: bool, const GRAVITY: bool>(&mut self) {
+        self.verlet(Bits(Fixed::<false, A, B, false, GRAVITY>));
+    }
+
+    /// The plain plans' [`constrain_held`](Self::constrain_held): the
+    /// Rigid or Arc solve.
+    #[cfg(not(feature = "compact"))]
+    #[inline(never)]
+    fn constrain_plain<const ARC: bool, const A: bool, const B: bool, const POINTS: bool>(
+        &mut self,
+        held: &mut HeldLengths<N>,
+    ) {
+        let p = Bits(Fixed::<ARC, A, B, POINTS, false>);
+        if let Some((pa, pb)) = self.solve_at(p, self.a.pos, self.b.pos, Some(held)) {
+            self.store(p, pa, pb);
+        }
+    }
+
+    /// [`constrain_held`](Self::constrain_held)'s solve for a plain plan,
+    /// `compact` build: one copy that reads the plan's bits.
+    #[cfg(feature = "compact")]
+    #[inline(never)]
+    fn constrain_any(&mut self, held: &mut HeldLengths<N>) {
+        let p = Bits(self.plan);
+        if let Some((pa, pb)) = self.solve_at(p, self.a.pos, self.b.pos, Some(held)) {
+            self.store(p, pa, pb);
+        }
+    }
+
+    /// The full plans' [`constrain_held`](Self::constrain_held) (they
+    /// measure every segment).
+    fn constrain_full_held(&mut self, _: &mut HeldLengths<N>) {
+        self.constrain_full_dispatch();
+    }
+
+    /// Nothing to solve: both ends locked.
+    fn constrain_nothing(&mut self, _: &mut HeldLengths<N>) {}
+
+    /// [`Rope::advance`]'s Verlet step for a plain plan, `compact` build:
+    /// one copy that reads the plan's bits.
+    #[cfg(any(test, feature = "compact"))]
+    #[inline(never)]
+    fn verlet_any(&mut self) {
+        self.verlet(Bits(self.plan));
+    }
+
+    /// [`Rope::constrain`]'s solve for a plain plan in one copy that reads
+    /// the plan's bits (nothing when both ends are locked): the `compact`
+    /// build's [`Rope::constrain_any`] with no cache, for the unit test that
+    /// holds it to the default build's copies.
+    #[cfg(all(test, not(feature = "compact")))]
+    #[inline(never)]
+    fn solve_any(&mut self) {
+        let p = Bits(self.plan);
+        if p.a() || p.b() {
+            self.solve(p);
         }
     }
 
@@ -835,39 +1208,52 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// ([`Rope::solve_taut`]): the slack frame then saves none of the
     /// registers the solve needs (a layout choice: the results are the
     /// same).
+    #[cfg(not(feature = "compact"))]
     #[inline(never)]
     fn plain<const ARC: bool, const A: bool, const B: bool, const POINTS: bool, const GRAVITY: bool>(&mut self) {
+        self.plain_frame(Bits(Fixed::<ARC, A, B, POINTS, GRAVITY>));
+    }
+
+    /// `Rope::plain` for every plan in one copy, which reads the plan's
+    /// bits (the `compact` build's plain frame).
+    #[cfg(any(test, feature = "compact"))]
+    #[inline(never)]
+    fn plain_any(&mut self) {
+        self.plain_frame(Bits(self.plan));
+    }
+
+    /// The plain frame of the plan `p` (its bits as the rope's own).
+    #[inline(always)]
+    fn plain_frame<P: PlanBits>(&mut self, p: Bits<P>) {
         // Verlet with no clamp on the chain: a free end that would leave
         // the domain takes the clamped frame instead (nothing is stored
         // before the choice)
-        let Some((pa, pb)) = self.verlet_within::<A, B, GRAVITY>() else {
-            return self.plain_clamped::<ARC, A, B, POINTS, GRAVITY>();
+        let Some((pa, pb)) = self.verlet_within(p) else {
+            return self.plain_clamped(p);
         };
-        if A {
+        if p.a() {
             self.a.prev = self.a.pos;
         }
-        if B {
+        if p.b() {
             self.b.prev = self.b.pos;
         }
-        self.store::<A, B>(pa, pb);
-        self.plain_solve::<ARC, A, B, POINTS>();
+        self.store(p, pa, pb);
+        self.plain_solve(p);
     }
 
-    /// [`Rope::plain`] for a frame whose Verlet step reaches the domain's
-    /// edge (clamped there).
+    /// [`Rope::plain_frame`] for a frame whose Verlet step reaches the
+    /// domain's edge (clamped there).
     #[cold]
     #[inline(never)]
-    fn plain_clamped<const ARC: bool, const A: bool, const B: bool, const POINTS: bool, const GRAVITY: bool>(
-        &mut self,
-    ) {
-        self.verlet::<A, B, GRAVITY>();
-        self.plain_solve::<ARC, A, B, POINTS>();
+    fn plain_clamped<P: PlanBits>(&mut self, p: Bits<P>) {
+        self.verlet(p);
+        self.plain_solve(p);
     }
 
     /// The plain frame's solve, after its Verlet step.
     #[inline(always)]
-    fn plain_solve<const ARC: bool, const A: bool, const B: bool, const POINTS: bool>(&mut self) {
-        if !POINTS && M::SLACK_TEST {
+    fn plain_solve<P: PlanBits>(&mut self, p: Bits<P>) {
+        if !p.points() && M::SLACK_TEST {
             // both ends are in the domain: the difference is exact
             let d = Vec2::new(self.b.pos.x.exact_sub(self.a.pos.x), self.b.pos.y.exact_sub(self.a.pos.y));
             if M::surely_within(d, self.length) {
@@ -879,29 +1265,29 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             if M::NEAR_SHIFT
                 && let Some(shift) = N::near_shift(d, self.length)
             {
-                return self.solve_taut::<ARC, A, B, true>(d, shift);
+                return self.solve_taut::<P::Taut, true>(p.taut(), d, shift);
             }
-            return self.solve_taut::<ARC, A, B, false>(d, 0);
+            return self.solve_taut::<P::Taut, false>(p.taut(), d, 0);
         }
-        self.solve::<ARC, A, B, POINTS>();
+        self.solve(p);
     }
 
     /// The plain solve of a rope with no points past its slack test,
     /// `d = B − A` (see [`Rope::plain`]).
     #[inline(never)]
-    fn solve_taut<const ARC: bool, const A: bool, const B: bool, const NEAR: bool>(&mut self, d: Vec2<N>, shift: u32) {
-        if let Some((pa, pb)) = self.solve_one_at::<ARC, A, B, NEAR>(self.a.pos, self.b.pos, d, shift) {
-            self.store::<A, B>(pa, pb);
+    fn solve_taut<P: PlanBits, const NEAR: bool>(&mut self, p: Bits<P>, d: Vec2<N>, shift: u32) {
+        if let Some((pa, pb)) = self.solve_one_at::<P, NEAR>(p, self.a.pos, self.b.pos, d, shift) {
+            self.store(p, pa, pb);
         }
     }
 
     /// Stores the free ends' positions.
     #[inline(always)]
-    fn store<const A: bool, const B: bool>(&mut self, pa: Vec2<N>, pb: Vec2<N>) {
-        if A {
+    fn store<P: PlanBits>(&mut self, p: Bits<P>, pa: Vec2<N>, pb: Vec2<N>) {
+        if p.a() {
             self.a.pos = pa;
         }
-        if B {
+        if p.b() {
             self.b.pos = pb;
         }
     }
@@ -909,9 +1295,9 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// Verlet for the free ends, gravity at most (the plain frame):
     /// `pos ← clamp(pos + (pos − prev) + g)`, `prev ← pos`.
     #[inline(always)]
-    fn verlet<const A: bool, const B: bool, const GRAVITY: bool>(&mut self) {
-        let (pa, pb) = self.verlet_at::<A, B, GRAVITY>();
-        self.store::<A, B>(pa, pb);
+    fn verlet<P: PlanBits>(&mut self, p: Bits<P>) {
+        let (pa, pb) = self.verlet_at(p);
+        self.store(p, pa, pb);
     }
 
     /// The free ends' Verlet positions where each stays in the domain
@@ -919,36 +1305,36 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// where one would be clamped. A locked end's position is returned as
     /// it is.
     #[inline(always)]
-    fn verlet_within<const A: bool, const B: bool, const GRAVITY: bool>(&self) -> Option<(Vec2<N>, Vec2<N>)> {
+    fn verlet_within<P: PlanBits>(&self, p: Bits<P>) -> Option<(Vec2<N>, Vec2<N>)> {
         let (lo, hi) = (N::from_fx(-POS_LIMIT), N::from_fx(POS_LIMIT));
-        let g = if GRAVITY { self.effects.gravity } else { Vec2::ZERO };
+        let g = if p.gravity() { self.effects.gravity } else { Vec2::ZERO };
         let within = |e: &End<N>| -> Option<Vec2<N>> {
             Some(Vec2::new(
                 e.pos.x.extrapolate_within(e.prev.x, g.x, lo, hi)?,
                 e.pos.y.extrapolate_within(e.prev.y, g.y, lo, hi)?,
             ))
         };
-        let pa = if A { within(&self.a)? } else { self.a.pos };
-        let pb = if B { within(&self.b)? } else { self.b.pos };
+        let pa = if p.a() { within(&self.a)? } else { self.a.pos };
+        let pb = if p.b() { within(&self.b)? } else { self.b.pos };
         Some((pa, pb))
     }
 
     /// [`Rope::verlet`] with the new positions returned, not stored (`prev`
     /// is): a locked end's position is returned as it is.
     #[inline(always)]
-    fn verlet_at<const A: bool, const B: bool, const GRAVITY: bool>(&mut self) -> (Vec2<N>, Vec2<N>) {
+    fn verlet_at<P: PlanBits>(&mut self, p: Bits<P>) -> (Vec2<N>, Vec2<N>) {
         let (lo, hi) = (N::from_fx(-POS_LIMIT), N::from_fx(POS_LIMIT));
-        let g = if GRAVITY { self.effects.gravity } else { Vec2::ZERO };
-        let pa = if A { verlet_end(&mut self.a, g, lo, hi) } else { self.a.pos };
-        let pb = if B { verlet_end(&mut self.b, g, lo, hi) } else { self.b.pos };
+        let g = if p.gravity() { self.effects.gravity } else { Vec2::ZERO };
+        let pa = if p.a() { verlet_end(&mut self.a, g, lo, hi) } else { self.a.pos };
+        let pb = if p.b() { verlet_end(&mut self.b, g, lo, hi) } else { self.b.pos };
         (pa, pb)
     }
 
     /// The Rigid or Arc solve (the plain frame), for free ends `A`, `B`.
     #[inline(always)]
-    fn solve<const ARC: bool, const A: bool, const B: bool, const POINTS: bool>(&mut self) {
-        if let Some((pa, pb)) = self.solve_at::<ARC, A, B, POINTS>(self.a.pos, self.b.pos) {
-            self.store::<A, B>(pa, pb);
+    fn solve<P: PlanBits>(&mut self, p: Bits<P>) {
+        if let Some((pa, pb)) = self.solve_at(p, self.a.pos, self.b.pos, None) {
+            self.store(p, pa, pb);
         }
     }
 
@@ -956,28 +1342,41 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// `pa`, `pb` (their stored positions are not read): the positions it
     /// leaves them at, not stored (a locked end's as it was given), or
     /// `None` when nothing moved (the rope is slack) or the wide solve
-    /// took over and stored them itself.
+    /// took over and stored them itself. A locked end's segment length is
+    /// read from `held` if given ([`Rope::constrain_held`]).
     #[inline(always)]
-    fn solve_at<const ARC: bool, const A: bool, const B: bool, const POINTS: bool>(
+    fn solve_at<P: PlanBits>(
         &mut self,
+        p: Bits<P>,
         mut pa: Vec2<N>,
         mut pb: Vec2<N>,
+        held: Option<&mut HeldLengths<N>>,
     ) -> Option<(Vec2<N>, Vec2<N>)> {
         let mut ops = NoOps;
         // every position here is in the domain, so each difference of two
         // is exact in 16.16 (|Δ| < 2¹⁵ px)
-        let diff = |p: Vec2<N>, q: Vec2<N>| Vec2::new(p.x.exact_sub(q.x), p.y.exact_sub(q.y));
+        let diff = |u: Vec2<N>, v: Vec2<N>| Vec2::new(u.x.exact_sub(v.x), u.y.exact_sub(v.y));
         let (lo, hi) = (N::from_fx(-POS_LIMIT), N::from_fx(POS_LIMIT));
-        if POINTS {
+        if p.points() {
             let (p0, pn) = self.points.front_back();
             let (da, db) = (diff(p0, pa), diff(pn, pb));
             // a length or a sum past 32768 px (only ends flung apart get
             // there) is solved at an eighth of the size: the metric and
             // the sums branch where they would saturate
-            let Some((la, own_a)) = M::measure_fit_below(da, &mut ops) else { return self.wide_at::<A, B>(pa, pb) };
-            let Some((lb, own_b)) = M::measure_fit_below(db, &mut ops) else { return self.wide_at::<A, B>(pa, pb) };
+            // a locked end's segment: from `held` when it has it
+            let mut held = held;
+            let fa = match held.as_mut() {
+                Some(h) if !p.a() => h.get::<M>(Side::A, p0, pa),
+                _ => M::measure_fit_below(da, &mut ops),
+            };
+            let Some((la, own_a)) = fa else { return self.wide_at(p, pa, pb) };
+            let fb = match held.as_mut() {
+                Some(h) if !p.b() => h.get::<M>(Side::B, pn, pb),
+                _ => M::measure_fit_below(db, &mut ops),
+            };
+            let Some((lb, own_b)) = fb else { return self.wide_at(p, pa, pb) };
             let Some(total) = la.add_fit(self.interior).and_then(|t| t.add_fit(lb)) else {
-                return self.wide_at::<A, B>(pa, pb);
+                return self.wide_at(p, pa, pb);
             };
             // total ∈ [0, 32768) px and L ∈ (0, 32767] px, so excess =
             // total − L fits; a rope never pushes
@@ -985,15 +1384,15 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             if excess <= N::ZERO {
                 return None;
             }
-            let share = if A && B { excess.shr(1) } else { excess };
-            if A {
+            let share = if p.a() && p.b() { excess.shr(1) } else { excess };
+            if p.a() {
                 let inv = M::inv::<N, R, _>(la, own_a, &mut ops);
-                let dir = if ARC { Some(diff(p0, self.a.prev)) } else { None };
+                let dir = if p.arc() { Some(diff(p0, self.a.prev)) } else { None };
                 pull_plain(&mut pa, da, dir, la, inv, share, lo, hi);
             }
-            if B {
+            if p.b() {
                 let inv = M::inv::<N, R, _>(lb, own_b, &mut ops);
-                let dir = if ARC { Some(diff(pn, self.b.prev)) } else { None };
+                let dir = if p.arc() { Some(diff(pn, self.b.prev)) } else { None };
                 pull_plain(&mut pb, db, dir, lb, inv, share, lo, hi);
             }
         } else {
@@ -1003,7 +1402,7 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             if M::surely_within(d, self.length) {
                 return None;
             }
-            return self.solve_one_at::<ARC, A, B, false>(pa, pb, d, 0);
+            return self.solve_one_at::<P, false>(p, pa, pb, d, 0);
         }
         Some((pa, pb))
     }
@@ -1014,8 +1413,9 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// `NEAR`: `shift` is the root's normalising shift, which the caller
     /// had from [`Real::near_shift`] ([`Metric::measure_fit_below_shift`]);
     /// otherwise it is not used.
-    fn solve_one_at<const ARC: bool, const A: bool, const B: bool, const NEAR: bool>(
+    fn solve_one_at<P: PlanBits, const NEAR: bool>(
         &mut self,
+        p: Bits<P>,
         mut pa: Vec2<N>,
         mut pb: Vec2<N>,
         d: Vec2<N>,
@@ -1024,14 +1424,14 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         let mut ops = NoOps;
         // both ends are in the domain: each difference of two positions is
         // exact in 16.16
-        let diff = |p: Vec2<N>, q: Vec2<N>| Vec2::new(p.x.exact_sub(q.x), p.y.exact_sub(q.y));
+        let diff = |u: Vec2<N>, v: Vec2<N>| Vec2::new(u.x.exact_sub(v.x), u.y.exact_sub(v.y));
         let (lo, hi) = (N::from_fx(-POS_LIMIT), N::from_fx(POS_LIMIT));
         // a length that saturates (ends 32768 px apart or more, which
         // only ends flung apart reach) is solved at an eighth of the
         // size: the metric branches where it would saturate
         let fit = if NEAR { M::measure_fit_below_shift(d, shift, &mut ops) } else { M::measure_fit_below(d, &mut ops) };
         let Some((len, own)) = fit else {
-            return self.wide_at::<A, B>(pa, pb);
+            return self.wide_at(p, pa, pb);
         };
         // len ∈ [0, 32768) px and L ∈ (0, 32767] px: the difference
         // fits; a rope never pushes
@@ -1039,16 +1439,16 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         if excess <= N::ZERO {
             return None;
         }
-        let share = if A && B { excess.shr(1) } else { excess };
+        let share = if p.a() && p.b() { excess.shr(1) } else { excess };
         let inv = M::inv::<N, R, _>(len, own, &mut ops);
         // the start-of-frame direction (Arc): `prev` is where each end
         // was, and the other end is its neighbour
-        let dir_a = if ARC { Some(diff(self.b.prev, self.a.prev)) } else { None };
-        let dir_b = if ARC { Some(diff(self.a.prev, self.b.prev)) } else { None };
-        if A {
+        let dir_a = if p.arc() { Some(diff(self.b.prev, self.a.prev)) } else { None };
+        let dir_b = if p.arc() { Some(diff(self.a.prev, self.b.prev)) } else { None };
+        if p.a() {
             pull_plain(&mut pa, d, dir_a, len, inv, share, lo, hi);
         }
-        if B {
+        if p.b() {
             // |d| < 2¹⁵ px componentwise: −d fits
             let nd = Vec2::new(d.x.exact_neg(), d.y.exact_neg());
             pull_plain(&mut pb, nd, dir_b, len, inv, share, lo, hi);
@@ -1060,8 +1460,8 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// solved and stored by [`Rope::solve_wide`] (`None`: nothing is left
     /// to store).
     #[inline(always)]
-    fn wide_at<const A: bool, const B: bool>(&mut self, pa: Vec2<N>, pb: Vec2<N>) -> Option<(Vec2<N>, Vec2<N>)> {
-        self.store::<A, B>(pa, pb);
+    fn wide_at<P: PlanBits>(&mut self, p: Bits<P>, pa: Vec2<N>, pb: Vec2<N>) -> Option<(Vec2<N>, Vec2<N>)> {
+        self.store(p, pa, pb);
         self.solve_wide(None);
         None
     }
@@ -1127,6 +1527,9 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// copy reads those `Option`s' payloads only when they are `Some`.
     #[inline(never)]
     fn advance_full_dispatch(&mut self) {
+        #[cfg(feature = "compact")]
+        self.advance_full_compact();
+        #[cfg(not(feature = "compact"))]
         match (self.plan.has(Plan::FRICTION), self.plan.has(Plan::REEL)) {
             (false, false) => self.advance_full::<false, false>(),
             (true, false) => self.advance_full::<true, false>(),
@@ -1159,14 +1562,45 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         self.b.integrate::<FRICTION>(f, on_b.then_some(push_b), lo, hi);
     }
 
+    /// [`Rope::advance_full_dispatch`], `compact` build: two copies, by
+    /// friction. Reeling is read from the effects in both (a reel that is
+    /// off is `None` there, as the plan's bit says), and the spring is a
+    /// function of its own.
+    #[cfg(any(test, feature = "compact"))]
+    #[inline(always)]
+    fn advance_full_compact(&mut self) {
+        match self.plan.has(Plan::FRICTION) {
+            false => self.advance_full::<false, true>(),
+            true => self.advance_full::<true, true>(),
+        }
+    }
+
     /// The full positional solve, one copy per solve kind that carries a
     /// number (a fraction) or not.
     #[inline(never)]
     fn constrain_full_dispatch(&mut self) {
+        #[cfg(feature = "compact")]
+        self.constrain_full_compact();
+        #[cfg(not(feature = "compact"))]
         match self.effects.solve {
             effects::SOLVE_FRACTION => self.constrain_full(Some(self.effects.solve_p)),
             effects::SOLVE_RIGID | effects::SOLVE_ARC => self.constrain_full(None),
             _ => {}
+        }
+    }
+
+    /// [`Rope::constrain_full_dispatch`], `compact` build: one copy, the
+    /// fraction an `Option` at run time.
+    #[cfg(any(test, feature = "compact"))]
+    #[inline(always)]
+    fn constrain_full_compact(&mut self) {
+        let fraction = match self.effects.solve {
+            effects::SOLVE_FRACTION => Some(Some(self.effects.solve_p)),
+            effects::SOLVE_RIGID | effects::SOLVE_ARC => Some(None),
+            _ => None,
+        };
+        if let Some(fraction) = fraction {
+            self.constrain_full(fraction);
         }
     }
 
@@ -1311,8 +1745,10 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
 
     /// The spring's accelerations on A and B (step 2 of the module doc),
     /// zero for a locked end; `None` when the rope is slack or the tension
-    /// is not positive.
-    #[inline(always)]
+    /// is not positive. Inlined in each copy of the full advance, or with
+    /// the `compact` feature a function of its own that both call.
+    #[cfg_attr(not(feature = "compact"), inline(always))]
+    #[cfg_attr(feature = "compact", inline(never))]
     fn spring(&mut self, k: N, c: N) -> Option<(Vec2<N>, Vec2<N>)> {
         let mut ops = NoOps;
         let (mut sa, mut sb, total) = self.measure();

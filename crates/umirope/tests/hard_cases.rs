@@ -314,7 +314,8 @@ fn reapplying_the_same_config_every_frame_keeps_the_trajectory() {
         .with_solve(Solve::Spring { stiffness: fx!(0.125), damping: fx!(0.25) })
         .with_reel(reel);
     for substeps in [None, Some(2)] {
-        let cfg = Config { substeps_log2: substeps, ..cfg };
+        let mut cfg = cfg;
+        cfg.substeps_log2 = substeps;
         let a = End::locked(v(160.0, 64.0));
         let b = End::free(v(100.0, 124.0)).with_velocity(v(3.0, 0.0));
         let mut plain = FxRope::<4>::new(a, b, fx!(80), cfg).unwrap();

@@ -178,7 +178,9 @@ fn same_frames<M: umirope::Metric, R: umirope::Recip>(
     cfg: Config<Fx>,
     point_between: Option<Vec2<Fx>>,
 ) -> Result<(), TestCaseError> {
-    let Ok(mut plain) = Rope::<Fx, M, R, 4>::new(a, b, len, cfg) else { return Ok(()) };
+    let rope = Rope::<Fx, M, R, 4>::new(a, b, len, cfg);
+    prop_assume!(rope.is_ok(), "a rope the core accepts");
+    let Ok(mut plain) = rope else { return Ok(()) };
     if let Some(p) = point_between {
         let _ = plain.push_back(p);
     }

@@ -54,7 +54,7 @@ fn a_push_is_one_frame_of_extra_gravity_bit_for_bit() {
             }
             pushed.push(Side::B, a).unwrap();
             let cfg = heavier.config();
-            heavier.set_config(Config { gravity: Some(g() + a), ..cfg }).unwrap();
+            heavier.set_config(cfg.with_gravity(g() + a)).unwrap();
             pushed.step();
             heavier.step();
             heavier.set_config(cfg).unwrap();
@@ -356,7 +356,7 @@ proptest! {
         let scenery = level(&mut storage);
         let mut r = player_rope();
         let cfg = r.rope().config();
-        r.rope_mut().set_config(Config { solve: Some(Solve::Spring { stiffness: fx!(0.125), damping: fx!(0.25) }), ..cfg }).unwrap();
+        r.rope_mut().set_config(cfg.with_solve(Solve::Spring { stiffness: fx!(0.125), damping: fx!(0.25) })).unwrap();
         let mut r = r.with_end_collision(Some(umirope::EndCollision::Slide));
         for (kind, x, y, len, input) in calls {
             let before = r;

@@ -125,7 +125,11 @@ macro_rules! apply {
                     _ => Some(Solve::Spring { stiffness: a, damping: b }),
                 };
                 let reel = reel.map(|(rate, min, max)| Reel { rate, min, max });
-                r.set_config(Config { gravity: g, friction: f, solve, reel, substeps_log2: None })
+                r.set_config({
+                    let mut c = Config::new();
+                    (c.gravity, c.friction, c.solve, c.reel) = (g, f, solve, reel);
+                    c
+                })
             }
             Call::Reel(x) => r.set_reel_rate(x),
             Call::Lock(s, l) => {
@@ -248,7 +252,9 @@ fn for_each_metric(
         points: &[Vec2<Fx>],
         split: bool,
     ) -> Result<(), TestCaseError> {
-        let Ok(mut r) = Rope::<Fx, M, Rc, 4>::new(a, b, len, cfg) else { return Ok(()) };
+        let rope = Rope::<Fx, M, Rc, 4>::new(a, b, len, cfg);
+        prop_assume!(rope.is_ok(), "a rope the core accepts");
+        let Ok(mut r) = rope else { return Ok(()) };
         for &p in points {
             let _ = r.push_back(p);
         }
@@ -268,4 +274,87 @@ fn for_each_metric(
     run::<umirope::MagnitudeLut<16, 0>, Lut<16, 0>>(a, b, len, cfg, points, split)?;
     run::<Manhattan, umirope::IntTable<256>>(a, b, len, cfg, points, split)?;
     run::<umirope::Octagonal, umirope::LinLut<256>>(a, b, len, cfg, points, split)
+}
+
+/// Something a caller does to a rope between frames, for
+/// [`constrain_held_is_constrain`]: each can make a `HeldLengths` entry stale.
+#[derive(Clone, Copy, Debug)]
+enum Between {
+    Nothing,
+    MoveEnd(bool, Vec2<Fx>),
+    Lock(bool, bool),
+    PushFront(Vec2<Fx>),
+    PushBack(Vec2<Fx>),
+    PopFront,
+    PopBack,
+}
+
+fn between() -> impl Strategy<Value = Between> {
+    prop_oneof![
+        6 => Just(Between::Nothing),
+        1 => (any::<bool>(), domain_vec()).prop_map(|(a, p)| Between::MoveEnd(a, p)),
+        1 => (any::<bool>(), any::<bool>()).prop_map(|(a, l)| Between::Lock(a, l)),
+        1 => domain_vec().prop_map(Between::PushFront),
+        1 => domain_vec().prop_map(Between::PushBack),
+        1 => Just(Between::PopFront),
+        1 => Just(Between::PopBack),
+    ]
+}
+
+proptest! {
+    /// `Rope::constrain_held` is `Rope::constrain` bit for bit, whatever
+    /// the caller does between frames (moving, locking and freeing ends,
+    /// pushing and popping points), with one `HeldLengths` kept throughout:
+    /// every metric, both solves, ends anywhere in the domain.
+    #[test]
+    fn constrain_held_is_constrain(
+        a in domain_vec(), b in domain_vec(), points in prop::collection::vec(domain_vec(), 0..3),
+        len in 1i32..=32767, arc in any::<bool>(), lock_a in any::<bool>(), lock_b in any::<bool>(),
+        calls in prop::collection::vec(between(), 1..40),
+    ) {
+        fn run<M: umirope::Metric, Rc: umirope::Recip>(
+            a: End<Fx>, b: End<Fx>, len: Fx, cfg: Config<Fx>, points: &[Vec2<Fx>], calls: &[Between],
+        ) -> Result<(), TestCaseError> {
+            let rope = Rope::<Fx, M, Rc, 4>::new(a, b, len, cfg);
+            prop_assume!(rope.is_ok(), "a rope the core accepts");
+            let Ok(mut plain) = rope else { return Ok(()) };
+            for &p in points {
+                let _ = plain.push_back(p);
+            }
+            let (mut held_rope, mut held) = (plain, umirope::rope::HeldLengths::default());
+            for &call in calls {
+                for r in [&mut plain, &mut held_rope] {
+                    let side = |a: bool| if a { Side::A } else { Side::B };
+                    let _ = match call {
+                        Between::Nothing => Ok(()),
+                        Between::MoveEnd(a, p) => r.set_end(side(a), End { pos: p, ..*r.end(side(a)) }),
+                        Between::Lock(a, l) => {
+                            r.set_locked(side(a), l);
+                            Ok(())
+                        }
+                        Between::PushFront(p) => r.push_front(p),
+                        Between::PushBack(p) => r.push_back(p),
+                        Between::PopFront => r.pop_front().map(|_| ()),
+                        Between::PopBack => r.pop_back().map(|_| ()),
+                    };
+                }
+                plain.advance();
+                plain.constrain();
+                held_rope.advance();
+                held_rope.constrain_held(&mut held);
+                prop_assert_eq!(held_rope, plain);
+            }
+            Ok(())
+        }
+        let cfg = Config::default()
+            .with_solve(if arc { Solve::Arc } else { Solve::Rigid })
+            .with_gravity(Vec2::new(Fx::ZERO, Fx::from_bits(1 << 14)));
+        let end = |p: Vec2<Fx>, locked: bool| if locked { End::locked(p) } else { End::free(p) };
+        let (a, b, len) = (end(a, lock_a), end(b, lock_b), Fx::from_int(len));
+        run::<umirope::MagnitudeLin<256>, umirope::LinLut<256>>(a, b, len, cfg, &points, &calls)?;
+        run::<umirope::Magnitude, Lut<256, 1>>(a, b, len, cfg, &points, &calls)?;
+        run::<umirope::MagnitudeLut<16, 0>, Lut<16, 0>>(a, b, len, cfg, &points, &calls)?;
+        run::<Manhattan, umirope::IntTable<256>>(a, b, len, cfg, &points, &calls)?;
+        run::<umirope::Octagonal, umirope::LinLut<256>>(a, b, len, cfg, &points, &calls)?;
+    }
 }

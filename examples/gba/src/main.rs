@@ -5,13 +5,16 @@
 //! the rope and the CPU cycles of the last rope step, counted by the
 //! hardware timers.
 //!
-//! A frame: read the pad, apply the play verbs, step the rope (timed by
-//! timers 0+1), draw on the hidden page, wait for vertical blank, show it.
+//! A frame: read the pad, turn it into the shared game's input mask,
+//! apply the rules to it, step the rope (timed by timers 0+1), draw on the hidden page, wait for vertical blank, show it.
 //! The frame's work is timed too (timers 2+3); once a second mGBA's log
 //! gets the state line and the worst step and frame of that second.
 //!
-//! - [`game::level`]: the boxes, the start, the palette and backdrop.
-//! - [`game::play`]: the rope and the pad's verbs.
+//! - [`umirope_example_game`] (`examples/game`, shared with the web
+//!   example): the room's boxes, the start, and the rules — what the keys
+//!   do to the rope.
+//! - [`game::pad`]: the pad as that game's input mask.
+//! - [`game::level`]: where the text goes, the palette and backdrop.
 //! - [`game::draw`]: drawing the rope and erasing it.
 //! - [`game::video`]: the two mode-4 pages (every `unsafe` but the one
 //!   that takes the timers, below).
@@ -25,7 +28,7 @@ mod game {
     pub mod draw;
     pub mod font;
     pub mod level;
-    pub mod play;
+    pub mod pad;
     pub mod stopwatch;
     pub mod video;
 }
@@ -34,17 +37,17 @@ use core::fmt::Write;
 
 use agb::input::ButtonController;
 use agb::interrupt::VBlank;
-use umirope::wrap::{ArrayScenery, Shapes, Storage};
+use umirope::wrap::ArrayScenery;
+use umirope_example_game::level::{self as room, LevelStorage};
+use umirope_example_game::play::{self, Game, Tally};
 
 use game::draw::Drawn;
 use game::font::{self, Line};
 use game::level::{self, ink};
-use game::play::{self, Game};
+use game::pad;
 use game::stopwatch::Stopwatch;
 use game::video::{HEIGHT, Screen};
 
-/// The scenery's grid: 32 px cells.
-const CELL_LOG2: u8 = 5;
 /// Log the state line and the worst figures every this many frames.
 const LOG_EVERY: u32 = 60;
 /// CPU cycles in a 60 Hz frame: 228 scanlines of 1,232.
@@ -60,9 +63,8 @@ fn main(mut gba: agb::Gba) -> ! {
     let mut step_watch = Stopwatch::new(timers.timer0, timers.timer1);
     let mut frame_watch = Stopwatch::new(timers.timer2, timers.timer3);
 
-    let shapes = Shapes { boxes: &level::BOXES, ..Shapes::default() };
-    let mut storage = Storage::<32, 128, 128>::new();
-    let scenery = ArrayScenery::new(shapes, storage.buffers(), CELL_LOG2).expect("the level's scenery");
+    let mut storage = LevelStorage::new();
+    let scenery = ArrayScenery::new(room::SHAPES, storage.buffers(), room::CELL_LOG2).expect("the level's scenery");
 
     let mut screen = Screen::new(&level::PALETTE);
     let mut title = Line::new();
@@ -82,6 +84,10 @@ fn main(mut gba: agb::Gba) -> ! {
     );
 
     let mut game = Game::new();
+    // the game's count of throws, wraps and restarts (the GBA shows none)
+    let mut tally = Tally::default();
+    // CPU cycles of the last rope step
+    let mut cycles = 0u32;
     let mut pad = ButtonController::new();
     let vblank = VBlank::get();
     // what each page shows: the rope, and the state line
@@ -92,20 +98,20 @@ fn main(mut gba: agb::Gba) -> ! {
     loop {
         let ((), work) = frame_watch.time(|| {
             pad.update();
-            game.control(&pad);
-            game.step(&scenery, &mut step_watch);
+            game.control(pad::mask(&pad), &mut tally);
+            cycles = game.step_with(&scenery, &mut tally, |rope_step| step_watch.time(rope_step).1);
             let page = screen.hidden();
             drawn[page].erase(&mut screen);
             drawn[page] = Drawn::of(&game);
             drawn[page].draw(&mut screen);
-            let state = state_line(&game);
+            let state = state_line(&game, cycles);
             font::redraw(&mut screen, 4, level::STATE_ROW, state.padded(), written[page].padded(), ink::TEXT, ink::BOX);
             written[page] = state;
         });
-        worst.step = worst.step.max(game.cycles());
+        worst.step = worst.step.max(cycles);
         worst.work = worst.work.max(work);
         frame = frame.wrapping_add(1);
-        if frame % LOG_EVERY == 0 {
+        if frame.is_multiple_of(LOG_EVERY) {
             agb::println!(
                 "frames to {}: {}; worst rope step {} cycles, worst frame's work {} of {} cycles",
                 frame,
@@ -132,8 +138,8 @@ struct Worst {
 }
 
 /// The state line: the set length, the points in the rope, the last
-/// step's cycles and what the line is doing.
-fn state_line(game: &Game) -> Line {
+/// step's `cycles` and what the line is doing.
+fn state_line(game: &Game, cycles: u32) -> Line {
     let r = game.rope().rope();
     let len = r.length().to_bits();
     let mut state = Line::new();
@@ -145,7 +151,7 @@ fn state_line(game: &Game) -> Line {
         len >> 16,
         ((len & 0xFFFF) * 10) >> 16,
         r.points().len(),
-        game.cycles(),
+        cycles,
         game.mode().name()
     );
     state

@@ -133,13 +133,13 @@ fn script(
     }
     if let Some(h) = *hooked_at {
         let t = frame - h;
-        if (1..=80).contains(&t) {
+        if t == 20 {
+            // the frame's one push of B, in place of its pump
+            out.push(Verb::Push(B, v(fx!(0.5), fx!(-0.25))));
+        } else if (1..=80).contains(&t) {
             // pump with the swing: +1 while the player moves right
             let input = if core.rope().b().velocity().x >= Fx::ZERO { 1 } else { -1 };
             out.push(Verb::Pump(B, input, fx!(0.125)));
-        }
-        if t == 20 {
-            out.push(Verb::Push(B, v(fx!(0.5), fx!(-0.25))));
         }
         if t == 81 {
             out.push(Verb::Release(B));
@@ -201,7 +201,8 @@ fn play_session_is_the_core_wrap_rope_bit_for_bit() {
     assert_eq!(seen.hooked, 8, "one hook a session");
     assert_eq!(seen.pulled_back, 8, "one miss a session");
     assert_eq!(seen.released, 16);
-    assert_eq!(seen.pumped, 8 * 80);
+    // pumps on frames 1 to 80 after the hook, but the 20th's push
+    assert_eq!(seen.pumped, 8 * 79);
 }
 
 /// Storage bytes 346 and 347 hold the play state, one end each (0 none,

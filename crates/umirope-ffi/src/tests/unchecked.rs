@@ -121,9 +121,11 @@ fn single_bit_flips_it_checks_or_that_are_sound_step_as_checked() {
         }
         let (mut fast, mut checked) = (r_copy(&x), r_copy(&x));
         let got = unsafe { umirope_step_all_unchecked(&mut fast, 1) };
-        assert_eq!(got, want, "{name}: bit {bit}");
-        if want == S::Ok {
-            assert_eq!(unsafe { umirope_step(&mut checked) }, S::Ok);
+        // a sound storage mid-frame: the checked step refuses it for its
+        // order (OUT_OF_ORDER), and so must this
+        let stepped = unsafe { umirope_step(&mut checked) };
+        assert_eq!(got, if want == S::Ok { stepped } else { want }, "{name}: bit {bit}");
+        if got == S::Ok {
             assert!(same(&fast, &checked), "{name}: bit {bit}");
             sound += 1;
         } else {

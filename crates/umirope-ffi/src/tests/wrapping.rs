@@ -758,6 +758,14 @@ pub(super) fn damage_ropes() -> Vec<(&'static str, UmiropeRope)> {
     lure.pos = pi(70, 50);
     unsafe { assert_eq!(umirope_set_end(&mut r, B, &lure), S::Ok) };
     wrapped("wrapping, stick, a dragged end", r, UmiropeEndCollision::Stick, 0, false);
+    // between a split frame's advance and its wrap, B pushed for the next
+    // frame: the phase and the pushed ends in the storage
+    let mut r = lure_rope(Variant::Rsqrt256Folded, pi(20, 100), true);
+    unsafe {
+        assert_eq!(umirope_wrap_advance(&mut r), S::Ok);
+        assert_eq!(umirope_push(&mut r, B, pi(1, 0)), S::Ok);
+    }
+    wrapped("wrapping arc, after an advance, B pushed, slide", r, UmiropeEndCollision::Slide, 0, false);
     // in play: a lure in flight (thrown from the hook), and a line let go
     // of and stowed at the player
     let mut r = lure_rope(Variant::Rsqrt256Folded, pi(20, 100), true);

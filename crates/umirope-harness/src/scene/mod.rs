@@ -248,6 +248,17 @@ fn syntax_error(path: &Path, src: &str, e: &SpannedError) -> SceneError {
         RonError::ExpectedComma if src[at..].starts_with('.') && src[..at].ends_with(|c: char| c.is_ascii_digit()) => {
             "a whole number is expected here (no decimal point)".to_string()
         }
+        // the allowed names are the enum's own (serde's list), without the
+        // Rust type's name
+        RonError::NoSuchEnumVariant { expected, found, .. } => {
+            let quoted: Vec<String> = expected.iter().map(|v| format!("`{v}`")).collect();
+            let allowed = match quoted.split_last() {
+                None => "none".to_string(),
+                Some((last, [])) => last.clone(),
+                Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+            };
+            format!("unknown value `{found}`: allowed {allowed}")
+        }
         other => other.to_string(),
     };
     SceneError::Syntax { path: path.to_path_buf(), line: e.span.start.line, column: e.span.start.col, field, message }

@@ -173,6 +173,10 @@ impl Real for Fx {
         Fx::from_bits(-self.to_bits())
     }
     #[inline(always)]
+    fn exact_abs(self) -> Self {
+        Fx::from_bits(self.to_bits().abs())
+    }
+    #[inline(always)]
     fn add_fit(self, o: Self) -> Option<Self> {
         self.checked_add(o)
     }

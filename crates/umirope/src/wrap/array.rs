@@ -209,7 +209,7 @@ impl Grid {
     /// The cell range `[i0, i1] × [j0, j1]` the box `[lo, hi]` overlaps,
     /// clamped to the grid; `None` if it misses the grid.
     #[inline]
-    fn range(&self, lo: P, hi: P) -> Option<(i32, i32, i32, i32)> {
+    const fn range(&self, lo: P, hi: P) -> Option<(i32, i32, i32, i32)> {
         let i0 = (lo.x.to_bits() >> self.shift) - self.x0;
         let j0 = (lo.y.to_bits() >> self.shift) - self.y0;
         let i1 = (hi.x.to_bits() >> self.shift) - self.x0;
@@ -217,10 +217,24 @@ impl Grid {
         if i1 < 0 || j1 < 0 || i0 >= self.cols || j0 >= self.rows {
             return None;
         }
-        Some((i0.max(0), j0.max(0), i1.min(self.cols - 1), j1.min(self.rows - 1)))
+        let (last_i, last_j) = (self.cols - 1, self.rows - 1);
+        Some((
+            if i0 > 0 { i0 } else { 0 },
+            if j0 > 0 { j0 } else { 0 },
+            if i1 < last_i { i1 } else { last_i },
+            if j1 < last_j { j1 } else { last_j },
+        ))
     }
 
-    fn cells(&self) -> usize {
+    /// How many cells `[lo, hi]` overlaps.
+    const fn cover_count(&self, (lo, hi): (P, P)) -> usize {
+        match self.range(lo, hi) {
+            Some((i0, j0, i1, j1)) => ((i1 - i0 + 1) as usize).saturating_mul((j1 - j0 + 1) as usize),
+            None => 0,
+        }
+    }
+
+    const fn cells(&self) -> usize {
         (self.cols as usize).saturating_mul(self.rows as usize)
     }
 }
@@ -259,28 +273,77 @@ pub struct ArrayScenery<'a> {
     fingerprint: u64,
 }
 
-fn shape_error(list: &'static str, index: usize, problem: &'static str, allowed: &'static str) -> ArraySceneryError {
+const fn shape_error(
+    list: &'static str,
+    index: usize,
+    problem: &'static str,
+    allowed: &'static str,
+) -> ArraySceneryError {
     ArraySceneryError::Shape { list, index, problem, allowed }
 }
 
-fn to_u32(n: usize, field: &'static str) -> Result<u32, ArraySceneryError> {
-    u32::try_from(n).map_err(|_| ArraySceneryError::TooLarge { field })
+const fn to_u32(n: usize, field: &'static str) -> Result<u32, ArraySceneryError> {
+    if n > u32::MAX as usize { Err(ArraySceneryError::TooLarge { field }) } else { Ok(n as u32) }
 }
+
+/// The bounding box of `pts`, `(lo, hi)`; an empty `pts` gives
+/// `lo = MAX`, `hi = MIN`.
+const fn bounds_of(pts: &[P], lo: P, hi: P) -> (P, P) {
+    let (mut lo, mut hi, mut k) = (lo, hi, 0);
+    while k < pts.len() {
+        let p = pts[k];
+        lo = Vec2::new(lo.x.min(p.x), lo.y.min(p.y));
+        hi = Vec2::new(hi.x.max(p.x), hi.y.max(p.y));
+        k += 1;
+    }
+    (lo, hi)
+}
+
+/// The empty bounding box [`bounds_of`] grows from.
+const EMPTY_BOUNDS: (P, P) = (Vec2::new(Fx::MAX, Fx::MAX), Vec2::new(Fx::MIN, Fx::MIN));
 
 impl<'a> ArrayScenery<'a> {
     /// Validates `shapes` and returns the buffer lengths [`new`](Self::new)
     /// needs with cells of `2^cell_log2` px.
     ///
+    /// A `const fn`: a level known at compile time gets its [`Storage`]
+    /// sized by the compiler, and an invalid level is a compile error:
+    ///
+    /// ```
+    /// use umirope::wrap::{ArrayScenery, Rect, Shapes, Sizes, Storage};
+    /// const BOXES: [Rect; 2] = [Rect::from_ints(0, 200, 320, 240), Rect::from_ints(150, 90, 170, 110)];
+    /// const SHAPES: Shapes<'static> = Shapes { boxes: &BOXES, polygons: &[], polylines: &[] };
+    /// const SIZES: Sizes = match ArrayScenery::sizes(&SHAPES, 5) {
+    ///     Ok(s) => s,
+    ///     Err(_) => panic!("the level is invalid"),
+    /// };
+    /// type LevelStorage = Storage<{ SIZES.corners }, { SIZES.cells }, { SIZES.entries }>;
+    /// let mut storage = LevelStorage::new(); // or a `static`, in the engine's RAM
+    /// let scenery = ArrayScenery::new(SHAPES, storage.buffers(), 5)?;
+    /// assert_eq!(scenery.corners().len(), 8);
+    /// # Ok::<(), umirope::wrap::ArraySceneryError>(())
+    /// ```
+    ///
     /// # Errors
     /// The first invalid shape, or `cell_log2` outside `[2, 12]`.
-    pub fn sizes(shapes: &Shapes<'_>, cell_log2: u8) -> Result<Sizes, ArraySceneryError> {
-        let grid = Self::validate(shapes, cell_log2)?;
-        let mut corners = 0usize;
-        Self::each_corner(shapes, |_| corners += 1);
-        let mut entries = corners;
-        Self::each_shape_cells(shapes, &grid, |_, _| entries += 1);
+    pub const fn sizes(shapes: &Shapes<'_>, cell_log2: u8) -> Result<Sizes, ArraySceneryError> {
+        match Self::layout(shapes, cell_log2) {
+            Ok((sizes, _)) => Ok(sizes),
+            Err(e) => Err(e),
+        }
+    }
+
+    /// [`sizes`](Self::sizes) and the grid they were counted on: one
+    /// validation for both.
+    const fn layout(shapes: &Shapes<'_>, cell_log2: u8) -> Result<(Sizes, Grid), ArraySceneryError> {
+        let grid = match Self::validate(shapes, cell_log2) {
+            Ok(grid) => grid,
+            Err(e) => return Err(e),
+        };
+        let corners = Self::corner_count(shapes);
+        let entries = corners.saturating_add(Self::shape_cell_count(shapes, &grid));
         let cells = grid.cells().saturating_add(1).saturating_mul(2);
-        Ok(Sizes { corners, cells, entries })
+        Ok((Sizes { corners, cells, entries }, grid))
     }
 
     /// Validates `shapes` and builds the corners and the grid in `buffers`.
@@ -289,8 +352,7 @@ impl<'a> ArrayScenery<'a> {
     /// The first invalid shape, `cell_log2` outside `[2, 12]`, or a buffer
     /// shorter than [`sizes`](Self::sizes) says.
     pub fn new(shapes: Shapes<'a>, buffers: Buffers<'a>, cell_log2: u8) -> Result<Self, ArraySceneryError> {
-        let sizes = Self::sizes(&shapes, cell_log2)?;
-        let grid = Self::validate(&shapes, cell_log2)?;
+        let (sizes, grid) = Self::layout(&shapes, cell_log2)?;
         to_u32(sizes.corners, "corners")?;
         to_u32(sizes.entries, "entries")?;
         to_u32(sizes.cells, "cells")?;
@@ -403,36 +465,50 @@ impl<'a> ArrayScenery<'a> {
         })
     }
 
-    fn validate(shapes: &Shapes<'_>, cell_log2: u8) -> Result<Grid, ArraySceneryError> {
-        if !(2..=12).contains(&cell_log2) {
+    const fn validate(shapes: &Shapes<'_>, cell_log2: u8) -> Result<Grid, ArraySceneryError> {
+        if cell_log2 < 2 || cell_log2 > 12 {
             return Err(ArraySceneryError::CellLog2 { given: cell_log2, allowed: CELL_LOG2_ALLOWED });
         }
-        for (i, r) in shapes.boxes.iter().enumerate() {
+        let (boxes, polygons, polylines) = (shapes.boxes, shapes.polygons, shapes.polylines);
+        let mut bounds = EMPTY_BOUNDS;
+        let mut i = 0;
+        while i < boxes.len() {
+            let r = boxes[i];
             if !in_domain(r.min) || !in_domain(r.max) {
                 return Err(shape_error("boxes", i, "a corner outside the domain", BOX_ALLOWED));
             }
-            if r.min.x >= r.max.x || r.min.y >= r.max.y {
+            if r.min.x.to_bits() >= r.max.x.to_bits() || r.min.y.to_bits() >= r.max.y.to_bits() {
                 return Err(shape_error("boxes", i, "min is not below max", BOX_ALLOWED));
             }
+            bounds = bounds_of(&[r.min, r.max], bounds.0, bounds.1);
+            i += 1;
         }
-        for (i, p) in shapes.polygons.iter().enumerate() {
-            Convex::check(p).map_err(|e| shape_error("polygons", i, e, POLYGON_ALLOWED))?;
+        i = 0;
+        while i < polygons.len() {
+            if let Err(e) = Convex::check(polygons[i]) {
+                return Err(shape_error("polygons", i, e, POLYGON_ALLOWED));
+            }
+            bounds = bounds_of(polygons[i], bounds.0, bounds.1);
+            i += 1;
         }
-        for (i, l) in shapes.polylines.iter().enumerate() {
-            Wall::check(l.points, l.closed).map_err(|e| shape_error("polylines", i, e, POLYLINE_ALLOWED))?;
+        i = 0;
+        while i < polylines.len() {
+            let l = polylines[i];
+            if let Err(e) = Wall::check(l.points, l.closed) {
+                return Err(shape_error("polylines", i, e, POLYLINE_ALLOWED));
+            }
+            bounds = bounds_of(l.points, bounds.0, bounds.1);
+            i += 1;
         }
-        let total = shapes.boxes.len() + shapes.polygons.len() + shapes.polylines.len();
-        to_u32(total, "shapes")?;
-        let shift = 16 + u32::from(cell_log2);
-        let (mut lo, mut hi) = (Vec2::new(Fx::MAX, Fx::MAX), Vec2::new(Fx::MIN, Fx::MIN));
-        let mut any = false;
-        Self::each_vertex(shapes, |p| {
-            any = true;
-            lo = Vec2::new(lo.x.min(p.x), lo.y.min(p.y));
-            hi = Vec2::new(hi.x.max(p.x), hi.y.max(p.y));
-        });
-        if !any {
-            return Ok(Grid { shift, ..Grid::default() });
+        let total = boxes.len().saturating_add(polygons.len()).saturating_add(polylines.len());
+        if let Err(e) = to_u32(total, "shapes") {
+            return Err(e);
+        }
+        let shift = 16 + cell_log2 as u32;
+        let (lo, hi) = bounds;
+        if lo.x.to_bits() > hi.x.to_bits() {
+            // no vertex at all
+            return Ok(Grid { shift, x0: 0, y0: 0, cols: 0, rows: 0 });
         }
         let (x0, y0) = (lo.x.to_bits() >> shift, lo.y.to_bits() >> shift);
         let cols = (hi.x.to_bits() >> shift) - x0 + 1;
@@ -440,17 +516,45 @@ impl<'a> ArrayScenery<'a> {
         Ok(Grid { shift, x0, y0, cols, rows })
     }
 
-    fn each_vertex(shapes: &Shapes<'_>, mut f: impl FnMut(P)) {
-        for r in shapes.boxes {
-            f(r.min);
-            f(r.max);
+    /// How many corners [`each_corner`](Self::each_corner) gives.
+    const fn corner_count(shapes: &Shapes<'_>) -> usize {
+        let mut count = shapes.boxes.len().saturating_mul(4);
+        let mut i = 0;
+        while i < shapes.polygons.len() {
+            count = count.saturating_add(shapes.polygons[i].len());
+            i += 1;
         }
-        for p in shapes.polygons {
-            p.iter().copied().for_each(&mut f);
+        i = 0;
+        while i < shapes.polylines.len() {
+            let l = shapes.polylines[i];
+            count = count.saturating_add(Wall::new(l.points, l.closed).corner_count());
+            i += 1;
         }
-        for l in shapes.polylines {
-            l.points.iter().copied().for_each(&mut f);
+        count
+    }
+
+    /// How many times [`each_shape_cells`](Self::each_shape_cells) calls back.
+    const fn shape_cell_count(shapes: &Shapes<'_>, grid: &Grid) -> usize {
+        let mut count = 0usize;
+        let mut i = 0;
+        while i < shapes.boxes.len() {
+            let r = shapes.boxes[i];
+            count = count.saturating_add(grid.cover_count(bounds_of(&[r.min, r.max], EMPTY_BOUNDS.0, EMPTY_BOUNDS.1)));
+            i += 1;
         }
+        i = 0;
+        while i < shapes.polygons.len() {
+            count =
+                count.saturating_add(grid.cover_count(bounds_of(shapes.polygons[i], EMPTY_BOUNDS.0, EMPTY_BOUNDS.1)));
+            i += 1;
+        }
+        i = 0;
+        while i < shapes.polylines.len() {
+            let pts = shapes.polylines[i].points;
+            count = count.saturating_add(grid.cover_count(bounds_of(pts, EMPTY_BOUNDS.0, EMPTY_BOUNDS.1)));
+            i += 1;
+        }
+        count
     }
 
     fn each_corner(shapes: &Shapes<'_>, mut f: impl FnMut(Corner)) {
@@ -471,12 +575,8 @@ impl<'a> ArrayScenery<'a> {
 
     /// Calls `f(shape, cell)` for every cell each shape's bounding box overlaps.
     fn each_shape_cells(shapes: &Shapes<'_>, grid: &Grid, mut f: impl FnMut(u32, usize)) {
-        let mut cover = |id: u32, pts: &mut dyn Iterator<Item = P>| {
-            let (mut lo, mut hi) = (Vec2::new(Fx::MAX, Fx::MAX), Vec2::new(Fx::MIN, Fx::MIN));
-            for p in pts {
-                lo = Vec2::new(lo.x.min(p.x), lo.y.min(p.y));
-                hi = Vec2::new(hi.x.max(p.x), hi.y.max(p.y));
-            }
+        let mut cover = |id: u32, pts: &[P]| {
+            let (lo, hi) = bounds_of(pts, EMPTY_BOUNDS.0, EMPTY_BOUNDS.1);
             if let Some((i0, j0, i1, j1)) = grid.range(lo, hi) {
                 for j in j0..=j1 {
                     for i in i0..=i1 {
@@ -487,15 +587,15 @@ impl<'a> ArrayScenery<'a> {
         };
         let mut id = 0u32;
         for r in shapes.boxes {
-            cover(id, &mut [r.min, r.max].into_iter());
+            cover(id, &[r.min, r.max]);
             id = id.wrapping_add(1);
         }
         for p in shapes.polygons {
-            cover(id, &mut p.iter().copied());
+            cover(id, p);
             id = id.wrapping_add(1);
         }
         for l in shapes.polylines {
-            cover(id, &mut l.points.iter().copied());
+            cover(id, l.points);
             id = id.wrapping_add(1);
         }
     }

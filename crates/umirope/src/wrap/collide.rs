@@ -12,7 +12,13 @@
 //! clear; landing on a wall is not. Then:
 //!
 //! - **Stop**: the end stays there, velocity zero.
-//! - **Stick**: the same, and the end is locked (`Event::Hooked`).
+//! - **Stick**: the same, and the end is locked (`Event::Hooked`) — unless
+//!   the other end is locked too and the rope, measured round its wraps,
+//!   would then be longer than its set length (a frame's motion can carry
+//!   an end past the line's reach before the solve pulls it back): no solve
+//!   could take that excess out, so the end only stops there, free, and
+//!   the solve pulls it back. A spring's line may stretch, and sticks
+//!   anywhere.
 //! - **Slide**: the rest of the motion `r = pos − stop` is projected on the
 //!   face it met, `r_t = t̂ (r · t̂)` (`t̂` the unit edge direction; exact on
 //!   an axis-aligned face, within a few ulps on others), kept on the
@@ -49,7 +55,9 @@ pub enum EndCollision {
     /// It stops at the surface and keeps moving along it.
     Slide,
     /// It stops at the surface and locks there (a lure hooking on):
-    /// [`Event::Hooked`](super::Event::Hooked).
+    /// [`Event::Hooked`](super::Event::Hooked); never where, with the other
+    /// end locked, the line would be longer than its set length (module
+    /// doc).
     Stick,
 }
 

@@ -7,8 +7,6 @@
 //! Nothing here rounds: the same inputs give the same answer on every
 //! machine, which is what makes wrap events bit-exact.
 
-use core::cmp::Ordering;
-
 use crate::{Fx, Vec2};
 
 /// A 16.16 point or difference (px).
@@ -20,33 +18,50 @@ pub type P = Vec2<Fx>;
 /// as seen on screen.
 #[must_use]
 #[inline]
-pub fn cross_sign(a: P, b: P) -> i32 {
+pub const fn cross_sign(a: P, b: P) -> i32 {
     sign(a.cross(b))
 }
 
 /// The sign of the turn `o → a → b`: `cross_sign(a − o, b − a)`.
 #[must_use]
 #[inline]
-pub fn turn(o: P, a: P, b: P) -> i32 {
-    cross_sign(a - o, b - a)
+pub const fn turn(o: P, a: P, b: P) -> i32 {
+    cross_sign(sub(a, o), sub(b, a))
 }
 
 /// The sign of `a · b`, exactly.
 #[must_use]
 #[inline]
-pub fn dot_sign(a: P, b: P) -> i32 {
+pub const fn dot_sign(a: P, b: P) -> i32 {
     sign(a.dot(b))
 }
 
 /// The sign of an `i64`.
 #[must_use]
 #[inline]
-pub fn sign(x: i64) -> i32 {
-    match x.cmp(&0) {
-        Ordering::Greater => 1,
-        Ordering::Equal => 0,
-        Ordering::Less => -1,
+pub const fn sign(x: i64) -> i32 {
+    if x > 0 {
+        1
+    } else if x < 0 {
+        -1
+    } else {
+        0
     }
+}
+
+/// `a − b`, saturating like `a - b` (exact inside the domain), for `const`
+/// code, where the `Sub` operator cannot be called.
+#[must_use]
+#[inline]
+pub const fn sub(a: P, b: P) -> P {
+    Vec2::new(a.x.saturating_sub(b.x), a.y.saturating_sub(b.y))
+}
+
+/// `a == b`, for `const` code.
+#[must_use]
+#[inline]
+pub const fn same(a: P, b: P) -> bool {
+    a.x.to_bits() == b.x.to_bits() && a.y.to_bits() == b.y.to_bits()
 }
 
 /// `true` if segments `[a, b]` and `[c, d]` cross properly: each one's

@@ -105,7 +105,7 @@ use super::corner::{Corner, CornerId};
 use super::orient::{P, cross_sign, dot_sign, sign};
 use super::query::SceneryQuery;
 use super::wedge::Wedge;
-use crate::rope::POS_LIMIT;
+use crate::rope::{HeldLengths, POS_LIMIT};
 use crate::rsqrt::isqrt_round;
 use crate::wide::{leading_zeros_u64, mul_i32_i64, mul_i32_wide, mul_u32_wide};
 use crate::{End, Error, Fx, Lut, Magnitude, Metric, NoOps, Points, Recip, Rope, Side, Solve, Vec2};
@@ -273,6 +273,9 @@ pub struct WrapRope<M = Magnitude, R = Lut<256, 1>, const CAP: usize = 16> {
     /// Per end (A, B), a sector about its pivot known to hold no corner: a
     /// cache, not state (equality and hashing leave it out).
     wedges: [Wedge; 2],
+    /// The lengths of the locked ends' segments ([`HeldLengths`]): a
+    /// cache, not state, like the wedges.
+    held: HeldLengths<Fx>,
     /// Per end, the point the `Arc` solve pulls it toward at the start of
     /// the frame (its pivot then, or the other end's `prev`): set by
     /// [`wrap`](Self::wrap), read by [`constrain`](Self::constrain).
@@ -353,7 +356,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     #[must_use]
     pub fn from_state(rope: Rope<Fx, M, R, CAP>, state: WrapState<CAP>) -> Self {
         let WrapState { wraps, last, arc_from, collision, play } = state;
-        Self { rope, wraps, last, collision, wedges: [Wedge::EMPTY; 2], arc_from, play }
+        Self { rope, wraps, last, collision, wedges: [Wedge::EMPTY; 2], held: HeldLengths::default(), arc_from, play }
     }
 }
 
@@ -374,6 +377,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             last,
             collision: None,
             wedges: [Wedge::EMPTY; 2],
+            held: HeldLengths::default(),
             arc_from,
             play: super::play::PlayState::default(),
         }
@@ -477,7 +481,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         if !scenery.is_empty() {
             self.arc_step();
         }
-        self.rope.constrain();
+        self.rope.constrain_held(&mut self.held);
         if !scenery.is_empty() {
             for side in [Side::A, Side::B] {
                 if self.collision_of(side).is_some() {
@@ -529,6 +533,14 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             // the pivots the solve pulls toward are those of the frame's start
             return;
         }
+        self.arc_pull(now);
+    }
+
+    /// [`arc_step`](Self::arc_step) past its tests: a frame whose wraps or
+    /// unwraps moved a pivot (an event frame: cold).
+    #[cold]
+    #[inline(never)]
+    fn arc_pull(&mut self, now: [P; 2]) {
         let excess = self.rope.excess();
         if excess <= Fx::ZERO {
             return;
@@ -596,11 +608,23 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// holds no corner by `side`'s wedge ([`super::wedge`]). A wedge that
     /// does not cover it is rebuilt about `e` first if its pivot stays put
     /// (a point of the rope, or the pivot the wedge was last asked about),
-    /// its angle about sixteen frames of this motion each way. A cache
-    /// only: `false` sends the sweep to the corner query, which finds the
-    /// same corners the wedge would have ruled out.
+    /// its angle about sixteen frames of this motion each way, and kept
+    /// clipped to the bent side of `u`, the pivot's straight direction if
+    /// it is a wrap point (`0` if not). A cache only: `false` sends the
+    /// sweep to the corner query, which finds the same corners the wedge
+    /// would have ruled out.
     #[inline]
-    fn clear<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, side: Side, p: P, fixed: bool, d: P, e: P) -> bool {
+    #[allow(clippy::too_many_arguments)]
+    fn clear<S: SceneryQuery + ?Sized>(
+        &mut self,
+        scenery: &S,
+        side: Side,
+        p: P,
+        u: P,
+        fixed: bool,
+        d: P,
+        e: P,
+    ) -> bool {
         let Some(stamp) = scenery.fingerprint() else { return false };
         let Some(w) = self.wedges.get_mut(side as usize) else { return false };
         if w.covers(stamp, p, d, e) {
@@ -610,7 +634,13 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         let moved = self.rope.end(side).pos - self.last.get(i).copied().unwrap_or_default();
         let Some(w) = self.wedges.get_mut(i) else { return false };
         *w = rebuild(scenery, stamp, w, p, fixed, moved, e);
-        w.covers(stamp, p, d, e)
+        let covered = w.covers(stamp, p, d, e);
+        // kept clipped to the pivot's bent side (`u`, if it is a wrap
+        // point), for the next sweeps' first test ([`Wedge::certifies`])
+        if u != P::ZERO {
+            *w = w.clipped(u, e);
+        }
+        covered
     }
 
     /// End collision (if on), then the wrap/unwrap sweep of both ends from
@@ -664,9 +694,29 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
                 }
             }
             if let Some(at) = hooked {
-                on_event(Event::Hooked { side, at });
+                if self.beyond_reach(side) {
+                    // stuck where the line cannot reach: it stops there, free
+                    let _ = self.rope.set_end(side, End { locked: false, ..*self.rope.end(side) });
+                } else {
+                    on_event(Event::Hooked { side, at });
+                }
             }
         }
+    }
+
+    /// Whether `side`'s end, just locked by `Stick`, holds the rope longer
+    /// than its set length with the other end locked too: no solve could
+    /// take the excess out again (a spring's line may stretch, and so is
+    /// never beyond its reach). Such an end stops where it hit, free, and
+    /// the solve pulls it back.
+    #[cold]
+    fn beyond_reach(&self, side: Side) -> bool {
+        let other = match side {
+            Side::A => self.rope.b(),
+            Side::B => self.rope.a(),
+        };
+        let solve = self.rope.config().solve;
+        other.locked && !matches!(solve, None | Some(Solve::Spring { .. })) && self.rope.excess() > Fx::ZERO
     }
 
     /// The pivot of `side`'s segment, its wrap (if it is a point) and the
@@ -702,10 +752,29 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     ) -> bool {
         let (p, wrap, far) = self.pivot(side, other);
         let (d, e) = (old - p, new - p);
+        // a wrap point unwraps where the segment passes its straight
+        // direction u (a pinned point or the other end never does): a
+        // wedge clipped to u's bent side certifies both that and no corner
+        let u = match wrap {
+            Some(w) if w.winding != Winding::Pinned => p - far,
+            _ => P::ZERO,
+        };
+        if let Some(stamp) = scenery.fingerprint()
+            && let Some(w) = self.wedges.get_mut(side as usize)
+            && w.certifies(stamp, p, u, d, e)
+        {
+            return true;
+        }
+        // an end that did not move sweeps nothing, and unwraps its pivot
+        // only if it lies on it or the rope is straight there (`unwraps`,
+        // no rotation): neither when the turn at a wrap point is not 0
+        if d == e && d != P::ZERO && (u == P::ZERO || u.cross(e) != 0) {
+            return true;
+        }
         let sigma = cross_sign(d, e);
         let unwrap = wrap.is_some_and(|w| unwraps(side, p - far, d, e, sigma, w.winding));
         // the triangle (p, old, new) in a sector known to hold no corner: none to find
-        let clear = sigma == 0 || self.clear(scenery, side, p, wrap.is_some(), d, e);
+        let clear = sigma == 0 || self.clear(scenery, side, p, u, wrap.is_some(), d, e);
         if clear && !unwrap {
             return true;
         }

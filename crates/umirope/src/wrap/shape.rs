@@ -9,14 +9,35 @@
 //! domain ([`super::orient`]). No `%` and no `/`: indices wrap by compare.
 
 use super::corner::Corner;
-use super::orient::{P, cross_sign, dot_sign, segments_cross, turn};
+use super::orient::{P, cross_sign, dot_sign, same, segments_cross, sub, turn};
 use crate::rope::POS_LIMIT;
 use crate::wide::mul_u64_wide;
+use crate::{Fx, Vec2};
 
 /// `true` if `p` lies in the rope's domain, `|x|, |y| ≤ POS_LIMIT`.
 #[must_use]
-pub fn in_domain(p: P) -> bool {
-    p.x.abs() <= POS_LIMIT && p.y.abs() <= POS_LIMIT
+pub const fn in_domain(p: P) -> bool {
+    p.x.abs().to_bits() <= POS_LIMIT.to_bits() && p.y.abs().to_bits() <= POS_LIMIT.to_bits()
+}
+
+/// `true` if every point of `pts` is [`in_domain`].
+#[must_use]
+pub const fn all_in_domain(pts: &[P]) -> bool {
+    let mut k = 0;
+    while k < pts.len() {
+        if !in_domain(pts[k]) {
+            return false;
+        }
+        k += 1;
+    }
+    true
+}
+
+/// Point `k` of `pts`, or the origin past the end (a bound the compiler
+/// sees, so no panic path).
+#[inline]
+const fn at(pts: &[P], k: usize) -> P {
+    if k < pts.len() { pts[k] } else { Vec2::new(Fx::ZERO, Fx::ZERO) }
 }
 
 #[inline]
@@ -36,25 +57,33 @@ const fn prev(k: usize, n: usize) -> usize {
 /// it enters the upper half-plane once — which tells a convex polygon
 /// from a star whose turns all have one sign too.
 #[must_use]
-pub fn strictly_convex(pts: &[P]) -> bool {
+pub const fn strictly_convex(pts: &[P]) -> bool {
     let n = pts.len();
     if n < 3 {
         return false;
     }
-    let v = |k: usize| pts.get(k).copied().unwrap_or_default();
-    let s = turn(v(0), v(1), v(2));
-    if s == 0 || !(0..n).all(|k| turn(v(k), v(next(k, n)), v(next(next(k, n), n))) == s) {
+    let s = turn(at(pts, 0), at(pts, 1), at(pts, 2));
+    if s == 0 {
         return false;
     }
     // the edge k → k+1 points into the upper half-plane [0, π) (y > 0, or
     // y = 0 and x > 0); count the edges where the turning direction enters it
-    let upper = |k: usize| {
-        let e = v(next(k, n)) - v(k);
+    const fn upper(e: P) -> bool {
         let (x, y) = (e.x.to_bits(), e.y.to_bits());
         y > 0 || (y == 0 && x > 0)
-    };
-    let entries =
-        (0..n).filter(|&k| if s > 0 { !upper(k) && upper(next(k, n)) } else { upper(k) && !upper(next(k, n)) }).count();
+    }
+    let (mut k, mut entries) = (0, 0);
+    while k < n {
+        let (a, b, c) = (at(pts, k), at(pts, next(k, n)), at(pts, next(next(k, n), n)));
+        if turn(a, b, c) != s {
+            return false;
+        }
+        let (here, then) = (upper(sub(b, a)), upper(sub(c, b)));
+        if (s > 0 && !here && then) || (s < 0 && here && !then) {
+            entries += 1;
+        }
+        k += 1;
+    }
     entries == 1
 }
 
@@ -107,12 +136,12 @@ impl<'a> Convex<'a> {
     /// # Errors
     /// What is wrong: `"fewer than 3 vertices"`, `"a vertex outside [-16384, 16384) px"`
     /// or `"not strictly convex"`.
-    pub fn check(pts: &[P]) -> Result<(), &'static str> {
+    pub const fn check(pts: &[P]) -> Result<(), &'static str> {
         let n = pts.len();
         if n < 3 {
             return Err("fewer than 3 vertices");
         }
-        if !pts.iter().all(|&p| in_domain(p)) {
+        if !all_in_domain(pts) {
             return Err("a vertex outside [-16384, 16384) px");
         }
         if strictly_convex(pts) { Ok(()) } else { Err("not strictly convex") }
@@ -258,6 +287,18 @@ impl AxisBox {
     }
 }
 
+/// A wall's vertex, as [`Wall::check`] and [`Wall::corners`] read it.
+enum WallVertex {
+    /// A convex corner, with its rays toward its neighbours.
+    Corner([P; 2]),
+    /// Straight on: it holds nothing.
+    Straight,
+    /// The wall folds back on itself here (invalid).
+    Fold,
+    /// No neighbour (a one-point polyline, invalid).
+    Lone,
+}
+
 /// A zero-thickness wall: a polyline, closed back to its first point if
 /// `closed`.
 #[derive(Clone, Copy, Debug)]
@@ -295,67 +336,85 @@ impl<'a> Wall<'a> {
     ///
     /// # Errors
     /// What is wrong.
-    pub fn check(pts: &[P], closed: bool) -> Result<(), &'static str> {
+    pub const fn check(pts: &[P], closed: bool) -> Result<(), &'static str> {
         let n = pts.len();
         if n < 2 || (closed && n < 3) {
             return Err("too few points (2, or 3 if closed)");
         }
-        if !pts.iter().all(|&p| in_domain(p)) {
+        if !all_in_domain(pts) {
             return Err("a point outside [-16384, 16384) px");
         }
-        let w = Wall::new(pts, closed);
-        if (0..w.segments()).any(|k| {
-            let [a, b] = w.segment(k);
-            a == b
-        }) {
-            return Err("a zero-length segment");
+        let segments = if closed { n } else { n - 1 };
+        let mut k = 0;
+        while k < segments {
+            if same(at(pts, k), at(pts, next(k, n))) {
+                return Err("a zero-length segment");
+            }
+            k += 1;
         }
-        let mut folds = false;
-        w.corners_or_folds(0, |_| {}, &mut folds);
-        if folds { Err("folds back on itself") } else { Ok(()) }
+        let (w, mut k) = (Wall::new(pts, closed), 0);
+        while k < n {
+            if let WallVertex::Fold = w.vertex(k) {
+                return Err("folds back on itself");
+            }
+            k += 1;
+        }
+        Ok(())
     }
 
     /// Its convex corners: its open ends, and every vertex where it bends
     /// (both sides of a bend are convex for a wall; a straight vertex holds
     /// nothing).
-    pub fn corners(&self, shape: u32, f: impl FnMut(Corner)) {
-        let mut folds = false;
-        self.corners_or_folds(shape, f, &mut folds);
+    pub fn corners(&self, shape: u32, mut f: impl FnMut(Corner)) {
+        for k in 0..self.pts.len() {
+            if let WallVertex::Corner(rays) = self.vertex(k) {
+                f(Corner { pos: at(self.pts, k), rays, shape, solid: false });
+            }
+        }
     }
 
-    fn corners_or_folds(&self, shape: u32, mut f: impl FnMut(Corner), folds: &mut bool) {
-        let n = self.pts.len();
-        let at = |i: usize| self.pts.get(i).copied().unwrap_or_default();
-        for k in 0..n {
-            let cur = at(k);
-            let before = if k > 0 {
-                Some(at(k - 1))
-            } else if self.closed {
-                Some(at(n - 1))
-            } else {
-                None
-            };
-            let after = if k + 1 < n {
-                Some(at(k + 1))
-            } else if self.closed {
-                Some(at(0))
-            } else {
-                None
-            };
-            let rays = match (before, after) {
-                (Some(a), Some(b)) => [a - cur, b - cur],
-                (Some(a), None) | (None, Some(a)) => [a - cur, a - cur],
-                (None, None) => continue,
-            };
-            if rays[0] != rays[1] && cross_sign(rays[0], rays[1]) == 0 {
-                if dot_sign(rays[0], rays[1]) < 0 {
-                    continue; // a straight vertex holds nothing
-                }
-                *folds = true;
-                continue;
+    /// How many corners [`corners`](Self::corners) gives.
+    #[must_use]
+    pub const fn corner_count(&self) -> usize {
+        let (mut k, mut count) = (0, 0);
+        while k < self.pts.len() {
+            if let WallVertex::Corner(_) = self.vertex(k) {
+                count += 1;
             }
-            f(Corner { pos: cur, rays, shape, solid: false });
+            k += 1;
         }
+        count
+    }
+
+    /// What vertex `k` is: a corner with the rays toward its neighbours (an
+    /// open end has one neighbour, its ray given twice), a straight vertex,
+    /// or a fold back.
+    const fn vertex(&self, k: usize) -> WallVertex {
+        let (pts, n) = (self.pts, self.pts.len());
+        let cur = at(pts, k);
+        let before = if k > 0 {
+            Some(at(pts, k - 1))
+        } else if self.closed {
+            Some(at(pts, n.wrapping_sub(1)))
+        } else {
+            None
+        };
+        let after = if k + 1 < n {
+            Some(at(pts, k + 1))
+        } else if self.closed {
+            Some(at(pts, 0))
+        } else {
+            None
+        };
+        let rays = match (before, after) {
+            (Some(a), Some(b)) => [sub(a, cur), sub(b, cur)],
+            (Some(a), None) | (None, Some(a)) => [sub(a, cur), sub(a, cur)],
+            (None, None) => return WallVertex::Lone,
+        };
+        if !same(rays[0], rays[1]) && cross_sign(rays[0], rays[1]) == 0 {
+            return if dot_sign(rays[0], rays[1]) < 0 { WallVertex::Straight } else { WallVertex::Fold };
+        }
+        WallVertex::Corner(rays)
     }
 
     /// `true` if `[a, b]` crosses the wall: properly crosses one of its

@@ -31,6 +31,18 @@
 //! on the ray of `c` leaves an empty wedge. Every step is a sign of an
 //! `i64` product or a shift: no divide, no rounding in any test.
 //!
+//! # Clipped to a wrap point's bent side ([`Wedge::clipped`])
+//!
+//! About a wrap point `P` with straight direction `u` (from its other
+//! neighbour through `P`), the wedge is narrowed to the open half-plane on
+//! `c`'s side of the line of `u`: a ray outside it is replaced by `u` or
+//! `−u`, where the line enters or leaves the wedge. A sweep from `d` to
+//! `e`, both strictly inside the (clipped, less than a half turn wide)
+//! wedge, turns only through directions inside it, so it passes neither
+//! `u` nor `−u` and ends off the line: the point is not unwrapped
+//! ([`super::rope`]'s rule needs the segment to reach `u`), and the
+//! triangle holds no corner. [`Wedge::certifies`] is that test.
+//!
 //! The scenery is trusted to be the one the wedge was built on when the
 //! fingerprints are equal; a scenery that gives none
 //! ([`SceneryQuery::fingerprint`]
@@ -41,9 +53,11 @@ use super::query::SceneryQuery;
 use crate::wide::shr_i64;
 use crate::{Fx, Vec2};
 
-/// The shortest segment a wedge is built for (px): 16. Shorter ones sweep
-/// small triangles, which the corner query answers quickly anyway.
-pub const MIN_LEN: Fx = Fx::from_int(16);
+/// The shortest segment a wedge is built for (px): 1. A short segment
+/// (the lure swinging on a few pixels of line round a corner) turns fast
+/// but sweeps a small region, so its wedge is cheap to build and lasts a
+/// few frames, where without one every frame asks the corner query.
+pub const MIN_LEN: Fx = Fx::from_int(1);
 
 /// A sector about a pivot in which the scenery has no corner (module doc).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -58,11 +72,16 @@ pub struct Wedge {
     hi: P,
     /// `R²`, Q32.32; 0 for an empty wedge.
     r2: u64,
+    /// The line it was clipped against ([`Wedge::clipped`]); `0` unclipped.
+    clip: P,
+    /// The last direction [`Wedge::certifies`] certified, if any.
+    last: Option<P>,
 }
 
 impl Wedge {
     /// The empty wedge: covers nothing.
-    pub const EMPTY: Self = Self { stamp: 0, pivot: P::ZERO, lo: P::ZERO, hi: P::ZERO, r2: 0 };
+    pub const EMPTY: Self =
+        Self { stamp: 0, pivot: P::ZERO, lo: P::ZERO, hi: P::ZERO, r2: 0, clip: P::ZERO, last: None };
 
     /// An empty wedge that remembers the scenery and the pivot it was
     /// asked about (so a pivot that stays put can be built on next time).
@@ -91,6 +110,57 @@ impl Wedge {
     #[inline]
     pub fn covers(&self, stamp: u64, pivot: P, d: P, e: P) -> bool {
         self.r2 != 0 && self.is_about(stamp, pivot) && self.contains(d) && self.contains(e)
+    }
+
+    /// The wedge narrowed to the open half-plane on `c`'s side of the line
+    /// through the pivot along `u ≠ 0` (`c` a direction strictly inside it:
+    /// the one it was built about), and remembering `u`: empty if `c` lies
+    /// on that line. A sweep between two directions inside the clipped
+    /// wedge then passes neither `u` nor `−u` ([`Wedge::certifies`]).
+    #[must_use]
+    pub fn clipped(self, u: P, c: P) -> Self {
+        let empty = Self::placeholder(self.stamp, self.pivot);
+        let k = u.cross(c).signum() as i32;
+        if self.r2 == 0 || k == 0 || u.x == Fx::MIN || u.y == Fx::MIN {
+            return empty;
+        }
+        // the side's boundary rays: entered at `k·u`, left at `−k·u`
+        let (enter, leave) = if k > 0 { (u, -u) } else { (-u, u) };
+        // the wedge is less than a half turn wide: with both rays strictly
+        // on the side, so is all of it; else the line crosses it at the
+        // ray where the side is entered or left
+        let inside = |x: P| k * u.cross(x).signum() as i32 > 0;
+        let (mut lo, mut hi) = (self.lo, self.hi);
+        if !inside(lo) {
+            lo = enter;
+        }
+        if !inside(hi) {
+            hi = leave;
+        }
+        if lo.cross(hi) <= 0 || lo.cross(c) <= 0 || c.cross(hi) <= 0 {
+            return empty;
+        }
+        Self { lo, hi, clip: u, last: None, ..self }
+    }
+
+    /// `true` if the wedge was made on the scenery `stamp` about `pivot`,
+    /// clipped against `u` (or unclipped, for `u = 0`), and holds `d` and
+    /// `e`: the triangle `(pivot, pivot + d, pivot + e)` then holds no
+    /// corner other than the pivot, and (clipped) a sweep from `d` to `e`
+    /// passes neither `u` nor `−u`, nor is either on the line of `u`.
+    /// Remembers `e`, so that a next sweep starting there tests only its end.
+    #[must_use]
+    #[inline]
+    pub fn certifies(&mut self, stamp: u64, pivot: P, u: P, d: P, e: P) -> bool {
+        let ok = self.r2 != 0
+            && self.is_about(stamp, pivot)
+            && self.clip == u
+            && (self.last == Some(d) || self.contains(d))
+            && self.contains(e);
+        if ok {
+            self.last = Some(e);
+        }
+        ok
     }
 
     /// Builds the wedge about `pivot` around the direction `c` on
@@ -143,7 +213,7 @@ impl Wedge {
         if blocked || lo.cross(c) <= 0 || c.cross(hi) <= 0 {
             return empty;
         }
-        Self { stamp, pivot, lo, hi, r2 }
+        Self { stamp, pivot, lo, hi, r2, clip: P::ZERO, last: None }
     }
 }
 
@@ -176,6 +246,39 @@ mod tests {
         // a corner on the rope's own ray: nothing is certified
         let w = Wedge::build(&scenery, 1, P::ZERO, p(15, 105), 0);
         assert!(!w.contains(p(15, 105)));
-        assert_eq!(Wedge::build(&scenery, 1, P::ZERO, p(3, 4), 0), Wedge::placeholder(1, P::ZERO));
+        // shorter than MIN_LEN: nothing is built
+        let tiny = Vec2::new(Fx::from_bits(1 << 14), Fx::from_bits(1 << 14));
+        assert_eq!(Wedge::build(&scenery, 1, P::ZERO, tiny, 0), Wedge::placeholder(1, P::ZERO));
+        assert!(Wedge::build(&scenery, 1, P::ZERO, p(3, 4), 0).contains(p(3, 4)), "a 5 px segment has one");
+    }
+
+    #[test]
+    fn a_clipped_wedge_keeps_to_the_bent_side_of_its_line() {
+        // nothing near: the wedge about straight down is c ± 45°
+        let boxes = [Rect::from_ints(500, 500, 510, 510)];
+        let mut storage = Storage::<4, 64, 64>::new();
+        let scenery = ArrayScenery::new(Shapes { boxes: &boxes, ..Shapes::default() }, storage.buffers(), 5).unwrap();
+        let c = p(0, 100);
+        let w = Wedge::build(&scenery, 1, P::ZERO, c, 0);
+        assert!(w.contains(p(-60, 80)) && w.contains(p(60, 80)));
+        // a wrap point whose straight direction is 20° off c, to the right
+        let u = p(36, 100);
+        let mut k = w.clipped(u, c);
+        // c's side is kept, the line itself and the far side are not
+        assert!(k.contains(p(-60, 80)) && k.contains(p(35, 100)));
+        assert!(!k.contains(p(36, 100)) && !k.contains(p(72, 200)) && !k.contains(p(60, 80)));
+        // certifies: only for the line it was clipped against
+        assert!(k.certifies(1, P::ZERO, u, p(0, 100), p(-10, 100)));
+        assert!(!k.certifies(1, P::ZERO, p(37, 100), p(0, 100), p(-10, 100)));
+        assert!(!k.certifies(1, P::ZERO, u, p(0, 100), p(40, 100)), "past the line");
+        // the line on the other side: the left ray is the cut
+        let mut k = w.clipped(p(-36, 100), c);
+        assert!(k.contains(p(60, 80)) && !k.contains(p(-60, 80)) && !k.contains(p(-36, 100)));
+        assert!(k.certifies(1, P::ZERO, p(-36, 100), p(1, 100), p(30, 100)));
+        // c on the line: nothing certified
+        assert_eq!(w.clipped(p(0, 50), c), Wedge::placeholder(1, P::ZERO));
+        // the line outside the wedge: unchanged but for the record of it
+        let k = w.clipped(p(100, -10), c);
+        assert!(k.contains(p(-60, 80)) && k.contains(p(60, 80)));
     }
 }

@@ -258,11 +258,18 @@ fn wrap_case<M: Metric, R: Recip>(clock: &mut Clock, overhead: u32, v: Variant, 
     };
     let mut events = 0u32;
     let s = clock.sample(overhead, || {
-        black_box(&mut rope).step(scenery, |_| events += 1);
+        wrap_step(black_box(&mut rope), scenery, &mut events);
         true
     });
     report("wrap-100", v, s);
     agb::println!("wrap variant={} events={events} points={}", v.name(), rope.rope().points().len());
+}
+
+/// One wrapping frame, counting its events: a function of its own, so that
+/// the report can place what it reaches (the game's per-frame call) in IWRAM.
+#[inline(never)]
+fn wrap_step<M: Metric, R: Recip>(rope: &mut WrapRope<M, R, CAP>, scenery: &ArrayScenery<'_>, events: &mut u32) {
+    rope.step(scenery, |_| *events += 1);
 }
 
 /// [`wrap_case`] for the named rows of the variant table only (one copy of

@@ -7,8 +7,8 @@
 //! pixels the rope covered or covers are written, never the whole screen.
 
 use super::level::{self, ink};
-use super::play::{CAP, Game, Mode};
 use super::video::{Screen, line};
+use umirope_example_game::play::{CAP, Game, Mode};
 
 /// The rope as drawn on one page: hand, corners, hook or lure (px).
 #[derive(Clone, Copy)]

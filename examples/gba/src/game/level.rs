@@ -1,53 +1,16 @@
-//! `level`: the one room of the game — the boxes the rope wraps round and
-//! the hand lands on (a ceiling, two floor blocks, three posts, and a wall
-//! just off each side of the screen), where the game starts, the palette,
-//! and the colour of every backdrop pixel.
+//! `level`: how the GBA draws the game's one room — where the text goes,
+//! the palette, and the colour of every backdrop pixel. The room itself
+//! (its boxes, the start, where the hand is lost) is the shared game's
+//! [`umirope_example_game::level`].
 //!
 //! Coordinates are screen pixels (y down), and a box `[x0, y0, x1, y1]`
-//! covers the pixels `x0 ≤ x < x1`, `y0 ≤ y < y1`. The same numbers build
-//! the scenery the rope collides with ([`BOXES`]) and the picture
+//! covers the pixels `x0 ≤ x < x1`, `y0 ≤ y < y1`. The same numbers
+//! ([`BOUNDS`]) build the scenery the rope collides with and the picture
 //! ([`backdrop`]), so what is drawn is what is solid.
 
-use umirope::wrap::Rect;
-use umirope::{Fx, Vec2};
+use umirope_example_game::level::BOUNDS;
 
 use super::video::rgb;
-
-/// The boxes, `[x0, y0, x1, y1]`: ceiling, two floor blocks, three posts,
-/// and the two walls that keep the hand on screen. The ceiling and the
-/// floors run on into the walls, so where a floor meets a wall is an inside
-/// corner of two faces, not a box's corner lying on another box's face.
-const BOUNDS: [[i32; 4]; 8] = [
-    [-16, 0, 256, 20],
-    [-16, 136, 120, 160],
-    [120, 124, 256, 160],
-    [36, 56, 48, 88],
-    [150, 50, 162, 80],
-    [92, 108, 108, 120],
-    [-16, 0, 0, 160],
-    [240, 0, 256, 160],
-];
-
-/// The boxes as the rope's scenery.
-pub static BOXES: [Rect; BOUNDS.len()] = {
-    let mut r = [Rect::from_ints(0, 0, 1, 1); BOUNDS.len()];
-    let mut k = 0;
-    while k < BOUNDS.len() {
-        let [x0, y0, x1, y1] = BOUNDS[k];
-        r[k] = Rect::from_ints(x0, y0, x1, y1);
-        k += 1;
-    }
-    r
-};
-
-/// Where the game starts hooked on: the underside of the ceiling.
-pub const HOOK: Vec2<Fx> = Vec2::from_ints(120, 20);
-/// Where the hand starts: 80 px from the hook (48² + 64² = 80²), held out
-/// to the left, so the first swing sweeps the rope over the right-hand
-/// post's lower corner.
-pub const HAND: Vec2<Fx> = Vec2::from_ints(72, 84);
-/// The length the game starts with: `|HAND − HOOK|`.
-pub const START_LENGTH: i32 = 80;
 
 /// The row the title is written on (inside the ceiling).
 pub const TITLE_ROW: i32 = 3;
@@ -112,12 +75,4 @@ pub fn backdrop(x: i32, y: i32) -> u8 {
     }
     // y in 0..160 on screen: ten bands of 16 rows
     ink::SKY + (y.clamp(0, 159) >> 4) as u8
-}
-
-/// Whether pixel `(x, y)` is so far off screen that the hand is lost (the
-/// game starts again): the walls keep it in, so only a hand flung past
-/// them (or over the ceiling) gets there.
-#[must_use]
-pub fn lost(x: i32, y: i32) -> bool {
-    !(-40..280).contains(&x) || !(-40..200).contains(&y)
 }

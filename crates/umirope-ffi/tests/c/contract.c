@@ -1,0 +1,652 @@
+/*
+ * The C contract, checked from the header alone: a client written as a C
+ * engine author would write it, one check per written promise of
+ * umirope.h that a review found broken once (the C ABI's items of the
+ * "every promise kept" issue). Each check prints one line,
+ *
+ *   ok   <name>
+ *   FAIL <name>: <what>
+ *
+ * and the program exits non-zero if any failed. crates/umirope-ffi/tests/
+ * c_contract.rs compiles it against the static library, runs it and
+ * checks every name below printed "ok".
+ */
+#include <inttypes.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "umirope.h"
+
+#define PX(n) UMIROPE_FX_INT(n)
+/* The domain's edge, raw: |x| <= 2^30 - 1; +-2^30 (+-16384 px) is outside. */
+#define EDGE ((int32_t)0x3FFFFFFF)
+
+static int failures;
+static const char *check_name;
+static int check_failed;
+
+static void begin(const char *name) {
+    check_name = name;
+    check_failed = 0;
+}
+
+static void fail(int line, const char *what) {
+    if (!check_failed) {
+        printf("FAIL %s: line %d: %s\n", check_name, line, what);
+    }
+    check_failed = 1;
+}
+
+static void end(void) {
+    if (check_failed) {
+        failures++;
+    } else {
+        printf("ok   %s\n", check_name);
+    }
+}
+
+#define EXPECT(cond)                                                                 \
+    do {                                                                             \
+        if (!(cond)) fail(__LINE__, #cond);                                          \
+    } while (0)
+
+/* `call` returns `want`. */
+#define EXPECT_STATUS(call, want)                                                    \
+    do {                                                                             \
+        UmiropeStatus got_ = (call);                                                 \
+        if (got_ != (want)) {                                                        \
+            char msg_[256];                                                          \
+            snprintf(msg_, sizeof msg_, "%s gave %s, not %s", #call,                 \
+                     umirope_status_name(got_), umirope_status_name(want));          \
+            fail(__LINE__, msg_);                                                    \
+        }                                                                            \
+    } while (0)
+
+/* `call` on `rope` returns `want` and leaves every byte of it as it was. */
+#define REFUSED_UNCHANGED(rope, call, want)                                          \
+    do {                                                                             \
+        UmiropeRope before_;                                                         \
+        memcpy(&before_, (rope), sizeof before_);                                    \
+        EXPECT_STATUS(call, want);                                                   \
+        if (memcmp(&before_, (rope), sizeof before_) != 0) {                         \
+            fail(__LINE__, "a refused " #call " changed the rope");                  \
+        }                                                                            \
+    } while (0)
+
+static UmiropeEnd end_at(int32_t x, int32_t y, uint8_t locked) {
+    UmiropeEnd e;
+    memset(&e, 0, sizeof e);
+    e.pos.x = x;
+    e.pos.y = y;
+    e.locked = locked;
+    return e;
+}
+
+static UmiropeRopeDesc desc_of(UmiropeEnd a, UmiropeEnd b, int32_t length, uint32_t variant) {
+    UmiropeRopeDesc d;
+    memset(&d, 0, sizeof d);
+    d.a = a;
+    d.b = b;
+    d.length = length;
+    d.variant = variant;
+    return d;
+}
+
+/* A hook at (0, 0) and a free end 100 px to its right, rigid, gravity. */
+static void pendulum(UmiropeRope *r, uint32_t variant) {
+    UmiropeRopeDesc d = desc_of(end_at(0, 0, 1), end_at(PX(100), 0, 0), PX(100), variant);
+    if (umirope_rope_init(r, &d) != UMIROPE_STATUS_OK) {
+        printf("FAIL setup: the pendulum was refused\n");
+        exit(1);
+    }
+    UmiropeVec2 g = {0, PX(1) / 4};
+    (void)umirope_set_gravity(r, g);
+    (void)umirope_set_solve_rigid(r);
+}
+
+/* ------------------------------------------------------------------------ */
+/* The level the wrapping checks use: one box under and right of the hook. */
+
+static const UmiropeBox level_boxes[] = {{{PX(60), PX(40)}, {PX(80), PX(60)}}};
+#define LEVEL_WORDS 512
+static uint64_t level_memory[LEVEL_WORDS];
+static uint64_t level_memory2[LEVEL_WORDS];
+static UmiropeScenery level;
+
+static UmiropeSceneryDesc level_desc(void) {
+    UmiropeSceneryDesc d;
+    memset(&d, 0, sizeof d);
+    d.boxes = level_boxes;
+    d.box_count = 1;
+    d.cell_log2 = 5;
+    return d;
+}
+
+static void make_level(void) {
+    UmiropeSceneryDesc d = level_desc();
+    if (umirope_scenery_init(&level, &d, level_memory, LEVEL_WORDS) != UMIROPE_STATUS_OK) {
+        printf("FAIL setup: the level was refused\n");
+        exit(1);
+    }
+}
+
+/* ------------------------------------------------------------------------ */
+/* Item 1: the path limit, 32767 px in the variant's metric. */
+
+static void path_limit(void) {
+    UmiropeRope r, fresh;
+    begin("path limit: init, ends at opposite corners of the domain, every variant");
+    memset(&fresh, 0xA5, sizeof fresh);
+    for (uint32_t v = 0; v < umirope_variant_count(); v++) {
+        UmiropeRopeDesc d = desc_of(end_at(-EDGE, -EDGE, 1), end_at(EDGE, EDGE, 0), PX(100), v);
+        memcpy(&r, &fresh, sizeof r);
+        REFUSED_UNCHANGED(&r, umirope_rope_init(&r, &d), UMIROPE_STATUS_OUT_OF_RANGE);
+    }
+    end();
+
+    begin("path limit: init, ends 32767 px apart accepted, 32767 px + 1 raw refused");
+    {
+        uint32_t exact[] = {UMIROPE_VARIANT_MAGNITUDE, UMIROPE_VARIANT_MANHATTAN, UMIROPE_VARIANT_OCTAGONAL};
+        for (size_t k = 0; k < sizeof exact / sizeof exact[0]; k++) {
+            UmiropeRopeDesc d = desc_of(end_at(-EDGE, 0, 1), end_at(-EDGE + PX(32767), 0, 0), PX(100), exact[k]);
+            EXPECT_STATUS(umirope_rope_init(&r, &d), UMIROPE_STATUS_OK);
+            UmiropeFx m = 0;
+            EXPECT_STATUS(umirope_measured_length(&r, &m), UMIROPE_STATUS_OK);
+            EXPECT(m == PX(32767));
+            d.b.pos.x += 1;
+            memcpy(&r, &fresh, sizeof r);
+            REFUSED_UNCHANGED(&r, umirope_rope_init(&r, &d), UMIROPE_STATUS_OUT_OF_RANGE);
+        }
+    }
+    end();
+
+    begin("path limit: init in the variant's metric (Manhattan, ends at +-11000 px)");
+    {
+        UmiropeRopeDesc d =
+            desc_of(end_at(PX(-11000), PX(-11000), 1), end_at(PX(11000), PX(11000), 0), PX(100), UMIROPE_VARIANT_MANHATTAN);
+        memcpy(&r, &fresh, sizeof r);
+        REFUSED_UNCHANGED(&r, umirope_rope_init(&r, &d), UMIROPE_STATUS_OUT_OF_RANGE);
+        d.variant = UMIROPE_VARIANT_MAGNITUDE; /* 31113 px: in range */
+        EXPECT_STATUS(umirope_rope_init(&r, &d), UMIROPE_STATUS_OK);
+    }
+    end();
+
+    begin("path limit: set_variant and set_metric re-measure the path");
+    {
+        UmiropeRopeDesc d =
+            desc_of(end_at(PX(-11000), PX(-11000), 1), end_at(PX(11000), PX(11000), 0), PX(100), UMIROPE_VARIANT_MAGNITUDE);
+        EXPECT_STATUS(umirope_rope_init(&r, &d), UMIROPE_STATUS_OK);
+        REFUSED_UNCHANGED(&r, umirope_set_variant(&r, UMIROPE_VARIANT_MANHATTAN), UMIROPE_STATUS_OUT_OF_RANGE);
+        REFUSED_UNCHANGED(&r, umirope_set_metric(&r, UMIROPE_METRIC_MANHATTAN), UMIROPE_STATUS_OUT_OF_RANGE);
+        uint32_t v = 99;
+        EXPECT_STATUS(umirope_get_variant(&r, &v), UMIROPE_STATUS_OK);
+        EXPECT(v == UMIROPE_VARIANT_MAGNITUDE);
+        EXPECT_STATUS(umirope_set_variant(&r, UMIROPE_VARIANT_OCTAGONAL), UMIROPE_STATUS_OK);
+    }
+    end();
+
+    begin("path limit: push_point");
+    {
+        UmiropeRopeDesc d =
+            desc_of(end_at(PX(-16000), 0, 1), end_at(PX(-15900), 0, 0), PX(100), UMIROPE_VARIANT_MAGNITUDE);
+        EXPECT_STATUS(umirope_rope_init(&r, &d), UMIROPE_STATUS_OK);
+        UmiropeVec2 far = {PX(16000), 0}; /* 32000 + 31900 px */
+        REFUSED_UNCHANGED(&r, umirope_push_point(&r, UMIROPE_SIDE_A, far), UMIROPE_STATUS_OUT_OF_RANGE);
+        REFUSED_UNCHANGED(&r, umirope_push_point(&r, UMIROPE_SIDE_B, far), UMIROPE_STATUS_OUT_OF_RANGE);
+        UmiropeVec2 near = {0, 0}; /* 16000 + 15900 px */
+        EXPECT_STATUS(umirope_push_point(&r, UMIROPE_SIDE_B, near), UMIROPE_STATUS_OK);
+        UmiropeFx m = 0;
+        EXPECT_STATUS(umirope_measured_length(&r, &m), UMIROPE_STATUS_OK);
+        EXPECT(m == PX(31900));
+    }
+    end();
+
+    begin("path limit: set_end");
+    {
+        UmiropeRopeDesc d =
+            desc_of(end_at(PX(-13500), PX(-13500), 1), end_at(PX(-13400), PX(-13500), 0), PX(100), UMIROPE_VARIANT_MAGNITUDE);
+        EXPECT_STATUS(umirope_rope_init(&r, &d), UMIROPE_STATUS_OK);
+        UmiropeEnd b = end_at(PX(13500), PX(13500), 0); /* 38184 px away */
+        REFUSED_UNCHANGED(&r, umirope_set_end(&r, UMIROPE_SIDE_B, &b), UMIROPE_STATUS_OUT_OF_RANGE);
+        b = end_at(PX(9000), PX(9000), 0); /* 31820 px */
+        EXPECT_STATUS(umirope_set_end(&r, UMIROPE_SIDE_B, &b), UMIROPE_STATUS_OK);
+    }
+    end();
+}
+
+/* ------------------------------------------------------------------------ */
+/* Item 2: the reel's limits must hold the set length. */
+
+static void reel_limits(void) {
+    UmiropeRope r;
+    begin("set_reel: limits that leave out the set length are refused, as the header says");
+    pendulum(&r, UMIROPE_VARIANT_MAGNITUDE);
+    REFUSED_UNCHANGED(&r, umirope_set_reel(&r, PX(256), PX(40), PX(40)), UMIROPE_STATUS_OUT_OF_RANGE);
+    REFUSED_UNCHANGED(&r, umirope_set_reel(&r, PX(1), PX(120), PX(200)), UMIROPE_STATUS_OUT_OF_RANGE);
+    EXPECT_STATUS(umirope_set_reel(&r, PX(1), PX(100), PX(100)), UMIROPE_STATUS_OK);
+    EXPECT_STATUS(umirope_set_reel(&r, PX(1), PX(40), PX(200)), UMIROPE_STATUS_OK);
+    /* and set_length keeps inside them */
+    REFUSED_UNCHANGED(&r, umirope_set_length(&r, PX(300)), UMIROPE_STATUS_OUT_OF_RANGE);
+    REFUSED_UNCHANGED(&r, umirope_set_length(&r, PX(20)), UMIROPE_STATUS_OUT_OF_RANGE);
+    EXPECT_STATUS(umirope_set_length(&r, PX(150)), UMIROPE_STATUS_OK);
+    end();
+}
+
+/* ------------------------------------------------------------------------ */
+/* Item 3: the split frame's order. */
+
+static void split_order(void) {
+    UmiropeRope r, whole;
+    UmiropeEvent buf[8];
+    UmiropeEvents ev = {buf, 8, 0, 0};
+    UmiropeSolve arc = {UMIROPE_SOLVE_KIND_ARC, 0, 0, 0};
+    UmiropeVec2 vel = {PX(1), 0};
+
+    begin("split frame: wrap and constrain without an advance are refused");
+    pendulum(&r, UMIROPE_VARIANT_RSQRT256_FOLDED);
+    REFUSED_UNCHANGED(&r, umirope_wrap(&r, &level, &ev), UMIROPE_STATUS_OUT_OF_ORDER);
+    REFUSED_UNCHANGED(&r, umirope_wrap_constrain(&r, &level, &ev), UMIROPE_STATUS_OUT_OF_ORDER);
+    end();
+
+    begin("split frame: a second advance, or a constrain before the wrap, is refused");
+    EXPECT_STATUS(umirope_wrap_advance(&r), UMIROPE_STATUS_OK);
+    REFUSED_UNCHANGED(&r, umirope_wrap_advance(&r), UMIROPE_STATUS_OUT_OF_ORDER);
+    REFUSED_UNCHANGED(&r, umirope_wrap_constrain(&r, &level, &ev), UMIROPE_STATUS_OUT_OF_ORDER);
+    end();
+
+    begin("split frame: every other stepping call is refused while it is open");
+    for (int phase = 0; phase < 2; phase++) {
+        if (phase == 1) EXPECT_STATUS(umirope_wrap(&r, &level, &ev), UMIROPE_STATUS_OK);
+        REFUSED_UNCHANGED(&r, umirope_step(&r), UMIROPE_STATUS_OUT_OF_ORDER);
+        REFUSED_UNCHANGED(&r, umirope_advance(&r), UMIROPE_STATUS_OUT_OF_ORDER);
+        REFUSED_UNCHANGED(&r, umirope_constrain(&r), UMIROPE_STATUS_OUT_OF_ORDER);
+        REFUSED_UNCHANGED(&r, umirope_step_all(&r, 1), UMIROPE_STATUS_OUT_OF_ORDER);
+        REFUSED_UNCHANGED(&r, umirope_step_all_unchecked(&r, 1), UMIROPE_STATUS_OUT_OF_ORDER);
+        REFUSED_UNCHANGED(&r, umirope_wrap_step(&r, &level, &ev), UMIROPE_STATUS_OUT_OF_ORDER);
+        REFUSED_UNCHANGED(&r, umirope_wrap_advance(&r), UMIROPE_STATUS_OUT_OF_ORDER);
+        if (phase == 1) REFUSED_UNCHANGED(&r, umirope_wrap(&r, &level, &ev), UMIROPE_STATUS_OUT_OF_ORDER);
+        EXPECT_STATUS(umirope_rope_check(&r), UMIROPE_STATUS_OK);
+    }
+    end();
+
+    begin("split frame: set_substeps, throw and release are refused while it is open");
+    REFUSED_UNCHANGED(&r, umirope_set_substeps(&r, 1), UMIROPE_STATUS_OUT_OF_ORDER);
+    REFUSED_UNCHANGED(&r, umirope_throw(&r, UMIROPE_SIDE_B, vel, PX(100), arc), UMIROPE_STATUS_OUT_OF_ORDER);
+    REFUSED_UNCHANGED(&r, umirope_release(&r, UMIROPE_SIDE_B, NULL), UMIROPE_STATUS_OUT_OF_ORDER);
+    /* and the frame can be finished */
+    EXPECT_STATUS(umirope_wrap_constrain(&r, &level, &ev), UMIROPE_STATUS_OK);
+    EXPECT_STATUS(umirope_set_substeps(&r, 1), UMIROPE_STATUS_OK);
+    EXPECT_STATUS(umirope_set_substeps(&r, 0), UMIROPE_STATUS_OK);
+    end();
+
+    begin("split frame: advance, wrap, constrain is wrap_step bit for bit, and a snapshot mid-frame resumes it");
+    pendulum(&r, UMIROPE_VARIANT_RSQRT256_FOLDED);
+    (void)umirope_set_solve_arc(&r);
+    memcpy(&whole, &r, sizeof r);
+    for (int f = 0; f < 120; f++) {
+        UmiropeRope snap;
+        ev.count = 0;
+        EXPECT_STATUS(umirope_wrap_step(&whole, &level, &ev), UMIROPE_STATUS_OK);
+        ev.count = 0;
+        EXPECT_STATUS(umirope_wrap_advance(&r), UMIROPE_STATUS_OK);
+        memcpy(&snap, &r, sizeof r);
+        EXPECT_STATUS(umirope_wrap(&r, &level, &ev), UMIROPE_STATUS_OK);
+        memcpy(&r, &snap, sizeof r); /* restored midway: the frame goes on from there */
+        ev.count = 0;
+        EXPECT_STATUS(umirope_wrap(&r, &level, &ev), UMIROPE_STATUS_OK);
+        EXPECT_STATUS(umirope_wrap_constrain(&r, &level, &ev), UMIROPE_STATUS_OK);
+        EXPECT(memcmp(&r, &whole, sizeof r) == 0);
+    }
+    end();
+}
+
+/* ------------------------------------------------------------------------ */
+/* Item 4: one push an end a frame, within [-64, 64] px/frame^2. */
+
+static void push_once(void) {
+    UmiropeRope r, ref;
+    UmiropeVec2 full = {PX(64), 0}, small = {PX(1), 0}, zero = {0, 0};
+    begin("push: a second push of an end in one frame is refused; the frame takes one");
+    pendulum(&r, UMIROPE_VARIANT_MAGNITUDE);
+    EXPECT_STATUS(umirope_set_locked(&r, UMIROPE_SIDE_A, 0), UMIROPE_STATUS_OK);
+    EXPECT_STATUS(umirope_push(&r, UMIROPE_SIDE_B, full), UMIROPE_STATUS_OK);
+    REFUSED_UNCHANGED(&r, umirope_push(&r, UMIROPE_SIDE_B, full), UMIROPE_STATUS_OUT_OF_RANGE);
+    REFUSED_UNCHANGED(&r, umirope_push(&r, UMIROPE_SIDE_B, small), UMIROPE_STATUS_OUT_OF_RANGE);
+    REFUSED_UNCHANGED(&r, umirope_pump(&r, UMIROPE_SIDE_B, 1, PX(8), NULL), UMIROPE_STATUS_OUT_OF_RANGE);
+    /* a zero push changes nothing and is accepted */
+    {
+        UmiropeRope before;
+        memcpy(&before, &r, sizeof r);
+        EXPECT_STATUS(umirope_push(&r, UMIROPE_SIDE_B, zero), UMIROPE_STATUS_OK);
+        EXPECT(memcmp(&before, &r, sizeof r) == 0);
+    }
+    /* the other end has its own push */
+    EXPECT_STATUS(umirope_push(&r, UMIROPE_SIDE_A, small), UMIROPE_STATUS_OK);
+    end();
+
+    begin("push: every frame call takes the frame's pushes (wrap_step, step, step_all_unchecked, wrap_advance)");
+    for (int way = 0; way < 4; way++) {
+        UmiropeEvents none = {NULL, 0, 0, 0};
+        pendulum(&r, UMIROPE_VARIANT_MAGNITUDE);
+        EXPECT_STATUS(umirope_push(&r, UMIROPE_SIDE_B, small), UMIROPE_STATUS_OK);
+        switch (way) {
+        case 0: EXPECT_STATUS(umirope_wrap_step(&r, &level, &none), UMIROPE_STATUS_OK); break;
+        case 1: EXPECT_STATUS(umirope_step(&r), UMIROPE_STATUS_OK); break;
+        case 2: EXPECT_STATUS(umirope_step_all_unchecked(&r, 1), UMIROPE_STATUS_OK); break;
+        default: EXPECT_STATUS(umirope_wrap_advance(&r), UMIROPE_STATUS_OK); break;
+        }
+        EXPECT_STATUS(umirope_push(&r, UMIROPE_SIDE_B, small), UMIROPE_STATUS_OK);
+        if (way == 3) {
+            /* pushed mid-frame: for the next frame; the wrap and constrain keep it */
+            EXPECT_STATUS(umirope_wrap(&r, &level, &none), UMIROPE_STATUS_OK);
+            EXPECT_STATUS(umirope_wrap_constrain(&r, &level, &none), UMIROPE_STATUS_OK);
+            REFUSED_UNCHANGED(&r, umirope_push(&r, UMIROPE_SIDE_B, small), UMIROPE_STATUS_OUT_OF_RANGE);
+        }
+    }
+    end();
+
+    begin("push: the frame's velocity change is the one push, not the sum");
+    pendulum(&r, UMIROPE_VARIANT_MAGNITUDE);
+    (void)umirope_clear_effects(&r, UMIROPE_EFFECT_SOLVE);
+    memcpy(&ref, &r, sizeof r);
+    EXPECT_STATUS(umirope_push(&r, UMIROPE_SIDE_B, full), UMIROPE_STATUS_OK);
+    (void)umirope_push(&r, UMIROPE_SIDE_B, full);
+    EXPECT_STATUS(umirope_step(&r), UMIROPE_STATUS_OK);
+    {
+        UmiropeVec2 g = {PX(64), PX(1) / 4};
+        (void)umirope_set_gravity(&ref, g);
+        EXPECT_STATUS(umirope_step(&ref), UMIROPE_STATUS_OK);
+        UmiropeEnd a, b;
+        EXPECT_STATUS(umirope_get_end(&r, UMIROPE_SIDE_B, &a), UMIROPE_STATUS_OK);
+        EXPECT_STATUS(umirope_get_end(&ref, UMIROPE_SIDE_B, &b), UMIROPE_STATUS_OK);
+        EXPECT(a.vel.x == PX(64) && a.vel.x == b.vel.x && a.pos.x == b.pos.x);
+    }
+    end();
+}
+
+/* ------------------------------------------------------------------------ */
+/* Item 5: a damaged scenery is refused, never read. */
+
+static void damaged_scenery(void) {
+    UmiropeRope r, base;
+    UmiropeEvent buf[8];
+    begin("scenery: every single-bit flip of a UmiropeScenery is refused by every call, and the rope is unchanged");
+    pendulum(&base, UMIROPE_VARIANT_MAGNITUDE);
+    size_t refused = 0, bits = sizeof(UmiropeScenery) * 8;
+    for (size_t bit = 0; bit < bits; bit++) {
+        UmiropeScenery bad;
+        memcpy(&bad, &level, sizeof bad);
+        ((unsigned char *)&bad)[bit / 8] ^= (unsigned char)(1u << (bit % 8));
+        UmiropeEvents ev = {buf, 8, 0, 0};
+        memcpy(&r, &base, sizeof r);
+        UmiropeStatus s = umirope_wrap_step(&r, &bad, &ev);
+        UmiropeStatus want = bit < 64 ? UMIROPE_STATUS_NOT_INITIALIZED : UMIROPE_STATUS_CORRUPT;
+        size_t n = 0;
+        UmiropeCorner c;
+        if (s == want && umirope_scenery_corner_count(&bad, &n) == want && umirope_scenery_corner(&bad, 0, &c) == want &&
+            memcmp(&r, &base, sizeof r) == 0 && ev.count == 0) {
+            refused++;
+        } else if (!check_failed) {
+            char msg[128];
+            snprintf(msg, sizeof msg, "bit %zu: wrap_step gave %s", bit, umirope_status_name(s));
+            fail(__LINE__, msg);
+        }
+    }
+    EXPECT(refused == bits);
+    /* the undamaged scenery, and a copy of it elsewhere, still work */
+    {
+        UmiropeScenery copy;
+        UmiropeEvents ev = {buf, 8, 0, 0};
+        memcpy(&copy, &level, sizeof copy);
+        EXPECT_STATUS(umirope_wrap_step(&r, &copy, &ev), UMIROPE_STATUS_OK);
+        EXPECT_STATUS(umirope_wrap_step(&r, &level, &ev), UMIROPE_STATUS_OK);
+    }
+    end();
+}
+
+/* ------------------------------------------------------------------------ */
+/* Item 6: a scenery's bytes are a function of its level. */
+
+/* Leaves `fill` on the stack below the caller's frame. */
+static void __attribute__((noinline)) scribble(unsigned char fill) {
+    volatile unsigned char junk[4096];
+    for (size_t i = 0; i < sizeof junk; i++) junk[i] = fill;
+}
+
+static UmiropeStatus __attribute__((noinline)) init_after(unsigned char fill, UmiropeScenery *s, uint64_t *mem) {
+    UmiropeSceneryDesc d = level_desc();
+    scribble(fill);
+    return umirope_scenery_init(s, &d, mem, LEVEL_WORDS);
+}
+
+static void canonical_scenery(void) {
+    UmiropeScenery a, b;
+    begin("scenery: two made from one level are equal bytewise, whatever the memory held before");
+    memset(&a, 0x00, sizeof a);
+    memset(&b, 0xFF, sizeof b);
+    memset(level_memory2, 0xFF, sizeof level_memory2);
+    EXPECT_STATUS(init_after(0x00, &a, level_memory), UMIROPE_STATUS_OK);
+    EXPECT_STATUS(init_after(0xFF, &b, level_memory2), UMIROPE_STATUS_OK);
+    /* the scenery holds the memory's address: compare b made over the same memory */
+    {
+        UmiropeScenery c;
+        memset(&c, 0x5A, sizeof c);
+        EXPECT_STATUS(init_after(0x5A, &c, level_memory), UMIROPE_STATUS_OK);
+        EXPECT(memcmp(&a, &c, sizeof a) == 0);
+        for (size_t i = 0; i < sizeof a; i++) {
+            if (((unsigned char *)&a)[i] != ((unsigned char *)&c)[i]) {
+                char msg[64];
+                snprintf(msg, sizeof msg, "byte %zu differs", i);
+                fail(__LINE__, msg);
+                break;
+            }
+        }
+    }
+    {
+        /* the words it takes (the rest of the buffer it does not write) */
+        UmiropeSceneryDesc d = level_desc();
+        UmiropeScenerySizes sz;
+        EXPECT_STATUS(umirope_scenery_sizes(&d, &sz), UMIROPE_STATUS_OK);
+        EXPECT(sz.words > 0 && sz.words <= LEVEL_WORDS);
+        EXPECT(memcmp(level_memory, level_memory2, sz.words * sizeof(uint64_t)) == 0);
+    }
+    make_level();
+    end();
+}
+
+/* ------------------------------------------------------------------------ */
+/* Item 7: what the header says, it says once. */
+
+static void domain_edge(void) {
+    UmiropeRope r;
+    begin("domain: |x| <= 16384 - 2^-16 px; -16384 px itself is outside, for ropes and for shapes");
+    {
+        UmiropeRopeDesc d = desc_of(end_at(-EDGE, 0, 1), end_at(-EDGE + PX(100), 0, 0), PX(100), UMIROPE_VARIANT_MAGNITUDE);
+        EXPECT_STATUS(umirope_rope_init(&r, &d), UMIROPE_STATUS_OK);
+        d.a.pos.x = -EDGE - 1;
+        REFUSED_UNCHANGED(&r, umirope_rope_init(&r, &d), UMIROPE_STATUS_OUT_OF_RANGE);
+    }
+    {
+        UmiropeBox box = {{-EDGE, 0}, {PX(10), PX(10)}};
+        UmiropeSceneryDesc d;
+        memset(&d, 0, sizeof d);
+        d.boxes = &box;
+        d.box_count = 1;
+        d.cell_log2 = 12;
+        UmiropeSceneryReport rep;
+        EXPECT_STATUS(umirope_scenery_check(&d, 1u << 20, &rep), UMIROPE_STATUS_OK);
+        EXPECT(rep.status == UMIROPE_STATUS_OK);
+        box.min.x = -EDGE - 1;
+        EXPECT_STATUS(umirope_scenery_check(&d, 1u << 20, &rep), UMIROPE_STATUS_OK);
+        EXPECT(rep.status == UMIROPE_STATUS_INVALID_SHAPE && rep.problem == UMIROPE_SHAPE_PROBLEM_OUTSIDE_DOMAIN);
+        box.min.x = 0;
+        box.max.x = EDGE + 1;
+        EXPECT_STATUS(umirope_scenery_check(&d, 1u << 20, &rep), UMIROPE_STATUS_OK);
+        EXPECT(rep.status == UMIROPE_STATUS_INVALID_SHAPE && rep.problem == UMIROPE_SHAPE_PROBLEM_OUTSIDE_DOMAIN);
+    }
+    end();
+}
+
+static void null_events(void) {
+    UmiropeRope r;
+    begin("events: a null array with capacity 0 takes none (all dropped); with capacity > 0 it is NULL_POINTER");
+    pendulum(&r, UMIROPE_VARIANT_MAGNITUDE);
+    {
+        UmiropeEvents ev = {NULL, 1, 0, 0};
+        REFUSED_UNCHANGED(&r, umirope_wrap_step(&r, &level, &ev), UMIROPE_STATUS_NULL_POINTER);
+        EXPECT(ev.events == NULL && ev.capacity == 1 && ev.count == 0 && ev.dropped == 0);
+        EXPECT_STATUS(umirope_wrap_advance(&r), UMIROPE_STATUS_OK);
+        REFUSED_UNCHANGED(&r, umirope_wrap(&r, &level, &ev), UMIROPE_STATUS_NULL_POINTER);
+        EXPECT_STATUS(umirope_wrap(&r, &level, NULL), UMIROPE_STATUS_OK);
+        EXPECT_STATUS(umirope_wrap_constrain(&r, &level, NULL), UMIROPE_STATUS_OK);
+    }
+    {
+        /* a swing round the box wraps: with no array, the events are counted dropped */
+        UmiropeEvents ev = {NULL, 0, 0, 0};
+        for (int f = 0; f < 120; f++) EXPECT_STATUS(umirope_wrap_step(&r, &level, &ev), UMIROPE_STATUS_OK);
+        EXPECT(ev.count == 0 && ev.dropped > 0);
+    }
+    end();
+}
+
+static void corner_order(void) {
+    /* a regular-ish hexagon, clockwise on screen (+y down) */
+    static const UmiropeVec2 cw[6] = {{PX(20), PX(0)},  {PX(40), PX(10)}, {PX(40), PX(30)},
+                                      {PX(20), PX(40)}, {PX(0), PX(30)},  {PX(0), PX(10)}};
+    UmiropeVec2 ccw[6];
+    for (int k = 0; k < 6; k++) ccw[k] = cw[5 - k];
+    static const UmiropeBox box = {{PX(100), PX(100)}, {PX(120), PX(110)}};
+    static uint64_t mem[512];
+    begin("corners: a box's from min clockwise on screen; a polygon's clockwise on screen, from v0 if stored so, else from its last vertex");
+    for (int way = 0; way < 2; way++) {
+        UmiropePolygon g = {way == 0 ? cw : ccw, 6};
+        UmiropeSceneryDesc d;
+        UmiropeScenery s;
+        memset(&d, 0, sizeof d);
+        d.boxes = &box;
+        d.box_count = 1;
+        d.polygons = &g;
+        d.polygon_count = 1;
+        d.cell_log2 = 5;
+        EXPECT_STATUS(umirope_scenery_init(&s, &d, mem, 512), UMIROPE_STATUS_OK);
+        size_t n = 0;
+        EXPECT_STATUS(umirope_scenery_corner_count(&s, &n), UMIROPE_STATUS_OK);
+        EXPECT(n == 10);
+        UmiropeVec2 box_want[4] = {box.min, {box.max.x, box.min.y}, box.max, {box.min.x, box.max.y}};
+        for (uint32_t id = 0; id < 10; id++) {
+            UmiropeCorner c;
+            EXPECT_STATUS(umirope_scenery_corner(&s, id, &c), UMIROPE_STATUS_OK);
+            /* the stored vertex this corner is */
+            UmiropeVec2 want = id < 4 ? box_want[id] : (way == 0 ? cw[id - 4] : ccw[5 - (id - 4)]);
+            EXPECT(c.pos.x == want.x && c.pos.y == want.y && c.shape == (id < 4 ? 0u : 1u) && c.solid == 1);
+        }
+    }
+    end();
+}
+
+/* ------------------------------------------------------------------------ */
+/* Item 8: what a refused wrap leaves. */
+
+static int segment_meets_box(UmiropeVec2 p, UmiropeVec2 q, const UmiropeBox *b) {
+    /* sampled along the segment: a point strictly inside the box */
+    for (int k = 1; k < 256; k++) {
+        int64_t x = p.x + ((int64_t)(q.x - p.x) * k) / 256;
+        int64_t y = p.y + ((int64_t)(q.y - p.y) * k) / 256;
+        if (x > b->min.x && x < b->max.x && y > b->min.y && y < b->max.y) return 1;
+    }
+    return 0;
+}
+
+static void refused_wrap(void) {
+    UmiropeRope r;
+    UmiropeEvent buf[16];
+    begin("refused wrap: one REFUSED event; the rope then lies through the solid, no collision, no event, until it swings back");
+    pendulum(&r, UMIROPE_VARIANT_MAGNITUDE);
+    /* fill the deque with pins along the hook's line, the last at (16, 0) */
+    for (int k = 1; k <= UMIROPE_CAPACITY; k++) {
+        UmiropeVec2 p = {PX(k), 0};
+        EXPECT_STATUS(umirope_push_point(&r, UMIROPE_SIDE_B, p), UMIROPE_STATUS_OK);
+    }
+    int refused_at = -1, later_events = 0, through = 0;
+    for (int f = 0; f < 400; f++) {
+        UmiropeEvents ev = {buf, 16, 0, 0};
+        EXPECT_STATUS(umirope_wrap_step(&r, &level, &ev), UMIROPE_STATUS_OK);
+        size_t n = 0;
+        UmiropeVec2 pin = {0, 0};
+        UmiropeEnd b;
+        EXPECT_STATUS(umirope_point_count(&r, &n), UMIROPE_STATUS_OK);
+        EXPECT(n == UMIROPE_CAPACITY);
+        EXPECT_STATUS(umirope_get_point(&r, UMIROPE_CAPACITY - 1, &pin), UMIROPE_STATUS_OK);
+        EXPECT_STATUS(umirope_get_end(&r, UMIROPE_SIDE_B, &b), UMIROPE_STATUS_OK);
+        int inside = segment_meets_box(pin, b.pos, &level_boxes[0]);
+        if (refused_at >= 0 && !inside) break; /* swung back out */
+        for (size_t i = 0; i < ev.count; i++) {
+            if (buf[i].kind == UMIROPE_EVENT_KIND_REFUSED && refused_at < 0) {
+                refused_at = f;
+                EXPECT(buf[i].status == UMIROPE_STATUS_FULL && buf[i].side == UMIROPE_SIDE_B);
+            } else {
+                later_events++;
+            }
+        }
+        if (refused_at >= 0 && f > refused_at) through++;
+    }
+    printf("     (refused at frame %d; through the box for %d frames after)\n", refused_at, through);
+    EXPECT(refused_at >= 0);
+    EXPECT(through > 0);
+    EXPECT(later_events == 0);
+    end();
+}
+
+/* ------------------------------------------------------------------------ */
+/* The version, and the description to start from. */
+
+static void version(void) {
+    begin("version: umirope_version() is UMIROPE_VERSION, packed from its major, minor and patch");
+    EXPECT(umirope_version() == UMIROPE_VERSION);
+    EXPECT(UMIROPE_VERSION == ((UMIROPE_VERSION_MAJOR << 16) | (UMIROPE_VERSION_MINOR << 8) | UMIROPE_VERSION_PATCH));
+    EXPECT(UMIROPE_VERSION_MINOR < 256 && UMIROPE_VERSION_PATCH < 256);
+    end();
+}
+
+static void desc_default(void) {
+    begin("desc: umirope_rope_desc_default() makes the rope it describes, and a field set on it is kept");
+    UmiropeRopeDesc d = umirope_rope_desc_default();
+    EXPECT(d.a.locked == 1 && d.a.pos.x == 0 && d.a.pos.y == 0);
+    EXPECT(d.b.locked == 0 && d.b.pos.x == 0 && d.b.pos.y == PX(100));
+    EXPECT(d.length == PX(100) && d.variant == UMIROPE_VARIANT_RSQRT256_FOLDED);
+    UmiropeRope r;
+    EXPECT_STATUS(umirope_rope_init(&r, &d), UMIROPE_STATUS_OK);
+    UmiropeEnd b;
+    UmiropeFx len = 0;
+    EXPECT_STATUS(umirope_get_end(&r, UMIROPE_SIDE_B, &b), UMIROPE_STATUS_OK);
+    EXPECT_STATUS(umirope_get_length(&r, &len), UMIROPE_STATUS_OK);
+    EXPECT(b.pos.y == PX(100) && b.locked == 0 && len == PX(100));
+    d.length = PX(60);
+    EXPECT_STATUS(umirope_rope_init(&r, &d), UMIROPE_STATUS_OK);
+    EXPECT_STATUS(umirope_get_length(&r, &len), UMIROPE_STATUS_OK);
+    EXPECT(len == PX(60));
+    end();
+}
+
+int main(void) {
+    if (umirope_rope_size() != sizeof(UmiropeRope) || sizeof(UmiropeRope) != UMIROPE_ROPE_SIZE) {
+        printf("FAIL setup: UmiropeRope's size\n");
+        return 1;
+    }
+    make_level();
+    path_limit();
+    reel_limits();
+    split_order();
+    push_once();
+    damaged_scenery();
+    canonical_scenery();
+    domain_edge();
+    null_events();
+    corner_order();
+    refused_wrap();
+    version();
+    desc_default();
+    printf("%d failed\n", failures);
+    return failures == 0 ? 0 : 1;
+}
