@@ -22,9 +22,9 @@
 
 use arbitrary::Arbitrary;
 use libfuzzer_sys::fuzz_target;
-use umirope::wrap::{ArrayScenery, Buffers, Corner, Rect, SceneryQuery, Shapes};
+use umirope::wrap::{ArrayScenery, SceneryQuery};
 use umirope::{Config, End, Fx, FxRope, Magnitude, Metric, NoOps, Side, Solve, Vec2};
-use umirope_wrap::{EndCollision, Event, Scenery, Shape, WrapRope};
+use umirope_wrap::{EndCollision, Event, Scenery, Shape, WrapRope, with_array_scenery};
 
 #[derive(Arbitrary, Debug, Clone, Copy)]
 enum ShapeIn {
@@ -216,16 +216,9 @@ fuzz_target!(|input: Input| {
 
     // the same shapes on the core's array scenery, in its order (boxes,
     // polygons, walls)
-    let array = umirope_wrap::ArrayShapes::of(&shapes);
-    let s = array.shapes();
-    let cell_log2 = 5;
-    let Ok(sizes) = ArrayScenery::sizes(&s, cell_log2) else { return };
-    let mut corners = vec![Corner::default(); sizes.corners];
-    let mut cells = vec![0u32; sizes.cells];
-    let mut entries = vec![0u32; sizes.entries];
-    let buffers = Buffers { corners: &mut corners, cells: &mut cells, entries: &mut entries };
-    let Ok(array) = ArrayScenery::new(s, buffers, cell_log2) else { return };
-    run(&input, &array, rope);
+    if with_array_scenery(&shapes, 5, |array| run(&input, array, rope)).is_err() {
+        return;
+    }
 
     slide(&input);
 });
@@ -264,15 +257,9 @@ fn slide(input: &Input) {
     let rope: Rope = rope.with_end_collision(Some(EndCollision::Slide));
     let shapes = [Shape::Box { min, max }];
     let Ok(parry) = Scenery::new(shapes.to_vec()) else { return };
-    let boxes = [Rect { min, max }];
-    let s = Shapes { boxes: &boxes, polygons: &[], polylines: &[] };
-    let Ok(sizes) = ArrayScenery::sizes(&s, 5) else { return };
-    let mut corners = vec![Corner::default(); sizes.corners];
-    let mut cells = vec![0u32; sizes.cells];
-    let mut entries = vec![0u32; sizes.entries];
-    let buffers = Buffers { corners: &mut corners, cells: &mut cells, entries: &mut entries };
-    let Ok(array) = ArrayScenery::new(s, buffers, 5) else { return };
-    let on_array = slide_run(&array, rope, start, vel, lo, hi, swap);
+    let Ok(on_array) = with_array_scenery(&shapes, 5, |array| slide_run(array, rope, start, vel, lo, hi, swap)) else {
+        return;
+    };
     let on_parry = slide_run(&umirope_wrap::Exact(&parry), rope, start, vel, lo, hi, swap);
     assert_eq!(on_array, on_parry, "both sceneries slide alike");
 }

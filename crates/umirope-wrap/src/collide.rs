@@ -1,8 +1,8 @@
 //! `collide`: the parry scenery's end collision for `Stop` and `Slide` —
 //! a free end cannot pass through scenery; it stops at, or slides along,
-//! the surface — kept from before the core's exact rule
-//! ([`umirope::wrap::collide`]) so the scenes' traces stay bit-identical.
-//! [`crate::scenery::Exact`] uses the core's rule instead.
+//! the surface — by parry ray casts, the [`crate::Scenery`]'s own rule
+//! for these two modes. [`crate::Exact`] uses the core's exact rule
+//! ([`umirope::wrap::collide`]) instead.
 //!
 //! An end on a surface whose motion goes in (an exact test,
 //! [`Scenery::entry_normal`]) stops where it is. Otherwise the end's path
@@ -24,7 +24,7 @@
 
 use parry2d_f64::math::Vector;
 use parry2d_f64::query::Ray;
-pub use umirope::wrap::EndCollision;
+use umirope::wrap::EndCollision;
 use umirope::wrap::collide::Contact;
 use umirope::{End, Fx};
 

@@ -8,19 +8,33 @@
 //! The wrap decision itself — the sweep, the unwrap rule, the exact
 //! predicates, the wrap deque, the events, end collision — lives in the
 //! no_std core ([`umirope::wrap`]) behind the [`SceneryQuery`] trait. This
-//! crate is the std answer to that trait:
+//! crate is the std answer to that trait.
 //!
-//! - [`Scenery`]: parry shapes (convex polygons, boxes, polylines) in two
-//!   BVHs built once; only convex corners can hold a wrap. It implements
-//!   [`SceneryQuery`] with the core's exact per-shape tests, so it decides
-//!   exactly as the core's [`ArrayScenery`](umirope::wrap::ArrayScenery)
-//!   does on the same shapes; parry only says where to look.
-//! - [`WrapRope`], [`Event`], [`Wrap`], [`Winding`], [`EndCollision`]:
-//!   re-exported from the core (a [`WrapRope`] steps over any
-//!   [`SceneryQuery`]).
-//! - End collision keeps this crate's parry ray casts for `Stop` and
-//!   `Slide` ([`collide`]); [`Exact`] turns on the core's exact rule
-//!   instead (and `Stick` always uses it).
+//! # Where each item lives
+//!
+//! Every item has one path here: the crate root, or [`collide`] for the
+//! ray-cast end collision's parts.
+//!
+//! - Defined in this crate: [`Scenery`], [`Shape`], [`SceneryError`],
+//!   [`CROSSING_TOLERANCE`], [`to_f64`], [`from_f64`] (the scenery and
+//!   its parry shapes); [`Exact`] (the scenery with the core's exact end
+//!   collision); [`ArrayShapes`] and [`with_array_scenery`] (the same
+//!   shapes on the core's array scenery); [`collide::MARGIN`] and
+//!   [`collide::resolve`] (`Stop` and `Slide` by parry ray casts).
+//! - Re-exported from the core, because this crate's API speaks them:
+//!   [`WrapRope`], [`Event`], [`Wrap`], [`Winding`], [`EndCollision`],
+//!   [`Corner`], [`CornerId`], [`SceneryQuery`] (all from
+//!   [`umirope::wrap`]), and the module [`orient`] (the exact orientation
+//!   tests, [`umirope::wrap::orient`]; its `P` is this crate's point type).
+//!
+//! [`Scenery`] holds parry shapes (convex polygons, boxes, polylines) in
+//! two BVHs built once; only convex corners can hold a wrap. It implements
+//! [`SceneryQuery`] with the core's exact per-shape tests, so it decides
+//! wraps exactly as the core's [`ArrayScenery`](umirope::wrap::ArrayScenery)
+//! does on the same shapes; parry only says where to look. End collision
+//! keeps this crate's parry ray casts (f64) for `Stop` and `Slide`
+//! ([`collide`]); [`Exact`] turns on the core's exact rule instead (and
+//! `Stick` always uses it).
 //!
 //! ```
 //! use umirope::{Config, End, FxRope, Side, Vec2, fx};
@@ -57,25 +71,23 @@
 //!   that lands exactly on its pivot unwraps it (the polyline is the same);
 //! - a corner on the end's path line (the end runs along an edge, or
 //!   passes exactly through a corner) is swept only if the end leaves it
-//!   over its solid ([`wrap`]);
+//!   over its solid ([`umirope::wrap::rope`]);
 //! - with end collision on, an end on a surface whose motion goes in is
 //!   stopped by an exact test, not by parry's ray cast (which does not
 //!   report a ray starting on the boundary), and the solve's rounding may
 //!   not leave a free end inside a solid (it is moved out by at most two
-//!   ulps).
-//!
+//!   ulps);
 //! - with end collision on, the solve may not carry a free end into a
 //!   solid or across a wall: the exact `Stop` leaves an end at the farthest
 //!   clear point of its path, which can be a fraction of an ulp from a
 //!   wall, and the solve's rounding would otherwise step it over
 //!   ([`umirope::wrap::collide::settle`]).
 //!
-//! Measured: the invariant's long run, 150,000 random swings (105,558
-//! valid) × 300 frames, once on this scenery with its own `Stop` and
-//! `Slide` and once on both sceneries with the core's exact rule, 558,341
-//! wraps, **0 failures** in 88 s (`UMIROPE_SWINGS=150000 cargo test
-//! --release -p umirope-wrap --test invariant -- --ignored --nocapture`).
-
+//! The invariant's long run, on this scenery with its own `Stop` and
+//! `Slide` and on both sceneries with the core's exact rule, is
+//! `cargo test --release -p umirope-wrap --test invariant -- --ignored`
+//! (docs/TESTING.md).
+//!
 //! # Cost
 //!
 //! A rope with an empty [`Scenery`] pays one branch per frame; a rope that
@@ -89,17 +101,17 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
-pub mod array;
+mod array;
 pub mod collide;
-pub mod scenery;
+mod query;
+mod scenery;
 
-/// The exact orientation tests (moved to the core: [`umirope::wrap::orient`]).
+/// The exact orientation tests: [`umirope::wrap::orient`].
 pub use umirope::wrap::orient;
-/// The wrap/unwrap rule and [`WrapRope`] (moved to the core: [`umirope::wrap::rope`]).
-pub use umirope::wrap::rope as wrap;
 
-pub use array::ArrayShapes;
-pub use scenery::{Exact, Scenery, SceneryError, Shape};
+pub use array::{ArrayShapes, with_array_scenery};
+pub use query::Exact;
+pub use scenery::{CROSSING_TOLERANCE, Scenery, SceneryError, Shape, from_f64, to_f64};
 pub use umirope::wrap::{Corner, CornerId, EndCollision, Event, SceneryQuery, Winding, Wrap, WrapRope};
 
 // The README's example, compiled and run as a doc test.

@@ -26,9 +26,8 @@ use parry2d_f64::shape::{ConvexPolygon, Polyline, Segment};
 use umirope::rope::POS_LIMIT;
 use umirope::{Fx, Vec2};
 
-use umirope::End;
 use umirope::wrap::shape::{Convex, Wall};
-use umirope::wrap::{Contact, Corner, CornerId, EndCollision, Face, SceneryQuery, collide as exact};
+use umirope::wrap::{Corner, CornerId};
 
 use crate::orient::{P, cross_sign, dot_sign, turn};
 
@@ -108,7 +107,7 @@ impl std::error::Error for SceneryError {}
 
 /// A parry shape, as stored.
 #[derive(Clone, Debug)]
-enum Solid {
+pub(crate) enum Solid {
     /// Convex polygons and boxes, with the vertices in 16.16 (positive
     /// turns: the inside is where every `(vₖ₊₁ − vₖ) × (x − vₖ) > 0`).
     Convex(ConvexPolygon, Vec<P>),
@@ -130,11 +129,11 @@ enum Solid {
 pub struct Scenery {
     shapes: Vec<Shape>,
     solids: Vec<Solid>,
-    corners: Vec<Corner>,
-    corner_bvh: Bvh,
+    pub(crate) corners: Vec<Corner>,
+    pub(crate) corner_bvh: Bvh,
     shape_bvh: Bvh,
     /// [`Corner::fingerprint`] of `corners`.
-    fingerprint: u64,
+    pub(crate) fingerprint: u64,
 }
 
 /// A 16.16 point as f64, exactly.
@@ -158,7 +157,7 @@ fn in_domain(p: P) -> bool {
     p.x.abs() <= lim && p.y.abs() <= lim
 }
 
-fn aabb_of(points: impl Iterator<Item = P>, pad: f64) -> Aabb {
+pub(crate) fn aabb_of(points: impl Iterator<Item = P>, pad: f64) -> Aabb {
     let mut mins = Vector::splat(f64::INFINITY);
     let mut maxs = Vector::splat(f64::NEG_INFINITY);
     for p in points {
@@ -472,7 +471,7 @@ impl Scenery {
     }
 
     /// The shapes whose BVH box meets `[lo, hi]` (loosened by 0.5 px).
-    fn solids_near(&self, lo: P, hi: P) -> impl Iterator<Item = (u32, &Solid)> + '_ {
+    pub(crate) fn solids_near(&self, lo: P, hi: P) -> impl Iterator<Item = (u32, &Solid)> + '_ {
         let query = BvhNode::leaf(aabb_of([lo, hi].into_iter(), 0.5), 0);
         self.shape_bvh
             .leaves(move |node: &BvhNode| node.intersects(&query))
@@ -480,112 +479,6 @@ impl Scenery {
     }
 }
 
-fn bounds(a: P, b: P) -> (P, P) {
+pub(crate) fn bounds(a: P, b: P) -> (P, P) {
     (Vec2::new(a.x.min(b.x), a.y.min(b.y)), Vec2::new(a.x.max(b.x), a.y.max(b.y)))
-}
-
-/// The exact queries, with the core's per-shape tests
-/// ([`umirope::wrap::shape`]) — the same the core's array scenery runs —
-/// and parry's BVHs as the broad phase. End collision (`Stop`, `Slide`)
-/// keeps this crate's parry ray casts ([`crate::collide`]); `Stick` is the
-/// core's exact rule. [`Exact`] runs the core's rule for all three.
-impl SceneryQuery for Scenery {
-    #[inline]
-    fn is_empty(&self) -> bool {
-        Scenery::is_empty(self)
-    }
-
-    #[inline]
-    fn fingerprint(&self) -> Option<u64> {
-        Some(self.fingerprint)
-    }
-
-    #[inline]
-    fn for_each_corner_in<F: FnMut(CornerId, &Corner)>(&self, min: P, max: P, mut f: F) {
-        let query = BvhNode::leaf(aabb_of([min, max].into_iter(), 0.5), 0);
-        for i in self.corner_bvh.leaves(|node: &BvhNode| node.intersects(&query)) {
-            if let Some(c) = self.corners.get(i as usize) {
-                f(CornerId(i), c);
-            }
-        }
-    }
-
-    fn strictly_contains(&self, p: P) -> bool {
-        self.enters_solid(p, p)
-    }
-
-    fn crosses_segment(&self, a: P, b: P) -> bool {
-        self.intersects_segment_exact(a, b)
-    }
-
-    fn blocks_path(&self, pivot: P, a: P, b: P) -> bool {
-        let (lo, hi) = bounds(a, b);
-        self.solids_near(lo, hi).any(|(_, s)| match s {
-            Solid::Convex(_, pts) => Convex::new(pts).meets_segment(a, b),
-            Solid::Wall(_, pts, closed) => Wall::new(pts, *closed).blocking_segment(pivot, a, b).is_some(),
-        })
-    }
-
-    fn face(&self, pivot: P, a: P, b: P) -> Option<Face> {
-        let (lo, hi) = bounds(a, b);
-        self.solids_near(lo, hi)
-            .filter_map(|(i, s)| {
-                let face = match s {
-                    Solid::Convex(_, pts) => {
-                        let c = Convex::new(pts);
-                        if c.meets_segment(a, b) {
-                            c.entry_face(a, b).map(|(from, edge)| Face { from, edge, solid: true })
-                        } else {
-                            None
-                        }
-                    }
-                    Solid::Wall(_, pts, closed) => Wall::new(pts, *closed)
-                        .blocking_segment(pivot, a, b)
-                        .map(|[c, d]| Face { from: c, edge: d - c, solid: false }),
-                };
-                face.map(|f| (i, f))
-            })
-            .min_by_key(|&(i, _)| i)
-            .map(|(_, f)| f)
-    }
-
-    fn resolve_end(&self, mode: EndCollision, pivot: P, last: P, end: End<Fx>) -> Option<Contact> {
-        match mode {
-            EndCollision::Stop | EndCollision::Slide => crate::collide::resolve(self, mode, pivot, last, end),
-            _ => exact::resolve(self, mode, pivot, last, end),
-        }
-    }
-}
-
-/// A parry [`Scenery`] whose end collision is the core's exact rule
-/// ([`umirope::wrap::collide`]) for every mode, as on the core's array
-/// scenery: the same swings then give the same events on both.
-#[derive(Clone, Copy, Debug)]
-pub struct Exact<'a>(pub &'a Scenery);
-
-impl SceneryQuery for Exact<'_> {
-    #[inline]
-    fn is_empty(&self) -> bool {
-        self.0.is_empty()
-    }
-    #[inline]
-    fn fingerprint(&self) -> Option<u64> {
-        self.0.fingerprint()
-    }
-    #[inline]
-    fn for_each_corner_in<F: FnMut(CornerId, &Corner)>(&self, min: P, max: P, f: F) {
-        self.0.for_each_corner_in(min, max, f);
-    }
-    fn strictly_contains(&self, p: P) -> bool {
-        self.0.strictly_contains(p)
-    }
-    fn blocks_path(&self, pivot: P, a: P, b: P) -> bool {
-        self.0.blocks_path(pivot, a, b)
-    }
-    fn crosses_segment(&self, a: P, b: P) -> bool {
-        self.0.crosses_segment(a, b)
-    }
-    fn face(&self, pivot: P, a: P, b: P) -> Option<Face> {
-        self.0.face(pivot, a, b)
-    }
 }

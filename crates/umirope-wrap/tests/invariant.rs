@@ -10,25 +10,22 @@
 //!
 //! `PROPTEST_CASES` sets the number of valid random swings each property
 //! runs (CI: 2000; a degenerate swing is rejected and redrawn, and the
-//! valid ones are counted). The long run is `long_run_100k_swings`
-//! (ignored by default); `UMIROPE_SWINGS_FROM` replays one swing of it (the
+//! valid ones are counted). The long run is `long_run_random_swings`
+//! (ignored by default): `UMIROPE_SWINGS` swings (default 100,000) drawn
+//! from a fixed seed; `UMIROPE_SWINGS_FROM` replays one swing of it (the
 //! swings before it are drawn, not run):
 //!
 //! ```text
 //! UMIROPE_SWINGS=150000 cargo test --release -p umirope-wrap --test invariant -- --ignored --nocapture
 //! ```
 //!
-//! Measured (release): 150,000 swings, 105,558 of them valid (the rest
-//! start inside a shape or with the line through one), 300 frames each:
-//! 558,341 wraps (the parry run's and the exact runs') and **0 failures**, in 88 s. The
-//! failures the long runs found: an end landing exactly on a box's surface
-//! and then moving in, which parry's ray cast does not report (now decided
+//! Cases the long runs hold: an end landing exactly on a box's surface
+//! and then moving in, which parry's ray cast does not report (decided
 //! exactly, `collide`); a start state with the line straight through a
-//! wall's vertex, wall on both sides (now seen by the checks, so rejected
-//! as invalid); and, with the exact end collision, an end stopped a
-//! fraction of an ulp short of a wall and then pulled across it by the
-//! rounding of the solve (10 of 21,030 valid swings; now kept out by
-//! `umirope::wrap::collide::settle`,
+//! wall's vertex, wall on both sides (seen by the checks, so rejected as
+//! invalid); and, with the exact end collision, an end stopped a fraction
+//! of an ulp short of a wall and then pulled across it by the rounding of
+//! the solve (kept out by `umirope::wrap::collide::settle`,
 //! `regression_the_solve_pulls_a_resting_end_across_a_wall`).
 
 mod common;
@@ -274,7 +271,7 @@ fn random_swing(rng: &mut Rng) -> Swing {
 
 #[test]
 #[ignore = "the long run: UMIROPE_SWINGS (default 100000), in --release"]
-fn long_run_100k_swings() {
+fn long_run_random_swings() {
     let var = |k: &str| std::env::var(k).ok().and_then(|v| v.parse::<u64>().ok());
     let n = var("UMIROPE_SWINGS").unwrap_or(100_000);
     // UMIROPE_SWINGS_FROM: draw the swings before it but do not run them (to replay one)

@@ -61,7 +61,7 @@ pub fn check_state<const CAP: usize>(
 }
 
 use umirope::End;
-use umirope::wrap::{ArrayScenery, Buffers, Contact, Corner, CornerId, EndCollision, Face, SceneryQuery};
+use umirope::wrap::{ArrayScenery, Contact, Corner, CornerId, EndCollision, Face, SceneryQuery};
 use umirope_wrap::Shape;
 
 /// `shapes` in the order the array scenery numbers them: boxes, convex
@@ -81,16 +81,7 @@ pub fn array_order(shapes: &[Shape]) -> Vec<Shape> {
 /// Builds the core's array scenery from `shapes` (in [`array_order`]) with
 /// cells of `2^cell_log2` px, and hands it to `f`; `None` if it rejects them.
 pub fn with_array<R>(shapes: &[Shape], cell_log2: u8, f: impl FnOnce(&ArrayScenery<'_>) -> R) -> Option<R> {
-    let shapes = array_order(shapes);
-    let array = umirope_wrap::ArrayShapes::of(&shapes);
-    let s = array.shapes();
-    let sizes = ArrayScenery::sizes(&s, cell_log2).ok()?;
-    let mut corners = vec![Corner::default(); sizes.corners];
-    let mut cells = vec![0u32; sizes.cells];
-    let mut entries = vec![0u32; sizes.entries];
-    let buffers = Buffers { corners: &mut corners, cells: &mut cells, entries: &mut entries };
-    let scenery = ArrayScenery::new(s, buffers, cell_log2).ok()?;
-    Some(f(&scenery))
+    umirope_wrap::with_array_scenery(&array_order(shapes), cell_log2, f).ok()
 }
 
 /// A scenery with no fingerprint: the wrap layer keeps no wedge for it and
