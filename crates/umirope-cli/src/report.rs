@@ -8,37 +8,10 @@
 //! cargo run --release -- report --plots-from docs/report/run-<unix>.json   # the plots again, measuring nothing
 //! ```
 //!
-//! # What each figure is
-//!
-//! - **ns per step** (`taut`, `slack`): measured here, in process, with
-//!   [`std::time::Instant`]: the median of [`Options::runs`] samples, each
-//!   [`Options::iters`] copies of the rope stepped [`STEPS`] frames, on
-//!   `pendulum_wide.ron` (taut: the 30° swing, stretched every frame; slack:
-//!   the same rope with a set length of 1000 px, never reached) — the scenes
-//!   of `benches/step.rs`. Run it from a release build: a debug build is
-//!   marked `"build": "debug"` and its times mean nothing. **Criterion
-//!   (`cargo bench --bench step`) is the authoritative timing**; these
-//!   figures are for the table and the plots, from one process.
-//! - **ops per side** and **SNES cycles**: for the metric/reciprocal
-//!   variants, [`opcount::count_variant`] (the same rows as
-//!   `cargo bench --bench ops`: one taut frame of a rigid pendulum, per free
-//!   side); for the solve-mode rows, the whole frame of the taut scene
-//!   counted under [`Counted`] (every frame of it is taut), per free side.
-//!   SNES cycles by [`umirope_harness::counts`].
-//! - **error**: per asset scene, the maximum over the scene's frames of the
-//!   free ends' end-position error (px, Euclidean) against the f64
-//!   reference, with the scene's exact constants and with them quantised to
-//!   16.16 ([`scene::quantised`]). The reference runs every rope with the
-//!   exact Euclidean metric (the rope as physics has it), the variant runs
-//!   every rope as a core rope of exactly the types it times — so a cheap
-//!   metric pays for its own approximation here; each rope keeps its scene's
-//!   solve (solve-mode rows: that mode on both sides). Scenes that wrap are
-//!   left out: the reference knows no scenery.
-//! - **energy kept**: the method of `tests/energy.rs` — a frictionless
-//!   pendulum, L = 100 px, g = 0.25 px/frame², pivot locked, released from
-//!   rest at 30° and 60°, 10 periods; energy `(1 − cos θ_last)/(1 − cos θ₀)`
-//!   with `θ_last` the largest angle of the last period. Variant rows use
-//!   the timed scene's solve (Arc); solve-mode rows their own mode.
+//! The figures are measured by [`umirope_harness::measure::report`] (its
+//! module doc says what each one is), on the built-in scenes: the timed
+//! scene is [`TIMED_SCENE`] (the scene of `benches/step.rs`); run it from a
+//! release build. This module writes them: JSON, Markdown and plots.
 //!
 //! # Files
 //!
@@ -54,7 +27,7 @@
 //!
 //! ```text
 //! {
-//!   "schema": 1,
+//!   "schema": 2,
 //!   "unix_time": u64, "build": "release" | "debug",
 //!   "machine": { "cpu": str, "cores": u64, "rustc": str|null,
 //!                "load_before": [f64; 3], "load_after": [f64; 3] },
@@ -84,36 +57,21 @@
 //! or a run that did not swing (no zero crossings to measure).
 
 use std::fs;
-use std::hint::black_box;
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
-use std::time::{Instant, SystemTime, UNIX_EPOCH};
 
 use clap::Args;
 use plotters::prelude::*;
-use serde::{Deserialize, Serialize};
-use umirope::{Fx, Lut, Magnitude, Metric, Recip, Rope, Solve, Variant, with_variant};
-use umirope_harness::measure::plain::PlainF64;
-
-use umirope_harness::backend::{self, CAPACITY, SimRope, Snapshot, build_rope};
 use umirope_harness::counts;
 use umirope_harness::measure::compare::sci;
-use umirope_harness::measure::opcount;
-use umirope_harness::measure::swing::{Pendulum, Swing};
-use umirope_harness::num::{Counted, F64, OpCounts, SimReal, count};
-use umirope_harness::scene;
-use umirope_harness::sim::{RefSim, apply_reel_program, reference_rope};
-use umirope_harness::spec::{Effect, MetricKind, ReelSchedule, Scene, SolveSpec};
-use umirope_reference::{RefRope, RefSolve};
+pub use umirope_harness::measure::energy::AmplitudeSeries;
+pub use umirope_harness::measure::report::{Report, Row, SCHEMA};
+pub use umirope_harness::measure::timing::Options;
 
 use crate::error::CliError;
 
-/// The version of the JSON layout (see the module doc).
-pub const SCHEMA: u32 = 2;
-
-/// Frames a rope is stepped from its copied start in one timed iteration
-/// (as `benches/step.rs`).
-pub const STEPS: usize = 100;
+/// The timed scene, one of the built-in scenes.
+pub const TIMED_SCENE: &str = "pendulum_wide.ron";
 
 /// `umirope report`'s arguments.
 #[derive(Debug, Args)]
@@ -130,544 +88,20 @@ pub struct ReportArgs {
     pub plots_from: Option<PathBuf>,
 }
 
-/// How much to measure.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Options {
-    /// Timing samples per figure (the median is kept).
-    pub runs: usize,
-    /// Iterations of [`STEPS`] steps per sample.
-    pub iters: usize,
-    /// Frames compared per scene at most (`None`: the scene's own `frames`).
-    pub max_frames: Option<u32>,
-}
-
-impl Options {
-    /// The full run.
-    #[must_use]
-    pub fn full() -> Self {
-        Self { runs: 101, iters: 50, max_frames: None }
-    }
-
-    /// A run that checks the pipeline in seconds (figures not meaningful).
-    #[must_use]
-    pub fn quick() -> Self {
-        Self { runs: 3, iters: 2, max_frames: Some(60) }
-    }
-}
-
-/// The machine a run measured.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Machine {
-    /// `/proc/cpuinfo`'s model name.
-    pub cpu: String,
-    /// Logical cores.
-    pub cores: u64,
-    /// `rustc --version`, if it runs.
-    pub rustc: Option<String>,
-    /// `/proc/loadavg` (1, 5, 15 min) before measuring.
-    pub load_before: [f64; 3],
-    /// `/proc/loadavg` after.
-    pub load_after: [f64; 3],
-}
-
-/// How the timings were taken.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct TimingSetup {
-    /// Steps per iteration.
-    pub steps: u64,
-    /// Iterations per sample.
-    pub iters: u64,
-    /// Samples per figure.
-    pub runs: u64,
-    /// The timed scene.
-    pub scene: String,
-}
-
-/// ns per step.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct NsPerStep {
-    /// The swing, stretched every frame: the solve always runs.
-    pub taut: f64,
-    /// The same rope, never stretched.
-    pub slack: f64,
-}
-
-/// One scene's end-position errors.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct SceneErrors {
-    /// The scene file's name.
-    pub scene: String,
-    /// Max end-position error (px) against the reference with exact constants.
-    pub pos_max_exact_px: Option<f64>,
-    /// The same against the reference with the constants quantised to 16.16.
-    pub pos_max_quantised_px: Option<f64>,
-}
-
-/// Swing energy kept after 10 periods.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct EnergyKept {
-    /// Released at 30°.
-    pub deg30: Option<f64>,
-    /// Released at 60°.
-    pub deg60: Option<f64>,
-}
-
-/// One row of the report.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Row {
-    /// The variant's name, as in `benches/step.rs`.
-    pub variant: String,
-    /// `baseline` (the plain f64 step), `variant` (a metric/reciprocal
-    /// choice) or `solve` (a solve mode).
-    pub kind: String,
-    /// Number system.
-    pub number: String,
-    /// Metric.
-    pub metric: String,
-    /// Reciprocal method.
-    pub recip: String,
-    /// Solve mode of the energy column (and of the errors, for solve rows).
-    pub solve: String,
-    /// Measured ns per step.
-    pub ns_per_step: NsPerStep,
-    /// `ns_per_step.taut` over the plain f64 step's (the honest
-    /// yardstick: a minimal f64 step of the same physics, [`PlainF64`]).
-    pub ratio_to_plain_f64: f64,
-    /// Counted operations per side per frame.
-    pub ops_per_side: Option<OpCounts>,
-    /// Where the counts come from.
-    pub ops_source: String,
-    /// Estimated SNES cycles per side per frame.
-    pub snes_cycles: Option<u64>,
-    /// Per asset scene.
-    pub errors: Vec<SceneErrors>,
-    /// Energy kept after 10 periods.
-    pub energy_kept: EnergyKept,
-}
-
-impl Row {
-    /// The largest end-position error over the asset scenes (exact
-    /// constants, or quantised); `None` if no scene ran.
-    #[must_use]
-    pub fn worst(&self, quantised: bool) -> Option<f64> {
-        self.errors
-            .iter()
-            .filter_map(|e| if quantised { e.pos_max_quantised_px } else { e.pos_max_exact_px })
-            .reduce(|a, b| if a.is_nan() || b.is_nan() { f64::NAN } else { a.max(b) })
-    }
-}
-
-/// The amplitude envelope of one swing.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct AmplitudeSeries {
-    /// The solve mode.
-    pub mode: String,
-    /// Release angle (°).
-    pub theta0_deg: f64,
-    /// `[time in periods, amplitude in °]` at each turning point.
-    pub points: Vec<[f64; 2]>,
-}
-
-/// A whole run.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Report {
-    /// [`SCHEMA`].
-    pub schema: u32,
-    /// When (s since 1970).
-    pub unix_time: u64,
-    /// `release` or `debug`.
-    pub build: String,
-    /// Where.
-    pub machine: Machine,
-    /// How the timings were taken.
-    pub timing: TimingSetup,
-    /// The asset scenes compared.
-    pub scenes: Vec<String>,
-    /// One row per variant, then one per solve mode.
-    pub variants: Vec<Row>,
-    /// For `amplitude.svg`.
-    pub amplitude: Vec<AmplitudeSeries>,
-}
-
-// ---------------------------------------------------------------- timing
-
-fn median(mut xs: Vec<f64>) -> f64 {
-    xs.sort_by(f64::total_cmp);
-    xs.get(xs.len() / 2).copied().unwrap_or(f64::NAN)
-}
-
-/// ns per step: the median over `o.runs` samples of `o.iters` copies of
-/// `start` stepped [`STEPS`] frames.
-fn time_steps<T: Clone>(o: &Options, start: &T, mut step: impl FnMut(&mut T)) -> f64 {
-    let mut samples = Vec::with_capacity(o.runs);
-    for _ in 0..o.runs.max(1) {
-        let t = Instant::now();
-        for _ in 0..o.iters.max(1) {
-            let mut r = black_box(start.clone());
-            for _ in 0..STEPS {
-                step(&mut r);
-            }
-            black_box(&r);
-        }
-        samples.push(t.elapsed().as_nanos() as f64 / (o.iters.max(1) * STEPS) as f64);
-    }
-    median(samples)
-}
-
-/// The timed scenes: the built-in `pendulum_wide.ron`, and its slack copy.
-fn timed_scenes() -> Result<(Scene, Scene), CliError> {
-    let (_, taut) = crate::builtin::named("pendulum_wide.ron")?;
-    let mut slack = taut.clone();
-    slack.ropes[0].length = 1000.0;
-    Ok((taut, slack))
-}
-
-// ---------------------------------------------------------------- errors
-
-/// The asset scenes (the built-in copies, [`crate::builtin::SCENES`]), by
-/// file name — less those that wrap: the f64 reference knows no scenery, so
-/// an error against it would measure the wrapping, not the arithmetic.
-fn asset_scenes() -> Result<Vec<(String, Scene)>, CliError> {
-    let mut out = Vec::new();
-    for (name, _) in crate::builtin::SCENES {
-        let (_, s) = crate::builtin::named(name)?;
-        if !s.effects.contains(&Effect::Wrap) {
-            out.push(((*name).to_string(), s));
-        }
-    }
-    Ok(out)
-}
-
-/// `s` with every rope's solve replaced and `substeps` steps a frame.
-fn with_solve(s: &Scene, solve: SolveSpec, substeps: u32) -> Scene {
-    let mut s = s.clone();
-    for r in &mut s.ropes {
-        r.solve = solve;
-    }
-    s.effects.retain(|e| *e != Effect::Substeps);
-    if substeps > 1 {
-        s.effects.push(Effect::Substeps);
-    }
-    s.substeps = substeps;
-    s
-}
-
-fn end_error(spec_a_locked: bool, spec_b_locked: bool, c: &Snapshot, r: &Snapshot) -> f64 {
-    let d = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).hypot(p[1] - q[1]);
-    let mut e: f64 = 0.0;
-    for (locked, p, q) in [(spec_a_locked, c.a, r.a), (spec_b_locked, c.b, r.b)] {
-        if !locked {
-            let x = d(p, q);
-            // NaN (a blown-up run) stays visible
-            e = if x.is_nan() { f64::NAN } else { e.max(x) };
-        }
-    }
-    e
-}
-
-/// Max end-position error of every rope of `scene` run as core ropes of
-/// exactly the types `N, M, R` (the scene's own metric and reciprocal
-/// choice are ignored, as in the benches), against `reference` (exact
-/// Euclidean) and its quantised copy, over `frames` frames. Frames run as
-/// [`umirope_harness::sim::Sim::step`] runs them: the reel cues, then each rope's step. `None`
-/// where the core rejects the scene.
-fn scene_errors<N: SimReal, M: Metric, R: Recip>(
-    scene: &Scene,
-    reference: &Scene,
-    frames: u32,
-) -> (Option<f64>, Option<f64>) {
-    let q = scene::quantised(reference);
-    let ropes: Result<Vec<Box<dyn SimRope>>, _> = (0..scene.ropes.len())
-        .map(|i| build_rope::<N, M, R>(scene, i).map(|r| Box::new(r) as Box<dyn SimRope>))
-        .collect();
-    let Ok(mut ropes) = ropes else { return (None, None) };
-    let (mut exact, mut quant) = (RefSim::new(reference), RefSim::new(&q));
-    let reel = ReelSchedule::new(scene);
-    let (mut e, mut eq) = (0.0f64, 0.0f64);
-    let worse = |m: f64, x: f64| if m.is_nan() || x.is_nan() { f64::NAN } else { m.max(x) };
-    for f in 0..=frames {
-        if f > 0 {
-            if apply_reel_program(scene, &reel, f - 1, &mut ropes).is_err() {
-                return (None, None);
-            }
-            for r in &mut ropes {
-                r.step();
-            }
-            exact.step();
-            quant.step();
-        }
-        let (x, y) = (exact.snapshots(), quant.snapshots());
-        for (i, spec) in scene.ropes.iter().enumerate() {
-            let c = ropes[i].snapshot();
-            e = worse(e, end_error(spec.a.locked, spec.b.locked, &c, &x[i]));
-            eq = worse(eq, end_error(spec.a.locked, spec.b.locked, &c, &y[i]));
-        }
-    }
-    (Some(e), Some(eq))
-}
-
-/// Errors on every scene of `c` for core ropes of types `N, M, R`; `make`
-/// turns an asset scene into the one both sides run (before the reference
-/// is made Euclidean).
-fn errors_on<N: SimReal, M: Metric, R: Recip>(c: &Ctx, make: impl Fn(&Scene) -> Scene) -> Vec<SceneErrors> {
-    c.scenes
-        .iter()
-        .map(|(name, s)| {
-            let s = make(s);
-            let frames = c.o.max_frames.map_or(s.frames, |m| m.min(s.frames));
-            let (e, q) = scene_errors::<N, M, R>(&s, &euclidean(&s), frames);
-            SceneErrors { scene: name.clone(), pos_max_exact_px: e, pos_max_quantised_px: q }
-        })
-        .collect()
-}
-
-/// The Euclidean reference of a scene: every rope measured exactly.
-fn euclidean(s: &Scene) -> Scene {
-    let mut s = s.clone();
-    for r in &mut s.ropes {
-        r.metric = MetricKind::Magnitude;
-    }
-    s
-}
-
-// ---------------------------------------------------------------- energy
-
-/// The core's solve for a scene's (a value out of range: no swing).
-fn core_solve<N: SimReal>(s: SolveSpec) -> Option<Solve<N>> {
-    backend::solve::<N>(s, "solve").ok()
-}
-
-/// `substeps` as the core's log₂ field.
-fn log2_substeps(substeps: u32) -> Option<u8> {
-    (substeps > 1).then(|| u8::try_from(substeps.trailing_zeros()).unwrap_or(0))
-}
-
-fn core_swing<N: SimReal, M: Metric, R: Recip>(theta0: f64, solve: SolveSpec, substeps: u32) -> Swing {
-    let Some(solve) = core_solve::<N>(solve) else { return Swing::default() };
-    Pendulum::STANDARD.core::<N, M, R>(theta0, solve, log2_substeps(substeps))
-}
-
-fn energy(swing: impl Fn(f64) -> Swing) -> EnergyKept {
-    EnergyKept { deg30: swing(30f64.to_radians()).energy, deg60: swing(60f64.to_radians()).energy }
-}
-
-// ---------------------------------------------------------------- rows
-
-fn solve_name(s: SolveSpec, substeps: u32) -> String {
-    let base = s.to_string();
-    if substeps > 1 { format!("{base} ×{substeps} substeps") } else { base }
-}
-
-/// What every row shares: the scenes and the options.
-struct Ctx {
-    o: Options,
-    taut: Scene,
-    slack: Scene,
-    scenes: Vec<(String, Scene)>,
-}
-
-/// A metric/reciprocal variant of the core in `N`.
-fn variant_row<N: SimReal, M: Metric, R: Recip>(c: &Ctx, name: &str, v: Variant, plain_ns: f64) -> Row {
-    let taut_rope = build_rope::<N, M, R>(&c.taut, 0).ok();
-    let slack_rope = build_rope::<N, M, R>(&c.slack, 0).ok();
-    let t = |r: Option<Rope<N, M, R, CAPACITY>>| r.map_or(f64::NAN, |r| time_steps(&c.o, &r, |r| r.step()));
-    let ns = NsPerStep { taut: t(taut_rope), slack: t(slack_rope) };
-    let solve = c.taut.ropes[0].solve;
-    let ops = opcount::count_variant::<N, M, R>(name, solve);
-    Row {
-        variant: name.to_string(),
-        kind: "variant".into(),
-        number: N::KIND.into(),
-        metric: v.metric().to_string(),
-        recip: if N::KIND == "f64" { "divide".into() } else { v.recip().to_string() },
-        solve: solve_name(solve, 1),
-        ratio_to_plain_f64: ns.taut / plain_ns,
-        ns_per_step: ns,
-        ops_per_side: Some(ops.step_taut),
-        ops_source: "opcount::count_variant (taut pendulum, the timed scene's solve)".into(),
-        snes_cycles: Some(ops.snes_cycles),
-        errors: errors_on::<N, M, R>(c, Scene::clone),
-        energy_kept: energy(|th| core_swing::<N, M, R>(th, solve, 1)),
-    }
-}
-
-/// The plain f64 row (and its taut ns, the ratios' denominator): timed
-/// only; its errors are not measured (it runs one scene's rope).
-fn plain_row(c: &Ctx) -> Row {
-    let (taut, slack) = (PlainF64::new(&c.taut), PlainF64::new(&c.slack));
-    let ns =
-        NsPerStep { taut: time_steps(&c.o, &taut, PlainF64::step), slack: time_steps(&c.o, &slack, PlainF64::step) };
-    Row {
-        variant: "plain f64".into(),
-        kind: "baseline".into(),
-        number: "f64".into(),
-        metric: "Magnitude".into(),
-        recip: "divide".into(),
-        solve: solve_name(SolveSpec::Arc, 1),
-        ratio_to_plain_f64: 1.0,
-        ns_per_step: ns,
-        ops_per_side: None,
-        ops_source: "none (the bench's yardstick, not counted)".into(),
-        snes_cycles: None,
-        errors: c
-            .scenes
-            .iter()
-            .map(|(name, _)| SceneErrors { scene: name.clone(), pos_max_exact_px: None, pos_max_quantised_px: None })
-            .collect(),
-        energy_kept: EnergyKept { deg30: None, deg60: None },
-    }
-}
-
-/// The f64 reference row.
-fn reference_row(c: &Ctx, plain_ns: f64) -> Row {
-    let (taut, slack) = (reference_rope(&c.taut, 0), reference_rope(&c.slack, 0));
-    let ns = NsPerStep { taut: time_steps(&c.o, &taut, RefRope::step), slack: time_steps(&c.o, &slack, RefRope::step) };
-    let solve = c.taut.ropes[0].solve;
-    let ref_solve = match solve {
-        SolveSpec::Rigid => RefSolve::Rigid,
-        SolveSpec::Arc => RefSolve::Arc,
-        SolveSpec::Fraction(f) => RefSolve::Fraction(f),
-        SolveSpec::Spring { stiffness, damping } => RefSolve::Spring { stiffness, damping },
-    };
-    Row {
-        variant: "f64 reference".into(),
-        kind: "variant".into(),
-        number: "f64".into(),
-        metric: "Magnitude".into(),
-        recip: "divide".into(),
-        solve: solve_name(solve, 1),
-        ratio_to_plain_f64: ns.taut / plain_ns,
-        ns_per_step: ns,
-        ops_per_side: None,
-        ops_source: "none (independent f64 code, not counted)".into(),
-        snes_cycles: None,
-        errors: c
-            .scenes
-            .iter()
-            .map(|(name, _)| SceneErrors {
-                scene: name.clone(),
-                pos_max_exact_px: Some(0.0),
-                pos_max_quantised_px: None,
-            })
-            .collect(),
-        energy_kept: energy(|th| Pendulum::STANDARD.reference(th, ref_solve, 1)),
-    }
-}
-
-/// A solve mode, on 16.16 with the exact square root and the 256-entry
-/// reciprocal (the energy tests' variant).
-fn solve_row(c: &Ctx, name: &'static str, solve: SolveSpec, substeps: u32, plain_ns: f64) -> Row {
-    type M = Magnitude;
-    type R = Lut<256, 1>;
-    let taut_s = with_solve(&c.taut, solve, substeps);
-    let slack_s = with_solve(&c.slack, solve, substeps);
-    let t = |s: &Scene| build_rope::<Fx, M, R>(s, 0).map_or(f64::NAN, |r| time_steps(&c.o, &r, |r| r.step()));
-    let ns = NsPerStep { taut: t(&taut_s), slack: t(&slack_s) };
-    // the whole frame, counted, every frame of the taut scene
-    let ops = build_rope::<Counted<Fx>, M, R>(&taut_s, 0).ok().map(|mut r| {
-        const FRAMES: u64 = 64;
-        let mut total = OpCounts::default();
-        for _ in 0..FRAMES {
-            let ((), n) = count(|| r.step());
-            total += n;
-        }
-        total.per(FRAMES)
-    });
-    Row {
-        variant: name.to_string(),
-        kind: "solve".into(),
-        number: Fx::KIND.into(),
-        metric: "Magnitude".into(),
-        recip: "lut256+1".into(),
-        solve: solve_name(solve, substeps),
-        ratio_to_plain_f64: ns.taut / plain_ns,
-        ns_per_step: ns,
-        snes_cycles: ops.as_ref().map(counts::cycles),
-        ops_per_side: ops,
-        ops_source: "the taut scene's whole frame under Counted, 64 frames".into(),
-        errors: errors_on::<Fx, M, R>(c, |s| with_solve(s, solve, substeps)),
-        energy_kept: energy(|th| core_swing::<Fx, M, R>(th, solve, substeps)),
-    }
-}
-
-/// The amplitude envelopes: Rigid, Arc, Rigid × 8 at 30° and 60°, 16.16.
-fn amplitude() -> Vec<AmplitudeSeries> {
-    let mut out = Vec::new();
-    for (mode, solve, sub) in
-        [("Rigid", SolveSpec::Rigid, 1), ("Arc", SolveSpec::Arc, 1), ("Rigid ×8 substeps", SolveSpec::Rigid, 8)]
-    {
-        for deg in [30.0f64, 60.0] {
-            let s = core_swing::<Fx, Magnitude, Lut<256, 1>>(deg.to_radians(), solve, sub);
-            out.push(AmplitudeSeries { mode: mode.into(), theta0_deg: deg, points: s.envelope });
-        }
-    }
-    out
-}
-
-fn loadavg() -> [f64; 3] {
-    let text = fs::read_to_string("/proc/loadavg").unwrap_or_default();
-    let mut it = text.split_whitespace().map(|x| x.parse().unwrap_or(f64::NAN));
-    [it.next().unwrap_or(f64::NAN), it.next().unwrap_or(f64::NAN), it.next().unwrap_or(f64::NAN)]
-}
-
-fn machine(load_before: [f64; 3]) -> Machine {
-    let cpu = fs::read_to_string("/proc/cpuinfo")
-        .ok()
-        .and_then(|t| {
-            t.lines()
-                .find(|l| l.starts_with("model name"))
-                .map(|l| l.split(':').nth(1).unwrap_or("").trim().to_string())
-        })
-        .unwrap_or_else(|| "unknown".into());
-    let cores = std::thread::available_parallelism().map_or(0, |n| n.get() as u64);
-    let rustc = std::process::Command::new("rustc")
-        .arg("--version")
-        .output()
-        .ok()
-        .filter(|o| o.status.success())
-        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string());
-    Machine { cpu, cores, rustc, load_before, load_after: loadavg() }
-}
-
-/// Measures everything (see the module doc).
+/// Measures everything ([`umirope_harness::measure::report::build`]): the
+/// built-in [`TIMED_SCENE`] timed, every built-in scene
+/// ([`crate::builtin::SCENES`]) that does not wrap compared.
 ///
 /// # Errors
-/// An asset scene that does not load.
+/// A built-in scene that does not load.
 pub fn build(o: &Options) -> Result<Report, CliError> {
-    let load_before = loadavg();
-    let (taut, slack) = timed_scenes()?;
-    let c = Ctx { o: o.clone(), taut, slack, scenes: asset_scenes()? };
-    let plain = plain_row(&c);
-    let plain_ns = plain.ns_per_step.taut;
-    let mut rows = vec![plain, reference_row(&c, plain_ns)];
-    rows.push(variant_row::<F64, Magnitude, Lut<256, 1>>(&c, "f64 core", Variant::Magnitude, plain_ns));
-    for v in Variant::ALL {
-        rows.push(with_variant!(v, M, R => variant_row::<Fx, M, R>(&c, &format!("16.16 {v}"), v, plain_ns)));
+    let (_, timed) = crate::builtin::named(TIMED_SCENE)?;
+    let mut scenes = Vec::new();
+    for (name, _) in crate::builtin::SCENES {
+        let (_, s) = crate::builtin::named(name)?;
+        scenes.push(((*name).to_string(), s));
     }
-    for (name, solve, sub) in [
-        ("solve: Rigid", SolveSpec::Rigid, 1),
-        ("solve: Arc", SolveSpec::Arc, 1),
-        ("solve: Rigid ×8 substeps", SolveSpec::Rigid, 8),
-        ("solve: Spring k=0.5 c=0", SolveSpec::Spring { stiffness: 0.5, damping: 0.0 }, 1),
-    ] {
-        rows.push(solve_row(&c, name, solve, sub, plain_ns));
-    }
-    let unix_time = SystemTime::now().duration_since(UNIX_EPOCH).map_or(0, |d| d.as_secs());
-    Ok(Report {
-        schema: SCHEMA,
-        unix_time,
-        build: if cfg!(debug_assertions) { "debug" } else { "release" }.into(),
-        machine: machine(load_before),
-        timing: TimingSetup {
-            steps: STEPS as u64,
-            iters: o.iters as u64,
-            runs: o.runs as u64,
-            scene: "pendulum_wide.ron".into(),
-        },
-        scenes: c.scenes.iter().map(|(n, _)| n.clone()).collect(),
-        variants: rows,
-        amplitude: amplitude(),
-    })
+    Ok(umirope_harness::measure::report::build(o, TIMED_SCENE, &timed, scenes))
 }
 
 // ---------------------------------------------------------------- output
@@ -1246,21 +680,6 @@ mod tests {
         assert_eq!(back["variants"].as_array().map(Vec::len), Some(rows.len()));
     }
 
-    /// The plain f64 step is the physics of the timed scene: it follows
-    /// the f64 reference's rope (Arc, exact) over 600 frames.
-    #[test]
-    fn the_plain_f64_step_follows_the_reference() {
-        let (taut, _) = timed_scenes().unwrap();
-        let (mut plain, mut reference) = (PlainF64::new(&taut), reference_rope(&taut, 0));
-        let mut worst = 0f64;
-        for _ in 0..600 {
-            plain.step();
-            reference.step();
-            worst = worst.max(plain.pos().distance(reference.b.pos));
-        }
-        assert!(worst < 1e-6, "{worst}");
-    }
-
     /// The figures the report exists to show are sane even in a quick run:
     /// the f64 core follows the reference, 16.16 has no divide, Arc keeps
     /// the swing and Rigid bleeds it.
@@ -1292,7 +711,7 @@ mod tests {
 
     /// The committed run the docs' plots are drawn from.
     fn docs_run() -> Report {
-        let dir = scene::workspace_root().join("docs/report");
+        let dir = umirope_harness::scene::workspace_root().join("docs/report");
         let mut runs: Vec<PathBuf> = fs::read_dir(&dir)
             .expect("docs/report")
             .map(|e| e.expect("entry").path())
