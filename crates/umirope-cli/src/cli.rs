@@ -45,12 +45,9 @@ use umirope_harness::scene::{self, MAX_FRAMES};
 use umirope_harness::sim::Sim;
 use umirope_harness::spec::Scene;
 
-pub use crate::error::CliError;
+pub use crate::error::{CliError, EXIT_ERROR};
 use crate::output::{self, Sink, Target};
 use crate::render;
-
-/// The exit code of every error.
-pub const EXIT_ERROR: u8 = 2;
 
 /// The most pictures an animated GIF holds; longer runs skip frames.
 pub const GIF_MAX_PICTURES: u32 = 120;

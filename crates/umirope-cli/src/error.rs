@@ -8,6 +8,9 @@ use std::path::PathBuf;
 use umirope_harness::error::BuildError;
 use umirope_harness::scene::SceneError;
 
+/// The exit code of every error.
+pub const EXIT_ERROR: u8 = 2;
+
 /// Why a command failed.
 #[derive(Debug)]
 #[non_exhaustive]

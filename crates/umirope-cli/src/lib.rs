@@ -19,3 +19,5 @@ pub mod render;
 pub mod report;
 #[cfg(feature = "viewer")]
 pub mod viewer;
+#[cfg(feature = "viewer")]
+pub mod window;

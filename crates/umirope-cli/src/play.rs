@@ -35,7 +35,7 @@ use umirope_harness::scene;
 use umirope_harness::spec::{InputSchedule, InputSpec, Scene};
 
 use crate::render::{self, Canvas, Rect, TextBox, theme};
-use crate::viewer::{STEP, StripGroup, strip_height, strip_layout, strip_rows, widest};
+use crate::window::{STEP, StripGroup, strip_height, strip_layout, strip_rows, widest};
 
 /// Where W writes the session.
 pub const SESSION_FILE: &str = "out/play-session.ron";
@@ -494,7 +494,7 @@ mod tests {
             }
             let Ok(mut v) = PlayViewer::new(s) else { continue };
             let check = |v: &PlayViewer, when: &str| {
-                crate::viewer::tests::assert_text_fits(
+                crate::window::tests::assert_text_fits(
                     &format!("{name} {when}"),
                     v.size(),
                     &v.text_boxes(),

@@ -33,24 +33,22 @@
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use umirope::{Config, End, Fx, Metric, Recip, Reel, Rope, Side, Solve, Variant, fx, with_variant};
 
 use std::sync::Arc;
 
 use umirope_harness::backend::wrapping::{self, WrapSim};
-use umirope_harness::backend::{self as variant, CAPACITY, SimRope, Snapshot, WrapKind, WrapLog};
+use umirope_harness::backend::{self, CAPACITY, SimRope, Snapshot, WrapKind, WrapLog};
 use umirope_harness::error::BuildError;
 use umirope_harness::num::{self, Counted, OpCounts};
 use umirope_harness::spec::{ReelSchedule, Scene, SolveSpec};
 use umirope_wrap::Scenery;
 
-use crate::render::{self, Canvas, Rect, TextBox, TextOf, theme};
+use crate::render::{self, Canvas, Rect, TextBox, theme};
+use crate::window::{STEP, StripGroup, strip_height, strip_layout, strip_rows, widest};
 
-/// The fixed step: 60 frames per second of wall time, however fast the
-/// display refreshes.
-pub const STEP: Duration = Duration::from_nanos(16_666_667);
 /// Manual reel rate, px/frame.
 pub const REEL_RATE: f64 = 2.0;
 /// The "bouncy" solve fraction (the source material's).
@@ -59,66 +57,6 @@ pub const BOUNCY: Fx = fx!(0.2);
 pub const SPRING: (Fx, Fx) = (fx!(0.125), fx!(0.25));
 /// How close (px on screen) the pointer must be to grab a free end.
 pub const GRAB_PX: f64 = 16.0;
-/// Pitch of the status strip's lines, px.
-pub const STRIP_LINE: u32 = 10;
-
-/// Height of a status strip of `rows` lines under the cells, px: 4 px
-/// above the first and below the last line's 8 px glyphs, and the ones
-/// between [`STRIP_LINE`] apart.
-#[must_use]
-pub fn strip_height(rows: usize) -> u32 {
-    let rows = u32::try_from(rows.max(1)).unwrap_or(u32::MAX / STRIP_LINE);
-    8 + STRIP_LINE * (rows - 1) + 8
-}
-
-/// The words of one group of the status strip (a status line, the key
-/// help), in its colour: each group starts a line and flows on to more
-/// lines at the window's width, its words kept whole.
-pub type StripGroup = (Vec<String>, u32);
-
-/// The strip's text for a window `width` px wide, its top at `y0`: each
-/// group flowed ([`render::flow`]) into lines of `width − 8` px.
-#[must_use]
-pub fn strip_layout(width: u32, y0: i32, groups: &[StripGroup]) -> Vec<TextBox> {
-    let w = i32::try_from(width).unwrap_or(i32::MAX);
-    let chars = usize::try_from((w - 8).max(0) / render::GLYPH).unwrap_or(0);
-    let within = Rect::new(0, y0, w, i32::MAX / 2);
-    let mut out = Vec::new();
-    let mut row = 0;
-    for (k, (words, color)) in groups.iter().enumerate() {
-        for line in render::flow(words, "  ", chars, chars) {
-            let y = y0 + 4 + row * i32::try_from(STRIP_LINE).unwrap_or(10);
-            out.push(TextBox { x: 4, y, text: line, color: *color, of: TextOf::Strip(k), within });
-            row += 1;
-        }
-    }
-    out
-}
-
-/// The rows a strip of `groups` takes at `width`.
-#[must_use]
-pub fn strip_rows(width: u32, groups: &[StripGroup]) -> usize {
-    strip_layout(width, 0, groups).len()
-}
-
-/// Word by word the longer of two wordings of a strip: lines flowed from
-/// it are never fewer than from either (a greedy flow of words no longer,
-/// one for one, fits in as few lines).
-#[must_use]
-pub fn widest(a: &[StripGroup], b: &[StripGroup]) -> Vec<StripGroup> {
-    a.iter()
-        .zip(b)
-        .map(|((wa, c), (wb, _))| {
-            let n = wa.len().max(wb.len());
-            let pick = |i: usize| {
-                let (x, y) = (wa.get(i).map_or("", String::as_str), wb.get(i).map_or("", String::as_str));
-                if x.chars().count() >= y.chars().count() { x.to_string() } else { y.to_string() }
-            };
-            ((0..n).map(pick).collect(), *c)
-        })
-        .collect()
-}
-
 fn words(ws: &[&str]) -> Vec<String> {
     ws.iter().map(|w| (*w).to_string()).collect()
 }
@@ -272,11 +210,11 @@ impl ViewRope {
         let v = umirope_harness::variant::variant_of(scene, i)?;
         with_variant!(v, M, R => {
             if let Some(scenery) = scenery {
-                let rope = variant::build_rope::<Fx, M, R>(scene, i)?;
+                let rope = backend::build_rope::<Fx, M, R>(scene, i)?;
                 let sim = WrapSim::new(scene, i, rope, Arc::clone(scenery))?;
                 return Ok(Self(Box::new(WrapTyped::<M, R> { variant: v, sim })));
             }
-            let rope = variant::build_rope::<N, M, R>(scene, i)?;
+            let rope = backend::build_rope::<N, M, R>(scene, i)?;
             Ok(Self(Box::new(Typed::<M, R> { variant: v, rope })))
         })
     }
@@ -802,7 +740,7 @@ pub fn main(args: &ViewArgs, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
         Ok(()) => 0,
         Err(e) => {
             let _ = writeln!(err, "error: {e}");
-            crate::cli::EXIT_ERROR
+            crate::error::EXIT_ERROR
         }
     }
 }
@@ -882,6 +820,8 @@ fn display_name(path: &Path, s: &Scene) -> String {
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
+    use crate::render::TextOf;
+    use crate::window::tests::assert_text_fits;
     use umirope_harness::scene;
 
     fn seed() -> Viewer {
@@ -1084,36 +1024,6 @@ pub(crate) mod tests {
         let (_, unwraps, _) = v.wrap_counts().unwrap();
         assert_eq!(unwraps, 5);
         assert!(v.snapshots()[0].points.is_empty());
-    }
-
-    /// No line of `boxes` leaves its cell or the window, none overlaps
-    /// another, and every label and strip group is there whole: its lines,
-    /// rejoined, are what was to be said.
-    pub(crate) fn assert_text_fits(
-        what: &str,
-        size: (u32, u32),
-        boxes: &[TextBox],
-        labels: &[String],
-        strip: &[StripGroup],
-    ) {
-        let window = Rect::new(0, 0, i32::try_from(size.0).unwrap(), i32::try_from(size.1).unwrap());
-        for (i, t) in boxes.iter().enumerate() {
-            let r = t.rect();
-            assert!(window.holds(&r), "{what}: {:?} at {r:?} is cut off by the {size:?} window", t.text);
-            assert!(t.within.holds(&r), "{what}: {:?} at {r:?} leaves its place {:?}", t.text, t.within);
-            for u in &boxes[..i] {
-                assert!(!r.overlaps(&u.rect()), "{what}: {:?} overlaps {:?}", t.text, u.text);
-            }
-        }
-        let joined = |of: TextOf, sep: &str| {
-            boxes.iter().filter(|t| t.of == of).map(|t| t.text.as_str()).collect::<Vec<_>>().join(sep)
-        };
-        for (i, l) in labels.iter().enumerate().filter(|(_, l)| !l.is_empty()) {
-            assert_eq!(&joined(TextOf::Label(i), " "), l, "{what}: label {i} cut");
-        }
-        for (k, (words, _)) in strip.iter().enumerate() {
-            assert_eq!(joined(TextOf::Strip(k), "  "), words.join("  "), "{what}: strip line {k} cut");
-        }
     }
 
     fn assert_viewer_fits(what: &str, v: &Viewer) {

@@ -215,6 +215,10 @@ pub enum VerbSpec {
     },
 }
 
+/// The most frames the input track's entries are held, all together (a
+/// long play session is a million frames: over four and a half hours).
+pub const MAX_INPUT_FRAMES: u32 = 1_000_000;
+
 /// A scene's input track expanded once into `(frame, entry index)` pairs,
 /// sorted by frame (file order kept within a frame): a frame's verbs are
 /// found by a binary search.
@@ -225,12 +229,12 @@ pub struct InputSchedule {
 
 impl InputSchedule {
     /// The schedule of `scene`'s input track (at most
-    /// [`crate::scene::MAX_INPUT_FRAMES`] entries once each is expanded to
+    /// [`MAX_INPUT_FRAMES`] entries once each is expanded to
     /// the frames it is held: a loaded scene is within that).
     #[must_use]
     pub fn new(scene: &Scene) -> Self {
         let mut order = Vec::new();
-        let mut budget = crate::scene::MAX_INPUT_FRAMES;
+        let mut budget = MAX_INPUT_FRAMES;
         for (k, e) in scene.input.iter().enumerate() {
             let n = e.frames.min(budget);
             budget -= n;

@@ -346,7 +346,7 @@ fn range_error(path: &Path, src: &str, e: BuildError) -> SceneError {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::backend as variant;
+    use crate::backend;
     use crate::spec::{Effect, ReelSchedule, SolveSpec};
 
     const OK: &str = r#"(
@@ -512,10 +512,10 @@ mod tests {
 
     #[test]
     fn too_many_points_names_the_capacity() {
-        let pts: Vec<String> = (0..=variant::CAPACITY).map(|k| format!("({k}.0, 1.0)")).collect();
+        let pts: Vec<String> = (0..=backend::CAPACITY).map(|k| format!("({k}.0, 1.0)")).collect();
         let src = OK.replace("points: [(10.0, 10.0)]", &format!("points: [{}]", pts.join(", ")));
         let e = parse(p(), &src).unwrap_err();
-        assert!(e.to_string().contains(&format!("at most {}", variant::CAPACITY)), "{e}");
+        assert!(e.to_string().contains(&format!("at most {}", backend::CAPACITY)), "{e}");
     }
 
     #[test]

@@ -6,6 +6,7 @@ use super::{MAX_FRAMES, MAX_PICTURE};
 use crate::backend::wrapping;
 use crate::error::BuildError;
 use crate::num::F64;
+pub use crate::spec::MAX_INPUT_FRAMES;
 use crate::spec::{Effect, Scene, ShapeSpec, VerbSpec};
 use crate::variant;
 
@@ -21,9 +22,6 @@ pub const MAX_CUES: usize = 65_536;
 pub const MAX_WAYPOINTS: usize = 4_096;
 /// The most entries of the input track.
 pub const MAX_INPUTS: usize = 65_536;
-/// The most frames the input track's entries are held, all together (a
-/// long play session is a million frames: over four and a half hours).
-pub const MAX_INPUT_FRAMES: u32 = 1_000_000;
 
 /// Checks the counts a scene may hold (so that a level loads in well under
 /// a second, and a hostile file cannot ask for unbounded work).
