@@ -454,6 +454,76 @@ mod tests {
         scene::scenes_dir().join(name).to_string_lossy().into_owned()
     }
 
+    /// The synopsis lines (`umirope …`) of the first ```text block of `text`
+    /// that has any (a doc comment's `//! ` prefix taken off).
+    fn synopsis(text: &str) -> Vec<String> {
+        let lines: Vec<&str> = text.lines().map(|l| l.strip_prefix("//!").map_or(l, str::trim_start)).collect();
+        let mut at = 0;
+        while let Some(open) = lines[at..].iter().position(|l| l.trim() == "```text") {
+            let start = at + open + 1;
+            let end = start + lines[start..].iter().position(|l| l.trim() == "```").expect("the block's end");
+            let found: Vec<String> =
+                lines[start..end].iter().filter(|l| l.starts_with("umirope")).map(|l| (*l).to_string()).collect();
+            if !found.is_empty() {
+                return found;
+            }
+            at = end + 1;
+        }
+        panic!("no ```text block with a synopsis")
+    }
+
+    /// The synopsis of this module's doc and of docs/SCENES.md is the
+    /// command clap parses: a line per subcommand, every long flag and
+    /// positional of it in its line, and no flag clap does not know.
+    #[cfg(feature = "viewer")]
+    #[test]
+    fn the_synopsis_is_the_command_line_clap_parses() {
+        use clap::CommandFactory;
+        let scenes_md = fs::read_to_string(scene::workspace_root().join("docs/SCENES.md")).expect("docs/SCENES.md");
+        let cmd = Cli::command();
+        for (doc, lines) in [("cli.rs", synopsis(include_str!("cli.rs"))), ("docs/SCENES.md", synopsis(&scenes_md))] {
+            let line_of = |name: &str| {
+                let head = format!("umirope {name} ");
+                lines.iter().find(|l| l.starts_with(&head) || **l == head.trim_end()).cloned()
+            };
+            // the bare command: `umirope`, then its description after a gap
+            assert!(
+                lines.iter().any(|l| l == "umirope" || l.starts_with("umirope  ")),
+                "{doc}: the bare `umirope` line"
+            );
+            for sub in cmd.get_subcommands() {
+                let name = sub.get_name();
+                let line = line_of(name).unwrap_or_else(|| panic!("{doc}: no synopsis line for `umirope {name}`"));
+                let words: Vec<&str> =
+                    line.split_whitespace().map(|w| w.trim_matches(|c| c == '[' || c == ']')).collect();
+                for arg in sub.get_arguments().filter(|a| !matches!(a.get_id().as_str(), "help" | "version")) {
+                    if let Some(long) = arg.get_long() {
+                        let flag = format!("--{long}");
+                        assert!(words.contains(&flag.as_str()), "{doc}: `umirope {name}` lacks {flag}: {line}");
+                    } else {
+                        let value = arg
+                            .get_value_names()
+                            .and_then(|v| v.first())
+                            .map_or_else(|| arg.get_id().as_str().to_uppercase(), ToString::to_string);
+                        assert!(words.contains(&value.as_str()), "{doc}: `umirope {name}` lacks {value}: {line}");
+                    }
+                }
+                for w in words.iter().filter(|w| w.starts_with("--")) {
+                    assert!(
+                        sub.get_arguments().any(|a| a.get_long() == Some(&w[2..])),
+                        "{doc}: `umirope {name}` has no {w}: {line}"
+                    );
+                }
+            }
+            for l in &lines {
+                let sub = l.strip_prefix("umirope ").filter(|s| !s.starts_with(' '));
+                if let Some(w) = sub.and_then(|s| s.split_whitespace().next()) {
+                    assert!(cmd.find_subcommand(w).is_some(), "{doc}: `umirope {w}` is no subcommand: {l}");
+                }
+            }
+        }
+    }
+
     #[test]
     fn a_missing_scene_is_an_error_with_code_2() {
         let (code, out, err) = cli(&["run", "/nonexistent/x.ron"]);
