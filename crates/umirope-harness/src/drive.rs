@@ -77,7 +77,7 @@ mod tests {
 
     #[test]
     fn a_long_drive_of_long_legs_neither_wraps_nor_panics() {
-        // 21,476 waypoints × 100,000 frames × 2 passes 2³²: it used to wrap a u32
+        // 21,476 waypoints × 100,000 frames × 2 passes 2³²: past a u32
         let d = Drive {
             side: Side::B,
             waypoints: (0..21_476).map(|k| p(k % 2 * 100, 0)).collect(),

@@ -13,8 +13,9 @@
 //!   the plain core rope, the wrapping core rope, and the independent f64
 //!   reference of `umirope-reference`; [`variant`]: a scene's rope built as
 //!   a row of the core's variant table; [`sim`]: scenes run frame by frame.
-//! - [`measure`]: comparison against the reference, op counts, and the
-//!   swing measurements (period, amplitude, energy).
+//! - [`measure`]: comparison against the reference, op counts, the swing
+//!   measurements (period, amplitude, energy), and the report's figures
+//!   per variant (time per step, scene errors, energy kept, the machine).
 //!
 //! ```
 //! use umirope_harness::{num::F64, scene, sim};
