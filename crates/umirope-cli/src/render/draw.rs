@@ -19,7 +19,7 @@ const POINT_HALF: i32 = 2;
 /// per `scene.view` (see the module doc).
 ///
 /// Rope `i`'s label is `labels[i]` if present and non-empty, else
-/// `scene.ropes[i].name`, else [`default_label`]; its ends are drawn locked
+/// `scene.ropes[i].name`, else [`default_label`](super::default_label); its ends are drawn locked
 /// or free per `scene.ropes[i]` (free if the scene has no such rope). Each
 /// rope is its polyline A → points → B in [`rope_colour`]`(i)`, its own
 /// points (pulleys, `scene.ropes[i].points`) as filled 5×5 squares and any

@@ -186,7 +186,7 @@ pub fn flow<S: AsRef<str>>(words: &[S], sep: &str, first: usize, rest: usize) ->
     lines
 }
 
-/// The lines of text [`draw`] puts over the cells: each rope's label
+/// The lines of text [`draw`](super::draw) puts over the cells: each rope's label
 /// top-left (wrapped at spaces to its cell's width, the first line beside
 /// the frame number), the frame number top-right, and each rope's
 /// `m <measured> / L <set>` bottom-left.

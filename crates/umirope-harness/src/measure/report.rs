@@ -5,7 +5,7 @@
 //! # What each figure is
 //!
 //! - **ns per step** (`taut`, `slack`): measured in process with
-//!   [`std::time::Instant`] ([`timing::time_steps`]): the median of
+//!   [`std::time::Instant`] ([`time_steps`]): the median of
 //!   [`Options::runs`] samples, each [`Options::iters`] copies of the rope
 //!   stepped [`STEPS`] frames, on the timed scene (taut: as given, stretched
 //!   every frame; slack: the same rope with a set length of 1000 px, never
