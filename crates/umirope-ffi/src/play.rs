@@ -23,10 +23,9 @@
 use umirope::wrap::{Contact, Corner, CornerId, EndCollision, Face, SceneryQuery, WrapRope};
 use umirope::{End, Fx, Side, Solve, Vec2, with_variant};
 
+use crate::slot::{Slot, c_vec, checked, fx, put, run, slot};
 use crate::storage::{self, WrapBlock};
-use crate::{
-    Slot, UmiropeFx, UmiropeRope, UmiropeSide, UmiropeStatus, UmiropeVec2, c_vec, checked, fx, put, run, slot,
-};
+use crate::{UmiropeFx, UmiropeRope, UmiropeSide, UmiropeStatus, UmiropeVec2};
 
 /// The kind of a length solve ([`UmiropeSolve::kind`]); numbered from 1,
 /// so that a zeroed [`UmiropeSolve`] names none and is refused.
@@ -191,7 +190,7 @@ fn optional<T>(out: *mut T) -> Result<(), UmiropeStatus> {
 }
 
 fn side(s: u32) -> Result<Side, UmiropeStatus> {
-    crate::side(s)
+    crate::slot::side(s)
 }
 
 /// The core's solve of a [`UmiropeSolve`] (its numbers are checked by the

@@ -9,9 +9,13 @@
 use core::ptr;
 use std::vec::Vec;
 
-use umirope::{Config, End, Fx, Lut, Magnitude, Manhattan, Metric, Recip, Rope, Solve, Variant, Vec2, fx};
+use umirope::{
+    Config, End, Fx, Lut, Magnitude, Manhattan, Metric, Recip, Rope, Solve, Variant, Vec2, fx, with_variant,
+};
 
 use super::*;
+use crate::slot::*;
+use crate::storage::{self, FfiRope, View};
 use UmiropeStatus as S;
 
 const A: u32 = UmiropeSide::A as u32;

@@ -537,7 +537,7 @@ fn scenery_sizes_and_corners_are_the_core_s() {
         assert_eq!((report.problem, report.needed, report.given), (9, sizes.words, short));
         let st = unsafe { umirope_scenery_init(&mut s, &sc.desc, memory.as_mut_ptr(), memory.len()) };
         assert_eq!(st, S::Ok);
-        let held = crate::wrap::held_of(&s);
+        let held = crate::scenery::held_of(&s);
         assert_eq!(held.corners(), core.corners(), "case {case}");
         let mut n = 0;
         assert_eq!(unsafe { umirope_scenery_corner_count(&s, &mut n) }, S::Ok);
