@@ -214,32 +214,6 @@ typedef uint32_t UmiropeEventKind;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
-// The four metrics of earlier versions of this ABI, each the variant with
-// that metric and the 256-entry reciprocal table with one Newton–Raphson
-// step: what `umirope_set_metric` takes and `umirope_get_metric` gives.
-// New code names a `UmiropeVariant`.
-enum UmiropeMetric
-#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
-  : uint32_t
-#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
- {
-    // `UMIROPE_VARIANT_MAGNITUDE`.
-    UMIROPE_METRIC_MAGNITUDE = 0,
-    // `UMIROPE_VARIANT_RSQRT256_NR1`.
-    UMIROPE_METRIC_MAGNITUDE_LUT = 1,
-    // `UMIROPE_VARIANT_MANHATTAN_NR1`.
-    UMIROPE_METRIC_MANHATTAN = 2,
-    // `UMIROPE_VARIANT_OCTAGONAL_NR1`.
-    UMIROPE_METRIC_OCTAGONAL = 3,
-};
-#ifndef __cplusplus
-#if __STDC_VERSION__ >= 202311L
-typedef enum UmiropeMetric UmiropeMetric;
-#else
-typedef uint32_t UmiropeMetric;
-#endif // __STDC_VERSION__ >= 202311L
-#endif // __cplusplus
-
 // Which list of a `UmiropeSceneryDesc` a report names.
 enum UmiropeShapeList
 #if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
@@ -386,7 +360,7 @@ enum UmiropeVariant
     UMIROPE_VARIANT_RSQRT64_NR2 = 7,
     // 256 entries, no step.
     UMIROPE_VARIANT_RSQRT256_NR0 = 8,
-    // 256 entries, one step (what `UMIROPE_METRIC_MAGNITUDE_LUT` was).
+    // 256 entries, one step.
     UMIROPE_VARIANT_RSQRT256_NR1 = 9,
     // 256 entries, two steps.
     UMIROPE_VARIANT_RSQRT256_NR2 = 10,
@@ -396,12 +370,12 @@ enum UmiropeVariant
     // `max(M, 7/8·M + 1/2·m)` (−2.99%…+0.78%, shifts and adds), reciprocal
     // by the 256-entry table, no step.
     UMIROPE_VARIANT_OCTAGONAL = 12,
-    // The same, one step (what `UMIROPE_METRIC_OCTAGONAL` was).
+    // The same, one step.
     UMIROPE_VARIANT_OCTAGONAL_NR1 = 13,
     // `|x| + |y|` (up to +41.4% at 45°, exact on the axes, no multiply),
     // reciprocal by the 256-entry table, no step.
     UMIROPE_VARIANT_MANHATTAN = 14,
-    // The same, one step (what `UMIROPE_METRIC_MANHATTAN` was).
+    // The same, one step.
     UMIROPE_VARIANT_MANHATTAN_NR1 = 15,
     // The same, the step folded into the table.
     UMIROPE_VARIANT_MANHATTAN_FOLDED = 16,
@@ -443,11 +417,6 @@ typedef struct UmiropeEnd {
 
 // What `umirope_rope_init` needs: the two ends, the set length and the
 // variant. Every effect starts off; turn effects on with the setters.
-//
-// (The last field was `metric`, a `UmiropeMetric`, before every variant
-// was offered: its old values are not the same variants' numbers. Name a
-// variant, e.g. `UMIROPE_VARIANT_MANHATTAN_NR1` for what
-// `UMIROPE_METRIC_MANHATTAN` was; `UmiropeMetric` lists the four.)
 typedef struct UmiropeRopeDesc {
     // End A (the front of the point deque).
     struct UmiropeEnd a;
@@ -896,30 +865,6 @@ UmiropeStatus umirope_set_variant(struct UmiropeRope *rope, uint32_t variant);
 // # Safety
 // As `umirope_get_effects`.
 UmiropeStatus umirope_get_variant(const struct UmiropeRope *rope, uint32_t *out);
-
-// `umirope_set_variant` by one of the four metrics of earlier versions
-// (`UmiropeMetric`): the variant with that metric and the 256-entry
-// reciprocal table with one Newton–Raphson step.
-//
-// # Errors
-// As `umirope_set_variant`; `INVALID_ENUM` for a value that names no
-// `UmiropeMetric`.
-//
-// # Safety
-// As `umirope_set_gravity`.
-UmiropeStatus umirope_set_metric(struct UmiropeRope *rope, uint32_t metric);
-
-// Writes the rope's metric as a `UmiropeMetric` value to `out`, for a
-// rope of one of the four variants those values name.
-//
-// # Errors
-// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
-// `OUT_OF_RANGE` for a rope of any other variant (ask
-// `umirope_get_variant`).
-//
-// # Safety
-// As `umirope_get_effects`.
-UmiropeStatus umirope_get_metric(const struct UmiropeRope *rope, uint32_t *out);
 
 // One frame: reel, spring, Verlet, then the positional solve.
 //

@@ -8,7 +8,6 @@ use umirope::{Config, End, Fx, Metric, Points, Recip, Reel, Solve, Variant, Vec2
 use crate::slot::{Slot, checked, core_end, fx, get, put, run, slot};
 use crate::step::at_rest;
 use crate::storage::{self, FfiRope, View};
-use crate::types::METRIC_VARIANTS;
 use crate::*;
 
 /// Everything a rope is, variant aside: what a change of variant carries
@@ -465,52 +464,6 @@ pub unsafe extern "C" fn umirope_get_variant(rope: *const UmiropeRope, out: *mut
         checked(out)?;
         // SAFETY: checked; the caller guarantees it is writable.
         unsafe { put(out, v.id()) };
-        Ok(())
-    })
-}
-
-/// [`umirope_set_variant`] by one of the four metrics of earlier versions
-/// ([`UmiropeMetric`]): the variant with that metric and the 256-entry
-/// reciprocal table with one Newton–Raphson step.
-///
-/// # Errors
-/// As [`umirope_set_variant`]; `INVALID_ENUM` for a value that names no
-/// [`UmiropeMetric`].
-///
-/// # Safety
-/// As [`umirope_set_gravity`].
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn umirope_set_metric(rope: *mut UmiropeRope, metric: u32) -> UmiropeStatus {
-    match METRIC_VARIANTS.get(metric as usize) {
-        // SAFETY: forwarded from the caller.
-        Some(&v) => unsafe { umirope_set_variant(rope, v) },
-        None => run(|| {
-            // the rope is checked first, as every call does
-            read!(rope.cast_const(), _r => ())?;
-            Err(UmiropeStatus::InvalidEnum)
-        }),
-    }
-}
-
-/// Writes the rope's metric as a [`UmiropeMetric`] value to `out`, for a
-/// rope of one of the four variants those values name.
-///
-/// # Errors
-/// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
-/// `OUT_OF_RANGE` for a rope of any other variant (ask
-/// [`umirope_get_variant`]).
-///
-/// # Safety
-/// As [`umirope_get_effects`].
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn umirope_get_metric(rope: *const UmiropeRope, out: *mut u32) -> UmiropeStatus {
-    run(|| {
-        // SAFETY: forwarded from the caller.
-        let v = unsafe { slot(rope) }?.variant;
-        checked(out)?;
-        let m = METRIC_VARIANTS.iter().position(|&w| w == v.id()).ok_or(UmiropeStatus::OutOfRange)?;
-        // SAFETY: checked; the caller guarantees it is writable.
-        unsafe { put(out, m as u32) };
         Ok(())
     })
 }

@@ -48,8 +48,8 @@
 //! # The path limit
 //!
 //! A rope as the engine places it — by [`umirope_rope_init`],
-//! [`umirope_set_end`], [`umirope_push_point`], [`umirope_set_variant`]
-//! or [`umirope_set_metric`] — measures at most 32767 px along its whole
+//! [`umirope_set_end`], [`umirope_push_point`] or [`umirope_set_variant`]
+//! — measures at most 32767 px along its whole
 //! path A → points → B, in its variant's metric (a Manhattan rope's
 //! `|x| + |y|`): each of those calls returns `OUT_OF_RANGE` and changes
 //! nothing otherwise. So every rope placed is inside 16.16, and
@@ -97,15 +97,10 @@
 //! tables alone (`scripts/sizes.sh` measures what each selection links:
 //! `docs/report/sizes.md`). Every variant keeps its number, and a number
 //! whose row is left out names no variant in that build:
-//! [`umirope_rope_init`], [`umirope_set_variant`] and
-//! [`umirope_set_metric`] refuse it with [`UmiropeStatus::InvalidEnum`],
+//! [`umirope_rope_init`] and [`umirope_set_variant`] refuse it with [`UmiropeStatus::InvalidEnum`],
 //! [`umirope_variant_name`] gives null, and a storage that holds it (a
 //! snapshot from a build with more variants) is
 //! [`UmiropeStatus::Corrupt`].
-//!
-//! The four `UMIROPE_METRIC_*` values of earlier versions name four of the
-//! variants ([`UmiropeMetric`]); `umirope_set_metric` and
-//! `umirope_get_metric` still take and give them.
 //!
 //! # Panics
 //!
@@ -146,18 +141,29 @@
 #[cfg(any(test, not(feature = "panic-handler")))]
 extern crate std;
 
+// cbindgen writes the header's functions module by module in the order
+// declared here (each group its own, so that rustfmt keeps the order).
 mod types;
+
 #[macro_use]
 mod slot;
+
 mod config;
+
+mod step;
+
+mod query;
+
+mod play;
+
+mod scenery;
+
+mod wrap;
+
+mod storage;
+
 #[cfg(all(feature = "panic-handler", not(test)))]
 mod panic;
-mod play;
-mod query;
-mod scenery;
-mod step;
-mod storage;
-mod wrap;
 
 pub use config::*;
 pub use play::*;

@@ -39,9 +39,9 @@ fn filled() -> UmiropeRope {
 }
 
 /// The seed's first rope: A (60, 130) → (120, 60) → (200, 60) → B (250, 110),
-/// of the variant an old metric value names.
-fn seed_desc(metric: UmiropeMetric, a_locked: bool) -> UmiropeRopeDesc {
-    variant_desc(Variant::from_id(METRIC_VARIANTS[metric as usize]).expect("a test build has every variant"), a_locked)
+/// of variant `variant`.
+fn seed_desc(variant: UmiropeVariant, a_locked: bool) -> UmiropeRopeDesc {
+    variant_desc(Variant::from_id(variant as u32).expect("a test build has every variant"), a_locked)
 }
 
 /// The seed's first rope, of variant `v`.
@@ -54,10 +54,10 @@ fn variant_desc(variant: Variant, a_locked: bool) -> UmiropeRopeDesc {
     }
 }
 
-fn seed_rope(metric: UmiropeMetric) -> UmiropeRope {
+fn seed_rope(variant: UmiropeVariant) -> UmiropeRope {
     let mut r = empty();
     unsafe {
-        assert_eq!(umirope_rope_init(&mut r, &seed_desc(metric, false)), S::Ok);
+        assert_eq!(umirope_rope_init(&mut r, &seed_desc(variant, false)), S::Ok);
         assert_eq!(umirope_set_gravity(&mut r, v(fx!(0), fx!(0.3))), S::Ok);
         assert_eq!(umirope_set_friction(&mut r, fx!(0.99).to_bits()), S::Ok);
         assert_eq!(umirope_set_solve_rigid(&mut r), S::Ok);
@@ -117,7 +117,7 @@ fn sizes_are_the_constants_and_the_state_fits() {
 #[test]
 fn init_then_queries_read_back_the_description() {
     let mut r = empty();
-    let d = seed_desc(UmiropeMetric::Manhattan, true);
+    let d = seed_desc(UmiropeVariant::ManhattanNr1, true);
     assert_eq!(unsafe { umirope_rope_init(&mut r, &d) }, S::Ok);
     let a = end_of(&r, A);
     assert_eq!(a, UmiropeEnd { vel: UmiropeVec2::default(), ..d.a });
@@ -125,7 +125,8 @@ fn init_then_queries_read_back_the_description() {
     let (mut len, mut metric, mut fx_out, mut n) = (0, 9, 0, 9);
     unsafe {
         assert_eq!(umirope_get_length(&r, &mut len), S::Ok);
-        assert_eq!(umirope_get_metric(&r, &mut metric), S::Ok);
+        assert_eq!(umirope_get_variant(&r, &mut metric), S::Ok);
+        assert_eq!(metric, UmiropeVariant::ManhattanNr1 as u32);
         assert_eq!(umirope_get_effects(&r, &mut metric), S::Ok);
         assert_eq!(metric, 0, "every effect starts off");
         assert_eq!(umirope_measured_length(&r, &mut fx_out), S::Ok);
@@ -138,7 +139,7 @@ fn init_then_queries_read_back_the_description() {
 
 #[test]
 fn a_stepped_ffi_rope_is_bit_for_bit_the_core_rope() {
-    let mut r = seed_rope(UmiropeMetric::Magnitude);
+    let mut r = seed_rope(UmiropeVariant::Magnitude);
     let mut core = core_seed::<Magnitude>();
     for frame in 0..600 {
         assert_eq!(unsafe { umirope_step(&mut r) }, S::Ok);
@@ -207,32 +208,12 @@ fn variant_names_are_the_core_table_s() {
     }
     assert!(umirope_variant_name(UMIROPE_VARIANT_COUNT).is_null());
     assert!(umirope_variant_name(u32::MAX).is_null());
-    // the four old metric values are aliases of four variants
-    for (m, want) in
-        [(0, Variant::Magnitude), (1, Variant::Rsqrt256Nr1), (2, Variant::ManhattanNr1), (3, Variant::OctagonalNr1)]
-    {
-        let mut r = seed_rope(UmiropeMetric::Magnitude);
-        let (mut id, mut back) = (u32::MAX, u32::MAX);
-        unsafe {
-            assert_eq!(umirope_set_metric(&mut r, m), S::Ok);
-            assert_eq!(umirope_get_variant(&r, &mut id), S::Ok);
-            assert_eq!(umirope_get_metric(&r, &mut back), S::Ok);
-        }
-        assert_eq!((id, back), (want.id(), m));
-    }
-    let mut r = seed_rope(UmiropeMetric::Magnitude);
-    let mut m = 7;
-    unsafe {
-        assert_eq!(umirope_set_variant(&mut r, UmiropeVariant::Rsqrt256Folded as u32), S::Ok);
-        assert_eq!(umirope_get_metric(&r, &mut m), S::OutOfRange, "not one of the four");
-    }
-    assert_eq!(m, 7);
 }
 
 #[test]
-fn changing_the_metric_keeps_everything_else_and_remeasures() {
-    let mut r = seed_rope(UmiropeMetric::Magnitude);
-    assert_eq!(unsafe { umirope_set_metric(&mut r, UmiropeMetric::Manhattan as u32) }, S::Ok);
+fn changing_the_variant_keeps_everything_else_and_remeasures() {
+    let mut r = seed_rope(UmiropeVariant::Magnitude);
+    assert_eq!(unsafe { umirope_set_variant(&mut r, UmiropeVariant::ManhattanNr1 as u32) }, S::Ok);
     let inner = core_of::<Manhattan>(&r);
     let mut want = core_seed::<Manhattan>();
     // the FFI re-sets the config after the points (len_prev measured with them)
@@ -240,17 +221,17 @@ fn changing_the_metric_keeps_everything_else_and_remeasures() {
     assert_eq!(inner, want);
     assert_eq!(inner.interior_length(), fx!(80));
     // and back
-    assert_eq!(unsafe { umirope_set_metric(&mut r, UmiropeMetric::Magnitude as u32) }, S::Ok);
-    let mut metric = 9;
-    assert_eq!(unsafe { umirope_get_metric(&r, &mut metric) }, S::Ok);
-    assert_eq!(metric, 0);
+    assert_eq!(unsafe { umirope_set_variant(&mut r, UmiropeVariant::Magnitude as u32) }, S::Ok);
+    let mut variant = 99;
+    assert_eq!(unsafe { umirope_get_variant(&r, &mut variant) }, S::Ok);
+    assert_eq!(variant, UmiropeVariant::Magnitude as u32);
 }
 
 #[test]
 fn null_pointers_are_refused_by_every_call() {
     let np = ptr::null_mut::<UmiropeRope>();
-    let r = seed_rope(UmiropeMetric::Magnitude);
-    let d = seed_desc(UmiropeMetric::Magnitude, false);
+    let r = seed_rope(UmiropeVariant::Magnitude);
+    let d = seed_desc(UmiropeVariant::Magnitude, false);
     let g = UmiropeVec2::default();
     unsafe {
         let mut rr = empty();
@@ -266,7 +247,7 @@ fn null_pointers_are_refused_by_every_call() {
         assert_eq!(umirope_set_reel(np, 0, 1, 2), S::NullPointer);
         assert_eq!(umirope_set_reel_rate(np, 0), S::NullPointer);
         assert_eq!(umirope_clear_effects(np, 0), S::NullPointer);
-        assert_eq!(umirope_set_metric(np, 0), S::NullPointer);
+        assert_eq!(umirope_set_variant(np, 0), S::NullPointer);
         assert_eq!(umirope_step(np), S::NullPointer);
         assert_eq!(umirope_step_all(np, 1), S::NullPointer);
         assert_eq!(umirope_step_all(np, 0), S::Ok, "zero ropes: nothing to do");
@@ -279,7 +260,7 @@ fn null_pointers_are_refused_by_every_call() {
         assert_eq!(umirope_pop_point(np, A, ptr::null_mut()), S::NullPointer);
         // null outputs
         assert_eq!(umirope_get_effects(&r, ptr::null_mut()), S::NullPointer);
-        assert_eq!(umirope_get_metric(&r, ptr::null_mut()), S::NullPointer);
+        assert_eq!(umirope_get_variant(&r, ptr::null_mut()), S::NullPointer);
         assert_eq!(umirope_get_end(&r, A, ptr::null_mut()), S::NullPointer);
         assert_eq!(umirope_get_length(&r, ptr::null_mut()), S::NullPointer);
         assert_eq!(umirope_measured_length(&r, ptr::null_mut()), S::NullPointer);
@@ -306,7 +287,7 @@ fn misaligned_storage_and_outputs_are_refused_and_untouched() {
     let mut buf = [0u64; UMIROPE_ROPE_WORDS + 1];
     let before = buf;
     let bad = unsafe { buf.as_mut_ptr().cast::<u8>().add(1) }.cast::<UmiropeRope>();
-    let d = seed_desc(UmiropeMetric::Magnitude, false);
+    let d = seed_desc(UmiropeVariant::Magnitude, false);
     unsafe {
         assert_eq!(umirope_rope_init(bad, &d), S::Misaligned);
         assert_eq!(umirope_step(bad), S::Misaligned);
@@ -314,7 +295,7 @@ fn misaligned_storage_and_outputs_are_refused_and_untouched() {
     }
     assert_eq!(buf, before);
     // a misaligned output
-    let r = seed_rope(UmiropeMetric::Magnitude);
+    let r = seed_rope(UmiropeVariant::Magnitude);
     let mut out = [0u32; 3];
     let bad_out = unsafe { out.as_mut_ptr().cast::<u8>().add(2) }.cast::<i32>();
     assert_eq!(unsafe { umirope_get_length(&r, bad_out) }, S::Misaligned);
@@ -331,14 +312,14 @@ fn storage_never_initialised_is_refused_and_untouched() {
             assert_eq!(umirope_set_gravity(&mut r, UmiropeVec2::default()), S::NotInitialized);
             assert_eq!(umirope_push_point(&mut r, A, UmiropeVec2::default()), S::NotInitialized);
             assert_eq!(umirope_get_length(&r, &mut out), S::NotInitialized);
-            assert_eq!(umirope_set_metric(&mut r, 1), S::NotInitialized);
+            assert_eq!(umirope_set_variant(&mut r, 1), S::NotInitialized);
         }
         assert_eq!(r.opaque, before);
         assert_eq!(out, 7);
     }
     // the magic alone is not enough: the variant is checked too, and a
     // rope tag over a number that names no variant is a damaged rope
-    let mut r = seed_rope(UmiropeMetric::Magnitude);
+    let mut r = seed_rope(UmiropeVariant::Magnitude);
     unsafe { r.opaque.as_mut_ptr().cast::<u8>().add(4).cast::<u32>().write(UMIROPE_VARIANT_COUNT) };
     let before = r.opaque;
     assert_eq!(unsafe { umirope_step(&mut r) }, S::Corrupt);
@@ -348,7 +329,7 @@ fn storage_never_initialised_is_refused_and_untouched() {
 /// Runs `f` on a seed rope and checks it fails with `want` and leaves every
 /// byte of the rope as it was.
 fn refused(want: UmiropeStatus, f: impl FnOnce(*mut UmiropeRope) -> UmiropeStatus) {
-    let mut r = seed_rope(UmiropeMetric::Magnitude);
+    let mut r = seed_rope(UmiropeVariant::Magnitude);
     unsafe { umirope_step(&mut r) };
     let before = r.opaque;
     assert_eq!(f(&mut r), want);
@@ -384,7 +365,7 @@ fn out_of_domain_values_are_refused_and_change_nothing() {
         refused(o, |r| umirope_get_point(r, 2, &mut out));
         assert_eq!(out, UmiropeVec2 { x: 5, y: 5 });
         // a refused init leaves the old rope in place
-        let mut d = seed_desc(UmiropeMetric::Magnitude, false);
+        let mut d = seed_desc(UmiropeVariant::Magnitude, false);
         d.length = 0;
         refused(o, |r| umirope_rope_init(r, &d));
         d.length = fx!(10).to_bits();
@@ -392,7 +373,7 @@ fn out_of_domain_values_are_refused_and_change_nothing() {
         refused(o, |r| umirope_rope_init(r, &d));
         // Manhattan measures a diagonal √2 longer: past 32767 px is refused
         let (p0, p1) = (v(fx!(-8485), fx!(-8485)), v(fx!(8485), fx!(8485))); // 24000 px, Manhattan 33940 px
-        let mut d = seed_desc(UmiropeMetric::Magnitude, false);
+        let mut d = seed_desc(UmiropeVariant::Magnitude, false);
         d.a.pos = v(fx!(-8484), fx!(-8485));
         d.b.pos = v(fx!(8486), fx!(8485));
         d.length = fx!(24000).to_bits();
@@ -401,7 +382,7 @@ fn out_of_domain_values_are_refused_and_change_nothing() {
         assert_eq!(umirope_push_point(&mut r, B, p0), S::Ok);
         assert_eq!(umirope_push_point(&mut r, B, p1), S::Ok);
         let before = r.opaque;
-        assert_eq!(umirope_set_metric(&mut r, UmiropeMetric::Manhattan as u32), o);
+        assert_eq!(umirope_set_variant(&mut r, UmiropeVariant::ManhattanNr1 as u32), o);
         assert_eq!(r.opaque, before);
     }
 }
@@ -409,7 +390,7 @@ fn out_of_domain_values_are_refused_and_change_nothing() {
 #[test]
 fn enum_values_that_name_nothing_are_refused() {
     let e = S::InvalidEnum;
-    let d = seed_desc(UmiropeMetric::Magnitude, false);
+    let d = seed_desc(UmiropeVariant::Magnitude, false);
     let mut locked2 = d;
     locked2.a.locked = 2;
     let mut variant18 = d;
@@ -420,8 +401,6 @@ fn enum_values_that_name_nothing_are_refused() {
         refused(e, |r| umirope_set_variant(r, UMIROPE_VARIANT_COUNT));
         refused(e, |r| umirope_set_variant(r, u32::MAX));
         refused(e, |r| umirope_rope_init(r, &locked2));
-        refused(e, |r| umirope_set_metric(r, 4));
-        refused(e, |r| umirope_set_metric(r, u32::MAX));
         refused(e, |r| umirope_set_locked(r, A, 2));
         refused(e, |r| umirope_set_locked(r, 2, 1));
         refused(e, |r| umirope_set_end(r, 2, &d.a));
@@ -436,7 +415,7 @@ fn enum_values_that_name_nothing_are_refused() {
 
 #[test]
 fn full_and_empty_deques_are_refused_and_change_nothing() {
-    let mut r = seed_rope(UmiropeMetric::Octagonal);
+    let mut r = seed_rope(UmiropeVariant::OctagonalNr1);
     for k in 2..UMIROPE_CAPACITY {
         let side = if k & 1 == 0 { A } else { B };
         let k = i32::try_from(k).unwrap();
@@ -466,7 +445,7 @@ fn full_and_empty_deques_are_refused_and_change_nothing() {
 
 #[test]
 fn options_turn_effects_on_and_off() {
-    let mut r = seed_rope(UmiropeMetric::Magnitude);
+    let mut r = seed_rope(UmiropeVariant::Magnitude);
     let mut mask = 0;
     unsafe {
         assert_eq!(umirope_get_effects(&r, &mut mask), S::Ok);
@@ -507,7 +486,7 @@ fn options_turn_effects_on_and_off() {
 
 #[test]
 fn advance_then_constrain_is_step_and_a_copy_is_a_snapshot() {
-    let mut r = seed_rope(UmiropeMetric::MagnitudeLut);
+    let mut r = seed_rope(UmiropeVariant::Rsqrt256Nr1);
     let mut q = r_copy(&r);
     for _ in 0..50 {
         unsafe {
@@ -530,15 +509,15 @@ fn advance_then_constrain_is_step_and_a_copy_is_a_snapshot() {
 
 #[test]
 fn step_all_checks_every_rope_before_stepping_any() {
-    let mut ropes = [seed_rope(UmiropeMetric::Magnitude), seed_rope(UmiropeMetric::Manhattan), empty()];
+    let mut ropes = [seed_rope(UmiropeVariant::Magnitude), seed_rope(UmiropeVariant::ManhattanNr1), empty()];
     let before: Vec<_> = ropes.iter().map(|r| r.opaque).collect();
     assert_eq!(unsafe { umirope_step_all(ropes.as_mut_ptr(), 3) }, S::NotInitialized);
     assert!(ropes.iter().zip(&before).all(|(r, b)| r.opaque == *b));
     assert_eq!(unsafe { umirope_step_all(ropes.as_mut_ptr(), 2) }, S::Ok);
-    let mut one = seed_rope(UmiropeMetric::Magnitude);
+    let mut one = seed_rope(UmiropeVariant::Magnitude);
     assert_eq!(unsafe { umirope_step(&mut one) }, S::Ok);
     assert!(same(&ropes[0], &one));
-    let mut two = seed_rope(UmiropeMetric::Manhattan);
+    let mut two = seed_rope(UmiropeVariant::ManhattanNr1);
     assert!(!same(&ropes[1], &two));
     assert_eq!(unsafe { umirope_step(&mut two) }, S::Ok);
     assert!(same(&ropes[1], &two));
@@ -586,7 +565,7 @@ const FILLS: [u64; 4] = [0, 0xABAB_ABAB_ABAB_ABAB, u64::MAX, 0x0123_4567_89AB_CD
 #[test]
 fn init_leaves_no_byte_of_what_the_storage_held() {
     // regression: bytes 4–7 and 264–319 kept the caller's garbage
-    for metric in [UmiropeMetric::Magnitude, UmiropeMetric::MagnitudeLut, UmiropeMetric::Manhattan] {
+    for metric in [UmiropeVariant::Magnitude, UmiropeVariant::Rsqrt256Nr1, UmiropeVariant::ManhattanNr1] {
         let d = seed_desc(metric, true);
         let mut want = empty();
         assert_eq!(unsafe { umirope_rope_init(&mut want, &d) }, S::Ok);
@@ -603,7 +582,7 @@ fn set_end_writes_no_stray_padding() {
     // regression: set_end wrote padding bytes (seen at 189 and 209)
     for fill in FILLS {
         let mut r = storage_filled(fill);
-        unsafe { assert_eq!(umirope_rope_init(&mut r, &seed_desc(UmiropeMetric::Octagonal, false)), S::Ok) };
+        unsafe { assert_eq!(umirope_rope_init(&mut r, &seed_desc(UmiropeVariant::OctagonalNr1, false)), S::Ok) };
         let before = r.opaque;
         for side in [A, B] {
             let e = end_of(&r, side);
@@ -620,7 +599,7 @@ fn equal_states_from_different_histories_are_equal_bytes() {
     let (p, q) = (v(fx!(120), fx!(60)), v(fx!(200), fx!(60)));
     let fresh = |fill: u64| {
         let mut r = storage_filled(fill);
-        unsafe { assert_eq!(umirope_rope_init(&mut r, &seed_desc(UmiropeMetric::Magnitude, false)), S::Ok) };
+        unsafe { assert_eq!(umirope_rope_init(&mut r, &seed_desc(UmiropeVariant::Magnitude, false)), S::Ok) };
         r
     };
     unsafe {
@@ -651,8 +630,8 @@ fn equal_states_from_different_histories_are_equal_bytes() {
             umirope_clear_effects(&mut y, UMIROPE_EFFECT_FRICTION | UMIROPE_EFFECT_REEL | UMIROPE_EFFECT_SUBSTEPS),
             S::Ok
         );
-        assert_eq!(umirope_set_metric(&mut y, UmiropeMetric::Manhattan as u32), S::Ok);
-        assert_eq!(umirope_set_metric(&mut y, UmiropeMetric::Magnitude as u32), S::Ok);
+        assert_eq!(umirope_set_variant(&mut y, UmiropeVariant::ManhattanNr1 as u32), S::Ok);
+        assert_eq!(umirope_set_variant(&mut y, UmiropeVariant::Magnitude as u32), S::Ok);
         assert!(same(&x, &y), "effects and metric");
         // stepped: one by one against all at once
         let mut pair = [r_copy(&x), r_copy(&x)];
@@ -676,7 +655,7 @@ fn equal_states_from_different_histories_are_equal_bytes() {
 /// friction, locked ends; each stepped a few frames.
 fn damage_ropes() -> Vec<(&'static str, UmiropeRope)> {
     let mut out = Vec::new();
-    let mut add = |name, metric: UmiropeMetric, a_locked, f: &dyn Fn(&mut UmiropeRope)| {
+    let mut add = |name, metric: UmiropeVariant, a_locked, f: &dyn Fn(&mut UmiropeRope)| {
         let mut r = filled();
         unsafe { assert_eq!(umirope_rope_init(&mut r, &seed_desc(metric, a_locked)), S::Ok) };
         f(&mut r);
@@ -686,25 +665,25 @@ fn damage_ropes() -> Vec<(&'static str, UmiropeRope)> {
         out.push((name, r));
     };
     let g = v(fx!(0), fx!(0.3));
-    add("magnitude rigid, 2 points, friction", UmiropeMetric::Magnitude, false, &|r| unsafe {
+    add("magnitude rigid, 2 points, friction", UmiropeVariant::Magnitude, false, &|r| unsafe {
         assert_eq!(umirope_set_gravity(r, g), S::Ok);
         assert_eq!(umirope_set_friction(r, fx!(0.99).to_bits()), S::Ok);
         assert_eq!(umirope_set_solve_rigid(r), S::Ok);
         assert_eq!(umirope_push_point(r, B, v(fx!(120), fx!(60))), S::Ok);
         assert_eq!(umirope_push_point(r, B, v(fx!(200), fx!(60))), S::Ok);
     });
-    add("rsqrt arc, no points, A locked", UmiropeMetric::MagnitudeLut, true, &|r| unsafe {
+    add("rsqrt arc, no points, A locked", UmiropeVariant::Rsqrt256Nr1, true, &|r| unsafe {
         assert_eq!(umirope_set_gravity(r, g), S::Ok);
         assert_eq!(umirope_set_solve_arc(r), S::Ok);
     });
-    add("manhattan spring, 1 point, reel, 4 substeps", UmiropeMetric::Manhattan, false, &|r| unsafe {
+    add("manhattan spring, 1 point, reel, 4 substeps", UmiropeVariant::ManhattanNr1, false, &|r| unsafe {
         assert_eq!(umirope_set_gravity(r, g), S::Ok);
         assert_eq!(umirope_set_solve_spring(r, fx!(0.5).to_bits(), fx!(0.1).to_bits()), S::Ok);
         assert_eq!(umirope_set_reel(r, fx!(-1).to_bits(), fx!(50).to_bits(), fx!(400).to_bits()), S::Ok);
         assert_eq!(umirope_set_substeps(r, 2), S::Ok);
         assert_eq!(umirope_push_point(r, A, v(fx!(150), fx!(40))), S::Ok);
     });
-    add("octagonal fraction, 16 points, 16 substeps", UmiropeMetric::Octagonal, false, &|r| unsafe {
+    add("octagonal fraction, 16 points, 16 substeps", UmiropeVariant::OctagonalNr1, false, &|r| unsafe {
         assert_eq!(umirope_set_gravity(r, g), S::Ok);
         assert_eq!(umirope_set_solve_fraction(r, fx!(0.2).to_bits()), S::Ok);
         assert_eq!(umirope_set_substeps(r, 4), S::Ok);
@@ -715,7 +694,7 @@ fn damage_ropes() -> Vec<(&'static str, UmiropeRope)> {
             assert_eq!(umirope_push_point(r, side, v(Fx::from_int(100 + 10 * k), Fx::from_int(50 - k))), S::Ok);
         }
     });
-    add("rsqrt256 folded arc, 3 points pushed front, friction", UmiropeMetric::Magnitude, true, &|r| unsafe {
+    add("rsqrt256 folded arc, 3 points pushed front, friction", UmiropeVariant::Magnitude, true, &|r| unsafe {
         assert_eq!(umirope_set_variant(r, UmiropeVariant::Rsqrt256Folded as u32), S::Ok);
         assert_eq!(umirope_set_gravity(r, g), S::Ok);
         assert_eq!(umirope_set_friction(r, fx!(0.98).to_bits()), S::Ok);
@@ -724,7 +703,7 @@ fn damage_ropes() -> Vec<(&'static str, UmiropeRope)> {
             assert_eq!(umirope_push_point(r, A, v(Fx::from_int(120 - 20 * k), fx!(60))), S::Ok);
         }
     });
-    add("magnitude, no effects, B locked", UmiropeMetric::Magnitude, false, &|r| unsafe {
+    add("magnitude, no effects, B locked", UmiropeVariant::Magnitude, false, &|r| unsafe {
         assert_eq!(umirope_set_locked(r, B, 1), S::Ok);
     });
     out
@@ -909,7 +888,7 @@ fn every_single_bit_flip_is_refused_or_a_valid_rope() {
 /// refused, whatever else the storage holds.
 #[test]
 fn a_substep_count_past_four_is_refused_not_run() {
-    let mut r = seed_rope(UmiropeMetric::Magnitude);
+    let mut r = seed_rope(UmiropeVariant::Magnitude);
     assert_eq!(unsafe { umirope_set_substeps(&mut r, 4) }, S::Ok);
     // the effects' substeps byte (`umirope::rope::raw`)
     let at = storage::ROPE_AT + View::LAYOUT.effects + 34;
@@ -933,7 +912,7 @@ fn a_substep_count_past_four_is_refused_not_run() {
 #[test]
 fn an_end_reaching_the_domain_edge_is_clamped_and_stops() {
     let lim = umirope::rope::POS_LIMIT.to_bits();
-    let mut d = seed_desc(UmiropeMetric::Magnitude, true);
+    let mut d = seed_desc(UmiropeVariant::Magnitude, true);
     d.a.pos = v(fx!(16000), fx!(0));
     d.b = UmiropeEnd { pos: v(fx!(16383), fx!(0)), vel: v(fx!(10), fx!(0)), locked: 0 };
     d.length = fx!(1000).to_bits();

@@ -58,11 +58,6 @@ pub struct UmiropeEnd {
 
 /// What [`umirope_rope_init`] needs: the two ends, the set length and the
 /// variant. Every effect starts off; turn effects on with the setters.
-///
-/// (The last field was `metric`, a [`UmiropeMetric`], before every variant
-/// was offered: its old values are not the same variants' numbers. Name a
-/// variant, e.g. `UMIROPE_VARIANT_MANHATTAN_NR1` for what
-/// `UMIROPE_METRIC_MANHATTAN` was; [`UmiropeMetric`] lists the four.)
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct UmiropeRopeDesc {
@@ -161,7 +156,7 @@ pub enum UmiropeVariant {
     Rsqrt64Nr2 = 7,
     /// 256 entries, no step.
     Rsqrt256Nr0 = 8,
-    /// 256 entries, one step (what `UMIROPE_METRIC_MAGNITUDE_LUT` was).
+    /// 256 entries, one step.
     Rsqrt256Nr1 = 9,
     /// 256 entries, two steps.
     Rsqrt256Nr2 = 10,
@@ -171,12 +166,12 @@ pub enum UmiropeVariant {
     /// `max(M, 7/8·M + 1/2·m)` (−2.99%…+0.78%, shifts and adds), reciprocal
     /// by the 256-entry table, no step.
     Octagonal = 12,
-    /// The same, one step (what `UMIROPE_METRIC_OCTAGONAL` was).
+    /// The same, one step.
     OctagonalNr1 = 13,
     /// `|x| + |y|` (up to +41.4% at 45°, exact on the axes, no multiply),
     /// reciprocal by the 256-entry table, no step.
     Manhattan = 14,
-    /// The same, one step (what `UMIROPE_METRIC_MANHATTAN` was).
+    /// The same, one step.
     ManhattanNr1 = 15,
     /// The same, the step folded into the table.
     ManhattanFolded = 16,
@@ -189,33 +184,6 @@ pub enum UmiropeVariant {
 pub const UMIROPE_VARIANT_COUNT: u32 = 18;
 const _: () = assert!(UMIROPE_VARIANT_COUNT == Variant::TABLE_ROWS, "the C list is the core's table");
 const _: () = assert!(UmiropeVariant::ManhattanInt as u32 + 1 == Variant::TABLE_ROWS);
-
-/// The four metrics of earlier versions of this ABI, each the variant with
-/// that metric and the 256-entry reciprocal table with one Newton–Raphson
-/// step: what [`umirope_set_metric`] takes and [`umirope_get_metric`] gives.
-/// New code names a [`UmiropeVariant`].
-#[repr(u32)]
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum UmiropeMetric {
-    /// [`UmiropeVariant::Magnitude`].
-    Magnitude = 0,
-    /// [`UmiropeVariant::Rsqrt256Nr1`].
-    MagnitudeLut = 1,
-    /// [`UmiropeVariant::ManhattanNr1`].
-    Manhattan = 2,
-    /// [`UmiropeVariant::OctagonalNr1`].
-    Octagonal = 3,
-}
-
-/// The numbers of the variants the four [`UmiropeMetric`] values name, by
-/// metric value (numbers, not `Variant`s: a build may leave any of them
-/// out).
-pub(crate) const METRIC_VARIANTS: [u32; 4] = [
-    UmiropeVariant::Magnitude as u32,
-    UmiropeVariant::Rsqrt256Nr1 as u32,
-    UmiropeVariant::ManhattanNr1 as u32,
-    UmiropeVariant::OctagonalNr1 as u32,
-];
 
 /// Which end of a rope.
 #[repr(u32)]

@@ -14,7 +14,7 @@ const CHECKS: &[&str] = &[
     "path limit: init, ends at opposite corners of the domain, every variant",
     "path limit: init, ends 32767 px apart accepted, 32767 px + 1 raw refused",
     "path limit: init in the variant's metric (Manhattan, ends at +-11000 px)",
-    "path limit: set_variant and set_metric re-measure the path",
+    "path limit: set_variant re-measures the path",
     "path limit: push_point",
     "path limit: set_end",
     "set_reel: limits that leave out the set length are refused, as the header says",

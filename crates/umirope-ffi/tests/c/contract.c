@@ -172,13 +172,13 @@ static void path_limit(void) {
     }
     end();
 
-    begin("path limit: set_variant and set_metric re-measure the path");
+    begin("path limit: set_variant re-measures the path");
     {
         UmiropeRopeDesc d =
             desc_of(end_at(PX(-11000), PX(-11000), 1), end_at(PX(11000), PX(11000), 0), PX(100), UMIROPE_VARIANT_MAGNITUDE);
         EXPECT_STATUS(umirope_rope_init(&r, &d), UMIROPE_STATUS_OK);
         REFUSED_UNCHANGED(&r, umirope_set_variant(&r, UMIROPE_VARIANT_MANHATTAN), UMIROPE_STATUS_OUT_OF_RANGE);
-        REFUSED_UNCHANGED(&r, umirope_set_metric(&r, UMIROPE_METRIC_MANHATTAN), UMIROPE_STATUS_OUT_OF_RANGE);
+        REFUSED_UNCHANGED(&r, umirope_set_variant(&r, UMIROPE_VARIANT_MANHATTAN_NR1), UMIROPE_STATUS_OUT_OF_RANGE);
         uint32_t v = 99;
         EXPECT_STATUS(umirope_get_variant(&r, &v), UMIROPE_STATUS_OK);
         EXPECT(v == UMIROPE_VARIANT_MAGNITUDE);
