@@ -8,7 +8,7 @@
 # out of the library but memcpy/memmove/memset/memcmp/bcmp. Every function
 # the header declares is among those scanned: the rope calls, the scenery's
 # (umirope_scenery_*), the wrapping calls (umirope_wrap_step,
-# umirope_wrap_advance, umirope_wrap, umirope_wrap_constrain, ...) and the
+# umirope_wrap_advance, umirope_wrap_sweep, umirope_wrap_constrain, ...) and the
 # play verbs (umirope_push, umirope_pump, umirope_release, umirope_throw,
 # umirope_is_limp, umirope_get_play_state).
 #

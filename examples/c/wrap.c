@@ -9,7 +9,7 @@
  *
  *   rope 0  magnitude+lut256+1, rigid, no end collision, umirope_wrap_step
  *   rope 1  rsqrt256 folded, Arc, the lure slides along surfaces,
- *           umirope_wrap_advance / umirope_wrap / umirope_wrap_constrain
+ *           umirope_wrap_advance / umirope_wrap_sweep / umirope_wrap_constrain
  *   rope 2  manhattan+lut256+1, Arc, the lure thrown up and back sticks
  *           where it hits
  *
@@ -139,7 +139,7 @@ static void frame(int i, UmiropeEvents *ev) {
     if (cells[i].split) {
         /* the engine's own code may run between these */
         CHECK(umirope_wrap_advance(&ropes[i]));
-        CHECK(umirope_wrap(&ropes[i], &scenery, ev));
+        CHECK(umirope_wrap_sweep(&ropes[i], &scenery, ev));
         CHECK(umirope_wrap_constrain(&ropes[i], &scenery, ev));
     } else {
         CHECK(umirope_wrap_step(&ropes[i], &scenery, ev));
@@ -163,7 +163,7 @@ static void trace(int f, int i, const UmiropeEvents *ev) {
     }
 }
 
-/* A rope copied between umirope_wrap and its constrain is a snapshot of
+/* A rope copied between umirope_wrap_sweep and its constrain is a snapshot of
  * the frame midway: the copy runs on exactly as the original. */
 static void show_snapshot(void) {
     static UmiropeRope x, y;
@@ -173,15 +173,15 @@ static void show_snapshot(void) {
         CHECK(umirope_wrap_step(&x, &scenery, NULL));
     }
     CHECK(umirope_wrap_advance(&x));
-    CHECK(umirope_wrap(&x, &scenery, NULL));
+    CHECK(umirope_wrap_sweep(&x, &scenery, NULL));
     memcpy(&y, &x, sizeof y);
     for (f = 0; f < 100; f++) {
         CHECK(umirope_wrap_constrain(&x, &scenery, NULL));
         CHECK(umirope_wrap_constrain(&y, &scenery, NULL));
         CHECK(umirope_wrap_advance(&x));
         CHECK(umirope_wrap_advance(&y));
-        CHECK(umirope_wrap(&x, &scenery, NULL));
-        CHECK(umirope_wrap(&y, &scenery, NULL));
+        CHECK(umirope_wrap_sweep(&x, &scenery, NULL));
+        CHECK(umirope_wrap_sweep(&y, &scenery, NULL));
     }
     fprintf(stderr, "mid-frame snapshot: %s\n", memcmp(&x, &y, sizeof x) == 0 ? "same bytes" : "DIFFERS");
 }

@@ -66,7 +66,7 @@
 //! `ArrayScenery` over the engine's own arrays of boxes, convex polygons
 //! and polylines, with the memory it derives in a caller buffer
 //! ([`umirope_scenery_sizes`]); [`umirope_wrap_step`] (or
-//! [`umirope_wrap_advance`], [`umirope_wrap`], [`umirope_wrap_constrain`])
+//! [`umirope_wrap_advance`], [`umirope_wrap_sweep`], [`umirope_wrap_constrain`])
 //! runs the core's `WrapRope` frame on it, with the end collision of
 //! [`umirope_set_end_collision`], writing events into a caller buffer
 //! ([`UmiropeEvents`]).

@@ -11,7 +11,7 @@
 //! throw is a snapshot of the throw too.
 //!
 //! A thrown end hooks on in the wrapping frame's end collision
-//! ([`crate::umirope_wrap`], or [`crate::umirope_wrap_step`]: a `HOOKED`
+//! ([`crate::umirope_wrap_sweep`], or [`crate::umirope_wrap_step`]: a `HOOKED`
 //! event), and the line is taken up to the hook, or pulled back when it
 //! runs out (`PULLED_BACK`), in its constrain
 //! ([`crate::umirope_wrap_constrain`]). The plain [`crate::umirope_step`] of a

@@ -21,9 +21,9 @@
 //! | 232–295 | the corner id of each point's wrap, front to back (`u32`; `u32::MAX` for a pinned point; 0 past the last point) |
 //! | 296–311 | the winding of each point's wrap (`u8`: 0 pinned, 1 clockwise, 2 counter-clockwise; 0 past the last point) |
 //! | 312–327 | where ends A and B were when the rope was last consistent (the next sweep's start), four 16.16 `i32`s |
-//! | 328–343 | between `umirope_wrap` and the constrain that ends the frame: the points the `Arc` solve pulls the ends toward; zero otherwise |
+//! | 328–343 | between `umirope_wrap_sweep` and the constrain that ends the frame: the points the `Arc` solve pulls the ends toward; zero otherwise |
 //! | 344 | the end collision (0 off, 1 stop, 2 slide, 3 stick) |
-//! | 345 | the split wrapping frame's phase ([`PHASE_REST`] 0 between frames, [`PHASE_ADVANCED`] 2 after `umirope_wrap_advance`, [`PHASE_WRAPPED`] 1 after `umirope_wrap`); not 0 with substeps |
+//! | 345 | the split wrapping frame's phase ([`PHASE_REST`] 0 between frames, [`PHASE_ADVANCED`] 2 after `umirope_wrap_advance`, [`PHASE_WRAPPED`] 1 after `umirope_wrap_sweep`); not 0 with substeps |
 //! | 346 | the end in flight after a throw (`umirope::wrap::PlayState::thrown`: 0 none, 1 A, 2 B) |
 //! | 347 | the end stowed at the other (`PlayState::stowed`: 0 none, 1 A, 2 B); not both 346 and 347 |
 //! | 348 | the ends pushed since the last advance (`umirope_push`, `umirope_pump`): bit 0 A, bit 1 B |
@@ -494,9 +494,9 @@ const ZERO: Vec2<Fx> = Vec2::new(Fx::ZERO, Fx::ZERO);
 
 /// The frame's phase in [`WrapBlock::phase`]: 0 outside a frame.
 pub(crate) const PHASE_REST: u8 = 0;
-/// Between `umirope_wrap` and the constrain that ends the frame.
+/// Between `umirope_wrap_sweep` and the constrain that ends the frame.
 pub(crate) const PHASE_WRAPPED: u8 = 1;
-/// Between `umirope_wrap_advance` and `umirope_wrap`.
+/// Between `umirope_wrap_advance` and `umirope_wrap_sweep`.
 pub(crate) const PHASE_ADVANCED: u8 = 2;
 
 /// The wrap state of a rope in plain integers (the module doc's table):

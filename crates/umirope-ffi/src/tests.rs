@@ -810,7 +810,7 @@ fn assert_valid(r: &UmiropeRope) {
         let mut x = r_copy(r);
         unsafe {
             if block.phase == storage::PHASE_ADVANCED {
-                assert_eq!(umirope_wrap(&mut x, &*sc.scenery, ptr::null_mut()), S::Ok);
+                assert_eq!(umirope_wrap_sweep(&mut x, &*sc.scenery, ptr::null_mut()), S::Ok);
             }
             if block.phase != storage::PHASE_REST {
                 assert_eq!(umirope_wrap_constrain(&mut x, &*sc.scenery, ptr::null_mut()), S::Ok);

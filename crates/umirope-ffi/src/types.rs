@@ -117,7 +117,7 @@ pub enum UmiropeStatus {
     /// frame.
     Unsupported = 11,
     /// A call out of the split wrapping frame's order: the frame is
-    /// `umirope_wrap_advance`, then `umirope_wrap`, then
+    /// `umirope_wrap_advance`, then `umirope_wrap_sweep`, then
     /// `umirope_wrap_constrain`, each once; while it is open (after the
     /// advance, before its constrain) every other stepping call, and
     /// `umirope_set_substeps`, `umirope_throw` and `umirope_release`, are

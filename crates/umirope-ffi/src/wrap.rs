@@ -433,17 +433,17 @@ pub unsafe extern "C" fn umirope_wrap_step(
 
 /// The first part of a wrapping frame split for an engine's own code:
 /// reel, spring and Verlet ([`crate::umirope_advance`]), refusing a rope
-/// with substeps as the wrapping calls do. Then [`umirope_wrap`], then
+/// with substeps as the wrapping calls do. Then [`umirope_wrap_sweep`], then
 /// [`umirope_wrap_constrain`]: the three are [`umirope_wrap_step`].
 ///
 /// The order is enforced, and kept in the rope's storage (so a snapshot
 /// taken mid-frame resumes it): `umirope_wrap_advance`, then
-/// `umirope_wrap`, then `umirope_wrap_constrain`, each once, and only
+/// `umirope_wrap_sweep`, then `umirope_wrap_constrain`, each once, and only
 /// between frames a new advance. While the frame is open every other
 /// stepping call (`umirope_step`, `umirope_step_all`,
 /// `umirope_step_all_unchecked`, `umirope_advance`, `umirope_constrain`,
 /// `umirope_wrap_step`, a second `umirope_wrap_advance` or
-/// `umirope_wrap`, a `umirope_wrap_constrain` before the wrap), and
+/// `umirope_wrap_sweep`, a `umirope_wrap_constrain` before the wrap), and
 /// `umirope_set_substeps`, `umirope_throw` and `umirope_release`, return
 /// `OUT_OF_ORDER` and change nothing. The other calls (the queries, the
 /// setters, the points, `umirope_push` for the next frame) are taken
@@ -489,7 +489,7 @@ pub unsafe extern "C" fn umirope_wrap_advance(rope: *mut UmiropeRope) -> Umirope
 /// # Safety
 /// As [`umirope_wrap_step`].
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn umirope_wrap(
+pub unsafe extern "C" fn umirope_wrap_sweep(
     rope: *mut UmiropeRope,
     scenery: *const UmiropeScenery,
     events: *mut UmiropeEvents,
@@ -499,13 +499,13 @@ pub unsafe extern "C" fn umirope_wrap(
 }
 
 /// The end of a split wrapping frame: the length solve (with the `Arc`
-/// solve, along the pull directions [`umirope_wrap`] kept), the end
+/// solve, along the pull directions [`umirope_wrap_sweep`] kept), the end
 /// collision's check of the solve's motion, its sweep, and the sweep's
 /// start set to where the ends are (`WrapRope::constrain`).
 ///
 /// # Errors
 /// As [`umirope_wrap_step`]; `OUT_OF_ORDER` unless the last stepping call
-/// was [`umirope_wrap`].
+/// was [`umirope_wrap_sweep`].
 ///
 /// # Safety
 /// As [`umirope_wrap_step`].

@@ -169,8 +169,8 @@ fn mnemonic_classes() {
     assert!(f["umirope_step"].refs.contains(&("_ZN3foo17hE".to_string(), true)));
     assert_eq!(f["umirope_step"].insns[2].0, "div");
     // a call into a cold function's section names the function
-    let cold = "0000000000000000 <umirope_wrap>:\n   0:\tcall   5 <umirope_wrap+0x5>\t1: R_X86_64_PLT32\t.text.unlikely._ZN3bar17hE-0x4\n";
-    assert!(parse(cold)["umirope_wrap"].refs.contains(&("_ZN3bar17hE".to_string(), true)));
+    let cold = "0000000000000000 <umirope_wrap_sweep>:\n   0:\tcall   5 <umirope_wrap_sweep+0x5>\t1: R_X86_64_PLT32\t.text.unlikely._ZN3bar17hE-0x4\n";
+    assert!(parse(cold)["umirope_wrap_sweep"].refs.contains(&("_ZN3bar17hE".to_string(), true)));
 }
 
 #[test]
@@ -221,7 +221,7 @@ fn exported_functions_have_no_divide_no_float_and_no_panic() {
     for f in [
         "umirope_scenery_init",
         "umirope_wrap_step",
-        "umirope_wrap",
+        "umirope_wrap_sweep",
         "umirope_wrap_constrain",
         "umirope_push",
         "umirope_pump",

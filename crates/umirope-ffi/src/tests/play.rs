@@ -430,7 +430,7 @@ fn a_rope_no_verb_touched_is_not_in_play() {
 }
 
 /// A `memcpy` of a rope in play is a snapshot of the play too: copied mid-
-/// throw (between frames and between `umirope_wrap` and its constrain) and
+/// throw (between frames and between `umirope_wrap_sweep` and its constrain) and
 /// stowed, the copy runs on as the original, byte for byte, and the throw
 /// still hooks on.
 #[test]
@@ -448,7 +448,7 @@ fn a_copy_of_a_rope_in_play_is_a_snapshot() {
         let mut ev = events_of(&mut got);
         unsafe {
             assert_eq!(umirope_wrap_advance(&mut r), S::Ok);
-            assert_eq!(umirope_wrap(&mut r, &*sc.scenery, &mut ev), S::Ok);
+            assert_eq!(umirope_wrap_sweep(&mut r, &*sc.scenery, &mut ev), S::Ok);
         }
         let mut mid = r_copy(&r);
         unsafe {

@@ -223,7 +223,7 @@ fn wrap_step_is_the_core_wrap_rope_bit_for_bit() {
                         let mut ev = events_of(&mut got);
                         unsafe {
                             assert_eq!(umirope_wrap_advance(&mut split), S::Ok);
-                            assert_eq!(umirope_wrap(&mut split, &*sc.scenery, &mut ev), S::Ok);
+                            assert_eq!(umirope_wrap_sweep(&mut split, &*sc.scenery, &mut ev), S::Ok);
                             assert_eq!(umirope_wrap_constrain(&mut split, &*sc.scenery, &mut ev), S::Ok);
                         }
                         assert_eq!(&got[..ev.count], &want[..]);
@@ -238,7 +238,7 @@ fn wrap_step_is_the_core_wrap_rope_bit_for_bit() {
 }
 
 /// A snapshot (`memcpy`) taken at any point — between frames, or between
-/// `umirope_wrap` and `umirope_wrap_constrain` — restores the wrapping rope
+/// `umirope_wrap_sweep` and `umirope_wrap_constrain` — restores the wrapping rope
 /// whole: the copy runs on exactly as the original.
 #[test]
 fn a_copy_of_a_wrapping_rope_is_a_snapshot_even_mid_frame() {
@@ -249,7 +249,7 @@ fn a_copy_of_a_wrapping_rope_is_a_snapshot_even_mid_frame() {
     for frame in 0..300 {
         unsafe {
             assert_eq!(umirope_wrap_advance(&mut r), S::Ok);
-            assert_eq!(umirope_wrap(&mut r, &*sc.scenery, ptr::null_mut()), S::Ok);
+            assert_eq!(umirope_wrap_sweep(&mut r, &*sc.scenery, ptr::null_mut()), S::Ok);
         }
         let n = {
             let mut n = 0;
@@ -268,8 +268,8 @@ fn a_copy_of_a_wrapping_rope_is_a_snapshot_even_mid_frame() {
                     assert_eq!(umirope_wrap_step(&mut snap, &*sc.scenery, ptr::null_mut()), S::Ok);
                     assert_eq!(umirope_wrap_advance(&mut orig), S::Ok);
                     assert_eq!(umirope_wrap_advance(&mut snap), S::Ok);
-                    assert_eq!(umirope_wrap(&mut orig, &*sc.scenery, ptr::null_mut()), S::Ok);
-                    assert_eq!(umirope_wrap(&mut snap, &*sc.scenery, ptr::null_mut()), S::Ok);
+                    assert_eq!(umirope_wrap_sweep(&mut orig, &*sc.scenery, ptr::null_mut()), S::Ok);
+                    assert_eq!(umirope_wrap_sweep(&mut snap, &*sc.scenery, ptr::null_mut()), S::Ok);
                 }
                 assert!(same(&orig, &snap));
             }
@@ -402,7 +402,7 @@ fn refused_wrapping_calls_change_nothing() {
     let mut buf = [NO_EVENT; 4];
     type Case<'a> = dyn Fn(&mut UmiropeRope, &mut UmiropeEvents) -> S + 'a;
     type Call = unsafe extern "C" fn(*mut UmiropeRope, *const UmiropeScenery, *mut UmiropeEvents) -> UmiropeStatus;
-    for call in [umirope_wrap_step as Call, umirope_wrap, umirope_wrap_constrain] {
+    for call in [umirope_wrap_step as Call, umirope_wrap_sweep, umirope_wrap_constrain] {
         let cases: [(S, &Case<'_>); 6] = [
             (S::NullPointer, &|r, e| unsafe { call(r, ptr::null(), e) }),
             (S::NotInitialized, &|r, e| unsafe { call(r, &blank, e) }),
@@ -714,7 +714,7 @@ fn every_invalid_scenery_is_named_and_refused() {
 /// Wrapping ropes whose storages use every field of the wrap state: wrap
 /// points of both windings on the layer's side and pinned points, each
 /// end collision, the sweep's start off the ends, one taken between
-/// `umirope_wrap` and its constrain, and the play state (a rope mid-throw,
+/// `umirope_wrap_sweep` and its constrain, and the play state (a rope mid-throw,
 /// a released one).
 pub(super) fn damage_ropes() -> Vec<(&'static str, UmiropeRope)> {
     let sc = scenery();
@@ -728,7 +728,7 @@ pub(super) fn damage_ropes() -> Vec<(&'static str, UmiropeRope)> {
             if mid {
                 unsafe {
                     assert_eq!(umirope_wrap_advance(&mut r), S::Ok);
-                    assert_eq!(umirope_wrap(&mut r, &*sc.scenery, ptr::null_mut()), S::Ok);
+                    assert_eq!(umirope_wrap_sweep(&mut r, &*sc.scenery, ptr::null_mut()), S::Ok);
                 }
             }
             out.push((name, r));

@@ -245,7 +245,7 @@ static void split_order(void) {
 
     begin("split frame: wrap and constrain without an advance are refused");
     pendulum(&r, UMIROPE_VARIANT_RSQRT256_FOLDED);
-    REFUSED_UNCHANGED(&r, umirope_wrap(&r, &level, &ev), UMIROPE_STATUS_OUT_OF_ORDER);
+    REFUSED_UNCHANGED(&r, umirope_wrap_sweep(&r, &level, &ev), UMIROPE_STATUS_OUT_OF_ORDER);
     REFUSED_UNCHANGED(&r, umirope_wrap_constrain(&r, &level, &ev), UMIROPE_STATUS_OUT_OF_ORDER);
     end();
 
@@ -257,7 +257,7 @@ static void split_order(void) {
 
     begin("split frame: every other stepping call is refused while it is open");
     for (int phase = 0; phase < 2; phase++) {
-        if (phase == 1) EXPECT_STATUS(umirope_wrap(&r, &level, &ev), UMIROPE_STATUS_OK);
+        if (phase == 1) EXPECT_STATUS(umirope_wrap_sweep(&r, &level, &ev), UMIROPE_STATUS_OK);
         REFUSED_UNCHANGED(&r, umirope_step(&r), UMIROPE_STATUS_OUT_OF_ORDER);
         REFUSED_UNCHANGED(&r, umirope_advance(&r), UMIROPE_STATUS_OUT_OF_ORDER);
         REFUSED_UNCHANGED(&r, umirope_constrain(&r), UMIROPE_STATUS_OUT_OF_ORDER);
@@ -265,7 +265,7 @@ static void split_order(void) {
         REFUSED_UNCHANGED(&r, umirope_step_all_unchecked(&r, 1), UMIROPE_STATUS_OUT_OF_ORDER);
         REFUSED_UNCHANGED(&r, umirope_wrap_step(&r, &level, &ev), UMIROPE_STATUS_OUT_OF_ORDER);
         REFUSED_UNCHANGED(&r, umirope_wrap_advance(&r), UMIROPE_STATUS_OUT_OF_ORDER);
-        if (phase == 1) REFUSED_UNCHANGED(&r, umirope_wrap(&r, &level, &ev), UMIROPE_STATUS_OUT_OF_ORDER);
+        if (phase == 1) REFUSED_UNCHANGED(&r, umirope_wrap_sweep(&r, &level, &ev), UMIROPE_STATUS_OUT_OF_ORDER);
         EXPECT_STATUS(umirope_rope_check(&r), UMIROPE_STATUS_OK);
     }
     end();
@@ -291,10 +291,10 @@ static void split_order(void) {
         ev.count = 0;
         EXPECT_STATUS(umirope_wrap_advance(&r), UMIROPE_STATUS_OK);
         memcpy(&snap, &r, sizeof r);
-        EXPECT_STATUS(umirope_wrap(&r, &level, &ev), UMIROPE_STATUS_OK);
+        EXPECT_STATUS(umirope_wrap_sweep(&r, &level, &ev), UMIROPE_STATUS_OK);
         memcpy(&r, &snap, sizeof r); /* restored midway: the frame goes on from there */
         ev.count = 0;
-        EXPECT_STATUS(umirope_wrap(&r, &level, &ev), UMIROPE_STATUS_OK);
+        EXPECT_STATUS(umirope_wrap_sweep(&r, &level, &ev), UMIROPE_STATUS_OK);
         EXPECT_STATUS(umirope_wrap_constrain(&r, &level, &ev), UMIROPE_STATUS_OK);
         EXPECT(memcmp(&r, &whole, sizeof r) == 0);
     }
@@ -339,7 +339,7 @@ static void push_once(void) {
         EXPECT_STATUS(umirope_push(&r, UMIROPE_SIDE_B, small), UMIROPE_STATUS_OK);
         if (way == 3) {
             /* pushed mid-frame: for the next frame; the wrap and constrain keep it */
-            EXPECT_STATUS(umirope_wrap(&r, &level, &none), UMIROPE_STATUS_OK);
+            EXPECT_STATUS(umirope_wrap_sweep(&r, &level, &none), UMIROPE_STATUS_OK);
             EXPECT_STATUS(umirope_wrap_constrain(&r, &level, &none), UMIROPE_STATUS_OK);
             REFUSED_UNCHANGED(&r, umirope_push(&r, UMIROPE_SIDE_B, small), UMIROPE_STATUS_OUT_OF_RANGE);
         }
@@ -497,8 +497,8 @@ static void null_events(void) {
         REFUSED_UNCHANGED(&r, umirope_wrap_step(&r, &level, &ev), UMIROPE_STATUS_NULL_POINTER);
         EXPECT(ev.events == NULL && ev.capacity == 1 && ev.count == 0 && ev.dropped == 0);
         EXPECT_STATUS(umirope_wrap_advance(&r), UMIROPE_STATUS_OK);
-        REFUSED_UNCHANGED(&r, umirope_wrap(&r, &level, &ev), UMIROPE_STATUS_NULL_POINTER);
-        EXPECT_STATUS(umirope_wrap(&r, &level, NULL), UMIROPE_STATUS_OK);
+        REFUSED_UNCHANGED(&r, umirope_wrap_sweep(&r, &level, &ev), UMIROPE_STATUS_NULL_POINTER);
+        EXPECT_STATUS(umirope_wrap_sweep(&r, &level, NULL), UMIROPE_STATUS_OK);
         EXPECT_STATUS(umirope_wrap_constrain(&r, &level, NULL), UMIROPE_STATUS_OK);
     }
     {
