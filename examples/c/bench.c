@@ -29,8 +29,9 @@
 
 static UmiropeRope ropes[MAX_ROPES];
 
-/* The benched variants: the four of the old metric values (magnitude,
- * rsqrt256+1, octagonal+lut256+1, manhattan+lut256+1), the cheapest one
+/* The benched variants: each metric with the 256-entry reciprocal table
+ * and one Newton-Raphson step (magnitude, rsqrt256+1, octagonal+lut256+1,
+ * manhattan+lut256+1), the cheapest one
  * under 1 px of end error (rsqrt256 folded) and the cheapest of all
  * (manhattan+lut256+0). */
 static const uint32_t variants[] = {

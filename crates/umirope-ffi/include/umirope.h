@@ -73,7 +73,7 @@
 #define UMIROPE_VERSION_PATCH 0
 
 // The version the header was made for, as one number: `major << 16 |
-// minor << 8 | patch`. Compare it with `umirope_version` at start-up to
+// minor << 8 | patch`. Compare it with `umirope_version()` at start-up to
 // catch a header and a library of different versions.
 #define UMIROPE_VERSION (((UMIROPE_VERSION_MAJOR << 16) | (UMIROPE_VERSION_MINOR << 8)) | UMIROPE_VERSION_PATCH)
 
@@ -94,11 +94,11 @@ enum UmiropeStatus
     UMIROPE_STATUS_OK = 0,
     // A required pointer was null.
     UMIROPE_STATUS_NULL_POINTER = 1,
-    // A pointer was not aligned for its type (see `umirope_rope_align`).
+    // A pointer was not aligned for its type (see `umirope_rope_align()`).
     UMIROPE_STATUS_MISALIGNED = 2,
-    // The rope storage was never initialised by `umirope_rope_init`
+    // The rope storage was never initialised by `umirope_rope_init()`
     // (its rope tag is not there), or a scenery was never made by
-    // `umirope_scenery_init` (its scenery tag is not there).
+    // `umirope_scenery_init()` (its scenery tag is not there).
     UMIROPE_STATUS_NOT_INITIALIZED = 3,
     // A number outside its domain (a coordinate with |x| > 16384 − 2⁻¹⁶
     // px, a length outside `(0, 32767]`, a rope that would measure more
@@ -114,27 +114,27 @@ enum UmiropeStatus
     // snapshot (an index, count, tag, substep count or flag out of range,
     // a position outside the domain, a length out of range, a byte that
     // should be zero). Every call refuses it and leaves it as it is. For
-    // a scenery: its words changed since `umirope_scenery_init` wrote them
+    // a scenery: its words changed since `umirope_scenery_init()` wrote them
     // (its check word does not match: `UmiropeScenery`).
     UMIROPE_STATUS_CORRUPT = 8,
     // A scenery shape is invalid (a box with `min` not below `max`, a
     // polygon that is not strictly convex, a polyline that folds back, a
-    // vertex outside the domain, …): `umirope_scenery_check` names the
+    // vertex outside the domain, …): `umirope_scenery_check()` names the
     // shape and the problem.
     UMIROPE_STATUS_INVALID_SHAPE = 9,
     // A caller buffer is shorter than the call needs (the scenery's
-    // memory: `umirope_scenery_sizes`).
+    // memory: `umirope_scenery_sizes()`).
     UMIROPE_STATUS_BUFFER_TOO_SMALL = 10,
     // The rope asks for something the wrapping layer does not do:
-    // substeps (`umirope_set_substeps`) on a wrapping call, a throw or a
+    // substeps (`umirope_set_substeps()`) on a wrapping call, a throw or a
     // release, or substeps on a rope in play. Wrapping runs one step a
     // frame.
     UMIROPE_STATUS_UNSUPPORTED = 11,
     // A call out of the split wrapping frame's order: the frame is
-    // `umirope_wrap_advance`, then `umirope_wrap_sweep`, then
-    // `umirope_wrap_constrain`, each once; while it is open (after the
+    // `umirope_wrap_advance()`, then `umirope_wrap_sweep()`, then
+    // `umirope_wrap_constrain()`, each once; while it is open (after the
     // advance, before its constrain) every other stepping call, and
-    // `umirope_set_substeps`, `umirope_throw` and `umirope_release`, are
+    // `umirope_set_substeps()`, `umirope_throw()` and `umirope_release()`, are
     // refused with this.
     UMIROPE_STATUS_OUT_OF_ORDER = 12,
 };
@@ -146,7 +146,7 @@ typedef int32_t UmiropeStatus;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
-// The end collision of a wrapping rope (`umirope_set_end_collision`):
+// The end collision of a wrapping rope (`umirope_set_end_collision()`):
 // what a free end does when its path meets a surface.
 enum UmiropeEndCollision
 #if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
@@ -198,7 +198,7 @@ enum UmiropeEventKind
     // (256); its sweep stopped there.
     UMIROPE_EVENT_KIND_BUDGET = 4,
     // A free end hit a surface with `UMIROPE_END_COLLISION_STICK` (or a
-    // thrown end, `umirope_throw`, hit one) and locked there, at
+    // thrown end, `umirope_throw()`, hit one) and locked there, at
     // `at`.
     UMIROPE_EVENT_KIND_HOOKED = 5,
     // A thrown end pulled its line taut before it hooked on: the line ran
@@ -237,7 +237,7 @@ typedef uint32_t UmiropeShapeList;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
-// What is wrong with a scenery (`umirope_scenery_check`).
+// What is wrong with a scenery (`umirope_scenery_check()`).
 enum UmiropeShapeProblem
 #if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
   : uint32_t
@@ -263,7 +263,7 @@ enum UmiropeShapeProblem
     UMIROPE_SHAPE_PROBLEM_CELL_LOG2 = 7,
     // More shapes, corners or grid entries than a 32-bit index holds.
     UMIROPE_SHAPE_PROBLEM_TOO_LARGE = 8,
-    // The memory buffer is shorter than `umirope_scenery_sizes` says
+    // The memory buffer is shorter than `umirope_scenery_sizes()` says
     // (`needed` and `given` in words).
     UMIROPE_SHAPE_PROBLEM_BUFFER_TOO_SMALL = 9,
     // A null array or points pointer with a non-zero count.
@@ -309,14 +309,14 @@ enum UmiropeSolveKind
   : uint32_t
 #endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
  {
-    // The rigid solve (`umirope_set_solve_rigid`).
+    // The rigid solve (`umirope_set_solve_rigid()`).
     UMIROPE_SOLVE_KIND_RIGID = 1,
-    // The energy-faithful rigid solve (`umirope_set_solve_arc`).
+    // The energy-faithful rigid solve (`umirope_set_solve_arc()`).
     UMIROPE_SOLVE_KIND_ARC = 2,
     // A partial solve, `fraction` of the excess a frame
-    // (`umirope_set_solve_fraction`).
+    // (`umirope_set_solve_fraction()`).
     UMIROPE_SOLVE_KIND_FRACTION = 3,
-    // A spring, `stiffness` and `damping` (`umirope_set_solve_spring`).
+    // A spring, `stiffness` and `damping` (`umirope_set_solve_spring()`).
     UMIROPE_SOLVE_KIND_SPRING = 4,
 };
 #ifndef __cplusplus
@@ -330,7 +330,7 @@ typedef uint32_t UmiropeSolveKind;
 // The variants: every row of the core's table (`umirope::Variant`), by
 // its number there (a stable number: a new variant is only ever
 // appended). Each names how a segment is measured and how its reciprocal
-// is taken; `umirope_variant_name` spells the core's name. The header's
+// is taken; `umirope_variant_name()` spells the core's name. The header's
 // list is checked against the core's table by `tests/header.rs`.
 //
 // Accuracy and cost of each: `docs/ACCURACY.md` and
@@ -415,7 +415,7 @@ typedef struct UmiropeEnd {
     uint8_t locked;
 } UmiropeEnd;
 
-// What `umirope_rope_init` needs: the two ends, the set length and the
+// What `umirope_rope_init()` needs: the two ends, the set length and the
 // variant. Every effect starts off; turn effects on with the setters.
 typedef struct UmiropeRopeDesc {
     // End A (the front of the point deque).
@@ -430,13 +430,13 @@ typedef struct UmiropeRopeDesc {
 
 // A rope's storage: opaque to C, `UMIROPE_ROPE_SIZE` bytes. Declare it
 // anywhere (static, stack, inside an engine struct), then call
-// `umirope_rope_init`. Copying it with `memcpy` copies the rope, and two
+// `umirope_rope_init()`. Copying it with `memcpy` copies the rope, and two
 // ropes in the same state have the same bytes.
 typedef struct UmiropeRope {
     uint64_t opaque[UMIROPE_ROPE_WORDS];
 } UmiropeRope;
 
-// What `umirope_release` let go of: the core's `Released`.
+// What `umirope_release()` let go of: the core's `Released`.
 typedef struct UmiropeReleased {
     // The end (`UmiropeSide` value).
     uint32_t side;
@@ -447,7 +447,7 @@ typedef struct UmiropeReleased {
     struct UmiropeVec2 vel;
 } UmiropeReleased;
 
-// A length solve, as `umirope_throw` turns it on.
+// A length solve, as `umirope_throw()` turns it on.
 typedef struct UmiropeSolve {
     // A `UmiropeSolveKind` value.
     uint32_t kind;
@@ -460,7 +460,7 @@ typedef struct UmiropeSolve {
     UmiropeFx damping;
 } UmiropeSolve;
 
-// What the play verbs left a rope doing (`umirope_get_play_state`): the
+// What the play verbs left a rope doing (`umirope_get_play_state()`): the
 // core's `PlayState`. Both `UMIROPE_NO_SIDE` for a rope no verb touched.
 typedef struct UmiropePlayState {
     // The end in flight after a throw (`UmiropeSide` value), until it
@@ -507,7 +507,7 @@ typedef struct UmiropePolyline {
 //
 // Corner ids, which wrap events carry, run in order through every box's
 // four corners, then each polygon's, then each polyline's convex corners;
-// `umirope_scenery_corner` says where each one is. Within a shape:
+// `umirope_scenery_corner()` says where each one is. Within a shape:
 //
 // - a box's four run clockwise on screen (+y down) from `min`: `min`,
 //   (`max.x`, `min.y`), `max`, (`min.x`, `max.y`);
@@ -534,9 +534,9 @@ typedef struct UmiropeSceneryDesc {
     uint8_t cell_log2;
 } UmiropeSceneryDesc;
 
-// What a scenery needs (`umirope_scenery_sizes`).
+// What a scenery needs (`umirope_scenery_sizes()`).
 typedef struct UmiropeScenerySizes {
-    // The 64-bit words of memory `umirope_scenery_init` needs.
+    // The 64-bit words of memory `umirope_scenery_init()` needs.
     size_t words;
     // Of which: the convex corners (a wrap event's corner id is below
     // this).
@@ -548,11 +548,11 @@ typedef struct UmiropeScenerySizes {
     size_t entries;
 } UmiropeScenerySizes;
 
-// The verdict on a scenery (`umirope_scenery_check`): the status
-// `umirope_scenery_init` would return and, if it is not `OK`, what is
+// The verdict on a scenery (`umirope_scenery_check()`): the status
+// `umirope_scenery_init()` would return and, if it is not `OK`, what is
 // wrong and where.
 typedef struct UmiropeSceneryReport {
-    // What `umirope_scenery_init` would return.
+    // What `umirope_scenery_init()` would return.
     UmiropeStatus status;
     // The problem (`UmiropeShapeProblem` value).
     uint32_t problem;
@@ -569,26 +569,26 @@ typedef struct UmiropeSceneryReport {
 } UmiropeSceneryReport;
 
 // A scenery: opaque to C, `UMIROPE_SCENERY_WORDS` words; declare it
-// anywhere and call `umirope_scenery_init`. It refers to the engine's
-// arrays and its memory buffer (as `umirope_scenery_init` says): it is
+// anywhere and call `umirope_scenery_init()`. It refers to the engine's
+// arrays and its memory buffer (as `umirope_scenery_init()` says): it is
 // not a snapshot, but
 // it may be copied with `memcpy` (it holds no pointer to itself).
 //
 // What is checked, and what is trusted: every call that takes a scenery
 // checks its own words — the scenery tag (`NOT_INITIALIZED` without it)
-// and a check word over all the others that `umirope_scenery_init`
+// and a check word over all the others that `umirope_scenery_init()`
 // wrote (`CORRUPT` if any changed: any change confined to one 64-bit
 // word is always caught, a change to several all but certainly, with
 // odds of about 2⁻⁶⁴ of a miss). That costs 23 multiplies a call,
 // whatever the scenery's size. What the scenery points to — the memory
 // buffer and the engine's shape arrays — is trusted, not checked: they
-// must stay as `umirope_scenery_init` left them (its Safety section),
+// must stay as `umirope_scenery_init()` left them (its Safety section),
 // and a change there is undefined behaviour.
 typedef struct UmiropeScenery {
     uint64_t opaque[UMIROPE_SCENERY_WORDS];
 } UmiropeScenery;
 
-// Where a scenery corner is (`umirope_scenery_corner`).
+// Where a scenery corner is (`umirope_scenery_corner()`).
 typedef struct UmiropeCorner {
     // Its position, raw 16.16 px.
     struct UmiropeVec2 pos;
@@ -598,7 +598,7 @@ typedef struct UmiropeCorner {
     uint8_t solid;
 } UmiropeCorner;
 
-// A point's wrap (`umirope_get_wrap`).
+// A point's wrap (`umirope_get_wrap()`).
 typedef struct UmiropeWrap {
     // The scenery corner it sits on, or `UINT32_MAX` for a point the
     // engine pushed (a pulley: never unwrapped).
@@ -683,7 +683,7 @@ const char *umirope_status_name(int32_t status);
 //
 // The rope as placed must measure at most 32767 px in its variant's
 // metric (for a new rope, the segment A → B): the path limit, which
-// `umirope_set_end`, `umirope_push_point` and `umirope_set_variant`
+// `umirope_set_end()`, `umirope_push_point()` and `umirope_set_variant()`
 // hold too.
 //
 // # Errors
@@ -728,32 +728,32 @@ UmiropeStatus umirope_set_gravity(struct UmiropeRope *rope, struct UmiropeVec2 g
 // `OUT_OF_RANGE`.
 //
 // # Safety
-// As `umirope_set_gravity`.
+// As `umirope_set_gravity()`.
 UmiropeStatus umirope_set_friction(struct UmiropeRope *rope, UmiropeFx f);
 
 // Turns the constraint on as the rigid solve, the source material's: the
 // whole excess is removed every frame, pulling each end along its
 // *current* direction. That bleeds swing energy (about `g/L` of damping a
 // frame: a frictionless 30° swing keeps about 4% of its energy after 10
-// periods); `umirope_set_solve_arc` does not, at the same cost.
+// periods); `umirope_set_solve_arc()` does not, at the same cost.
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
-// As `umirope_set_gravity`.
+// As `umirope_set_gravity()`.
 UmiropeStatus umirope_set_solve_rigid(struct UmiropeRope *rope);
 
 // Turns the constraint on as the energy-faithful rigid solve: the whole
 // excess is removed every frame, pulling each end along its direction at
 // the start of the frame, so a frictionless swing keeps its energy (the
-// rigid solve of `umirope_set_solve_rigid` bleeds it). Same cost.
+// rigid solve of `umirope_set_solve_rigid()` bleeds it). Same cost.
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
-// As `umirope_set_gravity`.
+// As `umirope_set_gravity()`.
 UmiropeStatus umirope_set_solve_arc(struct UmiropeRope *rope);
 
 // Turns the constraint on as a partial solve: `fraction` of the excess,
@@ -766,7 +766,7 @@ UmiropeStatus umirope_set_solve_arc(struct UmiropeRope *rope);
 // `OUT_OF_RANGE`.
 //
 // # Safety
-// As `umirope_set_gravity`.
+// As `umirope_set_gravity()`.
 UmiropeStatus umirope_set_solve_fraction(struct UmiropeRope *rope, UmiropeFx fraction);
 
 // Turns the constraint on as a spring: tension `k·excess + c·(stretch
@@ -778,14 +778,14 @@ UmiropeStatus umirope_set_solve_fraction(struct UmiropeRope *rope, UmiropeFx fra
 // `OUT_OF_RANGE`.
 //
 // # Safety
-// As `umirope_set_gravity`.
+// As `umirope_set_gravity()`.
 UmiropeStatus umirope_set_solve_spring(struct UmiropeRope *rope, UmiropeFx stiffness, UmiropeFx damping);
 
 // Turns reeling on: the set length changes by `rate` px/frame (positive
 // pays line out, `[-256, 256]`), clamped to `[min, max]` with
 // `0 < min ≤ L ≤ max ≤ 32767` px, `L` the set length now: the limits
 // must hold the set length (to reel to limits that leave it out, set the
-// length into them first with `umirope_set_length`).
+// length into them first with `umirope_set_length()`).
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
@@ -793,7 +793,7 @@ UmiropeStatus umirope_set_solve_spring(struct UmiropeRope *rope, UmiropeFx stiff
 // that leave out the set length.
 //
 // # Safety
-// As `umirope_set_gravity`.
+// As `umirope_set_gravity()`.
 UmiropeStatus umirope_set_reel(struct UmiropeRope *rope, UmiropeFx rate, UmiropeFx min, UmiropeFx max);
 
 // Sets the reel rate (px/frame, `[-256, 256]`), keeping the limits; turns
@@ -804,7 +804,7 @@ UmiropeStatus umirope_set_reel(struct UmiropeRope *rope, UmiropeFx rate, Umirope
 // `OUT_OF_RANGE`.
 //
 // # Safety
-// As `umirope_set_gravity`.
+// As `umirope_set_gravity()`.
 UmiropeStatus umirope_set_reel_rate(struct UmiropeRope *rope, UmiropeFx rate);
 
 // Runs each frame as `2^log2_steps` steps. The argument is a base-2
@@ -815,13 +815,13 @@ UmiropeStatus umirope_set_reel_rate(struct UmiropeRope *rope, UmiropeFx rate);
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
 // `OUT_OF_RANGE` for `log2_steps > 4`; `UNSUPPORTED` for substeps on a
-// rope with a throw in flight or a stowed line (`umirope_get_play_state`:
+// rope with a throw in flight or a stowed line (`umirope_get_play_state()`:
 // the play state is the wrapping layer's, which runs one step a frame);
 // `OUT_OF_ORDER` in the middle of a split wrapping frame
-// (`umirope_wrap_advance`).
+// (`umirope_wrap_advance()`).
 //
 // # Safety
-// As `umirope_set_gravity`.
+// As `umirope_set_gravity()`.
 UmiropeStatus umirope_set_substeps(struct UmiropeRope *rope, uint8_t log2_steps);
 
 // Turns off the effects whose bits are set in `mask`
@@ -832,7 +832,7 @@ UmiropeStatus umirope_set_substeps(struct UmiropeRope *rope, uint8_t log2_steps)
 // `INVALID_ENUM` for a bit outside `UMIROPE_EFFECT_ALL`.
 //
 // # Safety
-// As `umirope_set_gravity`.
+// As `umirope_set_gravity()`.
 UmiropeStatus umirope_clear_effects(struct UmiropeRope *rope, uint32_t mask);
 
 // Writes the bits of the effects that are on (`UMIROPE_EFFECT_*`) to `out`.
@@ -841,7 +841,7 @@ UmiropeStatus umirope_clear_effects(struct UmiropeRope *rope, uint32_t mask);
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
-// As `umirope_set_gravity`; `out` is null or writable.
+// As `umirope_set_gravity()`; `out` is null or writable.
 UmiropeStatus umirope_get_effects(const struct UmiropeRope *rope, uint32_t *out);
 
 // Changes the variant (`UmiropeVariant`), keeping the ends, the set
@@ -854,7 +854,7 @@ UmiropeStatus umirope_get_effects(const struct UmiropeRope *rope, uint32_t *out)
 // the rope would measure more than 32767 px in the new metric.
 //
 // # Safety
-// As `umirope_set_gravity`.
+// As `umirope_set_gravity()`.
 UmiropeStatus umirope_set_variant(struct UmiropeRope *rope, uint32_t variant);
 
 // Writes the rope's variant (`UmiropeVariant` value) to `out`.
@@ -863,7 +863,7 @@ UmiropeStatus umirope_set_variant(struct UmiropeRope *rope, uint32_t variant);
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
-// As `umirope_get_effects`.
+// As `umirope_get_effects()`.
 UmiropeStatus umirope_get_variant(const struct UmiropeRope *rope, uint32_t *out);
 
 // One frame: reel, spring, Verlet, then the positional solve.
@@ -874,18 +874,18 @@ UmiropeStatus umirope_get_variant(const struct UmiropeRope *rope, uint32_t *out)
 // is not reflected.
 //
 // A rope in play (a throw in flight or a stowed line,
-// `umirope_get_play_state`) takes the wrapping frame round an empty
-// scenery (`umirope_wrap_step` with nothing to wrap on, its events
+// `umirope_get_play_state()`) takes the wrapping frame round an empty
+// scenery (`umirope_wrap_step()` with nothing to wrap on, its events
 // discarded): the throw still runs out of line, the stowed end still
 // follows the hand.
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
 // `OUT_OF_ORDER` in the middle of a split wrapping frame
-// (`umirope_wrap_advance`).
+// (`umirope_wrap_advance()`).
 //
 // # Safety
-// As `umirope_set_gravity`.
+// As `umirope_set_gravity()`.
 UmiropeStatus umirope_step(struct UmiropeRope *rope);
 
 // One frame for each of `count` ropes in the array `ropes`, in place.
@@ -901,19 +901,19 @@ UmiropeStatus umirope_step(struct UmiropeRope *rope);
 // uses during the call.
 UmiropeStatus umirope_step_all(struct UmiropeRope *ropes, size_t count);
 
-// `umirope_step_all` without checking each rope whole first: for the
+// `umirope_step_all()` without checking each rope whole first: for the
 // frame loop's ropes, which only this library's calls write.
 //
 // It checks the pointer, that every rope has the rope tag and the first
 // rope's variant, and the few bytes that keep a step defined and its
 // meaning the checked one's: each end's `locked` byte (a `bool` in the
 // core's rope) and that no rope is in play or mid-frame. A batch that
-// fails any of these goes to `umirope_step_all`, which checks it whole
+// fails any of these goes to `umirope_step_all()`, which checks it whole
 // and refuses or steps it. Otherwise each rope is stepped as
-// `umirope_step_all` would step it, to the same bytes, for a fraction
+// `umirope_step_all()` would step it, to the same bytes, for a fraction
 // of the checks' cost (`docs/report/c-abi.md` has both counted).
 //
-// What it does not check is the rest of what `umirope_step_all` does:
+// What it does not check is the rest of what `umirope_step_all()` does:
 // every position in the domain, every effect's number in range, the
 // bytes canonical. A storage damaged there is stepped as whatever rope
 // its bytes read as, without undefined behaviour and in bounded time, but
@@ -921,19 +921,19 @@ UmiropeStatus umirope_step_all(struct UmiropeRope *ropes, size_t count);
 // (and a debug build of the library may stop at an arithmetic overflow).
 // After writing a storage's bytes yourself — restoring a snapshot,
 // loading a save, receiving one — check it once with
-// `umirope_rope_check` (or step it with `umirope_step_all`).
+// `umirope_rope_check()` (or step it with `umirope_step_all()`).
 //
 // # Errors
 // `NULL_POINTER` (with `count > 0`), `MISALIGNED`; and for a batch that
-// goes to `umirope_step_all`, its errors (then no rope is stepped or
+// goes to `umirope_step_all()`, its errors (then no rope is stepped or
 // changed).
 //
 // # Safety
-// As `umirope_step_all`.
+// As `umirope_step_all()`.
 UmiropeStatus umirope_step_all_unchecked(struct UmiropeRope *ropes, size_t count);
 
 // Checks the storage behind `rope` whole, as every call but
-// `umirope_step_all_unchecked` does: the rope tag, the variant, and the
+// `umirope_step_all_unchecked()` does: the rope tag, the variant, and the
 // rope itself — every position in the domain, every index, count, tag
 // and effect's number in range, the bytes canonical, the wrap state
 // consistent. For a storage whose bytes were written from outside (a
@@ -947,26 +947,26 @@ UmiropeStatus umirope_step_all_unchecked(struct UmiropeRope *ropes, size_t count
 UmiropeStatus umirope_rope_check(const struct UmiropeRope *rope);
 
 // Reel, spring and Verlet only: an engine's own wrapping runs between
-// this and `umirope_constrain`.
+// this and `umirope_constrain()`.
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
 // `OUT_OF_ORDER` in the middle of a split wrapping frame.
 //
 // # Safety
-// As `umirope_set_gravity`.
+// As `umirope_set_gravity()`.
 UmiropeStatus umirope_advance(struct UmiropeRope *rope);
 
 // The positional solve only (a spring rope does nothing here); for a
 // rope in play, the wrapping layer's constrain round an empty scenery, as
-// in `umirope_step`.
+// in `umirope_step()`.
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
 // `OUT_OF_ORDER` in the middle of a split wrapping frame.
 //
 // # Safety
-// As `umirope_set_gravity`.
+// As `umirope_set_gravity()`.
 UmiropeStatus umirope_constrain(struct UmiropeRope *rope);
 
 // Writes end `side` (`UmiropeSide`) to `out`: position, velocity
@@ -977,7 +977,7 @@ UmiropeStatus umirope_constrain(struct UmiropeRope *rope);
 // `INVALID_ENUM`.
 //
 // # Safety
-// As `umirope_get_effects`.
+// As `umirope_get_effects()`.
 UmiropeStatus umirope_get_end(const struct UmiropeRope *rope, uint32_t side, struct UmiropeEnd *out);
 
 // Replaces end `side` (`UmiropeSide`) with `end` (a locked end is set at
@@ -992,7 +992,7 @@ UmiropeStatus umirope_get_end(const struct UmiropeRope *rope, uint32_t side, str
 // 32767 px.
 //
 // # Safety
-// As `umirope_set_gravity`; `end` is null or readable.
+// As `umirope_set_gravity()`; `end` is null or readable.
 UmiropeStatus umirope_set_end(struct UmiropeRope *rope, uint32_t side, const struct UmiropeEnd *end);
 
 // Locks (`locked = 1`) or frees (`0`) end `side`, keeping its position and
@@ -1003,7 +1003,7 @@ UmiropeStatus umirope_set_end(struct UmiropeRope *rope, uint32_t side, const str
 // `INVALID_ENUM`.
 //
 // # Safety
-// As `umirope_set_gravity`.
+// As `umirope_set_gravity()`.
 UmiropeStatus umirope_set_locked(struct UmiropeRope *rope, uint32_t side, uint8_t locked);
 
 // Writes the set length `L` (px) to `out`.
@@ -1012,18 +1012,18 @@ UmiropeStatus umirope_set_locked(struct UmiropeRope *rope, uint32_t side, uint8_
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
-// As `umirope_get_effects`.
+// As `umirope_get_effects()`.
 UmiropeStatus umirope_get_length(const struct UmiropeRope *rope, UmiropeFx *out);
 
 // Sets the set length `L`, px, in `(0, 32767]` and, with reeling on,
-// in the reel's `[min, max]` (`umirope_set_reel`).
+// in the reel's `[min, max]` (`umirope_set_reel()`).
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
 // `OUT_OF_RANGE` outside those.
 //
 // # Safety
-// As `umirope_set_gravity`.
+// As `umirope_set_gravity()`.
 UmiropeStatus umirope_set_length(struct UmiropeRope *rope, UmiropeFx length);
 
 // Writes the measured length now (px, in the rope's metric: the whole path
@@ -1035,7 +1035,7 @@ UmiropeStatus umirope_set_length(struct UmiropeRope *rope, UmiropeFx length);
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
-// As `umirope_get_effects`.
+// As `umirope_get_effects()`.
 UmiropeStatus umirope_measured_length(const struct UmiropeRope *rope, UmiropeFx *out);
 
 // Writes the number of points between the ends to `out`.
@@ -1044,7 +1044,7 @@ UmiropeStatus umirope_measured_length(const struct UmiropeRope *rope, UmiropeFx 
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
-// As `umirope_get_effects`.
+// As `umirope_get_effects()`.
 UmiropeStatus umirope_point_count(const struct UmiropeRope *rope, size_t *out);
 
 // Writes point `index` (0 = end A's neighbour) to `out`.
@@ -1054,7 +1054,7 @@ UmiropeStatus umirope_point_count(const struct UmiropeRope *rope, size_t *out);
 // `OUT_OF_RANGE` if `index` is not below the point count.
 //
 // # Safety
-// As `umirope_get_effects`.
+// As `umirope_get_effects()`.
 UmiropeStatus umirope_get_point(const struct UmiropeRope *rope, size_t index, struct UmiropeVec2 *out);
 
 // Pushes point `p` on end `side`'s end of the deque (`UmiropeSide`): a
@@ -1067,7 +1067,7 @@ UmiropeStatus umirope_get_point(const struct UmiropeRope *rope, size_t index, st
 // A → points → B would measure more than 32767 px with the point.
 //
 // # Safety
-// As `umirope_set_gravity`.
+// As `umirope_set_gravity()`.
 UmiropeStatus umirope_push_point(struct UmiropeRope *rope, uint32_t side, struct UmiropeVec2 p);
 
 // Pops the point next to end `side` (`UmiropeSide`) and writes it to
@@ -1078,7 +1078,7 @@ UmiropeStatus umirope_push_point(struct UmiropeRope *rope, uint32_t side, struct
 // `INVALID_ENUM`; `EMPTY` with no points.
 //
 // # Safety
-// As `umirope_set_gravity`; `out` is null or writable.
+// As `umirope_set_gravity()`; `out` is null or writable.
 UmiropeStatus umirope_pop_point(struct UmiropeRope *rope, uint32_t side, struct UmiropeVec2 *out);
 
 // Pushes end `side` (`UmiropeSide`) by `accel` px/frame² for the next
@@ -1087,9 +1087,9 @@ UmiropeStatus umirope_pop_point(struct UmiropeRope *rope, uint32_t side, struct 
 // bit for bit the frame with gravity `g + accel`.
 //
 // One push an end a frame: a second non-zero push (or pump) of the same
-// end before the next frame's Verlet step (`umirope_wrap_step`,
-// `umirope_wrap_advance`, `umirope_step`, `umirope_step_all`,
-// `umirope_step_all_unchecked`, `umirope_advance`) is refused with
+// end before the next frame's Verlet step (`umirope_wrap_step()`,
+// `umirope_wrap_advance()`, `umirope_step()`, `umirope_step_all()`,
+// `umirope_step_all_unchecked()`, `umirope_advance()`) is refused with
 // `OUT_OF_RANGE`, so a frame's push stays within `[-64, 64]` px/frame²;
 // add the accelerations and push once. A zero push is always accepted
 // and changes nothing.
@@ -1102,7 +1102,7 @@ UmiropeStatus umirope_pop_point(struct UmiropeRope *rope, uint32_t side, struct 
 // end this frame.
 //
 // # Safety
-// As `umirope_set_gravity`.
+// As `umirope_set_gravity()`.
 UmiropeStatus umirope_push(struct UmiropeRope *rope, uint32_t side, struct UmiropeVec2 accel);
 
 // Pumps end `side` (`UmiropeSide`): a push of `input · strength`
@@ -1118,10 +1118,10 @@ UmiropeStatus umirope_push(struct UmiropeRope *rope, uint32_t side, struct Umiro
 // `NULL_POINTER` (rope), `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
 // `INVALID_ENUM` (side); `OUT_OF_RANGE` for `input` not -1, 0 or 1,
 // `strength` outside `[0, 32]` px/frame², a locked end, or as
-// `umirope_push` (a non-zero pump is the end's one push this frame).
+// `umirope_push()` (a non-zero pump is the end's one push this frame).
 //
 // # Safety
-// As `umirope_set_gravity`; `applied` is null or writable.
+// As `umirope_set_gravity()`; `applied` is null or writable.
 UmiropeStatus umirope_pump(struct UmiropeRope *rope,
                            uint32_t side,
                            int32_t input,
@@ -1140,10 +1140,10 @@ UmiropeStatus umirope_pump(struct UmiropeRope *rope,
 // `INVALID_ENUM` (side); `UNSUPPORTED` for a rope with substeps (a stowed
 // line is the wrapping layer's, which runs one step a frame);
 // `OUT_OF_ORDER` in the middle of a split wrapping frame
-// (`umirope_wrap_advance`).
+// (`umirope_wrap_advance()`).
 //
 // # Safety
-// As `umirope_set_gravity`; `out` is null or writable.
+// As `umirope_set_gravity()`; `out` is null or writable.
 UmiropeStatus umirope_release(struct UmiropeRope *rope, uint32_t side, struct UmiropeReleased *out);
 
 // Throws end `side` (`UmiropeSide`) from the other end's position (the
@@ -1165,10 +1165,10 @@ UmiropeStatus umirope_release(struct UmiropeRope *rope, uint32_t side, struct Um
 // `length` outside `(0, 32767]` px or the reel's limits, or a solve's
 // number outside its range; `UNSUPPORTED` for a rope with substeps;
 // `OUT_OF_ORDER` in the middle of a split wrapping frame
-// (`umirope_wrap_advance`).
+// (`umirope_wrap_advance()`).
 //
 // # Safety
-// As `umirope_set_gravity`.
+// As `umirope_set_gravity()`.
 UmiropeStatus umirope_throw(struct UmiropeRope *rope,
                             uint32_t side,
                             struct UmiropeVec2 velocity,
@@ -1183,7 +1183,7 @@ UmiropeStatus umirope_throw(struct UmiropeRope *rope,
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
-// As `umirope_get_effects`.
+// As `umirope_get_effects()`.
 UmiropeStatus umirope_is_limp(const struct UmiropeRope *rope, uint8_t *out);
 
 // Writes which end is in flight after a throw and which is stowed to
@@ -1193,11 +1193,11 @@ UmiropeStatus umirope_is_limp(const struct UmiropeRope *rope, uint8_t *out);
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
-// As `umirope_get_effects`.
+// As `umirope_get_effects()`.
 UmiropeStatus umirope_get_play_state(const struct UmiropeRope *rope, struct UmiropePlayState *out);
 
 // Checks the scenery `desc` describes and writes what it needs to `out`:
-// the words of memory `umirope_scenery_init` takes, and the counts the
+// the words of memory `umirope_scenery_init()` takes, and the counts the
 // core derives. Ask once (at start-up, or while making the level) and
 // declare the memory statically.
 //
@@ -1206,7 +1206,7 @@ UmiropeStatus umirope_get_play_state(const struct UmiropeRope *rope, struct Umir
 // description); `INVALID_SHAPE` for an invalid shape, `INVALID_ENUM` for a
 // polyline's `closed` that is neither 0 nor 1, `OUT_OF_RANGE` for
 // `cell_log2` outside `[2, 12]` or a scenery too large to index
-// (`umirope_scenery_check` says which shape and what).
+// (`umirope_scenery_check()` says which shape and what).
 //
 // # Safety
 // `desc` is null or points to a readable description whose arrays (and
@@ -1214,7 +1214,7 @@ UmiropeStatus umirope_get_play_state(const struct UmiropeRope *rope, struct Umir
 // null or writable.
 UmiropeStatus umirope_scenery_sizes(const struct UmiropeSceneryDesc *desc, struct UmiropeScenerySizes *out);
 
-// Says what `umirope_scenery_init` would make of `desc` with `words`
+// Says what `umirope_scenery_init()` would make of `desc` with `words`
 // words of memory: writes the status it would return to `out->status`
 // and, if that is not `OK`, the problem, the shape at fault (its list and
 // index) and, for a short buffer, the words needed and given.
@@ -1225,13 +1225,13 @@ UmiropeStatus umirope_scenery_sizes(const struct UmiropeSceneryDesc *desc, struc
 // `NULL_POINTER` or `MISALIGNED` for `out`; then nothing is written.
 //
 // # Safety
-// As `umirope_scenery_sizes`.
+// As `umirope_scenery_sizes()`.
 UmiropeStatus umirope_scenery_check(const struct UmiropeSceneryDesc *desc,
                                     size_t words,
                                     struct UmiropeSceneryReport *out);
 
 // Builds the scenery `desc` describes into `scenery`, over `words` words
-// of memory at `memory` (at least `umirope_scenery_sizes`'s `words`):
+// of memory at `memory` (at least `umirope_scenery_sizes()`'s `words`):
 // validates every shape, then lays out the core's views of the shapes,
 // its convex corners and its grid in `memory`. The shape arrays are read
 // in place from then on.
@@ -1244,12 +1244,12 @@ UmiropeStatus umirope_scenery_check(const struct UmiropeSceneryDesc *desc,
 // `memcmp`, and so are their memories.
 //
 // # Errors
-// As `umirope_scenery_sizes`, for `scenery` too; `BUFFER_TOO_SMALL` if
+// As `umirope_scenery_sizes()`, for `scenery` too; `BUFFER_TOO_SMALL` if
 // `words` is short; `NULL_POINTER`/`MISALIGNED` for `memory`. On error
 // neither `scenery` nor `memory` is changed.
 //
 // # Safety
-// As `umirope_scenery_sizes`; `scenery` is null or points to a writable
+// As `umirope_scenery_sizes()`; `scenery` is null or points to a writable
 // `UmiropeScenery`; `memory` is null or points to `words` writable
 // words, used by nothing else while the scenery is.
 UmiropeStatus umirope_scenery_init(struct UmiropeScenery *scenery,
@@ -1262,34 +1262,34 @@ UmiropeStatus umirope_scenery_init(struct UmiropeScenery *scenery,
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`; `NOT_INITIALIZED` for a scenery
-// `umirope_scenery_init` did not make (no scenery tag), `CORRUPT` for
+// `umirope_scenery_init()` did not make (no scenery tag), `CORRUPT` for
 // one whose words changed since (`UmiropeScenery`).
 //
 // # Safety
-// `scenery` is null or a scenery as `umirope_scenery_init` requires;
+// `scenery` is null or a scenery as `umirope_scenery_init()` requires;
 // `out` is null or writable.
 UmiropeStatus umirope_scenery_corner_count(const struct UmiropeScenery *scenery, size_t *out);
 
 // Writes corner `id` of the scenery (a wrap event's `corner`) to `out`.
 //
 // # Errors
-// As `umirope_scenery_corner_count`; `OUT_OF_RANGE` for an id that
+// As `umirope_scenery_corner_count()`; `OUT_OF_RANGE` for an id that
 // names no corner.
 //
 // # Safety
-// As `umirope_scenery_corner_count`.
+// As `umirope_scenery_corner_count()`.
 UmiropeStatus umirope_scenery_corner(const struct UmiropeScenery *scenery, uint32_t id, struct UmiropeCorner *out);
 
 // Sets the end collision of a wrapping rope (an `UmiropeEndCollision`
 // value): what its free ends do when their path meets the scenery in a
-// wrapping call. Off at `umirope_rope_init`.
+// wrapping call. Off at `umirope_rope_init()`.
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
 // `INVALID_ENUM` for a value that names none.
 //
 // # Safety
-// As `umirope_set_gravity`.
+// As `umirope_set_gravity()`.
 UmiropeStatus umirope_set_end_collision(struct UmiropeRope *rope, uint32_t mode);
 
 // Writes the rope's end collision (`UmiropeEndCollision` value) to `out`.
@@ -1298,7 +1298,7 @@ UmiropeStatus umirope_set_end_collision(struct UmiropeRope *rope, uint32_t mode)
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 //
 // # Safety
-// As `umirope_get_effects`.
+// As `umirope_get_effects()`.
 UmiropeStatus umirope_get_end_collision(const struct UmiropeRope *rope, uint32_t *out);
 
 // Writes the wrap of point `index` (0 = end A's neighbour) to `out`: the
@@ -1309,7 +1309,7 @@ UmiropeStatus umirope_get_end_collision(const struct UmiropeRope *rope, uint32_t
 // `OUT_OF_RANGE` if `index` is not below the point count.
 //
 // # Safety
-// As `umirope_get_effects`.
+// As `umirope_get_effects()`.
 UmiropeStatus umirope_get_wrap(const struct UmiropeRope *rope, size_t index, struct UmiropeWrap *out);
 
 // One wrapping frame: reel, spring and Verlet; end collision (if on);
@@ -1323,12 +1323,12 @@ UmiropeStatus umirope_get_wrap(const struct UmiropeRope *rope, size_t index, str
 // (rope or scenery), `CORRUPT` (rope or scenery: `UmiropeScenery`);
 // `OUT_OF_RANGE` for an `events` whose `count` is past its `capacity`;
 // `UNSUPPORTED` for a rope with substeps; `OUT_OF_ORDER` in the middle
-// of a split frame (`umirope_wrap_advance`). Then nothing is changed:
+// of a split frame (`umirope_wrap_advance()`). Then nothing is changed:
 // neither the rope nor `events`.
 //
 // # Safety
-// As `umirope_set_gravity`; `scenery` is null or a scenery as
-// `umirope_scenery_init` requires; `events` is null or points to a
+// As `umirope_set_gravity()`; `scenery` is null or a scenery as
+// `umirope_scenery_init()` requires; `events` is null or points to a
 // writable `UmiropeEvents` whose `events` points to `capacity`
 // writable `UmiropeEvent`s (or is null, with `capacity` 0).
 UmiropeStatus umirope_wrap_step(struct UmiropeRope *rope,
@@ -1336,21 +1336,21 @@ UmiropeStatus umirope_wrap_step(struct UmiropeRope *rope,
                                 struct UmiropeEvents *events);
 
 // The first part of a wrapping frame split for an engine's own code:
-// reel, spring and Verlet (`umirope_advance`), refusing a rope
-// with substeps as the wrapping calls do. Then `umirope_wrap_sweep`, then
-// `umirope_wrap_constrain`: the three are `umirope_wrap_step`.
+// reel, spring and Verlet (`umirope_advance()`), refusing a rope
+// with substeps as the wrapping calls do. Then `umirope_wrap_sweep()`, then
+// `umirope_wrap_constrain()`: the three are `umirope_wrap_step()`.
 //
 // The order is enforced, and kept in the rope's storage (so a snapshot
-// taken mid-frame resumes it): `umirope_wrap_advance`, then
-// `umirope_wrap_sweep`, then `umirope_wrap_constrain`, each once, and only
+// taken mid-frame resumes it): `umirope_wrap_advance()`, then
+// `umirope_wrap_sweep()`, then `umirope_wrap_constrain()`, each once, and only
 // between frames a new advance. While the frame is open every other
-// stepping call (`umirope_step`, `umirope_step_all`,
-// `umirope_step_all_unchecked`, `umirope_advance`, `umirope_constrain`,
-// `umirope_wrap_step`, a second `umirope_wrap_advance` or
-// `umirope_wrap_sweep`, a `umirope_wrap_constrain` before the wrap), and
-// `umirope_set_substeps`, `umirope_throw` and `umirope_release`, return
+// stepping call (`umirope_step()`, `umirope_step_all()`,
+// `umirope_step_all_unchecked()`, `umirope_advance()`, `umirope_constrain()`,
+// `umirope_wrap_step()`, a second `umirope_wrap_advance()` or
+// `umirope_wrap_sweep()`, a `umirope_wrap_constrain()` before the wrap), and
+// `umirope_set_substeps()`, `umirope_throw()` and `umirope_release()`, return
 // `OUT_OF_ORDER` and change nothing. The other calls (the queries, the
-// setters, the points, `umirope_push` for the next frame) are taken
+// setters, the points, `umirope_push()` for the next frame) are taken
 // between the three as at any time.
 //
 // # Errors
@@ -1359,36 +1359,36 @@ UmiropeStatus umirope_wrap_step(struct UmiropeRope *rope,
 // is between frames.
 //
 // # Safety
-// As `umirope_set_gravity`.
+// As `umirope_set_gravity()`.
 UmiropeStatus umirope_wrap_advance(struct UmiropeRope *rope);
 
 // The middle of a split wrapping frame: end collision (if on), then the
 // wrap and unwrap sweep of both ends from where they were at the last
 // constrain to where they are now (`WrapRope::wrap`). The rope keeps what
-// the following `umirope_wrap_constrain` needs in its storage (a
+// the following `umirope_wrap_constrain()` needs in its storage (a
 // snapshot taken between the two restores the frame midway).
 //
 // # Errors
-// As `umirope_wrap_step`; `OUT_OF_ORDER` unless the last stepping call
-// was `umirope_wrap_advance`.
+// As `umirope_wrap_step()`; `OUT_OF_ORDER` unless the last stepping call
+// was `umirope_wrap_advance()`.
 //
 // # Safety
-// As `umirope_wrap_step`.
+// As `umirope_wrap_step()`.
 UmiropeStatus umirope_wrap_sweep(struct UmiropeRope *rope,
                                  const struct UmiropeScenery *scenery,
                                  struct UmiropeEvents *events);
 
 // The end of a split wrapping frame: the length solve (with the `Arc`
-// solve, along the pull directions `umirope_wrap_sweep` kept), the end
+// solve, along the pull directions `umirope_wrap_sweep()` kept), the end
 // collision's check of the solve's motion, its sweep, and the sweep's
 // start set to where the ends are (`WrapRope::constrain`).
 //
 // # Errors
-// As `umirope_wrap_step`; `OUT_OF_ORDER` unless the last stepping call
-// was `umirope_wrap_sweep`.
+// As `umirope_wrap_step()`; `OUT_OF_ORDER` unless the last stepping call
+// was `umirope_wrap_sweep()`.
 //
 // # Safety
-// As `umirope_wrap_step`.
+// As `umirope_wrap_step()`.
 UmiropeStatus umirope_wrap_constrain(struct UmiropeRope *rope,
                                      const struct UmiropeScenery *scenery,
                                      struct UmiropeEvents *events);

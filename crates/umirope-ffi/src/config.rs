@@ -41,11 +41,11 @@ pub(crate) fn assemble<M: Metric, R: Recip>(p: &Parts) -> Result<FfiRope<M, R>, 
 /// The path limit of a rope as placed: its whole path A → points → B,
 /// measured in its variant's metric, at most 32767 px
 /// ([`umirope::rope::LENGTH_MAX`]), else `OUT_OF_RANGE`. What
-/// [`umirope_rope_init`], [`umirope_set_end`], [`umirope_push_point`] and
-/// [`umirope_set_variant`] hold a rope to (the core's own constructors take
+/// `umirope_rope_init()`, `umirope_set_end()`, `umirope_push_point()` and
+/// `umirope_set_variant()` hold a rope to (the core's own constructors take
 /// ends anywhere in the domain and solve a longer path at an eighth of
 /// its size; this ABI keeps every rope it places inside 16.16, so that
-/// [`umirope_measured_length`] is exact for it). The measure saturates
+/// `umirope_measured_length()` is exact for it). The measure saturates
 /// above 32767 px, so a longer path is never taken for a short one.
 pub(crate) fn path_fits<M: Metric, R: Recip>(r: &FfiRope<M, R>) -> Result<(), UmiropeStatus> {
     if r.measured_length() <= umirope::rope::LENGTH_MAX { Ok(()) } else { Err(UmiropeStatus::OutOfRange) }
@@ -58,7 +58,7 @@ pub(crate) fn path_fits<M: Metric, R: Recip>(r: &FfiRope<M, R>) -> Result<(), Um
 ///
 /// The rope as placed must measure at most 32767 px in its variant's
 /// metric (for a new rope, the segment A → B): the path limit, which
-/// [`umirope_set_end`], [`umirope_push_point`] and [`umirope_set_variant`]
+/// `umirope_set_end()`, `umirope_push_point()` and `umirope_set_variant()`
 /// hold too.
 ///
 /// # Errors
@@ -69,8 +69,8 @@ pub(crate) fn path_fits<M: Metric, R: Recip>(r: &FfiRope<M, R>) -> Result<(), Um
 /// storage is untouched.
 ///
 /// # Safety
-/// `rope` is null or points to [`UMIROPE_ROPE_SIZE`] writable bytes; `desc`
-/// is null or points to a readable [`UmiropeRopeDesc`].
+/// `rope` is null or points to `UMIROPE_ROPE_SIZE` writable bytes; `desc`
+/// is null or points to a readable `UmiropeRopeDesc`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_rope_init(rope: *mut UmiropeRope, desc: *const UmiropeRopeDesc) -> UmiropeStatus {
     run(|| {
@@ -99,7 +99,7 @@ pub unsafe extern "C" fn umirope_rope_init(rope: *mut UmiropeRope, desc: *const 
     })
 }
 
-/// The number of variants, [`UMIROPE_VARIANT_COUNT`]. (A constant: it
+/// The number of variants, `UMIROPE_VARIANT_COUNT`. (A constant: it
 /// returns the count, not a status.)
 #[unsafe(no_mangle)]
 pub extern "C" fn umirope_variant_count() -> u32 {
@@ -164,7 +164,7 @@ const VARIANT_NAME_AT: [usize; Variant::TABLE_ROWS as usize] = {
 /// Applies `f` to the config and validates the result through the core.
 ///
 /// # Safety
-/// As [`umirope_set_gravity`].
+/// As `umirope_set_gravity()`.
 unsafe fn configure(
     rope: *mut UmiropeRope,
     f: impl FnOnce(Config<Fx>) -> Result<Config<Fx>, UmiropeStatus>,
@@ -201,7 +201,7 @@ pub unsafe extern "C" fn umirope_set_gravity(rope: *mut UmiropeRope, g: UmiropeV
 /// `OUT_OF_RANGE`.
 ///
 /// # Safety
-/// As [`umirope_set_gravity`].
+/// As `umirope_set_gravity()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_set_friction(rope: *mut UmiropeRope, f: UmiropeFx) -> UmiropeStatus {
     // SAFETY: forwarded from the caller.
@@ -212,13 +212,13 @@ pub unsafe extern "C" fn umirope_set_friction(rope: *mut UmiropeRope, f: Umirope
 /// whole excess is removed every frame, pulling each end along its
 /// *current* direction. That bleeds swing energy (about `g/L` of damping a
 /// frame: a frictionless 30° swing keeps about 4% of its energy after 10
-/// periods); [`umirope_set_solve_arc`] does not, at the same cost.
+/// periods); `umirope_set_solve_arc()` does not, at the same cost.
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 ///
 /// # Safety
-/// As [`umirope_set_gravity`].
+/// As `umirope_set_gravity()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_set_solve_rigid(rope: *mut UmiropeRope) -> UmiropeStatus {
     // SAFETY: forwarded from the caller.
@@ -228,13 +228,13 @@ pub unsafe extern "C" fn umirope_set_solve_rigid(rope: *mut UmiropeRope) -> Umir
 /// Turns the constraint on as the energy-faithful rigid solve: the whole
 /// excess is removed every frame, pulling each end along its direction at
 /// the start of the frame, so a frictionless swing keeps its energy (the
-/// rigid solve of [`umirope_set_solve_rigid`] bleeds it). Same cost.
+/// rigid solve of `umirope_set_solve_rigid()` bleeds it). Same cost.
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 ///
 /// # Safety
-/// As [`umirope_set_gravity`].
+/// As `umirope_set_gravity()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_set_solve_arc(rope: *mut UmiropeRope) -> UmiropeStatus {
     // SAFETY: forwarded from the caller.
@@ -251,7 +251,7 @@ pub unsafe extern "C" fn umirope_set_solve_arc(rope: *mut UmiropeRope) -> Umirop
 /// `OUT_OF_RANGE`.
 ///
 /// # Safety
-/// As [`umirope_set_gravity`].
+/// As `umirope_set_gravity()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_set_solve_fraction(rope: *mut UmiropeRope, fraction: UmiropeFx) -> UmiropeStatus {
     // SAFETY: forwarded from the caller.
@@ -267,7 +267,7 @@ pub unsafe extern "C" fn umirope_set_solve_fraction(rope: *mut UmiropeRope, frac
 /// `OUT_OF_RANGE`.
 ///
 /// # Safety
-/// As [`umirope_set_gravity`].
+/// As `umirope_set_gravity()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_set_solve_spring(
     rope: *mut UmiropeRope,
@@ -283,7 +283,7 @@ pub unsafe extern "C" fn umirope_set_solve_spring(
 /// pays line out, `[-256, 256]`), clamped to `[min, max]` with
 /// `0 < min ≤ L ≤ max ≤ 32767` px, `L` the set length now: the limits
 /// must hold the set length (to reel to limits that leave it out, set the
-/// length into them first with [`umirope_set_length`]).
+/// length into them first with `umirope_set_length()`).
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
@@ -291,7 +291,7 @@ pub unsafe extern "C" fn umirope_set_solve_spring(
 /// that leave out the set length.
 ///
 /// # Safety
-/// As [`umirope_set_gravity`].
+/// As `umirope_set_gravity()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_set_reel(
     rope: *mut UmiropeRope,
@@ -312,7 +312,7 @@ pub unsafe extern "C" fn umirope_set_reel(
 /// `OUT_OF_RANGE`.
 ///
 /// # Safety
-/// As [`umirope_set_gravity`].
+/// As `umirope_set_gravity()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_set_reel_rate(rope: *mut UmiropeRope, rate: UmiropeFx) -> UmiropeStatus {
     run(|| modify!(rope, r => r.set_reel_rate(Fx::from_bits(rate))?))
@@ -326,13 +326,13 @@ pub unsafe extern "C" fn umirope_set_reel_rate(rope: *mut UmiropeRope, rate: Umi
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
 /// `OUT_OF_RANGE` for `log2_steps > 4`; `UNSUPPORTED` for substeps on a
-/// rope with a throw in flight or a stowed line ([`umirope_get_play_state`]:
+/// rope with a throw in flight or a stowed line (`umirope_get_play_state()`:
 /// the play state is the wrapping layer's, which runs one step a frame);
 /// `OUT_OF_ORDER` in the middle of a split wrapping frame
-/// ([`umirope_wrap_advance`]).
+/// (`umirope_wrap_advance()`).
 ///
 /// # Safety
-/// As [`umirope_set_gravity`].
+/// As `umirope_set_gravity()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_set_substeps(rope: *mut UmiropeRope, log2_steps: u8) -> UmiropeStatus {
     run(|| {
@@ -362,10 +362,10 @@ pub unsafe extern "C" fn umirope_set_substeps(rope: *mut UmiropeRope, log2_steps
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
-/// `INVALID_ENUM` for a bit outside [`UMIROPE_EFFECT_ALL`].
+/// `INVALID_ENUM` for a bit outside `UMIROPE_EFFECT_ALL`.
 ///
 /// # Safety
-/// As [`umirope_set_gravity`].
+/// As `umirope_set_gravity()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_clear_effects(rope: *mut UmiropeRope, mask: u32) -> UmiropeStatus {
     // SAFETY: forwarded from the caller.
@@ -400,7 +400,7 @@ pub unsafe extern "C" fn umirope_clear_effects(rope: *mut UmiropeRope, mask: u32
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 ///
 /// # Safety
-/// As [`umirope_set_gravity`]; `out` is null or writable.
+/// As `umirope_set_gravity()`; `out` is null or writable.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_get_effects(rope: *const UmiropeRope, out: *mut u32) -> UmiropeStatus {
     run(|| {
@@ -418,7 +418,7 @@ pub unsafe extern "C" fn umirope_get_effects(rope: *const UmiropeRope, out: *mut
     })
 }
 
-/// Changes the variant ([`UmiropeVariant`]), keeping the ends, the set
+/// Changes the variant (`UmiropeVariant`), keeping the ends, the set
 /// length, the points and the effects. The cached interior length and the
 /// spring's last length are re-measured in the new variant's metric.
 ///
@@ -428,7 +428,7 @@ pub unsafe extern "C" fn umirope_get_effects(rope: *const UmiropeRope, out: *mut
 /// the rope would measure more than 32767 px in the new metric.
 ///
 /// # Safety
-/// As [`umirope_set_gravity`].
+/// As `umirope_set_gravity()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_set_variant(rope: *mut UmiropeRope, variant: u32) -> UmiropeStatus {
     run(|| {
@@ -449,13 +449,13 @@ pub unsafe extern "C" fn umirope_set_variant(rope: *mut UmiropeRope, variant: u3
     })
 }
 
-/// Writes the rope's variant ([`UmiropeVariant`] value) to `out`.
+/// Writes the rope's variant (`UmiropeVariant` value) to `out`.
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 ///
 /// # Safety
-/// As [`umirope_get_effects`].
+/// As `umirope_get_effects()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_get_variant(rope: *const UmiropeRope, out: *mut u32) -> UmiropeStatus {
     run(|| {

@@ -27,27 +27,27 @@ use crate::slot::{Slot, c_vec, checked, fx, put, run, slot};
 use crate::storage::{self, WrapBlock};
 use crate::{UmiropeFx, UmiropeRope, UmiropeSide, UmiropeStatus, UmiropeVec2};
 
-/// The kind of a length solve ([`UmiropeSolve::kind`]); numbered from 1,
-/// so that a zeroed [`UmiropeSolve`] names none and is refused.
+/// The kind of a length solve (`UmiropeSolve.kind`); numbered from 1,
+/// so that a zeroed `UmiropeSolve` names none and is refused.
 #[repr(u32)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum UmiropeSolveKind {
-    /// The rigid solve ([`crate::umirope_set_solve_rigid`]).
+    /// The rigid solve (`umirope_set_solve_rigid()`).
     Rigid = 1,
-    /// The energy-faithful rigid solve ([`crate::umirope_set_solve_arc`]).
+    /// The energy-faithful rigid solve (`umirope_set_solve_arc()`).
     Arc = 2,
     /// A partial solve, `fraction` of the excess a frame
-    /// ([`crate::umirope_set_solve_fraction`]).
+    /// (`umirope_set_solve_fraction()`).
     Fraction = 3,
-    /// A spring, `stiffness` and `damping` ([`crate::umirope_set_solve_spring`]).
+    /// A spring, `stiffness` and `damping` (`umirope_set_solve_spring()`).
     Spring = 4,
 }
 
-/// A length solve, as [`umirope_throw`] turns it on.
+/// A length solve, as `umirope_throw()` turns it on.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct UmiropeSolve {
-    /// A [`UmiropeSolveKind`] value.
+    /// A `UmiropeSolveKind` value.
     pub kind: u32,
     /// `FRACTION`: the fraction of the excess removed a frame, `(0, 1]`;
     /// ignored by the other kinds.
@@ -58,27 +58,27 @@ pub struct UmiropeSolve {
     pub damping: UmiropeFx,
 }
 
-/// "No end" in a [`UmiropePlayState`].
+/// "No end" in a `UmiropePlayState`.
 pub const UMIROPE_NO_SIDE: u32 = u32::MAX;
 
-/// What the play verbs left a rope doing ([`umirope_get_play_state`]): the
-/// core's `PlayState`. Both [`UMIROPE_NO_SIDE`] for a rope no verb touched.
+/// What the play verbs left a rope doing (`umirope_get_play_state()`): the
+/// core's `PlayState`. Both `UMIROPE_NO_SIDE` for a rope no verb touched.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct UmiropePlayState {
-    /// The end in flight after a throw ([`UmiropeSide`] value), until it
-    /// hooks on or is pulled back; else [`UMIROPE_NO_SIDE`].
+    /// The end in flight after a throw (`UmiropeSide` value), until it
+    /// hooks on or is pulled back; else `UMIROPE_NO_SIDE`.
     pub thrown: u32,
     /// The end stowed at the other one (the line let go of, or a missed
-    /// throw pulled back), which rides with it; else [`UMIROPE_NO_SIDE`].
+    /// throw pulled back), which rides with it; else `UMIROPE_NO_SIDE`.
     pub stowed: u32,
 }
 
-/// What [`umirope_release`] let go of: the core's `Released`.
+/// What `umirope_release()` let go of: the core's `Released`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct UmiropeReleased {
-    /// The end ([`UmiropeSide`] value).
+    /// The end (`UmiropeSide` value).
     pub side: u32,
     /// Where it was let go, px.
     pub pos: UmiropeVec2,
@@ -193,7 +193,7 @@ fn side(s: u32) -> Result<Side, UmiropeStatus> {
     crate::slot::side(s)
 }
 
-/// The core's solve of a [`UmiropeSolve`] (its numbers are checked by the
+/// The core's solve of a `UmiropeSolve` (its numbers are checked by the
 /// core when it is turned on).
 fn solve(s: UmiropeSolve) -> Result<Solve<Fx>, UmiropeStatus> {
     Ok(match s.kind {
@@ -210,15 +210,15 @@ fn c_side(s: Option<Side>) -> u32 {
     s.map_or(UMIROPE_NO_SIDE, |s| s as u32)
 }
 
-/// Pushes end `side` ([`UmiropeSide`]) by `accel` px/frame² for the next
+/// Pushes end `side` (`UmiropeSide`) by `accel` px/frame² for the next
 /// frame only (the core's `WrapRope::push`): kept where Verlet keeps
 /// velocity, `prev ← prev − accel`, so without friction the next frame is
 /// bit for bit the frame with gravity `g + accel`.
 ///
 /// One push an end a frame: a second non-zero push (or pump) of the same
-/// end before the next frame's Verlet step (`umirope_wrap_step`,
-/// `umirope_wrap_advance`, `umirope_step`, `umirope_step_all`,
-/// `umirope_step_all_unchecked`, `umirope_advance`) is refused with
+/// end before the next frame's Verlet step (`umirope_wrap_step()`,
+/// `umirope_wrap_advance()`, `umirope_step()`, `umirope_step_all()`,
+/// `umirope_step_all_unchecked()`, `umirope_advance()`) is refused with
 /// `OUT_OF_RANGE`, so a frame's push stays within `[-64, 64]` px/frame²;
 /// add the accelerations and push once. A zero push is always accepted
 /// and changes nothing.
@@ -231,7 +231,7 @@ fn c_side(s: Option<Side>) -> u32 {
 /// end this frame.
 ///
 /// # Safety
-/// As [`crate::umirope_set_gravity`].
+/// As `umirope_set_gravity()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_push(rope: *mut UmiropeRope, side: u32, accel: UmiropeVec2) -> UmiropeStatus {
     run(|| {
@@ -246,7 +246,7 @@ pub unsafe extern "C" fn umirope_push(rope: *mut UmiropeRope, side: u32, accel: 
     })
 }
 
-/// Pumps end `side` ([`UmiropeSide`]): a push of `input · strength`
+/// Pumps end `side` (`UmiropeSide`): a push of `input · strength`
 /// px/frame² along the rope's tangent there, perpendicular to the end's
 /// segment to its neighbour (the last wrap point, or the other end), the
 /// core's `WrapRope::pump` (`1/|d|` from the rope's own metric: no
@@ -259,10 +259,10 @@ pub unsafe extern "C" fn umirope_push(rope: *mut UmiropeRope, side: u32, accel: 
 /// `NULL_POINTER` (rope), `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
 /// `INVALID_ENUM` (side); `OUT_OF_RANGE` for `input` not -1, 0 or 1,
 /// `strength` outside `[0, 32]` px/frame², a locked end, or as
-/// [`umirope_push`] (a non-zero pump is the end's one push this frame).
+/// `umirope_push()` (a non-zero pump is the end's one push this frame).
 ///
 /// # Safety
-/// As [`crate::umirope_set_gravity`]; `applied` is null or writable.
+/// As `umirope_set_gravity()`; `applied` is null or writable.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_pump(
     rope: *mut UmiropeRope,
@@ -292,7 +292,7 @@ pub unsafe extern "C" fn umirope_pump(
     })
 }
 
-/// Lets go of end `side` ([`UmiropeSide`]), the core's
+/// Lets go of end `side` (`UmiropeSide`), the core's
 /// `WrapRope::release`: the rope goes limp (its solve is turned off), the
 /// end is unlocked and flies on with the velocity it has, and the line
 /// comes back to it — the other end is stowed there and rides with it (no
@@ -304,10 +304,10 @@ pub unsafe extern "C" fn umirope_pump(
 /// `INVALID_ENUM` (side); `UNSUPPORTED` for a rope with substeps (a stowed
 /// line is the wrapping layer's, which runs one step a frame);
 /// `OUT_OF_ORDER` in the middle of a split wrapping frame
-/// (`umirope_wrap_advance`).
+/// (`umirope_wrap_advance()`).
 ///
 /// # Safety
-/// As [`crate::umirope_set_gravity`]; `out` is null or writable.
+/// As `umirope_set_gravity()`; `out` is null or writable.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_release(
     rope: *mut UmiropeRope,
@@ -336,7 +336,7 @@ pub unsafe extern "C" fn umirope_release(
     })
 }
 
-/// Throws end `side` ([`UmiropeSide`]) from the other end's position (the
+/// Throws end `side` (`UmiropeSide`) from the other end's position (the
 /// hand) at `velocity` px/frame (the end's own, not relative to the hand),
 /// on a slack line of set length `length`, with `solve` turned on — the
 /// core's `WrapRope::throw`. Every point is dropped and the wrap state
@@ -355,10 +355,10 @@ pub unsafe extern "C" fn umirope_release(
 /// `length` outside `(0, 32767]` px or the reel's limits, or a solve's
 /// number outside its range; `UNSUPPORTED` for a rope with substeps;
 /// `OUT_OF_ORDER` in the middle of a split wrapping frame
-/// (`umirope_wrap_advance`).
+/// (`umirope_wrap_advance()`).
 ///
 /// # Safety
-/// As [`crate::umirope_set_gravity`].
+/// As `umirope_set_gravity()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_throw(
     rope: *mut UmiropeRope,
@@ -390,7 +390,7 @@ pub unsafe extern "C" fn umirope_throw(
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 ///
 /// # Safety
-/// As [`crate::umirope_get_effects`].
+/// As `umirope_get_effects()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_is_limp(rope: *const UmiropeRope, out: *mut u8) -> UmiropeStatus {
     run(|| {
@@ -412,7 +412,7 @@ pub unsafe extern "C" fn umirope_is_limp(rope: *const UmiropeRope, out: *mut u8)
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 ///
 /// # Safety
-/// As [`crate::umirope_get_effects`].
+/// As `umirope_get_effects()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_get_play_state(rope: *const UmiropeRope, out: *mut UmiropePlayState) -> UmiropeStatus {
     run(|| {

@@ -8,7 +8,7 @@ use crate::slot::{c_end, c_vec, checked, core_end, flag, fx, get, put, run, side
 use crate::storage;
 use crate::*;
 
-/// Writes end `side` ([`UmiropeSide`]) to `out`: position, velocity
+/// Writes end `side` (`UmiropeSide`) to `out`: position, velocity
 /// (`pos − prev`, px/frame) and whether it is locked.
 ///
 /// # Errors
@@ -16,7 +16,7 @@ use crate::*;
 /// `INVALID_ENUM`.
 ///
 /// # Safety
-/// As [`umirope_get_effects`].
+/// As `umirope_get_effects()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_get_end(rope: *const UmiropeRope, side: u32, out: *mut UmiropeEnd) -> UmiropeStatus {
     run(|| {
@@ -33,7 +33,7 @@ pub unsafe extern "C" fn umirope_get_end(rope: *const UmiropeRope, side: u32, ou
     })
 }
 
-/// Replaces end `side` ([`UmiropeSide`]) with `end` (a locked end is set at
+/// Replaces end `side` (`UmiropeSide`) with `end` (a locked end is set at
 /// rest: its `vel` is ignored). This is how an engine drags or teleports an
 /// end. The rope as placed — the whole path A → points → B in its metric —
 /// must still measure at most 32767 px.
@@ -45,7 +45,7 @@ pub unsafe extern "C" fn umirope_get_end(rope: *const UmiropeRope, side: u32, ou
 /// 32767 px.
 ///
 /// # Safety
-/// As [`umirope_set_gravity`]; `end` is null or readable.
+/// As `umirope_set_gravity()`; `end` is null or readable.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_set_end(rope: *mut UmiropeRope, side: u32, end: *const UmiropeEnd) -> UmiropeStatus {
     run(|| {
@@ -68,7 +68,7 @@ pub unsafe extern "C" fn umirope_set_end(rope: *mut UmiropeRope, side: u32, end:
 /// `INVALID_ENUM`.
 ///
 /// # Safety
-/// As [`umirope_set_gravity`].
+/// As `umirope_set_gravity()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_set_locked(rope: *mut UmiropeRope, side: u32, locked: u8) -> UmiropeStatus {
     run(|| {
@@ -85,7 +85,7 @@ pub unsafe extern "C" fn umirope_set_locked(rope: *mut UmiropeRope, side: u32, l
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 ///
 /// # Safety
-/// As [`umirope_get_effects`].
+/// As `umirope_get_effects()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_get_length(rope: *const UmiropeRope, out: *mut UmiropeFx) -> UmiropeStatus {
     run(|| {
@@ -98,14 +98,14 @@ pub unsafe extern "C" fn umirope_get_length(rope: *const UmiropeRope, out: *mut 
 }
 
 /// Sets the set length `L`, px, in `(0, 32767]` and, with reeling on,
-/// in the reel's `[min, max]` ([`umirope_set_reel`]).
+/// in the reel's `[min, max]` (`umirope_set_reel()`).
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
 /// `OUT_OF_RANGE` outside those.
 ///
 /// # Safety
-/// As [`umirope_set_gravity`].
+/// As `umirope_set_gravity()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_set_length(rope: *mut UmiropeRope, length: UmiropeFx) -> UmiropeStatus {
     run(|| modify_any!(rope, r => r.set_length(Fx::from_bits(length))?))
@@ -120,7 +120,7 @@ pub unsafe extern "C" fn umirope_set_length(rope: *mut UmiropeRope, length: Umir
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 ///
 /// # Safety
-/// As [`umirope_get_effects`].
+/// As `umirope_get_effects()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_measured_length(rope: *const UmiropeRope, out: *mut UmiropeFx) -> UmiropeStatus {
     run(|| {
@@ -142,7 +142,7 @@ pub unsafe extern "C" fn umirope_measured_length(rope: *const UmiropeRope, out: 
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 ///
 /// # Safety
-/// As [`umirope_get_effects`].
+/// As `umirope_get_effects()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_point_count(rope: *const UmiropeRope, out: *mut usize) -> UmiropeStatus {
     run(|| {
@@ -161,7 +161,7 @@ pub unsafe extern "C" fn umirope_point_count(rope: *const UmiropeRope, out: *mut
 /// `OUT_OF_RANGE` if `index` is not below the point count.
 ///
 /// # Safety
-/// As [`umirope_get_effects`].
+/// As `umirope_get_effects()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_get_point(
     rope: *const UmiropeRope,
@@ -178,17 +178,17 @@ pub unsafe extern "C" fn umirope_get_point(
     })
 }
 
-/// Pushes point `p` on end `side`'s end of the deque ([`UmiropeSide`]): a
+/// Pushes point `p` on end `side`'s end of the deque (`UmiropeSide`): a
 /// wrap point the engine found, or a pulley.
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`,
-/// `INVALID_ENUM`; `FULL` at [`UMIROPE_CAPACITY`] points; `OUT_OF_RANGE`
+/// `INVALID_ENUM`; `FULL` at `UMIROPE_CAPACITY` points; `OUT_OF_RANGE`
 /// for a coordinate with |x| > 16384 − 2⁻¹⁶ px, or if the rope's path
 /// A → points → B would measure more than 32767 px with the point.
 ///
 /// # Safety
-/// As [`umirope_set_gravity`].
+/// As `umirope_set_gravity()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_push_point(rope: *mut UmiropeRope, side: u32, p: UmiropeVec2) -> UmiropeStatus {
     run(|| {
@@ -210,7 +210,7 @@ pub unsafe extern "C" fn umirope_push_point(rope: *mut UmiropeRope, side: u32, p
     })
 }
 
-/// Pops the point next to end `side` ([`UmiropeSide`]) and writes it to
+/// Pops the point next to end `side` (`UmiropeSide`) and writes it to
 /// `out`, which may be null to discard it.
 ///
 /// # Errors
@@ -218,7 +218,7 @@ pub unsafe extern "C" fn umirope_push_point(rope: *mut UmiropeRope, side: u32, p
 /// `INVALID_ENUM`; `EMPTY` with no points.
 ///
 /// # Safety
-/// As [`umirope_set_gravity`]; `out` is null or writable.
+/// As `umirope_set_gravity()`; `out` is null or writable.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_pop_point(rope: *mut UmiropeRope, side: u32, out: *mut UmiropeVec2) -> UmiropeStatus {
     run(|| {

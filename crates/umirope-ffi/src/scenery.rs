@@ -43,7 +43,7 @@ pub struct UmiropeBox {
 
 /// A solid strictly convex polygon: `count` (at least 3) vertices at
 /// `points`, in either winding (its corners are numbered clockwise on
-/// screen whichever it is: [`UmiropeSceneryDesc`]).
+/// screen whichever it is: `UmiropeSceneryDesc`).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct UmiropePolygon {
@@ -72,7 +72,7 @@ pub struct UmiropePolyline {
 ///
 /// Corner ids, which wrap events carry, run in order through every box's
 /// four corners, then each polygon's, then each polyline's convex corners;
-/// [`umirope_scenery_corner`] says where each one is. Within a shape:
+/// `umirope_scenery_corner()` says where each one is. Within a shape:
 ///
 /// - a box's four run clockwise on screen (+y down) from `min`: `min`,
 ///   (`max.x`, `min.y`), `max`, (`min.x`, `max.y`);
@@ -101,11 +101,11 @@ pub struct UmiropeSceneryDesc {
     pub cell_log2: u8,
 }
 
-/// What a scenery needs ([`umirope_scenery_sizes`]).
+/// What a scenery needs (`umirope_scenery_sizes()`).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct UmiropeScenerySizes {
-    /// The 64-bit words of memory [`umirope_scenery_init`] needs.
+    /// The 64-bit words of memory `umirope_scenery_init()` needs.
     pub words: usize,
     /// Of which: the convex corners (a wrap event's corner id is below
     /// this).
@@ -117,31 +117,31 @@ pub struct UmiropeScenerySizes {
     pub entries: usize,
 }
 
-/// Size of a [`UmiropeScenery`] in 64-bit words.
+/// Size of a `UmiropeScenery` in 64-bit words.
 pub const UMIROPE_SCENERY_WORDS: usize = 24;
 
-/// A scenery: opaque to C, [`UMIROPE_SCENERY_WORDS`] words; declare it
-/// anywhere and call [`umirope_scenery_init`]. It refers to the engine's
-/// arrays and its memory buffer (as [`umirope_scenery_init`] says): it is
+/// A scenery: opaque to C, `UMIROPE_SCENERY_WORDS` words; declare it
+/// anywhere and call `umirope_scenery_init()`. It refers to the engine's
+/// arrays and its memory buffer (as `umirope_scenery_init()` says): it is
 /// not a snapshot, but
 /// it may be copied with `memcpy` (it holds no pointer to itself).
 ///
 /// What is checked, and what is trusted: every call that takes a scenery
 /// checks its own words — the scenery tag (`NOT_INITIALIZED` without it)
-/// and a check word over all the others that [`umirope_scenery_init`]
+/// and a check word over all the others that `umirope_scenery_init()`
 /// wrote (`CORRUPT` if any changed: any change confined to one 64-bit
 /// word is always caught, a change to several all but certainly, with
 /// odds of about 2⁻⁶⁴ of a miss). That costs 23 multiplies a call,
 /// whatever the scenery's size. What the scenery points to — the memory
 /// buffer and the engine's shape arrays — is trusted, not checked: they
-/// must stay as [`umirope_scenery_init`] left them (its Safety section),
+/// must stay as `umirope_scenery_init()` left them (its Safety section),
 /// and a change there is undefined behaviour.
 #[repr(C)]
 pub struct UmiropeScenery {
     pub(crate) opaque: [u64; UMIROPE_SCENERY_WORDS],
 }
 
-/// Which list of a [`UmiropeSceneryDesc`] a report names.
+/// Which list of a `UmiropeSceneryDesc` a report names.
 #[repr(u32)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum UmiropeShapeList {
@@ -155,7 +155,7 @@ pub enum UmiropeShapeList {
     Polylines = 3,
 }
 
-/// What is wrong with a scenery ([`umirope_scenery_check`]).
+/// What is wrong with a scenery (`umirope_scenery_check()`).
 #[repr(u32)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum UmiropeShapeProblem {
@@ -179,7 +179,7 @@ pub enum UmiropeShapeProblem {
     CellLog2 = 7,
     /// More shapes, corners or grid entries than a 32-bit index holds.
     TooLarge = 8,
-    /// The memory buffer is shorter than [`umirope_scenery_sizes`] says
+    /// The memory buffer is shorter than `umirope_scenery_sizes()` says
     /// (`needed` and `given` in words).
     BufferTooSmall = 9,
     /// A null array or points pointer with a non-zero count.
@@ -192,17 +192,17 @@ pub enum UmiropeShapeProblem {
     CountTooLarge = 13,
 }
 
-/// The verdict on a scenery ([`umirope_scenery_check`]): the status
-/// [`umirope_scenery_init`] would return and, if it is not `OK`, what is
+/// The verdict on a scenery (`umirope_scenery_check()`): the status
+/// `umirope_scenery_init()` would return and, if it is not `OK`, what is
 /// wrong and where.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct UmiropeSceneryReport {
-    /// What [`umirope_scenery_init`] would return.
+    /// What `umirope_scenery_init()` would return.
     pub status: UmiropeStatus,
-    /// The problem ([`UmiropeShapeProblem`] value).
+    /// The problem (`UmiropeShapeProblem` value).
     pub problem: u32,
-    /// The list of the shape at fault ([`UmiropeShapeList`] value).
+    /// The list of the shape at fault (`UmiropeShapeList` value).
     pub list: u32,
     /// Its index in that list.
     pub index: usize,
@@ -214,7 +214,7 @@ pub struct UmiropeSceneryReport {
     pub given: usize,
 }
 
-/// Where a scenery corner is ([`umirope_scenery_corner`]).
+/// Where a scenery corner is (`umirope_scenery_corner()`).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct UmiropeCorner {
@@ -237,7 +237,7 @@ const SCENERY_MAGIC: u64 = 0x554D_5301;
 /// which the caller keeps alive and unchanged while it is used.
 pub(crate) type Held = ArrayScenery<'static>;
 
-/// Where the core's scenery starts in a [`UmiropeScenery`], bytes.
+/// Where the core's scenery starts in a `UmiropeScenery`, bytes.
 const HELD_AT: usize = 8;
 
 /// The bytes of the core scenery's fields: eight slices (the three shape
@@ -249,7 +249,7 @@ const HELD_AT: usize = 8;
 /// of its level (two made from one level compare equal under `memcmp`).
 const HELD_FIELDS: usize = 8 * size_of::<&[u32]>() + 5 * size_of::<u32>() + size_of::<u64>();
 
-/// The word of a [`UmiropeScenery`] that holds its check word
+/// The word of a `UmiropeScenery` that holds its check word
 /// ([`check_word`]): the last.
 const CHECK_AT: usize = UMIROPE_SCENERY_WORDS - 1;
 
@@ -281,12 +281,12 @@ const _: () = {
 };
 
 /// The scenery behind `scenery`, checked: non-null, aligned, initialised,
-/// its words unchanged since [`umirope_scenery_init`] wrote them (its
+/// its words unchanged since `umirope_scenery_init()` wrote them (its
 /// check word, [`check_word`]).
 ///
 /// # Safety
-/// `scenery` is null or points to [`UMIROPE_SCENERY_WORDS`] readable
-/// words; if they are a scenery's that [`umirope_scenery_init`] wrote
+/// `scenery` is null or points to `UMIROPE_SCENERY_WORDS` readable
+/// words; if they are a scenery's that `umirope_scenery_init()` wrote
 /// (whatever was changed in them since), its arrays and memory are alive
 /// and unchanged.
 pub(crate) unsafe fn held<'a>(scenery: *const UmiropeScenery) -> Result<&'a Held, UmiropeStatus> {
@@ -541,7 +541,7 @@ unsafe fn described<'a>(desc: *const UmiropeSceneryDesc) -> Result<(Arrays<'a>, 
 // ---------------------------------------------------------------------------
 
 /// Checks the scenery `desc` describes and writes what it needs to `out`:
-/// the words of memory [`umirope_scenery_init`] takes, and the counts the
+/// the words of memory `umirope_scenery_init()` takes, and the counts the
 /// core derives. Ask once (at start-up, or while making the level) and
 /// declare the memory statically.
 ///
@@ -550,7 +550,7 @@ unsafe fn described<'a>(desc: *const UmiropeSceneryDesc) -> Result<(Arrays<'a>, 
 /// description); `INVALID_SHAPE` for an invalid shape, `INVALID_ENUM` for a
 /// polyline's `closed` that is neither 0 nor 1, `OUT_OF_RANGE` for
 /// `cell_log2` outside `[2, 12]` or a scenery too large to index
-/// ([`umirope_scenery_check`] says which shape and what).
+/// (`umirope_scenery_check()` says which shape and what).
 ///
 /// # Safety
 /// `desc` is null or points to a readable description whose arrays (and
@@ -577,7 +577,7 @@ pub unsafe extern "C" fn umirope_scenery_sizes(
     })
 }
 
-/// Says what [`umirope_scenery_init`] would make of `desc` with `words`
+/// Says what `umirope_scenery_init()` would make of `desc` with `words`
 /// words of memory: writes the status it would return to `out->status`
 /// and, if that is not `OK`, the problem, the shape at fault (its list and
 /// index) and, for a short buffer, the words needed and given.
@@ -588,7 +588,7 @@ pub unsafe extern "C" fn umirope_scenery_sizes(
 /// `NULL_POINTER` or `MISALIGNED` for `out`; then nothing is written.
 ///
 /// # Safety
-/// As [`umirope_scenery_sizes`].
+/// As `umirope_scenery_sizes()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_scenery_check(
     desc: *const UmiropeSceneryDesc,
@@ -619,7 +619,7 @@ pub unsafe extern "C" fn umirope_scenery_check(
 }
 
 /// Builds the scenery `desc` describes into `scenery`, over `words` words
-/// of memory at `memory` (at least [`umirope_scenery_sizes`]'s `words`):
+/// of memory at `memory` (at least `umirope_scenery_sizes()`'s `words`):
 /// validates every shape, then lays out the core's views of the shapes,
 /// its convex corners and its grid in `memory`. The shape arrays are read
 /// in place from then on.
@@ -632,13 +632,13 @@ pub unsafe extern "C" fn umirope_scenery_check(
 /// `memcmp`, and so are their memories.
 ///
 /// # Errors
-/// As [`umirope_scenery_sizes`], for `scenery` too; `BUFFER_TOO_SMALL` if
+/// As `umirope_scenery_sizes()`, for `scenery` too; `BUFFER_TOO_SMALL` if
 /// `words` is short; `NULL_POINTER`/`MISALIGNED` for `memory`. On error
 /// neither `scenery` nor `memory` is changed.
 ///
 /// # Safety
-/// As [`umirope_scenery_sizes`]; `scenery` is null or points to a writable
-/// [`UmiropeScenery`]; `memory` is null or points to `words` writable
+/// As `umirope_scenery_sizes()`; `scenery` is null or points to a writable
+/// `UmiropeScenery`; `memory` is null or points to `words` writable
 /// words, used by nothing else while the scenery is.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_scenery_init(
@@ -720,11 +720,11 @@ pub unsafe extern "C" fn umirope_scenery_init(
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`; `NOT_INITIALIZED` for a scenery
-/// [`umirope_scenery_init`] did not make (no scenery tag), `CORRUPT` for
-/// one whose words changed since ([`UmiropeScenery`]).
+/// `umirope_scenery_init()` did not make (no scenery tag), `CORRUPT` for
+/// one whose words changed since (`UmiropeScenery`).
 ///
 /// # Safety
-/// `scenery` is null or a scenery as [`umirope_scenery_init`] requires;
+/// `scenery` is null or a scenery as `umirope_scenery_init()` requires;
 /// `out` is null or writable.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_scenery_corner_count(
@@ -744,11 +744,11 @@ pub unsafe extern "C" fn umirope_scenery_corner_count(
 /// Writes corner `id` of the scenery (a wrap event's `corner`) to `out`.
 ///
 /// # Errors
-/// As [`umirope_scenery_corner_count`]; `OUT_OF_RANGE` for an id that
+/// As `umirope_scenery_corner_count()`; `OUT_OF_RANGE` for an id that
 /// names no corner.
 ///
 /// # Safety
-/// As [`umirope_scenery_corner_count`].
+/// As `umirope_scenery_corner_count()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_scenery_corner(
     scenery: *const UmiropeScenery,

@@ -60,7 +60,7 @@ pub(crate) unsafe fn work_on(s: Slot, w: Work) {
 }
 
 /// `OUT_OF_ORDER` for a rope in the middle of a split wrapping frame
-/// (after `umirope_wrap_advance`, before its `umirope_wrap_constrain`).
+/// (after `umirope_wrap_advance()`, before its `umirope_wrap_constrain()`).
 ///
 /// # Safety
 /// `s` is a checked storage.
@@ -77,7 +77,7 @@ pub(crate) unsafe fn at_rest(s: Slot) -> Result<(), UmiropeStatus> {
 /// Checks the rope behind `rope` and runs `w` on it in the storage itself.
 ///
 /// # Safety
-/// As [`umirope_set_gravity`].
+/// As `umirope_set_gravity()`.
 #[inline(always)]
 pub(crate) unsafe fn frame(rope: *mut UmiropeRope, w: Work) -> UmiropeStatus {
     run(|| {
@@ -99,18 +99,18 @@ pub(crate) unsafe fn frame(rope: *mut UmiropeRope, w: Work) -> UmiropeStatus {
 /// is not reflected.
 ///
 /// A rope in play (a throw in flight or a stowed line,
-/// [`umirope_get_play_state`]) takes the wrapping frame round an empty
-/// scenery ([`umirope_wrap_step`] with nothing to wrap on, its events
+/// `umirope_get_play_state()`) takes the wrapping frame round an empty
+/// scenery (`umirope_wrap_step()` with nothing to wrap on, its events
 /// discarded): the throw still runs out of line, the stowed end still
 /// follows the hand.
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
 /// `OUT_OF_ORDER` in the middle of a split wrapping frame
-/// ([`umirope_wrap_advance`]).
+/// (`umirope_wrap_advance()`).
 ///
 /// # Safety
-/// As [`umirope_set_gravity`].
+/// As `umirope_set_gravity()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_step(rope: *mut UmiropeRope) -> UmiropeStatus {
     // SAFETY: forwarded from the caller.
@@ -193,19 +193,19 @@ pub unsafe extern "C" fn umirope_step_all(ropes: *mut UmiropeRope, count: usize)
     })
 }
 
-/// [`umirope_step_all`] without checking each rope whole first: for the
+/// `umirope_step_all()` without checking each rope whole first: for the
 /// frame loop's ropes, which only this library's calls write.
 ///
 /// It checks the pointer, that every rope has the rope tag and the first
 /// rope's variant, and the few bytes that keep a step defined and its
 /// meaning the checked one's: each end's `locked` byte (a `bool` in the
 /// core's rope) and that no rope is in play or mid-frame. A batch that
-/// fails any of these goes to [`umirope_step_all`], which checks it whole
+/// fails any of these goes to `umirope_step_all()`, which checks it whole
 /// and refuses or steps it. Otherwise each rope is stepped as
-/// `umirope_step_all` would step it, to the same bytes, for a fraction
+/// `umirope_step_all()` would step it, to the same bytes, for a fraction
 /// of the checks' cost (`docs/report/c-abi.md` has both counted).
 ///
-/// What it does not check is the rest of what [`umirope_step_all`] does:
+/// What it does not check is the rest of what `umirope_step_all()` does:
 /// every position in the domain, every effect's number in range, the
 /// bytes canonical. A storage damaged there is stepped as whatever rope
 /// its bytes read as, without undefined behaviour and in bounded time, but
@@ -213,15 +213,15 @@ pub unsafe extern "C" fn umirope_step_all(ropes: *mut UmiropeRope, count: usize)
 /// (and a debug build of the library may stop at an arithmetic overflow).
 /// After writing a storage's bytes yourself — restoring a snapshot,
 /// loading a save, receiving one — check it once with
-/// [`umirope_rope_check`] (or step it with [`umirope_step_all`]).
+/// `umirope_rope_check()` (or step it with `umirope_step_all()`).
 ///
 /// # Errors
 /// `NULL_POINTER` (with `count > 0`), `MISALIGNED`; and for a batch that
-/// goes to [`umirope_step_all`], its errors (then no rope is stepped or
+/// goes to `umirope_step_all()`, its errors (then no rope is stepped or
 /// changed).
 ///
 /// # Safety
-/// As [`umirope_step_all`].
+/// As `umirope_step_all()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_step_all_unchecked(ropes: *mut UmiropeRope, count: usize) -> UmiropeStatus {
     if count == 0 {
@@ -286,11 +286,11 @@ unsafe fn step_at_rest<M: Metric, R: Recip>(ropes: *mut UmiropeRope, count: usiz
     UmiropeStatus::Ok
 }
 
-/// [`umirope_step_all`], where the unchecked step sends a batch it will
+/// `umirope_step_all()`, where the unchecked step sends a batch it will
 /// not take.
 ///
 /// # Safety
-/// As [`umirope_step_all`].
+/// As `umirope_step_all()`.
 #[cold]
 #[inline(never)]
 unsafe fn step_all_checked(ropes: *mut UmiropeRope, count: usize) -> UmiropeStatus {
@@ -299,7 +299,7 @@ unsafe fn step_all_checked(ropes: *mut UmiropeRope, count: usize) -> UmiropeStat
 }
 
 /// Checks the storage behind `rope` whole, as every call but
-/// [`umirope_step_all_unchecked`] does: the rope tag, the variant, and the
+/// `umirope_step_all_unchecked()` does: the rope tag, the variant, and the
 /// rope itself — every position in the domain, every index, count, tag
 /// and effect's number in range, the bytes canonical, the wrap state
 /// consistent. For a storage whose bytes were written from outside (a
@@ -317,14 +317,14 @@ pub unsafe extern "C" fn umirope_rope_check(rope: *const UmiropeRope) -> Umirope
 }
 
 /// Reel, spring and Verlet only: an engine's own wrapping runs between
-/// this and [`umirope_constrain`].
+/// this and `umirope_constrain()`.
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
 /// `OUT_OF_ORDER` in the middle of a split wrapping frame.
 ///
 /// # Safety
-/// As [`umirope_set_gravity`].
+/// As `umirope_set_gravity()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_advance(rope: *mut UmiropeRope) -> UmiropeStatus {
     // SAFETY: forwarded from the caller.
@@ -333,14 +333,14 @@ pub unsafe extern "C" fn umirope_advance(rope: *mut UmiropeRope) -> UmiropeStatu
 
 /// The positional solve only (a spring rope does nothing here); for a
 /// rope in play, the wrapping layer's constrain round an empty scenery, as
-/// in [`umirope_step`].
+/// in `umirope_step()`.
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
 /// `OUT_OF_ORDER` in the middle of a split wrapping frame.
 ///
 /// # Safety
-/// As [`umirope_set_gravity`].
+/// As `umirope_set_gravity()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_constrain(rope: *mut UmiropeRope) -> UmiropeStatus {
     // SAFETY: forwarded from the caller.

@@ -29,10 +29,9 @@
 //! | 348 | the ends pushed since the last advance (`umirope_push`, `umirope_pump`): bit 0 A, bit 1 B |
 //! | 349–351 | zero |
 //!
-//! (Each layout version that gives bytes a new meaning has its own tag —
-//! version 5 the play state, version 6 the phase after an advance and the
-//! pushed ends — so a library of one version refuses another's storage as
-//! not a rope rather than misread it.)
+//! (A layout that gives bytes a new meaning has a tag of its own, so a
+//! library of one layout refuses another's storage as not a rope rather
+//! than misread it.)
 //!
 //! The play state is the wrapping layer's (a thrown end hooks on or is
 //! pulled back in the frame's constrain, a stowed end follows the hand),
@@ -67,11 +66,6 @@
 //! run time, and the layout is the same for every variant (checked below),
 //! so calls that do not measure (the queries, `set_length`,
 //! `set_locked`) need no dispatch on the variant at all.
-//!
-//! (An earlier layout stored the core's compiler-laid-out rope with its
-//! `Option` config zeroed at rest and the config decoded from a plain
-//! header into it on every call, and learnt the field offsets at run time
-//! from a probe rope: about 290 instructions a step above the Rust one.)
 //!
 //! # Canonical bytes
 //!

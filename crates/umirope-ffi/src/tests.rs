@@ -564,7 +564,7 @@ const FILLS: [u64; 4] = [0, 0xABAB_ABAB_ABAB_ABAB, u64::MAX, 0x0123_4567_89AB_CD
 
 #[test]
 fn init_leaves_no_byte_of_what_the_storage_held() {
-    // regression: bytes 4–7 and 264–319 kept the caller's garbage
+    // every byte is written: nothing of what the storage held is left
     for metric in [UmiropeVariant::Magnitude, UmiropeVariant::Rsqrt256Nr1, UmiropeVariant::ManhattanNr1] {
         let d = seed_desc(metric, true);
         let mut want = empty();
@@ -579,7 +579,7 @@ fn init_leaves_no_byte_of_what_the_storage_held() {
 
 #[test]
 fn set_end_writes_no_stray_padding() {
-    // regression: set_end wrote padding bytes (seen at 189 and 209)
+    // set_end leaves the padding bytes zero
     for fill in FILLS {
         let mut r = storage_filled(fill);
         unsafe { assert_eq!(umirope_rope_init(&mut r, &seed_desc(UmiropeVariant::OctagonalNr1, false)), S::Ok) };
@@ -832,8 +832,7 @@ fn assert_valid(r: &UmiropeRope) {
     }
 }
 
-/// Regression: single flipped bytes crashed the library (SEGV at bytes
-/// 248–251) or hung it (a flipped substep count). Every single-bit flip of
+/// A damaged storage neither crashes nor hangs the library: every single-bit flip of
 /// several stored ropes (wrapping ones among them, mid-frame, mid-throw and
 /// let go of) is either refused (CORRUPT; NOT_INITIALIZED where
 /// it hits the rope tag) by every call, changing nothing, or accepted as a
@@ -884,8 +883,8 @@ fn every_single_bit_flip_is_refused_or_a_valid_rope() {
     assert_eq!(not_init, ropes.len() * 32, "every flip of the rope tag");
 }
 
-/// A flipped substep count used to hang the library: counts past 4 are
-/// refused, whatever else the storage holds.
+/// A stored substep count past 4 is refused, not run, whatever else the
+/// storage holds.
 #[test]
 fn a_substep_count_past_four_is_refused_not_run() {
     let mut r = seed_rope(UmiropeVariant::Magnitude);

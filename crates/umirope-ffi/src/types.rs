@@ -18,12 +18,12 @@ pub const UMIROPE_CAPACITY: usize = 16;
 /// Size of the opaque storage in 64-bit words.
 pub const UMIROPE_ROPE_WORDS: usize = 44;
 
-/// Size of a [`UmiropeRope`] in bytes (RAM cost of one rope).
+/// Size of a `UmiropeRope` in bytes (RAM cost of one rope).
 pub const UMIROPE_ROPE_SIZE: usize = UMIROPE_ROPE_WORDS * 8;
 
-/// A rope's storage: opaque to C, [`UMIROPE_ROPE_SIZE`] bytes. Declare it
+/// A rope's storage: opaque to C, `UMIROPE_ROPE_SIZE` bytes. Declare it
 /// anywhere (static, stack, inside an engine struct), then call
-/// [`umirope_rope_init`]. Copying it with `memcpy` copies the rope, and two
+/// `umirope_rope_init()`. Copying it with `memcpy` copies the rope, and two
 /// ropes in the same state have the same bytes.
 #[repr(C)]
 pub struct UmiropeRope {
@@ -52,11 +52,11 @@ pub struct UmiropeEnd {
     /// at rest).
     pub vel: UmiropeVec2,
     /// 1 if the end is locked (never moves), 0 if free; other values are
-    /// rejected with [`UmiropeStatus::InvalidEnum`].
+    /// rejected with `UMIROPE_STATUS_INVALID_ENUM`.
     pub locked: u8,
 }
 
-/// What [`umirope_rope_init`] needs: the two ends, the set length and the
+/// What `umirope_rope_init()` needs: the two ends, the set length and the
 /// variant. Every effect starts off; turn effects on with the setters.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -67,7 +67,7 @@ pub struct UmiropeRopeDesc {
     pub b: UmiropeEnd,
     /// The set length `L`, px, in `(0, 32767]`.
     pub length: UmiropeFx,
-    /// A [`UmiropeVariant`] value.
+    /// A `UmiropeVariant` value.
     pub variant: u32,
 }
 
@@ -80,11 +80,11 @@ pub enum UmiropeStatus {
     Ok = 0,
     /// A required pointer was null.
     NullPointer = 1,
-    /// A pointer was not aligned for its type (see [`umirope_rope_align`]).
+    /// A pointer was not aligned for its type (see `umirope_rope_align()`).
     Misaligned = 2,
-    /// The rope storage was never initialised by [`umirope_rope_init`]
+    /// The rope storage was never initialised by `umirope_rope_init()`
     /// (its rope tag is not there), or a scenery was never made by
-    /// `umirope_scenery_init` (its scenery tag is not there).
+    /// `umirope_scenery_init()` (its scenery tag is not there).
     NotInitialized = 3,
     /// A number outside its domain (a coordinate with |x| > 16384 − 2⁻¹⁶
     /// px, a length outside `(0, 32767]`, a rope that would measure more
@@ -92,7 +92,7 @@ pub enum UmiropeStatus {
     OutOfRange = 4,
     /// An enum or boolean argument that names no variant.
     InvalidEnum = 5,
-    /// The point deque is full ([`UMIROPE_CAPACITY`] points).
+    /// The point deque is full (`UMIROPE_CAPACITY` points).
     Full = 6,
     /// The point deque is empty.
     Empty = 7,
@@ -100,27 +100,27 @@ pub enum UmiropeStatus {
     /// snapshot (an index, count, tag, substep count or flag out of range,
     /// a position outside the domain, a length out of range, a byte that
     /// should be zero). Every call refuses it and leaves it as it is. For
-    /// a scenery: its words changed since `umirope_scenery_init` wrote them
+    /// a scenery: its words changed since `umirope_scenery_init()` wrote them
     /// (its check word does not match: `UmiropeScenery`).
     Corrupt = 8,
     /// A scenery shape is invalid (a box with `min` not below `max`, a
     /// polygon that is not strictly convex, a polyline that folds back, a
-    /// vertex outside the domain, …): [`umirope_scenery_check`] names the
+    /// vertex outside the domain, …): `umirope_scenery_check()` names the
     /// shape and the problem.
     InvalidShape = 9,
     /// A caller buffer is shorter than the call needs (the scenery's
-    /// memory: [`umirope_scenery_sizes`]).
+    /// memory: `umirope_scenery_sizes()`).
     BufferTooSmall = 10,
     /// The rope asks for something the wrapping layer does not do:
-    /// substeps (`umirope_set_substeps`) on a wrapping call, a throw or a
+    /// substeps (`umirope_set_substeps()`) on a wrapping call, a throw or a
     /// release, or substeps on a rope in play. Wrapping runs one step a
     /// frame.
     Unsupported = 11,
     /// A call out of the split wrapping frame's order: the frame is
-    /// `umirope_wrap_advance`, then `umirope_wrap_sweep`, then
-    /// `umirope_wrap_constrain`, each once; while it is open (after the
+    /// `umirope_wrap_advance()`, then `umirope_wrap_sweep()`, then
+    /// `umirope_wrap_constrain()`, each once; while it is open (after the
     /// advance, before its constrain) every other stepping call, and
-    /// `umirope_set_substeps`, `umirope_throw` and `umirope_release`, are
+    /// `umirope_set_substeps()`, `umirope_throw()` and `umirope_release()`, are
     /// refused with this.
     OutOfOrder = 12,
 }
@@ -128,7 +128,7 @@ pub enum UmiropeStatus {
 /// The variants: every row of the core's table (`umirope::Variant`), by
 /// its number there (a stable number: a new variant is only ever
 /// appended). Each names how a segment is measured and how its reciprocal
-/// is taken; [`umirope_variant_name`] spells the core's name. The header's
+/// is taken; `umirope_variant_name()` spells the core's name. The header's
 /// list is checked against the core's table by `tests/header.rs`.
 ///
 /// Accuracy and cost of each: `docs/ACCURACY.md` and
@@ -179,7 +179,7 @@ pub enum UmiropeVariant {
     ManhattanInt = 17,
 }
 
-/// The number of variants ([`UmiropeVariant`] values are `0` to
+/// The number of variants (`UmiropeVariant` values are `0` to
 /// `UMIROPE_VARIANT_COUNT − 1`).
 pub const UMIROPE_VARIANT_COUNT: u32 = 18;
 const _: () = assert!(UMIROPE_VARIANT_COUNT == Variant::TABLE_ROWS, "the C list is the core's table");
@@ -286,7 +286,7 @@ impl From<Error> for UmiropeStatus {
     }
 }
 
-/// `sizeof(UmiropeRope)`: the bytes one rope needs ([`UMIROPE_ROPE_SIZE`]).
+/// `sizeof(UmiropeRope)`: the bytes one rope needs (`UMIROPE_ROPE_SIZE`).
 /// (A constant: it returns the size, not a status.)
 #[unsafe(no_mangle)]
 pub extern "C" fn umirope_rope_size() -> usize {
@@ -300,7 +300,7 @@ pub extern "C" fn umirope_rope_align() -> usize {
     align_of::<UmiropeRope>()
 }
 
-/// The number of points a rope can hold ([`UMIROPE_CAPACITY`]). (A
+/// The number of points a rope can hold (`UMIROPE_CAPACITY`). (A
 /// constant: it returns the capacity, not a status.)
 #[unsafe(no_mangle)]
 pub extern "C" fn umirope_capacity() -> usize {
@@ -319,7 +319,7 @@ pub const UMIROPE_VERSION_MINOR: u32 = 1;
 pub const UMIROPE_VERSION_PATCH: u32 = 0;
 
 /// The version the header was made for, as one number: `major << 16 |
-/// minor << 8 | patch`. Compare it with [`umirope_version`] at start-up to
+/// minor << 8 | patch`. Compare it with `umirope_version()` at start-up to
 /// catch a header and a library of different versions.
 pub const UMIROPE_VERSION: u32 = (UMIROPE_VERSION_MAJOR << 16) | (UMIROPE_VERSION_MINOR << 8) | UMIROPE_VERSION_PATCH;
 
@@ -342,7 +342,7 @@ const _: () = assert!(
         && UMIROPE_VERSION_PATCH == decimal(env!("CARGO_PKG_VERSION_PATCH"))
 );
 
-/// The library's version, as [`UMIROPE_VERSION`] packs it. (A constant:
+/// The library's version, as `UMIROPE_VERSION` packs it. (A constant:
 /// it returns the version, not a status.)
 #[unsafe(no_mangle)]
 pub extern "C" fn umirope_version() -> u32 {

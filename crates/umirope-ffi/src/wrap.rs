@@ -12,7 +12,7 @@ use crate::slot::{c_vec, checked, get, put, run, slot};
 use crate::storage::{self, PHASE_ADVANCED, PHASE_REST, PHASE_WRAPPED, WrapBlock};
 use crate::{UmiropeRope, UmiropeScenery, UmiropeStatus, UmiropeVec2};
 
-/// A point's wrap ([`umirope_get_wrap`]).
+/// A point's wrap (`umirope_get_wrap()`).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct UmiropeWrap {
@@ -24,7 +24,7 @@ pub struct UmiropeWrap {
     pub winding: i32,
 }
 
-/// The end collision of a wrapping rope ([`umirope_set_end_collision`]):
+/// The end collision of a wrapping rope (`umirope_set_end_collision()`):
 /// what a free end does when its path meets a surface.
 #[repr(u32)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -40,7 +40,7 @@ pub enum UmiropeEndCollision {
     Stick = 3,
 }
 
-/// What a wrap event says happened ([`UmiropeEvent::kind`]).
+/// What a wrap event says happened (`UmiropeEvent.kind`).
 #[repr(u32)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum UmiropeEventKind {
@@ -65,7 +65,7 @@ pub enum UmiropeEventKind {
     /// (256); its sweep stopped there.
     Budget = 4,
     /// A free end hit a surface with `UMIROPE_END_COLLISION_STICK` (or a
-    /// thrown end, [`crate::umirope_throw`], hit one) and locked there, at
+    /// thrown end, `umirope_throw()`, hit one) and locked there, at
     /// `at`.
     Hooked = 5,
     /// A thrown end pulled its line taut before it hooked on: the line ran
@@ -78,9 +78,9 @@ pub enum UmiropeEventKind {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct UmiropeEvent {
-    /// A [`UmiropeEventKind`] value.
+    /// A `UmiropeEventKind` value.
     pub kind: u32,
-    /// The end whose segment it happened to ([`crate::UmiropeSide`] value).
+    /// The end whose segment it happened to (`UmiropeSide` value).
     pub side: u32,
     /// The corner (`WRAPPED`, `UNWRAPPED`, `REFUSED`), or `UINT32_MAX`.
     pub corner: u32,
@@ -118,16 +118,16 @@ pub struct UmiropeEvents {
 // the wrap state of a rope
 // ---------------------------------------------------------------------------
 
-/// Sets the end collision of a wrapping rope (an [`UmiropeEndCollision`]
+/// Sets the end collision of a wrapping rope (an `UmiropeEndCollision`
 /// value): what its free ends do when their path meets the scenery in a
-/// wrapping call. Off at [`crate::umirope_rope_init`].
+/// wrapping call. Off at `umirope_rope_init()`.
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
 /// `INVALID_ENUM` for a value that names none.
 ///
 /// # Safety
-/// As [`crate::umirope_set_gravity`].
+/// As `umirope_set_gravity()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_set_end_collision(rope: *mut UmiropeRope, mode: u32) -> UmiropeStatus {
     run(|| {
@@ -141,13 +141,13 @@ pub unsafe extern "C" fn umirope_set_end_collision(rope: *mut UmiropeRope, mode:
     })
 }
 
-/// Writes the rope's end collision ([`UmiropeEndCollision`] value) to `out`.
+/// Writes the rope's end collision (`UmiropeEndCollision` value) to `out`.
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`.
 ///
 /// # Safety
-/// As [`crate::umirope_get_effects`].
+/// As `umirope_get_effects()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_get_end_collision(rope: *const UmiropeRope, out: *mut u32) -> UmiropeStatus {
     run(|| {
@@ -170,7 +170,7 @@ pub unsafe extern "C" fn umirope_get_end_collision(rope: *const UmiropeRope, out
 /// `OUT_OF_RANGE` if `index` is not below the point count.
 ///
 /// # Safety
-/// As [`crate::umirope_get_effects`].
+/// As `umirope_get_effects()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_get_wrap(
     rope: *const UmiropeRope,
@@ -196,7 +196,7 @@ pub unsafe extern "C" fn umirope_get_wrap(
 // wrapping calls
 // ---------------------------------------------------------------------------
 
-/// Where a call's events go: the caller's [`UmiropeEvents`], checked.
+/// Where a call's events go: the caller's `UmiropeEvents`, checked.
 struct Sink {
     out: *mut UmiropeEvents,
     events: *mut UmiropeEvent,
@@ -209,7 +209,7 @@ impl Sink {
     /// The sink of `out` (null: events are discarded).
     ///
     /// # Safety
-    /// `out` is null or points to a readable [`UmiropeEvents`] whose
+    /// `out` is null or points to a readable `UmiropeEvents` whose
     /// `events` is null or points to `capacity` writable events.
     unsafe fn new(out: *mut UmiropeEvents) -> Result<Self, UmiropeStatus> {
         if out.is_null() {
@@ -341,7 +341,7 @@ enum Wrapping {
 /// stores both back.
 ///
 /// # Safety
-/// As [`umirope_wrap_step`].
+/// As `umirope_wrap_step()`.
 unsafe fn wrapping(
     rope: *mut UmiropeRope,
     scenery: *const UmiropeScenery,
@@ -410,17 +410,17 @@ unsafe fn wrapping(
 /// # Errors
 /// `NULL_POINTER` (the rope, the scenery, or an `events` whose array is
 /// null with a `capacity` above 0), `MISALIGNED`, `NOT_INITIALIZED`
-/// (rope or scenery), `CORRUPT` (rope or scenery: [`UmiropeScenery`]);
+/// (rope or scenery), `CORRUPT` (rope or scenery: `UmiropeScenery`);
 /// `OUT_OF_RANGE` for an `events` whose `count` is past its `capacity`;
 /// `UNSUPPORTED` for a rope with substeps; `OUT_OF_ORDER` in the middle
-/// of a split frame ([`umirope_wrap_advance`]). Then nothing is changed:
+/// of a split frame (`umirope_wrap_advance()`). Then nothing is changed:
 /// neither the rope nor `events`.
 ///
 /// # Safety
-/// As [`crate::umirope_set_gravity`]; `scenery` is null or a scenery as
-/// [`umirope_scenery_init`] requires; `events` is null or points to a
-/// writable [`UmiropeEvents`] whose `events` points to `capacity`
-/// writable [`UmiropeEvent`]s (or is null, with `capacity` 0).
+/// As `umirope_set_gravity()`; `scenery` is null or a scenery as
+/// `umirope_scenery_init()` requires; `events` is null or points to a
+/// writable `UmiropeEvents` whose `events` points to `capacity`
+/// writable `UmiropeEvent`s (or is null, with `capacity` 0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_wrap_step(
     rope: *mut UmiropeRope,
@@ -432,21 +432,21 @@ pub unsafe extern "C" fn umirope_wrap_step(
 }
 
 /// The first part of a wrapping frame split for an engine's own code:
-/// reel, spring and Verlet ([`crate::umirope_advance`]), refusing a rope
-/// with substeps as the wrapping calls do. Then [`umirope_wrap_sweep`], then
-/// [`umirope_wrap_constrain`]: the three are [`umirope_wrap_step`].
+/// reel, spring and Verlet (`umirope_advance()`), refusing a rope
+/// with substeps as the wrapping calls do. Then `umirope_wrap_sweep()`, then
+/// `umirope_wrap_constrain()`: the three are `umirope_wrap_step()`.
 ///
 /// The order is enforced, and kept in the rope's storage (so a snapshot
-/// taken mid-frame resumes it): `umirope_wrap_advance`, then
-/// `umirope_wrap_sweep`, then `umirope_wrap_constrain`, each once, and only
+/// taken mid-frame resumes it): `umirope_wrap_advance()`, then
+/// `umirope_wrap_sweep()`, then `umirope_wrap_constrain()`, each once, and only
 /// between frames a new advance. While the frame is open every other
-/// stepping call (`umirope_step`, `umirope_step_all`,
-/// `umirope_step_all_unchecked`, `umirope_advance`, `umirope_constrain`,
-/// `umirope_wrap_step`, a second `umirope_wrap_advance` or
-/// `umirope_wrap_sweep`, a `umirope_wrap_constrain` before the wrap), and
-/// `umirope_set_substeps`, `umirope_throw` and `umirope_release`, return
+/// stepping call (`umirope_step()`, `umirope_step_all()`,
+/// `umirope_step_all_unchecked()`, `umirope_advance()`, `umirope_constrain()`,
+/// `umirope_wrap_step()`, a second `umirope_wrap_advance()` or
+/// `umirope_wrap_sweep()`, a `umirope_wrap_constrain()` before the wrap), and
+/// `umirope_set_substeps()`, `umirope_throw()` and `umirope_release()`, return
 /// `OUT_OF_ORDER` and change nothing. The other calls (the queries, the
-/// setters, the points, `umirope_push` for the next frame) are taken
+/// setters, the points, `umirope_push()` for the next frame) are taken
 /// between the three as at any time.
 ///
 /// # Errors
@@ -455,7 +455,7 @@ pub unsafe extern "C" fn umirope_wrap_step(
 /// is between frames.
 ///
 /// # Safety
-/// As [`crate::umirope_set_gravity`].
+/// As `umirope_set_gravity()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_wrap_advance(rope: *mut UmiropeRope) -> UmiropeStatus {
     run(|| {
@@ -479,15 +479,15 @@ pub unsafe extern "C" fn umirope_wrap_advance(rope: *mut UmiropeRope) -> Umirope
 /// The middle of a split wrapping frame: end collision (if on), then the
 /// wrap and unwrap sweep of both ends from where they were at the last
 /// constrain to where they are now (`WrapRope::wrap`). The rope keeps what
-/// the following [`umirope_wrap_constrain`] needs in its storage (a
+/// the following `umirope_wrap_constrain()` needs in its storage (a
 /// snapshot taken between the two restores the frame midway).
 ///
 /// # Errors
-/// As [`umirope_wrap_step`]; `OUT_OF_ORDER` unless the last stepping call
-/// was [`umirope_wrap_advance`].
+/// As `umirope_wrap_step()`; `OUT_OF_ORDER` unless the last stepping call
+/// was `umirope_wrap_advance()`.
 ///
 /// # Safety
-/// As [`umirope_wrap_step`].
+/// As `umirope_wrap_step()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_wrap_sweep(
     rope: *mut UmiropeRope,
@@ -499,16 +499,16 @@ pub unsafe extern "C" fn umirope_wrap_sweep(
 }
 
 /// The end of a split wrapping frame: the length solve (with the `Arc`
-/// solve, along the pull directions [`umirope_wrap_sweep`] kept), the end
+/// solve, along the pull directions `umirope_wrap_sweep()` kept), the end
 /// collision's check of the solve's motion, its sweep, and the sweep's
 /// start set to where the ends are (`WrapRope::constrain`).
 ///
 /// # Errors
-/// As [`umirope_wrap_step`]; `OUT_OF_ORDER` unless the last stepping call
-/// was [`umirope_wrap_sweep`].
+/// As `umirope_wrap_step()`; `OUT_OF_ORDER` unless the last stepping call
+/// was `umirope_wrap_sweep()`.
 ///
 /// # Safety
-/// As [`umirope_wrap_step`].
+/// As `umirope_wrap_step()`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_wrap_constrain(
     rope: *mut UmiropeRope,

@@ -1,6 +1,8 @@
-//! `include/umirope.h` is what cbindgen makes of `src/lib.rs` now, with
-//! the doc comments' rustdoc links spelled as C names ([`c_names`]): the
-//! committed header is never stale. `UMIROPE_BLESS=1` rewrites it.
+//! `include/umirope.h` is what cbindgen makes of `src/lib.rs` and its
+//! modules, byte for byte: the committed header is never stale.
+//! `UMIROPE_BLESS=1` rewrites it. The doc comments cbindgen copies are
+//! written in C's names (`umirope_step()`, `UMIROPE_STATUS_CORRUPT`), with
+//! no rustdoc link markup.
 
 use std::path::Path;
 
@@ -17,49 +19,6 @@ fn screaming(name: &str) -> String {
     s
 }
 
-/// The C name of a rustdoc link's target: `crate::umirope_throw` is
-/// `umirope_throw`, `UmiropeStatus::InvalidEnum` the enumerator
-/// `UMIROPE_STATUS_INVALID_ENUM`, `UmiropeEvent::kind` the field
-/// `UmiropeEvent.kind`; a C name (`UMIROPE_CAPACITY`, `UmiropeSide`,
-/// `umirope_rope_align`) is itself.
-fn c_name(link: &str) -> String {
-    let link = link.strip_prefix("crate::").unwrap_or(link);
-    match link.split_once("::") {
-        Some((ty, member)) if member.starts_with(|c: char| c.is_ascii_uppercase()) => {
-            format!("{}_{}", screaming(ty), screaming(member))
-        }
-        Some((ty, member)) => format!("{ty}.{member}"),
-        None => link.to_string(),
-    }
-}
-
-/// The header with every rustdoc link of its comments (`` [`X`] ``) written
-/// as `` `X` `` in C's names ([`c_name`]): the comments are read by C
-/// programmers, who know `UMIROPE_STATUS_INVALID_ENUM`, not
-/// `UmiropeStatus::InvalidEnum`.
-fn c_names(header: &str) -> String {
-    let mut out = String::with_capacity(header.len());
-    let mut rest = header;
-    while let Some(at) = rest.find("[`") {
-        out.push_str(&rest[..at]);
-        let after = &rest[at + 2..];
-        match after.find("`]") {
-            Some(end) if !after[..end].contains(['`', '\n']) => {
-                out.push('`');
-                out.push_str(&c_name(&after[..end]));
-                out.push('`');
-                rest = &after[end + 2..];
-            }
-            _ => {
-                out.push_str("[`");
-                rest = after;
-            }
-        }
-    }
-    out.push_str(rest);
-    out
-}
-
 #[test]
 fn committed_header_is_current() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -71,7 +30,7 @@ fn committed_header_is_current() {
         .expect("cbindgen could not generate the header");
     let mut fresh = Vec::new();
     bindings.write(&mut fresh);
-    let fresh = c_names(&String::from_utf8(fresh).expect("utf-8 header"));
+    let fresh = String::from_utf8(fresh).expect("utf-8 header");
     let path = dir.join("include/umirope.h");
     if std::env::var_os("UMIROPE_BLESS").is_some() {
         std::fs::write(&path, &fresh).expect("write the header");
@@ -89,8 +48,8 @@ fn committed_header_is_current() {
     }
 }
 
-/// The header's comments speak C: no rustdoc link, no Rust path to one of
-/// its own types or functions.
+/// The header's comments speak C: no rustdoc link markup, no Rust path to
+/// one of its own types or functions.
 #[test]
 fn header_comments_use_c_names() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -100,10 +59,6 @@ fn header_comments_use_c_names() {
         let path = line.split('`').skip(1).step_by(2).any(|code| code.starts_with("Umirope") && code.contains("::"));
         assert!(!rust && !path, "line {} of the header names a Rust item: {line}", n + 1);
     }
-    assert_eq!(c_name("UmiropeStatus::InvalidEnum"), "UMIROPE_STATUS_INVALID_ENUM");
-    assert_eq!(c_name("UmiropeVariant::Rsqrt256Nr1"), "UMIROPE_VARIANT_RSQRT256_NR1");
-    assert_eq!(c_name("crate::umirope_throw"), "umirope_throw");
-    assert_eq!(c_name("UmiropeEvent::kind"), "UmiropeEvent.kind");
 }
 
 /// The header's `UMIROPE_VARIANT_*` list is the core's variant table: one
