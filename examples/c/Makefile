@@ -37,19 +37,19 @@ lib:
 		--features panic-handler --config 'profile.release.panic="abort"' \
 		--config profile.release.codegen-units=1
 
-$(EXE): main.c $(INCLUDE)/umirope.h lib
+$(EXE): main.c example.h $(INCLUDE)/umirope.h lib
 	$(CC) $(CFLAGS) -I$(INCLUDE) main.c $(LIB) -o $@
 
 run: $(EXE)
 	$(EXE) $(FRAMES)
 
-$(WRAP_EXE): wrap.c $(INCLUDE)/umirope.h lib
+$(WRAP_EXE): wrap.c example.h $(INCLUDE)/umirope.h lib
 	$(CC) $(CFLAGS) -I$(INCLUDE) wrap.c $(LIB) -o $@
 
 wrap: $(WRAP_EXE)
 	$(WRAP_EXE) $(FRAMES)
 
-$(PLAY_EXE): play.c $(INCLUDE)/umirope.h lib
+$(PLAY_EXE): play.c example.h $(INCLUDE)/umirope.h lib
 	$(CC) $(CFLAGS) -I$(INCLUDE) play.c $(LIB) -o $@
 
 play: $(PLAY_EXE)

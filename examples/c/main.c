@@ -15,14 +15,7 @@
  *
  * Build and run by hand:  make -C examples/c run   (FRAMES=60 for fewer)
  */
-#include <inttypes.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-
-#include "umirope.h"
-
-_Static_assert(sizeof(UmiropeRope) == UMIROPE_ROPE_SIZE, "UmiropeRope must be UMIROPE_ROPE_SIZE bytes");
+#include "example.h"
 
 #define ROPES 4
 
@@ -48,24 +41,6 @@ static const struct cell cells[ROPES] = {
  * 64880.64); everything else is a whole number of px. */
 #define GRAVITY_Y 19661
 #define FRICTION 64881
-
-/* Any status but OK is a bug in this engine: say which call and stop. */
-#define CHECK(call)                                                                  \
-    do {                                                                             \
-        UmiropeStatus status_ = (call);                                              \
-        if (status_ != UMIROPE_STATUS_OK) {                                          \
-            fprintf(stderr, "%s:%d: %s: %s\n", __FILE__, __LINE__, #call,            \
-                    umirope_status_name(status_));                                   \
-            exit(1);                                                                 \
-        }                                                                            \
-    } while (0)
-
-static UmiropeVec2 vec(int32_t x, int32_t y) {
-    UmiropeVec2 v;
-    v.x = x;
-    v.y = y;
-    return v;
-}
 
 /* The rope of cell c; its two pulleys pushed on end B's side in order, or
  * (from_a) on end A's side in reverse order: the same rope either way. */

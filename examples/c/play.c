@@ -40,24 +40,11 @@
  *
  * Build and run by hand:  make -C examples/c play   (FRAMES=60 for fewer)
  */
-#include <inttypes.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
+#include "example.h"
 
-#include "umirope.h"
-
-#define PX(n) UMIROPE_FX_INT(n)
 #define ROPES 2
 #define EVENTS 16
 
-static const UmiropeBox boxes[] = {{{PX(110), PX(60)}, {PX(140), PX(80)}}};
-static const UmiropeVec2 triangle[] = {{PX(40), PX(120)}, {PX(70), PX(150)}, {PX(20), PX(150)}};
-static const UmiropeVec2 wall[] = {{PX(160), PX(100)}, {PX(190), PX(120)}, {PX(195), PX(170)}};
-static const UmiropePolygon polygons[] = {{triangle, 3}};
-static const UmiropePolyline polylines[] = {{wall, 3, 0}};
-
-#define SCENERY_MEMORY_WORDS 256
 static UmiropeScenery scenery;
 static uint64_t scenery_memory[SCENERY_MEMORY_WORDS];
 
@@ -68,26 +55,8 @@ static int hooked_at[ROPES] = {-1, -1};
 static const uint32_t variants[ROPES] = {UMIROPE_VARIANT_MAGNITUDE, UMIROPE_VARIANT_RSQRT256_FOLDED};
 static const uint32_t collisions[ROPES] = {UMIROPE_END_COLLISION_OFF, UMIROPE_END_COLLISION_SLIDE};
 
-#define CHECK(call)                                                                  \
-    do {                                                                             \
-        UmiropeStatus status_ = (call);                                              \
-        if (status_ != UMIROPE_STATUS_OK) {                                          \
-            fprintf(stderr, "%s:%d: %s: %s\n", __FILE__, __LINE__, #call,            \
-                    umirope_status_name(status_));                                   \
-            exit(1);                                                                 \
-        }                                                                            \
-    } while (0)
-
 static void build_scenery(void) {
-    UmiropeSceneryDesc d;
-    memset(&d, 0, sizeof d);
-    d.boxes = boxes;
-    d.box_count = 1;
-    d.polygons = polygons;
-    d.polygon_count = 1;
-    d.polylines = polylines;
-    d.polyline_count = 1;
-    d.cell_log2 = 5;
+    UmiropeSceneryDesc d = level();
     CHECK(umirope_scenery_init(&scenery, &d, scenery_memory, SCENERY_MEMORY_WORDS));
 }
 
@@ -105,13 +74,6 @@ static void setup(UmiropeRope *rope, uint32_t variant, uint32_t collision) {
     g.y = 16384; /* 0.25 px/frame^2 */
     CHECK(umirope_set_gravity(rope, g));
     CHECK(umirope_set_end_collision(rope, collision));
-}
-
-static UmiropeVec2 vec(int32_t x, int32_t y) {
-    UmiropeVec2 v;
-    v.x = x;
-    v.y = y;
-    return v;
 }
 
 static void release(int f, int i) {

@@ -25,27 +25,12 @@
  *
  * Build and run by hand:  make -C examples/c wrap   (FRAMES=60 for fewer)
  */
-#include <inttypes.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
+#include "example.h"
 
-#include "umirope.h"
-
-#define PX(n) UMIROPE_FX_INT(n)
 #define ROPES 3
 #define EVENTS 16
 
-/* The level, as the engine keeps it. */
-static const UmiropeBox boxes[] = {{{PX(110), PX(60)}, {PX(140), PX(80)}}};
-static const UmiropeVec2 triangle[] = {{PX(40), PX(120)}, {PX(70), PX(150)}, {PX(20), PX(150)}};
-static const UmiropeVec2 wall[] = {{PX(160), PX(100)}, {PX(190), PX(120)}, {PX(195), PX(170)}};
-static const UmiropePolygon polygons[] = {{triangle, 3}};
-static const UmiropePolyline polylines[] = {{wall, 3, 0}};
-
-/* The scenery and the memory it derives: its size is asked for at start-up
- * (and checked against this: a level editor would write it out). */
-#define SCENERY_MEMORY_WORDS 256
+/* The scenery and the memory it derives (SCENERY_MEMORY_WORDS: example.h). */
 static UmiropeScenery scenery;
 static uint64_t scenery_memory[SCENERY_MEMORY_WORDS];
 
@@ -65,29 +50,6 @@ static const struct cell cells[ROPES] = {
     {UMIROPE_VARIANT_RSQRT256_FOLDED, 1, UMIROPE_END_COLLISION_SLIDE, 1, 190, 60, 2, 0},
     {UMIROPE_VARIANT_MANHATTAN_NR1, 1, UMIROPE_END_COLLISION_STICK, 0, 60, 40, -3, -2},
 };
-
-#define CHECK(call)                                                                  \
-    do {                                                                             \
-        UmiropeStatus status_ = (call);                                              \
-        if (status_ != UMIROPE_STATUS_OK) {                                          \
-            fprintf(stderr, "%s:%d: %s: %s\n", __FILE__, __LINE__, #call,            \
-                    umirope_status_name(status_));                                   \
-            exit(1);                                                                 \
-        }                                                                            \
-    } while (0)
-
-static UmiropeSceneryDesc level(void) {
-    UmiropeSceneryDesc d;
-    memset(&d, 0, sizeof d);
-    d.boxes = boxes;
-    d.box_count = 1;
-    d.polygons = polygons;
-    d.polygon_count = 1;
-    d.polylines = polylines;
-    d.polyline_count = 1;
-    d.cell_log2 = 5; /* 32 px cells */
-    return d;
-}
 
 static void setup(UmiropeRope *rope, const struct cell *c) {
     UmiropeRopeDesc d;
