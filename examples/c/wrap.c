@@ -9,7 +9,7 @@
  *
  *   rope 0  magnitude+lut256+1, rigid, no end collision, umirope_wrap_step
  *   rope 1  rsqrt256 folded, Arc, the lure slides along surfaces,
- *           umirope_wrap_advance / umirope_wrap / umirope_wrap_constrain
+ *           umirope_wrap_advance / umirope_wrap_sweep / umirope_wrap_constrain
  *   rope 2  manhattan+lut256+1, Arc, the lure thrown up and back sticks
  *           where it hits
  *
@@ -25,27 +25,12 @@
  *
  * Build and run by hand:  make -C examples/c wrap   (FRAMES=60 for fewer)
  */
-#include <inttypes.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
+#include "example.h"
 
-#include "umirope.h"
-
-#define PX(n) UMIROPE_FX_INT(n)
 #define ROPES 3
 #define EVENTS 16
 
-/* The level, as the engine keeps it. */
-static const UmiropeBox boxes[] = {{{PX(110), PX(60)}, {PX(140), PX(80)}}};
-static const UmiropeVec2 triangle[] = {{PX(40), PX(120)}, {PX(70), PX(150)}, {PX(20), PX(150)}};
-static const UmiropeVec2 wall[] = {{PX(160), PX(100)}, {PX(190), PX(120)}, {PX(195), PX(170)}};
-static const UmiropePolygon polygons[] = {{triangle, 3}};
-static const UmiropePolyline polylines[] = {{wall, 3, 0}};
-
-/* The scenery and the memory it derives: its size is asked for at start-up
- * (and checked against this: a level editor would write it out). */
-#define SCENERY_MEMORY_WORDS 256
+/* The scenery and the memory it derives (SCENERY_MEMORY_WORDS: example.h). */
 static UmiropeScenery scenery;
 static uint64_t scenery_memory[SCENERY_MEMORY_WORDS];
 
@@ -65,29 +50,6 @@ static const struct cell cells[ROPES] = {
     {UMIROPE_VARIANT_RSQRT256_FOLDED, 1, UMIROPE_END_COLLISION_SLIDE, 1, 190, 60, 2, 0},
     {UMIROPE_VARIANT_MANHATTAN_NR1, 1, UMIROPE_END_COLLISION_STICK, 0, 60, 40, -3, -2},
 };
-
-#define CHECK(call)                                                                  \
-    do {                                                                             \
-        UmiropeStatus status_ = (call);                                              \
-        if (status_ != UMIROPE_STATUS_OK) {                                          \
-            fprintf(stderr, "%s:%d: %s: %s\n", __FILE__, __LINE__, #call,            \
-                    umirope_status_name(status_));                                   \
-            exit(1);                                                                 \
-        }                                                                            \
-    } while (0)
-
-static UmiropeSceneryDesc level(void) {
-    UmiropeSceneryDesc d;
-    memset(&d, 0, sizeof d);
-    d.boxes = boxes;
-    d.box_count = 1;
-    d.polygons = polygons;
-    d.polygon_count = 1;
-    d.polylines = polylines;
-    d.polyline_count = 1;
-    d.cell_log2 = 5; /* 32 px cells */
-    return d;
-}
 
 static void setup(UmiropeRope *rope, const struct cell *c) {
     UmiropeRopeDesc d;
@@ -139,7 +101,7 @@ static void frame(int i, UmiropeEvents *ev) {
     if (cells[i].split) {
         /* the engine's own code may run between these */
         CHECK(umirope_wrap_advance(&ropes[i]));
-        CHECK(umirope_wrap(&ropes[i], &scenery, ev));
+        CHECK(umirope_wrap_sweep(&ropes[i], &scenery, ev));
         CHECK(umirope_wrap_constrain(&ropes[i], &scenery, ev));
     } else {
         CHECK(umirope_wrap_step(&ropes[i], &scenery, ev));
@@ -163,7 +125,7 @@ static void trace(int f, int i, const UmiropeEvents *ev) {
     }
 }
 
-/* A rope copied between umirope_wrap and its constrain is a snapshot of
+/* A rope copied between umirope_wrap_sweep and its constrain is a snapshot of
  * the frame midway: the copy runs on exactly as the original. */
 static void show_snapshot(void) {
     static UmiropeRope x, y;
@@ -173,15 +135,15 @@ static void show_snapshot(void) {
         CHECK(umirope_wrap_step(&x, &scenery, NULL));
     }
     CHECK(umirope_wrap_advance(&x));
-    CHECK(umirope_wrap(&x, &scenery, NULL));
+    CHECK(umirope_wrap_sweep(&x, &scenery, NULL));
     memcpy(&y, &x, sizeof y);
     for (f = 0; f < 100; f++) {
         CHECK(umirope_wrap_constrain(&x, &scenery, NULL));
         CHECK(umirope_wrap_constrain(&y, &scenery, NULL));
         CHECK(umirope_wrap_advance(&x));
         CHECK(umirope_wrap_advance(&y));
-        CHECK(umirope_wrap(&x, &scenery, NULL));
-        CHECK(umirope_wrap(&y, &scenery, NULL));
+        CHECK(umirope_wrap_sweep(&x, &scenery, NULL));
+        CHECK(umirope_wrap_sweep(&y, &scenery, NULL));
     }
     fprintf(stderr, "mid-frame snapshot: %s\n", memcmp(&x, &y, sizeof x) == 0 ? "same bytes" : "DIFFERS");
 }
