@@ -120,7 +120,6 @@
 #[macro_use]
 pub mod variant;
 
-mod effects;
 pub mod end;
 pub mod error;
 pub mod fx;

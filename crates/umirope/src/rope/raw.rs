@@ -52,8 +52,8 @@
 
 use core::mem::{offset_of, size_of};
 
+use super::effects::{self, FRICTION, GRAVITY, REEL};
 use super::{GRAVITY_LIMIT, LENGTH_MAX, POS_LIMIT, Plan, REEL_RATE_LIMIT, Rope, SUBSTEPS_LOG2_MAX};
-use crate::effects::{self, FRICTION, GRAVITY, REEL};
 use crate::end::End;
 use crate::fx::Fx;
 use crate::metric::Metric;

@@ -25,8 +25,8 @@
 //! Equal configs are equal bytes; `Effects::config(Effects::of(c)) == c`
 //! for every config the rope accepts.
 
+use super::config::{Config, Reel, Solve};
 use crate::real::Real;
-use crate::rope::{Config, Reel, Solve};
 use crate::vec2::Vec2;
 
 /// `Effects::on`: gravity.
