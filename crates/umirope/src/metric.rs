@@ -51,7 +51,7 @@ pub trait Metric: Copy + Default + Eq + Hash + Debug + 'static {
     /// results are the same either way. The default is `false`.
     const SLACK_TEST: bool = false;
     /// `true` when [`Metric::measure_fit_below_shift`] uses its shift (the
-    /// table roots): the rope's plain frame then asks [`Real::near_shift`]
+    /// table roots): the rope's plain frame then asks `Real::near_shift`
     /// first. The default is `false`.
     const NEAR_SHIFT: bool = false;
     /// `|d|` in this metric.
@@ -84,7 +84,7 @@ pub trait Metric: Copy + Default + Eq + Hash + Debug + 'static {
         false
     }
     /// [`Metric::measure_fit`] for the solve, whose inverse is used only
-    /// by [`Real::scale_frac_below`] (a numerator below the length): the
+    /// by `Real::scale_frac_below` (a numerator below the length): the
     /// same length, and an inverse that scales such a numerator the same
     /// way (the zero vector's may differ: its numerator is 0). `d` is a
     /// difference of two positions in the domain, so no component is the
@@ -95,9 +95,9 @@ pub trait Metric: Copy + Default + Eq + Hash + Debug + 'static {
         Self::measure_fit(d, ops)
     }
     /// [`Metric::measure_fit_below`] of a `d` whose root's normalising
-    /// shift [`Real::near_shift`] gave (from the rope's set length, for a
+    /// shift `Real::near_shift` gave (from the rope's set length, for a
     /// single segment): the same result, which a metric may reach sooner
-    /// from it ([`Real::hypot_lin_fit_below_shift`]). The default ignores
+    /// from it (`Real::hypot_lin_fit_below_shift`). The default ignores
     /// it.
     #[inline(always)]
     fn measure_fit_below_shift<N: Real, O: Ops>(d: Vec2<N>, shift: u32, ops: &mut O) -> Option<(N, Option<N::Inv>)> {

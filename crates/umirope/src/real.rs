@@ -21,6 +21,14 @@ use crate::vec2::Vec2;
 /// Operators follow the implementor's overflow rule; for [`Fx`] they
 /// saturate. Composite methods report their internal operations to `ops`
 /// (pass [`NoOps`](crate::NoOps) when not counting).
+///
+/// Beside the arithmetic shown here, the trait has provided methods hidden
+/// from these docs: shortcuts a number system may override so that a
+/// variant skips work (a test on squares before a root, a branch where a
+/// sum or a length would saturate, a root's shift known early, a scale
+/// without the checks a proved input does not need). Each default is the
+/// plain arithmetic it shortcuts, so an implementor that overrides none of
+/// them gets the same results; the rope's algorithm is their only caller.
 pub trait Real:
     Copy
     + Debug
@@ -108,6 +116,7 @@ pub trait Real:
     /// for a `None`, so that the frame's common path carries no clamp on
     /// its dependency chain (the next frame starts from this value). The
     /// default is the clamped value, always `Some`.
+    #[doc(hidden)]
     #[inline(always)]
     fn extrapolate_within(self, prev: Self, g: Self, lo: Self, hi: Self) -> Option<Self> {
         Some(self.extrapolate_clamp(prev, g, lo, hi))
@@ -118,6 +127,7 @@ pub trait Real:
     /// `None` at `Fx::MAX` itself): a 16.16 system branches on the
     /// overflow where `+` would saturate. The rope solves such a path at
     /// a smaller scale.
+    #[doc(hidden)]
     #[inline(always)]
     fn add_fit(self, o: Self) -> Option<Self> {
         let s = self + o;
@@ -142,6 +152,7 @@ pub trait Real:
     /// for metrics whose error is below `2⁻ᵏ` (see
     /// [`Metric::surely_within`](crate::Metric::surely_within)). `false`
     /// is always a correct answer, and is the default.
+    #[doc(hidden)]
     #[inline(always)]
     fn surely_within(v: Vec2<Self>, limit: Self, k: u32) -> bool {
         let _ = (v, limit, k);
@@ -172,18 +183,21 @@ pub trait Real:
     /// [`Real::hypot`], or `None` when the length is `Fx::MAX` (32768 −
     /// 2⁻¹⁶ px) or more: a length the rope solves at a smaller scale. A
     /// 16.16 system branches where it would saturate; the default compares.
+    #[doc(hidden)]
     #[inline(always)]
     fn hypot_fit<O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<Self> {
         let len = Self::hypot(v, ops);
         if len < Self::from_fx(Fx::MAX) { Some(len) } else { None }
     }
     /// [`Real::hypot_lut`], or `None` as for [`Real::hypot_fit`].
+    #[doc(hidden)]
     #[inline(always)]
     fn hypot_lut_fit<const N: usize, const NR: u32, O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<(Self, Self::Inv)> {
         let (len, inv) = Self::hypot_lut::<N, NR, O>(v, ops);
         if len < Self::from_fx(Fx::MAX) { Some((len, inv)) } else { None }
     }
     /// [`Real::hypot_lin`], or `None` as for [`Real::hypot_fit`].
+    #[doc(hidden)]
     #[inline(always)]
     fn hypot_lin_fit<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<(Self, Self::Inv)> {
         let (len, inv) = Self::hypot_lin::<N, O>(v, ops);
@@ -194,6 +208,7 @@ pub trait Real:
     /// inverse except for the zero vector's, which may be any that scales
     /// a numerator below the length (0) to 0. The default is
     /// [`Real::hypot_lin_fit`].
+    #[doc(hidden)]
     #[inline(always)]
     fn hypot_lin_fit_below<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<(Self, Self::Inv)> {
         Self::hypot_lin_fit::<N, O>(v, ops)
@@ -205,6 +220,7 @@ pub trait Real:
     /// `rsqrt::near_shift`) — for [`Real::hypot_lin_fit_below_shift`].
     /// Only a dispatch: the results are the same either way. The default is
     /// `None` (no such shortcut).
+    #[doc(hidden)]
     #[inline(always)]
     fn near_shift(v: Vec2<Self>, near: Self) -> Option<u32> {
         let _ = (v, near);
@@ -213,6 +229,7 @@ pub trait Real:
     /// [`Real::hypot_lut_fit`] of a `v` whose normalising shift
     /// [`Real::near_shift`] gave: the same result (for another shift,
     /// another). The default ignores it.
+    #[doc(hidden)]
     #[inline(always)]
     fn hypot_lut_fit_shift<const N: usize, const NR: u32, O: Ops>(
         v: Vec2<Self>,
@@ -225,6 +242,7 @@ pub trait Real:
     /// [`Real::hypot_lin_fit_below`] of a `v` whose normalising shift
     /// [`Real::near_shift`] gave: the same result (for another shift,
     /// another). The default ignores it.
+    #[doc(hidden)]
     #[inline(always)]
     fn hypot_lin_fit_below_shift<const N: usize, O: Ops>(
         v: Vec2<Self>,
@@ -250,6 +268,7 @@ pub trait Real:
     /// tables): the same value, without the checks that only other inputs
     /// need. The rope's solve calls it with a share of the excess below the
     /// segment's length. The default is [`Real::scale_frac`].
+    #[doc(hidden)]
     #[inline(always)]
     fn scale_frac_below<O: Ops>(v: Vec2<Self>, num: Self, inv: Self::Inv, ops: &mut O) -> Vec2<Self> {
         Self::scale_frac(v, num, inv, ops)

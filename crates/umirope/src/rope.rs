@@ -61,7 +61,7 @@
 //! `share/8` and `|d/8|`, whose ratio `share/|d|` is the one the move
 //! needs (the spring likewise, `T/8`). The check costs the in-range path
 //! nothing: it is the branch the metric and the sums take where they
-//! would saturate ([`Metric::measure_fit`], [`Real::add_fit`]). The
+//! would saturate ([`Metric::measure_fit`], `Real::add_fit`). The
 //! public [`Rope::measured_length`] and [`Rope::excess`] still saturate at
 //! 32768 px.
 //!

@@ -163,7 +163,7 @@ pub fn hypot_lin_fit<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> Option
 }
 
 /// [`hypot_lin_fit`] for an inverse that only a numerator below the
-/// length will use ([`Real::scale_frac_below`](crate::Real::scale_frac_below)): the zero vector's
+/// length will use (`Real::scale_frac_below`): the zero vector's
 /// inverse is left as the path computes it (a table entry's line at
 /// `g = 0`), where [`hypot_lin_fit`] replaces it by [`FxInv::ZERO`]. Its
 /// length is 0, so no numerator is below it.

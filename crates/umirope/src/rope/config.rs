@@ -99,7 +99,7 @@ pub struct Config<N> {
     /// Reeling.
     pub reel: Option<Reel<N>>,
     /// Substeps: `2ᵏ` steps a frame for `Some(k)`, `k ∈ [1, 4]` (2 to 16
-    /// steps). See [`Rope::step`] for how the per-frame figures are split.
+    /// steps). See [`Rope::step`](super::Rope::step) for how the per-frame figures are split.
     pub substeps_log2: Option<u8>,
 }
 

@@ -212,7 +212,7 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     }
 
     /// The free ends' Verlet positions where each stays in the domain
-    /// unclamped ([`Real::extrapolate_within`]), nothing stored; `None`
+    /// unclamped (`Real::extrapolate_within`), nothing stored; `None`
     /// where one would be clamped. A locked end's position is returned as
     /// it is.
     #[inline(always)]
@@ -322,7 +322,7 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     #[inline(always)]
     ///
     /// `NEAR`: `shift` is the root's normalising shift, which the caller
-    /// had from [`Real::near_shift`] ([`Metric::measure_fit_below_shift`]);
+    /// had from `Real::near_shift` ([`Metric::measure_fit_below_shift`]);
     /// otherwise it is not used.
     pub(super) fn solve_one_at<P: PlanBits, const NEAR: bool>(
         &mut self,
