@@ -34,10 +34,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use glam::DVec2;
 use std::time::Instant;
 
-use umirope::{
-    Config, Fx, LinLut, Lut, Magnitude, MagnitudeLin, MagnitudeLut, Manhattan, Metric, Recip, Reel, Rope, Variant,
-    Vec2, with_variant,
-};
+use umirope::{Config, Fx, Lut, Magnitude, MagnitudeLut, Metric, Recip, Reel, Rope, Variant, Vec2, with_variant};
 use umirope_harness::backend::{CAPACITY, build_rope};
 use umirope_harness::num::{F64, SimReal};
 use umirope_harness::scene::{load, scenes_dir};
@@ -106,7 +103,7 @@ fn variants(c: &mut Criterion, group: &str, s: &Scene) {
     bench_rope::<F64, Magnitude, Lut<256, 1>>(c, group, "f64 core", s);
     // every row of the core's variant table, by its name
     for v in Variant::ALL {
-        with_variant!(v, M, R => bench_rope::<Fx, M, R>(c, group, &format!("16.16 {v}"), s));
+        with_variant!(v, M, R => bench_rope::<Fx, M, R>(c, group, &format!("16.16 {}", v.name()), s));
     }
     bench_rope::<peer::FixedI16F16, Magnitude, Lut<256, 1>>(c, group, "fixed::I16F16 (its sqrt and /)", s);
 }
@@ -188,10 +185,11 @@ fn many(c: &mut Criterion) {
     for n in [1usize, 4, 16, 64] {
         bench_many(c, "plain f64", &copies(n, &s, peer::PlainF64::new), peer::PlainF64::step);
         bench_many(c, "f64 core", &copies(n, &s, core::<F64, Magnitude, Lut<256, 1>>), |r| r.step());
-        bench_many(c, "16.16 rsqrt256 folded", &copies(n, &s, core::<Fx, MagnitudeLin<256>, LinLut<256>>), |r| {
-            r.step()
-        });
-        bench_many(c, "16.16 manhattan + lut256+0", &copies(n, &s, core::<Fx, Manhattan, Lut<256, 0>>), |r| r.step());
+        for v in [Variant::Rsqrt256Folded, Variant::Manhattan] {
+            with_variant!(v, M, R => {
+                bench_many(c, &format!("16.16 {}", v.name()), &copies(n, &s, core::<Fx, M, R>), |r| r.step());
+            });
+        }
     }
 }
 
@@ -298,7 +296,7 @@ fn interleaved(_: &mut Criterion) {
         ("f64 core".into(), timer(core::<F64, Magnitude, Lut<256, 1>>(&s), |r| r.step())),
     ];
     for v in Variant::ALL {
-        with_variant!(v, M, R => contenders.push((format!("16.16 {v}"), timer(core::<Fx, M, R>(&s), |r| r.step()))));
+        with_variant!(v, M, R => contenders.push((format!("16.16 {}", v.name()), timer(core::<Fx, M, R>(&s), |r| r.step()))));
     }
     let mut ns = vec![Vec::with_capacity(ROUNDS); contenders.len()];
     for _ in 0..ROUNDS {

@@ -3,8 +3,9 @@
 # callgrind (instruction counts do not move with the machine's load; ns
 # do). Prints a Markdown table that the docs can include verbatim.
 #
-# The program is crates/umirope/examples/instructions.rs: each case runs N
-# and 2N steps from the same start, each run between two calls of `mark`,
+# The program is crates/umirope-harness/examples/instructions.rs: each
+# case (a row of the core's variant table, labelled by its name, in one
+# setting) runs N and 2N steps from the same start, each run between two calls of `mark`,
 # where callgrind dumps its counts. A step costs (I(2N) - I(N)) / N, minus
 # the same figure for an empty function called through the same loop (the
 # loop and the indirect call). Needs valgrind (apt-get install -y valgrind).
@@ -28,7 +29,9 @@ if ! command -v valgrind >/dev/null 2>&1; then
   exit 1
 fi
 
-cargo build --release -q -p umirope --example instructions ${INSTRUCTIONS_FEATURES:+--features "$INSTRUCTIONS_FEATURES"}
+# the core's features, given to it through the harness
+core_features=$(printf '%s' "${INSTRUCTIONS_FEATURES:-}" | sed -E 's/([^, ]+)/umirope\/\1/g')
+cargo build --release -q -p umirope-harness --example instructions ${core_features:+--features "$core_features"}
 target_dir="${CARGO_TARGET_DIR:-target}"
 bin="$target_dir/release/examples/instructions"
 n=200

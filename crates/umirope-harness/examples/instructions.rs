@@ -11,7 +11,7 @@
 //! called through a function pointer the compiler cannot see through, as a
 //! game's frame loop would call it: its prologue and epilogue are counted.
 //!
-//! `cargo run --release -p umirope --example instructions -- --list` prints
+//! `cargo run --release -p umirope-harness --example instructions -- --list` prints
 //! the cases in the order they run; without `--list` it runs them.
 //!
 //! The setting is `assets/scenes/pendulum_wide.ron`'s rope: a pivot locked
@@ -23,10 +23,7 @@
 
 use std::hint::black_box;
 
-use umirope::{
-    Config, End, Fx, IntTable, LinLut, Lut, Magnitude, MagnitudeLin, MagnitudeLut, Manhattan, Metric, Octagonal, Recip,
-    Rope, Solve, Vec2, fx,
-};
+use umirope::{Config, End, Fx, Lut, Magnitude, Metric, Recip, Rope, Solve, Variant, Vec2, fx, with_variant};
 
 const CAP: usize = 16;
 const N: u32 = 200;
@@ -110,24 +107,12 @@ fn variant<M: Metric, R: Recip>(name: &str, list: bool) {
     }
 }
 
-/// Every variant of the core, by metric and reciprocal method (the
-/// benches' names). `MagnitudeLut` and `MagnitudeLin` form their own
-/// inverse; the rope's reciprocal type is the matching table for them.
+/// Every row of the core's variant table, in table order, each labelled
+/// by its name ([`Variant::name`]).
 fn variants(list: bool) {
-    variant::<Magnitude, Lut<256, 1>>("magnitude exact sqrt + lut256+1", list);
-    variant::<Magnitude, IntTable<256>>("magnitude exact sqrt + int-table (source)", list);
-    variant::<MagnitudeLut<16, 0>, Lut<16, 0>>("rsqrt16+0", list);
-    variant::<MagnitudeLut<16, 1>, Lut<16, 1>>("rsqrt16+1", list);
-    variant::<MagnitudeLut<64, 1>, Lut<64, 1>>("rsqrt64+1", list);
-    variant::<MagnitudeLut<256, 0>, Lut<256, 0>>("rsqrt256+0", list);
-    variant::<MagnitudeLut<256, 1>, Lut<256, 1>>("rsqrt256+1", list);
-    variant::<MagnitudeLut<256, 2>, Lut<256, 2>>("rsqrt256+2", list);
-    variant::<MagnitudeLin<256>, LinLut<256>>("rsqrt256 folded", list);
-    variant::<Octagonal, Lut<256, 0>>("octagonal + lut256+0", list);
-    variant::<Octagonal, LinLut<256>>("octagonal + lut256 folded", list);
-    variant::<Manhattan, Lut<256, 0>>("manhattan + lut256+0", list);
-    variant::<Manhattan, LinLut<256>>("manhattan + lut256 folded", list);
-    variant::<Manhattan, IntTable<256>>("manhattan + int-table (source)", list);
+    for v in Variant::ALL {
+        with_variant!(v, M, R => variant::<M, R>(v.name(), list));
+    }
 }
 
 /// The tables the minimal steps read, built by the core's own `const fn`s:
@@ -334,7 +319,7 @@ impl Minimal {
         m.pull_arc(pos, Self::ratio(excess, y, 30 - half_e));
     }
 
-    /// `magnitude exact sqrt + lut256+1` (`Magnitude, Lut<256, 1>`), Arc:
+    /// `magnitude+lut256+1` (`Magnitude, Lut<256, 1>`), Arc:
     /// the correctly rounded root digit by digit, then `1/len` by the
     /// reciprocal table and one Newton step `y = y₀(2 − f·y₀)`.
     fn exact_arc(m: &mut Self) {
@@ -379,7 +364,7 @@ impl Minimal {
         Self::ratio(excess, y, 30 - lz)
     }
 
-    /// `manhattan + lut256+0` (`Manhattan, Lut<256, 0>`), Arc: `|dx| + |dy|`.
+    /// `manhattan+lut256+0` (`Manhattan, Lut<256, 0>`), Arc: `|dx| + |dy|`.
     fn manhattan_arc(m: &mut Self) {
         let mut pos = [0i32; 2];
         m.verlet(&mut pos);
@@ -398,7 +383,7 @@ impl Minimal {
         m.pull_arc(pos, Self::recip0_ratio(excess, len));
     }
 
-    /// `octagonal + lut256+0` (`Octagonal, Lut<256, 0>`), Arc:
+    /// `octagonal+lut256+0` (`Octagonal, Lut<256, 0>`), Arc:
     /// `max(M, M − M/8 + m/2)`.
     fn octagonal_arc(m: &mut Self) {
         let mut pos = [0i32; 2];
@@ -425,15 +410,20 @@ impl Minimal {
 
 /// The minimal steps, each beside the core variant and setting it
 /// reproduces: (the core's row and column in the table, the step).
-type Case = (&'static str, &'static str, fn(&mut Minimal));
+type Case = (Variant, &'static str, fn(&mut Minimal));
 
 /// One minimal step's case: its trajectory checked against the core's
 /// over 600 frames (a panic if one bit differs), then measured.
-fn minimal_case<M: Metric, R: Recip>((name, column, step): Case, list: bool) {
+fn minimal_case((v, column, step): Case, list: bool) {
     if list {
-        println!("minimal: {name}\t{column}");
+        println!("minimal: {}\t{column}", v.name());
         return;
     }
+    with_variant!(v, M, R => minimal_measured::<M, R>(v.name(), column, step));
+}
+
+/// [`minimal_case`]'s check and measurement, in the variant's types.
+fn minimal_measured<M: Metric, R: Recip>(name: &str, column: &str, step: fn(&mut Minimal)) {
     let (_, solve, points, slack) = COLUMNS.into_iter().find(|c| c.0 == column).expect("a column of the table");
     let mut core = pendulum::<M, R>(solve, points, slack);
     let start = Minimal::of(&core);
@@ -452,14 +442,13 @@ fn minimal_case<M: Metric, R: Recip>((name, column, step): Case, list: bool) {
 
 /// Every minimal step, after the core's cases.
 fn minimal(list: bool) {
-    type Folded = MagnitudeLin<256>;
-    minimal_case::<Folded, LinLut<256>>(("rsqrt256 folded", "Arc taut", Minimal::folded_arc), list);
-    minimal_case::<Folded, LinLut<256>>(("rsqrt256 folded", "Rigid taut", Minimal::folded_rigid), list);
-    minimal_case::<Folded, LinLut<256>>(("rsqrt256 folded", "slack", Minimal::folded_arc), list);
-    minimal_case::<MagnitudeLut<256, 1>, Lut<256, 1>>(("rsqrt256+1", "Arc taut", Minimal::rsqrt1_arc), list);
-    minimal_case::<Magnitude, Lut<256, 1>>(("magnitude exact sqrt + lut256+1", "Arc taut", Minimal::exact_arc), list);
-    minimal_case::<Octagonal, Lut<256, 0>>(("octagonal + lut256+0", "Arc taut", Minimal::octagonal_arc), list);
-    minimal_case::<Manhattan, Lut<256, 0>>(("manhattan + lut256+0", "Arc taut", Minimal::manhattan_arc), list);
+    minimal_case((Variant::Rsqrt256Folded, "Arc taut", Minimal::folded_arc), list);
+    minimal_case((Variant::Rsqrt256Folded, "Rigid taut", Minimal::folded_rigid), list);
+    minimal_case((Variant::Rsqrt256Folded, "slack", Minimal::folded_arc), list);
+    minimal_case((Variant::Rsqrt256Nr1, "Arc taut", Minimal::rsqrt1_arc), list);
+    minimal_case((Variant::Magnitude, "Arc taut", Minimal::exact_arc), list);
+    minimal_case((Variant::Octagonal, "Arc taut", Minimal::octagonal_arc), list);
+    minimal_case((Variant::Manhattan, "Arc taut", Minimal::manhattan_arc), list);
 }
 
 fn main() {
