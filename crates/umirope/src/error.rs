@@ -8,9 +8,9 @@ use core::fmt;
 pub enum Error {
     /// A value outside its allowed range.
     OutOfRange {
-        /// The field or argument, e.g. `"end_a.pos.x"`, `"length"`.
+        /// The field or argument, e.g. `"a.pos.x"`, `"length"`.
         field: &'static str,
-        /// The allowed range, e.g. `"[-16384, 16384) px"`.
+        /// The allowed range, e.g. `"(-16384, 16384) px"`.
         allowed: &'static str,
     },
     /// The point deque is full.

@@ -72,17 +72,35 @@ use crate::metric::Metric;
 use crate::ops::NoOps;
 use crate::real::Real;
 use crate::recip::Recip;
-use crate::rope::{Config, GRAVITY_LIMIT, LENGTH_MAX, Rope, Side, Solve};
+use crate::rope::{
+    Config, GRAVITY_ALLOWED, GRAVITY_LIMIT, LENGTH_ALLOWED, LENGTH_MAX, PUSH_IN_DOMAIN, Rope, Side, Solve,
+    THROW_IN_DOMAIN,
+};
 use crate::vec2::Vec2;
+
+// The pump's and the throw's figures, written once: each limit and its
+// allowed-range message are built from it (`concat!` takes only literals).
+macro_rules! pump_px {
+    () => {
+        32
+    };
+}
+macro_rules! throw_px {
+    () => {
+        256
+    };
+}
+/// A throw velocity component's allowed range.
+const THROW_ALLOWED: &str = concat!("[-", throw_px!(), ", ", throw_px!(), "] px/frame");
 
 /// The largest push component, 64 px/frame² (as gravity's).
 pub const PUSH_LIMIT: Fx = GRAVITY_LIMIT;
 /// The largest pump strength, 32 px/frame²: `strength · t̂` then stays
 /// within [`PUSH_LIMIT`] in every metric (the smallest, `Octagonal`,
 /// measures at most 3% short).
-pub const PUMP_LIMIT: Fx = Fx::from_int(32);
+pub const PUMP_LIMIT: Fx = Fx::from_int(pump_px!());
 /// The largest throw velocity component, 256 px/frame.
-pub const THROW_LIMIT: Fx = Fx::from_int(256);
+pub const THROW_LIMIT: Fx = Fx::from_int(throw_px!());
 
 /// What a release let go of.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -125,21 +143,19 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// # Errors
     /// [`Error::OutOfRange`]: `accel.x` / `accel.y` outside `[-64, 64]`
     /// px/frame²; `side` a locked end; `accel` when `prev − accel` would
-    /// leave the domain `[-16384, 16384)` px (an end within 64 px of its
+    /// leave the domain `(-16384, 16384)` px (an end within 64 px of its
     /// edge). The rope is unchanged.
     pub fn push(&mut self, side: Side, accel: Vec2<N>) -> Result<(), Error> {
-        check(accel.x, PUSH_LIMIT, "accel.x", "[-64, 64] px/frame²")?;
-        check(accel.y, PUSH_LIMIT, "accel.y", "[-64, 64] px/frame²")?;
+        check(accel.x, PUSH_LIMIT, "accel.x", GRAVITY_ALLOWED)?;
+        check(accel.y, PUSH_LIMIT, "accel.y", GRAVITY_ALLOWED)?;
         let end = *self.end(side);
         if end.locked {
             return Err(FREE_ONLY);
         }
         // prev − a: the next advance's pos − prev grows by a
         let prev = end.prev - accel;
-        self.set_end(side, End { prev, ..end }).map_err(|_| Error::OutOfRange {
-            field: "accel",
-            allowed: "a push that keeps the end's prev − accel in [-16384, 16384) px",
-        })
+        self.set_end(side, End { prev, ..end })
+            .map_err(|_| Error::OutOfRange { field: "accel", allowed: PUSH_IN_DOMAIN })
     }
 
     /// Pumps end `side`: a push of `input · strength` px/frame² along the
@@ -173,7 +189,7 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         }
         let lim = N::from_fx(PUMP_LIMIT);
         if !(N::ZERO <= strength && strength <= lim) {
-            return Err(Error::OutOfRange { field: "strength", allowed: "[0, 32] px/frame²" });
+            return Err(Error::OutOfRange { field: "strength", allowed: concat!("[0, ", pump_px!(), "] px/frame²") });
         }
         let end = *self.end(side);
         if end.locked {
@@ -280,10 +296,10 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// limits; a `solve` value outside its range (as
     /// [`Rope::set_config`]). The rope is unchanged.
     pub fn throw(&mut self, side: Side, velocity: Vec2<N>, length: N, solve: Solve<N>) -> Result<(), Error> {
-        check(velocity.x, THROW_LIMIT, "velocity.x", "[-256, 256] px/frame")?;
-        check(velocity.y, THROW_LIMIT, "velocity.y", "[-256, 256] px/frame")?;
+        check(velocity.x, THROW_LIMIT, "velocity.x", THROW_ALLOWED)?;
+        check(velocity.y, THROW_LIMIT, "velocity.y", THROW_ALLOWED)?;
         if !(N::from_fx(Fx::EPSILON) <= length && length <= N::from_fx(LENGTH_MAX)) {
-            return Err(Error::OutOfRange { field: "length", allowed: "(0, 32767] px" });
+            return Err(Error::OutOfRange { field: "length", allowed: LENGTH_ALLOWED });
         }
         // built on a copy: on any error the rope is as it was
         let mut r = *self;
@@ -292,10 +308,8 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
             Side::A => r.b().pos,
             Side::B => r.a().pos,
         };
-        r.set_end(side, End::free(hand).with_velocity(velocity)).map_err(|_| Error::OutOfRange {
-            field: "velocity",
-            allowed: "a velocity that keeps the hand's position − velocity in [-16384, 16384) px",
-        })?;
+        r.set_end(side, End::free(hand).with_velocity(velocity))
+            .map_err(|_| Error::OutOfRange { field: "velocity", allowed: THROW_IN_DOMAIN })?;
         r.set_length(length)?;
         r.set_config(Config { solve: Some(solve), ..r.config() })?;
         *self = r;

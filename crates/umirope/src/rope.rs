@@ -89,6 +89,7 @@ mod plan;
 pub mod raw;
 
 pub use config::{Config, GRAVITY_LIMIT, LENGTH_MAX, POS_LIMIT, REEL_RATE_LIMIT, Reel, SUBSTEPS_LOG2_MAX, Side, Solve};
+pub(crate) use config::{GRAVITY_ALLOWED, LENGTH_ALLOWED, PUSH_IN_DOMAIN, THROW_IN_DOMAIN};
 use config::{check, check_config, check_end, check_in_reel, check_length, check_pos};
 use effects::Effects;
 pub use plain::HeldLengths;
@@ -139,9 +140,11 @@ pub struct Rope<N, M = Magnitude, R = Lut<256, 1>, const CAP: usize = 16> {
     kind: PhantomData<fn() -> (M, R)>,
 }
 
-/// Hashes the state and not what is derived from it (the cached gravity and
-/// plan), in the order and form it always has, the points by contents
-/// ([`Points`]' hash): equal ropes hash equal, whatever history built them.
+/// Hashes, in this order, the ends, the points by contents ([`Points`]'
+/// hash), the cached interior length (exact under push and pop, so a
+/// function of the points), the set length, the spring's last length and
+/// the config; not the plan, which is derived from those, nor the zero
+/// bytes: equal ropes hash equal, whatever history built them.
 impl<N: core::hash::Hash + Copy + Default, M, R, const CAP: usize> core::hash::Hash for Rope<N, M, R, CAP> {
     fn hash<H: core::hash::Hasher>(&self, state: &mut H) {
         self.a.hash(state);
@@ -163,7 +166,7 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     ///
     /// # Errors
     /// [`Error::OutOfRange`] naming the field: a position (or `pos −
-    /// velocity`) outside `[-16384, 16384)` px, a length outside
+    /// velocity`) outside `(-16384, 16384)` px, a length outside
     /// `(0, 32767]` px or, with reeling on, outside the reel's
     /// `[min, max]`, or a config value outside its range.
     ///
@@ -298,13 +301,7 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
                 "reel.min",
                 "(0, length] px: the set length must stay in [reel.min, reel.max]",
             )?;
-            check(
-                r.max,
-                self.length,
-                N::from_fx(LENGTH_MAX),
-                "reel.max",
-                "[length, 32767] px: the set length must stay in [reel.min, reel.max]",
-            )?;
+            check(r.max, self.length, N::from_fx(LENGTH_MAX), "reel.max", config::REEL_MAX_OF_LENGTH_ALLOWED)?;
         }
         let spring_on =
             matches!(config.solve, Some(Solve::Spring { .. })) && self.effects.solve != effects::SOLVE_SPRING;

@@ -143,7 +143,7 @@ fn bad_values_name_their_field_and_change_nothing() {
     let far = Vec2::new(Fx::from_int(20000), Fx::ZERO);
     let e = FxRope::<2>::new(End::free(far), End::free(v(1.0, 1.0)), fx!(10), Config::rigid()).unwrap_err();
     assert_eq!(field(e), "a.pos.x");
-    assert_eq!(e.to_string(), "a.pos.x is out of range: allowed [-16384, 16384) px");
+    assert_eq!(e.to_string(), "a.pos.x is out of range: allowed (-16384, 16384) px");
     let e = FxRope::<2>::new(End::free(v(0.0, 0.0)), End::free(v(1.0, 1.0)), Fx::ZERO, Config::rigid()).unwrap_err();
     assert_eq!(field(e), "length");
     let fast = End::free(v(16000.0, 0.0)).with_velocity(v(-1000.0, 0.0));

@@ -440,7 +440,7 @@ mod tests {
         let src = OK.replace("b: (pos: (30.0, 40.0))", "b: (pos: (30.0, 20000.0))");
         let e = parse(p(), &src).unwrap_err();
         assert_eq!(e.field(), Some("ropes[0].b.pos[1]"), "{e}");
-        assert!(e.to_string().contains("[-16384, 16384)"), "{e}");
+        assert!(e.to_string().contains("(-16384, 16384)"), "{e}");
         assert_eq!(e.position().map(|x| x.0), Some(10), "{e}");
     }
 
@@ -457,7 +457,7 @@ mod tests {
                 "ropes[0].b.vel[0]",
                 "pos − vel in [-16384",
             ),
-            ("points: [(10.0, 10.0)]", "points: [(10.0, 16385.0)]", "ropes[0].points[0][1]", "[-16384, 16384)"),
+            ("points: [(10.0, 10.0)]", "points: [(10.0, 16385.0)]", "ropes[0].points[0][1]", "(-16384, 16384)"),
             ("frames: 10", "frames: 0", "frames", "[1, 1000000]"),
             ("frames: 10", "frames: 1000001", "frames", "[1, 1000000]"),
             ("rope: 0, rate: 1.0", "rope: 3, rate: 1.0", "reel_program[0].rope", "0..=0"),

@@ -8,19 +8,63 @@ use crate::fx::Fx;
 use crate::real::Real;
 use crate::vec2::Vec2;
 
+// Each limit's figure, written once: the constant and the allowed-range
+// message an `Error` names are both built from it (`concat!` takes only
+// literals, hence a macro a figure).
+macro_rules! pos_px {
+    () => {
+        16384
+    };
+}
+macro_rules! length_px {
+    () => {
+        32767
+    };
+}
+macro_rules! gravity_px {
+    () => {
+        64
+    };
+}
+macro_rules! reel_rate_px {
+    () => {
+        256
+    };
+}
+
 /// The largest coordinate magnitude, `2¹⁴ − 2⁻¹⁶` px: any difference of two
 /// positions then fits 16.16 exactly.
-pub const POS_LIMIT: Fx = Fx::from_bits((1 << 30) - 1);
-const POS_ALLOWED: &str = "[-16384, 16384) px";
+pub const POS_LIMIT: Fx = Fx::from_bits((pos_px!() << 16) - 1);
+/// The domain as an allowed range: `±16384` px itself is outside it.
+pub(crate) const POS_ALLOWED: &str = concat!("(-", pos_px!(), ", ", pos_px!(), ") px");
+
+/// [`Rope::push`](super::Rope::push)'s refusal of a push that would move
+/// `prev` out of the domain.
+pub(crate) const PUSH_IN_DOMAIN: &str =
+    concat!("a push that keeps the end's prev − accel in (-", pos_px!(), ", ", pos_px!(), ") px");
+/// [`Rope::throw`](super::Rope::throw)'s refusal of a velocity that would
+/// put the thrown end's `prev` out of the domain.
+pub(crate) const THROW_IN_DOMAIN: &str =
+    concat!("a velocity that keeps the hand's position − velocity in (-", pos_px!(), ", ", pos_px!(), ") px");
 
 /// The longest set length, 32767 px.
-pub const LENGTH_MAX: Fx = Fx::from_int(32767);
-const LENGTH_ALLOWED: &str = "(0, 32767] px";
+pub const LENGTH_MAX: Fx = Fx::from_int(length_px!());
+/// A set length's allowed range.
+pub(crate) const LENGTH_ALLOWED: &str = concat!("(0, ", length_px!(), "] px");
+/// `reel.max`'s allowed range.
+const REEL_MAX_ALLOWED: &str = concat!("[reel.min, ", length_px!(), "] px");
+/// `reel.max`'s allowed range against a rope's set length.
+pub(crate) const REEL_MAX_OF_LENGTH_ALLOWED: &str =
+    concat!("[length, ", length_px!(), "] px: the set length must stay in [reel.min, reel.max]");
 
 /// The largest gravity component, 64 px/frame².
-pub const GRAVITY_LIMIT: Fx = Fx::from_int(64);
+pub const GRAVITY_LIMIT: Fx = Fx::from_int(gravity_px!());
+/// A gravity (or push) component's allowed range.
+pub(crate) const GRAVITY_ALLOWED: &str = concat!("[-", gravity_px!(), ", ", gravity_px!(), "] px/frame²");
 /// The largest reel rate, 256 px/frame.
-pub const REEL_RATE_LIMIT: Fx = Fx::from_int(256);
+pub const REEL_RATE_LIMIT: Fx = Fx::from_int(reel_rate_px!());
+/// A reel rate's (or throw velocity component's) allowed range.
+pub(crate) const REEL_RATE_ALLOWED: &str = concat!("[-", reel_rate_px!(), ", ", reel_rate_px!(), "] px/frame");
 /// The most substeps a frame takes: `2^SUBSTEPS_LOG2_MAX` = 16.
 pub const SUBSTEPS_LOG2_MAX: u8 = 4;
 
@@ -229,8 +273,8 @@ pub(super) fn check_in_reel<N: Real>(l: N, c: &Config<N>) -> Result<(), Error> {
 pub(super) fn check_config<N: Real>(c: &Config<N>) -> Result<(), Error> {
     if let Some(g) = c.gravity {
         let lim = N::from_fx(GRAVITY_LIMIT);
-        check(g.x, -lim, lim, "gravity.x", "[-64, 64] px/frame²")?;
-        check(g.y, -lim, lim, "gravity.y", "[-64, 64] px/frame²")?;
+        check(g.x, -lim, lim, "gravity.x", GRAVITY_ALLOWED)?;
+        check(g.y, -lim, lim, "gravity.y", GRAVITY_ALLOWED)?;
     }
     if let Some(f) = c.friction {
         check(f, N::ZERO, N::ONE, "friction", "[0, 1]")?;
@@ -252,9 +296,9 @@ pub(super) fn check_config<N: Real>(c: &Config<N>) -> Result<(), Error> {
     }
     if let Some(r) = c.reel {
         let lim = N::from_fx(REEL_RATE_LIMIT);
-        check(r.rate, -lim, lim, "reel.rate", "[-256, 256] px/frame")?;
+        check(r.rate, -lim, lim, "reel.rate", REEL_RATE_ALLOWED)?;
         check_length(r.min, "reel.min")?;
-        check(r.max, r.min, N::from_fx(LENGTH_MAX), "reel.max", "[reel.min, 32767] px")?;
+        check(r.max, r.min, N::from_fx(LENGTH_MAX), "reel.max", REEL_MAX_ALLOWED)?;
     }
     Ok(())
 }

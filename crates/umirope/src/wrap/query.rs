@@ -77,7 +77,8 @@ pub trait SceneryQuery {
     /// The end-collision effect for an end that moved `last → end.pos` on a
     /// rope whose segment runs to `pivot`: `None` if its path is clear.
     /// The provided method is the exact one ([`collide::resolve`]); a
-    /// scenery overrides it only to keep an older answer.
+    /// scenery overrides it to answer by a rule of its own, or (a wrapper)
+    /// to forward to the scenery it wraps.
     fn resolve_end(&self, mode: EndCollision, pivot: P, last: P, end: End<Fx>) -> Option<Contact> {
         collide::resolve(self, mode, pivot, last, end)
     }
