@@ -1,6 +1,9 @@
 //! The reciprocal tables against f64: every 16-bit mantissa, a dense sweep
 //! of 32-bit ones, and each documented bound checked exactly.
 
+#[macro_use]
+mod common;
+
 use umirope::inv::mul_inv;
 use umirope::recip::{inv_int, inv_lut, recip_mantissa, recip_mantissa_lin};
 use umirope::{Fx, NoOps};
@@ -27,15 +30,7 @@ fn sweep<const N: usize, const NR: u32>() -> f64 {
 
 macro_rules! bound_test {
     ($name:ident, $n:literal, $nr:literal, $bound:expr) => {
-        #[test]
-        fn $name() {
-            let worst = sweep::<$n, $nr>();
-            let bound: f64 = $bound;
-            println!("{} entries + {} NR: max relative error {worst:.3e}", $n, $nr);
-            assert!(worst <= bound, "{worst:e} > documented {bound:e}");
-            // the documented figure is the measured one, not a loose cover
-            assert!(worst >= bound * 0.8, "{worst:e} is well below documented {bound:e}: tighten the doc");
-        }
+        bound_sweep_test!($name, concat!($n, " entries + ", $nr, " NR"), sweep::<$n, $nr>(), $bound);
     };
 }
 
@@ -141,14 +136,12 @@ fn max_err_lin<const N: usize>(step: u32) -> f64 {
 
 macro_rules! lin_bound_test {
     ($name:ident, $n:literal, $bound:expr) => {
-        #[test]
-        fn $name() {
-            let worst = max_err_lin::<$n>(1 << 16).max(max_err_lin::<$n>((1 << 9) + 1));
-            let bound: f64 = $bound;
-            println!("{} entries folded: max relative error {worst:.3e}", $n);
-            assert!(worst <= bound, "{worst:e} > documented {bound:e}");
-            assert!(worst >= bound * 0.8, "{worst:e} is well below documented {bound:e}: tighten the doc");
-        }
+        bound_sweep_test!(
+            $name,
+            concat!($n, " entries folded"),
+            max_err_lin::<$n>(1 << 16).max(max_err_lin::<$n>((1 << 9) + 1)),
+            $bound
+        );
     };
 }
 

@@ -1,6 +1,9 @@
 //! The reciprocal-square-root tables and the exact square root against
 //! f64 and exact integers, each documented bound checked exactly.
 
+#[macro_use]
+mod common;
+
 use umirope::rsqrt::{hypot_exact, hypot_lin, hypot_lut, isqrt_round, rsqrt_mantissa, rsqrt_mantissa_lin};
 use umirope::{Fx, NoOps, Vec2};
 
@@ -28,14 +31,7 @@ fn sweep<const N: usize, const NR: u32>() -> f64 {
 
 macro_rules! bound_test {
     ($name:ident, $n:literal, $nr:literal, $bound:expr) => {
-        #[test]
-        fn $name() {
-            let worst = sweep::<$n, $nr>();
-            let bound: f64 = $bound;
-            println!("{} entries + {} NR: max relative error {worst:.3e}", $n, $nr);
-            assert!(worst <= bound, "{worst:e} > documented {bound:e}");
-            assert!(worst >= bound * 0.8, "{worst:e} is well below documented {bound:e}: tighten the doc");
-        }
+        bound_sweep_test!($name, concat!($n, " entries + ", $nr, " NR"), sweep::<$n, $nr>(), $bound);
     };
 }
 
@@ -216,14 +212,12 @@ fn max_err_lin<const N: usize>(step: u64) -> f64 {
 
 macro_rules! lin_bound_test {
     ($name:ident, $n:literal, $bound:expr) => {
-        #[test]
-        fn $name() {
-            let worst = max_err_lin::<$n>(1 << 46).max(max_err_lin::<$n>((1 << 42) + 1));
-            let bound: f64 = $bound;
-            println!("{} entries folded: max relative error {worst:.3e}", $n);
-            assert!(worst <= bound, "{worst:e} > documented {bound:e}");
-            assert!(worst >= bound * 0.8, "{worst:e} is well below documented {bound:e}: tighten the doc");
-        }
+        bound_sweep_test!(
+            $name,
+            concat!($n, " entries folded"),
+            max_err_lin::<$n>(1 << 46).max(max_err_lin::<$n>((1 << 42) + 1)),
+            $bound
+        );
     };
 }
 
