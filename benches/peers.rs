@@ -20,7 +20,7 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use rapier2d::prelude::*;
-use umirope::{Fx, LinLut, Lut, MagnitudeLin, MagnitudeLut};
+use umirope::{FoldedLut, Fx, Lut, MagnitudeFolded, MagnitudeLut};
 use umirope_harness::backend::build_rope;
 use umirope_harness::scene::{load, scenes_dir};
 use umirope_harness::sim::reference_rope;
@@ -88,7 +88,7 @@ fn peers(c: &mut Criterion) {
         })
     });
 
-    let folded = build_rope::<Fx, MagnitudeLin<256>, LinLut<256>>(&s, 0).expect("builds");
+    let folded = build_rope::<Fx, MagnitudeFolded<256>, FoldedLut<256>>(&s, 0).expect("builds");
     c.bench_function("peers/16.16 rsqrt256 folded", |b| {
         b.iter(|| {
             let mut r = folded;

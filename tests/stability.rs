@@ -249,7 +249,7 @@ fn variant_kinds() -> Vec<(MetricKind, RecipKind)> {
             let m = match v.metric() {
                 MetricId::Magnitude => MetricKind::Magnitude,
                 MetricId::MagnitudeLut => MetricKind::MagnitudeLut,
-                MetricId::MagnitudeLin => MetricKind::MagnitudeLin,
+                MetricId::MagnitudeFolded => MetricKind::MagnitudeFolded,
                 MetricId::Manhattan => MetricKind::Manhattan,
                 MetricId::Octagonal => MetricKind::Octagonal,
             };

@@ -246,7 +246,7 @@ const fn table_bytes() -> usize {
         };
         let metric = match v.metric() {
             MetricId::MagnitudeLut => Some(1),
-            MetricId::MagnitudeLin => Some(2),
+            MetricId::MagnitudeFolded => Some(2),
             MetricId::Magnitude | MetricId::Manhattan | MetricId::Octagonal => None,
         };
         let recip = match v.recip() {

@@ -217,7 +217,7 @@ mod wrap_run {
 
     use umirope::wrap::{ArrayScenery, EndCollision, Event, WrapRope};
     use umirope::{
-        Config, End, Fx, LinLut, Lut, Magnitude, MagnitudeLin, Manhattan, Metric, Recip, Rope, Solve, Vec2, fx,
+        Config, End, FoldedLut, Fx, Lut, Magnitude, MagnitudeFolded, Manhattan, Metric, Recip, Rope, Solve, Vec2, fx,
     };
 
     /// `wrap.c`'s frames.
@@ -271,7 +271,7 @@ mod wrap_run {
     pub fn ropes() -> Vec<Box<dyn Traced>> {
         vec![
             Box::new(rope::<Magnitude, Lut<256, 1>>(false, None, (20, 100), (2, 0))),
-            Box::new(rope::<MagnitudeLin<256>, LinLut<256>>(true, Some(EndCollision::Slide), (190, 60), (2, 0))),
+            Box::new(rope::<MagnitudeFolded<256>, FoldedLut<256>>(true, Some(EndCollision::Slide), (190, 60), (2, 0))),
             Box::new(rope::<Manhattan, Lut<256, 1>>(true, Some(EndCollision::Stick), (60, 40), (-3, -2))),
         ]
     }
@@ -348,7 +348,9 @@ mod play_run {
     use std::fmt::Write as _;
 
     use umirope::wrap::{ArrayScenery, EndCollision, Event, WrapRope};
-    use umirope::{Config, End, Fx, LinLut, Lut, Magnitude, MagnitudeLin, Metric, Recip, Rope, Side, Solve, Vec2, fx};
+    use umirope::{
+        Config, End, FoldedLut, Fx, Lut, Magnitude, MagnitudeFolded, Metric, Recip, Rope, Side, Solve, Vec2, fx,
+    };
 
     /// `play.c`'s frames.
     pub const FRAMES: u32 = 240;
@@ -460,7 +462,7 @@ mod play_run {
     pub fn players() -> Vec<Box<dyn Player>> {
         vec![
             Box::new(player::<Magnitude, Lut<256, 1>>(None)),
-            Box::new(player::<MagnitudeLin<256>, LinLut<256>>(Some(EndCollision::Slide))),
+            Box::new(player::<MagnitudeFolded<256>, FoldedLut<256>>(Some(EndCollision::Slide))),
         ]
     }
 

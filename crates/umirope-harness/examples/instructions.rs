@@ -116,10 +116,10 @@ fn variants(list: bool) {
 }
 
 /// The tables the minimal steps read, built by the core's own `const fn`s:
-/// the folded reciprocal-square-root table of `MagnitudeLin<256>`, the
+/// the folded reciprocal-square-root table of `MagnitudeFolded<256>`, the
 /// reciprocal-square-root table of `MagnitudeLut<256, _>` and the
 /// reciprocal table of `Lut<256, _>`.
-static RSQRT_LIN: [(u32, u32); 256] = umirope::rsqrt::rsqrt_lin_table::<256>();
+static RSQRT_FOLDED: [(u32, u32); 256] = umirope::rsqrt::rsqrt_folded_table::<256>();
 static RSQRT: [u16; 256] = umirope::rsqrt::rsqrt_table::<256>();
 static RECIP: [u16; 256] = umirope::recip::recip_table::<256>();
 
@@ -199,7 +199,7 @@ impl Minimal {
         ((excess as u64 * y) >> sh).min(1 << 32) as i64
     }
 
-    /// `rsqrt256 folded` (`MagnitudeLin<256>`), Arc.
+    /// `rsqrt256 folded` (`MagnitudeFolded<256>`), Arc.
     fn folded_arc(m: &mut Self) {
         let mut pos = [0i32; 2];
         for (k, p) in pos.iter_mut().enumerate() {
@@ -220,7 +220,7 @@ impl Minimal {
         let m1 = s << e1;
         let half_e = (e1 - odd) >> 1;
         let g = (m1 >> odd) >> 32;
-        let (a, b) = RSQRT_LIN[(((m1 >> 56) as usize) ^ ((odd as usize) << 7)) & 255];
+        let (a, b) = RSQRT_FOLDED[(((m1 >> 56) as usize) ^ ((odd as usize) << 7)) & 255];
         let y = u64::from(a) - ((u64::from(b) * g) >> 31);
         let len = (((g * y) >> (29 + half_e)) + 1) >> 1;
         let excess = len as i64 - l;
@@ -278,7 +278,7 @@ impl Minimal {
         let m1 = s << e1;
         let half_e = (e1 - odd) >> 1;
         let g = (m1 >> odd) >> 32;
-        let (a, b) = RSQRT_LIN[(((m1 >> 56) as usize) ^ ((odd as usize) << 7)) & 255];
+        let (a, b) = RSQRT_FOLDED[(((m1 >> 56) as usize) ^ ((odd as usize) << 7)) & 255];
         let y = u64::from(a) - ((u64::from(b) * g) >> 31);
         ((((g * y) >> (29 + half_e)) + 1) >> 1, y, half_e)
     }

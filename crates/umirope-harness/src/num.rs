@@ -323,12 +323,12 @@ impl<N: Real> Real for Counted<N> {
         self.0.recip_lut::<T, NR, _>(&mut Recorder)
     }
     #[inline]
-    fn recip_lin<const T: usize, O: Ops>(self, _ops: &mut O) -> N::Inv {
-        self.0.recip_lin::<T, _>(&mut Recorder)
+    fn recip_folded<const T: usize, O: Ops>(self, _ops: &mut O) -> N::Inv {
+        self.0.recip_folded::<T, _>(&mut Recorder)
     }
     #[inline]
-    fn hypot_lin<const T: usize, O: Ops>(v: Vec2<Self>, _ops: &mut O) -> (Self, N::Inv) {
-        let (l, i) = N::hypot_lin::<T, _>(inner(v), &mut Recorder);
+    fn hypot_folded<const T: usize, O: Ops>(v: Vec2<Self>, _ops: &mut O) -> (Self, N::Inv) {
+        let (l, i) = N::hypot_folded::<T, _>(inner(v), &mut Recorder);
         (Self(l), i)
     }
     #[inline]

@@ -17,7 +17,7 @@
 //! [`crate::backend::config`]: only the effects the scene lists are on, a
 //! `Reel` effect without a rope `reel` gets limits `[1, 32767]` at rate 0,
 //! and `Substeps` runs `substeps` steps a frame.
-//! The reference is exact, so `MagnitudeLut` and `MagnitudeLin` map to `Magnitude`, and the
+//! The reference is exact, so `MagnitudeLut` and `MagnitudeFolded` map to `Magnitude`, and the
 //! reciprocal method has no counterpart. Points are pushed after the rope is
 //! made, exactly as the core ropes are built; on both sides a push moves the
 //! spring's `len_prev` by the length it adds, so a pulley is not read as a

@@ -337,7 +337,7 @@ pub enum MetricKind {
     MagnitudeLut,
     /// Euclidean by the folded reciprocal-square-root table sized by
     /// `recip` (a `Folded`).
-    MagnitudeLin,
+    MagnitudeFolded,
     /// `|x| + |y|`.
     Manhattan,
     /// `max(M, 7/8·M + 1/2·m)`.
@@ -411,7 +411,7 @@ impl MetricKind {
         match self {
             Self::Magnitude => MetricId::Magnitude,
             Self::MagnitudeLut => MetricId::MagnitudeLut,
-            Self::MagnitudeLin => MetricId::MagnitudeLin,
+            Self::MagnitudeFolded => MetricId::MagnitudeFolded,
             Self::Manhattan => MetricId::Manhattan,
             Self::Octagonal => MetricId::Octagonal,
         }
@@ -423,7 +423,7 @@ impl MetricKind {
         match id {
             MetricId::Magnitude => Self::Magnitude,
             MetricId::MagnitudeLut => Self::MagnitudeLut,
-            MetricId::MagnitudeLin => Self::MagnitudeLin,
+            MetricId::MagnitudeFolded => Self::MagnitudeFolded,
             MetricId::Manhattan => Self::Manhattan,
             MetricId::Octagonal => Self::Octagonal,
         }

@@ -128,7 +128,7 @@ mod tests {
             let invs = [
                 recip::inv_lut::<256, 1, _>(x, &mut NoOps),
                 recip::inv_lut::<16, 0, _>(x, &mut NoOps),
-                recip::inv_lin::<256, _>(x, &mut NoOps),
+                recip::inv_folded::<256, _>(x, &mut NoOps),
                 recip::inv_int::<256, _>(x, &mut NoOps),
             ];
             let r = next();
@@ -141,8 +141,8 @@ mod tests {
                 assert_eq!(scale_frac_below(v, num, inv), scale_frac(v, num, inv), "{x:?} {num:?} {inv:?}");
             }
             // the folded root's inverse, the zero vector's included
-            if let Some((len, inv)) = rsqrt::hypot_lin_fit_below::<256, _>(d, &mut NoOps) {
-                let full = rsqrt::hypot_lin_fit::<256, _>(d, &mut NoOps);
+            if let Some((len, inv)) = rsqrt::hypot_folded_fit_below::<256, _>(d, &mut NoOps) {
+                let full = rsqrt::hypot_folded_fit::<256, _>(d, &mut NoOps);
                 assert_eq!(Some(len), full.map(|f| f.0));
                 let full_inv = full.map_or(inv, |f| f.1);
                 for num in [0, len.to_bits() >> 1, len.to_bits() - 1] {

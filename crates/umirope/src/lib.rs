@@ -141,12 +141,12 @@ pub use end::End;
 pub use error::Error;
 pub use fx::Fx;
 pub use inv::FxInv;
-pub use metric::{Magnitude, MagnitudeLin, MagnitudeLut, Manhattan, Metric, Octagonal};
+pub use metric::{Magnitude, MagnitudeFolded, MagnitudeLut, Manhattan, Metric, Octagonal};
 pub use ops::{NoOps, Op, Ops};
 pub use play::Released;
 pub use points::Points;
 pub use real::Real;
-pub use recip::{IntTable, LinLut, Lut, Recip};
+pub use recip::{FoldedLut, IntTable, Lut, Recip};
 pub use rope::{Config, FxRope, Reel, Rope, Side, Solve};
 pub use variant::{MetricId, RecipId, Variant};
 pub use vec2::Vec2;
@@ -154,11 +154,11 @@ pub use wrap::{ArrayScenery, EndCollision, Event, SceneryQuery, WrapRope};
 
 /// The rope a game should start with: the `rsqrt256 folded` row of
 /// [`Variant`], Euclidean length from a 256-entry reciprocal-square-root
-/// table with its Newton–Raphson step folded in ([`MagnitudeLin`]), and the
-/// folded reciprocal table ([`LinLut`]): the cheapest variant whose end
+/// table with its Newton–Raphson step folded in ([`MagnitudeFolded`]), and the
+/// folded reciprocal table ([`FoldedLut`]): the cheapest variant whose end
 /// error stays under 1 px (`docs/ACCURACY.md`, and the instruction counts
 /// in `docs/report/instructions.md`). [`FxRope`] is the exact-root one.
-pub type FoldedRope<const CAP: usize = 16> = Rope<Fx, MagnitudeLin<256>, LinLut<256>, CAP>;
+pub type FoldedRope<const CAP: usize = 16> = Rope<Fx, MagnitudeFolded<256>, FoldedLut<256>, CAP>;
 
 // The crate's README, the workspace README's and the embedding guide's
 // Rust examples, compiled and run as doc tests (`cargo test --doc -p

@@ -4,7 +4,7 @@
 //! |---|---|---|
 //! | [`Magnitude`] | ≤ ½ ulp (correctly rounded) | 2 + a square-root loop |
 //! | [`MagnitudeLut<N, NR>`] | see [`crate::rsqrt`] (256 + 1 NR: 5.72e-6 + 1 ulp) | 2 + 3·NR + 1 |
-//! | [`MagnitudeLin<N>`] | 256: 5.69e-6 + 1 ulp (the folded step) | 2 + 1 + 1 |
+//! | [`MagnitudeFolded<N>`] | 256: 5.69e-6 + 1 ulp (the folded step) | 2 + 1 + 1 |
 //! | [`Manhattan`] | 0…+41.421% (`√2 − 1`, at 45°; exact on axes) | 0 |
 //! | [`Octagonal`] | −2.9857%…+0.7782% + 2 ulp (`4/√17 − 1` at `m = M/4`, `√65/8 − 1` at `m = 4M/7`) | 0 |
 //!
@@ -97,7 +97,7 @@ pub trait Metric: Copy + Default + Eq + Hash + Debug + 'static {
     /// [`Metric::measure_fit_below`] of a `d` whose root's normalising
     /// shift `Real::near_shift` gave (from the rope's set length, for a
     /// single segment): the same result, which a metric may reach sooner
-    /// from it (`Real::hypot_lin_fit_below_shift`). The default ignores
+    /// from it (`Real::hypot_folded_fit_below_shift`). The default ignores
     /// it.
     #[inline(always)]
     fn measure_fit_below_shift<N: Real, O: Ops>(d: Vec2<N>, shift: u32, ops: &mut O) -> Option<(N, Option<N::Inv>)> {
@@ -177,14 +177,14 @@ impl<const T: usize, const NR: u32> Metric for MagnitudeLut<T, NR> {
 }
 
 /// Euclidean length by the folded `N`-entry reciprocal-square-root table
-/// ([`crate::rsqrt::hypot_lin`]): the accuracy of `MagnitudeLut<N, 1>` with
+/// ([`crate::rsqrt::hypot_folded`]): the accuracy of `MagnitudeLut<N, 1>` with
 /// one multiply for the root instead of three. Its own inverse; the rope's
 /// `R` is not used.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub struct MagnitudeLin<const N: usize>;
+pub struct MagnitudeFolded<const N: usize>;
 
-impl<const T: usize> Metric for MagnitudeLin<T> {
-    const NAME: &'static str = "magnitude-rsqrt-lin";
+impl<const T: usize> Metric for MagnitudeFolded<T> {
+    const NAME: &'static str = "magnitude-rsqrt-folded";
     const SLACK_TEST: bool = true;
     const NEAR_SHIFT: bool = true;
     const TABLE_BYTES: usize = 8 * T;
@@ -196,24 +196,24 @@ impl<const T: usize> Metric for MagnitudeLin<T> {
     }
     #[inline(always)]
     fn length<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> N {
-        N::hypot_lin::<T, O>(d, ops).0
+        N::hypot_folded::<T, O>(d, ops).0
     }
     #[inline(always)]
     fn measure<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> (N, Option<N::Inv>) {
-        let (len, inv) = N::hypot_lin::<T, O>(d, ops);
+        let (len, inv) = N::hypot_folded::<T, O>(d, ops);
         (len, Some(inv))
     }
     #[inline(always)]
     fn measure_fit<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> Option<(N, Option<N::Inv>)> {
-        N::hypot_lin_fit::<T, O>(d, ops).map(|(len, inv)| (len, Some(inv)))
+        N::hypot_folded_fit::<T, O>(d, ops).map(|(len, inv)| (len, Some(inv)))
     }
     #[inline(always)]
     fn measure_fit_below<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> Option<(N, Option<N::Inv>)> {
-        N::hypot_lin_fit_below::<T, O>(d, ops).map(|(len, inv)| (len, Some(inv)))
+        N::hypot_folded_fit_below::<T, O>(d, ops).map(|(len, inv)| (len, Some(inv)))
     }
     #[inline(always)]
     fn measure_fit_below_shift<N: Real, O: Ops>(d: Vec2<N>, shift: u32, ops: &mut O) -> Option<(N, Option<N::Inv>)> {
-        N::hypot_lin_fit_below_shift::<T, O>(d, shift, ops).map(|(len, inv)| (len, Some(inv)))
+        N::hypot_folded_fit_below_shift::<T, O>(d, shift, ops).map(|(len, inv)| (len, Some(inv)))
     }
 }
 

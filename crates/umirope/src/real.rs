@@ -171,13 +171,13 @@ pub trait Real:
     /// folded into two coefficients: one multiply). The default is the
     /// unfolded step, for number systems without such tables.
     #[inline(always)]
-    fn recip_lin<const N: usize, O: Ops>(self, ops: &mut O) -> Self::Inv {
+    fn recip_folded<const N: usize, O: Ops>(self, ops: &mut O) -> Self::Inv {
         self.recip_lut::<N, 1, O>(ops)
     }
     /// `(|v|, 1/|v|)` by the folded `N`-entry reciprocal-square-root table.
     /// The default is the unfolded step.
     #[inline(always)]
-    fn hypot_lin<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> (Self, Self::Inv) {
+    fn hypot_folded<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> (Self, Self::Inv) {
         Self::hypot_lut::<N, 1, O>(v, ops)
     }
     /// [`Real::hypot`], or `None` when the length is `Fx::MAX` (32768 −
@@ -196,28 +196,28 @@ pub trait Real:
         let (len, inv) = Self::hypot_lut::<N, NR, O>(v, ops);
         if len < Self::from_fx(Fx::MAX) { Some((len, inv)) } else { None }
     }
-    /// [`Real::hypot_lin`], or `None` as for [`Real::hypot_fit`].
+    /// [`Real::hypot_folded`], or `None` as for [`Real::hypot_fit`].
     #[doc(hidden)]
     #[inline(always)]
-    fn hypot_lin_fit<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<(Self, Self::Inv)> {
-        let (len, inv) = Self::hypot_lin::<N, O>(v, ops);
+    fn hypot_folded_fit<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<(Self, Self::Inv)> {
+        let (len, inv) = Self::hypot_folded::<N, O>(v, ops);
         if len < Self::from_fx(Fx::MAX) { Some((len, inv)) } else { None }
     }
-    /// [`Real::hypot_lin_fit`] for an inverse that only
+    /// [`Real::hypot_folded_fit`] for an inverse that only
     /// [`Real::scale_frac_below`] will use: the same length, and the same
     /// inverse except for the zero vector's, which may be any that scales
     /// a numerator below the length (0) to 0. The default is
-    /// [`Real::hypot_lin_fit`].
+    /// [`Real::hypot_folded_fit`].
     #[doc(hidden)]
     #[inline(always)]
-    fn hypot_lin_fit_below<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<(Self, Self::Inv)> {
-        Self::hypot_lin_fit::<N, O>(v, ops)
+    fn hypot_folded_fit_below<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<(Self, Self::Inv)> {
+        Self::hypot_folded_fit::<N, O>(v, ops)
     }
     /// The normalising shift of `v`'s root when `near` gives it — `v` "about
     /// `near` long" for this number system's roots, so that the shift is
     /// known as soon as `near` is, earlier than `v` in a step (16.16: `|v|²`
     /// and `near²` have the same leading-zero count; see
-    /// `rsqrt::near_shift`) — for [`Real::hypot_lin_fit_below_shift`].
+    /// `rsqrt::near_shift`) — for [`Real::hypot_folded_fit_below_shift`].
     /// Only a dispatch: the results are the same either way. The default is
     /// `None` (no such shortcut).
     #[doc(hidden)]
@@ -239,18 +239,18 @@ pub trait Real:
         let _ = shift;
         Self::hypot_lut_fit::<N, NR, O>(v, ops)
     }
-    /// [`Real::hypot_lin_fit_below`] of a `v` whose normalising shift
+    /// [`Real::hypot_folded_fit_below`] of a `v` whose normalising shift
     /// [`Real::near_shift`] gave: the same result (for another shift,
     /// another). The default ignores it.
     #[doc(hidden)]
     #[inline(always)]
-    fn hypot_lin_fit_below_shift<const N: usize, O: Ops>(
+    fn hypot_folded_fit_below_shift<const N: usize, O: Ops>(
         v: Vec2<Self>,
         shift: u32,
         ops: &mut O,
     ) -> Option<(Self, Self::Inv)> {
         let _ = shift;
-        Self::hypot_lin_fit_below::<N, O>(v, ops)
+        Self::hypot_folded_fit_below::<N, O>(v, ops)
     }
     /// `1/self` from the source material's table of `1/n`, indexed by the
     /// length rounded to a whole px, with `N` entries.

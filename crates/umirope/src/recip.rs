@@ -7,7 +7,7 @@
 //! `cargo test -p umirope --test recip` (the bounds below are the ones the
 //! tests assert):
 //!
-//! | entries (bytes) | 0 NR | 1 NR | 2 NR | 1 NR folded ([`LinLut`], 8 B an entry) |
+//! | entries (bytes) | 0 NR | 1 NR | 2 NR | 1 NR folded ([`FoldedLut`], 8 B an entry) |
 //! |---|---|---|---|---|
 //! | 16 (32 B) | 3.04e-2 | 9.2e-4 | 8.5e-7 | 9.2e-4 |
 //! | 64 (128 B) | 7.8e-3 | 6.02e-5 | 4.1e-9 | 6.02e-5 |
@@ -27,7 +27,7 @@
 //! `2 / (a + b)`), stored as Q0.16. Each Newton–Raphson step
 //! `y ← y · (2 − f·y)` squares the relative error and costs two multiplies.
 //! One step from a constant `y₀` is a straight line in `f`
-//! (`2y₀ − y₀²·f`), so the folded table ([`LinLut`]) stores its two
+//! (`2y₀ − y₀²·f`), so the folded table ([`FoldedLut`]) stores its two
 //! coefficients per interval and takes the step in one multiply.
 //! The result is the mantissa `y` in Q1.31 and a shift, [`FxInv`]: then
 //! `a / x = (a.bits · y) >> (46 − lz)` in 16.16, rounded, one more multiply.
@@ -121,7 +121,7 @@ pub fn inv_lut<const N: usize, const NR: u32, O: Ops>(x: Fx, ops: &mut O) -> FxI
 /// entry `i` stores its two coefficients, `(2y₀` in Q1.31, `y₀²` in Q0.32`)`,
 /// and the step costs one multiply instead of two.
 #[must_use]
-pub const fn recip_lin_table<const N: usize>() -> [(u32, u32); N] {
+pub const fn recip_folded_table<const N: usize>() -> [(u32, u32); N] {
     // checked at compile time, for each table size used
     const { assert!(N.is_power_of_two() && N >= 2 && N <= 4096, "table size must be a power of two in [2, 4096]") };
     table::folded::<N>(Fold::Recip)
@@ -133,7 +133,7 @@ pub const fn recip_lin_table<const N: usize>() -> [(u32, u32); N] {
 /// without rounding `y₀` to 16 bits first (see the module table).
 #[must_use]
 #[inline(always)]
-pub fn recip_mantissa_lin<const N: usize, O: Ops>(m: u32, ops: &mut O) -> u32 {
+pub fn recip_mantissa_folded<const N: usize, O: Ops>(m: u32, ops: &mut O) -> u32 {
     let idx = ((m >> (31 - Folded::<N, false>::LOG2)) as usize) & (N - 1);
     ops.op(Op::Shift((31 - Folded::<N, false>::LOG2) as u8));
     ops.op(Op::Lookup(4));
@@ -154,7 +154,7 @@ pub fn recip_mantissa_lin<const N: usize, O: Ops>(m: u32, ops: &mut O) -> u32 {
 /// `x <= 0` gives [`FxInv::ZERO`].
 #[must_use]
 #[inline(always)]
-pub fn inv_lin<const N: usize, O: Ops>(x: Fx, ops: &mut O) -> FxInv {
+pub fn inv_folded<const N: usize, O: Ops>(x: Fx, ops: &mut O) -> FxInv {
     ops.op(Op::Cmp);
     if x.to_bits() <= 0 {
         return FxInv::ZERO;
@@ -163,7 +163,7 @@ pub fn inv_lin<const N: usize, O: Ops>(x: Fx, ops: &mut O) -> FxInv {
     let lz = leading_zeros_u32(b);
     ops.op(Op::Clz);
     ops.op(Op::Shift(lz as u8));
-    FxInv { y: recip_mantissa_lin::<N, O>(b << lz, ops), shift: 46 - lz, narrow: false }
+    FxInv { y: recip_mantissa_folded::<N, O>(b << lz, ops), shift: 46 - lz, narrow: false }
 }
 
 /// The source material's table: entry `n` is `1/n` in Q0.16 (`1/1` held as
@@ -235,18 +235,18 @@ impl<const N: usize, const NR: u32> Recip for Lut<N, NR> {
     }
 }
 
-/// The folded Newton–Raphson table of `N` entries ([`inv_lin`]): the
+/// The folded Newton–Raphson table of `N` entries ([`inv_folded`]): the
 /// accuracy of `Lut<N, 1>` for one multiply instead of two, and 8 bytes an
 /// entry instead of 2.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub struct LinLut<const N: usize>;
+pub struct FoldedLut<const N: usize>;
 
-impl<const N: usize> Recip for LinLut<N> {
-    const NAME: &'static str = "lin";
+impl<const N: usize> Recip for FoldedLut<N> {
+    const NAME: &'static str = "folded";
     const TABLE_BYTES: usize = 8 * N;
     #[inline(always)]
     fn inv<R: Real, O: Ops>(x: R, ops: &mut O) -> R::Inv {
-        x.recip_lin::<N, O>(ops)
+        x.recip_folded::<N, O>(ops)
     }
 }
 

@@ -6,7 +6,7 @@
 //! Max relative error of `1/√g`, `g ∈ [1, 4)`, asserted by
 //! `cargo test -p umirope --test rsqrt`:
 //!
-//! | entries (bytes) | 0 NR | 1 NR | 2 NR | 1 NR folded ([`hypot_lin`], 8 B an entry) |
+//! | entries (bytes) | 0 NR | 1 NR | 2 NR | 1 NR folded ([`hypot_folded`], 8 B an entry) |
 //! |---|---|---|---|---|
 //! | 16 (32 B) | 2.95e-2 | 1.32e-3 | 2.6e-6 | 1.32e-3 |
 //! | 64 (128 B) | 7.71e-3 | 8.91e-5 | 1.24e-8 | 8.91e-5 |
@@ -110,7 +110,7 @@ pub fn rsqrt_mantissa<const N: usize, const NR: u32, O: Ops>(m: u64, ops: &mut O
 /// a straight line in `g`; entry `i` holds `(1.5·y₀` in Q1.31,
 /// `0.5·y₀³` in Q0.32`)`, so the step costs one multiply instead of three.
 #[must_use]
-pub const fn rsqrt_lin_table<const N: usize>() -> [(u32, u32); N] {
+pub const fn rsqrt_folded_table<const N: usize>() -> [(u32, u32); N] {
     // checked at compile time, for each table size used
     const { assert!(N.is_power_of_two() && N >= 4 && N <= 4096, "table size must be a power of two in [4, 4096]") };
     table::folded::<N>(Fold::Rsqrt)
@@ -120,15 +120,15 @@ pub const fn rsqrt_lin_table<const N: usize>() -> [(u32, u32); N] {
 /// of two coefficients and **one** multiply, `y = a − b·g`.
 #[must_use]
 #[inline(always)]
-pub fn rsqrt_mantissa_lin<const N: usize, O: Ops>(m: u64, ops: &mut O) -> u32 {
+pub fn rsqrt_mantissa_folded<const N: usize, O: Ops>(m: u64, ops: &mut O) -> u32 {
     let idx = octave_index(m, Folded::<N, true>::LOG2 - 1, ops);
-    rsqrt_line::<N, O>(idx, m >> 32, ops)
+    rsqrt_foldede::<N, O>(idx, m >> 32, ops)
 }
 
 /// The folded step `y = a − b·g` of entry `idx` (any index: masked) at
 /// `g` (Q2.30, in the entry's interval or below it).
 #[inline(always)]
-fn rsqrt_line<const N: usize, O: Ops>(idx: usize, g: u64, ops: &mut O) -> u32 {
+fn rsqrt_foldede<const N: usize, O: Ops>(idx: usize, g: u64, ops: &mut O) -> u32 {
     ops.op(Op::Lookup(4));
     ops.op(Op::Lookup(4));
     let (a, b) = Folded::<N, true>::T[idx & (N - 1)];
@@ -147,34 +147,34 @@ fn rsqrt_line<const N: usize, O: Ops>(idx: usize, g: u64, ops: &mut O) -> u32 {
 /// multiply for the root); otherwise as [`hypot_lut`].
 #[must_use]
 #[inline(always)]
-pub fn hypot_lin<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> (Fx, FxInv) {
-    let (len, inv) = hypot_lin_raw::<N, O>(v, ops);
+pub fn hypot_folded<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> (Fx, FxInv) {
+    let (len, inv) = hypot_folded_raw::<N, O>(v, ops);
     (saturate(len), inv)
 }
 
-/// [`hypot_lin`], or `None` when `|v|` rounds to 32768 − 2⁻¹⁶ px or more
+/// [`hypot_folded`], or `None` when `|v|` rounds to 32768 − 2⁻¹⁶ px or more
 /// (the lengths 16.16 cannot hold, and its largest): the branch a caller
 /// takes instead of the saturation.
 #[must_use]
 #[inline(always)]
-pub fn hypot_lin_fit<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> Option<(Fx, FxInv)> {
-    let (len, inv) = hypot_lin_raw::<N, O>(v, ops);
+pub fn hypot_folded_fit<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> Option<(Fx, FxInv)> {
+    let (len, inv) = hypot_folded_raw::<N, O>(v, ops);
     fit(len).map(|len| (len, inv))
 }
 
-/// [`hypot_lin_fit`] for an inverse that only a numerator below the
+/// [`hypot_folded_fit`] for an inverse that only a numerator below the
 /// length will use (`Real::scale_frac_below`): the zero vector's
 /// inverse is left as the path computes it (a table entry's line at
-/// `g = 0`), where [`hypot_lin_fit`] replaces it by [`FxInv::ZERO`]. Its
+/// `g = 0`), where [`hypot_folded_fit`] replaces it by [`FxInv::ZERO`]. Its
 /// length is 0, so no numerator is below it.
 #[must_use]
 #[inline(always)]
-pub fn hypot_lin_fit_below<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> Option<(Fx, FxInv)> {
-    let (_, len, inv) = hypot_lin_unfixed::<N, O>(v, ops);
+pub fn hypot_folded_fit_below<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> Option<(Fx, FxInv)> {
+    let (_, len, inv) = hypot_folded_unfixed::<N, O>(v, ops);
     fit(len).map(|len| (len, inv))
 }
 
-/// [`hypot_lin_fit_below`] of a `v` whose `|v|² | 1` has `shift` leading
+/// [`hypot_folded_fit_below`] of a `v` whose `|v|² | 1` has `shift` leading
 /// zeros ([`near_shift`] gives it): the same result, reached sooner on a
 /// superscalar CPU.
 ///
@@ -187,15 +187,19 @@ pub fn hypot_lin_fit_below<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> 
 /// is another (no panic: any `shift` below 64 is a shift).
 #[must_use]
 #[inline(always)]
-pub fn hypot_lin_fit_below_shift<const N: usize, O: Ops>(v: Vec2<Fx>, shift: u32, ops: &mut O) -> Option<(Fx, FxInv)> {
+pub fn hypot_folded_fit_below_shift<const N: usize, O: Ops>(
+    v: Vec2<Fx>,
+    shift: u32,
+    ops: &mut O,
+) -> Option<(Fx, FxInv)> {
     let s = sum_sq(v, ops);
-    let (len, inv) = hypot_lin_from::<N, O>(s, shift & 63, ops);
+    let (len, inv) = hypot_folded_from::<N, O>(s, shift & 63, ops);
     fit(len).map(|len| (len, inv))
 }
 
 /// The leading-zero count of `|v|²` when it is that of `near²` (`near`'s
 /// bits read as unsigned: the square is exact in `u64`), which is known
-/// before `|v|²` is: the shift [`hypot_lin_fit_below_shift`] takes;
+/// before `|v|²` is: the shift [`hypot_folded_fit_below_shift`] takes;
 /// `None` where the two differ (the squares on two sides of a power of
 /// two) or either is 0. Decided without counting `|v|²`'s zeros: two
 /// words have their top bit in one place exactly when their XOR is below
@@ -214,8 +218,8 @@ pub fn near_shift(v: Vec2<Fx>, near: Fx) -> Option<u32> {
 
 /// The raw 16.16 bits of `|v|` (any `u64`: not yet saturated) and `1/|v|`.
 #[inline(always)]
-fn hypot_lin_raw<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> (u64, FxInv) {
-    let (s, len, inv) = hypot_lin_unfixed::<N, O>(v, ops);
+fn hypot_folded_raw<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> (u64, FxInv) {
+    let (s, len, inv) = hypot_folded_unfixed::<N, O>(v, ops);
     // the zero vector's inverse is replaced: no branch, no merge of two
     // inverses
     let zero = s == 0;
@@ -226,16 +230,16 @@ fn hypot_lin_raw<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> (u64, FxIn
 /// the zero vector takes the same path (its `m` is 0, so its root is 0,
 /// and its inverse is a table entry's line at `g = 0`).
 #[inline(always)]
-fn hypot_lin_unfixed<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> (u64, u64, FxInv) {
+fn hypot_folded_unfixed<const N: usize, O: Ops>(v: Vec2<Fx>, ops: &mut O) -> (u64, u64, FxInv) {
     let s = sum_sq(v, ops);
-    let (len, inv) = hypot_lin_from::<N, O>(s, leading_zeros_u64(s | 1), ops);
+    let (len, inv) = hypot_folded_from::<N, O>(s, leading_zeros_u64(s | 1), ops);
     (s, len, inv)
 }
 
 /// The raw 16.16 bits of `√s` (not yet saturated) and `1/√s`, for `s` of
 /// leading-zero count `e1` (of `s | 1`).
 #[inline(always)]
-fn hypot_lin_from<const N: usize, O: Ops>(s: u64, e1: u32, ops: &mut O) -> (u64, FxInv) {
+fn hypot_folded_from<const N: usize, O: Ops>(s: u64, e1: u32, ops: &mut O) -> (u64, FxInv) {
     ops.op(Op::Cmp);
     // normalised by the exact leading-zero count, `m1 = s << e1` has its
     // top bit set; the even shift of the method is `e = e1 − odd`, so
@@ -252,7 +256,7 @@ fn hypot_lin_from<const N: usize, O: Ops>(s: u64, e1: u32, ops: &mut O) -> (u64,
     ops.op(Op::Shift(1));
     ops.op(Op::Shift((63 - hb) as u8));
     let idx = ((m1 >> (63 - hb)) as usize) ^ ((odd as usize) << hb);
-    let y = rsqrt_line::<N, O>(idx, m >> 32, ops);
+    let y = rsqrt_foldede::<N, O>(idx, m >> 32, ops);
     root_and_inverse(m, e, y, false, ops)
 }
 
@@ -285,7 +289,7 @@ pub fn hypot_lut_fit<const N: usize, const NR: u32, O: Ops>(v: Vec2<Fx>, ops: &m
 
 /// [`hypot_lut_fit`] of a `v` whose `|v|²` has `shift` leading zeros
 /// ([`near_shift`] gives it): the same result, sooner, as
-/// [`hypot_lin_fit_below_shift`] for the folded table. (`|v|² > 0` where
+/// [`hypot_folded_fit_below_shift`] for the folded table. (`|v|² > 0` where
 /// `near_shift` gave a shift.)
 #[must_use]
 #[inline(always)]

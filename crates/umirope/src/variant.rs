@@ -52,8 +52,8 @@ pub enum MetricId {
     Magnitude,
     /// Euclidean by a reciprocal-square-root table ([`MagnitudeLut`](crate::MagnitudeLut)).
     MagnitudeLut,
-    /// Euclidean by the folded reciprocal-square-root table ([`MagnitudeLin`](crate::MagnitudeLin)).
-    MagnitudeLin,
+    /// Euclidean by the folded reciprocal-square-root table ([`MagnitudeFolded`](crate::MagnitudeFolded)).
+    MagnitudeFolded,
     /// `|x| + |y|` ([`Manhattan`](crate::Manhattan)).
     Manhattan,
     /// `max(M, 7/8·M + 1/2·m)` ([`Octagonal`](crate::Octagonal)).
@@ -71,7 +71,7 @@ pub enum RecipId {
         /// 0, 1 or 2.
         nr: u8,
     },
-    /// [`LinLut`](crate::LinLut): the table with one Newton–Raphson step folded in.
+    /// [`FoldedLut`](crate::FoldedLut): the table with one Newton–Raphson step folded in.
     Folded {
         /// Table entries.
         entries: u16,
@@ -88,7 +88,7 @@ impl fmt::Display for MetricId {
         f.write_str(match self {
             Self::Magnitude => "magnitude",
             Self::MagnitudeLut => "rsqrt",
-            Self::MagnitudeLin => "rsqrt folded",
+            Self::MagnitudeFolded => "rsqrt folded",
             Self::Manhattan => "manhattan",
             Self::Octagonal => "octagonal",
         })
@@ -279,8 +279,8 @@ table! { $
     10 Rsqrt256Nr2 = "rsqrt256+2", MagnitudeLut, RecipId::Lut { entries: 256, nr: 2 },
         "variant-rsqrt256-2", crate::MagnitudeLut<256, 2>, crate::Lut<256, 2>;
     /// Reciprocal square root, 256 entries, the step folded in (one multiply).
-    11 Rsqrt256Folded = "rsqrt256 folded", MagnitudeLin, RecipId::Folded { entries: 256 },
-        "variant-rsqrt256-folded", crate::MagnitudeLin<256>, crate::LinLut<256>;
+    11 Rsqrt256Folded = "rsqrt256 folded", MagnitudeFolded, RecipId::Folded { entries: 256 },
+        "variant-rsqrt256-folded", crate::MagnitudeFolded<256>, crate::FoldedLut<256>;
     /// Octagonal, reciprocal table of 256, no step.
     12 Octagonal = "octagonal+lut256+0", Octagonal, RecipId::Lut { entries: 256, nr: 0 },
         "variant-octagonal-lut256-0", crate::Octagonal, crate::Lut<256, 0>;
@@ -295,7 +295,7 @@ table! { $
         "variant-manhattan-lut256-1", crate::Manhattan, crate::Lut<256, 1>;
     /// Manhattan, reciprocal table of 256 with the step folded in.
     16 ManhattanFolded = "manhattan+lut256 folded", Manhattan, RecipId::Folded { entries: 256 },
-        "variant-manhattan-lut256-folded", crate::Manhattan, crate::LinLut<256>;
+        "variant-manhattan-lut256-folded", crate::Manhattan, crate::FoldedLut<256>;
     /// Manhattan, the source material's integer table.
     17 ManhattanInt = "manhattan+int256", Manhattan, RecipId::IntTable { entries: 256 },
         "variant-manhattan-int256", crate::Manhattan, crate::IntTable<256>;

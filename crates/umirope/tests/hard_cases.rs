@@ -38,7 +38,7 @@ fn seg(m: MetricId, p: Vec2<Fx>, q: Vec2<Fx>) -> f64 {
     let (x, y) = ((px(q.x) - px(p.x)).abs(), (px(q.y) - px(p.y)).abs());
     let (big, small) = (x.max(y), x.min(y));
     match m {
-        MetricId::Magnitude | MetricId::MagnitudeLut | MetricId::MagnitudeLin => x.hypot(y),
+        MetricId::Magnitude | MetricId::MagnitudeLut | MetricId::MagnitudeFolded => x.hypot(y),
         MetricId::Manhattan => x + y,
         MetricId::Octagonal => big.max(big * 7.0 / 8.0 + small / 2.0),
     }

@@ -156,7 +156,7 @@ proptest! {
             .with_solve(if arc { Solve::Arc } else { Solve::Rigid })
             .with_gravity(Vec2::new(Fx::from_int(gx), Fx::from_int(gy)));
         same_frames::<umirope::Manhattan, umirope::Lut<256, 0>>(ea, eb, len, cfg, point_between)?;
-        same_frames::<umirope::MagnitudeLin<256>, umirope::LinLut<256>>(ea, eb, len, cfg, point_between)?;
+        same_frames::<umirope::MagnitudeFolded<256>, umirope::FoldedLut<256>>(ea, eb, len, cfg, point_between)?;
         same_frames::<umirope::MagnitudeLut<256, 1>, umirope::Lut<256, 1>>(ea, eb, len, cfg, point_between)?;
         same_frames::<umirope::Octagonal, umirope::Lut<256, 0>>(ea, eb, len, cfg, point_between)?;
     }
@@ -240,7 +240,8 @@ fn plain_frame_is_the_full_frame_on_hand_picked_ropes() {
                 let cfg = Config::default().with_solve(solve).with_gravity(g);
                 for point in [None, Some(p(0, 0)), Some(p(LIM, -LIM))] {
                     same_frames::<umirope::Manhattan, umirope::Lut<256, 0>>(a, b, len, cfg, point).unwrap();
-                    same_frames::<umirope::MagnitudeLin<256>, umirope::LinLut<256>>(a, b, len, cfg, point).unwrap();
+                    same_frames::<umirope::MagnitudeFolded<256>, umirope::FoldedLut<256>>(a, b, len, cfg, point)
+                        .unwrap();
                     same_frames::<umirope::Magnitude, umirope::Lut<256, 1>>(a, b, len, cfg, point).unwrap();
                     same_frames::<umirope::Octagonal, umirope::IntTable<256>>(a, b, len, cfg, point).unwrap();
                 }

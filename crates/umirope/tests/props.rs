@@ -269,11 +269,11 @@ fn for_each_metric(
         }
         Ok(())
     }
-    run::<umirope::MagnitudeLin<256>, umirope::LinLut<256>>(a, b, len, cfg, points, split)?;
+    run::<umirope::MagnitudeFolded<256>, umirope::FoldedLut<256>>(a, b, len, cfg, points, split)?;
     run::<umirope::Magnitude, Lut<256, 1>>(a, b, len, cfg, points, split)?;
     run::<umirope::MagnitudeLut<16, 0>, Lut<16, 0>>(a, b, len, cfg, points, split)?;
     run::<Manhattan, umirope::IntTable<256>>(a, b, len, cfg, points, split)?;
-    run::<umirope::Octagonal, umirope::LinLut<256>>(a, b, len, cfg, points, split)
+    run::<umirope::Octagonal, umirope::FoldedLut<256>>(a, b, len, cfg, points, split)
 }
 
 /// Something a caller does to a rope between frames, for
@@ -351,10 +351,10 @@ proptest! {
             .with_gravity(Vec2::new(Fx::ZERO, Fx::from_bits(1 << 14)));
         let end = |p: Vec2<Fx>, locked: bool| if locked { End::locked(p) } else { End::free(p) };
         let (a, b, len) = (end(a, lock_a), end(b, lock_b), Fx::from_int(len));
-        run::<umirope::MagnitudeLin<256>, umirope::LinLut<256>>(a, b, len, cfg, &points, &calls)?;
+        run::<umirope::MagnitudeFolded<256>, umirope::FoldedLut<256>>(a, b, len, cfg, &points, &calls)?;
         run::<umirope::Magnitude, Lut<256, 1>>(a, b, len, cfg, &points, &calls)?;
         run::<umirope::MagnitudeLut<16, 0>, Lut<16, 0>>(a, b, len, cfg, &points, &calls)?;
         run::<Manhattan, umirope::IntTable<256>>(a, b, len, cfg, &points, &calls)?;
-        run::<umirope::Octagonal, umirope::LinLut<256>>(a, b, len, cfg, &points, &calls)?;
+        run::<umirope::Octagonal, umirope::FoldedLut<256>>(a, b, len, cfg, &points, &calls)?;
     }
 }

@@ -5,7 +5,7 @@
 mod common;
 
 use umirope::inv::mul_inv;
-use umirope::recip::{inv_int, inv_lut, recip_mantissa, recip_mantissa_lin};
+use umirope::recip::{inv_int, inv_lut, recip_mantissa, recip_mantissa_folded};
 use umirope::{Fx, NoOps};
 
 /// Max relative error of `recip_mantissa::<N, NR>` over `m = (2³¹ + k·step)`.
@@ -122,29 +122,29 @@ fn int_table_error_is_half_over_n() {
     assert_eq!(inv_int::<256, _>(Fx::ZERO, &mut NoOps).y, 0);
 }
 
-/// Max relative error of the folded table `recip_mantissa_lin::<N>`.
-fn max_err_lin<const N: usize>(step: u32) -> f64 {
+/// Max relative error of the folded table `recip_mantissa_folded::<N>`.
+fn max_err_folded<const N: usize>(step: u32) -> f64 {
     let mut worst = 0.0f64;
     let mut m: u64 = 1 << 31;
     while m < (1u64 << 32) {
-        let y = recip_mantissa_lin::<N, _>(m as u32, &mut NoOps);
+        let y = recip_mantissa_folded::<N, _>(m as u32, &mut NoOps);
         worst = worst.max(((y as f64) * (m as f64) / 2f64.powi(62) - 1.0).abs());
         m += u64::from(step);
     }
     worst
 }
 
-macro_rules! lin_bound_test {
+macro_rules! folded_bound_test {
     ($name:ident, $n:literal, $bound:expr) => {
         bound_sweep_test!(
             $name,
             concat!($n, " entries folded"),
-            max_err_lin::<$n>(1 << 16).max(max_err_lin::<$n>((1 << 9) + 1)),
+            max_err_folded::<$n>(1 << 16).max(max_err_folded::<$n>((1 << 9) + 1)),
             $bound
         );
     };
 }
 
-lin_bound_test!(lin16, 16, 9.2e-4);
-lin_bound_test!(lin64, 64, 6.02e-5);
-lin_bound_test!(lin256, 256, 3.81e-6);
+folded_bound_test!(folded16, 16, 9.2e-4);
+folded_bound_test!(folded64, 64, 6.02e-5);
+folded_bound_test!(folded256, 256, 3.81e-6);

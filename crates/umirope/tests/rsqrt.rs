@@ -4,7 +4,7 @@
 #[macro_use]
 mod common;
 
-use umirope::rsqrt::{hypot_exact, hypot_lin, hypot_lut, isqrt_round, rsqrt_mantissa, rsqrt_mantissa_lin};
+use umirope::rsqrt::{hypot_exact, hypot_folded, hypot_lut, isqrt_round, rsqrt_mantissa, rsqrt_mantissa_folded};
 use umirope::{Fx, NoOps, Vec2};
 
 /// Max relative error of `rsqrt_mantissa::<N, NR>` over `m ∈ [2⁶², 2⁶⁴)`.
@@ -195,11 +195,11 @@ fn sub_pixel_vectors_keep_their_length() {
     }
 }
 
-fn max_err_lin<const N: usize>(step: u64) -> f64 {
+fn max_err_folded<const N: usize>(step: u64) -> f64 {
     let mut worst = 0.0f64;
     let mut m: u64 = 1 << 62;
     loop {
-        let y = rsqrt_mantissa_lin::<N, _>(m, &mut NoOps);
+        let y = rsqrt_mantissa_folded::<N, _>(m, &mut NoOps);
         let g = m as f64 / 2f64.powi(62);
         worst = worst.max(((y as f64) * g.sqrt() / 2f64.powi(31) - 1.0).abs());
         match m.checked_add(step) {
@@ -210,27 +210,27 @@ fn max_err_lin<const N: usize>(step: u64) -> f64 {
     worst
 }
 
-macro_rules! lin_bound_test {
+macro_rules! folded_bound_test {
     ($name:ident, $n:literal, $bound:expr) => {
         bound_sweep_test!(
             $name,
             concat!($n, " entries folded"),
-            max_err_lin::<$n>(1 << 46).max(max_err_lin::<$n>((1 << 42) + 1)),
+            max_err_folded::<$n>(1 << 46).max(max_err_folded::<$n>((1 << 42) + 1)),
             $bound
         );
     };
 }
 
-lin_bound_test!(rsqrt_lin16, 16, 1.32e-3);
-lin_bound_test!(rsqrt_lin64, 64, 8.91e-5);
-lin_bound_test!(rsqrt_lin256, 256, 5.69e-6);
+folded_bound_test!(rsqrt_folded16, 16, 1.32e-3);
+folded_bound_test!(rsqrt_folded64, 64, 8.91e-5);
+folded_bound_test!(rsqrt_folded256, 256, 5.69e-6);
 
-/// `MagnitudeLin<256>`: length and inverse within 5.69e-6 + 1 ulp.
+/// `MagnitudeFolded<256>`: length and inverse within 5.69e-6 + 1 ulp.
 #[test]
-fn hypot_lin256_length_and_inverse() {
+fn hypot_folded256_length_and_inverse() {
     let mut worst = 0.0f64;
     for v in cases() {
-        let (len, inv) = hypot_lin::<256, _>(v, &mut NoOps);
+        let (len, inv) = hypot_folded::<256, _>(v, &mut NoOps);
         let exact = (v.length_squared() as f64).sqrt();
         if exact >= i32::MAX as f64 || exact == 0.0 {
             continue;
@@ -252,7 +252,7 @@ fn hypot_lin256_length_and_inverse() {
 mod near {
     use proptest::prelude::*;
     use umirope::rsqrt::{
-        hypot_lin_fit_below, hypot_lin_fit_below_shift, hypot_lut_fit, hypot_lut_fit_shift, near_shift,
+        hypot_folded_fit_below, hypot_folded_fit_below_shift, hypot_lut_fit, hypot_lut_fit_shift, near_shift,
     };
     use umirope::{Fx, NoOps, Vec2};
 
@@ -266,10 +266,10 @@ mod near {
             return false;
         };
         assert_eq!(shift, (v.length_squared() | 1).leading_zeros(), "the shift is |v|²'s own");
-        let want = (hypot_lin_fit_below::<256, _>(v, &mut NoOps), hypot_lin_fit_below::<16, _>(v, &mut NoOps));
+        let want = (hypot_folded_fit_below::<256, _>(v, &mut NoOps), hypot_folded_fit_below::<16, _>(v, &mut NoOps));
         let got = (
-            hypot_lin_fit_below_shift::<256, _>(v, shift, &mut NoOps),
-            hypot_lin_fit_below_shift::<16, _>(v, shift, &mut NoOps),
+            hypot_folded_fit_below_shift::<256, _>(v, shift, &mut NoOps),
+            hypot_folded_fit_below_shift::<16, _>(v, shift, &mut NoOps),
         );
         assert_eq!(got, want, "v = ({x}, {y}), near = {near:?}");
         // and the tables with Newton–Raphson steps

@@ -18,7 +18,7 @@
 //! energy-keeping solve: a swing only grows by pumping and reeling in.
 
 use umirope::wrap::{ArrayScenery, EndCollision, Event, WrapRope};
-use umirope::{Config, End, Fx, LinLut, MagnitudeLin, MetricId, RecipId, Reel, Rope, Side, Solve, Variant, Vec2, fx};
+use umirope::{Config, End, Fx, FoldedLut, MagnitudeFolded, MetricId, RecipId, Reel, Rope, Side, Solve, Variant, Vec2, fx};
 
 use crate::input;
 use crate::level;
@@ -27,13 +27,13 @@ use crate::level;
 pub const VARIANT: Variant = Variant::Rsqrt256Folded;
 // the types below are that row's metric and reciprocal
 const _: () = assert!(
-    matches!(VARIANT.metric(), MetricId::MagnitudeLin) && matches!(VARIANT.recip(), RecipId::Folded { entries: 256 })
+    matches!(VARIANT.metric(), MetricId::MagnitudeFolded) && matches!(VARIANT.recip(), RecipId::Folded { entries: 256 })
 );
 
 /// Corners the rope can wrap at once.
 pub const CAP: usize = 16;
 /// The player's rope.
-pub type GameRope = WrapRope<MagnitudeLin<256>, LinLut<256>, CAP>;
+pub type GameRope = WrapRope<MagnitudeFolded<256>, FoldedLut<256>, CAP>;
 
 /// px/frame², the source material's 18/64.
 const GRAVITY: Vec2<Fx> = Vec2::new(Fx::ZERO, fx!(0.28125));

@@ -23,7 +23,7 @@ fn ref_end(e: &EndSpec) -> RefEnd {
 #[must_use]
 pub fn ref_metric(m: MetricKind) -> RefMetric {
     match m {
-        MetricKind::Magnitude | MetricKind::MagnitudeLut | MetricKind::MagnitudeLin => RefMetric::Magnitude,
+        MetricKind::Magnitude | MetricKind::MagnitudeLut | MetricKind::MagnitudeFolded => RefMetric::Magnitude,
         MetricKind::Manhattan => RefMetric::Manhattan,
         MetricKind::Octagonal => RefMetric::Octagonal,
     }

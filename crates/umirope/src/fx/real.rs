@@ -244,12 +244,12 @@ impl Real for Fx {
         recip::inv_lut::<N, NR, O>(self, ops)
     }
     #[inline(always)]
-    fn recip_lin<const N: usize, O: Ops>(self, ops: &mut O) -> FxInv {
-        recip::inv_lin::<N, O>(self, ops)
+    fn recip_folded<const N: usize, O: Ops>(self, ops: &mut O) -> FxInv {
+        recip::inv_folded::<N, O>(self, ops)
     }
     #[inline(always)]
-    fn hypot_lin<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> (Self, FxInv) {
-        rsqrt::hypot_lin::<N, O>(v, ops)
+    fn hypot_folded<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> (Self, FxInv) {
+        rsqrt::hypot_folded::<N, O>(v, ops)
     }
     #[inline(always)]
     fn hypot_fit<O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<Self> {
@@ -260,12 +260,12 @@ impl Real for Fx {
         rsqrt::hypot_lut_fit::<N, NR, O>(v, ops)
     }
     #[inline(always)]
-    fn hypot_lin_fit<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<(Self, FxInv)> {
-        rsqrt::hypot_lin_fit::<N, O>(v, ops)
+    fn hypot_folded_fit<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<(Self, FxInv)> {
+        rsqrt::hypot_folded_fit::<N, O>(v, ops)
     }
     #[inline(always)]
-    fn hypot_lin_fit_below<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<(Self, FxInv)> {
-        rsqrt::hypot_lin_fit_below::<N, O>(v, ops)
+    fn hypot_folded_fit_below<const N: usize, O: Ops>(v: Vec2<Self>, ops: &mut O) -> Option<(Self, FxInv)> {
+        rsqrt::hypot_folded_fit_below::<N, O>(v, ops)
     }
     #[inline(always)]
     fn near_shift(v: Vec2<Self>, near: Self) -> Option<u32> {
@@ -280,12 +280,12 @@ impl Real for Fx {
         rsqrt::hypot_lut_fit_shift::<N, NR, O>(v, shift, ops)
     }
     #[inline(always)]
-    fn hypot_lin_fit_below_shift<const N: usize, O: Ops>(
+    fn hypot_folded_fit_below_shift<const N: usize, O: Ops>(
         v: Vec2<Self>,
         shift: u32,
         ops: &mut O,
     ) -> Option<(Self, FxInv)> {
-        rsqrt::hypot_lin_fit_below_shift::<N, O>(v, shift, ops)
+        rsqrt::hypot_folded_fit_below_shift::<N, O>(v, shift, ops)
     }
     #[inline(always)]
     fn recip_int<const N: usize, O: Ops>(self, ops: &mut O) -> FxInv {
