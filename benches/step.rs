@@ -185,7 +185,7 @@ fn many(c: &mut Criterion) {
     for n in [1usize, 4, 16, 64] {
         bench_many(c, "plain f64", &copies(n, &s, peer::PlainF64::new), peer::PlainF64::step);
         bench_many(c, "f64 core", &copies(n, &s, core::<F64, Magnitude, Lut<256, 1>>), |r| r.step());
-        for v in [Variant::Rsqrt256Folded, Variant::Manhattan] {
+        for v in [Variant::Rsqrt256Folded, Variant::ManhattanNr0] {
             with_variant!(v, M, R => {
                 bench_many(c, &format!("16.16 {}", v.name()), &copies(n, &s, core::<Fx, M, R>), |r| r.step());
             });

@@ -30,9 +30,9 @@ struct cell {
 };
 
 static const struct cell cells[ROPES] = {
-    {"Magnitude, both free", UMIROPE_VARIANT_MAGNITUDE, 0},
+    {"Magnitude, both free", UMIROPE_VARIANT_MAGNITUDE_NR1, 0},
     {"Manhattan, both free", UMIROPE_VARIANT_MANHATTAN_NR1, 0},
-    {"Magnitude, A locked", UMIROPE_VARIANT_MAGNITUDE, 1},
+    {"Magnitude, A locked", UMIROPE_VARIANT_MAGNITUDE_NR1, 1},
     {"Manhattan, A locked", UMIROPE_VARIANT_MANHATTAN_NR1, 1},
 };
 

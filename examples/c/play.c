@@ -52,7 +52,7 @@ static UmiropeRope ropes[ROPES];
 /* the frame each rope's throw hooked on, or -1 */
 static int hooked_at[ROPES] = {-1, -1};
 
-static const uint32_t variants[ROPES] = {UMIROPE_VARIANT_MAGNITUDE, UMIROPE_VARIANT_RSQRT256_FOLDED};
+static const uint32_t variants[ROPES] = {UMIROPE_VARIANT_MAGNITUDE_NR1, UMIROPE_VARIANT_RSQRT256_FOLDED};
 static const uint32_t collisions[ROPES] = {UMIROPE_END_COLLISION_OFF, UMIROPE_END_COLLISION_SLIDE};
 
 static void build_scenery(void) {
@@ -153,7 +153,7 @@ static void show_refusals(void) {
     UmiropeSolve none = {0, 0, 0, 0};
     UmiropeSolve arc = {UMIROPE_SOLVE_KIND_ARC, 0, 0, 0};
     UmiropeStatus s;
-    setup(&x, UMIROPE_VARIANT_MAGNITUDE, UMIROPE_END_COLLISION_OFF);
+    setup(&x, UMIROPE_VARIANT_MAGNITUDE_NR1, UMIROPE_END_COLLISION_OFF);
     memcpy(&before, &x, sizeof x);
     s = umirope_pump(&x, UMIROPE_SIDE_B, 2, 8192, &push);
     fprintf(stderr, "pump input 2: %s, %s\n", umirope_status_name(s),

@@ -35,12 +35,12 @@ const MAX_ROPES: usize = 64;
 
 /// The variants `bench.c` benches (its `variants[]`), by number.
 const BENCHED: [Variant; 6] = [
-    Variant::Magnitude,
+    Variant::MagnitudeNr1,
     Variant::Rsqrt256Nr1,
     Variant::Rsqrt256Folded,
     Variant::OctagonalNr1,
     Variant::ManhattanNr1,
-    Variant::Manhattan,
+    Variant::ManhattanNr0,
 ];
 
 /// `pendulum_wide.ron`: pivot A locked at (160, 20), B at 30° on a 100 px
@@ -183,7 +183,7 @@ fn wrap_count(c: bool, frames: u64) {
                 a: UmiropeEnd { pos: px(100, 0), vel: UmiropeVec2::default(), locked: 1 },
                 b: UmiropeEnd { pos: px(20, 100), vel: px(2, 0), locked: 0 },
                 length: 128 << 16,
-                variant: Variant::Magnitude.id(),
+                variant: Variant::MagnitudeNr1.id(),
             };
             assert_eq!(umirope_rope_init(&mut r, &d), UmiropeStatus::Ok);
             assert_eq!(umirope_set_gravity(&mut r, UmiropeVec2 { x: 0, y: 16384 }), UmiropeStatus::Ok);

@@ -45,7 +45,7 @@
 // Reeling: the set length changes by the reel rate every frame.
 #define UMIROPE_EFFECT_REEL 8
 
-// Substeps: the frame runs as `2^log2_steps` smaller steps.
+// Substeps: the frame runs as `2^substeps_log2` smaller steps.
 #define UMIROPE_EFFECT_SUBSTEPS 16
 
 // Every effect bit.
@@ -342,7 +342,7 @@ enum UmiropeVariant
  {
     // Exact Euclidean `√(x² + y²)` (integer square root, ≤ ½ ulp),
     // reciprocal by the 256-entry table with one Newton–Raphson step.
-    UMIROPE_VARIANT_MAGNITUDE = 0,
+    UMIROPE_VARIANT_MAGNITUDE_NR1 = 0,
     // Exact square root, the source material's `1/n` integer table.
     UMIROPE_VARIANT_MAGNITUDE_INT = 1,
     // Euclidean by a 16-entry reciprocal-square-root table, no
@@ -369,12 +369,12 @@ enum UmiropeVariant
     UMIROPE_VARIANT_RSQRT256_FOLDED = 11,
     // `max(M, 7/8·M + 1/2·m)` (−2.99%…+0.78%, shifts and adds), reciprocal
     // by the 256-entry table, no step.
-    UMIROPE_VARIANT_OCTAGONAL = 12,
+    UMIROPE_VARIANT_OCTAGONAL_NR0 = 12,
     // The same, one step.
     UMIROPE_VARIANT_OCTAGONAL_NR1 = 13,
     // `|x| + |y|` (up to +41.4% at 45°, exact on the axes, no multiply),
     // reciprocal by the 256-entry table, no step.
-    UMIROPE_VARIANT_MANHATTAN = 14,
+    UMIROPE_VARIANT_MANHATTAN_NR0 = 14,
     // The same, one step.
     UMIROPE_VARIANT_MANHATTAN_NR1 = 15,
     // The same, the step folded into the table.
@@ -807,14 +807,14 @@ UmiropeStatus umirope_set_reel(struct UmiropeRope *rope, UmiropeFx rate, Umirope
 // As `umirope_set_gravity()`.
 UmiropeStatus umirope_set_reel_rate(struct UmiropeRope *rope, UmiropeFx rate);
 
-// Runs each frame as `2^log2_steps` steps. The argument is a base-2
-// logarithm, not a count: `log2_steps` in `[1, 4]` gives 2, 4, 8 or 16
+// Runs each frame as `2^substeps_log2` steps. The argument is a base-2
+// logarithm, not a count: `substeps_log2` in `[1, 4]` gives 2, 4, 8 or 16
 // steps a frame (gravity, friction, spring and reel rate scaled to
 // match); 0 turns substeps off (one step a frame).
 //
 // # Errors
 // `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
-// `OUT_OF_RANGE` for `log2_steps > 4`; `UNSUPPORTED` for substeps on a
+// `OUT_OF_RANGE` for `substeps_log2 > 4`; `UNSUPPORTED` for substeps on a
 // rope with a throw in flight or a stowed line (`umirope_get_play_state()`:
 // the play state is the wrapping layer's, which runs one step a frame);
 // `OUT_OF_ORDER` in the middle of a split wrapping frame
@@ -822,7 +822,7 @@ UmiropeStatus umirope_set_reel_rate(struct UmiropeRope *rope, UmiropeFx rate);
 //
 // # Safety
 // As `umirope_set_gravity()`.
-UmiropeStatus umirope_set_substeps(struct UmiropeRope *rope, uint8_t log2_steps);
+UmiropeStatus umirope_set_substeps(struct UmiropeRope *rope, uint8_t substeps_log2);
 
 // Turns off the effects whose bits are set in `mask`
 // (`UMIROPE_EFFECT_*`; 0 does nothing).

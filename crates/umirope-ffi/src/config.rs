@@ -318,14 +318,14 @@ pub unsafe extern "C" fn umirope_set_reel_rate(rope: *mut UmiropeRope, rate: Umi
     run(|| modify!(rope, r => r.set_reel_rate(Fx::from_bits(rate))?))
 }
 
-/// Runs each frame as `2^log2_steps` steps. The argument is a base-2
-/// logarithm, not a count: `log2_steps` in `[1, 4]` gives 2, 4, 8 or 16
+/// Runs each frame as `2^substeps_log2` steps. The argument is a base-2
+/// logarithm, not a count: `substeps_log2` in `[1, 4]` gives 2, 4, 8 or 16
 /// steps a frame (gravity, friction, spring and reel rate scaled to
 /// match); 0 turns substeps off (one step a frame).
 ///
 /// # Errors
 /// `NULL_POINTER`, `MISALIGNED`, `NOT_INITIALIZED`, `CORRUPT`;
-/// `OUT_OF_RANGE` for `log2_steps > 4`; `UNSUPPORTED` for substeps on a
+/// `OUT_OF_RANGE` for `substeps_log2 > 4`; `UNSUPPORTED` for substeps on a
 /// rope with a throw in flight or a stowed line (`umirope_get_play_state()`:
 /// the play state is the wrapping layer's, which runs one step a frame);
 /// `OUT_OF_ORDER` in the middle of a split wrapping frame
@@ -334,20 +334,20 @@ pub unsafe extern "C" fn umirope_set_reel_rate(rope: *mut UmiropeRope, rate: Umi
 /// # Safety
 /// As `umirope_set_gravity()`.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn umirope_set_substeps(rope: *mut UmiropeRope, log2_steps: u8) -> UmiropeStatus {
+pub unsafe extern "C" fn umirope_set_substeps(rope: *mut UmiropeRope, substeps_log2: u8) -> UmiropeStatus {
     run(|| {
         // SAFETY: forwarded from the caller.
         let s = unsafe { slot(rope.cast_const()) }?;
         // SAFETY: checked.
         unsafe { at_rest(s) }?;
         // SAFETY: checked; only read.
-        if log2_steps != 0 && unsafe { storage::wrap_block(s.base) }.in_play() {
+        if substeps_log2 != 0 && unsafe { storage::wrap_block(s.base) }.in_play() {
             return Err(UmiropeStatus::Unsupported);
         }
         // SAFETY: forwarded from the caller.
         match unsafe {
             configure(rope, |mut c| {
-                c.substeps_log2 = (log2_steps != 0).then_some(log2_steps);
+                c.substeps_log2 = (substeps_log2 != 0).then_some(substeps_log2);
                 Ok(c)
             })
         } {

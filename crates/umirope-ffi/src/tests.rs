@@ -139,7 +139,7 @@ fn init_then_queries_read_back_the_description() {
 
 #[test]
 fn a_stepped_ffi_rope_is_bit_for_bit_the_core_rope() {
-    let mut r = seed_rope(UmiropeVariant::Magnitude);
+    let mut r = seed_rope(UmiropeVariant::MagnitudeNr1);
     let mut core = core_seed::<Magnitude>();
     for frame in 0..600 {
         assert_eq!(unsafe { umirope_step(&mut r) }, S::Ok);
@@ -212,7 +212,7 @@ fn variant_names_are_the_core_table_s() {
 
 #[test]
 fn changing_the_variant_keeps_everything_else_and_remeasures() {
-    let mut r = seed_rope(UmiropeVariant::Magnitude);
+    let mut r = seed_rope(UmiropeVariant::MagnitudeNr1);
     assert_eq!(unsafe { umirope_set_variant(&mut r, UmiropeVariant::ManhattanNr1 as u32) }, S::Ok);
     let inner = core_of::<Manhattan>(&r);
     let mut want = core_seed::<Manhattan>();
@@ -221,17 +221,17 @@ fn changing_the_variant_keeps_everything_else_and_remeasures() {
     assert_eq!(inner, want);
     assert_eq!(inner.interior_length(), fx!(80));
     // and back
-    assert_eq!(unsafe { umirope_set_variant(&mut r, UmiropeVariant::Magnitude as u32) }, S::Ok);
+    assert_eq!(unsafe { umirope_set_variant(&mut r, UmiropeVariant::MagnitudeNr1 as u32) }, S::Ok);
     let mut variant = 99;
     assert_eq!(unsafe { umirope_get_variant(&r, &mut variant) }, S::Ok);
-    assert_eq!(variant, UmiropeVariant::Magnitude as u32);
+    assert_eq!(variant, UmiropeVariant::MagnitudeNr1 as u32);
 }
 
 #[test]
 fn null_pointers_are_refused_by_every_call() {
     let np = ptr::null_mut::<UmiropeRope>();
-    let r = seed_rope(UmiropeVariant::Magnitude);
-    let d = seed_desc(UmiropeVariant::Magnitude, false);
+    let r = seed_rope(UmiropeVariant::MagnitudeNr1);
+    let d = seed_desc(UmiropeVariant::MagnitudeNr1, false);
     let g = UmiropeVec2::default();
     unsafe {
         let mut rr = empty();
@@ -287,7 +287,7 @@ fn misaligned_storage_and_outputs_are_refused_and_untouched() {
     let mut buf = [0u64; UMIROPE_ROPE_WORDS + 1];
     let before = buf;
     let bad = unsafe { buf.as_mut_ptr().cast::<u8>().add(1) }.cast::<UmiropeRope>();
-    let d = seed_desc(UmiropeVariant::Magnitude, false);
+    let d = seed_desc(UmiropeVariant::MagnitudeNr1, false);
     unsafe {
         assert_eq!(umirope_rope_init(bad, &d), S::Misaligned);
         assert_eq!(umirope_step(bad), S::Misaligned);
@@ -295,7 +295,7 @@ fn misaligned_storage_and_outputs_are_refused_and_untouched() {
     }
     assert_eq!(buf, before);
     // a misaligned output
-    let r = seed_rope(UmiropeVariant::Magnitude);
+    let r = seed_rope(UmiropeVariant::MagnitudeNr1);
     let mut out = [0u32; 3];
     let bad_out = unsafe { out.as_mut_ptr().cast::<u8>().add(2) }.cast::<i32>();
     assert_eq!(unsafe { umirope_get_length(&r, bad_out) }, S::Misaligned);
@@ -319,7 +319,7 @@ fn storage_never_initialised_is_refused_and_untouched() {
     }
     // the magic alone is not enough: the variant is checked too, and a
     // rope tag over a number that names no variant is a damaged rope
-    let mut r = seed_rope(UmiropeVariant::Magnitude);
+    let mut r = seed_rope(UmiropeVariant::MagnitudeNr1);
     unsafe { r.opaque.as_mut_ptr().cast::<u8>().add(4).cast::<u32>().write(UMIROPE_VARIANT_COUNT) };
     let before = r.opaque;
     assert_eq!(unsafe { umirope_step(&mut r) }, S::Corrupt);
@@ -329,7 +329,7 @@ fn storage_never_initialised_is_refused_and_untouched() {
 /// Runs `f` on a seed rope and checks it fails with `want` and leaves every
 /// byte of the rope as it was.
 fn refused(want: UmiropeStatus, f: impl FnOnce(*mut UmiropeRope) -> UmiropeStatus) {
-    let mut r = seed_rope(UmiropeVariant::Magnitude);
+    let mut r = seed_rope(UmiropeVariant::MagnitudeNr1);
     unsafe { umirope_step(&mut r) };
     let before = r.opaque;
     assert_eq!(f(&mut r), want);
@@ -365,7 +365,7 @@ fn out_of_domain_values_are_refused_and_change_nothing() {
         refused(o, |r| umirope_get_point(r, 2, &mut out));
         assert_eq!(out, UmiropeVec2 { x: 5, y: 5 });
         // a refused init leaves the old rope in place
-        let mut d = seed_desc(UmiropeVariant::Magnitude, false);
+        let mut d = seed_desc(UmiropeVariant::MagnitudeNr1, false);
         d.length = 0;
         refused(o, |r| umirope_rope_init(r, &d));
         d.length = fx!(10).to_bits();
@@ -373,7 +373,7 @@ fn out_of_domain_values_are_refused_and_change_nothing() {
         refused(o, |r| umirope_rope_init(r, &d));
         // Manhattan measures a diagonal √2 longer: past 32767 px is refused
         let (p0, p1) = (v(fx!(-8485), fx!(-8485)), v(fx!(8485), fx!(8485))); // 24000 px, Manhattan 33940 px
-        let mut d = seed_desc(UmiropeVariant::Magnitude, false);
+        let mut d = seed_desc(UmiropeVariant::MagnitudeNr1, false);
         d.a.pos = v(fx!(-8484), fx!(-8485));
         d.b.pos = v(fx!(8486), fx!(8485));
         d.length = fx!(24000).to_bits();
@@ -390,7 +390,7 @@ fn out_of_domain_values_are_refused_and_change_nothing() {
 #[test]
 fn enum_values_that_name_nothing_are_refused() {
     let e = S::InvalidEnum;
-    let d = seed_desc(UmiropeVariant::Magnitude, false);
+    let d = seed_desc(UmiropeVariant::MagnitudeNr1, false);
     let mut locked2 = d;
     locked2.a.locked = 2;
     let mut variant18 = d;
@@ -445,7 +445,7 @@ fn full_and_empty_deques_are_refused_and_change_nothing() {
 
 #[test]
 fn options_turn_effects_on_and_off() {
-    let mut r = seed_rope(UmiropeVariant::Magnitude);
+    let mut r = seed_rope(UmiropeVariant::MagnitudeNr1);
     let mut mask = 0;
     unsafe {
         assert_eq!(umirope_get_effects(&r, &mut mask), S::Ok);
@@ -509,12 +509,12 @@ fn advance_then_constrain_is_step_and_a_copy_is_a_snapshot() {
 
 #[test]
 fn step_all_checks_every_rope_before_stepping_any() {
-    let mut ropes = [seed_rope(UmiropeVariant::Magnitude), seed_rope(UmiropeVariant::ManhattanNr1), empty()];
+    let mut ropes = [seed_rope(UmiropeVariant::MagnitudeNr1), seed_rope(UmiropeVariant::ManhattanNr1), empty()];
     let before: Vec<_> = ropes.iter().map(|r| r.opaque).collect();
     assert_eq!(unsafe { umirope_step_all(ropes.as_mut_ptr(), 3) }, S::NotInitialized);
     assert!(ropes.iter().zip(&before).all(|(r, b)| r.opaque == *b));
     assert_eq!(unsafe { umirope_step_all(ropes.as_mut_ptr(), 2) }, S::Ok);
-    let mut one = seed_rope(UmiropeVariant::Magnitude);
+    let mut one = seed_rope(UmiropeVariant::MagnitudeNr1);
     assert_eq!(unsafe { umirope_step(&mut one) }, S::Ok);
     assert!(same(&ropes[0], &one));
     let mut two = seed_rope(UmiropeVariant::ManhattanNr1);
@@ -565,7 +565,7 @@ const FILLS: [u64; 4] = [0, 0xABAB_ABAB_ABAB_ABAB, u64::MAX, 0x0123_4567_89AB_CD
 #[test]
 fn init_leaves_no_byte_of_what_the_storage_held() {
     // every byte is written: nothing of what the storage held is left
-    for metric in [UmiropeVariant::Magnitude, UmiropeVariant::Rsqrt256Nr1, UmiropeVariant::ManhattanNr1] {
+    for metric in [UmiropeVariant::MagnitudeNr1, UmiropeVariant::Rsqrt256Nr1, UmiropeVariant::ManhattanNr1] {
         let d = seed_desc(metric, true);
         let mut want = empty();
         assert_eq!(unsafe { umirope_rope_init(&mut want, &d) }, S::Ok);
@@ -599,7 +599,7 @@ fn equal_states_from_different_histories_are_equal_bytes() {
     let (p, q) = (v(fx!(120), fx!(60)), v(fx!(200), fx!(60)));
     let fresh = |fill: u64| {
         let mut r = storage_filled(fill);
-        unsafe { assert_eq!(umirope_rope_init(&mut r, &seed_desc(UmiropeVariant::Magnitude, false)), S::Ok) };
+        unsafe { assert_eq!(umirope_rope_init(&mut r, &seed_desc(UmiropeVariant::MagnitudeNr1, false)), S::Ok) };
         r
     };
     unsafe {
@@ -631,7 +631,7 @@ fn equal_states_from_different_histories_are_equal_bytes() {
             S::Ok
         );
         assert_eq!(umirope_set_variant(&mut y, UmiropeVariant::ManhattanNr1 as u32), S::Ok);
-        assert_eq!(umirope_set_variant(&mut y, UmiropeVariant::Magnitude as u32), S::Ok);
+        assert_eq!(umirope_set_variant(&mut y, UmiropeVariant::MagnitudeNr1 as u32), S::Ok);
         assert!(same(&x, &y), "effects and metric");
         // stepped: one by one against all at once
         let mut pair = [r_copy(&x), r_copy(&x)];
@@ -665,7 +665,7 @@ fn damage_ropes() -> Vec<(&'static str, UmiropeRope)> {
         out.push((name, r));
     };
     let g = v(fx!(0), fx!(0.3));
-    add("magnitude rigid, 2 points, friction", UmiropeVariant::Magnitude, false, &|r| unsafe {
+    add("magnitude rigid, 2 points, friction", UmiropeVariant::MagnitudeNr1, false, &|r| unsafe {
         assert_eq!(umirope_set_gravity(r, g), S::Ok);
         assert_eq!(umirope_set_friction(r, fx!(0.99).to_bits()), S::Ok);
         assert_eq!(umirope_set_solve_rigid(r), S::Ok);
@@ -694,7 +694,7 @@ fn damage_ropes() -> Vec<(&'static str, UmiropeRope)> {
             assert_eq!(umirope_push_point(r, side, v(Fx::from_int(100 + 10 * k), Fx::from_int(50 - k))), S::Ok);
         }
     });
-    add("rsqrt256 folded arc, 3 points pushed front, friction", UmiropeVariant::Magnitude, true, &|r| unsafe {
+    add("rsqrt256 folded arc, 3 points pushed front, friction", UmiropeVariant::MagnitudeNr1, true, &|r| unsafe {
         assert_eq!(umirope_set_variant(r, UmiropeVariant::Rsqrt256Folded as u32), S::Ok);
         assert_eq!(umirope_set_gravity(r, g), S::Ok);
         assert_eq!(umirope_set_friction(r, fx!(0.98).to_bits()), S::Ok);
@@ -703,7 +703,7 @@ fn damage_ropes() -> Vec<(&'static str, UmiropeRope)> {
             assert_eq!(umirope_push_point(r, A, v(Fx::from_int(120 - 20 * k), fx!(60))), S::Ok);
         }
     });
-    add("magnitude, no effects, B locked", UmiropeVariant::Magnitude, false, &|r| unsafe {
+    add("magnitude, no effects, B locked", UmiropeVariant::MagnitudeNr1, false, &|r| unsafe {
         assert_eq!(umirope_set_locked(r, B, 1), S::Ok);
     });
     out
@@ -887,7 +887,7 @@ fn every_single_bit_flip_is_refused_or_a_valid_rope() {
 /// storage holds.
 #[test]
 fn a_substep_count_past_four_is_refused_not_run() {
-    let mut r = seed_rope(UmiropeVariant::Magnitude);
+    let mut r = seed_rope(UmiropeVariant::MagnitudeNr1);
     assert_eq!(unsafe { umirope_set_substeps(&mut r, 4) }, S::Ok);
     // the effects' substeps byte (`umirope::rope::raw`)
     let at = storage::ROPE_AT + View::LAYOUT.effects + 34;
@@ -911,7 +911,7 @@ fn a_substep_count_past_four_is_refused_not_run() {
 #[test]
 fn an_end_reaching_the_domain_edge_is_clamped_and_stops() {
     let lim = umirope::rope::POS_LIMIT.to_bits();
-    let mut d = seed_desc(UmiropeVariant::Magnitude, true);
+    let mut d = seed_desc(UmiropeVariant::MagnitudeNr1, true);
     d.a.pos = v(fx!(16000), fx!(0));
     d.b = UmiropeEnd { pos: v(fx!(16383), fx!(0)), vel: v(fx!(10), fx!(0)), locked: 0 };
     d.length = fx!(1000).to_bits();

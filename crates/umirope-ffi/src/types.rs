@@ -138,7 +138,7 @@ pub enum UmiropeStatus {
 pub enum UmiropeVariant {
     /// Exact Euclidean `√(x² + y²)` (integer square root, ≤ ½ ulp),
     /// reciprocal by the 256-entry table with one Newton–Raphson step.
-    Magnitude = 0,
+    MagnitudeNr1 = 0,
     /// Exact square root, the source material's `1/n` integer table.
     MagnitudeInt = 1,
     /// Euclidean by a 16-entry reciprocal-square-root table, no
@@ -165,12 +165,12 @@ pub enum UmiropeVariant {
     Rsqrt256Folded = 11,
     /// `max(M, 7/8·M + 1/2·m)` (−2.99%…+0.78%, shifts and adds), reciprocal
     /// by the 256-entry table, no step.
-    Octagonal = 12,
+    OctagonalNr0 = 12,
     /// The same, one step.
     OctagonalNr1 = 13,
     /// `|x| + |y|` (up to +41.4% at 45°, exact on the axes, no multiply),
     /// reciprocal by the 256-entry table, no step.
-    Manhattan = 14,
+    ManhattanNr0 = 14,
     /// The same, one step.
     ManhattanNr1 = 15,
     /// The same, the step folded into the table.
@@ -203,7 +203,7 @@ pub const UMIROPE_EFFECT_FRICTION: u32 = 2;
 pub const UMIROPE_EFFECT_SOLVE: u32 = 4;
 /// Reeling: the set length changes by the reel rate every frame.
 pub const UMIROPE_EFFECT_REEL: u32 = 8;
-/// Substeps: the frame runs as `2^log2_steps` smaller steps.
+/// Substeps: the frame runs as `2^substeps_log2` smaller steps.
 pub const UMIROPE_EFFECT_SUBSTEPS: u32 = 16;
 /// Every effect bit.
 pub const UMIROPE_EFFECT_ALL: u32 = 31;

@@ -36,8 +36,8 @@ pub(crate) fn dispatch(
     slots: Slots<'_>,
 ) -> Result<u64, GoldenError> {
     match (setup.variant, scenery) {
-        (Variant::Magnitude, None) => crate::plain::<metric_of::Magnitude, recip_of::Magnitude>(scene, k, setup, slots),
-        (Variant::Magnitude, Some(_)) => crate::wrapped::<metric_of::Magnitude, recip_of::Magnitude>(scene, scenery, k, setup, slots),
+        (Variant::MagnitudeNr1, None) => crate::plain::<metric_of::MagnitudeNr1, recip_of::MagnitudeNr1>(scene, k, setup, slots),
+        (Variant::MagnitudeNr1, Some(_)) => crate::wrapped::<metric_of::MagnitudeNr1, recip_of::MagnitudeNr1>(scene, scenery, k, setup, slots),
         (Variant::ManhattanNr1, None) => crate::plain::<metric_of::ManhattanNr1, recip_of::ManhattanNr1>(scene, k, setup, slots),
         _ => Err(GoldenError::Unsupported),
     }
@@ -51,7 +51,7 @@ pub static SCENES: &[Scene] = &[
         hash: 0xcb851cfd6807b95e,
         ropes: &[
             RopeSetup {
-                variant: Variant::Magnitude,
+                variant: Variant::MagnitudeNr1,
                 a: End { pos: v(4194304, 9699328), prev: v(4096000, 10289152), locked: false },
                 b: End { pos: v(4194304, 9830400), prev: v(4194304, 9830400), locked: false },
                 length: f(13107200),
@@ -75,7 +75,7 @@ pub static SCENES: &[Scene] = &[
         hash: 0x64ab10c4407f1989,
         ropes: &[
             RopeSetup {
-                variant: Variant::Magnitude,
+                variant: Variant::MagnitudeNr1,
                 a: End { pos: v(10485760, 1310720), prev: v(10485760, 1310720), locked: true },
                 b: End { pos: v(11056944, 7839382), prev: v(11056944, 7839382), locked: false },
                 length: f(6553600),
@@ -94,7 +94,7 @@ pub static SCENES: &[Scene] = &[
         hash: 0x8df5b5b5fe08ea44,
         ropes: &[
             RopeSetup {
-                variant: Variant::Magnitude,
+                variant: Variant::MagnitudeNr1,
                 a: End { pos: v(10485760, 1310720), prev: v(10485760, 1310720), locked: true },
                 b: End { pos: v(13762560, 6986304), prev: v(13762560, 6986304), locked: false },
                 length: f(6553600),
@@ -113,7 +113,7 @@ pub static SCENES: &[Scene] = &[
         hash: 0x0b35517afc4c4b81,
         ropes: &[
             RopeSetup {
-                variant: Variant::Magnitude,
+                variant: Variant::MagnitudeNr1,
                 a: End { pos: v(3670016, 8519680), prev: v(3670016, 8519680), locked: false },
                 b: End { pos: v(3670016, 8519680), prev: v(3670016, 8519680), locked: false },
                 length: f(6815744),
@@ -387,7 +387,7 @@ pub static SCENES: &[Scene] = &[
         hash: 0x083e904a7d08eaf0,
         ropes: &[
             RopeSetup {
-                variant: Variant::Magnitude,
+                variant: Variant::MagnitudeNr1,
                 a: End { pos: v(3932160, 8519680), prev: v(3932160, 8519680), locked: false },
                 b: End { pos: v(16384000, 7208960), prev: v(16384000, 7208960), locked: false },
                 length: f(15073280),
@@ -407,7 +407,7 @@ pub static SCENES: &[Scene] = &[
                 start: None,
             },
             RopeSetup {
-                variant: Variant::Magnitude,
+                variant: Variant::MagnitudeNr1,
                 a: End { pos: v(3932160, 8519680), prev: v(3932160, 8519680), locked: true },
                 b: End { pos: v(16384000, 7208960), prev: v(16384000, 7208960), locked: false },
                 length: f(15073280),
@@ -436,7 +436,7 @@ pub static SCENES: &[Scene] = &[
         hash: 0x9228da8e08b1f085,
         ropes: &[
             RopeSetup {
-                variant: Variant::Magnitude,
+                variant: Variant::MagnitudeNr1,
                 a: End { pos: v(3932160, 8519680), prev: v(3932160, 8519680), locked: false },
                 b: End { pos: v(16384000, 7208960), prev: v(16384000, 7208960), locked: false },
                 length: f(15073280),
@@ -456,7 +456,7 @@ pub static SCENES: &[Scene] = &[
                 start: None,
             },
             RopeSetup {
-                variant: Variant::Magnitude,
+                variant: Variant::MagnitudeNr1,
                 a: End { pos: v(3932160, 8519680), prev: v(3932160, 8519680), locked: true },
                 b: End { pos: v(16384000, 7208960), prev: v(16384000, 7208960), locked: false },
                 length: f(15073280),
@@ -485,7 +485,7 @@ pub static SCENES: &[Scene] = &[
         hash: 0x92f6fe09572d1a2b,
         ropes: &[
             RopeSetup {
-                variant: Variant::Magnitude,
+                variant: Variant::MagnitudeNr1,
                 a: End { pos: v(10485760, 4194304), prev: v(10485760, 4194304), locked: true },
                 b: End { pos: v(6553600, 8126464), prev: v(6553600, 8126464), locked: false },
                 length: f(5242880),
@@ -512,7 +512,7 @@ pub static SCENES: &[Scene] = &[
         hash: 0x024f89b34ecc1337,
         ropes: &[
             RopeSetup {
-                variant: Variant::Magnitude,
+                variant: Variant::MagnitudeNr1,
                 a: End { pos: v(9175040, 1441792), prev: v(9175040, 1441792), locked: true },
                 b: End { pos: v(2621440, 6553600), prev: v(2621440, 6553600), locked: false },
                 length: f(8311452),
@@ -536,7 +536,7 @@ pub static SCENES: &[Scene] = &[
         hash: 0x2011a6cf5d979a8b,
         ropes: &[
             RopeSetup {
-                variant: Variant::Magnitude,
+                variant: Variant::MagnitudeNr1,
                 a: End { pos: v(10485760, 1310720), prev: v(10485760, 1310720), locked: true },
                 b: End { pos: v(3145728, 5570560), prev: v(3145728, 5570560), locked: false },
                 length: f(8486597),
@@ -560,7 +560,7 @@ pub static SCENES: &[Scene] = &[
         hash: 0xd68b80ac63c68c55,
         ropes: &[
             RopeSetup {
-                variant: Variant::Magnitude,
+                variant: Variant::MagnitudeNr1,
                 a: End { pos: v(65536000, 6553600), prev: v(65536000, 6553600), locked: true },
                 b: End { pos: v(62914560, 13968152), prev: v(62914560, 13968152), locked: false },
                 length: f(7864320),
@@ -584,7 +584,7 @@ pub static SCENES: &[Scene] = &[
         hash: 0x6bb1d996e739d7e8,
         ropes: &[
             RopeSetup {
-                variant: Variant::Magnitude,
+                variant: Variant::MagnitudeNr1,
                 a: End { pos: v(7864320, 13107200), prev: v(7864320, 13107200), locked: true },
                 b: End { pos: v(13107200, 17039360), prev: v(13107200, 17039360), locked: true },
                 length: f(262144000),
@@ -1208,7 +1208,7 @@ pub static SCENES: &[Scene] = &[
         hash: 0x1c723e40512b639c,
         ropes: &[
             RopeSetup {
-                variant: Variant::Magnitude,
+                variant: Variant::MagnitudeNr1,
                 a: End { pos: v(9830400, 6291456), prev: v(9699328, 6356992), locked: false },
                 b: End { pos: v(16384000, 6291456), prev: v(16482304, 6422528), locked: false },
                 length: f(6553600),

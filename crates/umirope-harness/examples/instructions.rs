@@ -446,9 +446,9 @@ fn minimal(list: bool) {
     minimal_case((Variant::Rsqrt256Folded, "Rigid taut", Minimal::folded_rigid), list);
     minimal_case((Variant::Rsqrt256Folded, "slack", Minimal::folded_arc), list);
     minimal_case((Variant::Rsqrt256Nr1, "Arc taut", Minimal::rsqrt1_arc), list);
-    minimal_case((Variant::Magnitude, "Arc taut", Minimal::exact_arc), list);
-    minimal_case((Variant::Octagonal, "Arc taut", Minimal::octagonal_arc), list);
-    minimal_case((Variant::Manhattan, "Arc taut", Minimal::manhattan_arc), list);
+    minimal_case((Variant::MagnitudeNr1, "Arc taut", Minimal::exact_arc), list);
+    minimal_case((Variant::OctagonalNr0, "Arc taut", Minimal::octagonal_arc), list);
+    minimal_case((Variant::ManhattanNr0, "Arc taut", Minimal::manhattan_arc), list);
 }
 
 fn main() {

@@ -246,7 +246,7 @@ macro_rules! table {
 
 table! { $
     /// Exact square root, reciprocal table of 256 with one Newton–Raphson step.
-    0 Magnitude = "magnitude+lut256+1", Magnitude, RecipId::Lut { entries: 256, nr: 1 },
+    0 MagnitudeNr1 = "magnitude+lut256+1", Magnitude, RecipId::Lut { entries: 256, nr: 1 },
         "variant-magnitude-lut256-1", crate::Magnitude, crate::Lut<256, 1>;
     /// Exact square root, the source material's integer table.
     1 MagnitudeInt = "magnitude+int256", Magnitude, RecipId::IntTable { entries: 256 },
@@ -282,13 +282,13 @@ table! { $
     11 Rsqrt256Folded = "rsqrt256 folded", MagnitudeFolded, RecipId::Folded { entries: 256 },
         "variant-rsqrt256-folded", crate::MagnitudeFolded<256>, crate::FoldedLut<256>;
     /// Octagonal, reciprocal table of 256, no step.
-    12 Octagonal = "octagonal+lut256+0", Octagonal, RecipId::Lut { entries: 256, nr: 0 },
+    12 OctagonalNr0 = "octagonal+lut256+0", Octagonal, RecipId::Lut { entries: 256, nr: 0 },
         "variant-octagonal-lut256-0", crate::Octagonal, crate::Lut<256, 0>;
     /// Octagonal, reciprocal table of 256, one step.
     13 OctagonalNr1 = "octagonal+lut256+1", Octagonal, RecipId::Lut { entries: 256, nr: 1 },
         "variant-octagonal-lut256-1", crate::Octagonal, crate::Lut<256, 1>;
     /// Manhattan, reciprocal table of 256, no step.
-    14 Manhattan = "manhattan+lut256+0", Manhattan, RecipId::Lut { entries: 256, nr: 0 },
+    14 ManhattanNr0 = "manhattan+lut256+0", Manhattan, RecipId::Lut { entries: 256, nr: 0 },
         "variant-manhattan-lut256-0", crate::Manhattan, crate::Lut<256, 0>;
     /// Manhattan, reciprocal table of 256, one step.
     15 ManhattanNr1 = "manhattan+lut256+1", Manhattan, RecipId::Lut { entries: 256, nr: 1 },
@@ -322,7 +322,7 @@ impl Variant {
     }
 }
 
-/// The first row this build has (`Magnitude` with the default features).
+/// The first row this build has (`MagnitudeNr1` with the default features).
 impl Default for Variant {
     fn default() -> Self {
         Self::ALL[0]

@@ -161,7 +161,7 @@ fn play_session_is_the_core_wrap_rope_bit_for_bit() {
     let sc = scenery();
     let core_sc = sc.core();
     let mut seen = Seen::default();
-    for variant in [Variant::Magnitude, Variant::Rsqrt256Folded, Variant::ManhattanNr1, Variant::OctagonalNr1] {
+    for variant in [Variant::MagnitudeNr1, Variant::Rsqrt256Folded, Variant::ManhattanNr1, Variant::OctagonalNr1] {
         for collision in [None, Some(EndCollision::Slide)] {
             with_variant!(variant, M, R => {
                 let (mut r, mut core) = player::<M, R>(variant, pi(125, 140), collision);
@@ -215,7 +215,7 @@ fn the_play_state_is_two_bytes_of_the_wrap_block() {
         assert_eq!([w.thrown, w.stowed], b);
         b
     };
-    let mut r = seed_rope(UmiropeVariant::Magnitude);
+    let mut r = seed_rope(UmiropeVariant::MagnitudeNr1);
     assert_eq!(bytes(&r), [0, 0]);
     assert_eq!(unsafe { umirope_throw(&mut r, B, pi(1, 0), fx!(300).to_bits(), ARC) }, S::Ok);
     assert_eq!(bytes(&r), [2, 0]);
@@ -244,7 +244,7 @@ fn the_play_state_is_two_bytes_of_the_wrap_block() {
 /// play, and a storage holding both is corrupt.
 #[test]
 fn substeps_and_a_play_state_never_meet() {
-    let mut r = seed_rope(UmiropeVariant::Magnitude);
+    let mut r = seed_rope(UmiropeVariant::MagnitudeNr1);
     assert_eq!(unsafe { umirope_set_substeps(&mut r, 2) }, S::Ok);
     let before = r.opaque;
     let mut out = UmiropeReleased { side: 9, ..UmiropeReleased::default() };
@@ -253,14 +253,14 @@ fn substeps_and_a_play_state_never_meet() {
     assert_eq!((r.opaque, out.side), (before, 9));
     // push and pump are the core rope's: they work with substeps
     assert_eq!(unsafe { umirope_push(&mut r, B, v(fx!(0.5), fx!(0))) }, S::Ok);
-    let mut r = seed_rope(UmiropeVariant::Magnitude);
+    let mut r = seed_rope(UmiropeVariant::MagnitudeNr1);
     assert_eq!(unsafe { umirope_throw(&mut r, B, pi(1, 0), fx!(300).to_bits(), ARC) }, S::Ok);
     let before = r.opaque;
     assert_eq!(unsafe { umirope_set_substeps(&mut r, 1) }, S::Unsupported);
     assert_eq!(r.opaque, before);
     assert_eq!(unsafe { umirope_set_substeps(&mut r, 0) }, S::Ok, "off is not substeps");
     // both, written by hand: corrupt
-    let mut x = seed_rope(UmiropeVariant::Magnitude);
+    let mut x = seed_rope(UmiropeVariant::MagnitudeNr1);
     assert_eq!(unsafe { umirope_set_substeps(&mut x, 1) }, S::Ok);
     unsafe { x.opaque.as_mut_ptr().cast::<u8>().add(347).write(1) };
     let before = x.opaque;
@@ -275,7 +275,7 @@ fn substeps_and_a_play_state_never_meet() {
 #[test]
 fn a_plain_step_in_play_is_a_wrap_step_round_nothing() {
     let empty_sc = describe(Vec::new(), Vec::new(), Vec::new(), 4).built();
-    let mut x = seed_rope(UmiropeVariant::Magnitude);
+    let mut x = seed_rope(UmiropeVariant::MagnitudeNr1);
     assert_eq!(unsafe { umirope_set_gravity(&mut x, v(fx!(0), fx!(0.25))) }, S::Ok);
     assert_eq!(unsafe { umirope_throw(&mut x, B, pi(6, -2), fx!(120).to_bits(), ARC) }, S::Ok);
     let (mut y, mut z, mut batch) = (r_copy(&x), r_copy(&x), [r_copy(&x), r_copy(&x)]);
@@ -308,7 +308,7 @@ fn refused_play_verbs_change_nothing() {
     let sc = scenery();
     let fresh = || {
         // a rope mid-throw with a pulley, B locked, gravity, arc
-        let mut r = seed_rope(UmiropeVariant::Magnitude);
+        let mut r = seed_rope(UmiropeVariant::MagnitudeNr1);
         unsafe {
             assert_eq!(umirope_set_gravity(&mut r, v(fx!(0), fx!(0.25))), S::Ok);
             assert_eq!(umirope_throw(&mut r, B, pi(3, 0), fx!(200).to_bits(), ARC), S::Ok);
@@ -414,7 +414,7 @@ fn refused_play_verbs_change_nothing() {
 /// (no solve), not the play state.
 #[test]
 fn a_rope_no_verb_touched_is_not_in_play() {
-    let mut r = seed_rope(UmiropeVariant::Magnitude);
+    let mut r = seed_rope(UmiropeVariant::MagnitudeNr1);
     let mut ps = UmiropePlayState::default();
     let mut limp = 9;
     unsafe {
@@ -436,7 +436,7 @@ fn a_rope_no_verb_touched_is_not_in_play() {
 #[test]
 fn a_copy_of_a_rope_in_play_is_a_snapshot() {
     let sc = scenery();
-    let (mut r, _) = player::<Magnitude, Lut<256, 1>>(Variant::Magnitude, pi(125, 140), None);
+    let (mut r, _) = player::<Magnitude, Lut<256, 1>>(Variant::MagnitudeNr1, pi(125, 140), None);
     unsafe {
         assert_eq!(umirope_set_locked(&mut r, B, 1), S::Ok);
         assert_eq!(umirope_throw(&mut r, A, pi(0, -6), fx!(104).to_bits(), ARC), S::Ok);

@@ -67,7 +67,7 @@ fn ropes_in_play_and_mid_frame_are_among_those_compared() {
 
 #[test]
 fn what_it_checks_it_refuses_as_the_checked_step_does() {
-    let mut r = seed_rope(UmiropeVariant::Magnitude);
+    let mut r = seed_rope(UmiropeVariant::MagnitudeNr1);
     assert_eq!(unsafe { umirope_step_all_unchecked(ptr::null_mut(), 1) }, S::NullPointer);
     assert_eq!(unsafe { umirope_step_all_unchecked(ptr::null_mut(), 0) }, S::Ok);
     let mut words = [0u64; UMIROPE_ROPE_WORDS + 1];

@@ -190,7 +190,8 @@ fn wrap_step_is_the_core_wrap_rope_bit_for_bit() {
     let sc = scenery();
     let core_sc = sc.core();
     let (mut wraps, mut unwraps, mut hooks) = (0, 0, 0);
-    for (variant, arc) in [(Variant::Magnitude, false), (Variant::Rsqrt256Folded, true), (Variant::ManhattanNr1, true)]
+    for (variant, arc) in
+        [(Variant::MagnitudeNr1, false), (Variant::Rsqrt256Folded, true), (Variant::ManhattanNr1, true)]
     {
         for collision in [None, Some(EndCollision::Stop), Some(EndCollision::Slide), Some(EndCollision::Stick)] {
             for lure in [pi(20, 100), pi(190, 60), pi(60, 40)] {
@@ -287,7 +288,7 @@ fn a_plain_step_is_a_wrap_step_round_nothing() {
     let mut sizes = UmiropeScenerySizes::default();
     assert_eq!(unsafe { umirope_scenery_sizes(&empty_sc.desc, &mut sizes) }, S::Ok);
     assert_eq!((sizes.corners, sizes.cells, sizes.entries), (0, 2, 0));
-    let mut x = lure_rope(Variant::Magnitude, pi(20, 100), true);
+    let mut x = lure_rope(Variant::MagnitudeNr1, pi(20, 100), true);
     unsafe { assert_eq!(umirope_push_point(&mut x, B, pi(60, 30)), S::Ok) };
     let mut y = r_copy(&x);
     for _ in 0..200 {
@@ -304,7 +305,7 @@ fn a_plain_step_is_a_wrap_step_round_nothing() {
 #[test]
 fn pushed_points_are_pinned_and_wraps_read_back() {
     let sc = scenery();
-    let mut r = lure_rope(Variant::Magnitude, pi(20, 100), false);
+    let mut r = lure_rope(Variant::MagnitudeNr1, pi(20, 100), false);
     let pinned = UmiropeWrap { corner: u32::MAX, winding: 0 };
     let wrap_at = |r: &UmiropeRope, i: usize| {
         let mut w = UmiropeWrap { corner: 7, winding: 7 };
@@ -360,7 +361,7 @@ fn pushed_points_are_pinned_and_wraps_read_back() {
 #[test]
 fn events_stop_at_the_capacity_and_the_rest_are_counted() {
     let sc = scenery();
-    let mut full = lure_rope(Variant::Magnitude, pi(20, 100), false);
+    let mut full = lure_rope(Variant::MagnitudeNr1, pi(20, 100), false);
     let mut none = r_copy(&full);
     let mut all = Vec::new();
     let mut buf = [NO_EVENT; 2];
@@ -392,7 +393,7 @@ fn events_stop_at_the_capacity_and_the_rest_are_counted() {
 fn refused_wrapping_calls_change_nothing() {
     let sc = scenery();
     let fresh = || {
-        let mut r = lure_rope(Variant::Magnitude, pi(20, 100), true);
+        let mut r = lure_rope(Variant::MagnitudeNr1, pi(20, 100), true);
         for _ in 0..40 {
             assert_eq!(unsafe { umirope_wrap_step(&mut r, &*sc.scenery, ptr::null_mut()) }, S::Ok);
         }
@@ -746,7 +747,7 @@ pub(super) fn damage_ropes() -> Vec<(&'static str, UmiropeRope)> {
         }
         panic!("the rope never wraps");
     };
-    let r = lure_rope(Variant::Magnitude, pi(20, 100), false);
+    let r = lure_rope(Variant::MagnitudeNr1, pi(20, 100), false);
     let f = wrapping_frame(&r);
     wrapped("wrapping rigid, a layer's wrap, slide", r, UmiropeEndCollision::Slide, f + 2, false);
     let mut r = lure_rope(Variant::Rsqrt256Folded, pi(190, 60), true);

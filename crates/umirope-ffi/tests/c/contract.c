@@ -147,7 +147,7 @@ static void path_limit(void) {
 
     begin("path limit: init, ends 32767 px apart accepted, 32767 px + 1 raw refused");
     {
-        uint32_t exact[] = {UMIROPE_VARIANT_MAGNITUDE, UMIROPE_VARIANT_MANHATTAN, UMIROPE_VARIANT_OCTAGONAL};
+        uint32_t exact[] = {UMIROPE_VARIANT_MAGNITUDE_NR1, UMIROPE_VARIANT_MANHATTAN_NR0, UMIROPE_VARIANT_OCTAGONAL_NR0};
         for (size_t k = 0; k < sizeof exact / sizeof exact[0]; k++) {
             UmiropeRopeDesc d = desc_of(end_at(-EDGE, 0, 1), end_at(-EDGE + PX(32767), 0, 0), PX(100), exact[k]);
             EXPECT_STATUS(umirope_rope_init(&r, &d), UMIROPE_STATUS_OK);
@@ -164,10 +164,10 @@ static void path_limit(void) {
     begin("path limit: init in the variant's metric (Manhattan, ends at +-11000 px)");
     {
         UmiropeRopeDesc d =
-            desc_of(end_at(PX(-11000), PX(-11000), 1), end_at(PX(11000), PX(11000), 0), PX(100), UMIROPE_VARIANT_MANHATTAN);
+            desc_of(end_at(PX(-11000), PX(-11000), 1), end_at(PX(11000), PX(11000), 0), PX(100), UMIROPE_VARIANT_MANHATTAN_NR0);
         memcpy(&r, &fresh, sizeof r);
         REFUSED_UNCHANGED(&r, umirope_rope_init(&r, &d), UMIROPE_STATUS_OUT_OF_RANGE);
-        d.variant = UMIROPE_VARIANT_MAGNITUDE; /* 31113 px: in range */
+        d.variant = UMIROPE_VARIANT_MAGNITUDE_NR1; /* 31113 px: in range */
         EXPECT_STATUS(umirope_rope_init(&r, &d), UMIROPE_STATUS_OK);
     }
     end();
@@ -175,21 +175,21 @@ static void path_limit(void) {
     begin("path limit: set_variant re-measures the path");
     {
         UmiropeRopeDesc d =
-            desc_of(end_at(PX(-11000), PX(-11000), 1), end_at(PX(11000), PX(11000), 0), PX(100), UMIROPE_VARIANT_MAGNITUDE);
+            desc_of(end_at(PX(-11000), PX(-11000), 1), end_at(PX(11000), PX(11000), 0), PX(100), UMIROPE_VARIANT_MAGNITUDE_NR1);
         EXPECT_STATUS(umirope_rope_init(&r, &d), UMIROPE_STATUS_OK);
-        REFUSED_UNCHANGED(&r, umirope_set_variant(&r, UMIROPE_VARIANT_MANHATTAN), UMIROPE_STATUS_OUT_OF_RANGE);
+        REFUSED_UNCHANGED(&r, umirope_set_variant(&r, UMIROPE_VARIANT_MANHATTAN_NR0), UMIROPE_STATUS_OUT_OF_RANGE);
         REFUSED_UNCHANGED(&r, umirope_set_variant(&r, UMIROPE_VARIANT_MANHATTAN_NR1), UMIROPE_STATUS_OUT_OF_RANGE);
         uint32_t v = 99;
         EXPECT_STATUS(umirope_get_variant(&r, &v), UMIROPE_STATUS_OK);
-        EXPECT(v == UMIROPE_VARIANT_MAGNITUDE);
-        EXPECT_STATUS(umirope_set_variant(&r, UMIROPE_VARIANT_OCTAGONAL), UMIROPE_STATUS_OK);
+        EXPECT(v == UMIROPE_VARIANT_MAGNITUDE_NR1);
+        EXPECT_STATUS(umirope_set_variant(&r, UMIROPE_VARIANT_OCTAGONAL_NR0), UMIROPE_STATUS_OK);
     }
     end();
 
     begin("path limit: push_point");
     {
         UmiropeRopeDesc d =
-            desc_of(end_at(PX(-16000), 0, 1), end_at(PX(-15900), 0, 0), PX(100), UMIROPE_VARIANT_MAGNITUDE);
+            desc_of(end_at(PX(-16000), 0, 1), end_at(PX(-15900), 0, 0), PX(100), UMIROPE_VARIANT_MAGNITUDE_NR1);
         EXPECT_STATUS(umirope_rope_init(&r, &d), UMIROPE_STATUS_OK);
         UmiropeVec2 far = {PX(16000), 0}; /* 32000 + 31900 px */
         REFUSED_UNCHANGED(&r, umirope_push_point(&r, UMIROPE_SIDE_A, far), UMIROPE_STATUS_OUT_OF_RANGE);
@@ -205,7 +205,7 @@ static void path_limit(void) {
     begin("path limit: set_end");
     {
         UmiropeRopeDesc d =
-            desc_of(end_at(PX(-13500), PX(-13500), 1), end_at(PX(-13400), PX(-13500), 0), PX(100), UMIROPE_VARIANT_MAGNITUDE);
+            desc_of(end_at(PX(-13500), PX(-13500), 1), end_at(PX(-13400), PX(-13500), 0), PX(100), UMIROPE_VARIANT_MAGNITUDE_NR1);
         EXPECT_STATUS(umirope_rope_init(&r, &d), UMIROPE_STATUS_OK);
         UmiropeEnd b = end_at(PX(13500), PX(13500), 0); /* 38184 px away */
         REFUSED_UNCHANGED(&r, umirope_set_end(&r, UMIROPE_SIDE_B, &b), UMIROPE_STATUS_OUT_OF_RANGE);
@@ -221,7 +221,7 @@ static void path_limit(void) {
 static void reel_limits(void) {
     UmiropeRope r;
     begin("set_reel: limits that leave out the set length are refused, as the header says");
-    pendulum(&r, UMIROPE_VARIANT_MAGNITUDE);
+    pendulum(&r, UMIROPE_VARIANT_MAGNITUDE_NR1);
     REFUSED_UNCHANGED(&r, umirope_set_reel(&r, PX(256), PX(40), PX(40)), UMIROPE_STATUS_OUT_OF_RANGE);
     REFUSED_UNCHANGED(&r, umirope_set_reel(&r, PX(1), PX(120), PX(200)), UMIROPE_STATUS_OUT_OF_RANGE);
     EXPECT_STATUS(umirope_set_reel(&r, PX(1), PX(100), PX(100)), UMIROPE_STATUS_OK);
@@ -308,7 +308,7 @@ static void push_once(void) {
     UmiropeRope r, ref;
     UmiropeVec2 full = {PX(64), 0}, small = {PX(1), 0}, zero = {0, 0};
     begin("push: a second push of an end in one frame is refused; the frame takes one");
-    pendulum(&r, UMIROPE_VARIANT_MAGNITUDE);
+    pendulum(&r, UMIROPE_VARIANT_MAGNITUDE_NR1);
     EXPECT_STATUS(umirope_set_locked(&r, UMIROPE_SIDE_A, 0), UMIROPE_STATUS_OK);
     EXPECT_STATUS(umirope_push(&r, UMIROPE_SIDE_B, full), UMIROPE_STATUS_OK);
     REFUSED_UNCHANGED(&r, umirope_push(&r, UMIROPE_SIDE_B, full), UMIROPE_STATUS_OUT_OF_RANGE);
@@ -328,7 +328,7 @@ static void push_once(void) {
     begin("push: every frame call takes the frame's pushes (wrap_step, step, step_all_unchecked, wrap_advance)");
     for (int way = 0; way < 4; way++) {
         UmiropeEvents none = {NULL, 0, 0, 0};
-        pendulum(&r, UMIROPE_VARIANT_MAGNITUDE);
+        pendulum(&r, UMIROPE_VARIANT_MAGNITUDE_NR1);
         EXPECT_STATUS(umirope_push(&r, UMIROPE_SIDE_B, small), UMIROPE_STATUS_OK);
         switch (way) {
         case 0: EXPECT_STATUS(umirope_wrap_step(&r, &level, &none), UMIROPE_STATUS_OK); break;
@@ -347,7 +347,7 @@ static void push_once(void) {
     end();
 
     begin("push: the frame's velocity change is the one push, not the sum");
-    pendulum(&r, UMIROPE_VARIANT_MAGNITUDE);
+    pendulum(&r, UMIROPE_VARIANT_MAGNITUDE_NR1);
     (void)umirope_clear_effects(&r, UMIROPE_EFFECT_SOLVE);
     memcpy(&ref, &r, sizeof r);
     EXPECT_STATUS(umirope_push(&r, UMIROPE_SIDE_B, full), UMIROPE_STATUS_OK);
@@ -372,7 +372,7 @@ static void damaged_scenery(void) {
     UmiropeRope r, base;
     UmiropeEvent buf[8];
     begin("scenery: every single-bit flip of a UmiropeScenery is refused by every call, and the rope is unchanged");
-    pendulum(&base, UMIROPE_VARIANT_MAGNITUDE);
+    pendulum(&base, UMIROPE_VARIANT_MAGNITUDE_NR1);
     size_t refused = 0, bits = sizeof(UmiropeScenery) * 8;
     for (size_t bit = 0; bit < bits; bit++) {
         UmiropeScenery bad;
@@ -462,7 +462,7 @@ static void domain_edge(void) {
     UmiropeRope r;
     begin("domain: |x| <= 16384 - 2^-16 px; -16384 px itself is outside, for ropes and for shapes");
     {
-        UmiropeRopeDesc d = desc_of(end_at(-EDGE, 0, 1), end_at(-EDGE + PX(100), 0, 0), PX(100), UMIROPE_VARIANT_MAGNITUDE);
+        UmiropeRopeDesc d = desc_of(end_at(-EDGE, 0, 1), end_at(-EDGE + PX(100), 0, 0), PX(100), UMIROPE_VARIANT_MAGNITUDE_NR1);
         EXPECT_STATUS(umirope_rope_init(&r, &d), UMIROPE_STATUS_OK);
         d.a.pos.x = -EDGE - 1;
         REFUSED_UNCHANGED(&r, umirope_rope_init(&r, &d), UMIROPE_STATUS_OUT_OF_RANGE);
@@ -491,7 +491,7 @@ static void domain_edge(void) {
 static void null_events(void) {
     UmiropeRope r;
     begin("events: a null array with capacity 0 takes none (all dropped); with capacity > 0 it is NULL_POINTER");
-    pendulum(&r, UMIROPE_VARIANT_MAGNITUDE);
+    pendulum(&r, UMIROPE_VARIANT_MAGNITUDE_NR1);
     {
         UmiropeEvents ev = {NULL, 1, 0, 0};
         REFUSED_UNCHANGED(&r, umirope_wrap_step(&r, &level, &ev), UMIROPE_STATUS_NULL_POINTER);
@@ -562,7 +562,7 @@ static void refused_wrap(void) {
     UmiropeRope r;
     UmiropeEvent buf[16];
     begin("refused wrap: one REFUSED event; the rope then lies through the solid, no collision, no event, until it swings back");
-    pendulum(&r, UMIROPE_VARIANT_MAGNITUDE);
+    pendulum(&r, UMIROPE_VARIANT_MAGNITUDE_NR1);
     /* fill the deque with pins along the hook's line, the last at (16, 0) */
     for (int k = 1; k <= UMIROPE_CAPACITY; k++) {
         UmiropeVec2 p = {PX(k), 0};

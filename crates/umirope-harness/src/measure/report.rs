@@ -308,7 +308,7 @@ pub fn build(o: &Options, timed_name: &str, timed: &Scene, scenes: Vec<(String, 
     let plain = plain_row(&c);
     let plain_ns = plain.ns_per_step.taut;
     let mut rows = vec![plain, reference_row(&c, plain_ns)];
-    rows.push(variant_row::<F64, Magnitude, Lut<256, 1>>(&c, "f64 core", Variant::Magnitude, plain_ns));
+    rows.push(variant_row::<F64, Magnitude, Lut<256, 1>>(&c, "f64 core", Variant::MagnitudeNr1, plain_ns));
     for v in Variant::ALL {
         rows.push(with_variant!(v, M, R => variant_row::<Fx, M, R>(&c, &format!("16.16 {v}"), v, plain_ns)));
     }
