@@ -135,10 +135,10 @@ fn points(c: &mut Criterion) {
 fn effects(c: &mut Criterion) {
     use umirope_harness::spec::{Effect, ReelSpec, SolveSpec};
     let mut only = pendulum(false);
-    only.effects = vec![Effect::Constraint];
+    only.effects = vec![Effect::Solve];
     bench_rope::<Fx, MagnitudeLut<256, 1>, Lut<256, 1>>(c, "effects", "constraint only", &only);
     let mut all = pendulum(false);
-    all.effects = vec![Effect::Gravity, Effect::Friction, Effect::Constraint, Effect::Reel];
+    all.effects = vec![Effect::Gravity, Effect::Friction, Effect::Solve, Effect::Reel];
     all.friction = 0.99;
     all.ropes[0].reel = Some(ReelSpec { rate: 0.01, min: 50.0, max: 150.0 });
     bench_rope::<Fx, MagnitudeLut<256, 1>, Lut<256, 1>>(c, "effects", "gravity+friction+constraint+reel", &all);

@@ -41,9 +41,9 @@ fn effects_not_listed_do_no_work() {
 
     // the constraint on its own: measuring and solving, and only that
     // (first frame: the rope starts stretched, so both solve)
-    let constraint = frame_ops_after(&scene, 2, &[Effect::Constraint], 0);
+    let constraint = frame_ops_after(&scene, 2, &[Effect::Solve], 0);
     assert!(constraint.muls() > 0 && constraint.sqrt_loop > 0);
-    let all = frame_ops_after(&scene, 2, &[Effect::Gravity, Effect::Friction, Effect::Constraint], 0);
+    let all = frame_ops_after(&scene, 2, &[Effect::Gravity, Effect::Friction, Effect::Solve], 0);
     assert_eq!(all.muls(), constraint.muls() + 2, "friction's two multiplies and nothing else");
     assert_eq!(all.sqrt_loop, constraint.sqrt_loop);
 

@@ -110,7 +110,7 @@ fn rope() -> impl Strategy<Value = RopeSpec> {
 }
 
 fn scene(r: RopeSpec, gravity: bool, friction: f64) -> Scene {
-    let mut effects = vec![Effect::Constraint, Effect::Friction];
+    let mut effects = vec![Effect::Solve, Effect::Friction];
     if gravity {
         effects.push(Effect::Gravity);
     }

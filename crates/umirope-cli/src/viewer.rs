@@ -984,7 +984,7 @@ pub(crate) mod tests {
     fn dragging_an_end_round_a_post_wraps_and_unwraps_it() {
         let src = r#"(
             title: "drag round a post",
-            effects: [Constraint, Wrap],
+            effects: [Solve, Wrap],
             view: (width: 400, height: 400, columns: 0, origin: (0.0, 0.0), extent: (200.0, 200.0)),
             scenery: [Box(min: (90.0, 90.0), max: (110.0, 110.0))],
             ropes: [(a: (pos: (0.0, 100.0), locked: true), b: (pos: (100.0, 160.0)), length: 1000.0)],

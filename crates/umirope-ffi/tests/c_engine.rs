@@ -134,7 +134,7 @@ fn literal_seed_ropes_are_the_seed_grid_scene() {
     let scene = scene::load(scene::scenes_dir().join("seed_grid.ron")).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(scene.ropes.len(), 4);
     assert_eq!(scene.frames, FRAMES);
-    assert_eq!(scene.effects, [Effect::Gravity, Effect::Friction, Effect::Constraint]);
+    assert_eq!(scene.effects, [Effect::Gravity, Effect::Friction, Effect::Solve]);
     let mut from_scene: Vec<Box<dyn Traced>> = Vec::new();
     for (i, spec) in scene.ropes.iter().enumerate() {
         assert_eq!(spec.recip, RecipKind::Lut { entries: 256, nr: 1 });

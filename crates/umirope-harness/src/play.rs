@@ -231,7 +231,7 @@ impl PlaySession {
         if keys.release {
             out.push(at(SideSpec::B, VerbSpec::Release));
         }
-        if keys.throw && self.scene.effects.contains(&Effect::Constraint) {
+        if keys.throw && self.scene.effects.contains(&Effect::Solve) {
             let (dx, dy) = match keys.aim {
                 Some(p) if (p[0] - s.b[0]).hypot(p[1] - s.b[1]) > 1.0 => {
                     let (dx, dy) = (p[0] - s.b[0], p[1] - s.b[1]);

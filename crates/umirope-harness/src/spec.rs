@@ -131,8 +131,8 @@ pub enum Effect {
     Gravity,
     /// Velocity damping.
     Friction,
-    /// The length constraint (each rope's `solve`).
-    Constraint,
+    /// The solve: each rope's `solve` holds its set length.
+    Solve,
     /// Reeling (each rope's `reel`, driven by `reel_program`).
     Reel,
     /// Wrapping around scenery (the wrap crate).
@@ -297,7 +297,7 @@ pub struct RopeSpec {
     /// How the solve divides.
     #[serde(default)]
     pub recip: RecipKind,
-    /// How the length is enforced (used with `Effect::Constraint`).
+    /// How the length is enforced (used with `Effect::Solve`).
     #[serde(default)]
     pub solve: SolveSpec,
     /// Reel limits (used with `Effect::Reel`).

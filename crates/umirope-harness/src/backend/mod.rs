@@ -197,7 +197,7 @@ pub fn config<N: SimReal>(scene: &Scene, i: usize) -> Result<Config<N>, BuildErr
     if on(Effect::Friction) {
         c.friction = Some(num(scene.friction, || "friction".into())?);
     }
-    if on(Effect::Constraint) {
+    if on(Effect::Solve) {
         c.solve = Some(solve(spec.solve, &format!("{p}.solve"))?);
     }
     if on(Effect::Substeps) {

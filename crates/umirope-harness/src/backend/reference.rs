@@ -45,7 +45,7 @@ pub fn reference_rope(scene: &Scene, i: usize) -> RefRope {
     if on(Effect::Friction) {
         rope.friction = Some(scene.friction);
     }
-    if on(Effect::Constraint) {
+    if on(Effect::Solve) {
         rope.solve = Some(match spec.solve {
             SolveSpec::Rigid => RefSolve::Rigid,
             SolveSpec::Arc => RefSolve::Arc,

@@ -352,7 +352,7 @@ mod tests {
     const OK: &str = r#"(
         title: "t",
         frames: 10,
-        effects: [Gravity, Friction, Constraint, Reel],
+        effects: [Gravity, Friction, Solve, Reel],
         gravity: (0.0, 0.25),
         reel_program: [(frame: 2, rope: 0, rate: 1.0), (frame: 3, rate: -2.0)],
         ropes: [
@@ -420,7 +420,7 @@ mod tests {
 
     #[test]
     fn a_wrong_variant_is_named_with_its_path() {
-        let src = OK.replace("[Gravity, Friction, Constraint, Reel]", "[Gravity, Gravty]");
+        let src = OK.replace("[Gravity, Friction, Solve, Reel]", "[Gravity, Gravty]");
         let e = parse(p(), &src).unwrap_err();
         assert_eq!(e.field(), Some("effects[1]"), "{e}");
         assert_eq!(e.position().map(|x| x.0), Some(4), "{e}");
@@ -653,13 +653,13 @@ mod tests {
             assert!(a.contains(allowed), "{e}");
         }
         // a verb that needs an effect the scene does not list
-        let no_reel = with_input("(frame: 1, verb: Reel(1.0))").replace("Constraint, Reel]", "Constraint]");
+        let no_reel = with_input("(frame: 1, verb: Reel(1.0))").replace("Solve, Reel]", "Solve]");
         let e = parse(p(), &no_reel).unwrap_err();
         assert!(e.to_string().contains("Reel in `effects`"), "{e}");
         let no_solve =
-            with_input("(frame: 1, verb: Throw(vel: (1.0, 1.0), length: 50.0))").replace("Constraint, Reel]", "Reel]");
+            with_input("(frame: 1, verb: Throw(vel: (1.0, 1.0), length: 50.0))").replace("Solve, Reel]", "Reel]");
         let e = parse(p(), &no_solve).unwrap_err();
-        assert!(e.to_string().contains("Constraint"), "{e}");
+        assert!(e.to_string().contains("Solve"), "{e}");
         // an unknown verb is a syntax error naming the field
         let e = parse(p(), &with_input("(frame: 1, verb: Jump)")).unwrap_err();
         assert!(e.to_string().contains("input"), "{e}");
@@ -707,7 +707,7 @@ mod tests {
 
     #[test]
     fn regression_a_rope_that_starts_through_a_solid_is_refused_naming_rope_and_shape() {
-        let src = OK.replace("effects: [Gravity, Friction, Constraint, Reel],", "effects: [Gravity, Constraint, Wrap],").replace(
+        let src = OK.replace("effects: [Gravity, Friction, Solve, Reel],", "effects: [Gravity, Solve, Wrap],").replace(
             "reel_program:",
             "scenery: [Box(min: (100.0, 100.0), max: (110.0, 110.0)), Box(min: (12.0, 12.0), max: (20.0, 30.0))], reel_program:",
         );
@@ -716,17 +716,14 @@ mod tests {
         assert_eq!(field, "ropes[0]", "{e}");
         assert!(allowed.contains("segment 1") && allowed.contains("scenery[1]"), "{e}");
         // without Wrap the scenery is only drawn, and the rope may cross it
-        let drawn = src.replace("effects: [Gravity, Constraint, Wrap],", "effects: [Gravity, Constraint],");
+        let drawn = src.replace("effects: [Gravity, Solve, Wrap],", "effects: [Gravity, Solve],");
         assert!(parse(p(), &drawn).is_ok());
     }
 
     #[test]
     fn substeps_in_a_scene_that_wraps_are_refused() {
         let src = OK
-            .replace(
-                "effects: [Gravity, Friction, Constraint, Reel],",
-                "effects: [Gravity, Constraint, Wrap, Substeps],",
-            )
+            .replace("effects: [Gravity, Friction, Solve, Reel],", "effects: [Gravity, Solve, Wrap, Substeps],")
             .replace("frames: 10,", "frames: 10, substeps: 4,")
             .replace("reel_program:", "scenery: [Box(min: (100.0, 100.0), max: (110.0, 110.0))], reel_program:");
         let e = parse(p(), &src).unwrap_err();
@@ -737,7 +734,7 @@ mod tests {
     #[test]
     fn regression_zero_substeps_are_refused() {
         let src = OK
-            .replace("effects: [Gravity, Friction, Constraint, Reel],", "effects: [Gravity, Constraint, Substeps],")
+            .replace("effects: [Gravity, Friction, Solve, Reel],", "effects: [Gravity, Solve, Substeps],")
             .replace("frames: 10,", "frames: 10, substeps: 0,");
         let e = parse(p(), &src).unwrap_err();
         assert_eq!(e.field(), Some("substeps"), "{e}");

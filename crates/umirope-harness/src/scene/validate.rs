@@ -181,11 +181,8 @@ fn validate_input(scene: &Scene) -> Result<(), BuildError> {
                 if crate::num::fx_from_f64(length) == Some(umirope::Fx::ZERO) {
                     return bad("verb.Throw.length", "(0, 32767] px; it rounds to 0 in 16.16".into());
                 }
-                if !scene.effects.contains(&Effect::Constraint) {
-                    return bad(
-                        "verb",
-                        "Throw in a scene that lists Constraint in `effects` (the line's solve)".into(),
-                    );
+                if !scene.effects.contains(&Effect::Solve) {
+                    return bad("verb", "Throw in a scene that lists Solve in `effects` (the line's solve)".into());
                 }
             }
         }
