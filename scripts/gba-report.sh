@@ -110,7 +110,7 @@ anchored() {
 mapfile -t regexes < <(anchored "${patterns[@]}")
 # the cold paths (LLVM's .text.unlikely: a frame clamped at the domain's edge,
 # the solve of ends 32768 px apart) stay in ROM
-python3 scripts/arm-helpers.py sections "$arm" "$work/bench.map" "$budget" --cold '::(plain_clamped|solve_wide)(::|$)' "${regexes[@]}" \
+python3 scripts/arm-helpers.py sections "$arm" "$work/bench.map" "$budget" --cold '::(plain_clamped|solve_long)(::|$)' "${regexes[@]}" \
   >"$work/gba-iwram-hot.ld" 2>"$work/iwram-placement.txt"
 
 echo "gba-report: arm-iwram" >&2
@@ -125,7 +125,7 @@ run "$work/bench-arm-iwram.elf" "$work/arm-iwram.log"
 # frame, end collision, the play verbs, the reset of a rope whose points
 # were changed behind the layer's back) and the check an unwrap makes of a
 # pivot on a wall (`through_pivot`, cold: run on unwrap frames only).
-wrap_cold='::(plain_clamped|solve_wide|advance_full_dispatch|constrain_full_dispatch|resolve_end|keep_out|settle|play_rules|follow_hand|through_pivot|arc_pull|new)(::|$)'
+wrap_cold='::(plain_clamped|solve_long|advance_full_dispatch|constrain_full_dispatch|resolve_end|keep_out|settle|play_rules|follow_hand|through_pivot|arc_pull|new)(::|$)'
 # (the variants the bench ran a wrapping case for)
 mapfile -t wrap_names < <(grep -ao 'case=wrap-100 .* variant=.*$' "$work/thumb-rom.log" | sed 's/^.* variant=//')
 : >"$work/iwram-placement-wrap.txt"

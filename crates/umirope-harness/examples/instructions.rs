@@ -134,8 +134,8 @@ const LIM: i64 = (1 << 30) - 1;
 /// against the core's before it is measured. They keep what the core's
 /// guarantees need on this rope (the domain clamp, the slack test on
 /// squares where the metric has one, the snap onto the pivot, the ratio
-/// clamped to 1) and leave out what this rope never reaches (the wide
-/// path of a length past 32768 px, which they treat as slack; other lock
+/// clamped to 1) and leave out what this rope never reaches (the long-path
+/// solve of a length past 32768 px, which they treat as slack; other lock
 /// patterns). The locked end's `prev` is its position, so the Arc
 /// direction `a.prev − b.prev` is `pivot − prev`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -141,7 +141,7 @@ proptest! {
 
     /// Ends anywhere in the domain, moving at any speed that keeps `prev`
     /// in it (so Arc pulls along directions up to 2¹⁵ px long, and ends
-    /// 46,300 px apart take the eighth-size solve), any lock pattern, the
+    /// 46,300 px apart take the long-path solve), any lock pattern, the
     /// largest gravity: the plain frame, in `i32`, leaves every end where
     /// the full frame, saturating and clamping, does, frame after frame.
     #[test]
@@ -211,7 +211,7 @@ fn same_frames<M: umirope::Metric, R: umirope::Recip>(
 }
 
 /// The hand-picked ropes of the property above: ends at opposite corners
-/// of the domain (the eighth-size path), an Arc pull along a direction
+/// of the domain (the long-path solve), an Arc pull along a direction
 /// across the whole domain with the end at its edge, the longest set
 /// length, a rope just taut and one slack.
 #[test]

@@ -143,7 +143,7 @@ proptest! {
     }
 }
 
-/// The property's corners by hand: ends at opposite corners (the eighth-size
+/// The property's corners by hand: ends at opposite corners (the long-path
 /// solve), an end at the domain's edge moving out (the clamped frame), both
 /// ends free, locked and one of each, with points and without.
 #[test]

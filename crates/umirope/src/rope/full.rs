@@ -15,7 +15,7 @@ use crate::vec2::Vec2;
 
 /// A path that measures 32768 px or more (beyond 16.16) is solved with
 /// its lengths shifted right by this: at an eighth of their size.
-const WIDE_SHIFT: u32 = 3;
+const LONG_SHIFT: u32 = 3;
 
 /// The measured state of the end segments, before anything moves.
 struct Seg<N: Real> {
@@ -166,7 +166,7 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
 
     /// Moves each free end toward its neighbour by `share` (step 4 of the
     /// module doc): along its segment `sa`/`sb`, or for Arc along its
-    /// start-of-frame direction. Shared by the full solve and the wide
+    /// start-of-frame direction. Shared by the full solve and the long-path
     /// one, which differ only in the scale of `share` and the segments.
     #[inline(always)]
     fn pull_ends(&mut self, sa: &Seg<N>, sb: Option<&Seg<N>>, share: N, arc: bool) {
@@ -206,7 +206,7 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         }
         let (sa, sb, total) = self.measure();
         if total >= N::from_fx(Fx::MAX) {
-            return self.solve_wide(fraction);
+            return self.solve_long(fraction);
         }
         // excess = len − L; a rope never pushes
         let excess = total - self.length;
@@ -253,16 +253,16 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// components below 2¹⁵ px) and the interior at most 32767 px, so the
     /// eighth total is below 20480 px and fits.
     #[inline(always)]
-    fn measure_eighth(&self) -> (Seg<N>, Option<Seg<N>>, N) {
+    fn measure_long(&self) -> (Seg<N>, Option<Seg<N>>, N) {
         let mut ops = NoOps;
-        let eighth = |d: Vec2<N>| Vec2::new(d.x.shr(WIDE_SHIFT), d.y.shr(WIDE_SHIFT));
+        let eighth = |d: Vec2<N>| Vec2::new(d.x.shr(LONG_SHIFT), d.y.shr(LONG_SHIFT));
         match (self.points.front(), self.points.back()) {
             (Some(p0), Some(pn)) => {
                 let da = p0 - self.a.pos;
                 let db = pn - self.b.pos;
                 let (la, ia) = M::measure(eighth(da), &mut ops);
                 let (lb, ib) = M::measure(eighth(db), &mut ops);
-                let total = la + self.interior.shr(WIDE_SHIFT) + lb;
+                let total = la + self.interior.shr(LONG_SHIFT) + lb;
                 (Seg { d: da, len: la, inv: ia }, Some(Seg { d: db, len: lb, inv: ib }), total)
             }
             _ => {
@@ -284,14 +284,14 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// this long. Cold: an in-range rope never comes here.
     #[cold]
     #[inline(never)]
-    pub(super) fn solve_wide(&mut self, fraction: Option<N>) {
+    pub(super) fn solve_long(&mut self, fraction: Option<N>) {
         if self.a.locked && self.b.locked {
             return;
         }
         let arc = self.effects.solve == effects::SOLVE_ARC;
-        let (sa, sb, total) = self.measure_eighth();
+        let (sa, sb, total) = self.measure_long();
         // excess/8 = len/8 − L/8; a rope never pushes
-        let excess = total - self.length.shr(WIDE_SHIFT);
+        let excess = total - self.length.shr(LONG_SHIFT);
         if excess <= N::ZERO {
             return;
         }
@@ -315,13 +315,13 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         let (excess, rate);
         if total >= N::from_fx(Fx::MAX) {
             // a path too long for the number system: lengths, excess, rate
-            // and tension at an eighth of their size (see `solve_wide`);
+            // and tension at an eighth of their size (see `solve_long`);
             // `T/|d|` is the same at any scale. `len_prev` holds at most
             // 32768 px: after a frame that long the rate is not known, and
             // the damping term is left out until the rope is back in range
-            let (qa, qb, qt) = self.measure_eighth();
-            rate = if self.len_prev >= N::from_fx(Fx::MAX) { N::ZERO } else { qt - self.len_prev.shr(WIDE_SHIFT) };
-            excess = qt - self.length.shr(WIDE_SHIFT);
+            let (qa, qb, qt) = self.measure_long();
+            rate = if self.len_prev >= N::from_fx(Fx::MAX) { N::ZERO } else { qt - self.len_prev.shr(LONG_SHIFT) };
+            excess = qt - self.length.shr(LONG_SHIFT);
             (sa, sb) = (qa, qb);
         } else {
             rate = total - self.len_prev;

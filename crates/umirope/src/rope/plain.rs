@@ -252,7 +252,7 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// The Rigid or Arc solve (the plain frame), for free ends `A`, `B` at
     /// `pa`, `pb` (their stored positions are not read): the positions it
     /// leaves them at, not stored (a locked end's as it was given), or
-    /// `None` when nothing moved (the rope is slack) or the wide solve
+    /// `None` when nothing moved (the rope is slack) or the long-path solve
     /// took over and stored them itself. A locked end's segment length is
     /// read from `held` if given ([`Rope::constrain_held`]).
     #[inline(always)]
@@ -367,13 +367,13 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
         Some((pa, pb))
     }
 
-    /// The wide solve from the plain one: the positions stored, then
-    /// solved and stored by [`Rope::solve_wide`] (`None`: nothing is left
+    /// The long-path solve from the plain one: the positions stored, then
+    /// solved and stored by [`Rope::solve_long`] (`None`: nothing is left
     /// to store).
     #[inline(always)]
     pub(super) fn wide_at<P: PlanBits>(&mut self, p: Bits<P>, pa: Vec2<N>, pb: Vec2<N>) -> Option<(Vec2<N>, Vec2<N>)> {
         self.store(p, pa, pb);
-        self.solve_wide(None);
+        self.solve_long(None);
         None
     }
 }
