@@ -304,7 +304,7 @@ fn main(mut gba: agb::Gba) -> ! {
             match ArrayScenery::new(shapes, buffers, CELL_LOG2) {
                 Ok(scenery) => {
                     agb::println!("scenery corners={}", scenery.corners().len());
-                    wrap_cases!(&mut clock, overhead, &scenery, Magnitude, Rsqrt256Folded, Manhattan);
+                    wrap_cases!(&mut clock, overhead, &scenery, MagnitudeNr1, Rsqrt256Folded, ManhattanNr0);
                 }
                 Err(e) => agb::println!("error scenery: {e}"),
             }
