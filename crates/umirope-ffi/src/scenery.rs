@@ -396,8 +396,8 @@ fn core_fault(e: ArraySceneryError, list: UmiropeShapeList, index: usize) -> Fau
             // problem of its own; tests hold every one to its value
             let p = match problem.as_bytes() {
                 b"a corner outside the domain"
-                | b"a vertex outside [-16384, 16384) px"
-                | b"a point outside [-16384, 16384) px" => Pr::OutsideDomain,
+                | b"a vertex outside (-16384, 16384) px"
+                | b"a point outside (-16384, 16384) px" => Pr::OutsideDomain,
                 b"min is not below max" => Pr::MinNotBelowMax,
                 b"fewer than 3 vertices" | b"too few points (2, or 3 if closed)" => Pr::TooFewPoints,
                 b"not strictly convex" => Pr::NotConvex,

@@ -338,7 +338,7 @@ fn refused(want: UmiropeStatus, f: impl FnOnce(*mut UmiropeRope) -> UmiropeStatu
 
 #[test]
 fn out_of_domain_values_are_refused_and_change_nothing() {
-    let edge = 16384 << 16; // the first coordinate outside [-16384, 16384)
+    let edge = 16384 << 16; // the first coordinate outside (-16384, 16384)
     let o = S::OutOfRange;
     unsafe {
         refused(o, |r| umirope_set_gravity(r, v(fx!(0), fx!(64.5))));

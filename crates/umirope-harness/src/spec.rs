@@ -50,7 +50,7 @@ pub struct Scene {
 }
 
 /// One piece of scenery, px (y down). Vertices are rounded to 16.16 and
-/// must lie in the rope's domain `[-16384, 16384)`.
+/// must lie in the rope's domain `(-16384, 16384)`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum ShapeSpec {
     /// An axis-aligned box; each component of `min` strictly below `max`'s.

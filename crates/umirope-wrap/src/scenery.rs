@@ -80,7 +80,7 @@ impl Shape {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[non_exhaustive]
 pub enum SceneryError {
-    /// A vertex outside the rope's domain `[-16384, 16384)` px.
+    /// A vertex outside the rope's domain `(-16384, 16384)` px.
     OutOfRange {
         /// The shape's index.
         shape: usize,
@@ -97,7 +97,7 @@ pub enum SceneryError {
 impl core::fmt::Display for SceneryError {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         match self {
-            Self::OutOfRange { shape } => write!(f, "shape {shape}: a vertex is outside [-16384, 16384) px"),
+            Self::OutOfRange { shape } => write!(f, "shape {shape}: a vertex is outside (-16384, 16384) px"),
             Self::Degenerate { shape, reason } => write!(f, "shape {shape}: {reason}"),
         }
     }

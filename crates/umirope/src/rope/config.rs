@@ -16,6 +16,7 @@ macro_rules! pos_px {
         16384
     };
 }
+pub(crate) use pos_px;
 macro_rules! length_px {
     () => {
         32767
