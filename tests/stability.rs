@@ -286,8 +286,8 @@ proptest! {
     /// A long rope: ends flung to opposite corners of the domain at the
     /// largest velocities (the path ~46,300 px, past what 16.16 measures),
     /// on every variant and solve, over a pulley or not. Damped and
-    /// undriven, the rope comes back to its length; it used to contract
-    /// about 1 px a frame (Rigid: still 35% too long after 600 frames).
+    /// undriven, the rope comes back to its length rather than creeping
+    /// back a pixel a frame.
     #[test]
     fn long_ropes_flung_to_opposite_corners_come_back(
         sx in any::<bool>(), sy in any::<bool>(), variant in 0usize..umirope::Variant::ALL.len(),

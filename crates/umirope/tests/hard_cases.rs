@@ -160,8 +160,8 @@ fn frame<M: Metric, R: Recip>(variant: Variant, solve: Solve<Fx>, r: &mut Rope<F
 
 /// End B flung from the middle of the domain to the far corner, away from
 /// a hook in the near one: the path measures ~45,700 px, past what 16.16
-/// holds (32768 px), and the solve used to see a saturated length (a
-/// rigid rope then contracted about 1 px a frame).
+/// holds (32768 px). The solve must not see a saturated length (a rigid
+/// rope that did would contract about 1 px a frame).
 fn flung(solve: Solve<Fx>, both_free: bool) -> (End<Fx>, End<Fx>, Fx, Config<Fx>) {
     let a = if both_free { End::free(v(16000.0, 16000.0)) } else { End::locked(v(16000.0, 16000.0)) };
     let b = End::free(v(0.0, 0.0)).with_velocity(v(-16383.0, -16383.0));
@@ -280,8 +280,8 @@ fn ropes_wrapped_from_either_end_compare_and_hash_equal() {
 }
 
 /// With 16 substeps an end at the domain's edge, accelerated away from it,
-/// used to come out of the frame with `pos − 16·u` outside the domain, and
-/// writing it back was refused.
+/// comes out of the frame with `pos − 16·u` inside the domain, so writing
+/// it back is accepted.
 #[test]
 fn an_end_at_the_edge_after_16_substeps_is_accepted_back() {
     let lim = px(POS_LIMIT);
@@ -303,8 +303,8 @@ fn an_end_at_the_edge_after_16_substeps_is_accepted_back() {
 }
 
 /// Re-applying the same config (and reel rate, and set length) every
-/// frame used to reset the spring's last length, which changed the
-/// trajectory from the first frame.
+/// frame keeps the spring's last length, so the trajectory is that of a
+/// rope configured once.
 #[test]
 fn reapplying_the_same_config_every_frame_keeps_the_trajectory() {
     let reel = Reel { rate: fx!(0.5), min: fx!(20), max: fx!(200) };
@@ -349,8 +349,8 @@ fn turning_the_spring_on_starts_from_the_length_now() {
     assert_eq!(late, fresh);
 }
 
-/// A set length outside the reel's `[min, max]` used to be accepted and
-/// snapped on the first frame (10 → 8 px).
+/// A set length outside the reel's `[min, max]` is refused, not snapped
+/// into the limits on the first frame.
 #[test]
 fn a_length_outside_the_reels_limits_is_refused() {
     let reel = Reel { rate: Fx::ZERO, min: fx!(2), max: fx!(8) };
