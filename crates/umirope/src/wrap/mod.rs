@@ -62,7 +62,6 @@ pub mod wedge;
 pub use array::{ArrayScenery, ArraySceneryError, Buffers, Polyline, Rect, Shapes, Sizes, Storage};
 pub use collide::{Contact, EndCollision};
 pub use corner::{Corner, CornerId};
-pub use play::PlayState;
 pub use query::{Face, SceneryQuery};
-pub use rope::{EVENT_BUDGET, Event, Winding, Wrap, WrapRope, WrapState, substeps_refused};
+pub use rope::{EVENT_BUDGET, Event, PlayState, Winding, Wrap, WrapRope, WrapState, substeps_refused};
 pub use wedge::Wedge;

@@ -31,21 +31,10 @@
 //! The next [`WrapRope::throw`] launches the stowed end again.
 
 use super::collide::EndCollision;
-use super::rope::{Event, WrapRope};
+use super::rope::{Event, PlayState, WrapRope};
 use crate::play::Released;
 use crate::rope::LENGTH_MAX;
 use crate::{End, Error, Fx, Metric, Recip, Side, Solve, Vec2};
-
-/// What the play verbs left a [`WrapRope`] doing. All `None` for a rope no
-/// verb touched.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub struct PlayState {
-    /// The end in flight after a throw, until it hooks on or is pulled back.
-    pub thrown: Option<Side>,
-    /// The end stowed at the other one (the line let go of, or a missed
-    /// throw pulled back).
-    pub stowed: Option<Side>,
-}
 
 const fn other(side: Side) -> Side {
     match side {

@@ -237,6 +237,17 @@ pub const fn substeps_refused() -> Error {
 /// it, [`Event::Budget`]).
 pub const EVENT_BUDGET: usize = 256;
 
+/// What the play verbs ([`WrapRope::throw`], [`WrapRope::release`]) left a
+/// [`WrapRope`] doing. All `None` for a rope no verb touched.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct PlayState {
+    /// The end in flight after a throw, until it hooks on or is pulled back.
+    pub thrown: Option<Side>,
+    /// The end stowed at the other one (the line let go of, or a missed
+    /// throw pulled back).
+    pub stowed: Option<Side>,
+}
+
 /// A core rope that wraps around a scenery ([`SceneryQuery`]).
 ///
 /// Plain `Copy` data, like the rope: the wrap state is a fixed-capacity
@@ -282,7 +293,7 @@ pub struct WrapRope<M = Magnitude, R = Lut<256, 1>, const CAP: usize = 16> {
     arc_from: [P; 2],
     /// A throw in flight, a stowed line ([`super::play`]); all `None` for
     /// a rope no play verb touched.
-    pub(super) play: super::play::PlayState,
+    pub(super) play: PlayState,
 }
 
 impl<M, R, const CAP: usize> PartialEq for WrapRope<M, R, CAP>
@@ -310,7 +321,7 @@ where
         self.last.hash(h);
         self.collision.hash(h);
         // a rope no play verb touched hashes as it always did
-        if self.play != super::play::PlayState::default() {
+        if self.play != PlayState::default() {
             self.play.hash(h);
         }
     }
@@ -333,7 +344,7 @@ pub struct WrapState<const CAP: usize> {
     /// The end-collision effect in force.
     pub collision: Option<EndCollision>,
     /// A throw in flight or a stowed line ([`WrapRope::play_state`]).
-    pub play: super::play::PlayState,
+    pub play: PlayState,
 }
 
 impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
@@ -379,7 +390,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             wedges: [Wedge::EMPTY; 2],
             held: HeldLengths::default(),
             arc_from,
-            play: super::play::PlayState::default(),
+            play: PlayState::default(),
         }
     }
 
