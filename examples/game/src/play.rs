@@ -18,7 +18,9 @@
 //! energy-keeping solve: a swing only grows by pumping and reeling in.
 
 use umirope::wrap::{ArrayScenery, EndCollision, Event, WrapRope};
-use umirope::{Config, End, Fx, FoldedLut, MagnitudeFolded, MetricId, RecipId, Reel, Rope, Side, Solve, Variant, Vec2, fx};
+use umirope::{
+    Config, End, FoldedLut, Fx, MagnitudeFolded, MetricId, RecipId, Reel, Rope, Side, Solve, Variant, Vec2, fx,
+};
 
 use crate::input;
 use crate::level;
@@ -27,7 +29,8 @@ use crate::level;
 pub const VARIANT: Variant = Variant::Rsqrt256Folded;
 // the types below are that row's metric and reciprocal
 const _: () = assert!(
-    matches!(VARIANT.metric(), MetricId::MagnitudeFolded) && matches!(VARIANT.recip(), RecipId::Folded { entries: 256 })
+    matches!(VARIANT.metric(), MetricId::MagnitudeFolded)
+        && matches!(VARIANT.recip(), RecipId::Folded { entries: 256 })
 );
 
 /// Corners the rope can wrap at once.
