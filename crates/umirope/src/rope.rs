@@ -82,7 +82,7 @@ use crate::vec2::Vec2;
 #[cfg(all(test, not(feature = "compact")))]
 mod compact_tests;
 mod config;
-pub(crate) use config::pos_px;
+pub(crate) use config::{domain_px, pos_px};
 pub(crate) mod effects;
 mod full;
 mod plain;

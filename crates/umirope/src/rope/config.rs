@@ -16,7 +16,13 @@ macro_rules! pos_px {
         16384
     };
 }
-pub(crate) use pos_px;
+/// The domain as an allowed range, `(-16384, 16384) px`, for messages.
+macro_rules! domain_px {
+    () => {
+        concat!("(-", $crate::rope::pos_px!(), ", ", $crate::rope::pos_px!(), ") px")
+    };
+}
+pub(crate) use {domain_px, pos_px};
 macro_rules! length_px {
     () => {
         32767
@@ -37,16 +43,15 @@ macro_rules! reel_rate_px {
 /// positions then fits 16.16 exactly.
 pub const POS_LIMIT: Fx = Fx::from_bits((pos_px!() << 16) - 1);
 /// The domain as an allowed range: `±16384` px itself is outside it.
-pub(crate) const POS_ALLOWED: &str = concat!("(-", pos_px!(), ", ", pos_px!(), ") px");
+pub(crate) const POS_ALLOWED: &str = domain_px!();
 
 /// [`Rope::push`](super::Rope::push)'s refusal of a push that would move
 /// `prev` out of the domain.
-pub(crate) const PUSH_IN_DOMAIN: &str =
-    concat!("a push that keeps the end's prev − accel in (-", pos_px!(), ", ", pos_px!(), ") px");
+pub(crate) const PUSH_IN_DOMAIN: &str = concat!("a push that keeps the end's prev − accel in ", domain_px!());
 /// [`Rope::throw`](super::Rope::throw)'s refusal of a velocity that would
 /// put the thrown end's `prev` out of the domain.
 pub(crate) const THROW_IN_DOMAIN: &str =
-    concat!("a velocity that keeps the hand's position − velocity in (-", pos_px!(), ", ", pos_px!(), ") px");
+    concat!("a velocity that keeps the hand's position − velocity in ", domain_px!());
 
 /// The longest set length, 32767 px.
 pub const LENGTH_MAX: Fx = Fx::from_int(length_px!());

@@ -31,7 +31,7 @@ use super::corner::{Corner, CornerId};
 use super::orient::P;
 use super::query::{Face, SceneryQuery};
 use super::shape::{AxisBox, Convex, Wall, in_domain};
-use crate::rope::pos_px;
+use crate::rope::domain_px;
 use crate::{Fx, Vec2};
 
 /// An axis-aligned box, `min` to `max` (px, y down).
@@ -190,16 +190,10 @@ impl fmt::Display for ArraySceneryError {
 impl core::error::Error for ArraySceneryError {}
 
 const CELL_LOG2_ALLOWED: &str = "[2, 12] (cells of 4 to 4096 px)";
-const BOX_ALLOWED: &str = concat!("min < max in both x and y, both in (-", pos_px!(), ", ", pos_px!(), ") px");
-const POLYGON_ALLOWED: &str =
-    concat!("3 or more vertices in (-", pos_px!(), ", ", pos_px!(), ") px, strictly convex, either winding");
-const POLYLINE_ALLOWED: &str = concat!(
-    "2 or more points (3 if closed) in (-",
-    pos_px!(),
-    ", ",
-    pos_px!(),
-    ") px, no zero-length segment, no fold back"
-);
+const BOX_ALLOWED: &str = concat!("min < max in both x and y, both in ", domain_px!());
+const POLYGON_ALLOWED: &str = concat!("3 or more vertices in ", domain_px!(), ", strictly convex, either winding");
+const POLYLINE_ALLOWED: &str =
+    concat!("2 or more points (3 if closed) in ", domain_px!(), ", no zero-length segment, no fold back");
 
 /// The grid's placement: cell `(i, j)` covers raw bits
 /// `[(x0 + i) << shift, (x0 + i + 1) << shift)` in x (likewise y).

@@ -11,7 +11,7 @@
 use super::corner::Corner;
 use super::orient::{P, cross_sign, dot_sign, same, segments_cross, sub, turn};
 use crate::rope::POS_LIMIT;
-use crate::rope::pos_px;
+use crate::rope::domain_px;
 use crate::wide::mul_u64_wide;
 use crate::{Fx, Vec2};
 
@@ -143,7 +143,7 @@ impl<'a> Convex<'a> {
             return Err("fewer than 3 vertices");
         }
         if !all_in_domain(pts) {
-            return Err(concat!("a vertex outside (-", pos_px!(), ", ", pos_px!(), ") px"));
+            return Err(concat!("a vertex outside ", domain_px!()));
         }
         if strictly_convex(pts) { Ok(()) } else { Err("not strictly convex") }
     }
@@ -343,7 +343,7 @@ impl<'a> Wall<'a> {
             return Err("too few points (2, or 3 if closed)");
         }
         if !all_in_domain(pts) {
-            return Err(concat!("a point outside (-", pos_px!(), ", ", pos_px!(), ") px"));
+            return Err(concat!("a point outside ", domain_px!()));
         }
         let segments = if closed { n } else { n - 1 };
         let mut k = 0;
