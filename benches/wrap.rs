@@ -30,12 +30,21 @@
 //! ```
 //!
 //! (divide the `Collected` count by 10,000 for instructions per step).
+//!
+//! Two long swings on the 100- and 10,000-corner fields are counted the
+//! same way, over frames 200..2200 (the first 200 frames run before
+//! counting): `steady` (the rigid 30° swing above, 53 events in those
+//! frames) and `dense` (an `Arc` swing from 60°, which wraps and unwraps
+//! about three times as often). `UMIROPE_WRAP_CASE="steady/array/100
+//! corners"` counts one; `steady/plain` and `dense/plain` are the core's
+//! plain step on the same swing. `scripts/wrap-instructions.sh` writes the
+//! table of all of them.
 
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group};
 use umirope::wrap::{ArrayScenery, Buffers, Corner, Rect, SceneryQuery, Shapes};
-use umirope::{Config, End, Fx, FxRope, Vec2};
+use umirope::{Config, End, Fx, FxRope, Solve, Vec2};
 use umirope_harness::num::SimReal;
 use umirope_wrap::{Event, Scenery, Shape, WrapRope};
 
@@ -56,7 +65,12 @@ fn crosses(p: (f64, f64), q: (f64, f64), x0: i32, y0: i32, x1: i32, y1: i32) -> 
 }
 
 fn start() -> (f64, f64) {
-    let th = 30f64.to_radians();
+    start_at(30.0)
+}
+
+/// The free end `degrees` off straight down, 100 px from the pivot.
+fn start_at(degrees: f64) -> (f64, f64) {
+    let th = degrees.to_radians();
     (f64::from(PIVOT.0) + 100.0 * th.sin(), f64::from(PIVOT.1) + 100.0 * th.cos())
 }
 
@@ -84,9 +98,14 @@ fn field(corners: usize) -> Vec<Shape> {
 }
 
 fn rope() -> WrapRope<umirope::Magnitude, umirope::Lut<256, 1>, 64> {
+    rope_from(30.0, Solve::Rigid)
+}
+
+/// The bench's rope, its free end `degrees` off straight down, with `solve`.
+fn rope_from(degrees: f64, solve: Solve<Fx>) -> WrapRope<umirope::Magnitude, umirope::Lut<256, 1>, 64> {
     let n = |x: f64| Fx::from_f64(x).expect("in range");
-    let (x, y) = start();
-    let cfg = Config::rigid().with_gravity(Vec2::new(Fx::ZERO, n(0.25)));
+    let (x, y) = start_at(degrees);
+    let cfg = Config::rigid().with_solve(solve).with_gravity(Vec2::new(Fx::ZERO, n(0.25)));
     let r = FxRope::<64>::new(
         End::locked(Vec2::from_ints(PIVOT.0, PIVOT.1)),
         End::free(Vec2::new(n(x), n(y))),
@@ -107,6 +126,42 @@ fn counted(mut step: impl FnMut()) {
     for _ in 0..REPEAT * STEPS {
         step();
     }
+}
+
+/// The long swings' frames before counting, and counted.
+const SKIP: usize = 200;
+const LONG: usize = 2000;
+
+/// Runs `step` for [`LONG`] frames: what callgrind counts for a long swing.
+#[inline(never)]
+fn counted_long(mut step: impl FnMut()) {
+    for _ in 0..LONG {
+        step();
+    }
+}
+
+/// The long swings: name, start angle, solve.
+const SWINGS: [(&str, f64, Solve<Fx>); 2] = [("steady", 30.0, Solve::Rigid), ("dense", 60.0, Solve::Arc)];
+
+/// Counts `UMIROPE_WRAP_CASE` if it names a long swing of `start` on
+/// `scenery` (`name` the scenery part), and prints its events to stderr.
+fn long_on(name: &str, start: BenchRope, swing: &str, scenery: &impl SceneryQuery) {
+    if only().as_deref() != Some(&format!("{swing}/{name}")) {
+        return;
+    }
+    let mut r = start;
+    for _ in 0..SKIP {
+        r.step(scenery, |_| {});
+    }
+    let mut events = 0u32;
+    counted_long(|| {
+        r.step(scenery, |e| {
+            events += u32::from(matches!(e, Event::Wrapped { .. } | Event::Unwrapped { .. }));
+            black_box(e);
+        });
+    });
+    eprintln!("{swing}/{name}: {events} events in frames {SKIP}..{}", SKIP + LONG);
+    black_box(r);
 }
 
 /// The case `UMIROPE_WRAP_CASE` names, if any.
@@ -165,6 +220,16 @@ const CELL_LOG2: u8 = 5;
 fn wrap(c: &mut Criterion) {
     let start = rope();
     let plain = *start.rope();
+    for (swing, degrees, solve) in SWINGS {
+        if only().as_deref() == Some(&format!("{swing}/plain")) {
+            let mut r = *rope_from(degrees, solve).rope();
+            for _ in 0..SKIP {
+                r.step();
+            }
+            counted_long(|| r.step());
+            black_box(r);
+        }
+    }
     if let Some(case) = only() {
         if case == "plain" {
             let mut r = plain;
@@ -194,6 +259,9 @@ fn wrap(c: &mut Criterion) {
         let scenery = Scenery::new(shapes.clone()).expect("valid scenery");
         assert_eq!(scenery.corners().len(), corners, "every box corner is convex");
         bench_on(c, &format!("parry/{corners} corners"), start, &scenery);
+        for (swing, degrees, solve) in SWINGS {
+            long_on(&format!("parry/{corners} corners"), rope_from(degrees, solve), swing, &scenery);
+        }
         let boxes: Vec<Rect> = shapes
             .iter()
             .map(|s| match s {
@@ -208,6 +276,9 @@ fn wrap(c: &mut Criterion) {
         let buffers = Buffers { corners: &mut k, cells: &mut cells, entries: &mut entries };
         let array = ArrayScenery::new(shapes, buffers, CELL_LOG2).expect("valid scenery");
         bench_on(c, &format!("array/{corners} corners"), start, &array);
+        for (swing, degrees, solve) in SWINGS {
+            long_on(&format!("array/{corners} corners"), rope_from(degrees, solve), swing, &array);
+        }
     }
 }
 
