@@ -149,6 +149,25 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
 
     /// The front and back points of a deque known not to be empty (the
     /// default value for an empty one), without the `Option`s.
+    /// The last item (`back`) or the first, and the one next to it
+    /// inward, if any: one ring index computed for both.
+    #[inline(always)]
+    pub(crate) fn end_pair(&self, back: bool) -> Option<(T, Option<T>)> {
+        let n = self.len();
+        if n == 0 {
+            return None;
+        }
+        let i = if back { self.slot(n - 1) } else { self.head as usize };
+        let j = match (back, i) {
+            (true, 0) => CAP - 1,
+            (true, i) => i - 1,
+            (false, i) if i + 1 >= CAP => 0,
+            (false, i) => i + 1,
+        };
+        let at = |k: usize| self.buf.get(k).copied();
+        Some((at(i)?, if n > 1 { at(j) } else { None }))
+    }
+
     #[inline(always)]
     pub(crate) fn front_back(&self) -> (T, T) {
         let at = |i: usize| self.buf.get(i).copied().unwrap_or_default();

@@ -57,6 +57,19 @@ pub const fn sub(a: P, b: P) -> P {
     Vec2::new(a.x.saturating_sub(b.x), a.y.saturating_sub(b.y))
 }
 
+/// `a − b` for two points of the domain, where it is exact: a wrapping
+/// subtraction, which never saturates or panics and equals `a - b`
+/// there (the sweep's hot path, which `a - b`'s saturation test would
+/// double).
+#[must_use]
+#[inline(always)]
+pub const fn diff(a: P, b: P) -> P {
+    Vec2::new(
+        Fx::from_bits(a.x.to_bits().wrapping_sub(b.x.to_bits())),
+        Fx::from_bits(a.y.to_bits().wrapping_sub(b.y.to_bits())),
+    )
+}
+
 /// `a == b`, for `const` code.
 #[must_use]
 #[inline]

@@ -102,7 +102,7 @@ use core::hash::{Hash, Hasher};
 
 use super::collide::{self, EndCollision};
 use super::corner::{Corner, CornerId};
-use super::orient::{P, cross_sign, dot_sign, sign};
+use super::orient::{P, cross_sign, diff, dot_sign, sign};
 use super::query::SceneryQuery;
 use super::wedge::Wedge;
 use crate::rope::{HeldLengths, POS_LIMIT};
@@ -674,6 +674,16 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             return;
         }
         self.arc_from = [arc_pivot(&self.rope, Side::A), arc_pivot(&self.rope, Side::B)];
+        if self.collision.is_none() && self.play == PlayState::default() {
+            // no end collision (`collision_of` is `None` for both ends):
+            // each end's one leg, as below
+            let [old_a, old_b] = self.last;
+            let a = self.rope.a().pos;
+            self.sweep(scenery, Side::A, old_a, a, old_b, on_event);
+            let (a, b) = (self.rope.a().pos, self.rope.b().pos);
+            self.sweep(scenery, Side::B, old_b, b, a, on_event);
+            return;
+        }
         for side in [Side::A, Side::B] {
             let i = side as usize;
             let old = self.last[i];
@@ -733,14 +743,12 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// The pivot of `side`'s segment, its wrap (if it is a point) and the
     /// pivot's other neighbour.
     fn pivot(&self, side: Side, other: P) -> (P, Option<Wrap>, P) {
-        let pts = self.rope.points();
-        let n = pts.len();
-        let (i, j) = match side {
-            Side::A => (0, 1),
-            Side::B => (n.wrapping_sub(1), n.wrapping_sub(2)),
-        };
-        match pts.get(i) {
-            Some(p) => (p, self.wraps.get(i), pts.get(j).unwrap_or(other)),
+        let back = matches!(side, Side::B);
+        match self.rope.points().end_pair(back) {
+            Some((p, far)) => {
+                let wrap = if back { self.wraps.back() } else { self.wraps.front() };
+                (p, wrap, far.unwrap_or(other))
+            }
             None => (other, None, other),
         }
     }
@@ -762,24 +770,25 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         on_event: &mut impl FnMut(Event),
     ) -> bool {
         let (p, wrap, far) = self.pivot(side, other);
-        let (d, e) = (old - p, new - p);
+        // every point here is in the domain: the differences are exact
+        let (d, e) = (diff(old, p), diff(new, p));
         // a wrap point unwraps where the segment passes its straight
         // direction u (a pinned point or the other end never does): a
         // wedge clipped to u's bent side certifies both that and no corner
         let u = match wrap {
-            Some(w) if w.winding != Winding::Pinned => p - far,
+            Some(w) if w.winding != Winding::Pinned => diff(p, far),
             _ => P::ZERO,
         };
+        // an end that did not move sweeps nothing, and unwraps its pivot
+        // only if it lies on it or the rope is straight there (`unwraps`,
+        // no rotation): neither when the turn at a wrap point is not 0
+        if old == new && d != P::ZERO && (u == P::ZERO || u.cross(e) != 0) {
+            return true;
+        }
         if let Some(stamp) = scenery.fingerprint()
             && let Some(w) = self.wedges.get_mut(side as usize)
             && w.certifies(stamp, p, u, d, e)
         {
-            return true;
-        }
-        // an end that did not move sweeps nothing, and unwraps its pivot
-        // only if it lies on it or the rope is straight there (`unwraps`,
-        // no rotation): neither when the turn at a wrap point is not 0
-        if d == e && d != P::ZERO && (u == P::ZERO || u.cross(e) != 0) {
             return true;
         }
         let sigma = cross_sign(d, e);

@@ -152,8 +152,8 @@ impl Wedge {
     #[must_use]
     #[inline]
     pub fn certifies(&mut self, stamp: u64, pivot: P, u: P, d: P, e: P) -> bool {
-        let ok = self.r2 != 0
-            && self.is_about(stamp, pivot)
+        // an empty wedge (r2 = 0) contains nothing: `contains` says so
+        let ok = self.is_about(stamp, pivot)
             && self.clip == u
             && (self.last == Some(d) || self.contains(d))
             && self.contains(e);
