@@ -364,10 +364,13 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// unchanged.
     pub fn push_front(&mut self, p: Vec2<N>) -> Result<(), Error> {
         let interior = self.grown_interior(p, self.points.front().map(|q| q - p))?;
-        let before = self.measured_length();
+        // B's segment is the same before and after when there are points:
+        // measured once
+        let kept = self.end_measure(Side::B);
+        let before = self.measured_keeping(kept);
         self.points.push_front(p).map_err(|_| Error::Full { capacity: CAP })?;
         self.interior = interior;
-        self.carry_len_prev(before);
+        self.carry_len_prev(before, kept);
         Ok(())
     }
 
@@ -380,10 +383,11 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// unchanged.
     pub fn push_back(&mut self, p: Vec2<N>) -> Result<(), Error> {
         let interior = self.grown_interior(p, self.points.back().map(|q| p - q))?;
-        let before = self.measured_length();
+        let kept = self.end_measure(Side::A);
+        let before = self.measured_keeping(kept);
         self.points.push_back(p).map_err(|_| Error::Full { capacity: CAP })?;
         self.interior = interior;
-        self.carry_len_prev(before);
+        self.carry_len_prev(before, kept);
         Ok(())
     }
 
@@ -392,14 +396,16 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// # Errors
     /// [`Error::Empty`] if there are no points; the rope is unchanged.
     pub fn pop_front(&mut self) -> Result<Vec2<N>, Error> {
-        let before = self.measured_length();
+        // B's segment stays when a point is left after the pop
+        let kept = if self.points.len() > 1 { self.end_measure(Side::B) } else { None };
+        let before = self.measured_keeping(kept);
         let p = self.points.pop_front().ok_or(Error::Empty)?;
         self.interior = match self.points.front() {
             // subtracting the same value that was added: exact in 16.16
             Some(q) if self.points.len() > 1 => self.interior - M::length(q - p, &mut NoOps),
             _ => N::ZERO,
         };
-        self.carry_len_prev(before);
+        self.carry_len_prev(before, kept);
         Ok(p)
     }
 
@@ -408,13 +414,14 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// # Errors
     /// [`Error::Empty`] if there are no points; the rope is unchanged.
     pub fn pop_back(&mut self) -> Result<Vec2<N>, Error> {
-        let before = self.measured_length();
+        let kept = if self.points.len() > 1 { self.end_measure(Side::A) } else { None };
+        let before = self.measured_keeping(kept);
         let p = self.points.pop_back().ok_or(Error::Empty)?;
         self.interior = match self.points.back() {
             Some(q) if self.points.len() > 1 => self.interior - M::length(p - q, &mut NoOps),
             _ => N::ZERO,
         };
-        self.carry_len_prev(before);
+        self.carry_len_prev(before, kept);
         Ok(p)
     }
 
@@ -423,9 +430,35 @@ impl<N: Real, M: Metric, R: Recip, const CAP: usize> Rope<N, M, R, CAP> {
     /// so a point added off the rope's line (a pulley) is not read as a
     /// stretch rate on the next frame, and a wrap point on the line
     /// changes nothing.
-    fn carry_len_prev(&mut self, before: N) {
+    ///
+    /// `kept`: the measure of an end's segment that the push or pop did not
+    /// change ([`Rope::end_measure`]), or `None`.
+    fn carry_len_prev(&mut self, before: N, kept: Option<(Side, N)>) {
         self.replan();
-        self.len_prev = self.len_prev + (self.measured_length() - before);
+        self.len_prev = self.len_prev + (self.measured_keeping(kept) - before);
+    }
+
+    /// `side`'s end segment's measure, from the end to its neighbouring
+    /// point (`None` with no points), as [`Rope::measured_length`] takes it.
+    #[inline]
+    fn end_measure(&self, side: Side) -> Option<(Side, N)> {
+        let mut ops = NoOps;
+        match side {
+            Side::A => self.points.front().map(|p0| (side, M::length(p0 - self.a.pos, &mut ops))),
+            Side::B => self.points.back().map(|pn| (side, M::length(pn - self.b.pos, &mut ops))),
+        }
+    }
+
+    /// [`Rope::measured_length`], with the measure of one end's segment
+    /// given (`kept`, [`Rope::end_measure`] of the same segment): the same
+    /// sum, one root fewer.
+    fn measured_keeping(&self, kept: Option<(Side, N)>) -> N {
+        let mut ops = NoOps;
+        match (self.points.front(), self.points.back(), kept) {
+            (Some(_), Some(pn), Some((Side::A, la))) => la + self.interior + M::length(pn - self.b.pos, &mut ops),
+            (Some(p0), Some(_), Some((Side::B, lb))) => M::length(p0 - self.a.pos, &mut ops) + self.interior + lb,
+            _ => self.measured_length(),
+        }
     }
 
     /// Locks or frees an end (a locked end never moves).
