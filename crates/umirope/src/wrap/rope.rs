@@ -965,8 +965,9 @@ fn first_corner<S: SceneryQuery + ?Sized>(
     old: P,
     new: P,
 ) -> Option<(CornerId, P)> {
-    let path = new - old;
-    let sp = cross_sign(path, p - old);
+    // corners and the rope's points are in the domain: differences are exact
+    let path = diff(new, old);
+    let sp = cross_sign(path, diff(p, old));
     if sp == 0 {
         // the pivot is on the end's path: the segment slides along it, sweeping nothing
         return None;
@@ -975,11 +976,11 @@ fn first_corner<S: SceneryQuery + ?Sized>(
     let lo = Vec2::new(p.x.min(old.x).min(new.x), p.y.min(old.y).min(new.y));
     let hi = Vec2::new(p.x.max(old.x).max(new.x), p.y.max(old.y).max(new.y));
     scenery.for_each_corner_in(lo, hi, |id, c| {
-        let v = c.pos - p;
+        let v = diff(c.pos, p);
         // a corner on the path line is one the end passes through: it is
         // swept only if the end leaves it over its solid
-        let side = sp * cross_sign(path, c.pos - old);
-        if !in_sweep(c, v, d, e, sigma) || side < 0 || (side == 0 && !leaves_over(c, p - c.pos, path)) {
+        let side = sp * cross_sign(path, diff(c.pos, old));
+        if !in_sweep(c, v, d, e, sigma) || side < 0 || (side == 0 && !leaves_over(c, diff(p, c.pos), path)) {
             return;
         }
         best = match best {

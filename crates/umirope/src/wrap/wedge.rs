@@ -48,7 +48,7 @@
 //! ([`SceneryQuery::fingerprint`]
 //! returns `None`) is never cached. All-zero bytes are an empty wedge.
 
-use super::orient::P;
+use super::orient::{P, diff};
 use super::query::SceneryQuery;
 use crate::wide::shr_i64;
 use crate::{Fx, Vec2};
@@ -200,7 +200,8 @@ impl Wedge {
         let max = Vec2::new(fx(xmax), fx(ymax));
         let mut blocked = false;
         scenery.for_each_corner_in(min, max, |_, corner| {
-            let v = corner.pos - pivot;
+            // both in the domain: exact
+            let v = diff(corner.pos, pivot);
             if v == P::ZERO || v.length_squared() > r2 || lo.cross(v) <= 0 || v.cross(hi) <= 0 {
                 return;
             }
