@@ -457,9 +457,99 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             on_event(Event::Unsupported { error: substeps_refused() });
             return;
         }
-        self.advance();
+        self.rope.advance();
+        if self.collision.is_none()
+            && self.play == PlayState::default()
+            && self.wraps.len() == self.rope.points().len()
+            && !scenery.is_empty()
+            && let Some(stamp) = scenery.fingerprint()
+        {
+            self.quiet_frame(scenery, stamp, &mut on_event);
+            return;
+        }
         self.wrap(scenery, &mut on_event);
         self.constrain(scenery, &mut on_event);
+    }
+
+    /// [`wrap`](Self::wrap) then [`constrain`](Self::constrain) on the
+    /// frame most frames are: no end collision, no play verb in force, the
+    /// wrap state in lock-step with the points, and a scenery with a
+    /// fingerprint. The same tests in the same order, written out so that
+    /// what does not change between them is found once: end B's pivot and
+    /// its straight direction serve both of its sweeps when nothing
+    /// between them moved a point or end A.
+    fn quiet_frame<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, stamp: u64, on_event: &mut impl FnMut(Event)) {
+        self.arc_from = [arc_pivot(&self.rope, Side::A), arc_pivot(&self.rope, Side::B)];
+        let [old_a, old_b] = self.last;
+        let a = self.rope.a().pos;
+        // whether every sweep so far ended in its first test
+        let mut calm = true;
+        if old_a != a || !self.unmoved_and_bent(Side::A, a, old_b) {
+            calm = false;
+            self.sweep(scenery, Side::A, old_a, a, old_b, on_event);
+        }
+        let (a, b) = (self.rope.a().pos, self.rope.b().pos);
+        let (p, wrap, far) = self.pivot(Side::B, a);
+        let u = match wrap {
+            Some(w) if w.winding != Winding::Pinned => diff(p, far),
+            _ => P::ZERO,
+        };
+        let e = diff(b, p);
+        let still = old_b == b && e != P::ZERO && (u == P::ZERO || u.cross(e) != 0);
+        // B's wedge certified its sweep to `e` (and is about `p` and `u`)
+        let mut certified = false;
+        if !still {
+            certified = self.wedges[1].certifies(stamp, p, u, diff(old_b, p), e);
+            if !certified {
+                calm = false;
+                self.sweep(scenery, Side::B, old_b, b, a, on_event);
+            }
+        }
+        // constrain
+        let pre = [self.rope.a().pos, self.rope.b().pos];
+        self.arc_step();
+        self.rope.constrain_held(&mut self.held);
+        let post_a = self.rope.a().pos;
+        if pre[0] != post_a {
+            calm = false;
+            self.sweep(scenery, Side::A, pre[0], post_a, pre[1], on_event);
+        }
+        let post_b = self.rope.b().pos;
+        if pre[1] != post_b {
+            // calm: no point was pushed or popped and end A is where B's
+            // first sweep saw it, so its pivot and `u` are the same
+            let e2 = diff(post_b, p);
+            let certified = calm
+                && if certified {
+                    self.wedges[1].extends(e2)
+                } else {
+                    self.wedges[1].certifies(stamp, p, u, diff(pre[1], p), e2)
+                };
+            if !certified {
+                self.sweep(scenery, Side::B, pre[1], post_b, post_a, on_event);
+            }
+        }
+        self.last = [self.rope.a().pos, self.rope.b().pos];
+    }
+
+    /// `true` if `side`'s end, which did not move and is at `at`, has
+    /// nothing to sweep: it is off its pivot, and the pivot is not a wrap
+    /// point or the rope is not straight there (the test [`sweep`] starts
+    /// with for an end that did not move, on its own).
+    ///
+    /// [`sweep`]: Self::sweep
+    #[inline(always)]
+    fn unmoved_and_bent(&self, side: Side, at: P, other: P) -> bool {
+        let back = matches!(side, Side::B);
+        let Some((p, far)) = self.rope.points().end_pair(back) else {
+            return at != other;
+        };
+        let wound = match if back { self.wraps.back() } else { self.wraps.front() } {
+            Some(w) => w.winding != Winding::Pinned,
+            None => false,
+        };
+        let e = diff(at, p);
+        e != P::ZERO && (!wound || diff(p, far.unwrap_or(other)).cross(e) != 0)
     }
 
     /// The core's reel, spring and Verlet step.

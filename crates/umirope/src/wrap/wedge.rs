@@ -163,6 +163,20 @@ impl Wedge {
         ok
     }
 
+    /// [`certifies`](Self::certifies) for the sweep that goes on from the
+    /// end of the one it last certified, to `e`, about the same pivot and
+    /// line, on the same scenery: the caller vouches for those (nothing
+    /// moved the pivot or its neighbour since). Remembers `e`.
+    #[must_use]
+    #[inline]
+    pub fn extends(&mut self, e: P) -> bool {
+        let ok = self.last.is_some() && self.contains(e);
+        if ok {
+            self.last = Some(e);
+        }
+        ok
+    }
+
     /// Builds the wedge about `pivot` around the direction `c` on
     /// `scenery` (fingerprint `stamp`), its angle capped at `tan α = 2⁻ˢ`
     /// (`s ≤ 8`). Empty if `c` is shorter than [`MIN_LEN`] or a corner lies
