@@ -32,6 +32,10 @@
 //!    if `excess ≤ 0`; `amount = excess·fraction`; `share = amount/2` when
 //!    both ends are free, else `amount`; each free end moves toward its
 //!    neighbour by `share` (onto it if `share ≥ |d|`). `prev` is untouched.
+//!    `Arc` moves it by `(pivot − prev)·(share/|d|)` instead, `pivot` the
+//!    point it swung about at the start of the frame
+//!    ([`RefRope::arc_pivots`]); a wrapping rope whose wraps moved that
+//!    pivot first takes [`RefRope::arc_step_from`].
 //!
 //! With no points, B's neighbour is A and A's is B, and the one segment is
 //! measured once, before either end moves (in the spring and the solve).
@@ -428,11 +432,9 @@ impl RefRope {
         // share = amount/2 with both ends free, else amount
         let share = if !self.a.locked && !self.b.locked { amount / 2.0 } else { amount };
         let (na, nb) = self.neighbours();
-        // the start-of-frame neighbours, for the arc solve's directions
-        let (pa, pb) = match (self.points.first(), self.points.last()) {
-            (Some(&p0), Some(&pn)) => (p0, pn),
-            _ => (self.b.prev, self.a.prev),
-        };
+        // the points the arc solve pulls toward: the neighbours, or the
+        // other end's start-of-frame position
+        let [pa, pb] = self.arc_pivots();
         let metric = self.metric;
         let pull = |end: &mut RefEnd, neighbour: DVec2, old_neighbour: DVec2| {
             if end.locked {
@@ -454,6 +456,84 @@ impl RefRope {
         };
         pull(&mut self.a, na, pa);
         pull(&mut self.b, nb, pb);
+    }
+
+    /// The point the `Arc` solve pulls each end (A, B) toward: its
+    /// neighbouring point, or with no points the other end's `prev` (its
+    /// position at the start of the frame).
+    #[must_use]
+    pub fn arc_pivots(&self) -> [DVec2; 2] {
+        match (self.points.first(), self.points.last()) {
+            (Some(&p0), Some(&pn)) => [p0, pn],
+            _ => [self.b.prev, self.a.prev],
+        }
+    }
+
+    /// The `Arc` solve's step on a frame whose wraps or unwraps changed the
+    /// points: `from` is [`arc_pivots`](Self::arc_pivots) as it was at the
+    /// start of the frame, before the wrapping pushed or popped points.
+    /// Nothing unless the solve is `Arc` and an end's pivot moved; the
+    /// ordinary [`constrain`](Self::constrain) runs after it either way
+    /// (and then finds the excess this step took out gone).
+    ///
+    /// The rope's length constraint is the length of the taut rope round
+    /// the corners; its gradient at a free end's `prev` points at the pivot
+    /// the end swung about *then*, `from`. So the end is pulled from its
+    /// predicted position `x` along the unit `û = (from − prev)/|from −
+    /// prev|`, not toward the new pivot `p`, and by the exact amount that
+    /// leaves its segment the length the solve would, `t = |x − p| −
+    /// share` (`share` as in [`constrain`](Self::constrain), `|·|` in the
+    /// rope's metric):
+    ///
+    /// ```text
+    /// |x + λû − p| = t,  a = x − p,  b = a·û:   λ = −b − √(b² − |a|² + t²)
+    /// ```
+    ///
+    /// the nearer root, the circle taken Euclidean. An end onto which the
+    /// share would pull past its pivot goes onto it; one whose line along
+    /// `û` misses the circle (negative root) or would move backward
+    /// (`λ < 0`) is left to [`constrain`](Self::constrain).
+    pub fn arc_step_from(&mut self, from: [DVec2; 2]) {
+        if self.solve != Some(RefSolve::Arc) || (self.a.locked && self.b.locked) {
+            return;
+        }
+        let now = self.arc_pivots();
+        if now == from {
+            return;
+        }
+        let excess = self.excess();
+        if excess <= 0.0 {
+            return;
+        }
+        let share = if !self.a.locked && !self.b.locked { excess / 2.0 } else { excess };
+        let metric = self.metric;
+        for (end, p, f) in [(&mut self.a, now[0], from[0]), (&mut self.b, now[1], from[1])] {
+            let u = f - end.prev;
+            if end.locked || u == DVec2::ZERO {
+                continue;
+            }
+            let a = end.pos - p;
+            let len = metric.length(a);
+            if share >= len {
+                end.pos = p;
+                continue;
+            }
+            // t = |x − p| − share
+            let t = len - share;
+            let uh = u / u.length();
+            // b = a·û; the roots of λ² + 2bλ + |a|² − t² = 0
+            let b = a.dot(uh);
+            let disc = b * b - a.length_squared() + t * t;
+            if disc < 0.0 {
+                continue;
+            }
+            let lambda = -b - disc.sqrt();
+            if lambda < 0.0 {
+                continue;
+            }
+            // x' = x + λû, in the domain
+            end.pos = (end.pos + uh * lambda).clamp(DVec2::splat(-POS_LIMIT), DVec2::splat(POS_LIMIT));
+        }
     }
 }
 

@@ -1,32 +1,57 @@
 //! The f64 reference for wrapping — plain f64 geometry on `glam::DVec2`
 //! around the f64 reference rope ([`RefRope`]), written apart from the
-//! wrap crate so that a bug there cannot hide here.
+//! wrap crate so that a bug there cannot hide here. It follows the wrap
+//! layer's documented event rule, in f64 orientation signs (the sign of an
+//! `f64` cross product: exact for one product, rounded for a difference of
+//! two, which is what sets the reference's events a frame apart at worst).
 //!
-//! It is the textbook rule, simpler than the wrap crate's:
-//!
-//! - **Corners**: every vertex of a box or convex polygon, and every vertex
-//!   of a wall (polyline) whose two edges do not run straight on, with the
-//!   directions of its edges.
-//! - **Wrap**: as an end moves `e₀ → e₁`, its segment from the pivot `P`
-//!   sweeps the triangle `(P, e₀, e₁)`. A corner strictly inside it (f64
-//!   orientation signs), or on the rope as the sweep starts, whose edges
-//!   both lie ahead of the sweeping rope is hit; the first one is the one at the smallest angle from `e₀ − P`
-//!   (the farthest of equal ones). It is pushed with its bend; the rest of
-//!   the sweep runs from it, starting where the ray `P → corner` meets the
-//!   path.
-//! - **Unwrap**: when the turn at the pivot, `(P − F) × (e − P)` (`F` the
-//!   pivot's other neighbour) has the opposite sign to the stored bend, or
-//!   is 0, the pivot is popped.
+//! - **Corners**: every vertex of a box or convex polygon (solid), and
+//!   every vertex of a wall (polyline) whose two edges do not run straight
+//!   on (its open ends have one edge, given twice), with the directions of
+//!   its edges.
+//! - **A frame** runs as the wrap layer's does: the carried end's move,
+//!   advance, then per end (A with B where it was, then B with A where it
+//!   is now) end collision and the sweep of its path (both legs, `last →
+//!   stop → end`, when it slid), then the `Arc` step of a frame whose
+//!   events moved a pivot ([`RefRope::arc_step_from`]), the solve, and the
+//!   sweep of the solve's motion.
+//! - **A sweep.** An end's segment, from its pivot `P` to the end, sweeps
+//!   as the end moves `o → n`. It is cut into sub-sweeps at each event;
+//!   each has a start direction `d` (`o − P` at first), `e = n − P` and the
+//!   sense `σ = sign(d × e)`.
+//!   - **Swept region**: every `q ≠ P` with `v = q − P`, `σ(d × v) ≥ 0`
+//!     (and `d·v > 0` if it is 0), `σ(v × e) > 0`, on `P`'s side of the
+//!     path line `o → n` — or on it, if the end leaves `q` over its solid
+//!     (an edge ray strictly inside the angle at `q` between `P − q` and
+//!     `n − o`, or for a solid one of those inside the solid's angle, or
+//!     the two angles the same). A pivot on the path line sweeps nothing.
+//!   - **Wrap**: a corner in the region that holds the rope — no edge ray
+//!     behind it (`σ(v × r) < 0`), and one ahead of it or along it pointing
+//!     away from `P`. The first is the one at the smallest sweep angle from
+//!     `d`, the farthest at equal angles, the first listed at equal
+//!     positions. It is pushed with its bend; the sweep goes on from it
+//!     with `d = v`.
+//!   - **Unwrap**: the pivot is a wrap point (`F` its other neighbour,
+//!     `u = P − F`), the sub-sweep turns against its bend (`σ` equal to
+//!     the bend for end A, its opposite for B), and passes `u`: `d` at or
+//!     before it, `e` at or past it (past it or lying straight along it).
+//!     With no rotation (`σ = 0`), an end that ends straight along `u`, or
+//!     that started on `P` or passed back through it and ends on the
+//!     unwound side, unwraps it; an end landing on `P` always does. The
+//!     unwrap comes first unless the first corner is strictly before `u`.
+//!     `P` is popped and the sweep goes on from `F` with `d = u`.
+//!   - **A pivot on a wall**: before an unwrap, if the straightened
+//!     segment `F → n` crosses the scenery (meets a solid's open inside, or
+//!     crosses a wall) and the sweep from `F` that follows finds no corner,
+//!     the unwrap is refused: the rope keeps its two clear legs.
 //! - **End collision**: the end's path is cut at the first solid edge or
 //!   wall it crosses (a segment–segment intersection) and backed off
 //!   1/256 px along the edge's normal; sliding projects the rest of the
 //!   motion on the edge; the velocity loses its part into the surface.
-//! - The frame runs as the wrap crate's does: drive, advance, collision,
-//!   sweep both ends, solve, sweep the solve's motion.
 //!
-//! Only events are compared with the 16.16 run (their sequence, and their
-//! frames within ±1: `tests/wrap.rs`), so the reference keeps no ids: a
-//! corner is its position.
+//! The events are compared with the 16.16 run (their sequence, and their
+//! frames within ±1: the suite's `tests/wrap.rs`), so the reference keeps
+//! no ids: a corner is its position.
 
 use glam::DVec2;
 
@@ -89,11 +114,72 @@ fn sgn(x: f64) -> i32 {
     }
 }
 
-/// A corner: position and the directions of its edges.
+/// `a × b`, the sign of which says which way `b` turns from `a` (y down:
+/// positive is clockwise on screen).
+fn cross(a: DVec2, b: DVec2) -> f64 {
+    a.perp_dot(b)
+}
+
+/// The sign of `a × b`.
+fn turn(a: DVec2, b: DVec2) -> i32 {
+    sgn(cross(a, b))
+}
+
+/// `x` strictly inside the angle from `a` to `b` (the one less than a half
+/// turn); never when `a` and `b` are parallel.
+fn strictly_inside(a: DVec2, b: DVec2, x: DVec2) -> bool {
+    let k = turn(a, b);
+    k != 0 && k * turn(a, x) > 0 && k * turn(x, b) > 0
+}
+
+/// `a` and `b` point the same way.
+fn same_way(a: DVec2, b: DVec2) -> bool {
+    turn(a, b) == 0 && a.dot(b) > 0.0
+}
+
+/// A corner: position, the directions of its edges, and whether a solid
+/// fills the angle between them (a wall's corner: only the edges block).
 #[derive(Clone, Copy, Debug)]
 struct Corner {
     pos: DVec2,
     rays: [DVec2; 2],
+    solid: bool,
+}
+
+impl Corner {
+    /// Whether a rope from a pivot at `pos − v`, sweeping in sense `sigma`,
+    /// may wrap this corner on reaching it: no edge points behind the
+    /// rope, and one points ahead of it or along it away from the pivot.
+    fn holds(&self, v: DVec2, sigma: i32) -> bool {
+        let mut blocks = false;
+        for &r in &self.rays {
+            match sigma * turn(v, r) {
+                s if s < 0 => return false,
+                0 => blocks |= v.dot(r) > 0.0,
+                _ => blocks = true,
+            }
+        }
+        blocks
+    }
+
+    /// Whether an end leaving this corner along `t`, on a segment from it
+    /// toward its pivot along `w`, sweeps over the corner's solid: the
+    /// triangle's angle at the corner (between `w` and `t`) overlaps the
+    /// solid's angle (between the edges). For a wall only the edges block.
+    fn left_over(&self, w: DVec2, t: DVec2) -> bool {
+        if turn(w, t) == 0 {
+            return false;
+        }
+        if self.rays.iter().any(|&r| strictly_inside(w, t, r)) {
+            return true;
+        }
+        let [r0, r1] = self.rays;
+        self.solid
+            && (strictly_inside(r0, r1, w)
+                || strictly_inside(r0, r1, t)
+                || (same_way(r0, w) && same_way(r1, t))
+                || (same_way(r0, t) && same_way(r1, w)))
+    }
 }
 
 /// The scenery as the reference sees it.
@@ -104,6 +190,10 @@ pub struct RefScenery {
     solids: Vec<Vec<DVec2>>,
     /// Wall segments.
     walls: Vec<[DVec2; 2]>,
+    /// The walls' interior vertices, each with its two neighbours
+    /// (`[before, at, after]`): where a segment can cross a wall through a
+    /// vertex.
+    joints: Vec<[DVec2; 3]>,
 }
 
 impl RefScenery {
@@ -123,6 +213,10 @@ impl RefScenery {
                     let segs = if *closed { n } else { n.saturating_sub(1) };
                     for k in 0..segs {
                         s.walls.push([p[k], p[(k + 1) % n]]);
+                    }
+                    let inner = if *closed { 0..n } else { 1..n.saturating_sub(1) };
+                    for k in inner {
+                        s.joints.push([p[(k + n - 1) % n], p[k], p[(k + 1) % n]]);
                     }
                     for k in 0..n {
                         let prev = if k > 0 {
@@ -147,7 +241,7 @@ impl RefScenery {
                         if rays[0].perp_dot(rays[1]) == 0.0 && rays[0].dot(rays[1]) < 0.0 {
                             continue; // straight on: holds nothing
                         }
-                        s.corners.push(Corner { pos: p[k], rays });
+                        s.corners.push(Corner { pos: p[k], rays, solid: false });
                     }
                 }
             }
@@ -161,7 +255,11 @@ impl RefScenery {
         }
         let n = p.len();
         for k in 0..n {
-            self.corners.push(Corner { pos: p[k], rays: [p[(k + n - 1) % n] - p[k], p[(k + 1) % n] - p[k]] });
+            self.corners.push(Corner {
+                pos: p[k],
+                rays: [p[(k + n - 1) % n] - p[k], p[(k + 1) % n] - p[k]],
+                solid: true,
+            });
         }
         self.solids.push(p);
     }
@@ -170,6 +268,83 @@ impl RefScenery {
     #[must_use]
     pub fn inside(&self, x: DVec2) -> bool {
         self.solids.iter().any(|p| (0..p.len()).all(|k| (p[(k + 1) % p.len()] - p[k]).perp_dot(x - p[k]) > 0.0))
+    }
+
+    /// `true` if the segment `[a, b]` meets the open inside of a solid or
+    /// crosses a wall: what no segment of a rope may do. Touching a corner,
+    /// lying along an edge or ending on a wall does not count.
+    ///
+    /// A solid's inside is missed exactly when a line weakly separates the
+    /// two: one of its edge lines with `a` and `b` on its outer closed
+    /// side, or the segment's own line with every vertex on one closed
+    /// side. A wall is crossed where the segment properly crosses one of
+    /// its segments, or runs through one of its vertices strictly inside
+    /// `[a, b]` with the vertex's neighbours strictly on opposite sides.
+    #[must_use]
+    pub fn crosses_segment(&self, a: DVec2, b: DVec2) -> bool {
+        let s = b - a;
+        let meets = |p: &Vec<DVec2>| {
+            let n = p.len();
+            let separated = (0..n).any(|k| {
+                let e = p[(k + 1) % n] - p[k];
+                cross(e, a - p[k]) <= 0.0 && cross(e, b - p[k]) <= 0.0
+            });
+            if separated {
+                return false;
+            }
+            if a == b {
+                return true;
+            }
+            p.iter().any(|&v| cross(s, v - a) > 0.0) && p.iter().any(|&v| cross(s, v - a) < 0.0)
+        };
+        let proper = |[c, d]: [DVec2; 2]| {
+            let t = d - c;
+            turn(s, c - a) * turn(s, d - a) < 0 && turn(t, a - c) * turn(t, b - c) < 0
+        };
+        let through = |[before, v, after]: [DVec2; 3]| {
+            turn(s, v - a) == 0 && (v - a).dot(v - b) < 0.0 && turn(s, before - a) * turn(s, after - a) < 0
+        };
+        self.solids.iter().any(meets)
+            || self.walls.iter().copied().any(proper)
+            || self.joints.iter().copied().any(through)
+    }
+
+    /// The first corner the sub-sweep from pivot `p` reaches (see the
+    /// module doc): start direction `d`, final `e`, sense `sigma ≠ 0`, the
+    /// end's path `old → new`.
+    fn first_corner(&self, p: DVec2, d: DVec2, e: DVec2, sigma: i32, old: DVec2, new: DVec2) -> Option<Corner> {
+        let path = new - old;
+        // which side of the path line the pivot is on
+        let side_p = turn(path, p - old);
+        if side_p == 0 {
+            return None;
+        }
+        let mut best: Option<Corner> = None;
+        for c in &self.corners {
+            let v = c.pos - p;
+            if v == DVec2::ZERO {
+                continue;
+            }
+            // at or past the start ray, strictly before the final ray
+            let from = sigma * turn(d, v);
+            if from < 0 || (from == 0 && d.dot(v) <= 0.0) || sigma * turn(v, e) <= 0 || !c.holds(v, sigma) {
+                continue;
+            }
+            // on the pivot's side of the path line, or on it and left over its solid
+            let side = side_p * turn(path, c.pos - old);
+            if side < 0 || (side == 0 && !c.left_over(p - c.pos, path)) {
+                continue;
+            }
+            let first = best.is_none_or(|b| {
+                let w = b.pos - p;
+                let k = sigma * turn(v, w);
+                k > 0 || (k == 0 && v.length_squared() > w.length_squared())
+            });
+            if first {
+                best = Some(*c);
+            }
+        }
+        best
     }
 
     /// The first surface crossing on `a → b`: the parameter `t ∈ (0, 1]` and the
@@ -286,25 +461,32 @@ impl RefWrapRope {
         Self { rope, bends, collision, drive, last, frame: 0, events: Vec::new() }
     }
 
-    /// One frame.
+    /// One frame (the module doc's order).
     pub fn step(&mut self, scenery: &RefScenery) {
         if let Some(d) = &self.drive {
             let p = RefEnd::locked(d.position(self.frame + 1));
             if d.a_side { self.rope.a = p } else { self.rope.b = p }
         }
         self.rope.advance();
+        // what the Arc solve pulls toward before this frame's events
+        let arc_from = self.rope.arc_pivots();
         // A moves first (with B where it was), then B (with A where it is now)
         for a_side in [true, false] {
             let end = if a_side { self.rope.a } else { self.rope.b };
             let old = self.last[usize::from(!a_side)];
             let other = if a_side { self.last[1] } else { self.rope.a.pos };
-            let mut to = end.pos;
-            if let (Some(mode), false) = (self.collision, end.locked) {
-                to = self.collide(scenery, a_side, mode, old, end);
+            let legs = match (self.collision, end.locked) {
+                (Some(mode), false) => self.collide(scenery, a_side, mode, old, end),
+                _ => vec![old, end.pos],
+            };
+            for leg in legs.windows(2) {
+                if !self.sweep(scenery, a_side, leg[0], leg[1], other) {
+                    break;
+                }
             }
-            self.sweep(scenery, a_side, old, to, other);
         }
         let pre = [self.rope.a.pos, self.rope.b.pos];
+        self.rope.arc_step_from(arc_from);
         self.rope.constrain();
         for (k, a_side) in [true, false].into_iter().enumerate() {
             let post = if a_side { self.rope.a.pos } else { self.rope.b.pos };
@@ -317,14 +499,23 @@ impl RefWrapRope {
         self.frame += 1;
     }
 
-    /// End collision: where the end ends up (and its velocity is fixed up).
-    fn collide(&mut self, scenery: &RefScenery, a_side: bool, mode: RefCollision, old: DVec2, end: RefEnd) -> DVec2 {
+    /// End collision: the path the end took, as the points it bends at
+    /// (`old`, then where it stopped, then where it slid to), its position
+    /// and velocity fixed up.
+    fn collide(
+        &mut self,
+        scenery: &RefScenery,
+        a_side: bool,
+        mode: RefCollision,
+        old: DVec2,
+        end: RefEnd,
+    ) -> Vec<DVec2> {
         let Some((t, n)) = scenery.first_hit(old, end.pos) else {
-            return if scenery.inside(end.pos) { self.set(a_side, old, old) } else { end.pos };
+            return if scenery.inside(end.pos) { vec![old, self.set(a_side, old, old)] } else { vec![old, end.pos] };
         };
         let stop = old + (end.pos - old) * t + n * MARGIN;
         let stop = if scenery.inside(stop) || scenery.first_hit(old, stop).is_some() { old } else { stop };
-        match mode {
+        let to = match mode {
             RefCollision::Stop => self.set(a_side, stop, stop),
             RefCollision::Stick => {
                 let pos = self.set(a_side, stop, stop);
@@ -351,7 +542,8 @@ impl RefWrapRope {
                 let keep = if vn < 0.0 { vel - n * vn } else { vel };
                 self.set(a_side, pos, pos - keep)
             }
-        }
+        };
+        vec![old, stop, to]
     }
 
     fn set(&mut self, a_side: bool, pos: DVec2, prev: DVec2) -> DVec2 {
@@ -372,58 +564,39 @@ impl RefWrapRope {
         (pts[i], Some(self.bends[i]), pts.get(j).copied().unwrap_or(other))
     }
 
-    fn sweep(&mut self, scenery: &RefScenery, a_side: bool, mut e0: DVec2, e1: DVec2, other: DVec2) {
+    /// Sweeps an end's segment as the end moves `old → new`, one
+    /// sub-sweep per event (the module doc). `false` if it stopped at the
+    /// event budget.
+    fn sweep(&mut self, scenery: &RefScenery, a_side: bool, old: DVec2, new: DVec2, other: DVec2) -> bool {
+        let mut start: Option<DVec2> = None;
         for _ in 0..BUDGET {
             let (p, bend, far) = self.pivot(a_side, other);
-            // the turn at the pivot, traversed A → B
-            if let Some(w) = bend.filter(|&w| w != 0) {
-                let turn = if a_side { sgn((p - e1).perp_dot(far - p)) } else { sgn((p - far).perp_dot(e1 - p)) };
-                if turn != w {
-                    if a_side {
-                        self.rope.pop_front();
-                        self.bends.remove(0);
-                    } else {
-                        self.rope.pop_back();
-                        self.bends.pop();
-                    }
-                    self.log(a_side, RefWrapKind::Unwrapped, p);
-                    // the rest of the sweep starts where the line far → p meets the path
-                    e0 = meet(far, p, e0, e1).unwrap_or(e0);
-                    continue;
+            let d = start.unwrap_or(old - p);
+            let e = new - p;
+            let sigma = turn(d, e);
+            let u = p - far;
+            let unwrap = bend.is_some_and(|w| unwraps(a_side, u, d, e, sigma, w));
+            let first = if sigma == 0 { None } else { scenery.first_corner(p, d, e, sigma, old, new) };
+            // the unwrap first, unless the first corner is strictly before u
+            let pop = unwrap && first.is_none_or(|c| sigma * turn(u, c.pos - p) >= 0);
+            // a pivot on a wall: no straightening through the scenery
+            // with no corner to catch the rope
+            let pop = pop && !through_pivot(scenery, far, u, new - far, old, new);
+            if pop {
+                if a_side {
+                    self.rope.pop_front();
+                    self.bends.remove(0);
+                } else {
+                    self.rope.pop_back();
+                    self.bends.pop();
                 }
+                self.log(a_side, RefWrapKind::Unwrapped, p);
+                start = Some(u);
+                continue;
             }
-            let (d, e) = (e0 - p, e1 - p);
-            let sigma = sgn(d.perp_dot(e));
-            if sigma == 0 {
-                return;
-            }
-            let s = f64::from(sigma);
-            let mut best: Option<Corner> = None;
-            for c in &scenery.corners {
-                let q = c.pos - p;
-                // past the start ray, or on the rope itself as the sweep starts
-                let start = s * d.perp_dot(q);
-                let on_rope = start == 0.0 && d.dot(q) > 0.0 && q.length_squared() < d.length_squared();
-                let inside = (start > 0.0 || on_rope)
-                    && s * q.perp_dot(e) > 0.0
-                    && s * (e1 - e0).perp_dot(c.pos - e0) > 0.0
-                    && q != DVec2::ZERO;
-                let ahead = c.rays.iter().all(|r| s * q.perp_dot(*r) >= 0.0);
-                if !(inside && ahead) {
-                    continue;
-                }
-                let first = best.is_none_or(|b| {
-                    let w = b.pos - p;
-                    let k = s * q.perp_dot(w);
-                    k > 0.0 || (k == 0.0 && q.length_squared() > w.length_squared())
-                });
-                if first {
-                    best = Some(*c);
-                }
-            }
-            let Some(c) = best else { return };
-            let bend =
-                if a_side { sgn((c.pos - e1).perp_dot(p - c.pos)) } else { sgn((c.pos - p).perp_dot(e1 - c.pos)) };
+            let Some(c) = first else { return true };
+            // the bend at the corner, traversed A → B: A → c → p, or p → c → B
+            let bend = if a_side { turn(c.pos - new, p - c.pos) } else { turn(c.pos - p, new - c.pos) };
             if a_side {
                 self.rope.push_front(c.pos);
                 self.bends.insert(0, bend);
@@ -432,8 +605,9 @@ impl RefWrapRope {
                 self.bends.push(bend);
             }
             self.log(a_side, RefWrapKind::Wrapped, c.pos);
-            e0 = meet(p, c.pos, e0, e1).unwrap_or(e0);
+            start = Some(c.pos - p);
         }
+        false
     }
 
     fn log(&mut self, a_side: bool, kind: RefWrapKind, at: DVec2) {
@@ -441,13 +615,42 @@ impl RefWrapRope {
     }
 }
 
-/// Where the line through `a` and `b` meets the segment `e0 → e1`, if it does.
-fn meet(a: DVec2, b: DVec2, e0: DVec2, e1: DVec2) -> Option<DVec2> {
-    let (d, s) = (b - a, e1 - e0);
-    let den = s.perp_dot(d);
-    if den == 0.0 {
-        return None;
+/// Whether a sub-sweep of an end's segment unwraps its pivot, a wrap point
+/// of bend `w` (`0`: a pulley, never) whose straight direction is `u = P −
+/// F`: start direction `d`, final `e`, sense `sigma` (the module doc).
+fn unwraps(a_side: bool, u: DVec2, d: DVec2, e: DVec2, sigma: i32, w: i32) -> bool {
+    // the sense that unwinds it
+    let w = if a_side { w } else { -w };
+    if w == 0 {
+        return false;
     }
-    let t = (a - e0).perp_dot(d) / den;
-    (0.0..=1.0).contains(&t).then(|| e0 + s * t)
+    if e == DVec2::ZERO {
+        // landed on the pivot: F → P → end is the straight F → end
+        return true;
+    }
+    let straight = |x: DVec2| turn(u, x) == 0 && u.dot(x) > 0.0;
+    if sigma == 0 {
+        // no rotation: judged by where it ends, if it started on P or
+        // passed back through it
+        let through = d == DVec2::ZERO || d.dot(e) < 0.0;
+        return straight(e) || (through && w * turn(u, e) > 0);
+    }
+    if sigma != w {
+        return false;
+    }
+    // d at or before u (on u itself only pointing along it), e past it or straight along it
+    let from = sigma * turn(d, u);
+    let to = sigma * turn(u, e);
+    (from > 0 || (from == 0 && d.dot(u) > 0.0)) && (to > 0 || straight(e))
+}
+
+/// Whether unwrapping a pivot would join its legs in a segment `far → new`
+/// through the scenery that the sweep from `far` (start direction `u`, to
+/// `e = new − far`) catches on no corner (module doc, "a pivot on a wall").
+fn through_pivot(scenery: &RefScenery, far: DVec2, u: DVec2, e: DVec2, old: DVec2, new: DVec2) -> bool {
+    if !scenery.crosses_segment(far, new) {
+        return false;
+    }
+    let sigma = turn(u, e);
+    sigma == 0 || scenery.first_corner(far, u, e, sigma, old, new).is_none()
 }
