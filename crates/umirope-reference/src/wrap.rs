@@ -46,8 +46,10 @@
 //!     the unwrap is refused: the rope keeps its two clear legs.
 //! - **End collision**: the end's path is cut at the first solid edge or
 //!   wall it crosses (a segment–segment intersection) and backed off
-//!   1/256 px along the edge's normal; sliding projects the rest of the
-//!   motion on the edge; the velocity loses its part into the surface.
+//!   2⁻³⁰ px along the edge's normal, far below the 16.16 run's ulp and far
+//!   above f64's rounding at these coordinates, so it rests on the
+//!   surface as the layer's exact end does; sliding projects the rest of
+//!   the motion on the edge; the velocity loses its part into the surface.
 //!
 //! The events are compared with the 16.16 run (their sequence, and their
 //! frames within ±1: the suite's `tests/wrap.rs`), so the reference keeps
@@ -98,8 +100,9 @@ pub enum RefWrapKind {
     Unwrapped,
 }
 
-/// How far short of a surface an end stops, px.
-const MARGIN: f64 = 1.0 / 256.0;
+/// How far short of a surface an end stops, px: 2⁻³⁰, on the surface to
+/// well within a 16.16 ulp (2⁻¹⁶), yet clear of it after f64 rounding.
+const MARGIN: f64 = 1.0 / 1_073_741_824.0;
 
 /// The most events one end may have in one frame.
 const BUDGET: usize = 256;
