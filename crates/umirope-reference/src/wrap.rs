@@ -657,3 +657,122 @@ fn through_pivot(scenery: &RefScenery, far: DVec2, u: DVec2, e: DVec2, old: DVec
     let sigma = turn(u, e);
     sigma == 0 || scenery.first_corner(far, u, e, sigma, old, new).is_none()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rope::{RefMetric, RefSolve};
+
+    fn v(x: f64, y: f64) -> DVec2 {
+        DVec2::new(x, y)
+    }
+
+    /// A hook at the origin and end B carried along `path` (`per` frames a
+    /// leg), no solve: the ends go where they are put.
+    fn carried(path: &[DVec2], per: u32, and_back: bool) -> RefWrapRope {
+        let rope = RefRope::new(RefEnd::locked(v(0.0, 0.0)), RefEnd::locked(path[0]), 1000.0, RefMetric::Magnitude);
+        RefWrapRope::new(rope, None, Some(RefDrive { a_side: false, waypoints: path.to_vec(), per, and_back }))
+    }
+
+    fn run(rope: &mut RefWrapRope, scenery: &RefScenery, frames: u32) {
+        for _ in 0..frames {
+            rope.step(scenery);
+        }
+    }
+
+    /// Out round a box's corners and back the same way: every wrap is
+    /// undone, in reverse, and the rope ends as it began.
+    #[test]
+    fn out_and_back_round_a_box_retraces() {
+        let scenery = RefScenery::new(&[RefShape::Box { min: v(20.0, 20.0), max: v(40.0, 40.0) }]);
+        let path = [v(60.0, 10.0), v(60.0, 60.0), v(10.0, 60.0), v(10.0, 80.0)];
+        let mut rope = carried(&path, 25, true);
+        run(&mut rope, &scenery, 150);
+        let kinds: Vec<(RefWrapKind, [f64; 2])> = rope.events.iter().map(|e| (e.kind, e.corner)).collect();
+        let n = kinds.len() / 2;
+        assert!(n >= 2, "it wraps on the way out: {kinds:?}");
+        for k in 0..n {
+            assert_eq!(kinds[k].0, RefWrapKind::Wrapped, "{kinds:?}");
+            assert_eq!(kinds[kinds.len() - 1 - k], (RefWrapKind::Unwrapped, kinds[k].1), "{kinds:?}");
+        }
+        assert!(rope.rope.points.is_empty() && rope.bends.is_empty());
+    }
+
+    /// Wrapped on a wall's end, the segment folding back over the corner
+    /// (past `−u`, toward the far neighbour) flips the turn's sign but
+    /// unwraps nothing; swinging back out past the straight direction `u`
+    /// does.
+    #[test]
+    fn folding_back_over_the_corner_does_not_unwrap() {
+        let scenery = RefScenery::new(&[RefShape::Polyline { points: vec![v(10.0, 0.0), v(10.0, -20.0)], closed: false }]);
+        // up past the wall's end (wrapped), over to the left and down
+        // through the line of the hook and the corner (the fold)
+        let path = [v(20.0, 5.0), v(20.0, -10.0), v(2.0, -10.0), v(2.0, 10.0)];
+        let mut rope = carried(&path, 10, false);
+        run(&mut rope, &scenery, 30);
+        assert_eq!(rope.rope.points, vec![v(10.0, 0.0)], "{:?}", rope.events);
+        assert_eq!(rope.events.len(), 1);
+        // the fold held: the turn at the corner is now the other way
+        let (p, b) = (rope.rope.points[0], rope.rope.b.pos);
+        assert_eq!(sgn(cross(p - v(0.0, 0.0), b - p)), -rope.bends[0]);
+        // back round under the corner and out past straight: unwrapped
+        let mut rope = carried(&[v(20.0, 5.0), v(20.0, -10.0), v(20.0, 5.0)], 10, false);
+        run(&mut rope, &scenery, 20);
+        let kinds: Vec<RefWrapKind> = rope.events.iter().map(|e| e.kind).collect();
+        assert_eq!(kinds, [RefWrapKind::Wrapped, RefWrapKind::Unwrapped]);
+    }
+
+    /// What `crosses_segment` counts: through a solid's inside or across a
+    /// wall, not touching a corner, lying along an edge or ending on a wall.
+    #[test]
+    fn crossing_the_scenery() {
+        let scenery = RefScenery::new(&[
+            RefShape::Box { min: v(0.0, 0.0), max: v(10.0, 10.0) },
+            RefShape::Polyline { points: vec![v(20.0, 0.0), v(30.0, 10.0), v(40.0, 0.0)], closed: false },
+        ]);
+        assert!(scenery.crosses_segment(v(-5.0, 5.0), v(15.0, 5.0)), "through the box");
+        assert!(!scenery.crosses_segment(v(-5.0, 5.0), v(5.0, -5.0)), "touching its corner (0, 0)");
+        assert!(!scenery.crosses_segment(v(-5.0, 0.0), v(15.0, 0.0)), "along its top edge");
+        assert!(scenery.crosses_segment(v(20.0, 5.0), v(30.0, 0.0)), "across the wall's first segment");
+        assert!(!scenery.crosses_segment(v(20.0, 5.0), v(25.0, 5.0)), "ending on the wall");
+        // through the wall's bend, its neighbours either side
+        assert!(scenery.crosses_segment(v(30.0, 5.0), v(30.0, 15.0)));
+        // onto the bend from below, its neighbours both above: touching
+        assert!(!scenery.crosses_segment(v(20.0, 10.0), v(40.0, 10.0)));
+    }
+
+    /// On a frame whose wrap moved the pivot, `Arc` pulls the end along the
+    /// start-of-frame direction, to the length the solve leaves; on others
+    /// (and for every other solve) `arc_step_from` does nothing.
+    #[test]
+    fn the_arc_step_runs_along_the_old_direction() {
+        let hook = v(0.0, 0.0);
+        // the end swung about the hook, now 110 px away past a new point (30, 0)
+        let end = RefEnd { pos: v(60.0, 80.0), prev: v(58.0, 76.0), locked: false };
+        let mut rope = RefRope::new(RefEnd::locked(hook), end, 100.0, RefMetric::Magnitude).with_solve(RefSolve::Arc);
+        let from = rope.arc_pivots();
+        assert_eq!(from, [end.prev, hook]);
+        rope.push_back(v(30.0, 0.0));
+        let (len, seg) = (rope.measured_length(), (end.pos - v(30.0, 0.0)).length());
+        rope.arc_step_from(from);
+        let moved = rope.b.pos - end.pos;
+        // along hook − prev, by the exact amount: the rope is L long
+        assert!(cross(moved, hook - end.prev).abs() < 1e-9 && moved.dot(hook - end.prev) > 0.0, "{moved}");
+        assert!((rope.measured_length() - 100.0).abs() < 1e-9);
+        assert!(((rope.b.pos - v(30.0, 0.0)).length() - (seg - (len - 100.0))).abs() < 1e-9);
+        // no event: nothing
+        let before = rope.clone();
+        rope.b.pos = v(60.0, 80.0);
+        let same = rope.arc_pivots();
+        let held = rope.clone();
+        rope.arc_step_from(same);
+        assert_eq!(rope, held);
+        // Rigid: nothing either
+        let mut rigid = before;
+        rigid.solve = Some(RefSolve::Rigid);
+        rigid.b.pos = v(60.0, 80.0);
+        let held = rigid.clone();
+        rigid.arc_step_from(from);
+        assert_eq!(rigid, held);
+    }
+}
