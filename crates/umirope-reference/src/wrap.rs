@@ -704,7 +704,8 @@ mod tests {
     /// does.
     #[test]
     fn folding_back_over_the_corner_does_not_unwrap() {
-        let scenery = RefScenery::new(&[RefShape::Polyline { points: vec![v(10.0, 0.0), v(10.0, -20.0)], closed: false }]);
+        let scenery =
+            RefScenery::new(&[RefShape::Polyline { points: vec![v(10.0, 0.0), v(10.0, -20.0)], closed: false }]);
         // up past the wall's end (wrapped), over to the left and down
         // through the line of the hook and the corner (the fold)
         let path = [v(20.0, 5.0), v(20.0, -10.0), v(2.0, -10.0), v(2.0, 10.0)];
@@ -720,6 +721,36 @@ mod tests {
         run(&mut rope, &scenery, 20);
         let kinds: Vec<RefWrapKind> = rope.events.iter().map(|e| e.kind).collect();
         assert_eq!(kinds, [RefWrapKind::Wrapped, RefWrapKind::Unwrapped]);
+    }
+
+    /// A pivot on a wall: a 1 px wide box's top-right corner under a wall
+    /// drawn along the box's top, the hook's leg below the wall and the
+    /// end's above it. The end swings past the straight direction against
+    /// the bend, but the straightened rope would cross the wall and the
+    /// sweep from the hook finds no corner to catch it: the unwrap is
+    /// refused, every frame, and the rope keeps both legs.
+    #[test]
+    fn a_pivot_on_a_wall_is_not_unwrapped_through_the_wall() {
+        let scenery = RefScenery::new(&[
+            RefShape::Box { min: v(0.0, 0.0), max: v(1.0, 64.0) },
+            RefShape::Polyline { points: vec![v(112.0, 0.0), v(0.0, 0.0)], closed: false },
+        ]);
+        let (hook, pivot) = (v(20.0, 30.0), v(1.0, 0.0));
+        let path = [v(-10.0, -10.0), v(-4.0, -30.0)];
+        let mut rope = RefRope::new(RefEnd::locked(hook), RefEnd::locked(path[0]), 1000.0, RefMetric::Magnitude);
+        rope.push_back(pivot);
+        let mut rope = RefWrapRope::new(
+            rope,
+            None,
+            Some(RefDrive { a_side: false, waypoints: path.to_vec(), per: 10, and_back: false }),
+        );
+        // hook → pivot → end turns counter-clockwise on screen
+        rope.bends = vec![-1];
+        run(&mut rope, &scenery, 12);
+        let (u, e) = (pivot - hook, rope.rope.b.pos - pivot);
+        assert!(cross(u, e) > 0.0, "the end is past the straight direction, the unwinding way");
+        assert!(scenery.crosses_segment(hook, rope.rope.b.pos), "straight, the rope would cross the wall");
+        assert!(rope.events.is_empty() && rope.rope.points == [pivot], "{:?}", rope.events);
     }
 
     /// What `crosses_segment` counts: through a solid's inside or across a

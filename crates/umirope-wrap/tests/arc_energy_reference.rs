@@ -112,8 +112,10 @@ fn layer(cheeks: &[Vec<Vec2<Fx>>], v0: Fx) -> Swing {
 /// The reference's swing, from the same 16.16 values.
 fn reference(cheeks: &[Vec<Vec2<Fx>>], v0: Fx) -> Swing {
     let dv = |p: Vec2<Fx>| DVec2::new(f(p.x), f(p.y));
-    let shapes: Vec<RefShape> =
-        cheeks.iter().map(|p| RefShape::Polyline { points: p.iter().copied().map(dv).collect(), closed: false }).collect();
+    let shapes: Vec<RefShape> = cheeks
+        .iter()
+        .map(|p| RefShape::Polyline { points: p.iter().copied().map(dv).collect(), closed: false })
+        .collect();
     let scenery = RefScenery::new(&shapes);
     let bob = RefEnd::free(DVec2::new(0.0, f64::from(L))).with_velocity(DVec2::new(f(v0), 0.0));
     let rope = RefRope::new(RefEnd::locked(DVec2::ZERO), bob, f64::from(L), RefMetric::Magnitude)
