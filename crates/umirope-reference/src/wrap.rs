@@ -1,9 +1,9 @@
 //! The f64 reference for wrapping — plain f64 geometry on `glam::DVec2`
 //! around the f64 reference rope ([`RefRope`]), written apart from the
 //! wrap crate so that a bug there cannot hide here. It follows the wrap
-//! layer's documented event rule, in f64 orientation signs (the sign of an
-//! `f64` cross product: exact for one product, rounded for a difference of
-//! two, which is what sets the reference's events a frame apart at worst).
+//! layer's documented event rule, decided on the signs of `f64` cross
+//! products (rounded, where the layer's `i64` products are exact: at a
+//! near tie the two may decide differently).
 //!
 //! - **Corners**: every vertex of a box or convex polygon (solid), and
 //!   every vertex of a wall (polyline) whose two edges do not run straight
