@@ -38,7 +38,9 @@
 //! about three times as often). `UMIROPE_WRAP_CASE="steady/array/100
 //! corners"` counts one; `steady/plain` and `dense/plain` are the core's
 //! plain step on the same swing. `scripts/wrap-instructions.sh` writes the
-//! table of all of them.
+//! table of all of them. `UMIROPE_WRAP_CASE=interleaved` times the steady
+//! swing's plain and wrapping steps (array scenery, 100 corners) in turn
+//! in one process and prints their ratio.
 
 use std::hint::black_box;
 
@@ -262,29 +264,98 @@ fn wrap(c: &mut Criterion) {
         for (swing, degrees, solve) in SWINGS {
             long_on(&format!("parry/{corners} corners"), rope_from(degrees, solve), swing, &scenery);
         }
-        let boxes: Vec<Rect> = shapes
-            .iter()
-            .map(|s| match s {
-                Shape::Box { min, max } => Rect { min: *min, max: *max },
-                _ => unreachable!("the field is boxes"),
-            })
-            .collect();
-        let shapes = Shapes { boxes: &boxes, ..Shapes::default() };
-        let sizes = ArrayScenery::sizes(&shapes, CELL_LOG2).expect("valid shapes");
-        let mut k = vec![Corner::default(); sizes.corners];
-        let (mut cells, mut entries) = (vec![0u32; sizes.cells], vec![0u32; sizes.entries]);
-        let buffers = Buffers { corners: &mut k, cells: &mut cells, entries: &mut entries };
-        let array = ArrayScenery::new(shapes, buffers, CELL_LOG2).expect("valid scenery");
-        bench_on(c, &format!("array/{corners} corners"), start, &array);
-        for (swing, degrees, solve) in SWINGS {
-            long_on(&format!("array/{corners} corners"), rope_from(degrees, solve), swing, &array);
-        }
+        with_array(&shapes, |array| {
+            bench_on(c, &format!("array/{corners} corners"), start, array);
+            for (swing, degrees, solve) in SWINGS {
+                long_on(&format!("array/{corners} corners"), rope_from(degrees, solve), swing, array);
+            }
+        });
     }
+}
+
+/// Runs `f` on the array scenery of the field `shapes`.
+fn with_array<T>(shapes: &[Shape], f: impl FnOnce(&ArrayScenery<'_>) -> T) -> T {
+    let boxes: Vec<Rect> = shapes
+        .iter()
+        .map(|s| match s {
+            Shape::Box { min, max } => Rect { min: *min, max: *max },
+            _ => unreachable!("the field is boxes"),
+        })
+        .collect();
+    let shapes = Shapes { boxes: &boxes, ..Shapes::default() };
+    let sizes = ArrayScenery::sizes(&shapes, CELL_LOG2).expect("valid shapes");
+    let mut k = vec![Corner::default(); sizes.corners];
+    let (mut cells, mut entries) = (vec![0u32; sizes.cells], vec![0u32; sizes.entries]);
+    let buffers = Buffers { corners: &mut k, cells: &mut cells, entries: &mut entries };
+    f(&ArrayScenery::new(shapes, buffers, CELL_LOG2).expect("valid scenery"))
+}
+
+/// `UMIROPE_WRAP_CASE=interleaved`: the steady swing's frames 200..2200,
+/// the core's plain step against the wrapping step on the array scenery
+/// of 100 corners, timed in turn in one process (21 rounds, each row the
+/// fastest of 3 runs); prints the medians and the median of the per-round
+/// ratios, as a Markdown table.
+fn interleaved() {
+    use std::time::Instant;
+    let (_, degrees, solve) = SWINGS[0];
+    let mut wrap = rope_from(degrees, solve);
+    let mut plain = *wrap.rope();
+    with_array(&field(100), |array| {
+        for _ in 0..SKIP {
+            wrap.step(array, |_| {});
+            plain.step();
+        }
+        let (wrap0, plain0) = (wrap, plain);
+        let best = |f: &mut dyn FnMut()| {
+            (0..3)
+                .map(|_| {
+                    let t = Instant::now();
+                    f();
+                    t.elapsed().as_secs_f64() * 1e9 / LONG as f64
+                })
+                .fold(f64::INFINITY, f64::min)
+        };
+        let (mut ps, mut ws, mut rs) = (Vec::new(), Vec::new(), Vec::new());
+        for _ in 0..21 {
+            let p = best(&mut || {
+                let mut r = plain0;
+                for _ in 0..LONG {
+                    r.step();
+                }
+                black_box(r);
+            });
+            let w = best(&mut || {
+                let mut r = wrap0;
+                for _ in 0..LONG {
+                    r.step(array, |e| {
+                        black_box(e);
+                    });
+                }
+                black_box(r);
+            });
+            ps.push(p);
+            ws.push(w);
+            rs.push(w / p);
+        }
+        let median = |v: &mut Vec<f64>| {
+            v.sort_by(f64::total_cmp);
+            v[v.len() / 2]
+        };
+        let (p, w, r) = (median(&mut ps), median(&mut ws), median(&mut rs));
+        println!("| step (steady swing, frames {SKIP}..{}) | ns/step | × the plain step |", SKIP + LONG);
+        println!("|---|---:|---:|");
+        println!("| the core's plain step | {p:.2} | 1.00 |");
+        println!("| wrapping, array scenery, 100 corners | {w:.2} | {r:.2} |");
+    });
 }
 
 criterion_group!(benches, wrap);
 
 fn main() {
+    if only().as_deref() == Some("interleaved") {
+        interleaved();
+        return;
+    }
     if only().is_some() {
         // one case, counted, no criterion
         wrap(&mut Criterion::default());
