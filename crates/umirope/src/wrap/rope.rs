@@ -294,6 +294,14 @@ pub struct WrapRope<M = Magnitude, R = Lut<256, 1>, const CAP: usize = 16> {
     /// A throw in flight, a stowed line ([`super::play`]); all `None` for
     /// a rope no play verb touched.
     pub(super) play: PlayState,
+    /// A cache, not state: `true` when the last quiet frame
+    /// ([`quiet_frame`](Self::quiet_frame)) found end A unmoved, off its
+    /// pivot and bent there, with at least two points (so its pivot and
+    /// the pivot's neighbour are points), and nothing has pushed or popped
+    /// a point or moved an end since. Every other way in (`rope_mut`,
+    /// `set_end`, `advance`, `wrap`, `constrain`, a sweep past its first
+    /// test, a new rope) clears it.
+    a_settled: bool,
 }
 
 impl<M, R, const CAP: usize> PartialEq for WrapRope<M, R, CAP>
@@ -367,7 +375,17 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     #[must_use]
     pub fn from_state(rope: Rope<Fx, M, R, CAP>, state: WrapState<CAP>) -> Self {
         let WrapState { wraps, last, arc_from, collision, play } = state;
-        Self { rope, wraps, last, collision, wedges: [Wedge::EMPTY; 2], held: HeldLengths::default(), arc_from, play }
+        Self {
+            rope,
+            wraps,
+            last,
+            collision,
+            wedges: [Wedge::EMPTY; 2],
+            held: HeldLengths::default(),
+            arc_from,
+            play,
+            a_settled: false,
+        }
     }
 }
 
@@ -391,6 +409,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             held: HeldLengths::default(),
             arc_from,
             play: PlayState::default(),
+            a_settled: false,
         }
     }
 
@@ -428,6 +447,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// popping points through it breaks the lock-step: the next frame then
     /// pins every point (see [`WrapRope::new`]).
     pub fn rope_mut(&mut self) -> &mut Rope<Fx, M, R, CAP> {
+        self.a_settled = false;
         &mut self.rope
     }
 
@@ -443,6 +463,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// # Errors
     /// As [`Rope::set_end`]; nothing changes.
     pub fn set_end(&mut self, side: Side, end: End<Fx>) -> Result<(), Error> {
+        self.a_settled = false;
         self.rope.set_end(side, end)
     }
 
@@ -484,9 +505,17 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         let a = self.rope.a().pos;
         // whether every sweep so far ended in its first test
         let mut calm = true;
-        if old_a != a || !self.unmoved_and_bent(Side::A, a, old_b) {
+        if old_a != a {
+            self.a_settled = false;
             calm = false;
             self.sweep(scenery, Side::A, old_a, a, old_b, on_event);
+        } else if !self.a_settled {
+            if self.unmoved_and_bent(Side::A, a, old_b) {
+                self.a_settled = self.rope.points().len() >= 2;
+            } else {
+                calm = false;
+                self.sweep(scenery, Side::A, old_a, a, old_b, on_event);
+            }
         }
         let (a, b) = (self.rope.a().pos, self.rope.b().pos);
         let (p, wrap, far) = self.pivot(Side::B, a);
@@ -511,6 +540,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         self.rope.constrain_held(&mut self.held);
         let post_a = self.rope.a().pos;
         if pre[0] != post_a {
+            self.a_settled = false;
             calm = false;
             self.sweep(scenery, Side::A, pre[0], post_a, pre[1], on_event);
         }
@@ -555,6 +585,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// The core's reel, spring and Verlet step.
     /// With substeps asked for, it does nothing (see [`WrapRope::step`]).
     pub fn advance(&mut self) {
+        self.a_settled = false;
         if self.rope.substeps_log2().is_some() {
             return;
         }
@@ -572,6 +603,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     ///
     /// With substeps asked for, it does nothing (see [`WrapRope::step`]).
     pub fn constrain<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, on_event: &mut impl FnMut(Event)) {
+        self.a_settled = false;
         if self.rope.substeps_log2().is_some() {
             return;
         }
@@ -752,6 +784,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// With substeps asked for, it reports [`Event::Unsupported`] and does
     /// nothing (see [`WrapRope::step`]).
     pub fn wrap<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, on_event: &mut impl FnMut(Event)) {
+        self.a_settled = false;
         if self.rope.substeps_log2().is_some() {
             on_event(Event::Unsupported { error: substeps_refused() });
             return;
@@ -905,6 +938,8 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         clear: bool,
         on_event: &mut impl FnMut(Event),
     ) -> bool {
+        // a point may be pushed or popped
+        self.a_settled = false;
         let mut start: Option<P> = None;
         for _ in 0..EVENT_BUDGET {
             let (p, wrap, far) = self.pivot(side, other);
