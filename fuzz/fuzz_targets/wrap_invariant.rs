@@ -260,7 +260,7 @@ fn slide(input: &Input) {
     let Ok(on_array) = with_array_scenery(&shapes, 5, |array| slide_run(array, rope, start, vel, lo, hi, swap)) else {
         return;
     };
-    let on_parry = slide_run(&umirope_wrap::Exact(&parry), rope, start, vel, lo, hi, swap);
+    let on_parry = slide_run(&parry, rope, start, vel, lo, hi, swap);
     assert_eq!(on_array, on_parry, "both sceneries slide alike");
 }
 

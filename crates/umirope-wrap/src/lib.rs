@@ -12,15 +12,12 @@
 //!
 //! # Where each item lives
 //!
-//! Every item has one path here: the crate root, or [`collide`] for the
-//! ray-cast end collision's parts.
+//! Every item has one path here: the crate root.
 //!
 //! - Defined in this crate: [`Scenery`], [`Shape`], [`SceneryError`],
 //!   [`CROSSING_TOLERANCE`], [`to_f64`], [`from_f64`] (the scenery and
-//!   its parry shapes); [`Exact`] (the scenery with the core's exact end
-//!   collision); [`ArrayShapes`] and [`with_array_scenery`] (the same
-//!   shapes on the core's array scenery); [`collide::MARGIN`] and
-//!   [`collide::resolve`] (`Stop` and `Slide` by parry ray casts).
+//!   its parry shapes); [`ArrayShapes`] and [`with_array_scenery`] (the
+//!   same shapes on the core's array scenery).
 //! - Re-exported from the core, because this crate's API speaks them:
 //!   [`WrapRope`], [`Event`], [`Wrap`], [`Winding`], [`EndCollision`],
 //!   [`Corner`], [`CornerId`], [`SceneryQuery`] (all from
@@ -32,9 +29,10 @@
 //! [`SceneryQuery`] with the core's exact per-shape tests, so it decides
 //! wraps exactly as the core's [`ArrayScenery`](umirope::wrap::ArrayScenery)
 //! does on the same shapes; parry only says where to look. End collision
-//! keeps this crate's parry ray casts (f64) for `Stop` and `Slide`
-//! ([`collide`]); [`Exact`] turns on the core's exact rule instead (and
-//! `Stick` always uses it).
+//! (`Stop`, `Slide`, `Stick`) is the core's exact rule
+//! ([`umirope::wrap::collide`]), the trait's provided
+//! [`SceneryQuery::resolve_end`]: a rope gives the same events and the
+//! same positions, bit for bit, on both sceneries.
 //!
 //! ```
 //! use umirope::{Config, End, FxRope, Side, Vec2, fx};
@@ -72,19 +70,20 @@
 //! - a corner on the end's path line (the end runs along an edge, or
 //!   passes exactly through a corner) is swept only if the end leaves it
 //!   over its solid ([`umirope::wrap::rope`]);
-//! - with end collision on, an end on a surface whose motion goes in is
-//!   stopped by an exact test, not by parry's ray cast (which does not
-//!   report a ray starting on the boundary), and the solve's rounding may
-//!   not leave a free end inside a solid (it is moved out by at most two
-//!   ulps);
+//! - with end collision on, an end stops on the surface, not short of it:
+//!   `Stop` and `Slide` take it to the farthest clear point of its path
+//!   (touching a solid is clear), so an end sliding on a floor rests on
+//!   the floor's line exactly;
 //! - with end collision on, the solve may not carry a free end into a
-//!   solid or across a wall: the exact `Stop` leaves an end at the farthest
-//!   clear point of its path, which can be a fraction of an ulp from a
-//!   wall, and the solve's rounding would otherwise step it over
+//!   solid or across a wall: an end can rest a fraction of an ulp from a
+//!   wall, or on a solid's edge, and the solve's rounding would otherwise
+//!   step it over. The end goes to the nearest point within 2 ulps of the
+//!   solve's that is clear and leaves its segment no longer, so the solve
+//!   still takes out the whole excess
 //!   ([`umirope::wrap::collide::settle`]).
 //!
-//! The invariant's long run, on this scenery with its own `Stop` and
-//! `Slide` and on both sceneries with the core's exact rule, is
+//! The invariant's long run, on this scenery alone and on both sceneries
+//! side by side, is
 //! `cargo test --release -p umirope-wrap --test invariant -- --ignored`
 //! (docs/TESTING.md).
 //!
@@ -102,7 +101,6 @@
 #![deny(missing_docs)]
 
 mod array;
-pub mod collide;
 mod query;
 mod scenery;
 
@@ -110,7 +108,6 @@ mod scenery;
 pub use umirope::wrap::orient;
 
 pub use array::{ArrayShapes, with_array_scenery};
-pub use query::Exact;
 pub use scenery::{CROSSING_TOLERANCE, Scenery, SceneryError, Shape, from_f64, to_f64};
 pub use umirope::wrap::{Corner, CornerId, EndCollision, Event, SceneryQuery, Winding, Wrap, WrapRope};
 

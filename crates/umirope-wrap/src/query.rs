@@ -1,21 +1,21 @@
 //! `query`: the parry [`Scenery`] as the core's [`SceneryQuery`] — the
-//! core's exact per-shape tests behind parry's BVHs — and the choice of
-//! end collision: this crate's ray casts ([`crate::collide`]) for `Stop`
-//! and `Slide`, or the core's exact rule for every mode ([`Exact`]).
+//! core's exact per-shape tests behind parry's BVHs. End collision is the
+//! trait's provided method, the core's exact rule
+//! ([`umirope::wrap::collide`]), as on the core's array scenery.
 
 use parry2d_f64::partitioning::BvhNode;
 use umirope::wrap::shape::{Convex, Wall};
-use umirope::wrap::{Contact, Corner, CornerId, EndCollision, Face, SceneryQuery, collide as exact};
-use umirope::{End, Fx};
+use umirope::wrap::{Corner, CornerId, Face, SceneryQuery};
 
 use crate::orient::P;
 use crate::scenery::{Scenery, Solid, aabb_of, bounds};
 
 /// The exact queries, with the core's per-shape tests
 /// ([`umirope::wrap::shape`]) — the same the core's array scenery runs —
-/// and parry's BVHs as the broad phase. End collision (`Stop`, `Slide`)
-/// keeps this crate's parry ray casts ([`crate::collide`]); `Stick` is the
-/// core's exact rule. [`Exact`] runs the core's rule for all three.
+/// and parry's BVHs as the broad phase. End collision (`Stop`, `Slide`,
+/// `Stick`) is the core's exact rule, the trait's provided
+/// [`resolve_end`](SceneryQuery::resolve_end): the same swings give the
+/// same events and the same ropes on both sceneries.
 impl SceneryQuery for Scenery {
     #[inline]
     fn is_empty(&self) -> bool {
@@ -38,7 +38,7 @@ impl SceneryQuery for Scenery {
     }
 
     fn strictly_contains(&self, p: P) -> bool {
-        self.enters_solid(p, p)
+        self.solids_near(p, p).any(|(_, s)| matches!(s, Solid::Convex(_, pts) if Convex::new(pts).strictly_contains(p)))
     }
 
     fn crosses_segment(&self, a: P, b: P) -> bool {
@@ -74,45 +74,5 @@ impl SceneryQuery for Scenery {
             })
             .min_by_key(|&(i, _)| i)
             .map(|(_, f)| f)
-    }
-
-    fn resolve_end(&self, mode: EndCollision, pivot: P, last: P, end: End<Fx>) -> Option<Contact> {
-        match mode {
-            EndCollision::Stop | EndCollision::Slide => crate::collide::resolve(self, mode, pivot, last, end),
-            _ => exact::resolve(self, mode, pivot, last, end),
-        }
-    }
-}
-
-/// A parry [`Scenery`] whose end collision is the core's exact rule
-/// ([`umirope::wrap::collide`]) for every mode, as on the core's array
-/// scenery: the same swings then give the same events on both.
-#[derive(Clone, Copy, Debug)]
-pub struct Exact<'a>(pub &'a Scenery);
-
-impl SceneryQuery for Exact<'_> {
-    #[inline]
-    fn is_empty(&self) -> bool {
-        self.0.is_empty()
-    }
-    #[inline]
-    fn fingerprint(&self) -> Option<u64> {
-        self.0.fingerprint()
-    }
-    #[inline]
-    fn for_each_corner_in<F: FnMut(CornerId, &Corner)>(&self, min: P, max: P, f: F) {
-        self.0.for_each_corner_in(min, max, f);
-    }
-    fn strictly_contains(&self, p: P) -> bool {
-        self.0.strictly_contains(p)
-    }
-    fn blocks_path(&self, pivot: P, a: P, b: P) -> bool {
-        self.0.blocks_path(pivot, a, b)
-    }
-    fn crosses_segment(&self, a: P, b: P) -> bool {
-        self.0.crosses_segment(a, b)
-    }
-    fn face(&self, pivot: P, a: P, b: P) -> Option<Face> {
-        self.0.face(pivot, a, b)
     }
 }

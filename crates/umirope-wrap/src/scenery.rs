@@ -5,9 +5,10 @@
 //! `parry2d-f64` shapes, which hold every 16.16 value exactly (a 16.16
 //! number has 32 significant bits; an f64 has 53). parry answers *where to
 //! look* — which corners lie near a swept triangle ([`Scenery::corners_near`]),
-//! where a moving end first meets a surface ([`Scenery::cast_ray`]) — and
-//! the segment checks the tests use ([`Scenery::intersects_segment`]). The
-//! wrap decisions themselves are exact integer tests ([`crate::orient`]).
+//! which shapes lie near a path — and the segment checks the tests use
+//! ([`Scenery::intersects_segment`]). The wrap and end-collision decisions
+//! themselves are exact integer tests ([`crate::orient`],
+//! [`umirope::wrap::shape`]).
 //!
 //! # Corners
 //!
@@ -21,7 +22,7 @@
 use parry2d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry2d_f64::math::{Pose, Vector};
 use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy, BvhNode};
-use parry2d_f64::query::{self, PointQuery, Ray, RayIntersection};
+use parry2d_f64::query::{self, PointQuery};
 use parry2d_f64::shape::{ConvexPolygon, Polyline, Segment};
 use umirope::rope::POS_LIMIT;
 use umirope::{Fx, Vec2};
@@ -111,7 +112,7 @@ pub(crate) enum Solid {
     /// Convex polygons and boxes, with the vertices in 16.16 (positive
     /// turns: the inside is where every `(vₖ₊₁ − vₖ) × (x − vₖ) > 0`).
     Convex(ConvexPolygon, Vec<P>),
-    /// A wall: the polyline for ray casts, its points in 16.16 (and
+    /// A wall: the polyline for the broad phase, its points in 16.16 (and
     /// whether it is closed) for the exact tests.
     Wall(Polyline, Vec<P>, bool),
 }
@@ -331,18 +332,6 @@ impl Scenery {
             .filter_map(move |i| self.corners.get(i as usize).map(|c| (CornerId(i), c)))
     }
 
-    /// The first surface a ray meets within `max_time_of_impact` (in units
-    /// of `ray.dir`), as parry's `cast_ray` answers it, and which shape:
-    /// polygons are solid (a ray starting inside hits at 0).
-    #[must_use]
-    pub fn cast_ray(&self, ray: &Ray, max_time_of_impact: f64) -> Option<(usize, RayIntersection)> {
-        let (i, _) = self.shape_bvh.cast_ray(ray, max_time_of_impact, |i, best| {
-            self.solids.get(i as usize).and_then(|s| s.shape().cast_local_ray(ray, best, true))
-        })?;
-        let hit = self.solids.get(i as usize)?.shape().cast_local_ray_and_get_normal(ray, max_time_of_impact, true)?;
-        Some((i as usize, hit))
-    }
-
     /// `true` if `p` is inside (or on) a solid shape (walls have no inside).
     #[must_use]
     pub fn contains_point(&self, p: P) -> bool {
@@ -389,64 +378,6 @@ impl Scenery {
             Some(Solid::Convex(_, pts)) => Convex::new(pts).meets_segment(a, b),
             Some(Solid::Wall(_, pts, closed)) => Wall::new(pts, *closed).crosses(a, b),
             None => false,
-        })
-    }
-}
-
-impl Scenery {
-    /// `true` if moving from `a` toward `b` enters the inside of a solid
-    /// shape at once: `a` is inside one, or on its boundary with `b − a`
-    /// pointing strictly inward across every edge through `a`. Exact; walls
-    /// have no inside.
-    #[must_use]
-    pub fn enters_solid(&self, a: P, b: P) -> bool {
-        self.entry_normal(a, b).is_some()
-    }
-
-    /// As [`enters_solid`](Self::enters_solid), with the unit outward
-    /// normal of the edge the motion enters across (f64, y down): the
-    /// first edge through `a` that `b − a` points strictly into, or zero
-    /// if `a` is strictly inside.
-    #[must_use]
-    pub fn entry_normal(&self, a: P, b: P) -> Option<Vector> {
-        let d = b - a;
-        let v = to_f64(a);
-        let query = BvhNode::leaf(Aabb::new(v, v).loosened(0.5), 0);
-        self.shape_bvh.leaves(|node: &BvhNode| node.intersects(&query)).find_map(|i| {
-            let Some(Solid::Convex(_, pts)) = self.solids.get(i as usize) else { return None };
-            let n = pts.len();
-            let mut normal = Vector::ZERO;
-            for k in 0..n {
-                let e = pts[(k + 1) % n] - pts[k];
-                match cross_sign(e, a - pts[k]) {
-                    0 if cross_sign(e, d) > 0 => {
-                        if normal == Vector::ZERO {
-                            // the inside is where e × (x − v) > 0: the outward normal is (e_y, −e_x)
-                            let fe = to_f64(e);
-                            normal = Vector::new(fe.y, -fe.x).normalize();
-                        }
-                    }
-                    s if s > 0 => {}
-                    _ => return None,
-                }
-            }
-            Some(normal)
-        })
-    }
-}
-
-impl Scenery {
-    /// `true` if an end moving `a → b`, on a rope whose segment runs to
-    /// `pivot`, would land on or cross a wall: the closed path meets a wall
-    /// segment and `b` ends on the wall or past it, or `a` sits on the wall
-    /// and `b` leaves it for the side away from the pivot. Moving along a
-    /// wall's line is allowed. Exact.
-    #[must_use]
-    pub fn blocks_end_path(&self, pivot: P, a: P, b: P) -> bool {
-        let query = BvhNode::leaf(aabb_of([a, b].into_iter(), 0.5), 0);
-        self.shape_bvh.leaves(|node: &BvhNode| node.intersects(&query)).any(|i| {
-            let Some(Solid::Wall(_, pts, closed)) = self.solids.get(i as usize) else { return false };
-            Wall::new(pts, *closed).blocking_segment(pivot, a, b).is_some()
         })
     }
 }

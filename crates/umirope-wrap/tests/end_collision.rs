@@ -1,13 +1,13 @@
-//! End collision without parry: the core's exact `Stop`, `Slide` and
-//! `Stick` on the array scenery (and on parry through [`Exact`]), the
-//! slide itself measured, and the array scenery's validation and broad
-//! phase.
+//! End collision: the core's exact `Stop`, `Slide` and `Stick`, the one
+//! rule of both sceneries (the core's array scenery and the parry
+//! [`Scenery`]), the slide itself measured, the excess a rigid rope keeps
+//! with it on, and the array scenery's validation and broad phase.
 
 mod common;
 
 use umirope::wrap::{ArrayScenery, ArraySceneryError, Buffers, Corner, Rect, Shapes, substeps_refused};
 use umirope::{Config, End, Fx, FxRope, Side, Solve, Vec2, fx};
-use umirope_wrap::{EndCollision, Event, Exact, Scenery, SceneryQuery, Shape, WrapRope};
+use umirope_wrap::{EndCollision, Event, Scenery, SceneryQuery, Shape, WrapRope};
 
 type Rope = WrapRope<umirope::Magnitude, umirope::Lut<256, 1>, 8>;
 
@@ -78,7 +78,7 @@ fn slide_on_an_off_grid_slope_slides_at_g_sin_theta() {
         let n = 60;
         for _ in 0..n {
             r.step(array, |_| {});
-            exact.step(&Exact(&scenery), |_| {});
+            exact.step(&scenery, |_| {});
             assert_eq!(r, exact, "the same on both sceneries");
             assert!(!scenery.contains_point(r.rope().b().pos) || !scenery.strictly_contains(r.rope().b().pos));
         }
@@ -179,7 +179,7 @@ fn regression_the_solve_pulls_a_resting_end_across_a_wall() {
             let mut on_parry = on_array;
             for _ in 0..20 {
                 on_array.step(array, |_| {});
-                on_parry.step(&Exact(&scenery), |_| {});
+                on_parry.step(&scenery, |_| {});
                 assert_eq!(on_array, on_parry);
                 let b = on_array.rope().b().pos;
                 assert_eq!(side(b), 1, "{mode:?}: the end went onto or across the wall: {b:?}");
@@ -192,15 +192,21 @@ fn regression_the_solve_pulls_a_resting_end_across_a_wall() {
 
 #[test]
 fn the_parry_slide_on_a_whole_pixel_wall() {
-    // the parry scenery keeps its f64 ray casts for Slide (bit-identical
-    // traces); it slides from a whole-pixel face too
-    let scenery = Scenery::new(vec![Shape::rect(100, -200, 140, 400)]).unwrap();
+    // the parry scenery answers with the core's exact rule: it slides from
+    // a whole-pixel face at free-fall speed, bit for bit as the array does
+    let wall = [Shape::rect(100, -200, 140, 400)];
+    let scenery = Scenery::new(wall.to_vec()).unwrap();
     let g = fx!(0.25);
-    let mut r = lure(p(-300, -100), p(96, 0), Vec2::new(fx!(2), Fx::ZERO), g, EndCollision::Slide);
+    let start = lure(p(-300, -100), p(96, 0), Vec2::new(fx!(2), Fx::ZERO), g, EndCollision::Slide);
+    let mut r = start;
     run(&mut r, &scenery, 40);
-    let b = r.rope().b().pos;
-    assert!(b.x <= fx!(100));
-    assert!(b.y > fallen(g, 40) - fx!(1), "parry's slide froze at {b:?}");
+    assert_eq!(r.rope().b().pos, Vec2::new(fx!(100), fallen(g, 40)), "on the face, in free fall");
+    common::with_array(&wall, 4, |array| {
+        let mut on_array = start;
+        run(&mut on_array, array, 40);
+        assert_eq!(on_array, r);
+    })
+    .unwrap();
 }
 
 #[test]
@@ -294,15 +300,9 @@ fn regression_fuzz_both_ends_free_on_a_wall() {
         }
         r
     };
-    // the parry scenery as it is (its own collision answer), and exactly
-    run(&|r: &mut R| {
-        let mut ev = Vec::new();
-        r.step(&scenery, |e| ev.push(e));
-        ev
-    });
     let on_parry = run(&|r: &mut R| {
         let mut ev = Vec::new();
-        r.step(&Exact(&scenery), |e| ev.push(e));
+        r.step(&scenery, |e| ev.push(e));
         ev
     });
     common::with_array(&shapes, 4, |array| {
@@ -361,7 +361,5 @@ fn stick_never_locks_an_end_beyond_the_ropes_reach() {
         .unwrap();
         let mut r = make();
         check("parry", &mut r, &|r: &mut Rope| run(r, &parry, 1));
-        let mut r = make();
-        check("parry exact", &mut r, &|r: &mut Rope| run(r, &Exact(&parry), 1));
     }
 }

@@ -5,8 +5,8 @@
 //! sees a rope run straight through a wall's vertex, and the array
 //! scenery's own exact test) — the wrap state is in lock-step with the
 //! points and the cached interior length is exact. Each swing runs on the
-//! parry scenery with its own `Stop` and `Slide`, and on both sceneries with
-//! the core's exact end collision, which must agree event for event.
+//! parry scenery alone, and on both sceneries side by side (the same exact
+//! end collision), which must agree event for event.
 //!
 //! `PROPTEST_CASES` sets the number of valid random swings each property
 //! runs (CI: 2000; a degenerate swing is rejected and redrawn, and the
@@ -19,13 +19,11 @@
 //! UMIROPE_SWINGS=150000 cargo test --release -p umirope-wrap --test invariant -- --ignored --nocapture
 //! ```
 //!
-//! Cases the long runs hold: an end landing exactly on a box's surface
-//! and then moving in, which parry's ray cast does not report (decided
-//! exactly, `collide`); a start state with the line straight through a
-//! wall's vertex, wall on both sides (seen by the checks, so rejected as
-//! invalid); and, with the exact end collision, an end stopped a fraction
-//! of an ulp short of a wall and then pulled across it by the rounding of
-//! the solve (kept out by `umirope::wrap::collide::settle`,
+//! Cases the long runs hold: a start state with the line straight through
+//! a wall's vertex, wall on both sides (seen by the checks, so rejected as
+//! invalid); and an end stopped a fraction of an ulp short of a wall and
+//! then pulled across it by the rounding of the solve (kept out by
+//! `umirope::wrap::collide::settle`,
 //! `regression_the_solve_pulls_a_resting_end_across_a_wall`).
 
 mod common;
@@ -35,7 +33,7 @@ use std::cell::Cell;
 use proptest::prelude::*;
 use proptest::test_runner::{FileFailurePersistence, TestCaseError, TestRunner};
 use umirope::{Config, End, Fx, FxRope, Solve, Vec2, fx};
-use umirope_wrap::{EndCollision, Event, Exact, Scenery, Shape, WrapRope};
+use umirope_wrap::{EndCollision, Event, Scenery, Shape, WrapRope};
 
 /// The random parts of one swing, as plain numbers.
 #[derive(Clone, Debug)]
@@ -114,7 +112,7 @@ fn rope_for(s: &Swing, scenery: &Scenery) -> Option<WrapRope<umirope::Magnitude,
 
 const FRAMES: u32 = 300;
 
-/// Runs one swing on the parry scenery (its own `Stop` and `Slide`): `Err`
+/// Runs one swing on the parry scenery, in the swing's shape order: `Err`
 /// names the frame and the broken invariant; `Ok(None)` if the swing is
 /// degenerate ([`build`]), else the number of wrap events.
 fn run(s: &Swing) -> Result<Option<usize>, String> {
@@ -136,9 +134,9 @@ fn run(s: &Swing) -> Result<Option<usize>, String> {
     Ok(Some(wraps))
 }
 
-/// Runs one swing on the core's array scenery and on the parry scenery
-/// with the core's exact end collision ([`Exact`]), shapes in the array's
-/// order, and on the array scenery with no wedges ([`common::Uncached`]):
+/// Runs one swing on the core's array scenery and on the parry scenery,
+/// shapes in the array's order, and on the array scenery with no wedges
+/// ([`common::Uncached`]):
 /// the same events and the same rope after every frame, and the
 /// whole invariant (no segment through a solid, checked with parry, exactly
 /// on the parry shapes and exactly on the array's) after every frame.
@@ -152,7 +150,7 @@ fn run_both(s: &Swing) -> Result<Option<usize>, String> {
         let mut wraps = 0;
         for f in 1..=FRAMES {
             let (mut ep, mut ea, mut eu) = (Vec::new(), Vec::new(), Vec::new());
-            on_parry.step(&Exact(&parry), |e| ep.push(e));
+            on_parry.step(&parry, |e| ep.push(e));
             on_array.step(array, |e| ea.push(e));
             uncached.step(&common::Uncached(array), |e| eu.push(e));
             if ep != ea || on_parry != on_array {
@@ -230,7 +228,7 @@ fn no_segment_crosses_the_scenery() {
 }
 
 /// The same random swings give the same events on both sceneries, and no
-/// segment crosses a solid with the core's exact end collision.
+/// segment crosses a solid.
 #[test]
 fn same_events_on_both_sceneries_and_no_segment_crosses() {
     property(run_both);

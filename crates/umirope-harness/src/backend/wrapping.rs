@@ -22,7 +22,7 @@
 use std::sync::Arc;
 
 use umirope::{End, Fx, Metric, Recip, Rope, Side, Vec2};
-use umirope_wrap::{EndCollision, Event, Exact, Scenery, SceneryError, Shape, WrapRope};
+use umirope_wrap::{EndCollision, Event, Scenery, SceneryError, Shape, WrapRope};
 
 use crate::num::SimReal;
 
@@ -291,14 +291,14 @@ impl<M: Metric, R: Recip> SimRope for WrapSim<M, R> {
         self.rope.advance();
     }
     /// End collision and wrapping, then the solve and its sweep. End
-    /// collision is the core's exact rule ([`Exact`]) for every mode, so a
-    /// scene runs bit for bit as it does on the core's array scenery, on
-    /// any CPU.
+    /// collision is the core's exact rule for every mode (the parry
+    /// scenery's only one), so a scene runs bit for bit as it does on the
+    /// core's array scenery, on any CPU.
     fn constrain(&mut self) {
         let (scenery, log, frame) = (&*self.scenery, &mut self.log, self.frame);
         let mut on = |e| Self::record(scenery, log, frame, e);
-        self.rope.wrap(&Exact(scenery), &mut on);
-        self.rope.constrain(&Exact(scenery), &mut on);
+        self.rope.wrap(scenery, &mut on);
+        self.rope.constrain(scenery, &mut on);
         self.frame = self.frame.saturating_add(1);
     }
     fn set_reel_rate(&mut self, rate: f64) -> Result<(), BuildError> {

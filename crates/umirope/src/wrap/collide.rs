@@ -202,49 +202,63 @@ fn outside(face: &Face, inward: i32, target: P) -> P {
     target
 }
 
+/// The points within 2 ulps of a point, nearest first (ties in a fixed
+/// order): [`settle`]'s candidates.
+const NEAR: [(i8, i8); 24] = [
+    (0, -1), (-1, 0), (1, 0), (0, 1),
+    (-1, -1), (1, -1), (-1, 1), (1, 1),
+    (0, -2), (-2, 0), (2, 0), (0, 2),
+    (-1, -2), (1, -2), (-2, -1), (2, -1), (-2, 1), (2, 1), (-1, 2), (1, 2),
+    (-2, -2), (2, -2), (-2, 2), (2, 2),
+];
+
 /// Where the solve may leave a free end it moved `before → pos` (on a
 /// rope whose segment runs to `pivot`, `before` clear): `pos` if that
-/// motion is clear ([`SceneryQuery::blocks_path`]), else the nearest
-/// point to it that is.
+/// motion is clear ([`SceneryQuery::blocks_path`]); else the nearest point
+/// within 2 ulps of `pos` whose motion from `before` is clear and that
+/// `fits` (the caller's test that the end's segment is no longer there
+/// than at `pos`); else, if none is, the farthest clear point of the
+/// motion, by the bisection of [`resolve`].
 ///
 /// The solve moves an end along its segment, which is clear of the
 /// scenery, so only its rounding (an ulp or so across the segment) can
 /// block it, and only where the end rests on or within an ulp of a
 /// surface — which the exact `Stop` and `Slide` leave it at, the farthest
-/// clear point of its path:
+/// clear point of its path: an end sliding along an edge, its segment
+/// lying on that edge, can be rounded into the solid; an end sliding down
+/// a wall, its segment running along the wall to the wall's end, onto the
+/// wall's line or across it. A point within 2 ulps that is clear and
+/// fits exists wherever the free space about the segment is wider than
+/// that; the solve's pull toward the pivot is then kept whole, so a rigid
+/// solve leaves the excess it leaves without scenery. Only an end wedged
+/// in a gap of less than 2 ulps stops short of the solve's point, at a
+/// point of its motion, no farther from the pivot than `before` is.
 ///
-/// - an end strictly inside a solid (an end sliding along an edge, its
-///   segment lying on that edge) takes the nearest 16.16 point, of those
-///   within 2 ulps in a fixed order, that is not strictly inside, or
-///   failing that `before`;
-/// - a motion still blocked — across a wall's line (a wall has no
-///   inside), or through a sliver of a solid — stops at its farthest clear
-///   point, by the bisection of [`resolve`].
-///
-/// Without the second rule an end resting a fraction of an ulp from a
-/// wall would be pulled across it, and its segment would cross the wall
-/// (`regression_the_solve_pulls_a_resting_end_across_a_wall`). Exact.
-pub fn settle<S: SceneryQuery + ?Sized>(scenery: &S, pivot: P, before: P, pos: P) -> P {
-    if pos == before || !scenery.blocks_path(pivot, before, pos) {
+/// Without the test on the motion, an end resting a fraction of an ulp
+/// from a wall would be pulled across it, and its segment would cross the
+/// wall (`regression_the_solve_pulls_a_resting_end_across_a_wall`).
+/// Without the nearby points, an end sliding down a wall would be held
+/// where it was each frame and the rope would stretch without bound
+/// (`the_solve_pulls_an_end_sliding_down_a_wall_fully`). Exact.
+pub fn settle<S: SceneryQuery + ?Sized>(
+    scenery: &S,
+    pivot: P,
+    before: P,
+    pos: P,
+    mut fits: impl FnMut(P) -> bool,
+) -> P {
+    let clear = |q: P| q == before || !scenery.blocks_path(pivot, before, q);
+    if clear(pos) {
         return pos;
     }
-    let mut pos = pos;
-    if scenery.strictly_contains(pos) {
-        let ulp = |k: i32| Fx::from_bits(k);
-        let mut best: Option<(i32, P)> = None;
-        for dy in -2..=2 {
-            for dx in -2..=2 {
-                let q = Vec2::new(pos.x.saturating_add(ulp(dx)), pos.y.saturating_add(ulp(dy)));
-                let dist = dx * dx + dy * dy;
-                if best.is_none_or(|(b, _)| dist < b) && !scenery.strictly_contains(q) {
-                    best = Some((dist, q));
-                }
-            }
+    let near = NEAR.iter().map(|&(dx, dy)| {
+        let q = Vec2::new(pos.x.saturating_add(Fx::from_bits(dx.into())), pos.y.saturating_add(Fx::from_bits(dy.into())));
+        clamp(q)
+    });
+    for q in near {
+        if fits(q) && clear(q) {
+            return q;
         }
-        pos = best.map_or(before, |(_, q)| q);
-    }
-    if pos == before || !scenery.blocks_path(pivot, before, pos) {
-        return pos;
     }
     clear_until(scenery, pivot, before, pos).0
 }

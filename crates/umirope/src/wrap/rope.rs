@@ -594,7 +594,9 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     }
 
     /// With end collision on, the solve may not carry a free end into a
-    /// solid or across a wall ([`collide::settle`]). Exact.
+    /// solid or across a wall, nor be undone by keeping it out: the end
+    /// goes to the nearest clear point no farther from its pivot, in the
+    /// rope's metric, than the solve left it ([`collide::settle`]). Exact.
     fn keep_out<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, side: Side, before: P) {
         let end = *self.rope.end(side);
         if end.locked || end.pos == before {
@@ -605,7 +607,13 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             Side::B => self.rope.a().pos,
         };
         let pivot = self.pivot(side, other).0;
-        let pos = collide::settle(scenery, pivot, before, end.pos);
+        // no longer than the solve left it, or, if it put the end on its
+        // pivot (a wall's vertex: the end may not land there), than a point
+        // 2 ulps off it on both axes
+        let two = Fx::from_bits(2);
+        let reach = M::length(end.pos - pivot, &mut NoOps).max(M::length(Vec2::new(two, two), &mut NoOps));
+        let fits = |q: P| M::length(q - pivot, &mut NoOps) <= reach;
+        let pos = collide::settle(scenery, pivot, before, end.pos, fits);
         if pos == end.pos {
             return;
         }
