@@ -5,6 +5,8 @@
 
 mod common;
 
+use proptest::prelude::*;
+use proptest::test_runner::TestCaseError;
 use umirope::wrap::{ArrayScenery, ArraySceneryError, Buffers, Corner, Rect, Shapes, substeps_refused};
 use umirope::{Config, End, Fx, FxRope, Side, Solve, Vec2, fx};
 use umirope_wrap::{EndCollision, Event, Scenery, SceneryQuery, Shape, WrapRope};
@@ -361,5 +363,195 @@ fn stick_never_locks_an_end_beyond_the_ropes_reach() {
         .unwrap();
         let mut r = make();
         check("parry", &mut r, &|r: &mut Rope| run(r, &parry, 1));
+    }
+}
+
+#[test]
+fn an_end_sliding_on_a_floor_rests_on_it() {
+    // a lure dropped off the grid onto a whole-pixel floor, y = 100, moving
+    // right: it lands on the floor's line and slides along it, resting on
+    // the face exactly (no gap above it), on both sceneries alike
+    let floor = [Shape::rect(-400, 100, 800, 140)];
+    let parry = Scenery::new(floor.to_vec()).unwrap();
+    let at = Vec2::new(Fx::from_bits((20 << 16) + 0x1234), Fx::from_bits((90 << 16) + 0x0567));
+    let start = lure(p(-300, -100), at, Vec2::new(fx!(1.5), Fx::ZERO), fx!(0.25), EndCollision::Slide);
+    common::with_array(&floor, 4, |array| {
+        let (mut on_parry, mut on_array) = (start, start);
+        let mut landed = None;
+        for frame in 0..120 {
+            run(&mut on_parry, &parry, 1);
+            run(&mut on_array, array, 1);
+            assert_eq!(on_parry, on_array, "frame {frame}: the same on both sceneries");
+            let b = on_parry.rope().b().pos;
+            assert!(b.y <= fx!(100), "frame {frame}: into the floor: {b:?}");
+            if landed.is_none() && b.y == fx!(100) {
+                landed = Some(frame);
+            }
+            if landed.is_some() {
+                assert_eq!(b.y, fx!(100), "frame {frame}: off the floor: {b:?}");
+            }
+        }
+        let landed = landed.expect("it landed");
+        assert!(landed < 30, "landed on frame {landed}");
+        let b = on_parry.rope().b();
+        // it slides on at the speed it came with, all of it along the floor
+        assert_eq!(b.velocity(), Vec2::new(fx!(1.5), Fx::ZERO));
+    })
+    .unwrap();
+}
+
+#[test]
+fn the_solve_pulls_an_end_sliding_down_a_wall_fully() {
+    // found by a random search: a lure swings round the top of an open
+    // wall, x = 100, and slides down its right face 1 ulp off its line,
+    // the rope along the wall from its top. The solve's pull toward the top
+    // rounds the end onto the wall's line; the end was then kept where it
+    // was, every frame, and the Rigid rope stretched to 162 px over its
+    // set length before the end reached the wall's foot. The pull is
+    // kept whole now: no excess is left after any frame (Rigid, one end
+    // locked: the solve's rounding, well under an ulp here)
+    let wall = [Shape::polyline(&[(100, 43), (100, 206)], false)];
+    let parry = Scenery::new(wall.to_vec()).unwrap();
+    let (hook, at) = (p(80, 8), p(120, 16));
+    let cfg = Config::rigid().with_gravity(Vec2::new(Fx::ZERO, fx!(0.25)));
+    let len = common::scenes::distance(hook, at);
+    let rope = FxRope::<8>::new(
+        End::locked(hook),
+        End::free(at).with_velocity(Vec2::new(fx!(-1.3125), fx!(1.4375))),
+        len,
+        cfg,
+    )
+    .unwrap();
+    let start: Rope = WrapRope::try_new(rope).unwrap().with_end_collision(Some(EndCollision::Slide));
+    common::with_array(&wall, 4, |array| {
+        let (mut on_parry, mut on_array) = (start, start);
+        let mut on_wall = 0;
+        for frame in 0..200 {
+            run(&mut on_parry, &parry, 1);
+            run(&mut on_array, array, 1);
+            assert_eq!(on_parry, on_array, "frame {frame}: the same on both sceneries");
+            let r = on_parry.rope();
+            assert!(r.excess() <= Fx::ZERO, "frame {frame}: {:?} over the set length", r.excess());
+            let b = r.b().pos;
+            assert!(b.x > fx!(100) || r.points().is_empty(), "frame {frame}: across the wall: {b:?}");
+            on_wall += usize::from(r.points().len() == 1 && b.x - fx!(100) <= Fx::from_bits(2));
+        }
+        assert!(on_wall >= 20, "slid along the wall on {on_wall} frames");
+    })
+    .unwrap();
+}
+
+/// A rigid frame's excess with end collision on, against the same frame
+/// with it off for the solve (from the state the frame's collision left):
+/// the docs' bound (`umirope::wrap::collide::settle`, the wrap module's
+/// step 4) is at most `(2, 2)` ulps' length more (3 ulps in the Magnitude
+/// metric) for each free end, the same events in the solve's sweep —
+/// unless an end is wedged: no point within 2 ulps of where the solve put
+/// it is clear of the scenery and leaves its segment no longer.
+fn rigid_frame<const CAP: usize>(
+    r: &mut WrapRope<umirope::Magnitude, umirope::Lut<256, 1>, CAP>,
+    scenery: &impl SceneryQuery,
+) -> Result<(), String> {
+    r.advance();
+    r.wrap(scenery, &mut |_| {});
+    let pre = *r;
+    let mut off = pre.with_end_collision(None);
+    let (mut on_events, mut off_events) = (Vec::new(), Vec::new());
+    off.constrain(scenery, &mut |e| off_events.push(e));
+    r.constrain(scenery, &mut |e| on_events.push(e));
+    let two = Fx::from_bits(2);
+    let near = common::scenes::distance(Vec2::ZERO, Vec2::new(two, two));
+    let free = [pre.rope().a(), pre.rope().b()].iter().filter(|e| !e.locked).count();
+    let bound = off.rope().excess() + Fx::from_bits(near.to_bits() * i32::try_from(free).unwrap());
+    if r.rope().excess() <= bound {
+        return Ok(());
+    }
+    // the exception: an end the solve put where no point near it will do
+    let wedged = |side: Side| {
+        let (before, solved) = (pre.rope().end(side).pos, off.rope().end(side).pos);
+        let pts = pre.rope().points();
+        let pivot = match side {
+            Side::A => pts.front().unwrap_or(off.rope().b().pos),
+            Side::B => pts.back().unwrap_or(r.rope().a().pos),
+        };
+        let reach = common::scenes::distance(pivot, solved).max(near);
+        (-2..=2).all(|dy| {
+            (-2..=2).all(|dx| {
+                let q = Vec2::new(solved.x + Fx::from_bits(dx), solved.y + Fx::from_bits(dy));
+                common::scenes::distance(pivot, q) > reach || (q != before && scenery.blocks_path(pivot, before, q))
+            })
+        })
+    };
+    if [Side::A, Side::B].into_iter().any(|s| !pre.rope().end(s).locked && wedged(s)) {
+        return Ok(());
+    }
+    Err(format!(
+        "excess {:?} with collision, {:?} without; events {on_events:?} with, {off_events:?} without",
+        r.rope().excess(),
+        off.rope().excess()
+    ))
+}
+
+/// A random scene of three whole-pixel shapes (open walls, boxes,
+/// triangles) in a 300 × 240 px field, from plain numbers.
+fn random_shapes(kinds: [u8; 3], r: [[u16; 6]; 3]) -> Vec<Shape> {
+    let mut v = Vec::new();
+    for (kind, r) in kinds.into_iter().zip(r) {
+        let at = |k: usize, lo: i32, hi: i32| lo + i32::from(r[k]) * (hi - lo) / 1000;
+        let (x, y) = (at(0, 0, 300), at(1, 40, 240));
+        v.push(match kind % 3 {
+            0 => Shape::polyline(&[(x, y), (x + at(2, -40, 40), y + at(3, -40, 40))], false),
+            1 => Shape::rect(x, y, x + at(2, 2, 60), y + at(3, 2, 60)),
+            _ => Shape::convex(&[(x, y), (x + at(2, 10, 60), y + at(4, 0, 20)), (x + at(5, 0, 30), y + at(3, 10, 60))]),
+        });
+    }
+    common::array_order(&v)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { max_global_rejects: 100_000, ..ProptestConfig::default() })]
+
+    /// Rigid, with `Stop`, `Slide` or `Stick`, on both sceneries: every
+    /// frame's excess is within the docs' bound ([`rigid_frame`]), and the
+    /// two sceneries agree bit for bit.
+    #[test]
+    fn a_rigid_rope_keeps_its_length_with_end_collision_on(
+        kinds in proptest::array::uniform3(0u8..3),
+        numbers in proptest::array::uniform3(proptest::array::uniform6(0u16..1000)),
+        hook in (0i32..300, 0i32..40),
+        bob in (-50i32..350, 0i32..280),
+        vel in (-32i32..32, -32i32..32),
+        mode in 0u8..3,
+        both_free in any::<bool>(),
+    ) {
+        let shapes = random_shapes(kinds, numbers);
+        let parry = Scenery::new(shapes.clone());
+        prop_assume!(parry.is_ok(), "a degenerate shape");
+        let parry = parry.unwrap();
+        let (hook, bob) = (p(hook.0, hook.1), p(bob.0, bob.1));
+        prop_assume!(hook != bob && !parry.contains_point(bob) && !parry.contains_point(hook));
+        prop_assume!(!parry.intersects_segment_exact(hook, bob), "a first segment through the scenery");
+        let mode = [EndCollision::Stop, EndCollision::Slide, EndCollision::Stick][usize::from(mode)];
+        let cfg = Config::rigid().with_gravity(Vec2::new(Fx::ZERO, fx!(0.25)));
+        let a = if both_free { End::free(hook) } else { End::locked(hook) };
+        let b = End::free(bob).with_velocity(Vec2::new(Fx::from_bits(vel.0 << 12), Fx::from_bits(vel.1 << 12)));
+        let rope = FxRope::<16>::new(a, b, common::scenes::distance(hook, bob), cfg).unwrap();
+        let start = WrapRope::<umirope::Magnitude, umirope::Lut<256, 1>, 16>::try_new(rope).unwrap()
+            .with_end_collision(Some(mode));
+        let ran = common::with_array(&shapes, 4, |array| {
+            let (mut on_parry, mut on_array) = (start, start);
+            for frame in 1..=200 {
+                rigid_frame(&mut on_parry, &parry).map_err(|e| format!("frame {frame}, parry: {e}"))?;
+                rigid_frame(&mut on_array, array).map_err(|e| format!("frame {frame}, array: {e}"))?;
+                if on_parry != on_array {
+                    return Err(format!("frame {frame}: the sceneries differ"));
+                }
+            }
+            Ok(())
+        });
+        prop_assert!(ran.is_some(), "the array scenery rejected shapes parry accepted");
+        if let Some(Err(e)) = ran {
+            return Err(TestCaseError::fail(e));
+        }
     }
 }

@@ -36,7 +36,10 @@
 //! and its rounding may not carry the end into a solid or across a wall —
 //! the farthest clear point of a path can lie a fraction of an ulp from a
 //! wall, and a step of the rounded `d·(share/|d|)` toward the pivot can
-//! land across it.
+//! land across it. Nor may keeping it out undo the pull: the end goes to
+//! a clear point within 2 ulps that leaves its segment no longer, so a
+//! `Rigid` solve still takes out the whole excess (the exact bound is
+//! [`settle`]'s).
 //!
 //! No divide: the unit direction comes from the exact square root and the
 //! reciprocal table (`Lut<256, 1>`), a bisection step is a shift.
@@ -202,8 +205,9 @@ fn outside(face: &Face, inward: i32, target: P) -> P {
     target
 }
 
-/// The points within 2 ulps of a point, nearest first (ties in a fixed
-/// order): [`settle`]'s candidates.
+/// The offsets (in ulps) of the points within 2 ulps of a point on both
+/// axes, nearest first (ties in a fixed order): [`settle`]'s candidates.
+#[rustfmt::skip]
 const NEAR: [(i8, i8); 24] = [
     (0, -1), (-1, 0), (1, 0), (0, 1),
     (-1, -1), (1, -1), (-1, 1), (1, 1),
@@ -214,11 +218,14 @@ const NEAR: [(i8, i8); 24] = [
 
 /// Where the solve may leave a free end it moved `before → pos` (on a
 /// rope whose segment runs to `pivot`, `before` clear): `pos` if that
-/// motion is clear ([`SceneryQuery::blocks_path`]); else the nearest point
-/// within 2 ulps of `pos` whose motion from `before` is clear and that
-/// `fits` (the caller's test that the end's segment is no longer there
-/// than at `pos`); else, if none is, the farthest clear point of the
-/// motion, by the bisection of [`resolve`].
+/// motion is clear ([`SceneryQuery::blocks_path`]); else the nearest
+/// point within 2 ulps of `pos` on both axes (of equal distances, the
+/// first in a fixed order) whose motion from `before` is clear and that
+/// `fits`; else, if none is, the farthest clear point of the motion, by
+/// the bisection of [`resolve`].
+/// The wrap layer's `fits` is: the end's segment, in the rope's metric,
+/// no longer than at `pos`, or than `(2, 2)` ulps (when the solve put the
+/// end on its pivot, a wall's vertex an end may not land on).
 ///
 /// The solve moves an end along its segment, which is clear of the
 /// scenery, so only its rounding (an ulp or so across the segment) can
@@ -226,20 +233,29 @@ const NEAR: [(i8, i8); 24] = [
 /// surface — which the exact `Stop` and `Slide` leave it at, the farthest
 /// clear point of its path: an end sliding along an edge, its segment
 /// lying on that edge, can be rounded into the solid; an end sliding down
-/// a wall, its segment running along the wall to the wall's end, onto the
-/// wall's line or across it. A point within 2 ulps that is clear and
-/// fits exists wherever the free space about the segment is wider than
-/// that; the solve's pull toward the pivot is then kept whole, so a rigid
-/// solve leaves the excess it leaves without scenery. Only an end wedged
-/// in a gap of less than 2 ulps stops short of the solve's point, at a
-/// point of its motion, no farther from the pivot than `before` is.
+/// a wall, its segment running along the wall from the wall's end, onto
+/// the wall's line or across it; an end pulled onto its pivot, a wall's
+/// vertex, lands on the wall.
+///
+/// **The excess.** A `Rigid` rope with end collision on therefore ends a
+/// frame with at most the excess the same solve leaves with end collision
+/// off, from the same state, plus the length of `(2, 2)` ulps in the
+/// rope's metric (3 ulps in `Magnitude`) for each free end: keeping an end
+/// out takes nothing else from the solve's pull. The one exception is an
+/// end wedged where no point within 2 ulps of the solve's is clear and
+/// fits (a gap of less than 2 ulps between surfaces): it stops at the
+/// farthest clear point of the solve's motion, and the rest of the excess
+/// waits for the next frame
+/// (`a_rigid_rope_keeps_its_length_with_end_collision_on`, wrap crate).
 ///
 /// Without the test on the motion, an end resting a fraction of an ulp
 /// from a wall would be pulled across it, and its segment would cross the
 /// wall (`regression_the_solve_pulls_a_resting_end_across_a_wall`).
-/// Without the nearby points, an end sliding down a wall would be held
-/// where it was each frame and the rope would stretch without bound
-/// (`the_solve_pulls_an_end_sliding_down_a_wall_fully`). Exact.
+/// Without the nearby points, the bisection's probes of a motion along a
+/// wall, rounded down, all lie on the wall's line: an end sliding down a
+/// wall would be held where it is every frame, and the rope would stretch
+/// without bound (`the_solve_pulls_an_end_sliding_down_a_wall_fully`).
+/// Exact.
 pub fn settle<S: SceneryQuery + ?Sized>(
     scenery: &S,
     pivot: P,
@@ -252,7 +268,8 @@ pub fn settle<S: SceneryQuery + ?Sized>(
         return pos;
     }
     let near = NEAR.iter().map(|&(dx, dy)| {
-        let q = Vec2::new(pos.x.saturating_add(Fx::from_bits(dx.into())), pos.y.saturating_add(Fx::from_bits(dy.into())));
+        let q =
+            Vec2::new(pos.x.saturating_add(Fx::from_bits(dx.into())), pos.y.saturating_add(Fx::from_bits(dy.into())));
         clamp(q)
     });
     for q in near {

@@ -51,10 +51,10 @@
 //! 4. [`Rope::constrain`] (with `Arc`, on a frame whose wraps moved a
 //!    pivot, the layer's own step first: "Arc and wrapping" below); with
 //!    end collision on, a free end the solve's rounding left strictly
-//!    inside a solid or carried across a wall is put back
-//!    ([`collide::settle`]); the ends' motion in it (along their segments,
-//!    up to rounding)
-//!    is swept the same way, and the end positions are remembered as the
+//!    inside a solid or carried across a wall is put back, to a clear
+//!    point that leaves its segment no longer ([`collide::settle`], which
+//!    states the excess a rigid rope keeps); the ends' motion in it
+//!    (along their segments, up to rounding) is swept the same way, and the end positions are remembered as the
 //!    start of next frame's sweep.
 //!
 //! End A's sweep runs with end B where it was at the start of the frame;
