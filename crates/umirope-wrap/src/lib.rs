@@ -72,15 +72,15 @@
 //!   over its solid ([`umirope::wrap::rope`]);
 //! - with end collision on, an end stops on the surface, not short of it:
 //!   `Stop` and `Slide` take it to the farthest clear point of its path
-//!   (touching a solid is clear), so an end sliding on a floor rests on
-//!   the floor's line exactly;
+//!   (touching a solid is clear): an end sliding on a whole-pixel floor
+//!   rests on its line exactly, and on any face within 2 ulps of it;
 //! - with end collision on, the solve may not carry a free end into a
 //!   solid or across a wall: an end can rest a fraction of an ulp from a
 //!   wall, or on a solid's edge, and the solve's rounding would otherwise
 //!   step it over. The end goes to the nearest point within 2 ulps of the
 //!   solve's that is clear and leaves its segment no longer, so the solve
-//!   still takes out the whole excess
-//!   ([`umirope::wrap::collide::settle`]).
+//!   still takes out the whole excess, to the bound
+//!   [`umirope::wrap::collide::settle`] states.
 //!
 //! The invariant's long run, on this scenery alone and on both sceneries
 //! side by side, is
