@@ -6,13 +6,15 @@
 //! cargo run --release -p umirope-ffi --example step_bench
 //! cargo run --release -p umirope-ffi --example step_bench -- count VARIANT ROPES FRAMES
 //! cargo run --release -p umirope-ffi --example step_bench -- interleaved
-//! cargo run --release -p umirope-ffi --example step_bench -- wrap c|rust FRAMES
+//! cargo run --release -p umirope-ffi --example step_bench -- wrap c|cached|rust FRAMES
 //! ```
 //!
 //! `wrap` runs `FRAMES` wrapping frames of `examples/c/wrap.c`'s first rope
 //! (a lure swinging round its level) through the C ABI's
-//! `umirope_wrap_step` or the core's `WrapRope::step`, and nothing else: for
-//! instruction counts under callgrind.
+//! `umirope_wrap_step` (`c`), its `umirope_wrap_step_cached` with a
+//! `UmiropeWrapCache` beside the rope (`cached`), or the core's
+//! `WrapRope::step` (`rust`), and nothing else: for instruction counts
+//! under callgrind.
 //!
 //! `interleaved` times the C ABI's `umirope_step_all` and
 //! `umirope_step_all_unchecked` (called from here, on storages set up
@@ -150,9 +152,20 @@ fn interleaved<M: Metric, R: Recip>(v: Variant, n: usize) -> [f64; 3] {
     best
 }
 
+/// How `wrap_count` steps the rope.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum WrapSide {
+    /// `umirope_wrap_step`.
+    C,
+    /// `umirope_wrap_step_cached`.
+    Cached,
+    /// `WrapRope::step`.
+    Rust,
+}
+
 /// `wrap.c`'s first rope round its level, `frames` frames, through the C
-/// ABI (`c`) or the core.
-fn wrap_count(c: bool, frames: u64) {
+/// ABI (with a cache or without) or the core.
+fn wrap_count(side: WrapSide, frames: u64) {
     use umirope::wrap::{ArrayScenery, Buffers, Corner, Polyline, Rect, Shapes, WrapRope};
     use umirope_ffi::*;
     let px = |x: i32, y: i32| UmiropeVec2 { x: x << 16, y: y << 16 };
@@ -160,7 +173,7 @@ fn wrap_count(c: bool, frames: u64) {
     let boxes = [UmiropeBox { min: px(110, 60), max: px(140, 80) }];
     let triangle = [px(40, 120), px(70, 150), px(20, 150)];
     let wall = [px(160, 100), px(190, 120), px(195, 170)];
-    if c {
+    if side != WrapSide::Rust {
         let polygons = [UmiropePolygon { points: triangle.as_ptr(), count: 3 }];
         let polylines = [UmiropePolyline { points: wall.as_ptr(), count: 3, closed: 0 }];
         let desc = UmiropeSceneryDesc {
@@ -188,11 +201,17 @@ fn wrap_count(c: bool, frames: u64) {
             assert_eq!(umirope_rope_init(&mut r, &d), UmiropeStatus::Ok);
             assert_eq!(umirope_set_gravity(&mut r, UmiropeVec2 { x: 0, y: 16384 }), UmiropeStatus::Ok);
             assert_eq!(umirope_set_solve_rigid(&mut r), UmiropeStatus::Ok);
+            let mut cache: UmiropeWrapCache = core::mem::zeroed();
             for _ in 0..frames {
-                let st = umirope_wrap_step(black_box(&mut r), &scenery, core::ptr::null_mut());
+                let st = if side == WrapSide::Cached {
+                    umirope_wrap_step_cached(black_box(&mut r), &scenery, &mut cache, core::ptr::null_mut())
+                } else {
+                    umirope_wrap_step(black_box(&mut r), &scenery, core::ptr::null_mut())
+                };
                 assert_eq!(st, UmiropeStatus::Ok);
             }
             black_box(&r);
+            black_box(&cache);
         }
     } else {
         let rects = [Rect { min: p(boxes[0].min), max: p(boxes[0].max) }];
@@ -241,7 +260,13 @@ fn main() {
     if let [mode, side, frames] = args.as_slice()
         && mode == "wrap"
     {
-        wrap_count(side == "c", frames.parse().expect("frames"));
+        let side = match side.as_str() {
+            "c" => WrapSide::C,
+            "cached" => WrapSide::Cached,
+            "rust" => WrapSide::Rust,
+            _ => panic!("wrap c|cached|rust FRAMES"),
+        };
+        wrap_count(side, frames.parse().expect("frames"));
         return;
     }
     if let [mode] = args.as_slice()

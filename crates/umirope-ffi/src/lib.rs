@@ -160,11 +160,14 @@ mod scenery;
 
 mod wrap;
 
+mod cache;
+
 mod storage;
 
 #[cfg(all(feature = "panic-handler", not(test)))]
 mod panic;
 
+pub use cache::{UMIROPE_WRAP_CACHE_WORDS, UmiropeWrapCache};
 pub use config::*;
 pub use play::*;
 pub use query::*;

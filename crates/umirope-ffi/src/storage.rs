@@ -109,7 +109,7 @@
 use core::mem::{align_of, offset_of, size_of};
 
 use umirope::rope::POS_LIMIT;
-use umirope::wrap::{CornerId, EndCollision, PlayState, Winding, Wrap, WrapRope, WrapState};
+use umirope::wrap::{CornerId, EndCollision, PlayState, Winding, Wrap, WrapState};
 use umirope::{End, Fx, Lut, Magnitude, Metric, Points, Recip, Rope, Side, Variant, Vec2, with_variant};
 
 use crate::{UMIROPE_CAPACITY, UMIROPE_ROPE_SIZE, UmiropeStatus};
@@ -717,19 +717,25 @@ impl WrapBlock {
     ///
     /// [`is_sound`]: Self::is_sound
     pub(crate) fn state<M: Metric, R: Recip>(&self, rope: &FfiRope<M, R>) -> WrapState<UMIROPE_CAPACITY> {
-        let mut s = WrapRope::new(*rope).state();
         let mut wraps = Points::new();
         for (&c, &w) in self.corners.iter().zip(&self.windings).take(rope.points().len()) {
             let _ = wraps.push_back(Wrap { corner: CornerId(c), winding: winding_of(w) });
         }
-        s.wraps = wraps;
-        s.last = self.last;
-        s.collision = collision_of(self.collision).unwrap_or(None);
-        s.play = self.play();
-        if self.phase == PHASE_WRAPPED {
-            s.arc_from = self.arc_from;
+        // the pull points `WrapRope::new` takes: each end's neighbouring
+        // point, or with none the other end's `prev`
+        let (pts, a, b) = (rope.points(), rope.a(), rope.b());
+        let arc_from = if self.phase == PHASE_WRAPPED {
+            self.arc_from
+        } else {
+            [pts.front().unwrap_or(b.prev), pts.back().unwrap_or(a.prev)]
+        };
+        WrapState {
+            wraps,
+            last: self.last,
+            arc_from,
+            collision: collision_of(self.collision).unwrap_or(None),
+            play: self.play(),
         }
-        s
     }
 
     /// The block holding wrap state `s` in phase `phase` (the `Arc` pull

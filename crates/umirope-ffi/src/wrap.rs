@@ -10,6 +10,7 @@ use umirope::{End, Fx, Side, with_variant};
 use crate::scenery::{Held, P, held};
 use crate::slot::{c_vec, checked, get, put, run, slot};
 use crate::storage::{self, PHASE_ADVANCED, PHASE_REST, PHASE_WRAPPED, WrapBlock};
+use crate::cache::{self, UmiropeWrapCache};
 use crate::{UmiropeRope, UmiropeScenery, UmiropeStatus, UmiropeVec2};
 
 /// A point's wrap (`umirope_get_wrap()`).
@@ -285,46 +286,50 @@ fn c_event(e: Event, scenery: &Held) -> UmiropeEvent {
     }
 }
 
-/// The scenery as a wrapping call asks it: the core's, without its
-/// fingerprint, so that the layer keeps no wedge cache. The storage holds
-/// no wedges (they are a cache, not state), so one built during a call
-/// would be thrown away at its end: building it costs more than the corner
-/// query it saves in that one call. The events are the same either way
-/// (the wedge is exact).
-struct Uncached<'a>(&'a Held);
+/// The scenery as a wrapping call asks it: the core's, with its
+/// fingerprint only when the call has a cache (`stamp`), so that the
+/// layer keeps its wedges only then. Without a cache the wedges built
+/// during a call would be thrown away at its end: building them costs more
+/// than the corner query they save in that one call. The events are the
+/// same either way (the wedge is exact). One type for both, so that every
+/// variant's frame is compiled once.
+struct Query<'a> {
+    held: &'a Held,
+    stamp: Option<u64>,
+}
 
-impl SceneryQuery for Uncached<'_> {
+impl SceneryQuery for Query<'_> {
     #[inline]
     fn is_empty(&self) -> bool {
-        self.0.is_empty()
+        self.held.is_empty()
     }
     #[inline]
     fn for_each_corner_in<F: FnMut(CornerId, &Corner)>(&self, min: P, max: P, f: F) {
-        self.0.for_each_corner_in(min, max, f);
+        self.held.for_each_corner_in(min, max, f);
     }
     #[inline]
     fn strictly_contains(&self, p: P) -> bool {
-        self.0.strictly_contains(p)
+        self.held.strictly_contains(p)
     }
     #[inline]
     fn blocks_path(&self, pivot: P, a: P, b: P) -> bool {
-        self.0.blocks_path(pivot, a, b)
+        self.held.blocks_path(pivot, a, b)
     }
     #[inline]
     fn face(&self, pivot: P, a: P, b: P) -> Option<Face> {
-        self.0.face(pivot, a, b)
+        self.held.face(pivot, a, b)
     }
     #[inline]
     fn crosses_segment(&self, a: P, b: P) -> bool {
-        self.0.crosses_segment(a, b)
+        self.held.crosses_segment(a, b)
     }
     #[inline]
     fn fingerprint(&self) -> Option<u64> {
-        None
+        self.stamp
     }
     #[inline]
     fn resolve_end(&self, mode: EndCollision, pivot: P, last: P, end: End<Fx>) -> Option<Contact> {
-        self.0.resolve_end(mode, pivot, last, end)
+        self.held.resolve_end(mode, pivot, last, end)
     }
 }
 
@@ -336,15 +341,16 @@ enum Wrapping {
     Constrain,
 }
 
-/// Checks the rope, the scenery and the events, then runs `w` through the
-/// core's `WrapRope` made from the rope and its stored wrap state, and
-/// stores both back.
+/// Checks the rope, the scenery, the cache and the events, then runs `w`
+/// through the core's `WrapRope` made from the rope, its stored wrap state
+/// and the caches in `cache` (null: none), and stores all three back.
 ///
 /// # Safety
-/// As `umirope_wrap_step()`.
+/// As `umirope_wrap_step_cached()`.
 unsafe fn wrapping(
     rope: *mut UmiropeRope,
     scenery: *const UmiropeScenery,
+    cache: *mut UmiropeWrapCache,
     events: *mut UmiropeEvents,
     w: Wrapping,
 ) -> UmiropeStatus {
@@ -353,6 +359,9 @@ unsafe fn wrapping(
         let s = unsafe { slot(rope.cast_const()) }?;
         // SAFETY: forwarded from the caller.
         let sc = unsafe { held(scenery) }?;
+        if !cache.is_null() {
+            checked(cache.cast_const())?;
+        }
         // SAFETY: forwarded from the caller.
         let mut sink = unsafe { Sink::new(events) }?;
         // SAFETY: checked; only read here.
@@ -371,30 +380,41 @@ unsafe fn wrapping(
             return Err(UmiropeStatus::OutOfOrder);
         }
         let mut on = |e: Event| sink.push(c_event(e, sc));
-        let sc = &Uncached(sc);
+        let q = &Query { held: sc, stamp: if cache.is_null() { None } else { sc.fingerprint() } };
         with_variant!(s.variant, M, R => {
             // SAFETY: checked; `M` and `R` are its variant's.
-            let r = *unsafe { s.rope::<M, R>() };
-            let mut wr = WrapRope::from_state(r, block.state(&r));
+            let r = unsafe { s.rope::<M, R>() };
+            let mut wr = WrapRope::from_state(*r, block.state(r));
+            if !cache.is_null() {
+                // SAFETY: checked; the caller guarantees it is readable
+                // (any bytes are a cache).
+                let (wedges, held) = cache::load(unsafe { &*cache }, s.variant);
+                wr.set_caches(wedges, held);
+            }
             // a frame's Verlet step takes the pushes made for it
             let (phase, pushed) = match w {
                 Wrapping::Step => {
-                    wr.step(sc, &mut on);
+                    wr.step(q, &mut on);
                     (PHASE_REST, 0)
                 }
                 Wrapping::Wrap => {
-                    wr.wrap(sc, &mut on);
+                    wr.wrap(q, &mut on);
                     (PHASE_WRAPPED, block.pushed)
                 }
                 Wrapping::Constrain => {
-                    wr.constrain(sc, &mut on);
+                    wr.constrain(q, &mut on);
                     (PHASE_REST, block.pushed)
                 }
             };
-            // SAFETY: the caller guarantees the storage is writable.
+            // SAFETY: the caller guarantees the storage and the cache are
+            // writable.
             unsafe {
                 s.store(wr.rope());
                 storage::store_wrap(s.base, &WrapBlock::of(&wr.state(), phase, pushed));
+                if !cache.is_null() {
+                    let (wedges, held) = wr.caches();
+                    cache.write(cache::of(&wedges, &held, s.variant));
+                }
             }
         });
         sink.finish();
@@ -428,7 +448,7 @@ pub unsafe extern "C" fn umirope_wrap_step(
     events: *mut UmiropeEvents,
 ) -> UmiropeStatus {
     // SAFETY: forwarded from the caller.
-    unsafe { wrapping(rope, scenery, events, Wrapping::Step) }
+    unsafe { wrapping(rope, scenery, ptr::null_mut(), events, Wrapping::Step) }
 }
 
 /// The first part of a wrapping frame split for an engine's own code:
@@ -495,7 +515,7 @@ pub unsafe extern "C" fn umirope_wrap_sweep(
     events: *mut UmiropeEvents,
 ) -> UmiropeStatus {
     // SAFETY: forwarded from the caller.
-    unsafe { wrapping(rope, scenery, events, Wrapping::Wrap) }
+    unsafe { wrapping(rope, scenery, ptr::null_mut(), events, Wrapping::Wrap) }
 }
 
 /// The end of a split wrapping frame: the length solve (with the `Arc`
@@ -516,5 +536,69 @@ pub unsafe extern "C" fn umirope_wrap_constrain(
     events: *mut UmiropeEvents,
 ) -> UmiropeStatus {
     // SAFETY: forwarded from the caller.
-    unsafe { wrapping(rope, scenery, events, Wrapping::Constrain) }
+    unsafe { wrapping(rope, scenery, ptr::null_mut(), events, Wrapping::Constrain) }
+}
+
+/// `umirope_wrap_step()` with the frame's caches kept in `cache` between
+/// calls (`UmiropeWrapCache`; null: none, and this is
+/// `umirope_wrap_step()`): the rope, the events and the status are
+/// `umirope_wrap_step()`'s, bit for bit, whatever the cache holds, and
+/// the frame skips the corner query while the rope's ends swing inside a
+/// sector the cache knows to be clear. On `OK` the cache is rewritten; on
+/// any other status nothing is changed, the cache included.
+///
+/// # Errors
+/// As `umirope_wrap_step()`; `MISALIGNED` for a cache not aligned to 8.
+///
+/// # Safety
+/// As `umirope_wrap_step()`; `cache` is null or points to a writable
+/// `UmiropeWrapCache` (initialised: any bytes).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umirope_wrap_step_cached(
+    rope: *mut UmiropeRope,
+    scenery: *const UmiropeScenery,
+    cache: *mut UmiropeWrapCache,
+    events: *mut UmiropeEvents,
+) -> UmiropeStatus {
+    // SAFETY: forwarded from the caller.
+    unsafe { wrapping(rope, scenery, cache, events, Wrapping::Step) }
+}
+
+/// `umirope_wrap_sweep()` with the caches in `cache`, as
+/// `umirope_wrap_step_cached()` keeps them (null: none).
+///
+/// # Errors
+/// As `umirope_wrap_sweep()`; `MISALIGNED` for a cache not aligned to 8.
+///
+/// # Safety
+/// As `umirope_wrap_step_cached()`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umirope_wrap_sweep_cached(
+    rope: *mut UmiropeRope,
+    scenery: *const UmiropeScenery,
+    cache: *mut UmiropeWrapCache,
+    events: *mut UmiropeEvents,
+) -> UmiropeStatus {
+    // SAFETY: forwarded from the caller.
+    unsafe { wrapping(rope, scenery, cache, events, Wrapping::Wrap) }
+}
+
+/// `umirope_wrap_constrain()` with the caches in `cache`, as
+/// `umirope_wrap_step_cached()` keeps them (null: none).
+///
+/// # Errors
+/// As `umirope_wrap_constrain()`; `MISALIGNED` for a cache not aligned to
+/// 8.
+///
+/// # Safety
+/// As `umirope_wrap_step_cached()`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umirope_wrap_constrain_cached(
+    rope: *mut UmiropeRope,
+    scenery: *const UmiropeScenery,
+    cache: *mut UmiropeWrapCache,
+    events: *mut UmiropeEvents,
+) -> UmiropeStatus {
+    // SAFETY: forwarded from the caller.
+    unsafe { wrapping(rope, scenery, cache, events, Wrapping::Constrain) }
 }

@@ -9,6 +9,7 @@ use super::config::{POS_LIMIT, Side};
 use super::plan::Fixed;
 use super::plan::{Bits, PlanBits};
 use crate::end::End;
+use crate::fx::Fx;
 use crate::metric::Metric;
 use crate::ops::NoOps;
 use crate::real::Real;
@@ -50,6 +51,48 @@ impl<N: Real> HeldLengths<N> {
             }
         };
         len.map(|l| (l, None))
+    }
+}
+
+impl HeldLengths<Fx> {
+    /// How many words [`HeldLengths::to_words`] gives.
+    pub const WORDS: usize = 6;
+
+    /// The cache as plain words, for a caller that keeps it outside the
+    /// rope (the C ABI's `UmiropeWrapCache`): per end, the end and its
+    /// neighbour (`x` in the low half of a word, `y` in the high), then
+    /// the measure in the low half of a third word with bit 32 set if
+    /// there is one and bit 33 if the entry is there.
+    /// [`HeldLengths::from_words`] gives it back. An entry is a promise of
+    /// what the metric measures between its two points: words that are
+    /// not this metric's make one the rope need not keep, so a caller
+    /// checks them before it trusts them.
+    #[must_use]
+    pub fn to_words(&self) -> [u64; Self::WORDS] {
+        let pack = |v: Vec2<Fx>| u64::from(v.x.to_bits().cast_unsigned()) | (u64::from(v.y.to_bits().cast_unsigned()) << 32);
+        let end = |e: Option<HeldLength<Fx>>| match e {
+            None => [0; 3],
+            Some((at, pivot, len)) => {
+                let len = len.map_or(0, |l| u64::from(l.to_bits().cast_unsigned()) | 1 << 32);
+                [pack(at), pack(pivot), len | 1 << 33]
+            }
+        };
+        let ([a0, a1, a2], [b0, b1, b2]) = (end(self.ends[0]), end(self.ends[1]));
+        [a0, a1, a2, b0, b1, b2]
+    }
+
+    /// The cache [`HeldLengths::to_words`] made `w` from (any words are
+    /// one; its doc on what it then promises).
+    #[must_use]
+    pub fn from_words(w: [u64; Self::WORDS]) -> Self {
+        let low = |x: u64| Fx::from_bits((x as u32).cast_signed());
+        let unpack = |x: u64| Vec2::new(low(x), low(x >> 32));
+        let end = |at: u64, pivot: u64, len: u64| {
+            let measure = if len & 1 << 32 != 0 { Some(low(len)) } else { None };
+            (len & 1 << 33 != 0).then(|| (unpack(at), unpack(pivot), measure))
+        };
+        let [a0, a1, a2, b0, b1, b2] = w;
+        Self { ends: [end(a0, a1, a2), end(b0, b1, b2)] }
     }
 }
 

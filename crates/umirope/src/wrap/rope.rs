@@ -372,6 +372,27 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
 }
 
 impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
+    /// The caches the rope keeps besides its state: per end (A, B) its
+    /// wedge, and the lengths of its locked ends' segments. For a caller
+    /// that rebuilds the rope from its state each frame
+    /// ([`from_state`](Self::from_state)) and keeps them beside it (the C
+    /// ABI's `UmiropeWrapCache`).
+    #[must_use]
+    pub fn caches(&self) -> ([Wedge; 2], HeldLengths<Fx>) {
+        (self.wedges, self.held)
+    }
+
+    /// Sets the caches ([`caches`](Self::caches)). Those of any rope of
+    /// this metric give the same events, positions and points, bit for
+    /// bit, as none (a wedge is used only on the scenery and about the
+    /// pivot it was built for, a length only for the two points it was
+    /// measured between).
+    pub fn set_caches(&mut self, wedges: [Wedge; 2], held: HeldLengths<Fx>) {
+        (self.wedges, self.held) = (wedges, held);
+    }
+}
+
+impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// Wraps a rope. Points it already has (pulleys) are pinned: they are
     /// never unwrapped.
     #[must_use]

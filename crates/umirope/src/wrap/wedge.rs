@@ -217,6 +217,45 @@ impl Wedge {
     }
 }
 
+/// A point as one word: `x` in the low half, `y` in the high half.
+const fn pack(v: P) -> u64 {
+    (v.x.to_bits() as u32 as u64) | ((v.y.to_bits() as u32 as u64) << 32)
+}
+
+/// The point [`pack`] made `w` from.
+const fn unpack(w: u64) -> P {
+    Vec2::new(Fx::from_bits(w as u32 as i32), Fx::from_bits((w >> 32) as u32 as i32))
+}
+
+impl Wedge {
+    /// How many words [`Wedge::to_words`] gives.
+    pub const WORDS: usize = 8;
+
+    /// The wedge as plain words, for a caller that keeps the cache
+    /// outside the rope (the C ABI's `UmiropeWrapCache`):
+    /// [`Wedge::from_words`] gives it back. The words are the wedge's
+    /// promise about the scenery its fingerprint names, nothing more:
+    /// words that are not a wedge's make a promise the scenery need not
+    /// keep, so a caller checks them before it trusts them.
+    #[must_use]
+    pub const fn to_words(&self) -> [u64; Self::WORDS] {
+        let (has, last) = match self.last {
+            Some(v) => (1, pack(v)),
+            None => (0, 0),
+        };
+        [self.stamp, pack(self.pivot), pack(self.lo), pack(self.hi), self.r2, pack(self.clip), has, last]
+    }
+
+    /// The wedge [`Wedge::to_words`] made `w` from (any words are a
+    /// `Wedge`; module doc on what it then promises).
+    #[must_use]
+    pub const fn from_words(w: [u64; Self::WORDS]) -> Self {
+        let [stamp, pivot, lo, hi, r2, clip, has, last] = w;
+        let last = if has != 0 { Some(unpack(last)) } else { None };
+        Self { stamp, pivot: unpack(pivot), lo: unpack(lo), hi: unpack(hi), r2, clip: unpack(clip), last }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -250,6 +289,18 @@ mod tests {
         let tiny = Vec2::new(Fx::from_bits(1 << 14), Fx::from_bits(1 << 14));
         assert_eq!(Wedge::build(&scenery, 1, P::ZERO, tiny, 0), Wedge::placeholder(1, P::ZERO));
         assert!(Wedge::build(&scenery, 1, P::ZERO, p(3, 4), 0).contains(p(3, 4)), "a 5 px segment has one");
+    }
+
+    #[test]
+    fn a_wedge_round_trips_through_its_words() {
+        let boxes = [Rect::from_ints(10, 60, 20, 70)];
+        let mut storage = Storage::<4, 64, 64>::new();
+        let scenery = ArrayScenery::new(Shapes { boxes: &boxes, ..Shapes::default() }, storage.buffers(), 5).unwrap();
+        let mut w = Wedge::build(&scenery, 7, p(-3, 2), p(-40, 100), 2).clipped(p(-1, 3), p(-40, 100));
+        assert!(w.certifies(7, p(-3, 2), p(-1, 3), p(-40, 100), p(-41, 100)), "a wedge with a last direction");
+        for w in [w, Wedge::EMPTY, Wedge::placeholder(u64::MAX, p(-16000, 16000))] {
+            assert_eq!(Wedge::from_words(w.to_words()), w);
+        }
     }
 
     #[test]

@@ -1,0 +1,123 @@
+//! `cache`: the caches of a wrapping rope, in memory the caller keeps
+//! beside its storage ([`UmiropeWrapCache`]), so that a wrapping call
+//! starts with the wedges and held lengths the last one built.
+//!
+//! # Why beside the storage
+//!
+//! The core's `WrapRope` keeps, besides its state, a cache per end: a
+//! wedge, a sector about the pivot known to hold no corner of the scenery
+//! (`umirope::wrap::wedge`), which lets a frame skip the corner query, and
+//! the lengths of its locked ends' segments (`umirope::rope::HeldLengths`),
+//! which save a square root. A rope's storage holds state only (every byte
+//! a function of it: `memcmp` finds a desync), so a wrapping call on the
+//! storage alone starts with none and queries the corners every frame.
+//! The cache holds them between calls instead, outside the storage, so the
+//! storage's bytes and layout are unchanged.
+//!
+//! # The words
+//!
+//! | word | what |
+//! |---|---|
+//! | 0 | [`KEY`] in the high half, the variant of the rope that wrote it in the low half |
+//! | 1–8 | end A's wedge (`Wedge::to_words`) |
+//! | 9–16 | end B's wedge |
+//! | 17–22 | the held lengths (`HeldLengths::to_words`) |
+//! | 23 | the check word: [`check`] of words 0–22 |
+//!
+//! # A cache, not state
+//!
+//! Whatever a cache holds, a call's results are those of the call without
+//! one, bit for bit. A wedge is used only on the scenery its fingerprint
+//! names and about the pivot it was built for, a held length only between
+//! the two points it was measured for and only by a rope of the variant
+//! that measured it (word 0): so a cache of another rope, of another
+//! scenery, or stale, gives the same results. A cache whose check word is
+//! not [`check`] of its words is read as empty: all-zero bytes are an
+//! empty cache, and a change confined to any one word is always caught
+//! (each step of [`check`] is a bijection of its state, so one changed word
+//! changes the result). A cache is trusted when its check word holds: a
+//! forgery that keeps it can make a wedge promise a sector free of corners
+//! that holds one, and the rope then misses that corner (never more: the
+//! call stays defined and bounded, as on any rope).
+
+use umirope::rope::HeldLengths;
+use umirope::wrap::Wedge;
+use umirope::{Fx, Variant};
+
+/// Size of a `UmiropeWrapCache` in 64-bit words.
+pub const UMIROPE_WRAP_CACHE_WORDS: usize = 24;
+
+/// What a wrapping rope's frame keeps between calls besides its state: per
+/// end the sector about its pivot known to hold no corner, and the lengths
+/// of its locked ends' segments. Opaque to C; keep one beside each rope
+/// and pass it to `umirope_wrap_step_cached()` (or the split frame's
+/// cached calls) with the rope, and the frame skips most corner queries.
+///
+/// A cache, not state: whatever its bytes, the calls give the rope, the
+/// events and the status the uncached call gives, bit for bit. Zero it
+/// before its first use (`= {0}`, `memset`): all-zero bytes are an empty
+/// cache, and so is any cache whose check word does not match its words
+/// (a change to any one of its words is always caught). A cache of another
+/// rope or scenery, or a stale one, only costs a query. A snapshot need not
+/// include it: a restored rope with an empty cache finds the same events.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct UmiropeWrapCache {
+    pub(crate) opaque: [u64; UMIROPE_WRAP_CACHE_WORDS],
+}
+
+/// The high half of word 0 of a cache: "UMWC".
+pub(crate) const KEY: u64 = 0x554D_5743 << 32;
+
+/// Where the parts are.
+const WEDGE_A: usize = 1;
+const WEDGE_B: usize = WEDGE_A + Wedge::WORDS;
+const HELD: usize = WEDGE_B + Wedge::WORDS;
+const CHECK: usize = HELD + HeldLengths::<Fx>::WORDS;
+
+const _: () = assert!(CHECK + 1 == UMIROPE_WRAP_CACHE_WORDS);
+
+/// The check word of a cache's first [`CHECK`] words: from a seed, each
+/// word XORed in, then multiplied by an odd constant and rotated (each a
+/// bijection of the state, so a change to any one word changes the result).
+/// All zeros do not check to 0.
+#[inline(always)]
+pub(crate) fn check(w: &[u64; UMIROPE_WRAP_CACHE_WORDS]) -> u64 {
+    w.iter().take(CHECK).fold(0x243F_6A88_85A3_08D3, |h, &x| (h ^ x).wrapping_mul(0x9E37_79B9_7F4A_7C15).rotate_left(23))
+}
+
+/// The caches in `c`, for a rope of variant `v`: none if its check word
+/// fails; the wedges alone if it was written for another variant.
+#[inline(always)]
+pub(crate) fn load(c: &UmiropeWrapCache, v: Variant) -> ([Wedge; 2], HeldLengths<Fx>) {
+    let w = &c.opaque;
+    let [key, rest @ ..] = *w;
+    if rest.last() != Some(&check(w)) || key >> 32 != KEY >> 32 {
+        return ([Wedge::EMPTY; 2], HeldLengths::default());
+    }
+    let part = |at: usize| -> [u64; Wedge::WORDS] { core::array::from_fn(|i| w.get(at + i).copied().unwrap_or(0)) };
+    let wedges = [Wedge::from_words(part(WEDGE_A)), Wedge::from_words(part(WEDGE_B))];
+    let held = if key == KEY | u64::from(v.id()) {
+        HeldLengths::from_words(core::array::from_fn(|i| w.get(HELD + i).copied().unwrap_or(0)))
+    } else {
+        HeldLengths::default()
+    };
+    (wedges, held)
+}
+
+/// The cache holding `wedges` and `held` of a rope of variant `v`.
+#[inline(always)]
+pub(crate) fn of(wedges: &[Wedge; 2], held: &HeldLengths<Fx>, v: Variant) -> UmiropeWrapCache {
+    let [a, b] = [wedges[0].to_words(), wedges[1].to_words()];
+    let h = held.to_words();
+    let mut w = [0; UMIROPE_WRAP_CACHE_WORDS];
+    let parts = core::iter::once(KEY | u64::from(v.id())).chain(a).chain(b).chain(h);
+    for (slot, x) in w.iter_mut().zip(parts) {
+        *slot = x;
+    }
+    let c = check(&w);
+    if let Some(slot) = w.last_mut() {
+        *slot = c;
+    }
+    UmiropeWrapCache { opaque: w }
+}
