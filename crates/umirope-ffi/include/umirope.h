@@ -83,6 +83,9 @@
 // Size of a `UmiropeScenery` in 64-bit words.
 #define UMIROPE_SCENERY_WORDS 24
 
+// Size of a `UmiropeWrapCache` in 64-bit words.
+#define UMIROPE_WRAP_CACHE_WORDS 24
+
 // The result of every call. `UMIROPE_STATUS_OK` is 0; on any other value
 // nothing was changed.
 enum UmiropeStatus
@@ -643,6 +646,23 @@ typedef struct UmiropeEvents {
     // How many events did not fit, in all the calls since it was reset.
     size_t dropped;
 } UmiropeEvents;
+
+// What a wrapping rope's frame keeps between calls besides its state: per
+// end the sector about its pivot known to hold no corner, and the lengths
+// of its locked ends' segments. Opaque to C; keep one beside each rope
+// and pass it to `umirope_wrap_step_cached()` (or the split frame's
+// cached calls) with the rope, and the frame skips most corner queries.
+//
+// A cache, not state: whatever its bytes, the calls give the rope, the
+// events and the status the uncached call gives, bit for bit. Zero it
+// before its first use (`= {0}`, `memset`): all-zero bytes are an empty
+// cache, and so is any cache whose check word does not match its words
+// (a change to any one of its words is always caught). A cache of another
+// rope or scenery, or a stale one, only costs a query. A snapshot need not
+// include it: a restored rope with an empty cache finds the same events.
+typedef struct UmiropeWrapCache {
+    uint64_t opaque[UMIROPE_WRAP_CACHE_WORDS];
+} UmiropeWrapCache;
 
 #ifdef __cplusplus
 extern "C" {
@@ -1392,6 +1412,52 @@ UmiropeStatus umirope_wrap_sweep(struct UmiropeRope *rope,
 UmiropeStatus umirope_wrap_constrain(struct UmiropeRope *rope,
                                      const struct UmiropeScenery *scenery,
                                      struct UmiropeEvents *events);
+
+// `umirope_wrap_step()` with the frame's caches kept in `cache` between
+// calls (`UmiropeWrapCache`; null: none, and this is
+// `umirope_wrap_step()`): the rope, the events and the status are
+// `umirope_wrap_step()`'s, bit for bit, whatever the cache holds, and
+// the frame skips the corner query while the rope's ends swing inside a
+// sector the cache knows to be clear. On `OK` the cache is rewritten; on
+// any other status nothing is changed, the cache included.
+//
+// # Errors
+// As `umirope_wrap_step()`; `MISALIGNED` for a cache not aligned to 8.
+//
+// # Safety
+// As `umirope_wrap_step()`; `cache` is null or points to a writable
+// `UmiropeWrapCache` (initialised: any bytes).
+UmiropeStatus umirope_wrap_step_cached(struct UmiropeRope *rope,
+                                       const struct UmiropeScenery *scenery,
+                                       struct UmiropeWrapCache *cache,
+                                       struct UmiropeEvents *events);
+
+// `umirope_wrap_sweep()` with the caches in `cache`, as
+// `umirope_wrap_step_cached()` keeps them (null: none).
+//
+// # Errors
+// As `umirope_wrap_sweep()`; `MISALIGNED` for a cache not aligned to 8.
+//
+// # Safety
+// As `umirope_wrap_step_cached()`.
+UmiropeStatus umirope_wrap_sweep_cached(struct UmiropeRope *rope,
+                                        const struct UmiropeScenery *scenery,
+                                        struct UmiropeWrapCache *cache,
+                                        struct UmiropeEvents *events);
+
+// `umirope_wrap_constrain()` with the caches in `cache`, as
+// `umirope_wrap_step_cached()` keeps them (null: none).
+//
+// # Errors
+// As `umirope_wrap_constrain()`; `MISALIGNED` for a cache not aligned to
+// 8.
+//
+// # Safety
+// As `umirope_wrap_step_cached()`.
+UmiropeStatus umirope_wrap_constrain_cached(struct UmiropeRope *rope,
+                                            const struct UmiropeScenery *scenery,
+                                            struct UmiropeWrapCache *cache,
+                                            struct UmiropeEvents *events);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -34,8 +34,8 @@
 //! scenery, or stale, gives the same results. A cache whose check word is
 //! not [`check`] of its words is read as empty: all-zero bytes are an
 //! empty cache, and a change confined to any one word is always caught
-//! (each step of [`check`] is a bijection of its state, so one changed word
-//! changes the result). A cache is trusted when its check word holds: a
+//! ([`check`] is a sum of the words times odd multipliers modulo 2⁶⁴, so
+//! one changed word changes it). A cache is trusted when its check word holds: a
 //! forgery that keeps it can make a wedge promise a sector free of corners
 //! that holds one, and the rope then misses that corner (never more: the
 //! call stays defined and bounded, as on any rope).
@@ -77,13 +77,31 @@ const CHECK: usize = HELD + HeldLengths::<Fx>::WORDS;
 
 const _: () = assert!(CHECK + 1 == UMIROPE_WRAP_CACHE_WORDS);
 
-/// The check word of a cache's first [`CHECK`] words: from a seed, each
-/// word XORed in, then multiplied by an odd constant and rotated (each a
-/// bijection of the state, so a change to any one word changes the result).
-/// All zeros do not check to 0.
+/// The odd multipliers of [`check`], one a word.
+const ODD: [u64; CHECK] = {
+    let mut k = [0; CHECK];
+    let mut i = 0;
+    while i < CHECK {
+        k[i] = (0x9E37_79B9_7F4A_7C15_u64.wrapping_mul(2 * i as u64 + 1)) | 1;
+        i += 1;
+    }
+    k
+};
+
+/// The check word of a cache's first [`CHECK`] words: a seed plus each
+/// word times an odd multiplier of its own, modulo 2⁶⁴. A change `δ ≠ 0`
+/// to one word changes it by `δ·k`, not 0 (`k` odd is invertible modulo
+/// 2⁶⁴): a change to any one word is always caught. All zeros check to the
+/// seed, not 0.
 #[inline(always)]
 pub(crate) fn check(w: &[u64; UMIROPE_WRAP_CACHE_WORDS]) -> u64 {
-    w.iter().take(CHECK).fold(0x243F_6A88_85A3_08D3, |h, &x| (h ^ x).wrapping_mul(0x9E37_79B9_7F4A_7C15).rotate_left(23))
+    let mut h: u64 = 0x243F_6A88_85A3_08D3;
+    let mut i = 0;
+    while i < CHECK {
+        h = h.wrapping_add(w[i].wrapping_mul(ODD[i]));
+        i += 1;
+    }
+    h
 }
 
 /// The caches in `c`, for a rope of variant `v`: none if its check word
@@ -91,14 +109,13 @@ pub(crate) fn check(w: &[u64; UMIROPE_WRAP_CACHE_WORDS]) -> u64 {
 #[inline(always)]
 pub(crate) fn load(c: &UmiropeWrapCache, v: Variant) -> ([Wedge; 2], HeldLengths<Fx>) {
     let w = &c.opaque;
-    let [key, rest @ ..] = *w;
-    if rest.last() != Some(&check(w)) || key >> 32 != KEY >> 32 {
+    let [key, a0, a1, a2, a3, a4, a5, a6, a7, b0, b1, b2, b3, b4, b5, b6, b7, h0, h1, h2, h3, h4, h5, sum] = *w;
+    if sum != check(w) || key >> 32 != KEY >> 32 {
         return ([Wedge::EMPTY; 2], HeldLengths::default());
     }
-    let part = |at: usize| -> [u64; Wedge::WORDS] { core::array::from_fn(|i| w.get(at + i).copied().unwrap_or(0)) };
-    let wedges = [Wedge::from_words(part(WEDGE_A)), Wedge::from_words(part(WEDGE_B))];
+    let wedges = [Wedge::from_words([a0, a1, a2, a3, a4, a5, a6, a7]), Wedge::from_words([b0, b1, b2, b3, b4, b5, b6, b7])];
     let held = if key == KEY | u64::from(v.id()) {
-        HeldLengths::from_words(core::array::from_fn(|i| w.get(HELD + i).copied().unwrap_or(0)))
+        HeldLengths::from_words([h0, h1, h2, h3, h4, h5])
     } else {
         HeldLengths::default()
     };
@@ -108,16 +125,11 @@ pub(crate) fn load(c: &UmiropeWrapCache, v: Variant) -> ([Wedge; 2], HeldLengths
 /// The cache holding `wedges` and `held` of a rope of variant `v`.
 #[inline(always)]
 pub(crate) fn of(wedges: &[Wedge; 2], held: &HeldLengths<Fx>, v: Variant) -> UmiropeWrapCache {
-    let [a, b] = [wedges[0].to_words(), wedges[1].to_words()];
-    let h = held.to_words();
-    let mut w = [0; UMIROPE_WRAP_CACHE_WORDS];
-    let parts = core::iter::once(KEY | u64::from(v.id())).chain(a).chain(b).chain(h);
-    for (slot, x) in w.iter_mut().zip(parts) {
-        *slot = x;
-    }
-    let c = check(&w);
-    if let Some(slot) = w.last_mut() {
-        *slot = c;
-    }
+    let [[a0, a1, a2, a3, a4, a5, a6, a7], [b0, b1, b2, b3, b4, b5, b6, b7]] =
+        [wedges[0].to_words(), wedges[1].to_words()];
+    let [h0, h1, h2, h3, h4, h5] = held.to_words();
+    let key = KEY | u64::from(v.id());
+    let mut w = [key, a0, a1, a2, a3, a4, a5, a6, a7, b0, b1, b2, b3, b4, b5, b6, b7, h0, h1, h2, h3, h4, h5, 0];
+    w[CHECK] = check(&w);
     UmiropeWrapCache { opaque: w }
 }

@@ -407,14 +407,16 @@ const _: () = assert!((ROPE_AT + END_TAILS[0]).is_multiple_of(4) && (ROPE_AT + E
 /// writable bytes that no one else uses; `M` and `R` are `v`'s types (or
 /// the rope's layout is theirs: every variant's is).
 pub(crate) unsafe fn store<M: Metric, R: Recip>(base: *mut u8, v: Variant, r: &FfiRope<M, R>) {
-    let mut r = *r;
-    r.compact_points();
     // SAFETY: every write is inside the storage and aligned for its type
     // (the storage is 8-aligned; the rope at ROPE_AT, a multiple of its
-    // alignment; the tail a word at a multiple of 8).
+    // alignment; the tail a word at a multiple of 8); the rope is written
+    // whole, then its ring rotated in place (no reference into the storage
+    // is live).
     unsafe {
         base.cast::<Header>().write(Header { magic: MAGIC, variant: v.id() });
-        base.add(ROPE_AT).cast::<FfiRope<M, R>>().write(r);
+        let at = base.add(ROPE_AT).cast::<FfiRope<M, R>>();
+        at.write(*r);
+        (*at).compact_points();
         settle(base);
     }
 }

@@ -2,7 +2,8 @@
 //! against the header alone (`tests/c/contract.c`): the path limit, the
 //! reel's limits, the split frame's order, one push an end a frame, a
 //! damaged or re-made scenery, the domain's edge, events with no array,
-//! the corners' order, and what a refused wrap leaves.
+//! the corners' order, what a refused wrap leaves, and the wrapping
+//! frame's cache (a cache, not state).
 
 mod common;
 
@@ -32,6 +33,9 @@ const CHECKS: &[&str] = &[
     "events: a null array with capacity 0 takes none (all dropped); with capacity > 0 it is NULL_POINTER",
     "corners: a box's from min clockwise on screen; a polygon's clockwise on screen, from v0 if stored so, else from its last vertex",
     "refused wrap: one REFUSED event; the rope then lies through the solid, no collision, no event, until it swings back",
+    "cache: wrap_step_cached and the split frame's cached calls are the uncached ones bit for bit, whatever cache they are given (zeroed, another rope's, another scenery's, stale, null)",
+    "cache: every single-bit flip of a UmiropeWrapCache, and caches of any byte, give the uncached frame",
+    "cache: a refused cached call changes neither the rope nor the cache; a misaligned cache is MISALIGNED",
     "version: umirope_version() is UMIROPE_VERSION, packed from its major, minor and patch",
     "desc: umirope_rope_desc_default() makes the rope it describes, and a field set on it is kept",
 ];

@@ -599,6 +599,135 @@ static void refused_wrap(void) {
 }
 
 /* ------------------------------------------------------------------------ */
+/* The wrapping frame's cache beside the rope: a cache, not state. */
+
+/* One frame of `r` with and without `cache` (split or whole): the two give
+ * the same status, rope bytes and events; returns the events' count. */
+static size_t cached_frame(UmiropeRope *r, UmiropeWrapCache *cache, int split, const UmiropeScenery *s) {
+    UmiropeRope plain;
+    UmiropeEvent a[16], b[16];
+    UmiropeEvents ea = {a, 16, 0, 0}, eb = {b, 16, 0, 0};
+    memcpy(&plain, r, sizeof plain);
+    if (split) {
+        EXPECT_STATUS(umirope_wrap_advance(&plain), UMIROPE_STATUS_OK);
+        EXPECT_STATUS(umirope_wrap_sweep(&plain, s, &ea), UMIROPE_STATUS_OK);
+        EXPECT_STATUS(umirope_wrap_constrain(&plain, s, &ea), UMIROPE_STATUS_OK);
+        EXPECT_STATUS(umirope_wrap_advance(r), UMIROPE_STATUS_OK);
+        EXPECT_STATUS(umirope_wrap_sweep_cached(r, s, cache, &eb), UMIROPE_STATUS_OK);
+        EXPECT_STATUS(umirope_wrap_constrain_cached(r, s, cache, &eb), UMIROPE_STATUS_OK);
+    } else {
+        EXPECT_STATUS(umirope_wrap_step(&plain, s, &ea), UMIROPE_STATUS_OK);
+        EXPECT_STATUS(umirope_wrap_step_cached(r, s, cache, &eb), UMIROPE_STATUS_OK);
+    }
+    EXPECT(memcmp(&plain, r, sizeof plain) == 0);
+    EXPECT(ea.count == eb.count && ea.dropped == eb.dropped);
+    EXPECT(memcmp(a, b, ea.count * sizeof a[0]) == 0);
+    return eb.count;
+}
+
+/* A lure swinging round the level's box from the hook: `variant`, Arc or
+ * Rigid, the free end thrown sideways. */
+static void swinging(UmiropeRope *r, uint32_t variant, int arc) {
+    pendulum(r, variant);
+    UmiropeEnd b = end_at(PX(100), 0, 0);
+    b.vel.x = PX(1);
+    b.vel.y = PX(2);
+    EXPECT_STATUS(umirope_set_end(r, UMIROPE_SIDE_B, &b), UMIROPE_STATUS_OK);
+    if (arc) (void)umirope_set_solve_arc(r);
+}
+
+static void wrap_cache(void) {
+    static const uint32_t variants[] = {UMIROPE_VARIANT_MAGNITUDE_NR1, UMIROPE_VARIANT_RSQRT256_FOLDED,
+                                        UMIROPE_VARIANT_MANHATTAN_NR1};
+    UmiropeScenery other;
+    UmiropeSceneryDesc d = level_desc();
+    static const UmiropeBox far_box[] = {{{PX(-90), PX(70)}, {PX(-70), PX(90)}}};
+    d.boxes = far_box;
+    if (umirope_scenery_init(&other, &d, level_memory2, LEVEL_WORDS) != UMIROPE_STATUS_OK) {
+        printf("FAIL setup: the other level was refused\n");
+        exit(1);
+    }
+
+    begin("cache: wrap_step_cached and the split frame's cached calls are the uncached ones bit for bit, "
+          "whatever cache they are given (zeroed, another rope's, another scenery's, stale, null)");
+    size_t events = 0;
+    for (int k = 0; k < 3; k++) {
+        for (int arc = 0; arc < 2; arc++) {
+            UmiropeRope r, q;
+            UmiropeWrapCache cache, shared, stale;
+            memset(&cache, 0, sizeof cache);
+            memset(&shared, 0, sizeof shared);
+            swinging(&r, variants[k], arc);
+            swinging(&q, variants[(k + 1) % 3], !arc);
+            for (int f = 0; f < 600; f++) {
+                if (f == 200) memcpy(&stale, &cache, sizeof stale);
+                const UmiropeScenery *s = (f / 150) % 4 == 3 ? &other : &level; /* the scenery changes */
+                UmiropeWrapCache *c = f % 97 == 0 ? NULL : (f > 400 && f % 5 == 0) ? &stale : &cache;
+                events += cached_frame(&r, c, f % 3 == 0, s);
+                /* two ropes of other variants share one cache */
+                events += cached_frame(&q, &shared, 0, s);
+                events += cached_frame(&r, &shared, 0, s);
+            }
+        }
+    }
+    printf("     (%zu wrap events)\n", events);
+    EXPECT(events > 100);
+    end();
+
+    begin("cache: every single-bit flip of a UmiropeWrapCache, and caches of any byte, give the uncached frame");
+    {
+        UmiropeRope r;
+        UmiropeWrapCache cache;
+        memset(&cache, 0, sizeof cache);
+        swinging(&r, UMIROPE_VARIANT_MAGNITUDE_NR1, 1);
+        int frames = 0;
+        for (int f = 0; f < 400; f++) {
+            (void)cached_frame(&r, &cache, 0, &level);
+            if (f % 40 != 39) continue;
+            frames++;
+            for (size_t bit = 0; bit < sizeof cache * 8; bit++) {
+                UmiropeRope x;
+                UmiropeWrapCache flipped;
+                memcpy(&x, &r, sizeof x);
+                memcpy(&flipped, &cache, sizeof flipped);
+                ((unsigned char *)&flipped)[bit / 8] ^= (unsigned char)(1u << (bit % 8));
+                (void)cached_frame(&x, &flipped, 0, &level);
+            }
+            for (int fill = 0; fill < 256; fill += 17) {
+                UmiropeRope x;
+                UmiropeWrapCache junk;
+                memcpy(&x, &r, sizeof x);
+                memset(&junk, fill, sizeof junk);
+                (void)cached_frame(&x, &junk, 1, &level);
+            }
+        }
+        EXPECT(frames == 10);
+    }
+    end();
+
+    begin("cache: a refused cached call changes neither the rope nor the cache; a misaligned cache is MISALIGNED");
+    {
+        UmiropeRope r;
+        UmiropeWrapCache cache, before;
+        static uint64_t words[UMIROPE_WRAP_CACHE_WORDS + 1];
+        UmiropeEvent buf[4];
+        UmiropeEvents ev = {buf, 4, 0, 0};
+        memset(&cache, 0, sizeof cache);
+        swinging(&r, UMIROPE_VARIANT_MAGNITUDE_NR1, 0);
+        for (int f = 0; f < 50; f++) (void)cached_frame(&r, &cache, 0, &level);
+        memcpy(&before, &cache, sizeof before);
+        REFUSED_UNCHANGED(&r, umirope_wrap_sweep_cached(&r, &level, &cache, &ev), UMIROPE_STATUS_OUT_OF_ORDER);
+        REFUSED_UNCHANGED(&r, umirope_wrap_constrain_cached(&r, &level, &cache, &ev), UMIROPE_STATUS_OUT_OF_ORDER);
+        REFUSED_UNCHANGED(&r, umirope_wrap_step_cached(&r, NULL, &cache, &ev), UMIROPE_STATUS_NULL_POINTER);
+        UmiropeWrapCache *odd = (UmiropeWrapCache *)(void *)((unsigned char *)words + 4);
+        REFUSED_UNCHANGED(&r, umirope_wrap_step_cached(&r, &level, odd, &ev), UMIROPE_STATUS_MISALIGNED);
+        EXPECT(memcmp(&before, &cache, sizeof cache) == 0);
+        EXPECT(ev.count == 0);
+    }
+    end();
+}
+
+/* ------------------------------------------------------------------------ */
 /* The version, and the description to start from. */
 
 static void version(void) {
@@ -645,6 +774,7 @@ int main(void) {
     null_events();
     corner_order();
     refused_wrap();
+    wrap_cache();
     version();
     desc_default();
     printf("%d failed\n", failures);

@@ -68,6 +68,7 @@ impl HeldLengths<Fx> {
     /// not this metric's make one the rope need not keep, so a caller
     /// checks them before it trusts them.
     #[must_use]
+    #[inline]
     pub fn to_words(&self) -> [u64; Self::WORDS] {
         let pack = |v: Vec2<Fx>| u64::from(v.x.to_bits().cast_unsigned()) | (u64::from(v.y.to_bits().cast_unsigned()) << 32);
         let end = |e: Option<HeldLength<Fx>>| match e {
@@ -84,6 +85,7 @@ impl HeldLengths<Fx> {
     /// The cache [`HeldLengths::to_words`] made `w` from (any words are
     /// one; its doc on what it then promises).
     #[must_use]
+    #[inline]
     pub fn from_words(w: [u64; Self::WORDS]) -> Self {
         let low = |x: u64| Fx::from_bits((x as u32).cast_signed());
         let unpack = |x: u64| Vec2::new(low(x), low(x >> 32));

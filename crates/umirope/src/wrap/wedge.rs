@@ -238,6 +238,7 @@ impl Wedge {
     /// words that are not a wedge's make a promise the scenery need not
     /// keep, so a caller checks them before it trusts them.
     #[must_use]
+    #[inline]
     pub const fn to_words(&self) -> [u64; Self::WORDS] {
         let (has, last) = match self.last {
             Some(v) => (1, pack(v)),
@@ -249,6 +250,7 @@ impl Wedge {
     /// The wedge [`Wedge::to_words`] made `w` from (any words are a
     /// `Wedge`; module doc on what it then promises).
     #[must_use]
+    #[inline]
     pub const fn from_words(w: [u64; Self::WORDS]) -> Self {
         let [stamp, pivot, lo, hi, r2, clip, has, last] = w;
         let last = if has != 0 { Some(unpack(last)) } else { None };
