@@ -43,7 +43,8 @@
 //! engine pushes is pinned (a pulley), a pop removes its wrap too. The
 //! per-end wedges of the core's `WrapRope` are a cache of the scenery, not
 //! state: they are not stored (a wrapping call starts with none and finds
-//! the same events). A plain step or constrain is the wrapping layer's
+//! the same events, or with those of a `UmiropeWrapCache` the engine keeps
+//! beside the rope: the `cache` module). A plain step or constrain is the wrapping layer's
 //! with no scenery: it moves the sweep's start to where the ends are.
 //!
 //! # Why the core rope itself, in the core's stated layout

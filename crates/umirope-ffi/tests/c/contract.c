@@ -636,17 +636,31 @@ static void swinging(UmiropeRope *r, uint32_t variant, int arc) {
     if (arc) (void)umirope_set_solve_arc(r);
 }
 
+/* A field of 6 x 6 px boxes, 32 px apart, round the hook's swing. */
+#define FIELD_MAX 64
+#define FIELD_WORDS 8192
+static UmiropeBox field_boxes[FIELD_MAX];
+static uint64_t field_memory[FIELD_WORDS];
+
 static void wrap_cache(void) {
     static const uint32_t variants[] = {UMIROPE_VARIANT_MAGNITUDE_NR1, UMIROPE_VARIANT_RSQRT256_FOLDED,
                                         UMIROPE_VARIANT_MANHATTAN_NR1};
-    UmiropeScenery other;
+    UmiropeScenery field;
     UmiropeSceneryDesc d = level_desc();
-    static const UmiropeBox far_box[] = {{{PX(-90), PX(70)}, {PX(-70), PX(90)}}};
-    d.boxes = far_box;
-    if (umirope_scenery_init(&other, &d, level_memory2, LEVEL_WORDS) != UMIROPE_STATUS_OK) {
-        printf("FAIL setup: the other level was refused\n");
+    size_t n = 0;
+    for (int y = 20; y <= 116; y += 32) {
+        for (int x = -116; x <= 116; x += 32) {
+            UmiropeBox b = {{PX(x), PX(y)}, {PX(x + 6), PX(y + 6)}};
+            if (n < FIELD_MAX) field_boxes[n++] = b;
+        }
+    }
+    d.boxes = field_boxes;
+    d.box_count = n;
+    if (umirope_scenery_init(&field, &d, field_memory, FIELD_WORDS) != UMIROPE_STATUS_OK) {
+        printf("FAIL setup: the field was refused\n");
         exit(1);
     }
+    const UmiropeScenery *other = &level;
 
     begin("cache: wrap_step_cached and the split frame's cached calls are the uncached ones bit for bit, "
           "whatever cache they are given (zeroed, another rope's, another scenery's, stale, null)");
@@ -661,7 +675,7 @@ static void wrap_cache(void) {
             swinging(&q, variants[(k + 1) % 3], !arc);
             for (int f = 0; f < 600; f++) {
                 if (f == 200) memcpy(&stale, &cache, sizeof stale);
-                const UmiropeScenery *s = (f / 150) % 4 == 3 ? &other : &level; /* the scenery changes */
+                const UmiropeScenery *s = (f / 150) % 4 == 3 ? other : &field; /* the scenery changes */
                 UmiropeWrapCache *c = f % 97 == 0 ? NULL : (f > 400 && f % 5 == 0) ? &stale : &cache;
                 events += cached_frame(&r, c, f % 3 == 0, s);
                 /* two ropes of other variants share one cache */
@@ -682,7 +696,7 @@ static void wrap_cache(void) {
         swinging(&r, UMIROPE_VARIANT_MAGNITUDE_NR1, 1);
         int frames = 0;
         for (int f = 0; f < 400; f++) {
-            (void)cached_frame(&r, &cache, 0, &level);
+            (void)cached_frame(&r, &cache, 0, &field);
             if (f % 40 != 39) continue;
             frames++;
             for (size_t bit = 0; bit < sizeof cache * 8; bit++) {
@@ -691,14 +705,14 @@ static void wrap_cache(void) {
                 memcpy(&x, &r, sizeof x);
                 memcpy(&flipped, &cache, sizeof flipped);
                 ((unsigned char *)&flipped)[bit / 8] ^= (unsigned char)(1u << (bit % 8));
-                (void)cached_frame(&x, &flipped, 0, &level);
+                (void)cached_frame(&x, &flipped, 0, &field);
             }
             for (int fill = 0; fill < 256; fill += 17) {
                 UmiropeRope x;
                 UmiropeWrapCache junk;
                 memcpy(&x, &r, sizeof x);
                 memset(&junk, fill, sizeof junk);
-                (void)cached_frame(&x, &junk, 1, &level);
+                (void)cached_frame(&x, &junk, 1, &field);
             }
         }
         EXPECT(frames == 10);
