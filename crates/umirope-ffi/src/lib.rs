@@ -69,7 +69,11 @@
 //! [`umirope_wrap_advance`], [`umirope_wrap_sweep`], [`umirope_wrap_constrain`])
 //! runs the core's `WrapRope` frame on it, with the end collision of
 //! [`umirope_set_end_collision`], writing events into a caller buffer
-//! ([`UmiropeEvents`]).
+//! ([`UmiropeEvents`]). [`umirope_wrap_step_cached`] (and the split
+//! frame's cached calls) keeps the frame's caches — the per-end wedges that
+//! spare the corner query, the held lengths — in a [`UmiropeWrapCache`]
+//! the engine keeps beside the rope: the same results, bit for bit, for a
+//! cheaper frame.
 //!
 //! # Playing
 //!
