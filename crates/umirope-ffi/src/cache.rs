@@ -113,7 +113,8 @@ pub(crate) fn load(c: &UmiropeWrapCache, v: Variant) -> ([Wedge; 2], HeldLengths
     if sum != check(w) || key >> 32 != KEY >> 32 {
         return ([Wedge::EMPTY; 2], HeldLengths::default());
     }
-    let wedges = [Wedge::from_words([a0, a1, a2, a3, a4, a5, a6, a7]), Wedge::from_words([b0, b1, b2, b3, b4, b5, b6, b7])];
+    let wedges =
+        [Wedge::from_words([a0, a1, a2, a3, a4, a5, a6, a7]), Wedge::from_words([b0, b1, b2, b3, b4, b5, b6, b7])];
     let held = if key == KEY | u64::from(v.id()) {
         HeldLengths::from_words([h0, h1, h2, h3, h4, h5])
     } else {

@@ -7,10 +7,10 @@ use core::ptr;
 use umirope::wrap::{Contact, Corner, CornerId, EndCollision, Event, Face, SceneryQuery, WrapRope};
 use umirope::{End, Fx, Side, with_variant};
 
+use crate::cache::{self, UmiropeWrapCache};
 use crate::scenery::{Held, P, held};
 use crate::slot::{c_vec, checked, get, put, run, slot};
 use crate::storage::{self, PHASE_ADVANCED, PHASE_REST, PHASE_WRAPPED, WrapBlock};
-use crate::cache::{self, UmiropeWrapCache};
 use crate::{UmiropeRope, UmiropeScenery, UmiropeStatus, UmiropeVec2};
 
 /// A point's wrap (`umirope_get_wrap()`).

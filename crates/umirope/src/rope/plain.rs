@@ -70,7 +70,8 @@ impl HeldLengths<Fx> {
     #[must_use]
     #[inline]
     pub fn to_words(&self) -> [u64; Self::WORDS] {
-        let pack = |v: Vec2<Fx>| u64::from(v.x.to_bits().cast_unsigned()) | (u64::from(v.y.to_bits().cast_unsigned()) << 32);
+        let pack =
+            |v: Vec2<Fx>| u64::from(v.x.to_bits().cast_unsigned()) | (u64::from(v.y.to_bits().cast_unsigned()) << 32);
         let end = |e: Option<HeldLength<Fx>>| match e {
             None => [0; 3],
             Some((at, pivot, len)) => {
@@ -468,5 +469,28 @@ fn pull_plain<N: Real>(
         // lies between the end and its neighbour, in the domain
         let m = N::scale_frac_below(d, share, inv, &mut NoOps);
         *pos = Vec2::new(pos.x.exact_add(m.x), pos.y.exact_add(m.y));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rope::Config;
+    use crate::{FxRope, fx};
+
+    #[test]
+    fn held_lengths_round_trip_through_their_words() {
+        let hand = End::locked(Vec2::from_ints(-3, 7));
+        let lure = End::free(Vec2::from_ints(60, 90));
+        let mut rope = FxRope::<4>::new(hand, lure, fx!(100), Config::rigid()).unwrap();
+        rope.push_front(Vec2::from_ints(10, 40)).unwrap();
+        let mut held = HeldLengths::default();
+        assert_eq!(HeldLengths::from_words(held.to_words()), held, "empty");
+        rope.advance();
+        rope.constrain_held(&mut held);
+        assert_ne!(held, HeldLengths::default(), "the hand's segment is measured");
+        assert_eq!(HeldLengths::from_words(held.to_words()), held);
+        let far = HeldLengths { ends: [None, Some((Vec2::from_ints(-16000, 5), Vec2::from_ints(16000, -5), None))] };
+        assert_eq!(HeldLengths::from_words(far.to_words()), far, "an entry with no measure");
     }
 }
