@@ -43,7 +43,8 @@
 //! engine pushes is pinned (a pulley), a pop removes its wrap too. The
 //! per-end wedges of the core's `WrapRope` are a cache of the scenery, not
 //! state: they are not stored (a wrapping call starts with none and finds
-//! the same events). A plain step or constrain is the wrapping layer's
+//! the same events, or with those of a `UmiropeWrapCache` the engine keeps
+//! beside the rope: the `cache` module). A plain step or constrain is the wrapping layer's
 //! with no scenery: it moves the sweep's start to where the ends are.
 //!
 //! # Why the core rope itself, in the core's stated layout
@@ -109,7 +110,7 @@
 use core::mem::{align_of, offset_of, size_of};
 
 use umirope::rope::POS_LIMIT;
-use umirope::wrap::{CornerId, EndCollision, PlayState, Winding, Wrap, WrapRope, WrapState};
+use umirope::wrap::{CornerId, EndCollision, PlayState, Winding, Wrap, WrapState};
 use umirope::{End, Fx, Lut, Magnitude, Metric, Points, Recip, Rope, Side, Variant, Vec2, with_variant};
 
 use crate::{UMIROPE_CAPACITY, UMIROPE_ROPE_SIZE, UmiropeStatus};
@@ -407,14 +408,16 @@ const _: () = assert!((ROPE_AT + END_TAILS[0]).is_multiple_of(4) && (ROPE_AT + E
 /// writable bytes that no one else uses; `M` and `R` are `v`'s types (or
 /// the rope's layout is theirs: every variant's is).
 pub(crate) unsafe fn store<M: Metric, R: Recip>(base: *mut u8, v: Variant, r: &FfiRope<M, R>) {
-    let mut r = *r;
-    r.compact_points();
     // SAFETY: every write is inside the storage and aligned for its type
     // (the storage is 8-aligned; the rope at ROPE_AT, a multiple of its
-    // alignment; the tail a word at a multiple of 8).
+    // alignment; the tail a word at a multiple of 8); the rope is written
+    // whole, then its ring rotated in place (no reference into the storage
+    // is live).
     unsafe {
         base.cast::<Header>().write(Header { magic: MAGIC, variant: v.id() });
-        base.add(ROPE_AT).cast::<FfiRope<M, R>>().write(r);
+        let at = base.add(ROPE_AT).cast::<FfiRope<M, R>>();
+        at.write(*r);
+        (*at).compact_points();
         settle(base);
     }
 }
@@ -717,19 +720,25 @@ impl WrapBlock {
     ///
     /// [`is_sound`]: Self::is_sound
     pub(crate) fn state<M: Metric, R: Recip>(&self, rope: &FfiRope<M, R>) -> WrapState<UMIROPE_CAPACITY> {
-        let mut s = WrapRope::new(*rope).state();
         let mut wraps = Points::new();
         for (&c, &w) in self.corners.iter().zip(&self.windings).take(rope.points().len()) {
             let _ = wraps.push_back(Wrap { corner: CornerId(c), winding: winding_of(w) });
         }
-        s.wraps = wraps;
-        s.last = self.last;
-        s.collision = collision_of(self.collision).unwrap_or(None);
-        s.play = self.play();
-        if self.phase == PHASE_WRAPPED {
-            s.arc_from = self.arc_from;
+        // the pull points `WrapRope::new` takes: each end's neighbouring
+        // point, or with none the other end's `prev`
+        let (pts, a, b) = (rope.points(), rope.a(), rope.b());
+        let arc_from = if self.phase == PHASE_WRAPPED {
+            self.arc_from
+        } else {
+            [pts.front().unwrap_or(b.prev), pts.back().unwrap_or(a.prev)]
+        };
+        WrapState {
+            wraps,
+            last: self.last,
+            arc_from,
+            collision: collision_of(self.collision).unwrap_or(None),
+            play: self.play(),
         }
-        s
     }
 
     /// The block holding wrap state `s` in phase `phase` (the `Arc` pull
