@@ -97,6 +97,17 @@
 //! the start-of-frame direction, by the exact multiplier that leaves the
 //! segment the length the solve would. `tests/arc_energy.rs` (wrap crate)
 //! measures it.
+//!
+//! # Continuity
+//!
+//! On a frame whose events moved a free end's pivot, the solve leaves the
+//! end on the new pivot's circle and its `prev` on the old one, and the
+//! Verlet velocity `pos − prev` would carry a part along the new radius
+//! into the next frames: a kick to the speed at every wrap and unwrap. At
+//! the end of such a frame, with the other end locked and the rope taut,
+//! the end's `prev` is put on the new circle, the chord an ordinary frame
+//! would have given behind `pos` ([`super::reseat`], which has the rule
+//! and its limits). `tests/continuity.rs` (wrap crate) measures it.
 
 use core::hash::{Hash, Hasher};
 
@@ -104,6 +115,7 @@ use super::collide::{self, EndCollision};
 use super::corner::{Corner, CornerId};
 use super::orient::{P, cross_sign, dot_sign, sign};
 use super::query::SceneryQuery;
+use super::reseat;
 use super::wedge::Wedge;
 use crate::rope::{HeldLengths, POS_LIMIT};
 use crate::rsqrt::isqrt_round;
@@ -508,6 +520,18 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             let post_b = self.rope.b().pos;
             if pre[1] != post_b {
                 self.sweep(scenery, Side::B, pre[1], post_b, post_a, on_event);
+            }
+        }
+        if !scenery.is_empty() {
+            for side in [Side::A, Side::B] {
+                let i = side as usize;
+                let to = arc_pivot(&self.rope, side);
+                if let (Some(&from), Some(&at), Some(&last)) = (self.arc_from.get(i), pre.get(i), self.last.get(i))
+                    && from != to
+                {
+                    // a wrap or an unwrap moved the pivot: no kick (module doc, "Continuity")
+                    reseat::reseat(&mut self.rope, side, at, from, to, last);
+                }
             }
         }
         self.last = [self.rope.a().pos, self.rope.b().pos];
