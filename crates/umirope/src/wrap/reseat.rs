@@ -46,6 +46,16 @@
 //! rope is given the same speed, which is at most what an ordinary `Rigid`
 //! frame keeps (its solve shortens the chord every frame).
 //!
+//! The end is left where the solve put it: on the event frame that is the
+//! layer's exact `Arc` step ([`WrapRope`](super::WrapRope), "Arc and
+//! wrapping"), which lands on the exact circle, while the core's solve on
+//! the ordinary frames after it holds a taut end a little outside it
+//! (its rounding: about 0.003 px for a 3 px/frame line of 35 px). Over the
+//! next few frames the end settles out to that radius, and its speed `s`
+//! changes by about `s·e/r` (`e` the radius it settles out by) as it does
+//! after a start on the exact circle: that is the core's solve, not the
+//! event.
+//!
 //! A rope with both ends free is left as the solve made it: its ends trade
 //! energy through the tension, so neither moves on a circle about its
 //! pivot. A slack rope (the solve did not move the end) keeps its
