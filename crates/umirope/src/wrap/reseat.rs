@@ -199,8 +199,5 @@ fn chord(c: P, s2: i128, sense: i128) -> Option<[i128; 2]> {
     let (cx, cy) = (i128::from(c.x.to_bits()), i128::from(c.y.to_bits()));
     // k₁·c (Q.62 × 16.16 → 2⁻³² px: >> 46) + σ·k₂·c⊥ (Q.31 × 16.16: >> 15), c⊥ = (−c_y, c_x)
     let round = |v: i128, k: u32| (v + (1 << (k - 1))) >> k;
-    Some([
-        round(k1 * cx, 46) + sense * round(-k2 * cy, 15),
-        round(k1 * cy, 46) + sense * round(k2 * cx, 15),
-    ])
+    Some([round(k1 * cx, 46) + sense * round(-k2 * cy, 15), round(k1 * cy, 46) + sense * round(k2 * cx, 15)])
 }
