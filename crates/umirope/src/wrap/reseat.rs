@@ -15,7 +15,7 @@
 //! solve removes it and the speed jumps (up at a wrap, down at an unwrap),
 //! which no tension normal to the velocity could do.
 //!
-//! # The rule ([`reseat`])
+//! # The rule
 //!
 //! On such a frame, with the end free, the other end locked, the solve
 //! `Rigid` or `Arc`, the rope taut (the solve moved the end) and the end's
