@@ -22,9 +22,9 @@ const GOLDEN: &[(&str, u64)] = &[
     ("seed_grid.ron", 0x083e904a7d08eaf0),
     ("seed_grid_bouncy.ron", 0x9228da8e08b1f085),
     ("umihara.ron", 0x92f6fe09572d1a2b),
-    ("wrap_cave.ron", 0x604f0a8e5022fe1e),
-    ("wrap_hook_box.ron", 0xe1784247cc24fd1c),
-    ("wrap_peg.ron", 0xa3cf0262542c61e6),
+    ("wrap_cave.ron", 0x024f89b34ecc1337),
+    ("wrap_hook_box.ron", 0x2011a6cf5d979a8b),
+    ("wrap_peg.ron", 0xd68b80ac63c68c55),
     ("wrap_post.ron", 0x6bb1d996e739d7e8),
     ("wrap_shared_corners.ron", 0x1c723e40512b639c),
 ];

@@ -509,7 +509,7 @@ pub static SCENES: &[Scene] = &[
     },
     Scene {
         name: "wrap_cave.ron",
-        hash: 0x604f0a8e5022fe1e,
+        hash: 0x024f89b34ecc1337,
         ropes: &[
             RopeSetup {
                 variant: Variant::MagnitudeNr1,
@@ -533,7 +533,7 @@ pub static SCENES: &[Scene] = &[
     },
     Scene {
         name: "wrap_hook_box.ron",
-        hash: 0xe1784247cc24fd1c,
+        hash: 0x2011a6cf5d979a8b,
         ropes: &[
             RopeSetup {
                 variant: Variant::MagnitudeNr1,
@@ -557,7 +557,7 @@ pub static SCENES: &[Scene] = &[
     },
     Scene {
         name: "wrap_peg.ron",
-        hash: 0xa3cf0262542c61e6,
+        hash: 0xd68b80ac63c68c55,
         ropes: &[
             RopeSetup {
                 variant: Variant::MagnitudeNr1,

@@ -473,7 +473,6 @@ impl RefWrapRope {
         self.rope.advance();
         // what the Arc solve pulls toward before this frame's events
         let arc_from = self.rope.arc_pivots();
-        let from = [self.held_pivot(true), self.held_pivot(false)];
         // A moves first (with B where it was), then B (with A where it is now)
         for a_side in [true, false] {
             let end = if a_side { self.rope.a } else { self.rope.b };
@@ -499,79 +498,8 @@ impl RefWrapRope {
                 self.sweep(scenery, a_side, pre[k], post, other);
             }
         }
-        for (k, a_side) in [true, false].into_iter().enumerate() {
-            if from[k] != self.held_pivot(a_side) {
-                self.reseat(a_side, pre[k], from[k]);
-            }
-        }
         self.last = [self.rope.a.pos, self.rope.b.pos];
         self.frame += 1;
-    }
-
-    /// The point `a_side`'s end swings about: its neighbouring point, or
-    /// the other end.
-    fn held_pivot(&self, a_side: bool) -> DVec2 {
-        let (point, other) = if a_side {
-            (self.rope.points.first(), self.rope.b.pos)
-        } else {
-            (self.rope.points.last(), self.rope.a.pos)
-        };
-        point.copied().unwrap_or(other)
-    }
-
-    /// After a frame whose wraps or unwraps moved `a_side`'s pivot from
-    /// `from`: a free end on a taut `Rigid` or `Arc` rope whose other end
-    /// is locked gets its `prev` on the new pivot's circle through its
-    /// position, a chord behind it as long as the one an ordinary `Arc`
-    /// frame about `from` would have given (plus, with gravity, the work
-    /// done between the two chords' midpoints). `pre`: its position before
-    /// the solve. A collision that set the end's velocity this frame, a
-    /// slack rope or two free ends leave it as the solve made it.
-    fn reseat(&mut self, a_side: bool, pre: DVec2, from: DVec2) {
-        use crate::rope::RefSolve;
-        if !matches!(self.rope.solve, Some(RefSolve::Rigid | RefSolve::Arc)) {
-            return;
-        }
-        let to = self.held_pivot(a_side);
-        let (end, other, last) =
-            if a_side { (self.rope.a, self.rope.b, self.last[0]) } else { (self.rope.b, self.rope.a, self.last[1]) };
-        if end.locked || !other.locked || end.prev != last || end.pos == pre {
-            return;
-        }
-        let g = self.rope.gravity.unwrap_or(DVec2::ZERO);
-        let x = end.prev;
-        let radius = (from - x).length();
-        if radius == 0.0 {
-            return;
-        }
-        // the ordinary Arc step about `from`: x* = pre + λ·û on its circle
-        let u = (from - x) / radius;
-        let a = pre - from;
-        let b = a.dot(u);
-        let disc = b * b - a.length_squared() + radius * radius;
-        if disc < 0.0 {
-            return;
-        }
-        let star = pre + u * (-b - disc.sqrt()).max(0.0);
-        let vs = star - x;
-        let base = vs.length_squared() + 2.0 * g.dot(end.pos - star);
-        let c = end.pos - to;
-        let sense = c.perp_dot(end.pos - x).signum();
-        if c == DVec2::ZERO || sense == 0.0 {
-            return;
-        }
-        // the chord of the circle |c| ending at pos, of squared length s2
-        let chord = |s2: f64| {
-            let k1 = s2 / (2.0 * c.length_squared());
-            (s2 > 0.0 && k1 <= 2.0).then(|| c * k1 + c.perp() * (sense * (k1 * (2.0 - k1)).sqrt()))
-        };
-        let Some(mut v) = chord(base) else { return };
-        if g != DVec2::ZERO {
-            let Some(w) = chord(base - g.dot(v - vs)) else { return };
-            v = w;
-        }
-        let prev = end.pos - v;
-        if a_side { self.rope.a.prev = prev } else { self.rope.b.prev = prev }
     }
 
     /// End collision: the path the end took, as the points it bends at

@@ -1,10 +1,10 @@
 //! The `Arc` solve keeps a swing's energy while the rope wraps: a
 //! frictionless pendulum on cycloid cheeks (Huygens' isochronous pendulum,
 //! the cheeks polygonised into many small corners) swings at large
-//! amplitude for 50 periods with its energy within 0.15% and its period
-//! within 0.06% of the ideal cycloid's, `2π√(L/g)` whatever the amplitude
-//! (measured: energy 0.99874 and 0.99969 at rises of 40 and 48 px, periods
-//! 125.620 and 125.600 frames for 125.664).
+//! amplitude for 50 periods with its energy within 0.1% and its period
+//! within 0.05% of the ideal cycloid's, `2π√(L/g)` whatever the amplitude
+//! (measured: energy 0.99996 and 0.99962 at rises of 40 and 48 px, periods
+//! 125.640 and 125.620 frames for 125.664).
 //!
 //! Before the layer made the solve's step itself on frames where a wrap or
 //! an unwrap moved the pivot (`WrapRope::constrain`), the same swings
@@ -121,10 +121,9 @@ fn arc_keeps_the_energy_of_a_pendulum_wrapping_on_cycloid_cheeks() {
         );
         assert!(s.rises[0] > 39.0 && s.most_points > 40, "it swings high, wrapped on many corners");
         assert!(s.turns.len() > usize::try_from(PERIODS).unwrap(), "{} periods", s.turns.len() - 1);
-        // measured: 0.99874 and 0.99969 (1.01469 and 1.04573 with the
-        // core's pull toward the new pivot)
-        assert!((energy - 1.0).abs() < 0.0015, "energy kept: {energy}");
-        // measured: 125.620 and 125.600 frames for 125.664
-        assert!((period / ideal - 1.0).abs() < 0.0006, "period {period} vs {ideal}");
+        // measured: 0.99996 and 0.99962 (1.01469 and 1.04573 before)
+        assert!((energy - 1.0).abs() < 0.001, "energy kept: {energy}");
+        // measured: 125.640 and 125.620 frames for 125.664
+        assert!((period / ideal - 1.0).abs() < 0.0005, "period {period} vs {ideal}");
     }
 }

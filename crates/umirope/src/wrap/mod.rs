@@ -21,9 +21,6 @@
 //!   back when the line runs out, and a line let go of and stowed.
 //! - [`orient`], [`shape`]: the exact predicates, and the per-shape tests
 //!   both sceneries answer with.
-//! - [`reseat`]: a free end's `prev` put on its new pivot's circle on a
-//!   frame whose wraps or unwraps moved the pivot, so that an event gives
-//!   the swing no kick.
 //! - [`wedge`]: the per-end sector known to hold no corner, which lets most
 //!   frames skip the corner query (exactly: the same events either way).
 //!
@@ -58,7 +55,6 @@ pub mod corner;
 pub mod orient;
 pub mod play;
 pub mod query;
-pub mod reseat;
 pub mod rope;
 pub mod shape;
 pub mod wedge;

@@ -97,17 +97,6 @@
 //! the start-of-frame direction, by the exact multiplier that leaves the
 //! segment the length the solve would. `tests/arc_energy.rs` (wrap crate)
 //! measures it.
-//!
-//! # Continuity
-//!
-//! On a frame whose events moved a free end's pivot, the solve leaves the
-//! end on the new pivot's circle and its `prev` on the old one, and the
-//! Verlet velocity `pos − prev` would carry a part along the new radius
-//! into the next frames: a kick to the speed at every wrap and unwrap. At
-//! the end of such a frame, with the other end locked and the rope taut,
-//! the end's `prev` is put on the new circle, the chord an ordinary frame
-//! would have given behind `pos` ([`super::reseat`], which has the rule
-//! and its limits). `tests/continuity.rs` (wrap crate) measures it.
 
 use core::hash::{Hash, Hasher};
 
@@ -115,7 +104,6 @@ use super::collide::{self, EndCollision};
 use super::corner::{Corner, CornerId};
 use super::orient::{P, cross_sign, diff, dot_sign, sign};
 use super::query::SceneryQuery;
-use super::reseat;
 use super::wedge::Wedge;
 use crate::rope::{HeldLengths, POS_LIMIT};
 use crate::rsqrt::isqrt_round;
@@ -592,27 +580,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
                 self.sweep(scenery, Side::B, pre[1], post_b, post_a, on_event);
             }
         }
-        // calm with points: none was pushed or popped, so each end's
-        // pivot is the one it had at the frame's start and none is reseated
-        if !calm || self.rope.points().is_empty() {
-            self.reseat_ends(pre);
-        }
         self.last = [self.rope.a().pos, self.rope.b().pos];
-    }
-
-    /// After the solve (`pre`: the ends before it), each end whose pivot
-    /// the frame's wraps or unwraps moved gets no kick (module doc,
-    /// "Continuity"; [`reseat::reseat`]).
-    fn reseat_ends(&mut self, pre: [P; 2]) {
-        for side in [Side::A, Side::B] {
-            let i = side as usize;
-            let to = arc_pivot(&self.rope, side);
-            if let (Some(&from), Some(&at), Some(&last)) = (self.arc_from.get(i), pre.get(i), self.last.get(i))
-                && from != to
-            {
-                reseat::reseat(&mut self.rope, side, at, from, to, last);
-            }
-        }
     }
 
     /// `true` if `side`'s end, which did not move and is at `at`, has
@@ -684,9 +652,6 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             if pre[1] != post_b {
                 self.sweep(scenery, Side::B, pre[1], post_b, post_a, on_event);
             }
-        }
-        if !scenery.is_empty() {
-            self.reseat_ends(pre);
         }
         self.last = [self.rope.a().pos, self.rope.b().pos];
         // a line that went taut in the solve's frame is a miss before the
