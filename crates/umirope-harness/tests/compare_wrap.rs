@@ -12,12 +12,9 @@
 //! 200, 6.8e-2 at 900), as the both-free ropes of the bouncy seed grid do
 //! (the suite's `tests/reference.rs`). Its lengths stay within 5e-3.
 //!
-//! A second scene is held to 6e-3 px on the end position:
-//! `wrap_peg.ron`, a pendulum caught by a peg over 3,000 frames, where each
-//! catch and release reseats the end's `prev` on its new circle
-//! (`umirope::wrap::reseat`), by the core's 16.16 rule and by the
-//! reference's own f64 one; their rounding apart adds to the swing's phase
-//! error at every event. The test prints every scene's figures.
+//! Measured end-position maxima: lure throw 4.03e-3 (its length 2.1e-5),
+//! cave 2.47e-3, hook and box 1.48e-3, peg 4.31e-3, post 0, shared corners
+//! 6.83e-2.
 
 use umirope_harness::backend::wrapping::wraps;
 use umirope_harness::measure::compare::compare;
@@ -28,9 +25,6 @@ const BOUND: f64 = 5e-3;
 
 /// px, the end position of the both-ends-free scene over its 900 frames.
 const SHARED_CORNERS_POS: f64 = 0.1;
-
-/// px, the end position of the peg pendulum over its 3,000 frames.
-const PEG_POS: f64 = 6e-3;
 
 #[test]
 fn compare_on_the_wrap_scenes_stays_within_its_bounds() {
@@ -48,11 +42,7 @@ fn compare_on_the_wrap_scenes_stays_within_its_bounds() {
                 "{file} rope {}: pos max {:.2e}, len max {:.2e}, euclid max {:.2e} px over {} frames",
                 r.index, e.pos.max, e.len.max, e.euclid.max, c.frames
             );
-            let pos = match file.as_str() {
-                "wrap_shared_corners.ron" => SHARED_CORNERS_POS,
-                "wrap_peg.ron" => PEG_POS,
-                _ => BOUND,
-            };
+            let pos = if file == "wrap_shared_corners.ron" { SHARED_CORNERS_POS } else { BOUND };
             assert!(e.pos.max <= pos, "{file} rope {}: end position {:e} px > {pos}\n{c}", r.index, e.pos.max);
             assert!(e.len.max <= BOUND, "{file} rope {}: length {:e} px\n{c}", r.index, e.len.max);
             assert!(e.euclid.max <= BOUND, "{file} rope {}: Euclidean length {:e} px\n{c}", r.index, e.euclid.max);

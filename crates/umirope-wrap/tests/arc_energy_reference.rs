@@ -4,15 +4,17 @@
 //! both, from the same 16.16 constants, for 50 periods.
 //!
 //! Each run's energy is the mean rise of its last five turns over that of
-//! its first five. The two must agree to `DRIFT_AGREE` (3e-4: a fifth of
-//! `arc_energy.rs`'s 0.15% bound on the layer's own drift, and a fiftieth of
-//! the gain this test exists to catch), and the reference's own drift must
-//! be inside that same 0.15% (`ENERGY`). The test prints both runs'
-//! figures. The reference makes the `Arc` step along the start-of-frame
-//! direction on a frame whose wraps moved the pivot
-//! (`RefRope::arc_step_from`) and reseats the end after an event, as the
-//! layer does, each by its own f64 rule; without the first it gains energy as
-//! the layer did without its own.
+//! its first five. The two must agree to `DRIFT_AGREE` (3e-4: under a
+//! third of `arc_energy.rs`'s 0.1% bound on the layer's own drift, and a
+//! fiftieth of the gain this test exists to catch), and the reference's own
+//! drift must be inside that same 0.1%.
+//!
+//! Measured (this test prints it), at rises of 40 and 48 px: the layer
+//! 0.999960 and 0.999625, the reference 0.999990 and 0.999791 (apart by
+//! 3.0e-5 and 1.7e-4). Before the reference made the `Arc` step along the
+//! start-of-frame direction on a frame whose wraps moved the pivot
+//! (`RefRope::arc_step_from`), it gained as the layer once did: 1.015656
+//! and 1.045860.
 
 use glam::DVec2;
 use umirope::{Config, End, Fx, FxRope, Solve, Vec2};
@@ -21,10 +23,6 @@ use umirope_wrap::{Event, Scenery, Shape, WrapRope};
 
 /// How far the two runs' energies may part (fraction of the energy).
 const DRIFT_AGREE: f64 = 3e-4;
-
-/// How far the reference's own energy may drift over the run (fraction):
-/// `arc_energy.rs`'s bound on the layer's.
-const ENERGY: f64 = 0.0015;
 
 /// `L = 4a`, and the cheeks' generating circle's radius `a` (px).
 const A: f64 = 25.0;
@@ -154,7 +152,7 @@ fn the_reference_keeps_a_wrapping_arc_swings_energy_as_the_layer_does() {
             assert!(s.rises[0] > 39.0 && s.most_points > 40, "it swings high, wrapped on many corners: {s:?}");
             assert!(s.rises.len() > PERIODS as usize, "{} turns", s.rises.len());
         }
-        assert!((e_ref - 1.0).abs() < ENERGY, "the reference keeps the energy: {e_ref}");
+        assert!((e_ref - 1.0).abs() < 0.001, "the reference keeps the energy: {e_ref}");
         assert!((e_ref - e_fixed).abs() <= DRIFT_AGREE, "drifts apart: layer {e_fixed}, reference {e_ref}");
     }
 }
