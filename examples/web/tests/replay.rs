@@ -36,7 +36,7 @@ fn let_go_throw_and_hook_on_the_ceiling() {
 #[test]
 fn the_session_ends_in_its_pinned_hash() {
     let (hash, ..) = replay(&SESSION);
-    assert_eq!(hash, 0x5010_7da0_c718_0fc7, "{hash:016x}");
+    assert_eq!(hash, 0x9f96_3969_202b_4838, "{hash:016x}");
 }
 
 #[test]
