@@ -121,11 +121,11 @@ run "$work/bench-arm-iwram.elf" "$work/arm-iwram.log"
 
 # A game that wraps places its one variant's wrapping frame: one link per
 # wrapping variant, with that frame (and the plan's advance and solve) alone
-# in IWRAM. Left in ROM: the paths the measured rope never takes (the full
-# frame, end collision, the play verbs, the reset of a rope whose points
+# in IWRAM. Left in ROM: the paths the measured rope never takes (the core's
+# full frame, the layer's `full_frame` of a rope that is not quiet, end collision, the play verbs, the reset of a rope whose points
 # were changed behind the layer's back) and the check an unwrap makes of a
 # pivot on a wall (`through_pivot`, cold: run on unwrap frames only).
-wrap_cold='::(plain_clamped|solve_long|advance_full_dispatch|constrain_full_dispatch|resolve_end|keep_out|settle|play_rules|follow_hand|through_pivot|arc_pull|new)(::|$)'
+wrap_cold='::(plain_clamped|solve_long|advance_full_dispatch|constrain_full_dispatch|full_frame|resolve_end|keep_out|settle|play_rules|follow_hand|through_pivot|arc_pull|new)(::|$)'
 # (the variants the bench ran a wrapping case for)
 mapfile -t wrap_names < <(grep -ao 'case=wrap-100 .* variant=.*$' "$work/thumb-rom.log" | sed 's/^.* variant=//')
 : >"$work/iwram-placement-wrap.txt"
@@ -267,7 +267,8 @@ w("`umirope::wrap::WrapRope` over an `ArrayScenery` of 25 boxes (100 corners; th
 w("`benches/wrap.rs`), the Rigid 30° swing's first 64 frames from rest, every frame timed. Its")
 w("**ARM, IWRAM** figure is from a link of its own for each variant, with that variant's wrapping frame")
 w("(`bench::wrap_step`, what a game calls a frame) and the plan's advance and solve alone in IWRAM; the")
-w("paths this rope never takes (the full frame, end collision, the play verbs) and two that run only on")
+w("paths this rope never takes (the core's full frame; `WrapRope::full_frame`, the frame of a rope that")
+w("is not quiet: end collision on, a play verb in force) and two that run only on")
 w("event frames (`through_pivot`, an unwrap's check of a pivot on a wall, and `arc_pull`, Arc's step on a")
 w("frame whose wraps moved a pivot) stay in ROM.\n")
 w("| variant | Thumb, ROM: mean (most) | ARM, ROM | ARM, IWRAM | IWRAM: share of a frame (most) | code |")

@@ -509,8 +509,18 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             self.quiet_frame(scenery, stamp, &mut on_event);
             return;
         }
-        self.wrap(scenery, &mut on_event);
-        self.constrain(scenery, &mut on_event);
+        self.full_frame(scenery, &mut on_event);
+    }
+
+    /// [`wrap`](Self::wrap) then [`constrain`](Self::constrain): the frame
+    /// of a rope that is not quiet (end collision on, a play verb in force,
+    /// points changed behind the layer's back, a scenery with no
+    /// fingerprint). Out of line, so that a rope that is always quiet
+    /// (a ROM that places its hot code in fast memory) need not place it.
+    #[inline(never)]
+    fn full_frame<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, on_event: &mut impl FnMut(Event)) {
+        self.wrap(scenery, on_event);
+        self.constrain(scenery, on_event);
     }
 
     /// [`wrap`](Self::wrap) then [`constrain`](Self::constrain) on the
@@ -529,13 +539,13 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         if old_a != a {
             self.a_settled = false;
             calm = false;
-            self.sweep(scenery, Side::A, old_a, a, old_b, on_event);
+            self.sweep_out(scenery, Side::A, old_a, a, old_b, on_event);
         } else if !self.a_settled {
             if self.unmoved_and_bent(Side::A, a, old_b) {
                 self.a_settled = self.rope.points().len() >= 2;
             } else {
                 calm = false;
-                self.sweep(scenery, Side::A, old_a, a, old_b, on_event);
+                self.sweep_out(scenery, Side::A, old_a, a, old_b, on_event);
             }
         }
         let (a, b) = (self.rope.a().pos, self.rope.b().pos);
@@ -552,7 +562,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             certified = self.wedges[1].certifies(stamp, p, u, diff(old_b, p), e);
             if !certified {
                 calm = false;
-                self.sweep(scenery, Side::B, old_b, b, a, on_event);
+                self.sweep_out(scenery, Side::B, old_b, b, a, on_event);
             }
         }
         // constrain
@@ -563,7 +573,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         if pre[0] != post_a {
             self.a_settled = false;
             calm = false;
-            self.sweep(scenery, Side::A, pre[0], post_a, pre[1], on_event);
+            self.sweep_out(scenery, Side::A, pre[0], post_a, pre[1], on_event);
         }
         let post_b = self.rope.b().pos;
         if pre[1] != post_b {
@@ -577,7 +587,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
                     self.wedges[1].certifies(stamp, p, u, diff(pre[1], p), e2)
                 };
             if !certified {
-                self.sweep(scenery, Side::B, pre[1], post_b, post_a, on_event);
+                self.sweep_out(scenery, Side::B, pre[1], post_b, post_a, on_event);
             }
         }
         self.last = [self.rope.a().pos, self.rope.b().pos];
@@ -951,6 +961,22 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             return true;
         }
         self.sweep_events(scenery, side, old, new, other, clear, on_event)
+    }
+
+    /// [`sweep`](Self::sweep), out of line: the quiet frame's sweeps, which
+    /// run only when its own first tests fail (a wedge to rebuild, an
+    /// event), share one copy.
+    #[inline(never)]
+    fn sweep_out<S: SceneryQuery + ?Sized>(
+        &mut self,
+        scenery: &S,
+        side: Side,
+        old: P,
+        new: P,
+        other: P,
+        on_event: &mut impl FnMut(Event),
+    ) -> bool {
+        self.sweep(scenery, side, old, new, other, on_event)
     }
 
     /// The sweep past its first test: the sub-sweeps one event at a time
