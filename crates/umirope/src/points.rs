@@ -119,11 +119,24 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
         self.len as usize >= CAP
     }
 
+    /// `j mod CAP` for `j < 2·CAP`, without `%`: a mask when `CAP` is a
+    /// power of two (the index is then below `CAP` whatever `j` is, so
+    /// indexing the ring needs no bounds check).
+    #[inline(always)]
+    const fn ring(j: usize) -> usize {
+        if CAP.is_power_of_two() {
+            j & (CAP - 1)
+        } else if j >= CAP {
+            j - CAP
+        } else {
+            j
+        }
+    }
+
     /// `(head + i) mod CAP` for `i < 2·CAP`, without `%`.
     #[inline(always)]
     const fn slot(&self, i: usize) -> usize {
-        let j = self.head as usize + i;
-        if j >= CAP { j - CAP } else { j }
+        Self::ring(self.head as usize + i)
     }
 
     /// The `i`-th point from the front.
@@ -147,8 +160,6 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
         if self.len == 0 { None } else { self.get(self.len() - 1) }
     }
 
-    /// The front and back points of a deque known not to be empty (the
-    /// default value for an empty one), without the `Option`s.
     /// The last item (`back`) or the first, and the one next to it
     /// inward, if any: one ring index computed for both.
     #[inline(always)]
@@ -157,21 +168,18 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
         if n == 0 {
             return None;
         }
-        let i = if back { self.slot(n - 1) } else { self.head as usize };
-        let j = match (back, i) {
-            (true, 0) => CAP - 1,
-            (true, i) => i - 1,
-            (false, i) if i + 1 >= CAP => 0,
-            (false, i) => i + 1,
-        };
+        let i = self.slot(if back { n - 1 } else { 0 });
+        let j = Self::ring(if back { i + CAP - 1 } else { i + 1 });
         let at = |k: usize| self.buf.get(k).copied();
         Some((at(i)?, if n > 1 { at(j) } else { None }))
     }
 
+    /// The front and back points of a deque known not to be empty (the
+    /// default value for an empty one), without the `Option`s.
     #[inline(always)]
     pub(crate) fn front_back(&self) -> (T, T) {
         let at = |i: usize| self.buf.get(i).copied().unwrap_or_default();
-        (at(self.head as usize), at(self.slot(self.len().saturating_sub(1))))
+        (at(self.slot(0)), at(self.slot(self.len().saturating_sub(1))))
     }
 
     /// Pushes on the front; gives the value back when full.

@@ -780,7 +780,8 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// holds no corner by `side`'s wedge ([`super::wedge`]). A wedge that
     /// does not cover it is rebuilt about `e` first if its pivot stays put
     /// (a point of the rope, or the pivot the wedge was last asked about),
-    /// its angle about sixteen frames of this motion each way, and kept
+    /// its angle about sixteen frames of this motion each way (at least
+    /// `tan α = 1/8`), and kept
     /// clipped to the bent side of `u`, the pivot's straight direction if
     /// it is a wrap point (`0` if not). A cache only: `false` sends the
     /// sweep to the corner query, which finds the same corners the wedge
@@ -1068,7 +1069,10 @@ fn arc_pivot<M: Metric, R: Recip, const CAP: usize>(rope: &Rope<Fx, M, R, CAP>, 
 /// A new wedge for a sweep from `p` that `w` does not cover: built about
 /// `e` if the pivot stays put (`fixed`, or the pivot `w` was asked about),
 /// else a placeholder remembering `p`. `tan α = 2⁻ˢ` is about sixteen times
-/// the angle the end turns in a frame, `|e × moved| / |e|²`.
+/// the angle the end turns in a frame, `|e × moved| / |e|²`, and at least
+/// `1/8`: a slow end (a swing starting from rest) speeds up, and a wedge
+/// as narrow as its first frames' turn would be rebuilt every few frames
+/// (the nearest corners narrow it anyway).
 #[inline(never)]
 fn rebuild<S: SceneryQuery + ?Sized>(scenery: &S, stamp: u64, w: &Wedge, p: P, fixed: bool, moved: P, e: P) -> Wedge {
     if !fixed && !w.is_about(stamp, p) {
@@ -1076,7 +1080,7 @@ fn rebuild<S: SceneryQuery + ?Sized>(scenery: &S, stamp: u64, w: &Wedge, p: P, f
     }
     let lg = |x: u64| u64::BITS - leading_zeros_u64(x);
     let turn = e.cross(moved).unsigned_abs();
-    let s = lg(e.length_squared()).saturating_sub(lg(turn)).saturating_sub(4).min(6);
+    let s = lg(e.length_squared()).saturating_sub(lg(turn)).saturating_sub(4).min(3);
     Wedge::build(scenery, stamp, p, e, s)
 }
 
