@@ -377,11 +377,54 @@ pub fn hypot_exact_fit<O: Ops>(v: Vec2<Fx>, ops: &mut O) -> Option<Fx> {
 }
 
 /// `round(√s)` for any `u64` (ties cannot occur: `√s` is never `k + ½`),
-/// digit by digit: shifts, adds and compares only, 32 iterations at most.
-/// (`u64::isqrt` is not used: its method divides.)
+/// exactly, with no divide (`u64::isqrt` is not used: its method divides).
+///
+/// Where a `32 × 32 → 64` product is one instruction
+/// ([`crate::wide::LONG_MUL`]: x86-64, ARM state, Thumb-2), a root from
+/// the 256-entry table and two Newton–Raphson steps ([`rsqrt_mantissa`],
+/// relative error below 2⁻²⁹), put right by exact squares
+/// ([`isqrt_round_newton`]); elsewhere (Thumb-1) digit by digit
+/// ([`isqrt_round_digits`]). Both give the same result for every `s`.
 #[must_use]
 #[inline(always)]
 pub fn isqrt_round(s: u64) -> u64 {
+    if crate::wide::LONG_MUL { isqrt_round_newton(s) } else { isqrt_round_digits(s) }
+}
+
+/// [`isqrt_round`] from an estimate: `√m ≈ m·y / 2⁶²` for `m = s·4ᵏ ∈
+/// [2⁶², 2⁶⁴)` and `y ≈ 2³¹/√(m/2⁶²)` ([`rsqrt_mantissa`], 256 entries, 2
+/// steps), shifted back by `k`; then stepped to `⌊√s⌋` by comparing exact
+/// squares (the estimate is within a few units, so a step or two), and
+/// rounded (`√s ≥ r + ½ ⇔ s − r² > r`). Exact for every `s`, whatever the
+/// estimate: the steps only stop at `r² ≤ s < (r + 1)²`.
+#[must_use]
+#[inline]
+pub fn isqrt_round_newton(s: u64) -> u64 {
+    if s < 2 {
+        return s;
+    }
+    let e = leading_zeros_u64(s) & !1;
+    let m = shl_u64(s, e);
+    let y = rsqrt_mantissa::<256, 2, _>(m, &mut crate::ops::NoOps);
+    // √m ≈ (m / 2³²)·y / 2³⁰ < 2³³; then / 2^(e/2); ⌊√s⌋ < 2³²
+    let est = shr_u64(mul_u32_wide((m >> 32) as u32, y) >> 30, e >> 1);
+    let mut r = if est > u64::from(u32::MAX) { u32::MAX } else { est as u32 };
+    while mul_u32_wide(r, r) > s {
+        r -= 1;
+    }
+    while r < u32::MAX && mul_u32_wide(r + 1, r + 1) <= s {
+        r += 1;
+    }
+    let r = u64::from(r);
+    // s − r² ≥ 0 here
+    if s - mul_u32_wide(r as u32, r as u32) > r { r + 1 } else { r }
+}
+
+/// [`isqrt_round`] digit by digit: shifts, adds and compares only, 32
+/// iterations at most.
+#[must_use]
+#[inline(always)]
+pub fn isqrt_round_digits(s: u64) -> u64 {
     let mut rem = s;
     let mut r: u64 = 0;
     // the highest power of four ≤ s (1 for s ≤ 1)

@@ -49,6 +49,31 @@ use native as mul;
 ))]
 use portable as mul;
 
+/// `true` where a `32 × 32 → 64` product is one instruction (the native
+/// forms): a method built of such products (the exact square root,
+/// [`crate::rsqrt::isqrt_round`]) is then faster than one of shifts and
+/// compares, which Thumb-1 keeps.
+#[cfg(not(all(
+    target_arch = "arm",
+    any(
+        all(target_feature = "thumb-mode", not(target_feature = "thumb2")),
+        all(not(target_has_atomic = "32"), not(target_feature = "soft-float")),
+    )
+)))]
+pub const LONG_MUL: bool = true;
+/// `true` where a `32 × 32 → 64` product is one instruction (the native
+/// forms): a method built of such products (the exact square root,
+/// [`crate::rsqrt::isqrt_round`]) is then faster than one of shifts and
+/// compares, which Thumb-1 keeps.
+#[cfg(all(
+    target_arch = "arm",
+    any(
+        all(target_feature = "thumb-mode", not(target_feature = "thumb2")),
+        all(not(target_has_atomic = "32"), not(target_feature = "soft-float")),
+    )
+))]
+pub const LONG_MUL: bool = false;
+
 // No CLZ: Thumb-1, and ARM state before ARMv5 (armv4t).
 #[cfg(not(all(
     target_arch = "arm",

@@ -4,7 +4,10 @@
 #[macro_use]
 mod common;
 
-use umirope::rsqrt::{hypot_exact, hypot_folded, hypot_lut, isqrt_round, rsqrt_mantissa, rsqrt_mantissa_folded};
+use umirope::rsqrt::{
+    hypot_exact, hypot_folded, hypot_lut, isqrt_round, isqrt_round_digits, isqrt_round_newton, rsqrt_mantissa,
+    rsqrt_mantissa_folded,
+};
 use umirope::{Fx, NoOps, Vec2};
 
 /// Max relative error of `rsqrt_mantissa::<N, NR>` over `m ∈ [2⁶², 2⁶⁴)`.
@@ -112,6 +115,39 @@ fn isqrt_round_is_correctly_rounded() {
         let s4 = 4 * s as u128;
         assert!(q == 0 || (2 * q - 1) * (2 * q - 1) < s4, "s = {s}: {q} too big");
         assert!(s4 < (2 * q + 1) * (2 * q + 1), "s = {s}: {q} too small");
+    }
+}
+
+/// The two methods behind `isqrt_round` (the table-and-Newton one where a
+/// long multiply is native, digit by digit elsewhere) agree on every input
+/// tried: every `s` below 2²⁰, the squares `k²` and their neighbours
+/// `k² − 1`, `k² + k` and `k² + k + 1` (where rounding turns) for small,
+/// random and the largest `k`, and random `s` of every size.
+#[test]
+fn isqrt_round_methods_agree() {
+    let check = |s: u64| assert_eq!(isqrt_round_newton(s), isqrt_round_digits(s), "s = {s}");
+    for s in 0..1u64 << 20 {
+        check(s);
+    }
+    let mut x = 11u64;
+    let mut next = move || {
+        x = x.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        x
+    };
+    let mut ks: Vec<u64> = (0..4096).chain((1u64 << 32) - 4096..1 << 32).collect();
+    for _ in 0..100_000 {
+        ks.push(next() >> 32);
+    }
+    for k in ks {
+        let k2 = k * k;
+        for s in [k2.wrapping_sub(1), k2, k2.wrapping_add(k), k2.wrapping_add(k).wrapping_add(1)] {
+            check(s);
+        }
+    }
+    for _ in 0..200_000 {
+        // every size: the top bit anywhere
+        let s = next();
+        check(s >> (s % 64));
     }
 }
 
