@@ -156,6 +156,16 @@ fn long_on(name: &str, start: BenchRope, swing: &str, scenery: &impl SceneryQuer
         r.step(scenery, |_| {});
     }
     let mut events = 0u32;
+    if std::env::var_os("SCRATCH_HASH").is_some() {
+        use std::hash::{Hash, Hasher};
+        let mut h = std::collections::hash_map::DefaultHasher::new();
+        for _ in 0..20_000 {
+            r.step(scenery, |e| { events += 1; format!("{e:?}").hash(&mut h); });
+            r.hash(&mut h);
+        }
+        println!("{swing}/{name}: hash {:016x} events {events}", h.finish());
+        return;
+    }
     counted_long(|| {
         r.step(scenery, |e| {
             events += u32::from(matches!(e, Event::Wrapped { .. } | Event::Unwrapped { .. }));

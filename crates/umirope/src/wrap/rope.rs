@@ -1163,8 +1163,11 @@ fn first_corner<S: SceneryQuery + ?Sized>(
         let v = diff(c.pos, p);
         // a corner on the path line is one the end passes through: it is
         // swept only if the end leaves it over its solid
+        if !in_sweep(c, v, d, e, sigma) {
+            return;
+        }
         let side = sp * cross_sign(path, diff(c.pos, old));
-        if !in_sweep(c, v, d, e, sigma) || side < 0 || (side == 0 && !leaves_over(c, diff(p, c.pos), path)) {
+        if side < 0 || (side == 0 && !leaves_over(c, diff(p, c.pos), path)) {
             return;
         }
         best = match best {
