@@ -509,8 +509,18 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             self.quiet_frame(scenery, stamp, &mut on_event);
             return;
         }
-        self.wrap(scenery, &mut on_event);
-        self.constrain(scenery, &mut on_event);
+        self.full_frame(scenery, &mut on_event);
+    }
+
+    /// [`wrap`](Self::wrap) then [`constrain`](Self::constrain): the frame
+    /// of a rope that is not quiet (end collision on, a play verb in force,
+    /// points changed behind the layer's back, a scenery with no
+    /// fingerprint). Out of line, so that a rope that is always quiet
+    /// (a ROM that places its hot code in fast memory) need not place it.
+    #[inline(never)]
+    fn full_frame<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, on_event: &mut impl FnMut(Event)) {
+        self.wrap(scenery, on_event);
+        self.constrain(scenery, on_event);
     }
 
     /// [`wrap`](Self::wrap) then [`constrain`](Self::constrain) on the
@@ -529,13 +539,13 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         if old_a != a {
             self.a_settled = false;
             calm = false;
-            self.sweep(scenery, Side::A, old_a, a, old_b, on_event);
+            self.sweep_out(scenery, Side::A, old_a, a, old_b, on_event);
         } else if !self.a_settled {
             if self.unmoved_and_bent(Side::A, a, old_b) {
                 self.a_settled = self.rope.points().len() >= 2;
             } else {
                 calm = false;
-                self.sweep(scenery, Side::A, old_a, a, old_b, on_event);
+                self.sweep_out(scenery, Side::A, old_a, a, old_b, on_event);
             }
         }
         let (a, b) = (self.rope.a().pos, self.rope.b().pos);
@@ -552,7 +562,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             certified = self.wedges[1].certifies(stamp, p, u, diff(old_b, p), e);
             if !certified {
                 calm = false;
-                self.sweep(scenery, Side::B, old_b, b, a, on_event);
+                self.sweep_out(scenery, Side::B, old_b, b, a, on_event);
             }
         }
         // constrain
@@ -563,7 +573,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         if pre[0] != post_a {
             self.a_settled = false;
             calm = false;
-            self.sweep(scenery, Side::A, pre[0], post_a, pre[1], on_event);
+            self.sweep_out(scenery, Side::A, pre[0], post_a, pre[1], on_event);
         }
         let post_b = self.rope.b().pos;
         if pre[1] != post_b {
@@ -577,7 +587,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
                     self.wedges[1].certifies(stamp, p, u, diff(pre[1], p), e2)
                 };
             if !certified {
-                self.sweep(scenery, Side::B, pre[1], post_b, post_a, on_event);
+                self.sweep_out(scenery, Side::B, pre[1], post_b, post_a, on_event);
             }
         }
         self.last = [self.rope.a().pos, self.rope.b().pos];
@@ -770,7 +780,8 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// holds no corner by `side`'s wedge ([`super::wedge`]). A wedge that
     /// does not cover it is rebuilt about `e` first if its pivot stays put
     /// (a point of the rope, or the pivot the wedge was last asked about),
-    /// its angle about sixteen frames of this motion each way, and kept
+    /// its angle about sixteen frames of this motion each way (at least
+    /// `tan α = 1/8`), and kept
     /// clipped to the bent side of `u`, the pivot's straight direction if
     /// it is a wrap point (`0` if not). A cache only: `false` sends the
     /// sweep to the corner query, which finds the same corners the wedge
@@ -953,6 +964,22 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         self.sweep_events(scenery, side, old, new, other, clear, on_event)
     }
 
+    /// [`sweep`](Self::sweep), out of line: the quiet frame's sweeps, which
+    /// run only when its own first tests fail (a wedge to rebuild, an
+    /// event), share one copy.
+    #[inline(never)]
+    fn sweep_out<S: SceneryQuery + ?Sized>(
+        &mut self,
+        scenery: &S,
+        side: Side,
+        old: P,
+        new: P,
+        other: P,
+        on_event: &mut impl FnMut(Event),
+    ) -> bool {
+        self.sweep(scenery, side, old, new, other, on_event)
+    }
+
     /// The sweep past its first test: the sub-sweeps one event at a time
     /// (`clear`: the first one has no corner to find).
     #[inline(never)]
@@ -1042,7 +1069,10 @@ fn arc_pivot<M: Metric, R: Recip, const CAP: usize>(rope: &Rope<Fx, M, R, CAP>, 
 /// A new wedge for a sweep from `p` that `w` does not cover: built about
 /// `e` if the pivot stays put (`fixed`, or the pivot `w` was asked about),
 /// else a placeholder remembering `p`. `tan α = 2⁻ˢ` is about sixteen times
-/// the angle the end turns in a frame, `|e × moved| / |e|²`.
+/// the angle the end turns in a frame, `|e × moved| / |e|²`, and at least
+/// `1/8`: a slow end (a swing starting from rest) speeds up, and a wedge
+/// as narrow as its first frames' turn would be rebuilt every few frames
+/// (the nearest corners narrow it anyway).
 #[inline(never)]
 fn rebuild<S: SceneryQuery + ?Sized>(scenery: &S, stamp: u64, w: &Wedge, p: P, fixed: bool, moved: P, e: P) -> Wedge {
     if !fixed && !w.is_about(stamp, p) {
@@ -1050,7 +1080,7 @@ fn rebuild<S: SceneryQuery + ?Sized>(scenery: &S, stamp: u64, w: &Wedge, p: P, f
     }
     let lg = |x: u64| u64::BITS - leading_zeros_u64(x);
     let turn = e.cross(moved).unsigned_abs();
-    let s = lg(e.length_squared()).saturating_sub(lg(turn)).saturating_sub(4).min(6);
+    let s = lg(e.length_squared()).saturating_sub(lg(turn)).saturating_sub(4).min(3);
     Wedge::build(scenery, stamp, p, e, s)
 }
 
@@ -1133,8 +1163,11 @@ fn first_corner<S: SceneryQuery + ?Sized>(
         let v = diff(c.pos, p);
         // a corner on the path line is one the end passes through: it is
         // swept only if the end leaves it over its solid
+        if !in_sweep(c, v, d, e, sigma) {
+            return;
+        }
         let side = sp * cross_sign(path, diff(c.pos, old));
-        if !in_sweep(c, v, d, e, sigma) || side < 0 || (side == 0 && !leaves_over(c, diff(p, c.pos), path)) {
+        if side < 0 || (side == 0 && !leaves_over(c, diff(p, c.pos), path)) {
             return;
         }
         best = match best {
