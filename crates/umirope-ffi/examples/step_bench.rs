@@ -6,7 +6,7 @@
 //! cargo run --release -p umirope-ffi --example step_bench
 //! cargo run --release -p umirope-ffi --example step_bench -- count VARIANT ROPES FRAMES
 //! cargo run --release -p umirope-ffi --example step_bench -- interleaved
-//! cargo run --release -p umirope-ffi --example step_bench -- wrap c|cached|rust FRAMES
+//! cargo run --release -p umirope-ffi --example step_bench -- wrap c|cached|unchecked|rust FRAMES
 //! ```
 //!
 //! `wrap` runs `FRAMES` wrapping frames of `examples/c/wrap.c`'s first rope
@@ -159,6 +159,8 @@ enum WrapSide {
     C,
     /// `umirope_wrap_step_cached`.
     Cached,
+    /// `umirope_wrap_step_unchecked`.
+    Unchecked,
     /// `WrapRope::step`.
     Rust,
 }
@@ -203,10 +205,14 @@ fn wrap_count(side: WrapSide, frames: u64) {
             assert_eq!(umirope_set_solve_rigid(&mut r), UmiropeStatus::Ok);
             let mut cache: UmiropeWrapCache = core::mem::zeroed();
             for _ in 0..frames {
-                let st = if side == WrapSide::Cached {
-                    umirope_wrap_step_cached(black_box(&mut r), &scenery, &mut cache, core::ptr::null_mut())
-                } else {
-                    umirope_wrap_step(black_box(&mut r), &scenery, core::ptr::null_mut())
+                let st = match side {
+                    WrapSide::Cached => {
+                        umirope_wrap_step_cached(black_box(&mut r), &scenery, &mut cache, core::ptr::null_mut())
+                    }
+                    WrapSide::Unchecked => {
+                        umirope_wrap_step_unchecked(black_box(&mut r), &scenery, &mut cache, core::ptr::null_mut())
+                    }
+                    _ => umirope_wrap_step(black_box(&mut r), &scenery, core::ptr::null_mut()),
                 };
                 assert_eq!(st, UmiropeStatus::Ok);
             }
@@ -263,8 +269,9 @@ fn main() {
         let side = match side.as_str() {
             "c" => WrapSide::C,
             "cached" => WrapSide::Cached,
+            "unchecked" => WrapSide::Unchecked,
             "rust" => WrapSide::Rust,
-            _ => panic!("wrap c|cached|rust FRAMES"),
+            _ => panic!("wrap c|cached|unchecked|rust FRAMES"),
         };
         wrap_count(side, frames.parse().expect("frames"));
         return;

@@ -108,9 +108,19 @@ pub(crate) fn check(w: &[u64; UMIROPE_WRAP_CACHE_WORDS]) -> u64 {
 /// fails; the wedges alone if it was written for another variant.
 #[inline(always)]
 pub(crate) fn load(c: &UmiropeWrapCache, v: Variant) -> ([Wedge; 2], HeldLengths<Fx>) {
-    let w = &c.opaque;
-    let [key, a0, a1, a2, a3, a4, a5, a6, a7, b0, b1, b2, b3, b4, b5, b6, b7, h0, h1, h2, h3, h4, h5, sum] = *w;
-    if sum != check(w) || key >> 32 != KEY >> 32 {
+    if c.opaque[CHECK] != check(&c.opaque) {
+        return ([Wedge::EMPTY; 2], HeldLengths::default());
+    }
+    load_trusted(c, v)
+}
+
+/// [`load`] without the check word, for the unchecked frame, which trusts
+/// the cache as it trusts the storage: the key alone says whether these
+/// are a cache's words, and of which variant.
+#[inline(always)]
+pub(crate) fn load_trusted(c: &UmiropeWrapCache, v: Variant) -> ([Wedge; 2], HeldLengths<Fx>) {
+    let [key, a0, a1, a2, a3, a4, a5, a6, a7, b0, b1, b2, b3, b4, b5, b6, b7, h0, h1, h2, h3, h4, h5, _] = c.opaque;
+    if key >> 32 != KEY >> 32 {
         return ([Wedge::EMPTY; 2], HeldLengths::default());
     }
     let wedges =
@@ -123,14 +133,36 @@ pub(crate) fn load(c: &UmiropeWrapCache, v: Variant) -> ([Wedge; 2], HeldLengths
     (wedges, held)
 }
 
-/// The cache holding `wedges` and `held` of a rope of variant `v`.
+/// The words of a cache holding `wedges` and `held` of a rope of variant
+/// `v`, its check word aside (0).
 #[inline(always)]
-pub(crate) fn of(wedges: &[Wedge; 2], held: &HeldLengths<Fx>, v: Variant) -> UmiropeWrapCache {
+fn words(wedges: &[Wedge; 2], held: &HeldLengths<Fx>, v: Variant) -> [u64; UMIROPE_WRAP_CACHE_WORDS] {
     let [[a0, a1, a2, a3, a4, a5, a6, a7], [b0, b1, b2, b3, b4, b5, b6, b7]] =
         [wedges[0].to_words(), wedges[1].to_words()];
     let [h0, h1, h2, h3, h4, h5] = held.to_words();
     let key = KEY | u64::from(v.id());
-    let mut w = [key, a0, a1, a2, a3, a4, a5, a6, a7, b0, b1, b2, b3, b4, b5, b6, b7, h0, h1, h2, h3, h4, h5, 0];
-    w[CHECK] = check(&w);
-    UmiropeWrapCache { opaque: w }
+    [key, a0, a1, a2, a3, a4, a5, a6, a7, b0, b1, b2, b3, b4, b5, b6, b7, h0, h1, h2, h3, h4, h5, 0]
+}
+
+/// Writes the cache holding `wedges` and `held` of a rope of variant `v`
+/// to `at`: with its check word (`CHECK`), or for the unchecked frame,
+/// which trusts the cache as it trusts the storage, with 0 there (the
+/// check word is what a checked call trusts; a checked call given this
+/// cache next starts with none, to the same results).
+///
+/// # Safety
+/// `at` is non-null, aligned and writable.
+#[inline(always)]
+pub(crate) unsafe fn store<const CHECK_WORD: bool>(
+    at: *mut UmiropeWrapCache,
+    wedges: &[Wedge; 2],
+    held: &HeldLengths<Fx>,
+    v: Variant,
+) {
+    let mut w = words(wedges, held, v);
+    if CHECK_WORD {
+        w[CHECK] = check(&w);
+    }
+    // SAFETY: forwarded from the caller.
+    unsafe { at.write(UmiropeWrapCache { opaque: w }) };
 }

@@ -138,7 +138,7 @@ pub(crate) unsafe fn plain_frame(s: Slot, constrain_only: bool) {
         // SAFETY: the caller guarantees the storage is writable.
         unsafe {
             s.store(wr.rope());
-            storage::store_wrap(s.base, &WrapBlock::of(&wr.state(), storage::PHASE_REST, pushed));
+            storage::store_wrap(s.base, &WrapBlock::of(wr.wraps(), &wr.state(), storage::PHASE_REST, pushed));
         }
     });
 }
@@ -164,7 +164,7 @@ macro_rules! play {
             // SAFETY: the caller guarantees the storage is writable.
             unsafe {
                 $s.store($w.rope());
-                storage::store_wrap($s.base, &WrapBlock::of(&$w.state(), block.phase, $pushed));
+                storage::store_wrap($s.base, &WrapBlock::of($w.wraps(), &$w.state(), block.phase, $pushed));
             }
             Ok::<_, UmiropeStatus>(value)
         })

@@ -314,6 +314,31 @@ impl BatchFaults {
     }
 }
 
+/// The few bytes the unchecked wrapping frame checks
+/// (`umirope_wrap_step_unchecked`), the header aside: each end's `locked`
+/// byte 0 or 1 with zero padding (as [`BatchFaults`]), no substeps (the
+/// wrapping layer runs one step a frame: the checked call refuses them),
+/// and the rope at rest, neither mid-frame nor in play (the checked call
+/// takes both). Any bytes that pass read as a core rope and a wrap state,
+/// which the core's safe code steps in bounded time whatever their
+/// numbers; they need not be a rope the core could have made.
+///
+/// # Safety
+/// `base` is non-null, 8-aligned and points to [`UMIROPE_ROPE_SIZE`]
+/// readable bytes.
+#[inline(always)]
+pub(crate) unsafe fn wraps_at_rest(base: *const u8) -> bool {
+    // SAFETY: 4 bytes and 1 at offsets inside the storage (as in
+    // `BatchFaults::add`).
+    let word = |at: usize| u32::from_le_bytes(unsafe { base.add(at).cast::<[u8; 4]>().read() });
+    // SAFETY: the substeps byte, inside the rope.
+    let substeps = unsafe { base.add(ROPE_AT + View::LAYOUT.substeps_log2).read() };
+    let tails = word(ROPE_AT + END_TAILS[0]) | word(ROPE_AT + END_TAILS[1]);
+    // `[collision, phase, thrown, stowed]`: zero but the collision
+    let play = word(WRAP_AT + offset_of!(WrapBlock, collision));
+    (tails & !1) | (play & !0xFF) | u32::from(substeps) == 0
+}
+
 /// The sweep's start where the ends are now: what a plain step leaves of
 /// the wrap state of a rope that [`BatchFaults`] found at rest (its pull
 /// points and phase are zero already; [`rest_wrap`] is the whole of it,
@@ -719,6 +744,7 @@ impl WrapBlock {
     /// else those the layer would take for the rope as it is.
     ///
     /// [`is_sound`]: Self::is_sound
+    #[inline(always)]
     pub(crate) fn state<M: Metric, R: Recip>(&self, rope: &FfiRope<M, R>) -> WrapState<UMIROPE_CAPACITY> {
         let mut wraps = Points::new();
         for (&c, &w) in self.corners.iter().zip(&self.windings).take(rope.points().len()) {
@@ -742,10 +768,18 @@ impl WrapBlock {
     }
 
     /// The block holding wrap state `s` in phase `phase` (the `Arc` pull
-    /// points kept only in [`PHASE_WRAPPED`]), with the ends `pushed`.
-    pub(crate) fn of(s: &WrapState<UMIROPE_CAPACITY>, phase: u8, pushed: u8) -> Self {
+    /// points kept only in [`PHASE_WRAPPED`]), with the ends `pushed`; its
+    /// wraps from `wraps` (`s.wraps`, or the `WrapRope`'s own, which a
+    /// caller that has one passes to spare a copy).
+    #[inline(always)]
+    pub(crate) fn of(
+        wraps: &Points<Wrap, UMIROPE_CAPACITY>,
+        s: &WrapState<UMIROPE_CAPACITY>,
+        phase: u8,
+        pushed: u8,
+    ) -> Self {
         let mut b = Self::fresh(s.last[0], s.last[1]);
-        for ((c, w), x) in b.corners.iter_mut().zip(b.windings.iter_mut()).zip(s.wraps.iter()) {
+        for ((c, w), x) in b.corners.iter_mut().zip(b.windings.iter_mut()).zip(wraps.iter()) {
             *c = x.corner.0;
             *w = winding_code(x.winding);
         }

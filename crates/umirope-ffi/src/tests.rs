@@ -800,7 +800,8 @@ fn assert_valid(r: &UmiropeRope) {
     let mut again = filled();
     unsafe {
         storage::store(again.opaque.as_mut_ptr().cast(), s.variant, &rope);
-        let w = storage::WrapBlock::of(&block.state(&rope), block.phase, block.pushed);
+        let st = block.state(&rope);
+        let w = storage::WrapBlock::of(&st.wraps, &st, block.phase, block.pushed);
         storage::store_wrap(again.opaque.as_mut_ptr().cast(), &w);
     }
     assert!(same(&again, r), "an accepted storage is not canonical");

@@ -5,11 +5,11 @@
 use core::ptr;
 
 use umirope::wrap::{Contact, Corner, CornerId, EndCollision, Event, Face, SceneryQuery, WrapRope};
-use umirope::{End, Fx, Side, with_variant};
+use umirope::{End, Fx, Metric, Recip, Side, Variant, with_variant};
 
 use crate::cache::{self, UmiropeWrapCache};
 use crate::scenery::{Held, P, held};
-use crate::slot::{c_vec, checked, get, put, run, slot};
+use crate::slot::{Slot, c_vec, checked, get, put, run, slot};
 use crate::storage::{self, PHASE_ADVANCED, PHASE_REST, PHASE_WRAPPED, WrapBlock};
 use crate::{UmiropeRope, UmiropeScenery, UmiropeStatus, UmiropeVec2};
 
@@ -342,8 +342,7 @@ enum Wrapping {
 }
 
 /// Checks the rope, the scenery, the cache and the events, then runs `w`
-/// through the core's `WrapRope` made from the rope, its stored wrap state
-/// and the caches in `cache` (null: none), and stores all three back.
+/// ([`frame_on`]).
 ///
 /// # Safety
 /// As `umirope_wrap_step_cached()`.
@@ -369,57 +368,84 @@ unsafe fn wrapping(
             return Err(UmiropeStatus::Unsupported);
         }
         // SAFETY: checked.
-        let block = *unsafe { storage::wrap_block(s.base) };
+        let phase = unsafe { storage::wrap_block(s.base) }.phase;
         // the split frame's order: advance, wrap, constrain
         let needs = match w {
             Wrapping::Step => PHASE_REST,
             Wrapping::Wrap => PHASE_ADVANCED,
             Wrapping::Constrain => PHASE_WRAPPED,
         };
-        if block.phase != needs {
+        if phase != needs {
             return Err(UmiropeStatus::OutOfOrder);
         }
-        let mut on = |e: Event| sink.push(c_event(e, sc));
-        let q = &Query { held: sc, stamp: if cache.is_null() { None } else { sc.fingerprint() } };
         with_variant!(s.variant, M, R => {
-            // SAFETY: checked; `M` and `R` are its variant's.
-            let r = unsafe { s.rope::<M, R>() };
-            let mut wr = WrapRope::from_state(*r, block.state(r));
-            if !cache.is_null() {
-                // SAFETY: checked; the caller guarantees it is readable
-                // (any bytes are a cache).
-                let (wedges, held) = cache::load(unsafe { &*cache }, s.variant);
-                wr.set_caches(wedges, held);
-            }
-            // a frame's Verlet step takes the pushes made for it
-            let (phase, pushed) = match w {
-                Wrapping::Step => {
-                    wr.step(q, &mut on);
-                    (PHASE_REST, 0)
-                }
-                Wrapping::Wrap => {
-                    wr.wrap(q, &mut on);
-                    (PHASE_WRAPPED, block.pushed)
-                }
-                Wrapping::Constrain => {
-                    wr.constrain(q, &mut on);
-                    (PHASE_REST, block.pushed)
-                }
-            };
-            // SAFETY: the caller guarantees the storage and the cache are
-            // writable.
-            unsafe {
-                s.store(wr.rope());
-                storage::store_wrap(s.base, &WrapBlock::of(&wr.state(), phase, pushed));
-                if !cache.is_null() {
-                    let (wedges, held) = wr.caches();
-                    cache.write(cache::of(&wedges, &held, s.variant));
-                }
-            }
+            // SAFETY: checked; `M` and `R` are its variant's; the caller
+            // guarantees the storage and the cache are writable.
+            unsafe { frame_on::<M, R, true>(s, sc, cache, &mut sink, w) };
         });
         sink.finish();
         Ok(())
     })
+}
+
+/// Runs `w` through the core's `WrapRope` made from the rope in `s`, its
+/// stored wrap state and the caches in `cache` (null: none), and stores
+/// all three back. `CHECK`: the cache is read only if its check word
+/// holds ([`cache::load`]); else it is trusted as the storage is (the
+/// unchecked frame, [`cache::load_trusted`]).
+///
+/// # Safety
+/// `s.base` is a storage of variant `M`, `R` whose bytes read as a rope
+/// (its `bool`s valid), writable and used by no one else during the call;
+/// `cache` is null or a writable, aligned cache, used by no one else.
+#[inline(always)]
+unsafe fn frame_on<M: Metric, R: Recip, const CHECK: bool>(
+    s: Slot,
+    sc: &Held,
+    cache: *mut UmiropeWrapCache,
+    sink: &mut Sink,
+    w: Wrapping,
+) {
+    // SAFETY: forwarded from the caller; only read here.
+    let block = unsafe { storage::wrap_block(s.base) };
+    let pushed = block.pushed;
+    let mut on = |e: Event| sink.push(c_event(e, sc));
+    let q = &Query { held: sc, stamp: if cache.is_null() { None } else { sc.fingerprint() } };
+    // SAFETY: forwarded from the caller; `M` and `R` are its variant's.
+    let r = unsafe { s.rope::<M, R>() };
+    // the state first, so that the rope is copied once, into the `WrapRope`
+    let state = block.state(r);
+    let mut wr = WrapRope::from_state(*r, state);
+    if !cache.is_null() {
+        // SAFETY: forwarded from the caller (any bytes are a cache).
+        let c = unsafe { &*cache };
+        let (wedges, held) = if CHECK { cache::load(c, s.variant) } else { cache::load_trusted(c, s.variant) };
+        wr.set_caches(wedges, held);
+    }
+    // a frame's Verlet step takes the pushes made for it
+    let (phase, pushed) = match w {
+        Wrapping::Step => {
+            wr.step(q, &mut on);
+            (PHASE_REST, 0)
+        }
+        Wrapping::Wrap => {
+            wr.wrap(q, &mut on);
+            (PHASE_WRAPPED, pushed)
+        }
+        Wrapping::Constrain => {
+            wr.constrain(q, &mut on);
+            (PHASE_REST, pushed)
+        }
+    };
+    // SAFETY: forwarded from the caller.
+    unsafe {
+        s.store(wr.rope());
+        storage::store_wrap(s.base, &WrapBlock::of(wr.wraps(), &wr.state(), phase, pushed));
+        if !cache.is_null() {
+            let (wedges, held) = wr.caches();
+            cache::store::<CHECK>(cache, &wedges, &held, s.variant);
+        }
+    }
 }
 
 /// One wrapping frame: reel, spring and Verlet; end collision (if on);
@@ -555,6 +581,125 @@ pub unsafe extern "C" fn umirope_wrap_constrain(
 /// `UmiropeWrapCache` (initialised: any bytes).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umirope_wrap_step_cached(
+    rope: *mut UmiropeRope,
+    scenery: *const UmiropeScenery,
+    cache: *mut UmiropeWrapCache,
+    events: *mut UmiropeEvents,
+) -> UmiropeStatus {
+    // SAFETY: forwarded from the caller.
+    unsafe { wrapping(rope, scenery, cache, events, Wrapping::Step) }
+}
+
+/// `umirope_wrap_step_cached()` without checking the rope whole first:
+/// for the frame loop's ropes and caches, which only this library's calls
+/// write (the wrapping frame's `umirope_step_all_unchecked()`).
+///
+/// It checks the pointers, the rope tag and the variant, and the few
+/// bytes that keep the frame defined and its meaning the checked one's:
+/// each end's `locked` byte, that the rope has no substeps, and that it is
+/// neither in play nor mid-frame. A rope that fails any of these goes to
+/// `umirope_wrap_step_cached()`, which checks it whole and refuses or
+/// steps it. The scenery and the events are checked as every wrapping
+/// call checks them (a scenery holds pointers). Otherwise the rope, the
+/// events and the status are `umirope_wrap_step_cached()`'s with the same
+/// cache, bit for bit, for a fraction of the checks' cost
+/// (`docs/report/c-abi.md` has both counted).
+///
+/// What it does not check is the rest of what the checked call does: the
+/// rope's positions, effects and wrap state in range and canonical, and
+/// the cache's check word (the cache is trusted as the rope is: its key
+/// alone says whether it holds a cache, and of which variant; it is
+/// rewritten only when what it holds changes). A storage or cache damaged
+/// there is stepped as whatever its bytes read as, without undefined
+/// behaviour and in bounded time, but not as any rope the library could
+/// make (a damaged wedge can hide a corner), and the storage may stay
+/// non-canonical (and a debug build of the library may stop at an
+/// arithmetic overflow). After writing a storage's bytes yourself, check
+/// it once with `umirope_rope_check()` (or step it with a checked call),
+/// and zero its cache (or step it once with `umirope_wrap_step_cached()`).
+///
+/// # Errors
+/// `NULL_POINTER` or `MISALIGNED` for the rope; then as
+/// `umirope_wrap_step_cached()` (for a rope that goes to it, all of its
+/// errors; then nothing is changed).
+///
+/// # Safety
+/// As `umirope_wrap_step_cached()`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umirope_wrap_step_unchecked(
+    rope: *mut UmiropeRope,
+    scenery: *const UmiropeScenery,
+    cache: *mut UmiropeWrapCache,
+    events: *mut UmiropeEvents,
+) -> UmiropeStatus {
+    if rope.is_null() {
+        return UmiropeStatus::NullPointer;
+    }
+    if !rope.is_aligned() {
+        return UmiropeStatus::Misaligned;
+    }
+    let base = rope.cast::<u8>();
+    // SAFETY: non-null and aligned; the caller's rope; only read.
+    let first = unsafe { base.cast::<storage::Header>().read() };
+    // SAFETY: as above.
+    let at_rest = unsafe { storage::wraps_at_rest(base) };
+    let (variant, frame) = match WRAP_AT_REST.get(first.variant as usize) {
+        Some(&Some(row)) if at_rest & (first.magic == storage::MAGIC) => row,
+        // SAFETY: forwarded from the caller.
+        _ => return unsafe { wrap_step_checked(rope, scenery, cache, events) },
+    };
+    run(|| {
+        // SAFETY: forwarded from the caller.
+        let sc = unsafe { held(scenery) }?;
+        if !cache.is_null() {
+            checked(cache.cast_const())?;
+        }
+        // SAFETY: forwarded from the caller.
+        let mut sink = unsafe { Sink::new(events) }?;
+        // SAFETY: the header names this variant and the bytes read as a
+        // rope at rest with no substeps (`storage::wraps_at_rest`); the
+        // caller guarantees the rest.
+        unsafe { frame(Slot { base, variant }, sc, cache, &mut sink) };
+        sink.finish();
+        Ok(())
+    })
+}
+
+/// The unchecked wrapping frame of a rope of one variant.
+type WrapAtRest = unsafe fn(Slot, &Held, *mut UmiropeWrapCache, &mut Sink);
+
+/// Each variant and its [`WrapAtRest`], by its number (`None` for a row
+/// this build left out).
+static WRAP_AT_REST: [Option<(Variant, WrapAtRest)>; Variant::TABLE_ROWS as usize] = {
+    let mut t: [Option<(Variant, WrapAtRest)>; Variant::TABLE_ROWS as usize] = [None; Variant::TABLE_ROWS as usize];
+    let mut k = 0;
+    while k < Variant::ALL.len() {
+        let v = Variant::ALL[k];
+        t[v.id() as usize] = Some((v, with_variant!(v, M, R => wrap_at_rest::<M, R>)));
+        k += 1;
+    }
+    t
+};
+
+/// The unchecked wrapping frame: [`frame_on`], the cache trusted.
+///
+/// # Safety
+/// `s` is a storage of variant `M`, `R` (`s.variant`) that
+/// `storage::wraps_at_rest` accepted, writable and used by no one else;
+/// `cache` is null or an aligned, writable cache.
+unsafe fn wrap_at_rest<M: Metric, R: Recip>(s: Slot, sc: &Held, cache: *mut UmiropeWrapCache, sink: &mut Sink) {
+    // SAFETY: forwarded from the caller.
+    unsafe { frame_on::<M, R, false>(s, sc, cache, sink, Wrapping::Step) };
+}
+
+/// `umirope_wrap_step_cached()`, where the unchecked frame sends a rope it
+/// will not take.
+///
+/// # Safety
+/// As `umirope_wrap_step_cached()`.
+#[cold]
+#[inline(never)]
+unsafe fn wrap_step_checked(
     rope: *mut UmiropeRope,
     scenery: *const UmiropeScenery,
     cache: *mut UmiropeWrapCache,
