@@ -10,8 +10,9 @@
 #   64 ropes:
 #   `make -C examples/c instructions` (callgrind; examples/c/instructions.sh)
 # - instructions a wrapping frame of examples/c/wrap.c's first rope, C ABI
-#   (`umirope_wrap_step`, and `umirope_wrap_step_cached` with a
-#   `UmiropeWrapCache` beside the rope) against the core's `WrapRope::step`:
+#   (`umirope_wrap_step`, `umirope_wrap_step_cached` with a
+#   `UmiropeWrapCache` beside the rope, and `umirope_wrap_step_unchecked`
+#   with one, the frame loop's call) against the core's `WrapRope::step`:
 #   the difference of a 1200-frame and a 600-frame run of `step_bench wrap`
 #   under callgrind
 # - nanoseconds a rope-step, the two timed alternately in one process:
@@ -47,18 +48,20 @@ ir() { # instructions of `step_bench wrap SIDE FRAMES`
   valgrind --tool=callgrind --callgrind-out-file=/dev/null "$bench" wrap "$1" "$2" 2>&1 >/dev/null \
     | sed -n 's/.*Collected : \([0-9]*\).*/\1/p' | sort -n | tail -n 1
 }
-c1=$(ir c 600); c2=$(ir c 1200); k1=$(ir cached 600); k2=$(ir cached 1200); r1=$(ir rust 600); r2=$(ir rust 1200)
+c1=$(ir c 600); c2=$(ir c 1200); k1=$(ir cached 600); k2=$(ir cached 1200)
+u1=$(ir unchecked 600); u2=$(ir unchecked 1200); r1=$(ir rust 600); r2=$(ir rust 1200)
 echo
 echo "## Instructions a wrapping frame"
 echo
-echo "\`step_bench wrap c|cached|rust FRAMES\` under callgrind: examples/c/wrap.c's first rope, frames 601–1200, the difference of a 1200-frame and a 600-frame run over 600. Each C call checks the rope whole, as every checked call does. \`umirope_wrap_step\` starts every frame with no wedge (it queries the corners whenever the lure turns about its pivot); \`umirope_wrap_step_cached\` keeps the wedges and the held lengths in a \`UmiropeWrapCache\` beside the rope."
+echo "\`step_bench wrap c|cached|unchecked|rust FRAMES\` under callgrind: examples/c/wrap.c's first rope, frames 601–1200, the difference of a 1200-frame and a 600-frame run over 600. \`umirope_wrap_step\` and \`umirope_wrap_step_cached\` check the rope whole, as every checked call does; \`umirope_wrap_step\` starts every frame with no wedge (it queries the corners whenever the lure turns about its pivot); \`umirope_wrap_step_cached\` keeps the wedges and the held lengths in a \`UmiropeWrapCache\` beside the rope, its check word verified. \`umirope_wrap_step_unchecked\` (the frame loop's call, for ropes and caches only the library writes) checks the rope tag, the variant, the \`locked\` bytes, no substeps and that the rope is at rest, and trusts the cache; each call checks the scenery's check word."
 echo
 echo "| call | C ABI | Rust \`WrapRope::step\` | × Rust |"
 echo "|---|---:|---:|---:|"
-awk -v c1="$c1" -v c2="$c2" -v k1="$k1" -v k2="$k2" -v r1="$r1" -v r2="$r2" 'BEGIN {
-  c = (c2 - c1) / 600; k = (k2 - k1) / 600; r = (r2 - r1) / 600
+awk -v c1="$c1" -v c2="$c2" -v k1="$k1" -v k2="$k2" -v u1="$u1" -v u2="$u2" -v r1="$r1" -v r2="$r2" 'BEGIN {
+  c = (c2 - c1) / 600; k = (k2 - k1) / 600; u = (u2 - u1) / 600; r = (r2 - r1) / 600
   printf "| `umirope_wrap_step` | %.1f | %.1f | %.2f |\n", c, r, c / r
-  printf "| `umirope_wrap_step_cached` | %.1f | %.1f | %.2f |\n", k, r, k / r }'
+  printf "| `umirope_wrap_step_cached` | %.1f | %.1f | %.2f |\n", k, r, k / r
+  printf "| `umirope_wrap_step_unchecked` | %.1f | %.1f | %.2f |\n", u, r, u / r }'
 
 echo
 echo "## Time a rope-step"

@@ -1432,6 +1432,46 @@ UmiropeStatus umirope_wrap_step_cached(struct UmiropeRope *rope,
                                        struct UmiropeWrapCache *cache,
                                        struct UmiropeEvents *events);
 
+// `umirope_wrap_step_cached()` without checking the rope whole first:
+// for the frame loop's ropes and caches, which only this library's calls
+// write (the wrapping frame's `umirope_step_all_unchecked()`).
+//
+// It checks the pointers, the rope tag and the variant, and the few
+// bytes that keep the frame defined and its meaning the checked one's:
+// each end's `locked` byte, that the rope has no substeps, and that it is
+// neither in play nor mid-frame. A rope that fails any of these goes to
+// `umirope_wrap_step_cached()`, which checks it whole and refuses or
+// steps it. The scenery and the events are checked as every wrapping
+// call checks them (a scenery holds pointers). Otherwise the rope, the
+// events and the status are `umirope_wrap_step_cached()`'s with the same
+// cache, bit for bit, for a fraction of the checks' cost
+// (`docs/report/c-abi.md` has both counted).
+//
+// What it does not check is the rest of what the checked call does: the
+// rope's positions, effects and wrap state in range and canonical, and
+// the cache's check word (the cache is trusted as the rope is: its key
+// alone says whether it holds a cache, and of which variant; it is
+// rewritten only when what it holds changes). A storage or cache damaged
+// there is stepped as whatever its bytes read as, without undefined
+// behaviour and in bounded time, but not as any rope the library could
+// make (a damaged wedge can hide a corner), and the storage may stay
+// non-canonical (and a debug build of the library may stop at an
+// arithmetic overflow). After writing a storage's bytes yourself, check
+// it once with `umirope_rope_check()` (or step it with a checked call),
+// and zero its cache (or step it once with `umirope_wrap_step_cached()`).
+//
+// # Errors
+// `NULL_POINTER` or `MISALIGNED` for the rope; then as
+// `umirope_wrap_step_cached()` (for a rope that goes to it, all of its
+// errors; then nothing is changed).
+//
+// # Safety
+// As `umirope_wrap_step_cached()`.
+UmiropeStatus umirope_wrap_step_unchecked(struct UmiropeRope *rope,
+                                          const struct UmiropeScenery *scenery,
+                                          struct UmiropeWrapCache *cache,
+                                          struct UmiropeEvents *events);
+
 // `umirope_wrap_sweep()` with the caches in `cache`, as
 // `umirope_wrap_step_cached()` keeps them (null: none).
 //

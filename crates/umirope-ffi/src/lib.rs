@@ -73,7 +73,9 @@
 //! frame's cached calls) keeps the frame's caches — the per-end wedges that
 //! spare the corner query, the held lengths — in a [`UmiropeWrapCache`]
 //! the engine keeps beside the rope: the same results, bit for bit, for a
-//! cheaper frame.
+//! cheaper frame. [`umirope_wrap_step_unchecked`] is that frame for ropes
+//! and caches only the library writes, without the whole-rope check (as
+//! [`umirope_step_all_unchecked`] is for the plain step).
 //!
 //! # Playing
 //!

@@ -457,6 +457,32 @@ pub(crate) unsafe fn store_wrap(base: *mut u8, w: &WrapBlock) {
     unsafe { base.add(WRAP_AT).cast::<WrapBlock>().write(*w) };
 }
 
+/// Writes the wrap state `s` to the storage at `base` but its wraps: the
+/// sweep's start, the `Arc` pull points (kept only in [`PHASE_WRAPPED`]),
+/// the end collision, the play state, the phase and the ends `pushed`. For
+/// a frame with no event and as many wraps as it started with, whose wraps
+/// are the storage's already ([`WrapBlock::of`] would write those bytes as
+/// they are, for a storage [`check_rope`] accepts): only a push or a pop
+/// changes them, and each is an event.
+///
+/// # Safety
+/// As [`store`].
+#[inline(always)]
+pub(crate) unsafe fn store_frame(base: *mut u8, s: &WrapState<UMIROPE_CAPACITY>, phase: u8, pushed: u8) {
+    // SAFETY: plain integers of the wrap state, inside the storage and
+    // aligned for it; no reference into it is live.
+    unsafe {
+        let w = base.add(WRAP_AT).cast::<WrapBlock>();
+        (*w).last = s.last;
+        (*w).arc_from = if phase == PHASE_WRAPPED { s.arc_from } else { [ZERO; 2] };
+        (*w).collision = collision_code(s.collision);
+        (*w).thrown = side_code(s.play.thrown);
+        (*w).stowed = side_code(s.play.stowed);
+        (*w).phase = phase;
+        (*w).pushed = pushed;
+    }
+}
+
 /// Changes the wrap state in the storage at `base` by `f`.
 ///
 /// # Safety

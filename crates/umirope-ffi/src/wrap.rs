@@ -409,12 +409,18 @@ unsafe fn frame_on<M: Metric, R: Recip, const CHECK: bool>(
     // SAFETY: forwarded from the caller; only read here.
     let block = unsafe { storage::wrap_block(s.base) };
     let pushed = block.pushed;
-    let mut on = |e: Event| sink.push(c_event(e, sc));
+    // whether the frame had an event: only an event pushes or pops a wrap
+    let mut any = false;
+    let mut on = |e: Event| {
+        any = true;
+        sink.push(c_event(e, sc));
+    };
     let q = &Query { held: sc, stamp: if cache.is_null() { None } else { sc.fingerprint() } };
     // SAFETY: forwarded from the caller; `M` and `R` are its variant's.
     let r = unsafe { s.rope::<M, R>() };
     // the state first, so that the rope is copied once, into the `WrapRope`
     let state = block.state(r);
+    let wraps = state.wraps.len();
     let mut wr = WrapRope::from_state(*r, state);
     if !cache.is_null() {
         // SAFETY: forwarded from the caller (any bytes are a cache).
@@ -440,7 +446,18 @@ unsafe fn frame_on<M: Metric, R: Recip, const CHECK: bool>(
     // SAFETY: forwarded from the caller.
     unsafe {
         s.store(wr.rope());
-        storage::store_wrap(s.base, &WrapBlock::of(wr.wraps(), &wr.state(), phase, pushed));
+        let state = wr.state();
+        if any || wr.wraps().len() != wraps {
+            storage::store_wrap(s.base, &WrapBlock::of(wr.wraps(), &state, phase, pushed));
+        } else {
+            // no event: the wraps are the storage's already
+            storage::store_frame(s.base, &state, phase, pushed);
+            #[cfg(test)]
+            {
+                let full = WrapBlock::of(wr.wraps(), &state, phase, pushed);
+                assert_eq!(*storage::wrap_block(s.base), full, "a frame with no event wrote another wrap block");
+            }
+        }
         if !cache.is_null() {
             let (wedges, held) = wr.caches();
             cache::store::<CHECK>(cache, &wedges, &held, s.variant);

@@ -2,8 +2,8 @@
 //! against the header alone (`tests/c/contract.c`): the path limit, the
 //! reel's limits, the split frame's order, one push an end a frame, a
 //! damaged or re-made scenery, the domain's edge, events with no array,
-//! the corners' order, what a refused wrap leaves, and the wrapping
-//! frame's cache (a cache, not state).
+//! the corners' order, what a refused wrap leaves, the wrapping frame's
+//! cache (a cache, not state), and the unchecked wrapping frame.
 
 mod common;
 
@@ -36,6 +36,14 @@ const CHECKS: &[&str] = &[
     "cache: wrap_step_cached and the split frame's cached calls are the uncached ones bit for bit, whatever cache they are given (zeroed, another rope's, another scenery's, stale, null)",
     "cache: every single-bit flip of a UmiropeWrapCache, and caches of any byte, give the uncached frame",
     "cache: a refused cached call changes neither the rope nor the cache; a misaligned cache is MISALIGNED",
+    "unchecked wrap: wrap_step_unchecked is wrap_step_cached bit for bit on ropes the library writes \
+     (three variants, Rigid and Arc, every end collision, a release and a throw, sceneries changing, \
+     caches kept, shared or mixed with checked calls)",
+    "unchecked wrap: what it refuses, wrap_step_cached refuses with the same status, and nothing changes \
+     (rope, cache, events)",
+    "unchecked wrap: any bytes in a rope's storage or its cache give a defined, bounded frame \
+     (random damage to ropes the library wrote, caches of any byte: the call returns, and a refusal is \
+     the checked call's and changes nothing)",
     "version: umirope_version() is UMIROPE_VERSION, packed from its major, minor and patch",
     "desc: umirope_rope_desc_default() makes the rope it describes, and a field set on it is kept",
 ];

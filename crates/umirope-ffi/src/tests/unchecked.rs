@@ -1,4 +1,5 @@
-//! `umirope_step_all_unchecked` against `umirope_step_all`: the same
+//! `umirope_step_all_unchecked` against `umirope_step_all`, and
+//! `umirope_wrap_step_unchecked` against `umirope_wrap_step_cached`: the same
 //! bytes, frame after frame, for every kind of rope the other tests build
 //! (every variant, points, substeps, wrapped ropes, ropes in play and
 //! mid-frame, which it hands to the checked call); the checked call's
@@ -171,4 +172,127 @@ fn rope_check_is_every_call_s_verdict() {
         }
     }
     assert_eq!(unsafe { umirope_rope_check(ptr::null()) }, S::NullPointer);
+}
+
+// ---------------------------------------------------------------------------
+// `umirope_wrap_step_unchecked` against `umirope_wrap_step_cached`
+// ---------------------------------------------------------------------------
+
+/// An empty cache.
+fn no_cache() -> UmiropeWrapCache {
+    UmiropeWrapCache { opaque: [0; UMIROPE_WRAP_CACHE_WORDS] }
+}
+
+/// One wrapping frame of `r` through `call` with `cache` on `scenery`:
+/// its status and events.
+fn wrap_frame(
+    call: unsafe extern "C" fn(
+        *mut UmiropeRope,
+        *const UmiropeScenery,
+        *mut UmiropeWrapCache,
+        *mut UmiropeEvents,
+    ) -> UmiropeStatus,
+    r: &mut UmiropeRope,
+    scenery: &UmiropeScenery,
+    cache: &mut UmiropeWrapCache,
+) -> (UmiropeStatus, Vec<UmiropeEvent>, usize) {
+    let mut buf =
+        [UmiropeEvent { kind: 0, side: 0, corner: 0, winding: 0, at: UmiropeVec2::default(), status: S::Ok }; 16];
+    let mut ev = UmiropeEvents { events: buf.as_mut_ptr(), capacity: buf.len(), count: 0, dropped: 0 };
+    let st = unsafe { call(r, scenery, cache, &mut ev) };
+    (st, buf[..ev.count].to_vec(), ev.dropped)
+}
+
+/// Whether the unchecked wrapping frame takes a storage as it is.
+fn wrap_takes(r: &UmiropeRope) -> bool {
+    let base = r.opaque.as_ptr().cast::<u8>();
+    unsafe { storage::check_header(base).is_ok() && storage::wraps_at_rest(base) }
+}
+
+#[test]
+fn the_unchecked_wrapping_frame_is_the_cached_frame_bit_for_bit() {
+    let sc = wrapping::scenery();
+    let mut events = 0;
+    for (name, r) in &ropes() {
+        let (mut checked, mut fast) = (r_copy(r), r_copy(r));
+        let (mut cc, mut fc) = (no_cache(), no_cache());
+        for f in 0..200 {
+            let want = wrap_frame(umirope_wrap_step_cached, &mut checked, &sc.scenery, &mut cc);
+            let got = wrap_frame(umirope_wrap_step_unchecked, &mut fast, &sc.scenery, &mut fc);
+            assert_eq!(got, want, "{name}: frame {f}");
+            assert!(same(&fast, &checked), "{name}: frame {f}");
+            events += got.1.len();
+        }
+    }
+    assert!(events > 50, "{events} events");
+}
+
+/// A flip the checked call accepts, or one the unchecked frame checks, is
+/// the cached frame's: the same status, bytes and events, and a refusal
+/// changes neither the storage nor the cache.
+#[test]
+fn single_bit_flips_the_unchecked_wrapping_frame_checks_or_that_are_sound_step_as_checked() {
+    let sc = wrapping::scenery();
+    let (mut sound, mut refused) = (0, 0);
+    for (name, bit, x, want, _) in flips() {
+        if want != S::Ok && wrap_takes(&x) {
+            continue; // damage it does not look for: the test below
+        }
+        let (mut fast, mut checked) = (r_copy(&x), r_copy(&x));
+        let (mut fc, mut cc) = (no_cache(), no_cache());
+        let got = wrap_frame(umirope_wrap_step_unchecked, &mut fast, &sc.scenery, &mut fc);
+        let stepped = wrap_frame(umirope_wrap_step_cached, &mut checked, &sc.scenery, &mut cc);
+        assert_eq!(got, stepped, "{name}: bit {bit}");
+        if got.0 == S::Ok {
+            // the same cache but its check word, which the unchecked frame
+            // leaves 0 (a storage it hands to the checked call: all of it)
+            let words = UMIROPE_WRAP_CACHE_WORDS - 1;
+            assert!(same(&fast, &checked) && fc.opaque[..words] == cc.opaque[..words], "{name}: bit {bit}");
+            let check = if wrap_takes(&x) { 0 } else { cc.opaque[words] };
+            assert_eq!(fc.opaque[words], check, "{name}: bit {bit}");
+            sound += 1;
+        } else {
+            assert_eq!(fast.opaque, x.opaque, "{name}: bit {bit}: a refusal changed the storage");
+            assert_eq!(fc, no_cache(), "{name}: bit {bit}: a refusal changed the cache");
+            refused += 1;
+        }
+    }
+    assert!(sound > 1000 && refused > 100, "{sound} sound, {refused} refused");
+}
+
+/// What it does not check, in the storage or the cache, is stepped without
+/// a fault — no panic, in bounded time — frame after frame: every flip the
+/// checked call refuses but the unchecked frame takes, with its cache
+/// kept, then with that cache damaged. In the library's release build, as
+/// the header says (a debug build stops at the arithmetic overflows its
+/// checks are there for).
+#[test]
+#[cfg_attr(debug_assertions, ignore = "a debug build stops at overflows; run with --release")]
+fn damage_the_unchecked_wrapping_frame_does_not_check_steps_without_a_fault() {
+    let sc = wrapping::scenery();
+    let mut stepped = 0;
+    for (name, bit, x, want, _) in flips() {
+        if want == S::Ok || !wrap_takes(&x) {
+            continue;
+        }
+        let mut fast = r_copy(&x);
+        let mut cache = no_cache();
+        for _ in 0..4 {
+            let got = wrap_frame(umirope_wrap_step_unchecked, &mut fast, &sc.scenery, &mut cache);
+            // a frame can leave a storage the fast path no longer takes:
+            // then the checked call's verdict
+            assert!(got.0 == S::Ok || got.0 == S::Corrupt, "{name}: bit {bit}: {:?}", got.0);
+        }
+        // the cache those frames wrote, its words damaged one at a time
+        // (the key kept: a cache the frame trusts)
+        for k in 1..UMIROPE_WRAP_CACHE_WORDS {
+            let mut junk = cache;
+            junk.opaque[k] ^= 0x8000_4000_2000_1001_u64.rotate_left(k as u32);
+            let mut y = r_copy(&x);
+            let _ = wrap_frame(umirope_wrap_step_unchecked, &mut y, &sc.scenery, &mut junk);
+        }
+        stepped += 1;
+    }
+    std::eprintln!("{stepped} damaged ropes through the unchecked wrapping frame, 4 frames each");
+    assert!(stepped > 1000, "{stepped}");
 }

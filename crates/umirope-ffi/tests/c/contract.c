@@ -742,6 +742,238 @@ static void wrap_cache(void) {
 }
 
 /* ------------------------------------------------------------------------ */
+/* The unchecked wrapping frame: the checked one's results on ropes the
+ * library writes, the checked one's refusals, and no crash on any bytes. */
+
+/* One frame of `r` through wrap_step_unchecked and of `q` through
+ * wrap_step_cached (each with its own cache): the same status, rope bytes
+ * and events. */
+static void unchecked_frame(UmiropeRope *r, UmiropeWrapCache *rc, UmiropeRope *q, UmiropeWrapCache *qc,
+                            const UmiropeScenery *s) {
+    UmiropeEvent a[16], b[16];
+    UmiropeEvents ea = {a, 16, 0, 0}, eb = {b, 16, 0, 0};
+    UmiropeStatus sr = umirope_wrap_step_unchecked(r, s, rc, &ea);
+    UmiropeStatus sq = umirope_wrap_step_cached(q, s, qc, &eb);
+    EXPECT(sr == sq);
+    EXPECT(memcmp(r, q, sizeof *r) == 0);
+    EXPECT(ea.count == eb.count && ea.dropped == eb.dropped);
+    EXPECT(memcmp(a, b, ea.count * sizeof a[0]) == 0);
+}
+
+static uint32_t lcg_state = 12345;
+static uint32_t lcg(void) {
+    lcg_state = lcg_state * 1664525u + 1013904223u;
+    return lcg_state >> 8;
+}
+
+/* `umirope_wrap_step_unchecked` on the bytes of `r` and `c` (copies): it
+ * returns; a refusal is one the checked call gives for those bytes too,
+ * and changes nothing. Returns 1 if it stepped the rope. */
+static int unchecked_on(const UmiropeRope *r, const UmiropeWrapCache *c, const UmiropeScenery *s) {
+    UmiropeRope x, y, before;
+    UmiropeWrapCache cx, cy, cbefore;
+    UmiropeEvent buf[8];
+    UmiropeEvents ev = {buf, 8, 0, 0};
+    memcpy(&x, r, sizeof x);
+    memcpy(&y, r, sizeof y);
+    memcpy(&before, r, sizeof before);
+    memcpy(&cx, c, sizeof cx);
+    memcpy(&cy, c, sizeof cy);
+    memcpy(&cbefore, c, sizeof cbefore);
+    UmiropeStatus got = umirope_wrap_step_unchecked(&x, s, &cx, &ev);
+    if (got == UMIROPE_STATUS_OK) return 1;
+    UmiropeEvents ev2 = {buf, 8, 0, 0};
+    EXPECT(got == umirope_wrap_step_cached(&y, s, &cy, &ev2));
+    EXPECT(memcmp(&x, &before, sizeof x) == 0);
+    EXPECT(memcmp(&cx, &cbefore, sizeof cx) == 0);
+    EXPECT(ev.count == 0 && ev.dropped == 0);
+    return 0;
+}
+
+static uint64_t unchecked_memory[FIELD_WORDS];
+
+static void wrap_unchecked(void) {
+    static const uint32_t variants[] = {UMIROPE_VARIANT_MAGNITUDE_NR1, UMIROPE_VARIANT_RSQRT256_FOLDED,
+                                        UMIROPE_VARIANT_MANHATTAN_NR1};
+    UmiropeScenery field;
+    UmiropeSceneryDesc d = level_desc();
+    size_t n = 0;
+    for (int y = 20; y <= 116; y += 32) {
+        for (int x = -116; x <= 116; x += 32) {
+            UmiropeBox b = {{PX(x), PX(y)}, {PX(x + 6), PX(y + 6)}};
+            if (n < FIELD_MAX) field_boxes[n++] = b;
+        }
+    }
+    d.boxes = field_boxes;
+    d.box_count = n;
+    if (umirope_scenery_init(&field, &d, unchecked_memory, FIELD_WORDS) != UMIROPE_STATUS_OK) {
+        printf("FAIL setup: the field was refused\n");
+        exit(1);
+    }
+
+    begin("unchecked wrap: wrap_step_unchecked is wrap_step_cached bit for bit on ropes the library writes "
+          "(three variants, Rigid and Arc, every end collision, a release and a throw, sceneries changing, "
+          "caches kept, shared or mixed with checked calls)");
+    {
+        size_t events = 0;
+        UmiropeSolve arc = {UMIROPE_SOLVE_KIND_ARC, 0, 0, 0};
+        UmiropeVec2 throw_vel = {PX(2), -PX(1)};
+        for (int k = 0; k < 3; k++) {
+            for (uint32_t mode = 0; mode < 4; mode++) {
+                UmiropeRope r, q, m, p;
+                UmiropeWrapCache rc, qc, mc;
+                memset(&rc, 0, sizeof rc);
+                memset(&qc, 0, sizeof qc);
+                memset(&mc, 0, sizeof mc);
+                swinging(&r, variants[k], (int)(mode & 1));
+                EXPECT_STATUS(umirope_set_end_collision(&r, mode), UMIROPE_STATUS_OK);
+                memcpy(&q, &r, sizeof q);
+                memcpy(&m, &r, sizeof m);
+                memcpy(&p, &r, sizeof p);
+                for (int f = 0; f < 500; f++) {
+                    const UmiropeScenery *s = (f / 125) % 4 == 3 ? &level : &field;
+                    if (f == 250) {
+                        EXPECT_STATUS(umirope_release(&r, UMIROPE_SIDE_B, NULL), UMIROPE_STATUS_OK);
+                        EXPECT_STATUS(umirope_release(&q, UMIROPE_SIDE_B, NULL), UMIROPE_STATUS_OK);
+                        EXPECT_STATUS(umirope_release(&m, UMIROPE_SIDE_B, NULL), UMIROPE_STATUS_OK);
+                        EXPECT_STATUS(umirope_release(&p, UMIROPE_SIDE_B, NULL), UMIROPE_STATUS_OK);
+                    }
+                    if (f == 300) {
+                        UmiropeStatus a = umirope_throw(&r, UMIROPE_SIDE_B, throw_vel, PX(90), arc);
+                        EXPECT(a == umirope_throw(&q, UMIROPE_SIDE_B, throw_vel, PX(90), arc));
+                        EXPECT(a == umirope_throw(&m, UMIROPE_SIDE_B, throw_vel, PX(90), arc));
+                        EXPECT(a == umirope_throw(&p, UMIROPE_SIDE_B, throw_vel, PX(90), arc));
+                    }
+                    UmiropeEvent buf[16];
+                    UmiropeEvents ev = {buf, 16, 0, 0};
+                    /* r unchecked, q checked, each with its own cache */
+                    unchecked_frame(&r, &rc, &q, &qc, s);
+                    /* m alternates the two on one cache; p has none */
+                    if (f % 2 == 0) {
+                        EXPECT_STATUS(umirope_wrap_step_unchecked(&m, s, &mc, &ev), UMIROPE_STATUS_OK);
+                    } else {
+                        EXPECT_STATUS(umirope_wrap_step_cached(&m, s, &mc, &ev), UMIROPE_STATUS_OK);
+                    }
+                    events += ev.count;
+                    EXPECT_STATUS(umirope_wrap_step_unchecked(&p, s, NULL, NULL), UMIROPE_STATUS_OK);
+                    EXPECT(memcmp(&m, &q, sizeof m) == 0);
+                    EXPECT(memcmp(&p, &q, sizeof p) == 0);
+                }
+            }
+        }
+        printf("     (%zu wrap events)\n", events);
+        EXPECT(events > 100);
+    }
+    end();
+
+    begin("unchecked wrap: what it refuses, wrap_step_cached refuses with the same status, and nothing changes "
+          "(rope, cache, events)");
+    {
+        UmiropeRope r, zero;
+        UmiropeWrapCache cache, before;
+        static uint64_t words[UMIROPE_ROPE_WORDS + 1];
+        static uint64_t cache_words[UMIROPE_WRAP_CACHE_WORDS + 1];
+        UmiropeEvent buf[4];
+        UmiropeEvents ev = {buf, 4, 0, 0};
+        memset(&cache, 0, sizeof cache);
+        swinging(&r, UMIROPE_VARIANT_MAGNITUDE_NR1, 0);
+        for (int f = 0; f < 50; f++) (void)umirope_wrap_step_unchecked(&r, &field, &cache, NULL);
+        memcpy(&before, &cache, sizeof before);
+        EXPECT_STATUS(umirope_wrap_step_unchecked(NULL, &field, &cache, &ev), UMIROPE_STATUS_NULL_POINTER);
+        UmiropeRope *odd_rope = (UmiropeRope *)(void *)((unsigned char *)words + 4);
+        memcpy(odd_rope, &r, sizeof r);
+        EXPECT_STATUS(umirope_wrap_step_unchecked(odd_rope, &field, &cache, &ev), UMIROPE_STATUS_MISALIGNED);
+        memset(&zero, 0, sizeof zero);
+        REFUSED_UNCHANGED(&zero, umirope_wrap_step_unchecked(&zero, &field, &cache, &ev),
+                          UMIROPE_STATUS_NOT_INITIALIZED);
+        REFUSED_UNCHANGED(&r, umirope_wrap_step_unchecked(&r, NULL, &cache, &ev), UMIROPE_STATUS_NULL_POINTER);
+        UmiropeScenery damaged;
+        memcpy(&damaged, &field, sizeof damaged);
+        ((unsigned char *)&damaged)[40] ^= 1;
+        REFUSED_UNCHANGED(&r, umirope_wrap_step_unchecked(&r, &damaged, &cache, &ev), UMIROPE_STATUS_CORRUPT);
+        UmiropeWrapCache *odd = (UmiropeWrapCache *)(void *)((unsigned char *)cache_words + 4);
+        REFUSED_UNCHANGED(&r, umirope_wrap_step_unchecked(&r, &field, odd, &ev), UMIROPE_STATUS_MISALIGNED);
+        UmiropeEvents past = {buf, 4, 5, 0};
+        REFUSED_UNCHANGED(&r, umirope_wrap_step_unchecked(&r, &field, &cache, &past), UMIROPE_STATUS_OUT_OF_RANGE);
+        UmiropeEvents null_array = {NULL, 4, 0, 0};
+        REFUSED_UNCHANGED(&r, umirope_wrap_step_unchecked(&r, &field, &cache, &null_array),
+                          UMIROPE_STATUS_NULL_POINTER);
+        /* mid-frame, with substeps: the checked call's refusals */
+        UmiropeRope mid;
+        memcpy(&mid, &r, sizeof mid);
+        EXPECT_STATUS(umirope_wrap_advance(&mid), UMIROPE_STATUS_OK);
+        REFUSED_UNCHANGED(&mid, umirope_wrap_step_unchecked(&mid, &field, &cache, &ev), UMIROPE_STATUS_OUT_OF_ORDER);
+        UmiropeRope sub;
+        memcpy(&sub, &r, sizeof sub);
+        EXPECT_STATUS(umirope_set_substeps(&sub, 1), UMIROPE_STATUS_OK);
+        REFUSED_UNCHANGED(&sub, umirope_wrap_step_unchecked(&sub, &field, &cache, &ev), UMIROPE_STATUS_UNSUPPORTED);
+        EXPECT(memcmp(&before, &cache, sizeof cache) == 0);
+        EXPECT(ev.count == 0 && ev.dropped == 0);
+        /* and every single-byte change of a rope the library wrote: stepped,
+         * or refused as the checked call refuses it, with nothing changed */
+        int stepped = 0, refused = 0;
+        for (size_t i = 0; i < sizeof r; i++) {
+            for (int v = 0; v < 256; v += 85) {
+                UmiropeRope x;
+                memcpy(&x, &r, sizeof x);
+                ((unsigned char *)&x)[i] = (unsigned char)(((unsigned char *)&x)[i] ^ (v | 1));
+                if (unchecked_on(&x, &cache, &field)) {
+                    stepped++;
+                } else {
+                    refused++;
+                }
+            }
+        }
+        printf("     (%d damaged ropes stepped, %d refused)\n", stepped, refused);
+        EXPECT(stepped > 0 && refused > 0);
+    }
+    end();
+
+    begin("unchecked wrap: any bytes in a rope's storage or its cache give a defined, bounded frame "
+          "(random damage to ropes the library wrote, caches of any byte: the call returns, and a refusal is "
+          "the checked call's and changes nothing)");
+    {
+        UmiropeRope r;
+        UmiropeWrapCache cache;
+        memset(&cache, 0, sizeof cache);
+        swinging(&r, UMIROPE_VARIANT_RSQRT256_FOLDED, 1);
+        int stepped = 0, frames = 0;
+        for (int f = 0; f < 300; f++) {
+            EXPECT_STATUS(umirope_wrap_step_unchecked(&r, &field, &cache, NULL), UMIROPE_STATUS_OK);
+            if (f % 30 != 29) continue;
+            frames++;
+            for (int t = 0; t < 200; t++) {
+                UmiropeRope x;
+                UmiropeWrapCache c;
+                memcpy(&x, &r, sizeof x);
+                memcpy(&c, &cache, sizeof c);
+                int flips = 1 + (int)(lcg() % 8);
+                for (int k = 0; k < flips; k++) {
+                    uint32_t bit = lcg() % (uint32_t)(sizeof x * 8);
+                    ((unsigned char *)&x)[bit / 8] ^= (unsigned char)(1u << (bit % 8));
+                    uint32_t cbit = lcg() % (uint32_t)(sizeof c * 8);
+                    ((unsigned char *)&c)[cbit / 8] ^= (unsigned char)(1u << (cbit % 8));
+                }
+                stepped += unchecked_on(&x, &c, &field);
+                /* a step of a damaged rope leaves a rope the next call takes */
+                UmiropeRope y;
+                memcpy(&y, &x, sizeof y);
+                (void)umirope_wrap_step_unchecked(&y, &field, &c, NULL);
+                (void)umirope_wrap_step_unchecked(&y, &field, &c, NULL);
+            }
+            for (int fill = 0; fill < 256; fill += 15) {
+                UmiropeWrapCache junk;
+                memset(&junk, fill, sizeof junk);
+                stepped += unchecked_on(&r, &junk, &field);
+            }
+        }
+        printf("     (%d damaged frames stepped)\n", stepped);
+        EXPECT(frames == 10 && stepped > 0);
+    }
+    end();
+}
+
+/* ------------------------------------------------------------------------ */
 /* The version, and the description to start from. */
 
 static void version(void) {
@@ -789,6 +1021,7 @@ int main(void) {
     corner_order();
     refused_wrap();
     wrap_cache();
+    wrap_unchecked();
     version();
     desc_default();
     printf("%d failed\n", failures);
