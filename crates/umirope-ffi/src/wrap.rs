@@ -452,8 +452,10 @@ unsafe fn frame_on<M: Metric, R: Recip, const CHECK: bool>(
         } else {
             // no event: the wraps are the storage's already
             storage::store_frame(s.base, &state, phase, pushed);
+            // (for a storage the checked call accepted: the unchecked one
+            // may leave a damaged storage's other bytes as they were)
             #[cfg(test)]
-            {
+            if CHECK {
                 let full = WrapBlock::of(wr.wraps(), &state, phase, pushed);
                 assert_eq!(*storage::wrap_block(s.base), full, "a frame with no event wrote another wrap block");
             }
