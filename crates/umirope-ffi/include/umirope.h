@@ -653,8 +653,10 @@ typedef struct UmiropeEvents {
 // and pass it to `umirope_wrap_step_cached()` (or the split frame's
 // cached calls) with the rope, and the frame skips most corner queries.
 //
-// A cache, not state: whatever its bytes, the calls give the rope, the
-// events and the status the uncached call gives, bit for bit. Zero it
+// A cache, not state: whatever its bytes, the checked calls give the
+// rope, the events and the status the uncached call gives, bit for bit
+// (`umirope_wrap_step_unchecked()` trusts it instead, as it trusts the
+// rope). Zero it
 // before its first use (`= {0}`, `memset`): all-zero bytes are an empty
 // cache, and so is any cache whose check word does not match its words
 // (a change to any one of its words is always caught). A cache of another
@@ -1449,9 +1451,10 @@ UmiropeStatus umirope_wrap_step_cached(struct UmiropeRope *rope,
 //
 // What it does not check is the rest of what the checked call does: the
 // rope's positions, effects and wrap state in range and canonical, and
-// the cache's check word (the cache is trusted as the rope is: its key
-// alone says whether it holds a cache, and of which variant; it is
-// rewritten only when what it holds changes). A storage or cache damaged
+// the cache's check word. The cache is trusted as the rope is: its key
+// alone says whether it holds a cache, and of which variant, and on `OK`
+// it is rewritten with its check word 0, so a checked call given it next
+// starts from an empty cache, to the same results. A storage or cache damaged
 // there is stepped as whatever its bytes read as, without undefined
 // behaviour and in bounded time, but not as any rope the library could
 // make (a damaged wedge can hide a corner), and the storage may stay

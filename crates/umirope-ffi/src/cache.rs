@@ -39,6 +39,11 @@
 //! forgery that keeps it can make a wedge promise a sector free of corners
 //! that holds one, and the rope then misses that corner (never more: the
 //! call stays defined and bounded, as on any rope).
+//!
+//! `umirope_wrap_step_unchecked` trusts a cache as it trusts the storage:
+//! it reads one without its check word (the key in word 0 alone says
+//! whether it is a cache, and of which variant) and writes it with 0
+//! there, so a checked call given that cache next reads it as empty.
 
 use umirope::rope::HeldLengths;
 use umirope::wrap::Wedge;
@@ -53,8 +58,10 @@ pub const UMIROPE_WRAP_CACHE_WORDS: usize = 24;
 /// and pass it to `umirope_wrap_step_cached()` (or the split frame's
 /// cached calls) with the rope, and the frame skips most corner queries.
 ///
-/// A cache, not state: whatever its bytes, the calls give the rope, the
-/// events and the status the uncached call gives, bit for bit. Zero it
+/// A cache, not state: whatever its bytes, the checked calls give the
+/// rope, the events and the status the uncached call gives, bit for bit
+/// (`umirope_wrap_step_unchecked()` trusts it instead, as it trusts the
+/// rope). Zero it
 /// before its first use (`= {0}`, `memset`): all-zero bytes are an empty
 /// cache, and so is any cache whose check word does not match its words
 /// (a change to any one of its words is always caught). A cache of another

@@ -626,9 +626,10 @@ pub unsafe extern "C" fn umirope_wrap_step_cached(
 ///
 /// What it does not check is the rest of what the checked call does: the
 /// rope's positions, effects and wrap state in range and canonical, and
-/// the cache's check word (the cache is trusted as the rope is: its key
-/// alone says whether it holds a cache, and of which variant; it is
-/// rewritten only when what it holds changes). A storage or cache damaged
+/// the cache's check word. The cache is trusted as the rope is: its key
+/// alone says whether it holds a cache, and of which variant, and on `OK`
+/// it is rewritten with its check word 0, so a checked call given it next
+/// starts from an empty cache, to the same results. A storage or cache damaged
 /// there is stepped as whatever its bytes read as, without undefined
 /// behaviour and in bounded time, but not as any rope the library could
 /// make (a damaged wedge can hide a corner), and the storage may stay
