@@ -39,6 +39,11 @@
 //! forgery that keeps it can make a wedge promise a sector free of corners
 //! that holds one, and the rope then misses that corner (never more: the
 //! call stays defined and bounded, as on any rope).
+//!
+//! `umirope_wrap_step_unchecked` trusts a cache as it trusts the storage:
+//! it reads one without its check word (the key in word 0 alone says
+//! whether it is a cache, and of which variant) and writes it with 0
+//! there, so a checked call given that cache next reads it as empty.
 
 use umirope::rope::HeldLengths;
 use umirope::wrap::Wedge;
@@ -53,8 +58,10 @@ pub const UMIROPE_WRAP_CACHE_WORDS: usize = 24;
 /// and pass it to `umirope_wrap_step_cached()` (or the split frame's
 /// cached calls) with the rope, and the frame skips most corner queries.
 ///
-/// A cache, not state: whatever its bytes, the calls give the rope, the
-/// events and the status the uncached call gives, bit for bit. Zero it
+/// A cache, not state: whatever its bytes, the checked calls give the
+/// rope, the events and the status the uncached call gives, bit for bit
+/// (`umirope_wrap_step_unchecked()` trusts it instead, as it trusts the
+/// rope). Zero it
 /// before its first use (`= {0}`, `memset`): all-zero bytes are an empty
 /// cache, and so is any cache whose check word does not match its words
 /// (a change to any one of its words is always caught). A cache of another
@@ -108,9 +115,19 @@ pub(crate) fn check(w: &[u64; UMIROPE_WRAP_CACHE_WORDS]) -> u64 {
 /// fails; the wedges alone if it was written for another variant.
 #[inline(always)]
 pub(crate) fn load(c: &UmiropeWrapCache, v: Variant) -> ([Wedge; 2], HeldLengths<Fx>) {
-    let w = &c.opaque;
-    let [key, a0, a1, a2, a3, a4, a5, a6, a7, b0, b1, b2, b3, b4, b5, b6, b7, h0, h1, h2, h3, h4, h5, sum] = *w;
-    if sum != check(w) || key >> 32 != KEY >> 32 {
+    if c.opaque[CHECK] != check(&c.opaque) {
+        return ([Wedge::EMPTY; 2], HeldLengths::default());
+    }
+    load_trusted(c, v)
+}
+
+/// [`load`] without the check word, for the unchecked frame, which trusts
+/// the cache as it trusts the storage: the key alone says whether these
+/// are a cache's words, and of which variant.
+#[inline(always)]
+pub(crate) fn load_trusted(c: &UmiropeWrapCache, v: Variant) -> ([Wedge; 2], HeldLengths<Fx>) {
+    let [key, a0, a1, a2, a3, a4, a5, a6, a7, b0, b1, b2, b3, b4, b5, b6, b7, h0, h1, h2, h3, h4, h5, _] = c.opaque;
+    if key >> 32 != KEY >> 32 {
         return ([Wedge::EMPTY; 2], HeldLengths::default());
     }
     let wedges =
@@ -123,14 +140,36 @@ pub(crate) fn load(c: &UmiropeWrapCache, v: Variant) -> ([Wedge; 2], HeldLengths
     (wedges, held)
 }
 
-/// The cache holding `wedges` and `held` of a rope of variant `v`.
+/// The words of a cache holding `wedges` and `held` of a rope of variant
+/// `v`, its check word aside (0).
 #[inline(always)]
-pub(crate) fn of(wedges: &[Wedge; 2], held: &HeldLengths<Fx>, v: Variant) -> UmiropeWrapCache {
+fn words(wedges: &[Wedge; 2], held: &HeldLengths<Fx>, v: Variant) -> [u64; UMIROPE_WRAP_CACHE_WORDS] {
     let [[a0, a1, a2, a3, a4, a5, a6, a7], [b0, b1, b2, b3, b4, b5, b6, b7]] =
         [wedges[0].to_words(), wedges[1].to_words()];
     let [h0, h1, h2, h3, h4, h5] = held.to_words();
     let key = KEY | u64::from(v.id());
-    let mut w = [key, a0, a1, a2, a3, a4, a5, a6, a7, b0, b1, b2, b3, b4, b5, b6, b7, h0, h1, h2, h3, h4, h5, 0];
-    w[CHECK] = check(&w);
-    UmiropeWrapCache { opaque: w }
+    [key, a0, a1, a2, a3, a4, a5, a6, a7, b0, b1, b2, b3, b4, b5, b6, b7, h0, h1, h2, h3, h4, h5, 0]
+}
+
+/// Writes the cache holding `wedges` and `held` of a rope of variant `v`
+/// to `at`: with its check word (`CHECK`), or for the unchecked frame,
+/// which trusts the cache as it trusts the storage, with 0 there (the
+/// check word is what a checked call trusts; a checked call given this
+/// cache next starts with none, to the same results).
+///
+/// # Safety
+/// `at` is non-null, aligned and writable.
+#[inline(always)]
+pub(crate) unsafe fn store<const CHECK_WORD: bool>(
+    at: *mut UmiropeWrapCache,
+    wedges: &[Wedge; 2],
+    held: &HeldLengths<Fx>,
+    v: Variant,
+) {
+    let mut w = words(wedges, held, v);
+    if CHECK_WORD {
+        w[CHECK] = check(&w);
+    }
+    // SAFETY: forwarded from the caller.
+    unsafe { at.write(UmiropeWrapCache { opaque: w }) };
 }
