@@ -54,6 +54,14 @@ pub trait Metric: Copy + Default + Eq + Hash + Debug + 'static {
     /// table roots): the rope's plain frame then asks `Real::near_shift`
     /// first. The default is `false`.
     const NEAR_SHIFT: bool = false;
+    /// `true` when the length is Euclidean up to its stated error (the
+    /// metrics with a root): a segment of a set length keeps its Euclidean
+    /// length as it turns. The wrap layer's wedge then reaches `9/8` of the
+    /// segment; for the others (`Manhattan`, `Octagonal`), whose taut
+    /// segment's Euclidean length changes as it turns (by up to `√2` for
+    /// `Manhattan`), `9/8` of `|x| + |y|`, which no turn of the same length
+    /// in them exceeds. The default is `false`.
+    const EUCLIDEAN: bool = false;
     /// `|d|` in this metric.
     fn length<N: Real, O: Ops>(d: Vec2<N>, ops: &mut O) -> N;
     /// `|d|`, and `1/|d|` when the metric forms it on the way (then the
@@ -122,6 +130,7 @@ pub struct Magnitude;
 impl Metric for Magnitude {
     const NAME: &'static str = "magnitude";
     const SLACK_TEST: bool = true;
+    const EUCLIDEAN: bool = true;
     const TABLE_BYTES: usize = 0;
     #[inline(always)]
     fn surely_within<N: Real>(d: Vec2<N>, limit: N) -> bool {
@@ -147,6 +156,7 @@ pub struct MagnitudeLut<const N: usize, const NR: u32>;
 impl<const T: usize, const NR: u32> Metric for MagnitudeLut<T, NR> {
     const NAME: &'static str = "magnitude-rsqrt";
     const SLACK_TEST: bool = true;
+    const EUCLIDEAN: bool = true;
     const NEAR_SHIFT: bool = true;
     const TABLE_BYTES: usize = 2 * T;
     #[inline(always)]
@@ -186,6 +196,7 @@ pub struct MagnitudeFolded<const N: usize>;
 impl<const T: usize> Metric for MagnitudeFolded<T> {
     const NAME: &'static str = "magnitude-rsqrt-folded";
     const SLACK_TEST: bool = true;
+    const EUCLIDEAN: bool = true;
     const NEAR_SHIFT: bool = true;
     const TABLE_BYTES: usize = 8 * T;
     #[inline(always)]

@@ -806,7 +806,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         let i = side as usize;
         let moved = self.rope.end(side).pos - self.last.get(i).copied().unwrap_or_default();
         let Some(w) = self.wedges.get_mut(i) else { return false };
-        *w = rebuild(scenery, stamp, w, p, fixed, moved, e);
+        *w = rebuild(scenery, stamp, w, p, fixed, moved, e, !M::EUCLIDEAN);
         let covered = w.covers(stamp, p, d, e);
         // kept clipped to the pivot's bent side (`u`, if it is a wrap
         // point), for the next sweeps' first test ([`Wedge::certifies`])
@@ -1074,14 +1074,24 @@ fn arc_pivot<M: Metric, R: Recip, const CAP: usize>(rope: &Rope<Fx, M, R, CAP>, 
 /// as narrow as its first frames' turn would be rebuilt every few frames
 /// (the nearest corners narrow it anyway).
 #[inline(never)]
-fn rebuild<S: SceneryQuery + ?Sized>(scenery: &S, stamp: u64, w: &Wedge, p: P, fixed: bool, moved: P, e: P) -> Wedge {
+#[allow(clippy::too_many_arguments)]
+fn rebuild<S: SceneryQuery + ?Sized>(
+    scenery: &S,
+    stamp: u64,
+    w: &Wedge,
+    p: P,
+    fixed: bool,
+    moved: P,
+    e: P,
+    wide: bool,
+) -> Wedge {
     if !fixed && !w.is_about(stamp, p) {
         return Wedge::placeholder(stamp, p);
     }
     let lg = |x: u64| u64::BITS - leading_zeros_u64(x);
     let turn = e.cross(moved).unsigned_abs();
     let s = lg(e.length_squared()).saturating_sub(lg(turn)).saturating_sub(4).min(3);
-    Wedge::build(scenery, stamp, p, e, s)
+    Wedge::build_reaching(scenery, stamp, p, e, s, wide)
 }
 
 /// Whether the wrap point `p` (other neighbour `far`, winding `w`) is

@@ -50,7 +50,7 @@
 
 use super::orient::{P, diff};
 use super::query::SceneryQuery;
-use crate::wide::shr_i64;
+use crate::wide::{mul_u32_wide, shr_i64};
 use crate::{Fx, Vec2};
 
 /// The shortest segment a wedge is built for (px): 1. A short segment
@@ -183,6 +183,22 @@ impl Wedge {
     /// on its ray within `R`.
     #[must_use]
     pub fn build<S: SceneryQuery + ?Sized>(scenery: &S, stamp: u64, pivot: P, c: P, s: u32) -> Self {
+        Self::build_reaching(scenery, stamp, pivot, c, s, false)
+    }
+
+    /// [`Wedge::build`], reaching `R = 9/8 (|c_x| + |c_y|)` if `wide`
+    /// instead of `9/8 |c|`: the reach a segment needs whose Euclidean
+    /// length changes as it turns at a set length in its metric
+    /// ([`Metric::EUCLIDEAN`](crate::Metric::EUCLIDEAN) is `false`).
+    #[must_use]
+    pub fn build_reaching<S: SceneryQuery + ?Sized>(
+        scenery: &S,
+        stamp: u64,
+        pivot: P,
+        c: P,
+        s: u32,
+        wide: bool,
+    ) -> Self {
         let empty = Self::placeholder(stamp, pivot);
         let min = MIN_LEN.to_bits().unsigned_abs();
         if c.x.to_bits().unsigned_abs() < min && c.y.to_bits().unsigned_abs() < min {
@@ -198,11 +214,21 @@ impl Wedge {
         let (qx, qy) = (shr_i64(px, s + 2), shr_i64(py, s + 2));
         let (mut lo, mut hi) =
             (Vec2::new(fx((cx >> 2) - qx), fx((cy >> 2) - qy)), Vec2::new(fx((cx >> 2) + qx), fx((cy >> 2) + qy)));
-        let len2 = c.length_squared();
+        let len2 = if wide {
+            // |c_x| + |c_y| ≤ 2³² (both differences of domain points)
+            let m = c.x.to_bits().unsigned_abs() as u64 + c.y.to_bits().unsigned_abs() as u64;
+            if m > u64::from(u32::MAX) { u64::MAX } else { mul_u32_wide(m as u32, m as u32) }
+        } else {
+            c.length_squared()
+        };
         let r2 = len2.saturating_add(len2 >> 2).saturating_add(len2 >> 6);
         // the sector lies in P + a·c + b·c⊥, 0 ≤ a ≤ 5/4, |b| ≤ 3/2·2^-s
-        let (ax, ay) = (cx + (cx >> 2), cy + (cy >> 2));
-        let (bx, by) = (shr_i64(px + (px >> 1), s), shr_i64(py + (py >> 1), s));
+        // (wide: R/|c| ≤ 9/8·√2, so 0 ≤ a ≤ 2, |b| ≤ 2·2^-s)
+        let (ax, ay, bx, by) = if wide {
+            (cx << 1, cy << 1, shr_i64(px << 1, s), shr_i64(py << 1, s))
+        } else {
+            (cx + (cx >> 2), cy + (cy >> 2), shr_i64(px + (px >> 1), s), shr_i64(py + (py >> 1), s))
+        };
         let (x0, y0) = (i64::from(pivot.x.to_bits()), i64::from(pivot.y.to_bits()));
         let xs = [x0 + bx, x0 - bx, x0 + ax + bx, x0 + ax - bx];
         let ys = [y0 + by, y0 - by, y0 + ay + by, y0 + ay - by];
@@ -306,6 +332,23 @@ mod tests {
         let tiny = Vec2::new(Fx::from_bits(1 << 14), Fx::from_bits(1 << 14));
         assert_eq!(Wedge::build(&scenery, 1, P::ZERO, tiny, 0), Wedge::placeholder(1, P::ZERO));
         assert!(Wedge::build(&scenery, 1, P::ZERO, p(3, 4), 0).contains(p(3, 4)), "a 5 px segment has one");
+    }
+
+    #[test]
+    fn a_wide_wedge_reaches_nine_eighths_of_the_manhattan_length() {
+        // nothing near: the sector is bounded by its reach alone
+        let boxes = [Rect::from_ints(500, 500, 510, 510)];
+        let mut storage = Storage::<4, 64, 64>::new();
+        let scenery = ArrayScenery::new(Shapes { boxes: &boxes, ..Shapes::default() }, storage.buffers(), 5).unwrap();
+        // |c| = 100, |c_x| + |c_y| = 140: R = 112.5 px, or 157.5 px wide
+        let c = p(60, 80);
+        let (narrow, wide) =
+            (Wedge::build(&scenery, 1, P::ZERO, c, 2), Wedge::build_reaching(&scenery, 1, P::ZERO, c, 2, true));
+        assert!(narrow.contains(p(66, 88)) && !narrow.contains(p(78, 104)), "1.1 |c| in, 1.3 |c| out");
+        assert!(wide.contains(p(78, 104)) && wide.contains(p(93, 124)), "1.3 and 1.55 |c| in");
+        assert!(!wide.contains(p(96, 128)), "1.6 |c| out");
+        // the same angle either way
+        assert_eq!((narrow.lo, narrow.hi), (wide.lo, wide.hi));
     }
 
     #[test]
