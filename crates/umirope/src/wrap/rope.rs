@@ -531,7 +531,14 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// its straight direction serve both of its sweeps when nothing
     /// between them moved a point or end A.
     fn quiet_frame<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, stamp: u64, on_event: &mut impl FnMut(Event)) {
-        self.arc_from = [arc_pivot(&self.rope, Side::A), arc_pivot(&self.rope, Side::B)];
+        // B's end pair serves its arc pivot now and, if A's test pushes or
+        // pops nothing, its sweeps' pivot
+        let back = self.rope.points().end_pair(true);
+        let b_arc = match back {
+            Some((q, _)) => q,
+            None => self.rope.a().prev,
+        };
+        self.arc_from = [arc_pivot(&self.rope, Side::A), b_arc];
         let [old_a, old_b] = self.last;
         let a = self.rope.a().pos;
         // whether every sweep so far ended in its first test
@@ -549,7 +556,15 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             }
         }
         let (a, b) = (self.rope.a().pos, self.rope.b().pos);
-        let (p, wrap, far) = self.pivot(Side::B, a);
+        let (p, wrap, far) = if calm {
+            // `pivot` from the pair found above: no point was pushed or popped
+            match back {
+                Some((q, far)) => (q, self.wraps.back(), far.unwrap_or(a)),
+                None => (a, None, a),
+            }
+        } else {
+            self.pivot(Side::B, a)
+        };
         let u = match wrap {
             Some(w) if w.winding != Winding::Pinned => diff(p, far),
             _ => P::ZERO,
