@@ -37,20 +37,24 @@ impl<N: Real> HeldLengths<N> {
     /// The plain solve's measure of the segment from `end` to `pivot`
     /// (its length; no inverse: a locked end is not moved), from the
     /// cache if `side`'s entry is for these two points.
-    #[inline]
+    #[inline(always)]
     fn get<M: Metric>(&mut self, side: Side, pivot: Vec2<N>, end: Vec2<N>) -> Option<(N, Option<N::Inv>)> {
-        let slot = &mut self.ends[side as usize];
-        let len = match *slot {
+        let len = match self.ends[side as usize] {
             Some((e, p, len)) if e == end && p == pivot => len,
-            _ => {
-                // both points are in the domain: the difference is exact
-                let d = Vec2::new(pivot.x.exact_sub(end.x), pivot.y.exact_sub(end.y));
-                let len = M::measure_fit_below(d, &mut NoOps).map(|(l, _)| l);
-                *slot = Some((end, pivot, len));
-                len
-            }
+            _ => self.measure::<M>(side, pivot, end),
         };
         len.map(|l| (l, None))
+    }
+
+    /// [`HeldLengths::get`] on a miss: measures and remembers (a frame
+    /// after an end or its neighbour moved: out of line).
+    #[inline(never)]
+    fn measure<M: Metric>(&mut self, side: Side, pivot: Vec2<N>, end: Vec2<N>) -> Option<N> {
+        // both points are in the domain: the difference is exact
+        let d = Vec2::new(pivot.x.exact_sub(end.x), pivot.y.exact_sub(end.y));
+        let len = M::measure_fit_below(d, &mut NoOps).map(|(l, _)| l);
+        self.ends[side as usize] = Some((end, pivot, len));
+        len
     }
 }
 
