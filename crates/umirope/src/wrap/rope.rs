@@ -533,12 +533,14 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     fn quiet_frame<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, stamp: u64, on_event: &mut impl FnMut(Event)) {
         // B's end pair serves its arc pivot now and, if A's test pushes or
         // pops nothing, its sweeps' pivot
-        let back = self.rope.points().end_pair(true);
-        let b_arc = match back {
-            Some((q, _)) => q,
-            None => self.rope.a().prev,
-        };
-        self.arc_from = [arc_pivot(&self.rope, Side::A), b_arc];
+        let pts = self.rope.points();
+        let back = pts.end_pair(true);
+        // one point: it is both ends' pivot
+        let front = if pts.len() == 1 { back } else { pts.end_pair(false) };
+        self.arc_from = [
+            front.map_or(self.rope.b().prev, |(q, _)| q),
+            back.map_or(self.rope.a().prev, |(q, _)| q),
+        ];
         let [old_a, old_b] = self.last;
         let a = self.rope.a().pos;
         // whether every sweep so far ended in its first test
@@ -548,7 +550,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             calm = false;
             self.sweep_out(scenery, Side::A, old_a, a, old_b, on_event);
         } else if !self.a_settled {
-            if self.unmoved_and_bent(Side::A, a, old_b) {
+            if self.unmoved_and_bent(front, Side::A, a, old_b) {
                 self.a_settled = self.rope.points().len() >= 2;
             } else {
                 calm = false;
@@ -611,13 +613,14 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// `true` if `side`'s end, which did not move and is at `at`, has
     /// nothing to sweep: it is off its pivot, and the pivot is not a wrap
     /// point or the rope is not straight there (the test [`sweep`] starts
-    /// with for an end that did not move, on its own).
+    /// with for an end that did not move, on its own). `pair` is the
+    /// points' end pair on `side` ([`Points::end_pair`]).
     ///
     /// [`sweep`]: Self::sweep
     #[inline(always)]
-    fn unmoved_and_bent(&self, side: Side, at: P, other: P) -> bool {
+    fn unmoved_and_bent(&self, pair: Option<(P, Option<P>)>, side: Side, at: P, other: P) -> bool {
         let back = matches!(side, Side::B);
-        let Some((p, far)) = self.rope.points().end_pair(back) else {
+        let Some((p, far)) = pair else {
             return at != other;
         };
         let wound = match if back { self.wraps.back() } else { self.wraps.front() } {
