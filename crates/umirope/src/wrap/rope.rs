@@ -537,10 +537,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         let back = pts.end_pair(true);
         // one point: it is both ends' pivot
         let front = if pts.len() == 1 { back } else { pts.end_pair(false) };
-        self.arc_from = [
-            front.map_or(self.rope.b().prev, |(q, _)| q),
-            back.map_or(self.rope.a().prev, |(q, _)| q),
-        ];
+        self.arc_from = [front.map_or(self.rope.b().prev, |(q, _)| q), back.map_or(self.rope.a().prev, |(q, _)| q)];
         let [old_a, old_b] = self.last;
         let a = self.rope.a().pos;
         // whether every sweep so far ended in its first test
@@ -548,13 +545,13 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         if old_a != a {
             self.a_settled = false;
             calm = false;
-            self.sweep_out(scenery, Side::A, old_a, a, old_b, on_event);
+            self.sweep_out(scenery, Side::A, old_a, a, old_b, false, on_event);
         } else if !self.a_settled {
             if self.unmoved_and_bent(front, Side::A, a, old_b) {
                 self.a_settled = self.rope.points().len() >= 2;
             } else {
                 calm = false;
-                self.sweep_out(scenery, Side::A, old_a, a, old_b, on_event);
+                self.sweep_out(scenery, Side::A, old_a, a, old_b, false, on_event);
             }
         }
         let (a, b) = (self.rope.a().pos, self.rope.b().pos);
@@ -579,7 +576,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             certified = self.wedges[1].certifies(stamp, p, u, diff(old_b, p), e);
             if !certified {
                 calm = false;
-                self.sweep_out(scenery, Side::B, old_b, b, a, on_event);
+                self.sweep_out(scenery, Side::B, old_b, b, a, true, on_event);
             }
         }
         // constrain
@@ -590,7 +587,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         if pre[0] != post_a {
             self.a_settled = false;
             calm = false;
-            self.sweep_out(scenery, Side::A, pre[0], post_a, pre[1], on_event);
+            self.sweep_out(scenery, Side::A, pre[0], post_a, pre[1], false, on_event);
         }
         let post_b = self.rope.b().pos;
         if pre[1] != post_b {
@@ -604,7 +601,8 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
                     self.wedges[1].certifies(stamp, p, u, diff(pre[1], p), e2)
                 };
             if !certified {
-                self.sweep_out(scenery, Side::B, pre[1], post_b, post_a, on_event);
+                // calm: the test above was the sweep's first test
+                self.sweep_out(scenery, Side::B, pre[1], post_b, post_a, calm, on_event);
             }
         }
         self.last = [self.rope.a().pos, self.rope.b().pos];
@@ -950,6 +948,23 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         other: P,
         on_event: &mut impl FnMut(Event),
     ) -> bool {
+        self.sweep_tested(scenery, side, old, new, other, false, on_event)
+    }
+
+    /// [`sweep`](Self::sweep), its first test skipped if `tested`: the
+    /// caller made it (on the same pivot, line and points) and it failed.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn sweep_tested<S: SceneryQuery + ?Sized>(
+        &mut self,
+        scenery: &S,
+        side: Side,
+        old: P,
+        new: P,
+        other: P,
+        tested: bool,
+        on_event: &mut impl FnMut(Event),
+    ) -> bool {
         let (p, wrap, far) = self.pivot(side, other);
         // every point here is in the domain: the differences are exact
         let (d, e) = (diff(old, p), diff(new, p));
@@ -963,10 +978,11 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         // an end that did not move sweeps nothing, and unwraps its pivot
         // only if it lies on it or the rope is straight there (`unwraps`,
         // no rotation): neither when the turn at a wrap point is not 0
-        if old == new && d != P::ZERO && (u == P::ZERO || u.cross(e) != 0) {
+        if tested {
+            // the caller's first test failed: on to the corner query
+        } else if old == new && d != P::ZERO && (u == P::ZERO || u.cross(e) != 0) {
             return true;
-        }
-        if let Some(stamp) = scenery.fingerprint()
+        } else if let Some(stamp) = scenery.fingerprint()
             && let Some(w) = self.wedges.get_mut(side as usize)
             && w.certifies(stamp, p, u, d, e)
         {
@@ -982,10 +998,11 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         self.sweep_events(scenery, side, old, new, other, clear, on_event)
     }
 
-    /// [`sweep`](Self::sweep), out of line: the quiet frame's sweeps, which
-    /// run only when its own first tests fail (a wedge to rebuild, an
-    /// event), share one copy.
+    /// [`sweep_tested`](Self::sweep_tested), out of line: the quiet frame's
+    /// sweeps, which run only when its own first tests fail (a wedge to
+    /// rebuild, an event), share one copy.
     #[inline(never)]
+    #[allow(clippy::too_many_arguments)]
     fn sweep_out<S: SceneryQuery + ?Sized>(
         &mut self,
         scenery: &S,
@@ -993,9 +1010,10 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         old: P,
         new: P,
         other: P,
+        tested: bool,
         on_event: &mut impl FnMut(Event),
     ) -> bool {
-        self.sweep(scenery, side, old, new, other, on_event)
+        self.sweep_tested(scenery, side, old, new, other, tested, on_event)
     }
 
     /// The sweep past its first test: the sub-sweeps one event at a time
