@@ -531,7 +531,13 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// its straight direction serve both of its sweeps when nothing
     /// between them moved a point or end A.
     fn quiet_frame<S: SceneryQuery + ?Sized>(&mut self, scenery: &S, stamp: u64, on_event: &mut impl FnMut(Event)) {
-        self.arc_from = [arc_pivot(&self.rope, Side::A), arc_pivot(&self.rope, Side::B)];
+        // B's end pair serves its arc pivot now and, if A's test pushes or
+        // pops nothing, its sweeps' pivot
+        let pts = self.rope.points();
+        let back = pts.end_pair(true);
+        // one point: it is both ends' pivot
+        let front = if pts.len() == 1 { back } else { pts.end_pair(false) };
+        self.arc_from = [front.map_or(self.rope.b().prev, |(q, _)| q), back.map_or(self.rope.a().prev, |(q, _)| q)];
         let [old_a, old_b] = self.last;
         let a = self.rope.a().pos;
         // whether every sweep so far ended in its first test
@@ -539,17 +545,25 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         if old_a != a {
             self.a_settled = false;
             calm = false;
-            self.sweep_out(scenery, Side::A, old_a, a, old_b, on_event);
+            self.sweep_out(scenery, Side::A, old_a, a, old_b, false, on_event);
         } else if !self.a_settled {
-            if self.unmoved_and_bent(Side::A, a, old_b) {
+            if self.unmoved_and_bent(front, Side::A, a, old_b) {
                 self.a_settled = self.rope.points().len() >= 2;
             } else {
                 calm = false;
-                self.sweep_out(scenery, Side::A, old_a, a, old_b, on_event);
+                self.sweep_out(scenery, Side::A, old_a, a, old_b, false, on_event);
             }
         }
         let (a, b) = (self.rope.a().pos, self.rope.b().pos);
-        let (p, wrap, far) = self.pivot(Side::B, a);
+        let (p, wrap, far) = if calm {
+            // `pivot` from the pair found above: no point was pushed or popped
+            match back {
+                Some((q, far)) => (q, self.wraps.back(), far.unwrap_or(a)),
+                None => (a, None, a),
+            }
+        } else {
+            self.pivot(Side::B, a)
+        };
         let u = match wrap {
             Some(w) if w.winding != Winding::Pinned => diff(p, far),
             _ => P::ZERO,
@@ -562,7 +576,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
             certified = self.wedges[1].certifies(stamp, p, u, diff(old_b, p), e);
             if !certified {
                 calm = false;
-                self.sweep_out(scenery, Side::B, old_b, b, a, on_event);
+                self.sweep_out(scenery, Side::B, old_b, b, a, true, on_event);
             }
         }
         // constrain
@@ -573,7 +587,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         if pre[0] != post_a {
             self.a_settled = false;
             calm = false;
-            self.sweep_out(scenery, Side::A, pre[0], post_a, pre[1], on_event);
+            self.sweep_out(scenery, Side::A, pre[0], post_a, pre[1], false, on_event);
         }
         let post_b = self.rope.b().pos;
         if pre[1] != post_b {
@@ -587,7 +601,8 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
                     self.wedges[1].certifies(stamp, p, u, diff(pre[1], p), e2)
                 };
             if !certified {
-                self.sweep_out(scenery, Side::B, pre[1], post_b, post_a, on_event);
+                // calm: the test above was the sweep's first test
+                self.sweep_out(scenery, Side::B, pre[1], post_b, post_a, calm, on_event);
             }
         }
         self.last = [self.rope.a().pos, self.rope.b().pos];
@@ -596,13 +611,14 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
     /// `true` if `side`'s end, which did not move and is at `at`, has
     /// nothing to sweep: it is off its pivot, and the pivot is not a wrap
     /// point or the rope is not straight there (the test [`sweep`] starts
-    /// with for an end that did not move, on its own).
+    /// with for an end that did not move, on its own). `pair` is the
+    /// points' end pair on `side` ([`Points::end_pair`]).
     ///
     /// [`sweep`]: Self::sweep
     #[inline(always)]
-    fn unmoved_and_bent(&self, side: Side, at: P, other: P) -> bool {
+    fn unmoved_and_bent(&self, pair: Option<(P, Option<P>)>, side: Side, at: P, other: P) -> bool {
         let back = matches!(side, Side::B);
-        let Some((p, far)) = self.rope.points().end_pair(back) else {
+        let Some((p, far)) = pair else {
             return at != other;
         };
         let wound = match if back { self.wraps.back() } else { self.wraps.front() } {
@@ -806,7 +822,7 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         let i = side as usize;
         let moved = self.rope.end(side).pos - self.last.get(i).copied().unwrap_or_default();
         let Some(w) = self.wedges.get_mut(i) else { return false };
-        *w = rebuild(scenery, stamp, w, p, fixed, moved, e);
+        *w = rebuild(scenery, stamp, w, p, fixed, moved, e, !M::EUCLIDEAN);
         let covered = w.covers(stamp, p, d, e);
         // kept clipped to the pivot's bent side (`u`, if it is a wrap
         // point), for the next sweeps' first test ([`Wedge::certifies`])
@@ -932,6 +948,23 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         other: P,
         on_event: &mut impl FnMut(Event),
     ) -> bool {
+        self.sweep_tested(scenery, side, old, new, other, false, on_event)
+    }
+
+    /// [`sweep`](Self::sweep), its first test skipped if `tested`: the
+    /// caller made it (on the same pivot, line and points) and it failed.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn sweep_tested<S: SceneryQuery + ?Sized>(
+        &mut self,
+        scenery: &S,
+        side: Side,
+        old: P,
+        new: P,
+        other: P,
+        tested: bool,
+        on_event: &mut impl FnMut(Event),
+    ) -> bool {
         let (p, wrap, far) = self.pivot(side, other);
         // every point here is in the domain: the differences are exact
         let (d, e) = (diff(old, p), diff(new, p));
@@ -945,10 +978,11 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         // an end that did not move sweeps nothing, and unwraps its pivot
         // only if it lies on it or the rope is straight there (`unwraps`,
         // no rotation): neither when the turn at a wrap point is not 0
-        if old == new && d != P::ZERO && (u == P::ZERO || u.cross(e) != 0) {
+        if tested {
+            // the caller's first test failed: on to the corner query
+        } else if old == new && d != P::ZERO && (u == P::ZERO || u.cross(e) != 0) {
             return true;
-        }
-        if let Some(stamp) = scenery.fingerprint()
+        } else if let Some(stamp) = scenery.fingerprint()
             && let Some(w) = self.wedges.get_mut(side as usize)
             && w.certifies(stamp, p, u, d, e)
         {
@@ -964,10 +998,11 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         self.sweep_events(scenery, side, old, new, other, clear, on_event)
     }
 
-    /// [`sweep`](Self::sweep), out of line: the quiet frame's sweeps, which
-    /// run only when its own first tests fail (a wedge to rebuild, an
-    /// event), share one copy.
+    /// [`sweep_tested`](Self::sweep_tested), out of line: the quiet frame's
+    /// sweeps, which run only when its own first tests fail (a wedge to
+    /// rebuild, an event), share one copy.
     #[inline(never)]
+    #[allow(clippy::too_many_arguments)]
     fn sweep_out<S: SceneryQuery + ?Sized>(
         &mut self,
         scenery: &S,
@@ -975,9 +1010,10 @@ impl<M: Metric, R: Recip, const CAP: usize> WrapRope<M, R, CAP> {
         old: P,
         new: P,
         other: P,
+        tested: bool,
         on_event: &mut impl FnMut(Event),
     ) -> bool {
-        self.sweep(scenery, side, old, new, other, on_event)
+        self.sweep_tested(scenery, side, old, new, other, tested, on_event)
     }
 
     /// The sweep past its first test: the sub-sweeps one event at a time
@@ -1074,14 +1110,24 @@ fn arc_pivot<M: Metric, R: Recip, const CAP: usize>(rope: &Rope<Fx, M, R, CAP>, 
 /// as narrow as its first frames' turn would be rebuilt every few frames
 /// (the nearest corners narrow it anyway).
 #[inline(never)]
-fn rebuild<S: SceneryQuery + ?Sized>(scenery: &S, stamp: u64, w: &Wedge, p: P, fixed: bool, moved: P, e: P) -> Wedge {
+#[allow(clippy::too_many_arguments)]
+fn rebuild<S: SceneryQuery + ?Sized>(
+    scenery: &S,
+    stamp: u64,
+    w: &Wedge,
+    p: P,
+    fixed: bool,
+    moved: P,
+    e: P,
+    wide: bool,
+) -> Wedge {
     if !fixed && !w.is_about(stamp, p) {
         return Wedge::placeholder(stamp, p);
     }
     let lg = |x: u64| u64::BITS - leading_zeros_u64(x);
     let turn = e.cross(moved).unsigned_abs();
     let s = lg(e.length_squared()).saturating_sub(lg(turn)).saturating_sub(4).min(3);
-    Wedge::build(scenery, stamp, p, e, s)
+    Wedge::build_reaching(scenery, stamp, p, e, s, wide)
 }
 
 /// Whether the wrap point `p` (other neighbour `far`, winding `w`) is
