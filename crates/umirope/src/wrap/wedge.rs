@@ -31,6 +31,11 @@
 //! on the ray of `c` leaves an empty wedge. Every step is a sign of an
 //! `i64` product or a shift: no divide, no rounding in any test.
 //!
+//! For a rope whose metric is not Euclidean ([`Wedge::build_reaching`]),
+//! whose taut segment's Euclidean length changes as it turns, the wedge
+//! reaches `R = 9/8 (|c_x| + |c_y|)` (at most `9/8·√2 |c|`), and the
+//! parallelogram is `0 ≤ a ≤ 2`, `|b| ≤ 2 · 2⁻ˢ`.
+//!
 //! # Clipped to a wrap point's bent side ([`Wedge::clipped`])
 //!
 //! About a wrap point `P` with straight direction `u` (from its other
